@@ -1,0 +1,44 @@
+"""itr_engine: Interactive Text Response for a robot that must find "that thing".
+
+The public API is what ``__all__`` lists; everything else is private and may change.
+"""
+
+from .engine import Engine
+from .errors import (
+    AnswerError,
+    FlowError,
+    FlowRuntimeError,
+    FlowSyntaxError,
+    FlowValidationError,
+    ItrError,
+    PluginError,
+    Problem,
+    SceneError,
+    ScriptError,
+    SessionError,
+)
+from .prompts import Option, Prompt, Result
+from .scene import Scene, SceneObject
+from .session import Session
+
+__all__ = [
+    "AnswerError",
+    "Engine",
+    "FlowError",
+    "FlowRuntimeError",
+    "FlowSyntaxError",
+    "FlowValidationError",
+    "ItrError",
+    "Option",
+    "PluginError",
+    "Problem",
+    "Prompt",
+    "Result",
+    "Scene",
+    "SceneError",
+    "SceneObject",
+    "ScriptError",
+    "Session",
+]
+
+__version__ = "0.1.0"

@@ -1,0 +1,99 @@
+"""Understanding free-text answers: shapes, colours, yes/no, sides, menu keys.
+
+An answer is lower-cased and split into words; multi-word phrases of a lexicon are
+looked for first, then single words exactly, then (for words of a few letters or
+more) the nearest known word by rapidfuzz's ratio, so "sqaure" is a square and
+"violet" is purple. An answer that names two different meanings ("red or blue")
+is ambiguous and is not guessed at.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from rapidfuzz import fuzz, process
+
+from .vocabulary import Lexicon, Vocabulary, vocabulary
+
+__all__ = ["Hearing", "hear", "hear_command", "words"]
+
+_NON_WORD = re.compile(r"[^a-z0-9*#]+")
+
+
+def words(text: str) -> list[str]:
+    """Lower-case words of an answer, apostrophes dropped ("it's" -> "its")."""
+    return _NON_WORD.sub(" ", text.lower().replace("'", "").replace("\u2019", "")).split()
+
+
+@dataclass(frozen=True)
+class Hearing:
+    """What was understood of one answer for one lexicon."""
+
+    text: str
+    value: str | None = None
+    ambiguous: tuple[str, ...] = ()
+    corrected: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def empty(self) -> bool:
+        return not self.text.strip()
+
+    @property
+    def understood(self) -> bool:
+        return self.value is not None
+
+
+def _phrase_hits(tokens: list[str], lexicon: Lexicon) -> tuple[set[str], set[int]]:
+    """Meanings of multi-word phrases found in ``tokens`` and the token positions used."""
+    hits: set[str] = set()
+    used: set[int] = set()
+    for meaning, phrases in lexicon.items():
+        for phrase in phrases:
+            parts = phrase.split()
+            if len(parts) < 2:
+                continue
+            n = len(parts)
+            for i in range(len(tokens) - n + 1):
+                if tokens[i : i + n] == parts:
+                    hits.add(meaning)
+                    used.update(range(i, i + n))
+    return hits, used
+
+
+def hear(text: str, lexicon: Lexicon, *, vocab: Vocabulary | None = None, fuzzy: bool = True) -> Hearing:
+    """Find which meaning of ``lexicon`` the answer ``text`` names, if exactly one."""
+    vocab = vocab or vocabulary()
+    tokens = words(text)
+    hits, used = _phrase_hits(tokens, lexicon)
+    single = {w: m for m, ws in lexicon.items() for w in ws if " " not in w}
+    corrected: dict[str, str] = {}
+    for i, token in enumerate(tokens):
+        if i in used:
+            continue
+        if token in single:
+            hits.add(single[token])
+            continue
+        if not fuzzy or token in vocab.filler or len(token) < vocab.fuzzy_min_length:
+            continue
+        best = process.extractOne(token, list(single), scorer=fuzz.ratio, score_cutoff=vocab.fuzzy_cutoff)
+        if best is not None:
+            corrected[token] = best[0]
+            hits.add(single[best[0]])
+    if len(hits) == 1:
+        return Hearing(text, value=next(iter(hits)), corrected=corrected)
+    return Hearing(text, ambiguous=tuple(sorted(hits)), corrected=corrected)
+
+
+def hear_command(text: str, *, vocab: Vocabulary | None = None) -> str | None:
+    """A command that works at any question ("repeat", "quit", ...), exact words only."""
+    vocab = vocab or vocabulary()
+    stripped = text.strip().lower()
+    if stripped in vocab.menu_keys:
+        return None  # menu keys mean something only in menus
+    tokens = [t for t in words(text) if t not in vocab.filler]
+    joined = " ".join(tokens)
+    for meaning, phrases in vocab.commands.items():
+        if joined in phrases:
+            return meaning
+    return None

@@ -1,0 +1,80 @@
+# Words itr_engine understands, by meaning. Canonical names come first in each
+# list's key; the list holds synonyms (lower case, one or more words). Misspellings
+# are handled by fuzzy matching against every word here, so they are not listed.
+# Answers are lower-cased, stripped of punctuation and of the filler words below
+# before they are matched.
+
+shapes:
+  circle: [circle, circles, circular, round, disc, disk, ball, ring, dot, oval, cylinder]
+  square: [square, squares, cube, cubes, box, squared]
+  rectangle: [rectangle, rectangles, rectangular, oblong, brick, bar, block]
+  triangle: [triangle, triangles, triangular, wedge, pyramid]
+
+colors:
+  red: [red, scarlet, crimson, maroon]
+  orange: [orange, amber, tangerine]
+  yellow: [yellow, gold, golden, lemon]
+  green: [green, lime, olive, emerald]
+  blue: [blue, navy, azure, cyan, turquoise, teal]
+  purple: [purple, violet, lilac, lavender, magenta, mauve, indigo]
+  pink: [pink, rose, salmon]
+  brown: [brown, tan, beige, wooden, chocolate]
+  white: [white, cream, ivory]
+  grey: [grey, gray, silver]
+  black: [black, ebony, jet]
+
+yes: [yes, y, yep, yeah, yup, ya, yea, aye, correct, affirmative, sure, ok, okay,
+      indeed, true, "that is it", "thats it", "this is it", "it is", "of course",
+      "right one", "that one", "this one", "got it", "exactly"]
+no: [no, n, nope, nah, "not it", "not this", "not that", wrong, incorrect, negative,
+     false, "it is not", "isnt", "not really", "no way", other]
+
+# Location words: each side and the yes/no meaning it has for a question about
+# the named half ("Is it on the left?": "left" is yes, "right" is no).
+sides:
+  left: [left, leftmost, "left side", "left hand"]
+  right: [right, rightmost, "right side", "right hand"]
+  top: [top, upper, up, above, higher, "top side"]
+  bottom: [bottom, lower, down, below, "bottom side", beneath]
+opposite: {left: right, right: left, top: bottom, bottom: top}
+
+# Answers that work at any question.
+commands:
+  repeat: [repeat, again, "say again", "what", "pardon", "come again"]
+  back: [back, "go back", previous]
+  quit: [quit, exit, stop, cancel, "give up", bye, goodbye]
+
+# Number words, for menus and numbered choices ("two", "the second").
+numbers:
+  "1": [one, first, "1st"]
+  "2": [two, second, "2nd"]
+  "3": [three, third, "3rd"]
+  "4": [four, fourth, "4th"]
+  "5": [five, fifth, "5th"]
+  "6": [six, sixth, "6th"]
+  "7": [seven, seventh, "7th"]
+  "8": [eight, eighth, "8th"]
+  "9": [nine, ninth, "9th"]
+
+# Menu keys with a fixed meaning (IVR convention: 0 repeats, * goes back).
+menu_keys:
+  "0": repeat
+  "*": back
+
+# Removed from an answer before matching ("the red one" -> "red").
+filler: [the, a, an, one, ones, it, its, is, was, i, think, thing, object, item,
+         please, colour, color, shape, of, on, in, at, hmm, um, uh, well, maybe,
+         probably, mmm, looks, like, kind, sort, to, me, my, which, with, just,
+         so, im, guess, believe, say, would, id]
+
+# Position words for describing where an object is (3 x 3 grid of the image).
+positions:
+  rows: [top, middle, bottom]
+  columns: [left, centre, right]
+  centre: centre
+
+# Fuzzy matching: a word within this similarity (0-100, rapidfuzz ratio) of a
+# known word is taken for it; shorter words need to be nearer.
+fuzzy:
+  cutoff: 75
+  min_length: 3

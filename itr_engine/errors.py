@@ -1,0 +1,119 @@
+"""One exception tree for everything itr_engine raises on purpose.
+
+Every error carries the context a person needs to act on it: the file, line and
+column of a flow problem, the state a session was in, the plug-in that failed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = [
+    "AnswerError",
+    "FlowError",
+    "FlowRuntimeError",
+    "FlowSyntaxError",
+    "FlowValidationError",
+    "ItrError",
+    "PluginError",
+    "Problem",
+    "SceneError",
+    "ScriptError",
+    "SessionError",
+]
+
+
+class ItrError(Exception):
+    """Root of every error itr_engine raises on purpose."""
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One problem in a flow file, with the position it was found at (1-based)."""
+
+    file: str
+    line: int
+    column: int
+    message: str
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.column}: {self.message}"
+
+
+class FlowError(ItrError):
+    """A flow file cannot be loaded; ``problems`` lists every problem found."""
+
+    def __init__(self, problems: list[Problem]) -> None:
+        if not problems:
+            raise ValueError("FlowError needs at least one problem")
+        self.problems = list(problems)
+        super().__init__("\n".join(str(p) for p in self.problems))
+
+    @property
+    def file(self) -> str:
+        return self.problems[0].file
+
+    @property
+    def line(self) -> int:
+        return self.problems[0].line
+
+    @property
+    def column(self) -> int:
+        return self.problems[0].column
+
+
+class FlowSyntaxError(FlowError):
+    """The file is not acceptable YAML (bad syntax, forbidden tag, too big, alias bomb)."""
+
+
+class FlowValidationError(FlowError):
+    """The YAML parsed, but the flow it declares is not valid."""
+
+
+class FlowRuntimeError(ItrError):
+    """A valid flow reached a situation it declares no way out of."""
+
+    def __init__(self, message: str, *, flow: str, state: str) -> None:
+        self.flow = flow
+        self.state = state
+        super().__init__(f"flow {flow!r}, state {state!r}: {message}")
+
+
+class SceneError(ItrError):
+    """A scene (JSON or objects) is malformed."""
+
+    def __init__(self, message: str, *, source: str | None = None) -> None:
+        self.source = source
+        super().__init__(f"{source}: {message}" if source else message)
+
+
+class SessionError(ItrError):
+    """A session cannot do what was asked (finished, bad snapshot, changed flow)."""
+
+    def __init__(self, message: str, *, state: str | None = None) -> None:
+        self.state = state
+        super().__init__(f"state {state!r}: {message}" if state else message)
+
+
+class AnswerError(ItrError):
+    """An answer was given that the session cannot take (for example after the end)."""
+
+
+class PluginError(ItrError):
+    """A plug-in could not be loaded or raised; ``plugin`` names it."""
+
+    def __init__(self, message: str, *, group: str, plugin: str) -> None:
+        self.group = group
+        self.plugin = plugin
+        super().__init__(f"plug-in {plugin!r} ({group}): {message}")
+
+
+class ScriptError(ItrError):
+    """A scripted conversation did not go as written."""
+
+    def __init__(self, message: str, *, file: str, line: int = 0, column: int = 0) -> None:
+        self.file = file
+        self.line = line
+        self.column = column
+        where = f"{file}:{line}:{column}" if line else file
+        super().__init__(f"{where}: {message}")

@@ -1,0 +1,1 @@
+"""Flow files: safe YAML loading, validation, compilation to a transitions machine."""

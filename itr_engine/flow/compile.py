@@ -1,0 +1,85 @@
+"""A checked flow compiled into one ``transitions`` machine, shared by its sessions.
+
+The machine is built with ``model=None``; each session is added with
+``add_model`` and removed when it ends, so thousands of sessions share one
+machine and keep only their own counters and candidates. Guards are Python
+callables made here from parsed expressions; no name from YAML is ever given to
+``transitions`` as a string (it would try to import it).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol
+
+from transitions import EventData, Machine
+
+from .expr import Expr
+from .kinds import KINDS
+from .spec import FlowSpec
+
+__all__ = ["ADVANCE", "BACK", "EXIT_TRIGGERS", "CompiledFlow"]
+
+ADVANCE = "itr_advance"
+BACK = "itr_back"
+EXIT_TRIGGERS = {"nomatch": "itr_exit_nomatch", "quit": "itr_exit_quit", "max_questions": "itr_exit_max_questions"}
+
+
+class _Model(Protocol):
+    guard_env: dict[str, Any]
+    menu_choice: str | None
+
+    def entered(self) -> None: ...
+
+
+class _Guard:
+    __slots__ = ("expr",)
+
+    def __init__(self, expr: Expr) -> None:
+        self.expr = expr
+
+    def __call__(self, event: EventData) -> bool:
+        return self.expr.evaluate(event.model.guard_env)
+
+
+class _MenuKey:
+    __slots__ = ("key",)
+
+    def __init__(self, key: str) -> None:
+        self.key = key
+
+    def __call__(self, event: EventData) -> bool:
+        return bool(event.model.menu_choice == self.key)
+
+
+def _entered(event: EventData) -> None:
+    event.model.entered()
+
+
+class CompiledFlow:
+    """A flow spec and its machine."""
+
+    def __init__(self, spec: FlowSpec) -> None:
+        self.spec = spec
+        self.machine = Machine(model=None, states=list(spec.states), initial=spec.start, auto_transitions=False,
+                               queued=True, send_event=True, after_state_change=[_entered])
+        for state in spec.states.values():
+            for t in state.transitions:
+                self.machine.add_transition(ADVANCE, state.name, t.target, conditions=[_Guard(t.guard)])
+            for option in state.options:
+                self.machine.add_transition(ADVANCE, state.name, option.target, conditions=[_MenuKey(option.key)])
+            if state.back:
+                self.machine.add_transition(BACK, state.name, state.back)
+            if not state.final and KINDS[state.kind].needs_answer:
+                for exit_name, trigger in EXIT_TRIGGERS.items():
+                    self.machine.add_transition(trigger, state.name, state.exits[exit_name])
+
+    def add(self, model: object, state: str) -> None:
+        self.machine.add_model(model, initial=state)
+
+    def remove(self, model: object) -> None:
+        if model in self.machine.models:
+            self.machine.remove_model(model)
+
+    @property
+    def live_sessions(self) -> int:
+        return len(self.machine.models)

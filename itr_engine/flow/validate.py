@@ -1,0 +1,143 @@
+"""Checks on a whole flow: states that do not exist, cannot be reached, cannot finish."""
+
+from __future__ import annotations
+
+from collections import deque
+
+from rapidfuzz import process
+
+from ..errors import Problem
+from .kinds import KINDS
+from .spec import FlowSpec, StateSpec, Text
+
+__all__ = ["POLICIES", "validate"]
+
+#: Policies a flow may name (the policy plug-in group extends this).
+POLICIES = ("fixed",)
+
+
+def _suggest(word: str, known: list[str]) -> str:
+    best = process.extractOne(word, known) if known else None
+    return f"; did you mean {best[0]!r}?" if best and best[1] >= 70 else ""
+
+
+def _edges(state: StateSpec) -> list[str]:
+    out = state.targets()
+    if not state.final and KINDS[state.kind].needs_answer:
+        out.extend(state.exits.values())
+    return out
+
+
+def validate(flow: FlowSpec) -> list[Problem]:
+    problems: list[Problem] = []
+
+    def fail(state: StateSpec | None, path: tuple[str | int, ...], message: str, *, key: bool = False) -> None:
+        problems.append(flow.problem(state.flow_file if state else flow.file, path, message, key=key))
+
+    names = list(flow.states)
+    if flow.policy not in POLICIES:
+        fail(None, ("policy",), f"unknown policy {flow.policy!r} (known: {', '.join(POLICIES)})")
+    if flow.start and flow.start not in flow.states:
+        fail(None, ("start",), f"start state {flow.start!r} does not exist{_suggest(flow.start, names)}")
+    for state in flow.states.values():
+        _check_targets(flow, state, fail, names)
+        _check_dead_end(state, fail)
+        _check_cases(state, fail)
+        _check_locales(flow, state, fail)
+    if flow.start in flow.states:
+        reachable = _reach(flow, [flow.start], forward=True)
+        for state in flow.states.values():
+            if state.name not in reachable and "/" not in state.name:
+                fail(state, state.path, f"state {state.name!r} cannot be reached from {flow.start!r}", key=True)
+        finals = [s.name for s in flow.states.values() if s.final]
+        if not finals:
+            fail(None, ("states",), "the flow has no final state (one with 'final: identified' or another outcome)",
+                 key=True)
+        finishing = _reach(flow, finals, forward=False)
+        for state in flow.states.values():
+            if state.name in reachable and state.name not in finishing and not state.final and "/" not in state.name:
+                fail(state, state.path, f"state {state.name!r} can never lead to a final state (a trap)", key=True)
+    return problems
+
+
+def _check_targets(flow: FlowSpec, state: StateSpec, fail: object, names: list[str]) -> None:
+    assert callable(fail)
+    checks = [(t.target, t.path) for t in state.transitions] + [(o.target, (*o.path, "goto")) for o in state.options]
+    if state.back:
+        checks.append((state.back, (*state.path, "back")))
+    for target, path in checks:
+        if target not in flow.states:
+            fail(state, path, f"state {state.name!r} goes to {target!r}, which does not exist"
+                              f"{_suggest(target, names)}")
+    if not state.final and KINDS[state.kind].needs_answer and "/" not in state.name:
+        for exit_name, target in state.exits.items():
+            if target not in flow.states:
+                fail(None, ("exits", exit_name), f"exit {exit_name!r} goes to {target!r}, which does not exist"
+                                                 f"{_suggest(target, names)}")
+
+
+def _check_dead_end(state: StateSpec, fail: object) -> None:
+    assert callable(fail)
+    if state.final:
+        return
+    if state.kind == "menu":
+        return
+    if not state.transitions:
+        fail(state, state.path, f"state {state.name!r} is a dead end: it has no 'next'", key=True)
+        return
+    for i, t in enumerate(state.transitions[:-1]):
+        if t.guard.text == "always":
+            fail(state, state.transitions[i + 1].path,
+                 f"transition never taken: an earlier 'always' in state {state.name!r} always wins")
+            break
+
+
+def _check_cases(state: StateSpec, fail: object) -> None:
+    """Every kind of answer must have somewhere to go (for named guards we can check)."""
+    assert callable(fail)
+    kind = KINDS.get(state.kind)
+    if kind is None or not kind.cases or not state.transitions or state.kind == "subflow":
+        return
+    if any(set(t.guard.names) - kind.guards for t in state.transitions):
+        return  # numbers in guards: decided at run time
+    for case, true_guards in kind.cases:
+        env = {g: g in true_guards for g in kind.guards}
+        if not any(t.guard.evaluate(env) for t in state.transitions):
+            where = state.transitions[0].path[:-1] if state.transitions else state.path
+            fail(state, where, f"state {state.name!r} has no transition for the case '{case}' "
+                               f"(add a guard for it, or 'else')")
+
+
+def _texts(state: StateSpec) -> list[Text]:
+    out = [state.prompt] if state.prompt else []
+    out += [o.label for o in state.options]
+    if state.retries:
+        out += list(state.retries.nomatch) + list(state.retries.noinput)
+    return out
+
+
+def _check_locales(flow: FlowSpec, state: StateSpec, fail: object) -> None:
+    assert callable(fail)
+    for text in _texts(state):
+        if "" not in text.by_locale and flow.locale not in text.by_locale:
+            fail(state, text.path, f"prompt has no {flow.locale!r} text (the flow's locale); "
+                                   f"it has {', '.join(text.by_locale)}")
+
+
+def _reach(flow: FlowSpec, roots: list[str], *, forward: bool) -> set[str]:
+    edges: dict[str, set[str]] = {name: set() for name in flow.states}
+    for state in flow.states.values():
+        for target in _edges(state):
+            if target in edges:
+                if forward:
+                    edges[state.name].add(target)
+                else:
+                    edges[target].add(state.name)
+    seen = set(roots)
+    queue = deque(roots)
+    while queue:
+        for nxt in edges[queue.popleft()]:
+            if nxt not in seen:
+                seen.add(nxt)
+                queue.append(nxt)
+    return seen

@@ -1,0 +1,65 @@
+"""What a session shows: ``Prompt``, ``Option`` and ``Result`` (public API types)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from .scene import SceneObject
+
+__all__ = ["Option", "Prompt", "Result"]
+
+
+@dataclass(frozen=True)
+class Option:
+    """One numbered choice of a ``menu`` or ``choose`` prompt."""
+
+    key: str
+    label: str
+    object_id: int | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"key": self.key, "label": self.label, "object_id": self.object_id}
+
+
+@dataclass(frozen=True)
+class Prompt:
+    """What the engine asks (or says) now.
+
+    ``kind`` is one of shape, color, location, choose, confirm, menu, say;
+    ``region`` is set for location questions ("is it inside this region?"),
+    ``candidates`` are the ids still possible, ``messages`` are things said
+    since the last answer (by ``say`` states or a reprompt's reason), to show
+    before ``text``; ``highlight`` is the object a ``confirm`` asks about.
+    """
+
+    kind: str
+    text: str
+    options: list[Option] = field(default_factory=list)
+    region: tuple[int, int, int, int] | None = None
+    candidates: list[int] = field(default_factory=list)
+    messages: list[str] = field(default_factory=list)
+    state: str = ""
+    highlight: int | None = None
+    reprompt: bool = False
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind, "text": self.text, "options": [o.to_dict() for o in self.options],
+            "region": list(self.region) if self.region else None, "candidates": list(self.candidates),
+            "messages": list(self.messages), "state": self.state, "highlight": self.highlight,
+            "reprompt": self.reprompt,
+        }
+
+
+@dataclass(frozen=True)
+class Result:
+    """How a finished dialogue ended. ``questions`` is the thesis' NOQ."""
+
+    outcome: str
+    object: SceneObject | None
+    questions: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"outcome": self.outcome, "object": self.object.to_dict() if self.object else None,
+                "questions": self.questions}

@@ -1,0 +1,31 @@
+# The two commands:   make run   (the main job)      make test   (everything CI checks)
+PYTHON ?= python3
+VENV   ?= .venv
+BIN     = $(VENV)/bin
+SCENE  ?= examples/scenes/figure6.json
+
+.PHONY: setup run test lint bench clean
+
+$(BIN)/itr: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	touch $(BIN)/itr
+
+setup: $(BIN)/itr
+
+run: setup
+	$(BIN)/itr chat $(SCENE)
+
+lint: setup
+	$(BIN)/ruff check itr_engine tests examples
+	$(BIN)/mypy
+
+test: lint
+	$(BIN)/pytest
+
+bench: setup
+	$(BIN)/itr bench engine --sessions 10000
+
+clean:
+	rm -rf $(VENV) build *.egg-info .pytest_cache .mypy_cache .ruff_cache

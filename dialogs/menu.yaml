@@ -1,0 +1,84 @@
+# An IVR-style front door: a numbered top menu (digit keys, like a phone menu),
+# "0" repeats it, "*" goes back. Option 1 runs the thesis dialogue as a sub-flow;
+# when it ends, its outcome decides where the menu flow goes next.
+flow: menu
+version: 1
+description: A phone-menu front door leading into the thesis dialogue as a sub-flow.
+locale: en
+max_questions: 50
+policy: fixed
+start: main
+
+subflows:
+  find: thesis.yaml
+
+retries:
+  max: 2
+  nomatch:
+    - "Sorry, \"{heard}\" is not an option. Press {known}."
+    - "Please type just the number of an option: {known}."
+  noinput:
+    - "{prompt}"
+    - "Please type a number: {known}."
+
+exits:
+  nomatch: goodbye
+  quit: goodbye
+  max_questions: goodbye
+
+states:
+  main:
+    inquiry: menu
+    prompt:
+      en: "Main menu. {options}. Press 0 to hear this again."
+      fr: "Menu principal. {options}. Tapez 0 pour réécouter."
+    options:
+      - key: "1"
+        label: {en: Find an object, fr: Trouver un objet}
+        goto: find
+      - key: "2"
+        label: {en: How cluttered is this scene, fr: La scène est-elle encombrée}
+        goto: clutter
+      - key: "3"
+        label: {en: List what you see, fr: Ce que vous voyez}
+        goto: inventory
+      - key: "9"
+        label: {en: Quit, fr: Quitter}
+        goto: goodbye
+
+  find:
+    subflow: find
+    next:
+      identified: found
+      not_identified: again
+      abandoned: again
+
+  clutter:
+    inquiry: say
+    prompt: "I see {objects} objects; {distinct} of them are the only one of their colour and shape."
+    next: main
+
+  inventory:
+    inquiry: say
+    prompt: "I see {inventory}."
+    next: main
+
+  again:
+    inquiry: menu
+    prompt: "{options}. Press * for the main menu."
+    back: main
+    options:
+      - key: "1"
+        label: Try again
+        goto: find
+      - key: "9"
+        label: Quit
+        goto: goodbye
+
+  found:
+    final: identified
+    prompt: "I will fetch {object}."
+
+  goodbye:
+    final: abandoned
+    prompt: Goodbye.

@@ -1,0 +1,195 @@
+"""The ``itr`` command. Errors are one line on stderr (``--debug`` for a traceback)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, TextIO
+
+from .engine import Engine
+from .errors import FlowError, ItrError
+from .prompts import Prompt
+from .scene import Scene
+
+__all__ = ["main"]
+
+EPILOG = """examples:
+  itr chat examples/scenes/figure6.json          talk through the thesis dialogue
+  itr chat examples/scenes/figure6.json --dialog menu --transcript talk.jsonl
+  itr validate my_flow.yaml                      file:line:col: message for each problem
+  itr graph dialogs/thesis.yaml > thesis.mmd     Mermaid state diagram
+  itr test tests/conversations/*.yaml            run scripted conversations
+  itr bench engine --sessions 10000              memory per session, time per turn
+"""
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="itr", description="Interactive Text Response: the robot asks short questions "
+                                "(shape? colour? is it on the left?) until it finds the object you mean.",
+                                epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--debug", action="store_true", help="show a traceback on errors")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    chat = sub.add_parser("chat", help="the dialogue on a plain terminal", description="Find an object by answering "
+                          "the engine's questions on stdin/stdout. Type 'quit' to stop, 'repeat' to hear a question "
+                          "again.")
+    chat.add_argument("scene", metavar="IMAGE|SCENE.json", help="a scene JSON file (or an image, with a perception "
+                      "backend installed)")
+    chat.add_argument("--dialog", default="thesis", metavar="FLOW", help="flow file or packaged flow name "
+                      "(default: thesis)")
+    chat.add_argument("--locale", help="prompt language, if the flow has it (e.g. fr)")
+    chat.add_argument("--transcript", metavar="FILE", help="append every turn to FILE as JSON lines")
+
+    val = sub.add_parser("validate", help="check flow files", description="Check flow files; print "
+                         "file:line:col: message for every problem. Exit 0 if all are valid, 1 if not.")
+    val.add_argument("flows", nargs="+", metavar="FLOW.yaml")
+
+    graph = sub.add_parser("graph", help="a flow as a Mermaid state diagram")
+    graph.add_argument("flow", metavar="FLOW.yaml")
+    graph.add_argument("--exits", action="store_true", help="also draw the nomatch/quit/max_questions exits")
+
+    test = sub.add_parser("test", help="run scripted conversations", description="Run scripted conversation "
+                          "files (the flow format's test syntax); exit 1 if any fails.")
+    test.add_argument("scripts", nargs="+", metavar="SCRIPT.yaml")
+
+    bench = sub.add_parser("bench", help="benchmarks, printed as tables")
+    bench.add_argument("which", choices=["engine"], help="engine: memory per session and time per turn")
+    bench.add_argument("--sessions", type=int, default=10_000, help="live sessions (default 10000)")
+    bench.add_argument("--dialog", default="thesis", metavar="FLOW")
+    bench.add_argument("--json", action="store_true", help="one JSON document on stdout")
+    return p
+
+
+def _load_scene(engine: Engine, ref: str) -> Scene:
+    if ref.lower().endswith(".json"):
+        return Scene.load(ref)
+    return engine.perceive(ref)
+
+
+def _show(prompt: Prompt, out: TextIO) -> None:
+    for message in prompt.messages:
+        print(message, file=out)
+    print(prompt.text, file=out)
+
+
+def cmd_chat(args: argparse.Namespace, stdin: TextIO, out: TextIO) -> int:
+    engine = Engine.from_yaml(args.dialog)
+    scene = _load_scene(engine, args.scene)
+    session = engine.start(scene, locale=args.locale)
+    log = Path(args.transcript).open("a", encoding="utf-8") if args.transcript else None
+
+    def record(role: str, text: str, prompt: Prompt | None = None) -> None:
+        if log is None:
+            return
+        entry: dict[str, Any] = {"time": time.time(), "role": role, "text": text}
+        if prompt is not None:
+            entry.update(kind=prompt.kind, state=prompt.state, candidates=prompt.candidates)
+        log.write(json.dumps(entry) + "\n")
+        log.flush()
+
+    try:
+        while True:
+            prompt = session.prompt
+            _show(prompt, out)
+            record("engine", prompt.text, prompt)
+            if session.finished:
+                break
+            print("> ", end="", file=out, flush=True)
+            line = stdin.readline()
+            if not line:  # end of input: the person left
+                print(file=out)
+                line = "quit"
+            record("person", line.rstrip("\n"))
+            session.answer(line.rstrip("\n"))
+        result = session.result
+        assert result is not None
+        record("result", json.dumps(result.to_dict()))
+        print(f"[{result.outcome}, {result.questions} questions]", file=out)
+    finally:
+        session.close()
+        if log is not None:
+            log.close()
+    return 0
+
+
+def cmd_validate(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
+    from .flow.load import load_flow
+
+    status = 0
+    for f in args.flows:
+        try:
+            spec = load_flow(f)
+        except FlowError as exc:
+            for problem in exc.problems:
+                print(problem, file=err)
+            status = 1
+        else:
+            print(f"{f}: ok (flow {spec.name!r}, {len(spec.states)} states)", file=out)
+    return status
+
+
+def cmd_test(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
+    from .flow.script import run_script
+
+    failed = 0
+    for f in args.scripts:
+        try:
+            report = run_script(f)
+        except ItrError as exc:
+            failed += 1
+            print(f"FAIL {exc}", file=err)
+        else:
+            print(f"ok   {f}: {report.name} ({report.turns} turns)", file=out)
+    print(f"{len(args.scripts) - failed} passed, {failed} failed", file=out)
+    return 1 if failed else 0
+
+
+def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
+    from .bench import bench_engine
+
+    result = bench_engine(args.dialog, sessions=args.sessions)
+    if args.json:
+        print(json.dumps(result), file=out)
+        return 0
+    rows = [("flow", result["flow"]), ("live sessions", result["live_sessions"]),
+            ("memory per session", f"{result['bytes_per_session'] / 1024:.1f} KiB"),
+            ("turns", result["turns"]), ("time per turn (mean)", f"{result['us_per_turn_mean']} us"),
+            ("time per turn (p50 / p99)", f"{result['us_per_turn_p50']} / {result['us_per_turn_p99']} us"),
+            ("turns per second", result["turns_per_second"]), ("outcomes", result["outcomes"])]
+    width = max(len(k) for k, _ in rows)
+    for k, v in rows:
+        print(f"{k:<{width}}  {v}", file=out)
+    return 0
+
+
+def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdout: TextIO | None = None,
+         stderr: TextIO | None = None) -> int:
+    stdin, out, err = stdin or sys.stdin, stdout or sys.stdout, stderr or sys.stderr
+    args = _parser().parse_args(argv)
+    try:
+        if args.command == "chat":
+            return cmd_chat(args, stdin, out)
+        if args.command == "validate":
+            return cmd_validate(args, out, err)
+        if args.command == "graph":
+            from .flow.load import load_flow
+            from .graph import mermaid
+
+            print(mermaid(load_flow(args.flow), exits=args.exits), end="", file=out)
+            return 0
+        if args.command == "test":
+            return cmd_test(args, out, err)
+        return cmd_bench(args, out)
+    except ItrError as exc:
+        if args.debug:
+            raise
+        text = str(exc)
+        print(text if isinstance(exc, FlowError) else f"itr {args.command}: {text}", file=err)
+        return 1
+    except KeyboardInterrupt:
+        print("interrupted", file=err)
+        return 130

@@ -166,7 +166,7 @@ def load_flow_text(text: str, file: str = "<flow>", *, _stack: tuple[str, ...] =
     source = load_source(text, file)
     problems: list[Problem] = []
     spec = _build(_Reader(source, problems), text, _stack, _base or FsPath("."))
-    if spec is not None and not problems:
+    if spec is not None:
         problems.extend(validate(spec))
     if problems:
         raise FlowValidationError(sorted(set(problems), key=lambda p: (p.file, p.line, p.column, p.message)))
@@ -303,7 +303,9 @@ def _state(r: _Reader, name: str, raw: Any, retries: Retries | None, exits: dict
         state.kind = "subflow"
         state.subflow = r.string(data, "subflow", path, choices=tuple(subflows) or ("<none declared>",))
     else:
-        state.kind = r.string(data, "inquiry", path, choices=tuple(k for k in KINDS if k != "subflow")) or "say"
+        kind_name = r.string(data, "inquiry", path, choices=tuple(k for k in KINDS if k != "subflow"))
+        state.kind = kind_name or "say"
+        state.broken = kind_name is None
     kind = KINDS.get(state.kind)
     allowed = COMMON_PLACEHOLDERS | (kind.placeholders if kind else frozenset())
     if "prompt" in data:
@@ -323,6 +325,8 @@ def _state(r: _Reader, name: str, raw: Any, retries: Retries | None, exits: dict
     elif state.kind == "menu":
         r.fail(path, f"menu state {name!r} has no 'options'", key=True)
     guards = set(kind.guards) if kind else set()
+    if state.broken:
+        guards = {g for k in KINDS.values() for g in k.guards}
     if state.kind == "subflow" and state.subflow in subflows:
         guards = set(OUTCOMES) | {"always"}
     if "next" in data:

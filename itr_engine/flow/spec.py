@@ -65,6 +65,7 @@ class StateSpec:
     subflow: str | None = None
     exits: dict[str, str] = field(default_factory=dict)  # nomatch / quit / max_questions targets
     flow_file: str = ""
+    broken: bool = False  # had a problem already reported; skip checks that would only echo it
 
     @property
     def final(self) -> bool:

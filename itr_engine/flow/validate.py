@@ -78,7 +78,7 @@ def _check_targets(flow: FlowSpec, state: StateSpec, fail: object, names: list[s
 
 def _check_dead_end(state: StateSpec, fail: object) -> None:
     assert callable(fail)
-    if state.final:
+    if state.final or state.broken:
         return
     if state.kind == "menu":
         return
@@ -96,7 +96,7 @@ def _check_cases(state: StateSpec, fail: object) -> None:
     """Every kind of answer must have somewhere to go (for named guards we can check)."""
     assert callable(fail)
     kind = KINDS.get(state.kind)
-    if kind is None or not kind.cases or not state.transitions or state.kind == "subflow":
+    if kind is None or not kind.cases or not state.transitions or state.kind == "subflow" or state.broken:
         return
     if any(set(t.guard.names) - kind.guards for t in state.transitions):
         return  # numbers in guards: decided at run time

@@ -1,0 +1,75 @@
+"""The public surface is a contract: guard it (as httpx and pluggy do)."""
+
+from __future__ import annotations
+
+import re
+import runpy
+import subprocess
+import sys
+
+import itr_engine
+from itr_engine import Engine, Option, Prompt, Result
+
+from .conftest import ROOT
+
+EXPECTED = {
+    "AnswerError", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError", "FlowValidationError", "ItrError",
+    "Option", "PluginError", "Problem", "Prompt", "Result", "Scene", "SceneError", "SceneObject", "ScriptError",
+    "Session",
+}
+
+
+def test_all_is_the_contract() -> None:
+    assert set(itr_engine.__all__) == EXPECTED
+    for name in EXPECTED:
+        assert getattr(itr_engine, name) is not None
+
+
+def test_errors_share_one_root() -> None:
+    for name in EXPECTED:
+        obj = getattr(itr_engine, name)
+        if isinstance(obj, type) and issubclass(obj, Exception):
+            assert issubclass(obj, itr_engine.ItrError), name
+
+
+def test_prompt_option_result_fields() -> None:
+    assert {"kind", "text", "options", "region", "candidates"} <= set(Prompt.__dataclass_fields__)
+    assert list(Option.__dataclass_fields__) == ["key", "label", "object_id"]
+    assert list(Result.__dataclass_fields__) == ["outcome", "object", "questions"]
+
+
+def test_import_does_no_work() -> None:
+    code = ("import sys, itr_engine; bad = [m for m in ('itr_engine.cli', 'itr_engine.bench') if m in sys.modules];"
+            "print(bad)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+
+
+def test_engine_default_is_thesis() -> None:
+    assert Engine.default().name == "thesis"
+
+
+def _readme_example() -> str:
+    text = (ROOT / "README.md").read_text("utf-8")
+    m = re.search(r"<!-- api-example -->\s*```python\n(.*?)```", text, re.S)
+    assert m, "README has no marked API example"
+    return m.group(1)
+
+
+def test_readme_api_example_runs(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.chdir(ROOT)
+    exec(compile(_readme_example(), "README.md", "exec"), {})
+    out = capsys.readouterr().out
+    assert "identified" in out
+
+
+def test_readme_example_is_the_shipped_example() -> None:
+    shipped = (ROOT / "examples" / "api_quickstart.py").read_text("utf-8")
+    assert _readme_example().strip() in shipped
+
+
+def test_examples_run(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.chdir(ROOT)
+    for script in sorted((ROOT / "examples").glob("*.py")):
+        runpy.run_path(str(script), run_name="__main__")
+    assert "identified" in capsys.readouterr().out

@@ -188,7 +188,7 @@ def _build(r: _Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowS
     policy = r.string(top, "policy", (), default="fixed") or "fixed"
     max_questions = r.integer(top, "max_questions", (), 50, 1, 1000)
     start = r.string(top, "start", (), required=True) or ""
-    description = str(top.get("description", ""))
+    description = r.string(top, "description", (), default="") or ""
     locales: set[str] = set()
     retries = _retries(r, top.get("retries"), ("retries",), None, locales, required="retries" in top)
     if "retries" not in top:

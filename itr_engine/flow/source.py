@@ -145,9 +145,15 @@ def load_source(text: str | bytes, file: str) -> Source:
         except UnicodeDecodeError as exc:
             raise FlowSyntaxError([Problem(file, 1, exc.start + 1, "file is not UTF-8 text")]) from exc
     source = Source(file, None)
-    loader = _Loader(text)
+    loader: _Loader | None = None
     try:
+        loader = _Loader(text)
         node = loader.get_single_node()
+    except yaml.reader.ReaderError as exc:
+        before = text[: exc.position]
+        line, col = before.count("\n") + 1, len(before) - (before.rfind("\n") + 1) + 1
+        raise FlowSyntaxError([Problem(file, line, col, f"character {exc.character!r} is not allowed in YAML "
+                                                        "(control characters)")]) from exc
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
@@ -158,7 +164,8 @@ def load_source(text: str | bytes, file: str) -> Source:
     except RecursionError as exc:
         raise FlowSyntaxError([Problem(file, 1, 1, "nesting too deep to parse")]) from exc
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     if node is None:
         raise FlowSyntaxError([Problem(file, 1, 1, "file is empty")])
     walker = _Walker(source)

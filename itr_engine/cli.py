@@ -193,3 +193,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
     except KeyboardInterrupt:
         print("interrupted", file=err)
         return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

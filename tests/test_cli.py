@@ -1,0 +1,89 @@
+from __future__ import annotations
+
+import io
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+from itr_engine.cli import main
+
+from .conftest import DIALOGS, ROOT, SCENES
+
+
+def run(*args: str, stdin: str = "") -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    code = main(list(args), stdin=io.StringIO(stdin), stdout=out, stderr=err)
+    return code, out.getvalue(), err.getvalue()
+
+
+def test_chat_figure6(tmp_path: Path) -> None:
+    log = tmp_path / "t.jsonl"
+    code, out, err = run("chat", str(SCENES / "figure6.json"), "--transcript", str(log),
+                         stdin="sqaure\nviolet\nleft\nyep\n")
+    assert code == 0, err
+    assert "Found it: the purple square at top left" in out
+    assert "[identified, 3 questions]" in out
+    entries = [json.loads(line) for line in log.read_text().splitlines()]
+    assert entries[0]["role"] == "engine" and entries[0]["kind"] == "shape"
+    assert [e["text"] for e in entries if e["role"] == "person"] == ["sqaure", "violet", "left", "yep"]
+    assert json.loads(entries[-1]["text"])["outcome"] == "identified"
+
+
+def test_chat_end_of_input_abandons() -> None:
+    code, out, _ = run("chat", str(SCENES / "figure6.json"), stdin="square\n")
+    assert code == 0
+    assert "[abandoned, 1 questions]" in out
+
+
+def test_chat_bad_scene_is_one_line(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"width": 10, "height": 10, "objects": [{"id": 0, "shape": "square", "color": "purpel", '
+                   '"bbox": [0, 0, 4, 4]}]}')
+    code, _, err = run("chat", str(bad))
+    assert code == 1
+    assert len(err.strip().splitlines()) == 1
+    assert "did you mean 'purple'" in err and "Traceback" not in err
+
+
+def test_chat_image_without_backend_is_clear(tmp_path: Path) -> None:
+    code, _, err = run("chat", str(tmp_path / "photo.png"))
+    assert code == 1 and "perception" in err and len(err.strip().splitlines()) == 1
+
+
+def test_validate(tmp_path: Path) -> None:
+    code, out, _ = run("validate", *map(str, sorted(DIALOGS.glob("*.yaml"))))
+    assert code == 0 and out.count(": ok") == 2
+    bad = tmp_path / "bad.yaml"
+    bad.write_text((DIALOGS / "thesis.yaml").read_text().replace("unique: confirm", "unique: confrim", 1)
+                   .replace("{object}?", "{obj}?"))
+    code, _, err = run("validate", str(bad))
+    assert code == 1
+    lines = err.strip().splitlines()
+    assert len(lines) == 2 and all(re.match(rf"^{re.escape(str(bad))}:\d+:\d+: ", line) for line in lines)
+
+
+def test_graph() -> None:
+    code, out, _ = run("graph", str(DIALOGS / "menu.yaml"))
+    assert code == 0
+    assert out.startswith("stateDiagram-v2")
+    assert "[*] --> main" in out and "main --> find : key 1" in out and "find_confirm --> find_identified : yes" in out
+
+
+def test_test_command() -> None:
+    scripts = sorted(str(p) for p in (ROOT / "tests" / "conversations").glob("*.yaml"))
+    code, out, _ = run("test", *scripts)
+    assert code == 0 and f"{len(scripts)} passed, 0 failed" in out
+
+
+def test_bench_engine_json() -> None:
+    code, out, _ = run("bench", "engine", "--sessions", "30", "--json")
+    assert code == 0 and json.loads(out)["sessions"] == 30
+
+
+def test_console_script_help() -> None:
+    proc = subprocess.run([sys.executable, "-m", "itr_engine.cli", "--help"], capture_output=True, text=True)
+    assert proc.returncode == 0 and "chat" in proc.stdout and "validate" in proc.stdout
+    proc = subprocess.run([sys.executable, "-m", "itr_engine.cli", "frobnicate"], capture_output=True, text=True)
+    assert proc.returncode == 2

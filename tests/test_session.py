@@ -1,0 +1,104 @@
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from itr_engine import AnswerError, Engine, Scene, SceneObject, Session, SessionError
+from itr_engine.bench import bench_engine, random_scene
+from itr_engine.simulate import truthful_answer
+
+
+def test_snapshot_round_trip_mid_dialogue(fig6: Scene) -> None:
+    engine = Engine.default()
+    s = engine.start(fig6)
+    s.answer("square")
+    s.answer("purple")
+    data = json.loads(json.dumps(s.to_dict()))
+    s.close()
+    again = Session.from_dict(engine, data)
+    assert again.prompt.kind == "location"
+    assert again.prompt.region == (0, 0, 320, 480)
+    assert again.candidates == [0, 1]
+    again.answer("yes")
+    again.answer("yes")
+    assert again.result is not None
+    assert (again.result.outcome, again.result.object.id if again.result.object else None) == ("identified", 0)
+    assert again.result.questions == 3
+    assert [t["role"] for t in again.transcript].count("person") == 4
+
+
+def test_snapshot_of_changed_flow_is_refused(fig6: Scene, thesis_text: str) -> None:
+    s = Engine.default().start(fig6)
+    changed = Engine.from_text(thesis_text.replace("What shape is the object?", "Which shape?"), "thesis.yaml")
+    with pytest.raises(SessionError, match="the flow has changed"):
+        Session.from_dict(changed, s.to_dict())
+    with pytest.raises(SessionError, match="not a session snapshot"):
+        Session.from_dict(changed, {"state": "x"})
+
+
+def test_finished_session_refuses_answers(fig6: Scene) -> None:
+    s = Engine.default().start(fig6)
+    s.answer("quit")
+    assert s.finished and s.result is not None and s.result.outcome == "abandoned"
+    with pytest.raises(AnswerError, match="finished"):
+        s.answer("square")
+    data = s.to_dict()
+    restored = Session.from_dict(Engine.default(), data)
+    assert restored.finished and restored.result == s.result
+
+
+def test_non_text_answer_is_an_error(fig6: Scene) -> None:
+    s = Engine.default().start(fig6)
+    with pytest.raises(AnswerError):
+        s.answer(3)  # type: ignore[arg-type]
+    assert s.prompt.kind == "shape"
+
+
+def test_repeat_does_not_count(fig6: Scene) -> None:
+    s = Engine.default().start(fig6)
+    first = s.prompt.text
+    assert s.answer("repeat").text == first
+    s.answer("square")
+    assert s.questions == 1
+
+
+def test_indistinguishable_objects_run_into_max_questions() -> None:
+    """Two identical objects at one place: halving can never separate them; NOQ = max (50)."""
+    scene = Scene(width=100, height=100, objects=[
+        SceneObject(id=0, shape="circle", color="red", bbox=(10, 10, 20, 20)),
+        SceneObject(id=1, shape="circle", color="red", bbox=(10, 10, 20, 20)),
+    ])
+    s = Engine.default().start(scene)
+    target = scene.by_id(0)
+    while not s.finished:
+        s.answer(truthful_answer(s.prompt, target, scene))
+    assert s.result is not None
+    assert (s.result.outcome, s.result.questions) == ("not_identified", 50)
+
+
+def test_sessions_leave_the_machine_when_done(fig6: Scene) -> None:
+    engine = Engine.default()
+    sessions = [engine.start(fig6) for _ in range(20)]
+    assert engine.flow.live_sessions == 20
+    for s in sessions:
+        s.answer("quit")
+    assert engine.flow.live_sessions == 0
+
+
+def test_truthful_person_always_succeeds_on_separable_scenes() -> None:
+    engine = Engine.default()
+    for seed in range(30):
+        scene = random_scene(seed, 3 + seed % 10)
+        for target in scene.objects:
+            s = engine.start(scene)
+            while not s.finished:
+                s.answer(truthful_answer(s.prompt, target, scene))
+            assert s.result is not None and s.result.object == target, (seed, target)
+
+
+def test_bench_engine_small() -> None:
+    result = bench_engine("thesis", sessions=50)
+    assert result["live_sessions"] == 50 and result["machine_after"] == 0
+    assert result["outcomes"] == {"identified": 50}
+    assert result["bytes_per_session"] > 0

@@ -39,6 +39,7 @@ __all__ = [
     "SceneObject",
     "ScriptError",
     "Session",
+    "SessionError",
 ]
 
 __version__ = "0.1.0"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 import time
@@ -14,6 +15,7 @@ from .engine import Engine
 from .errors import FlowError, ItrError
 from .prompts import Prompt
 from .scene import Scene
+from .session import Session
 
 __all__ = ["main"]
 
@@ -80,8 +82,14 @@ def cmd_chat(args: argparse.Namespace, stdin: TextIO, out: TextIO) -> int:
     engine = Engine.from_yaml(args.dialog)
     scene = _load_scene(engine, args.scene)
     session = engine.start(scene, locale=args.locale)
-    log = Path(args.transcript).open("a", encoding="utf-8") if args.transcript else None
+    with contextlib.ExitStack() as stack:
+        log = stack.enter_context(Path(args.transcript).open("a", encoding="utf-8")) if args.transcript else None
+        stack.callback(session.close)
+        _converse(session, stdin, out, log)
+    return 0
 
+
+def _converse(session: Session, stdin: TextIO, out: TextIO, log: TextIO | None) -> None:
     def record(role: str, text: str, prompt: Prompt | None = None) -> None:
         if log is None:
             return
@@ -91,29 +99,23 @@ def cmd_chat(args: argparse.Namespace, stdin: TextIO, out: TextIO) -> int:
         log.write(json.dumps(entry) + "\n")
         log.flush()
 
-    try:
-        while True:
-            prompt = session.prompt
-            _show(prompt, out)
-            record("engine", prompt.text, prompt)
-            if session.finished:
-                break
-            print("> ", end="", file=out, flush=True)
-            line = stdin.readline()
-            if not line:  # end of input: the person left
-                print(file=out)
-                line = "quit"
-            record("person", line.rstrip("\n"))
-            session.answer(line.rstrip("\n"))
-        result = session.result
-        assert result is not None
-        record("result", json.dumps(result.to_dict()))
-        print(f"[{result.outcome}, {result.questions} questions]", file=out)
-    finally:
-        session.close()
-        if log is not None:
-            log.close()
-    return 0
+    while True:
+        prompt = session.prompt
+        _show(prompt, out)
+        record("engine", prompt.text, prompt)
+        if session.finished:
+            break
+        print("> ", end="", file=out, flush=True)
+        line = stdin.readline()
+        if not line:  # end of input: the person left
+            print(file=out)
+            line = "quit"
+        record("person", line.rstrip("\n"))
+        session.answer(line.rstrip("\n"))
+    result = session.result
+    assert result is not None
+    record("result", json.dumps(result.to_dict()))
+    print(f"[{result.outcome}, {result.questions} questions]", file=out)
 
 
 def cmd_validate(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:

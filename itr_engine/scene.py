@@ -115,7 +115,7 @@ class SceneObject:
             return cls(
                 id=data["id"],
                 shape=data["shape"],
-                color=data.get("color", data.get("colour")),
+                color=str(data.get("color", data.get("colour"))),
                 bbox=tuple(data["bbox"]),  # type: ignore[arg-type]
                 centroid=tuple(data["centroid"]) if data.get("centroid") is not None else None,  # type: ignore[arg-type]
                 area=float(data["area"]) if data.get("area") is not None else None,

@@ -28,4 +28,4 @@ for _first in "yYnNoO":
 
 def load_yaml12(text: str) -> object:
     """Parse trusted YAML text (packaged data) with YAML 1.2 booleans."""
-    return yaml.load(text, Loader=Yaml12Loader)  # noqa: S506 - Yaml12Loader is a SafeLoader
+    return yaml.load(text, Loader=Yaml12Loader)

@@ -63,7 +63,7 @@ def test_all_problems_at_once(thesis_text: str) -> None:
     assert "unknown placeholder {objetc}" in text
     assert "unknown guard 'yess'" in text
     lines = thesis_text.splitlines()
-    for line, msg in found:
+    for line, _ in found:
         assert 1 <= line <= len(lines)
     confrim_line = next(i + 1 for i, t in enumerate(broken.splitlines()) if "confrim" in t)
     assert (confrim_line, next(m for _, m in found if "confrim" in m)) in found
@@ -85,7 +85,8 @@ states:
      "  lonely: {final: abandoned, prompt: bye}\n", "'lonely' cannot be reached"),
     ("  a: {inquiry: confirm, prompt: Conf}\n  end: {final: identified, prompt: ok}\n", "dead end"),
     ("  a: {inquiry: confirm, next: {yes: end, no: end}}\n  end: {final: identified, prompt: ok}\n", "no 'prompt'"),
-    ("  a: {inquiry: confirm, prompt: 'C {side}?', next: {yes: end, no: end}}\n  end: {final: identified, prompt: ok}\n",
+    ("  a: {inquiry: confirm, prompt: 'C {side}?', next: {yes: end, no: end}}\n"
+     "  end: {final: identified, prompt: ok}\n",
      "unknown placeholder {side}"),
     ("  a: {inquiry: menu, prompt: M, options: [{key: '1', label: x, goto: end}, {key: '1', label: y, goto: end}]}\n"
      "  end: {final: identified, prompt: ok}\n", "duplicate menu key '1'"),
@@ -108,7 +109,8 @@ def test_each_problem_named(states: str, expected: str) -> None:
 
 
 def test_positions_point_at_the_problem() -> None:
-    text = HEADER + "  a: {inquiry: confirm, prompt: C, next: {yes: nowhere, no: end}}\n  end: {final: identified, prompt: ok}\n"
+    text = (HEADER + "  a: {inquiry: confirm, prompt: C, next: {yes: nowhere, no: end}}\n"
+            "  end: {final: identified, prompt: ok}\n")
     with pytest.raises(FlowValidationError) as info:
         load_flow_text(text, "p.yaml")
     p = info.value.problems[0]
@@ -129,7 +131,8 @@ def test_missing_file_is_flow_error(tmp_path: Path) -> None:
 
 
 def test_subflow_cycle_is_reported(tmp_path: Path) -> None:
-    (tmp_path / "a.yaml").write_text(HEADER.replace("start: a", "start: s") + "  s: {subflow: me, next: {identified: end}}\n"
+    (tmp_path / "a.yaml").write_text(HEADER.replace("start: a", "start: s")
+                                     + "  s: {subflow: me, next: {identified: end}}\n"
                                      "  end: {final: identified, prompt: ok}\nsubflows: {me: a.yaml}\n")
     with pytest.raises(FlowValidationError, match="includes itself"):
         load_flow(tmp_path / "a.yaml")

@@ -15,7 +15,7 @@ from .conftest import ROOT
 EXPECTED = {
     "AnswerError", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError", "FlowValidationError", "ItrError",
     "Option", "PluginError", "Problem", "Prompt", "Result", "Scene", "SceneError", "SceneObject", "ScriptError",
-    "Session",
+    "Session", "SessionError",
 }
 
 

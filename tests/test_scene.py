@@ -43,6 +43,7 @@ def test_bad_scene_files(tmp_path) -> None:  # type: ignore[no-untyped-def]
         Scene.load(bad)
     with pytest.raises(SceneError, match="cannot read"):
         Scene.load(tmp_path / "missing.json")
-    dup = {"width": 10, "height": 10, "objects": [{"id": 0, "shape": "circle", "color": "red", "bbox": [0, 0, 2, 2]}] * 2}
+    one = {"id": 0, "shape": "circle", "color": "red", "bbox": [0, 0, 2, 2]}
+    dup = {"width": 10, "height": 10, "objects": [one, one]}
     with pytest.raises(SceneError, match="duplicate object id"):
         Scene.from_dict(dup)

@@ -9,7 +9,7 @@ callables made here from parsed expressions; no name from YAML is ever given to
 
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Any, Protocol, cast
 
 from transitions import EventData, Machine
 
@@ -38,7 +38,8 @@ class _Guard:
         self.expr = expr
 
     def __call__(self, event: EventData) -> bool:
-        return self.expr.evaluate(event.model.guard_env)
+        model = cast(_Model, event.model)
+        return self.expr.evaluate(model.guard_env)
 
 
 class _MenuKey:
@@ -48,11 +49,13 @@ class _MenuKey:
         self.key = key
 
     def __call__(self, event: EventData) -> bool:
-        return bool(event.model.menu_choice == self.key)
+        model = cast(_Model, event.model)
+        return model.menu_choice == self.key
 
 
 def _entered(event: EventData) -> None:
-    event.model.entered()
+    model = cast(_Model, event.model)
+    model.entered()
 
 
 class CompiledFlow:

@@ -47,9 +47,9 @@ class Expr:
 def _eval(node: tuple[object, ...], env: Mapping[str, bool | int]) -> bool | int:
     tag = node[0]
     if tag == "name":
-        return env[str(node[1])]
+        return int(env[str(node[1])])
     if tag == "num":
-        return int(node[1])  # type: ignore[call-overload]
+        return int(str(node[1]))
     if tag == "not":
         return not _eval(node[1], env)  # type: ignore[arg-type]
     if tag == "and":

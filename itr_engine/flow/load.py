@@ -403,7 +403,7 @@ def _transitions(r: _Reader, raw: Any, path: Path, guards: set[str], state: Stat
         except ExprError as exc:
             is_key = isinstance(raw, dict)
             r.fail(where, f"{exc} (in state {state.name!r}, a {state.kind} state)", key=is_key,
-                   offset=0 if is_key else 0)
+                   offset=0 if is_key else exc.offset)
             continue
         out.append(TransitionSpec(expr, target, where))
     return out

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import string
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
@@ -24,6 +25,7 @@ __all__ = ["Session"]
 SNAPSHOT_FORMAT = 1
 MAX_ANSWER = 500
 MAX_AUTO_MOVES = 200
+_ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
 _FIELDS = ("candidates", "split_step", "slots", "questions", "retries", "menu_choice", "messages", "transcript")
 
 
@@ -90,7 +92,9 @@ class Session:
                               "start a new session")
         if not isinstance(text, str):
             raise AnswerError(f"an answer is text, got {type(text).__name__}")
-        text = text[:MAX_ANSWER]
+        # terminal escape sequences and control characters are not part of what a person said
+        text = _ESCAPES.sub("", text[:MAX_ANSWER])
+        text = "".join(ch for ch in text if ch.isprintable())
         self.messages = []
         self._log("person", text)
         state = self._spec

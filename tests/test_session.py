@@ -102,3 +102,11 @@ def test_bench_engine_small() -> None:
     assert result["live_sessions"] == 50 and result["machine_after"] == 0
     assert result["outcomes"] == {"identified": 50}
     assert result["bytes_per_session"] > 0
+
+
+def test_escape_sequences_and_control_characters_are_dropped(fig6: Scene) -> None:
+    s = Engine.default().start(fig6)
+    s.answer("\x1b[Dsq\x00uare\x07")
+    assert s.prompt.kind == "color"
+    p = s.answer("\x1b[A")
+    assert p.reprompt and "\x1b" not in p.text

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import re
 
-from .flow.kinds import KINDS
 from .flow.spec import FlowSpec
 
 __all__ = ["mermaid"]
@@ -33,7 +32,7 @@ def mermaid(flow: FlowSpec, *, exits: bool = False) -> str:
             lines.append(f"    {src} --> {_id(o.target)} : key {o.key}")
         if state.back:
             lines.append(f"    {src} --> {_id(state.back)} : key *")
-        if exits and not state.final and KINDS[state.kind].needs_answer:
+        if exits and state.waits:
             for name, target in state.exits.items():
                 lines.append(f"    {src} --> {_id(target)} : {name}")
         if state.final:

@@ -136,24 +136,24 @@ class Scene:
     height: int
     objects: list[SceneObject] = field(default_factory=list)
     source: str | None = field(default=None, compare=False)
+    _index: dict[int, SceneObject] = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         if not (isinstance(self.width, int) and isinstance(self.height, int)) or self.width <= 0 or self.height <= 0:
             raise SceneError(f"width and height must be positive integers, got {self.width!r}x{self.height!r}",
                              source=self.source)
         object.__setattr__(self, "objects", list(self.objects))
-        seen: set[int] = set()
         for obj in self.objects:
             if not isinstance(obj, SceneObject):
                 raise SceneError(f"objects must be SceneObject, got {type(obj).__name__}", source=self.source)
-            if obj.id in seen:
+            if obj.id in self._index:
                 raise SceneError(f"duplicate object id {obj.id}", source=self.source)
-            seen.add(obj.id)
+            self._index[obj.id] = obj
 
     def by_id(self, object_id: int) -> SceneObject:
-        for obj in self.objects:
-            if obj.id == object_id:
-                return obj
+        obj = self._index.get(object_id)
+        if obj is not None:
+            return obj
         raise SceneError(f"no object with id {object_id}", source=self.source)
 
     @property

@@ -63,6 +63,7 @@ class Session:
         self._result: Result | None = None
         self._prompt: Prompt | None = None
         self._moves = 0
+        self._moves_since_answer = 0
         if _snapshot is None:
             self._flow.add(self, self._flow.spec.start)
             self._arrive()
@@ -96,6 +97,7 @@ class Session:
         text = _ESCAPES.sub("", text[:MAX_ANSWER])
         text = "".join(ch for ch in text if ch.isprintable())
         self.messages = []
+        self._moves_since_answer = 0
         self._log("person", text)
         state = self._spec
         stripped = text.strip()
@@ -148,7 +150,8 @@ class Session:
     def entered(self) -> None:
         """Called by the machine after every transition."""
         self._moves += 1
-        if self._moves > MAX_AUTO_MOVES + self.questions * 10 + len(self.transcript) * 10:
+        self._moves_since_answer += 1
+        if self._moves_since_answer > MAX_AUTO_MOVES:
             raise FlowRuntimeError("too many moves without an answer (a loop of say states?)",
                                    flow=self._flow.spec.name, state=self.state)
         self._arrive()
@@ -312,6 +315,6 @@ class Session:
             return
         self._flow.add(self, state)
         spec = self._spec
-        if spec.final or not KINDS[spec.kind].needs_answer:
+        if not spec.waits:
             raise SessionError("snapshot stopped in a state that does not wait for an answer", state=state)
         self._prompt = self._build_prompt()

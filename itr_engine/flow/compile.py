@@ -14,7 +14,6 @@ from typing import Any, Protocol, cast
 from transitions import EventData, Machine
 
 from .expr import Expr
-from .kinds import KINDS
 from .spec import FlowSpec
 
 __all__ = ["ADVANCE", "BACK", "EXIT_TRIGGERS", "CompiledFlow"]
@@ -72,7 +71,7 @@ class CompiledFlow:
                 self.machine.add_transition(ADVANCE, state.name, option.target, conditions=[_MenuKey(option.key)])
             if state.back:
                 self.machine.add_transition(BACK, state.name, state.back)
-            if not state.final and KINDS[state.kind].needs_answer:
+            if state.waits:
                 for exit_name, trigger in EXIT_TRIGGERS.items():
                     self.machine.add_transition(trigger, state.name, state.exits[exit_name])
 

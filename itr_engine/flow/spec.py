@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 
 from ..errors import Problem
 from .expr import Expr
+from .kinds import KINDS
 from .source import Path, Source
 
 __all__ = ["FlowSpec", "MenuOption", "Retries", "StateSpec", "Text", "TransitionSpec"]
@@ -70,6 +71,11 @@ class StateSpec:
     @property
     def final(self) -> bool:
         return self.kind == "final"
+
+    @property
+    def waits(self) -> bool:
+        """True if the state asks and waits for an answer (so retries and exits apply)."""
+        return not self.final and KINDS[self.kind].needs_answer
 
     def targets(self) -> list[str]:
         out = [t.target for t in self.transitions] + [o.target for o in self.options]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 
 from rapidfuzz import process
 
@@ -11,6 +12,8 @@ from .kinds import KINDS
 from .spec import FlowSpec, StateSpec, Text
 
 __all__ = ["POLICIES", "validate"]
+
+Fail = Callable[..., None]
 
 #: Policies a flow may name (the policy plug-in group extends this).
 POLICIES = ("fixed",)
@@ -23,7 +26,7 @@ def _suggest(word: str, known: list[str]) -> str:
 
 def _edges(state: StateSpec) -> list[str]:
     out = state.targets()
-    if not state.final and KINDS[state.kind].needs_answer:
+    if state.waits:
         out.extend(state.exits.values())
     return out
 
@@ -60,8 +63,7 @@ def validate(flow: FlowSpec) -> list[Problem]:
     return problems
 
 
-def _check_targets(flow: FlowSpec, state: StateSpec, fail: object, names: list[str]) -> None:
-    assert callable(fail)
+def _check_targets(flow: FlowSpec, state: StateSpec, fail: Fail, names: list[str]) -> None:
     checks = [(t.target, t.path) for t in state.transitions] + [(o.target, (*o.path, "goto")) for o in state.options]
     if state.back:
         checks.append((state.back, (*state.path, "back")))
@@ -69,15 +71,14 @@ def _check_targets(flow: FlowSpec, state: StateSpec, fail: object, names: list[s
         if target not in flow.states:
             fail(state, path, f"state {state.name!r} goes to {target!r}, which does not exist"
                               f"{_suggest(target, names)}")
-    if not state.final and KINDS[state.kind].needs_answer and "/" not in state.name:
+    if state.waits and "/" not in state.name:
         for exit_name, target in state.exits.items():
             if target not in flow.states:
                 fail(None, ("exits", exit_name), f"exit {exit_name!r} goes to {target!r}, which does not exist"
                                                  f"{_suggest(target, names)}")
 
 
-def _check_dead_end(state: StateSpec, fail: object) -> None:
-    assert callable(fail)
+def _check_dead_end(state: StateSpec, fail: Fail) -> None:
     if state.final or state.broken:
         return
     if state.kind == "menu":
@@ -92,9 +93,8 @@ def _check_dead_end(state: StateSpec, fail: object) -> None:
             break
 
 
-def _check_cases(state: StateSpec, fail: object) -> None:
+def _check_cases(state: StateSpec, fail: Fail) -> None:
     """Every kind of answer must have somewhere to go (for named guards we can check)."""
-    assert callable(fail)
     kind = KINDS.get(state.kind)
     if kind is None or not kind.cases or not state.transitions or state.kind == "subflow" or state.broken:
         return
@@ -116,8 +116,7 @@ def _texts(state: StateSpec) -> list[Text]:
     return out
 
 
-def _check_locales(flow: FlowSpec, state: StateSpec, fail: object) -> None:
-    assert callable(fail)
+def _check_locales(flow: FlowSpec, state: StateSpec, fail: Fail) -> None:
     for text in _texts(state):
         if "" not in text.by_locale and flow.locale not in text.by_locale:
             fail(state, text.path, f"prompt has no {flow.locale!r} text (the flow's locale); "

@@ -11,6 +11,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
+from .cli_perception import add_commands as add_perception_commands
+from .cli_perception import cmd_bench_perception, cmd_perceive, cmd_scenes
 from .engine import Engine
 from .errors import FlowError, ItrError
 from .prompts import Prompt
@@ -26,6 +28,10 @@ EPILOG = """examples:
   itr graph dialogs/thesis.yaml > thesis.mmd     Mermaid state diagram
   itr test tests/conversations/*.yaml            run scripted conversations
   itr bench engine --sessions 10000              memory per session, time per turn
+  itr perceive examples/scenes/figure23.jpg --draw found.png   the blocks in a photo
+  itr chat examples/scenes/figure23.jpg          the dialogue on what perception found
+  itr scenes out/ --count 20 --touching 0.3      render scenes with ground truth
+  itr bench perception --scenes 100              blocks vs thesis backends, scored
 """
 
 
@@ -59,10 +65,19 @@ def _parser() -> argparse.ArgumentParser:
     test.add_argument("scripts", nargs="+", metavar="SCRIPT.yaml")
 
     bench = sub.add_parser("bench", help="benchmarks, printed as tables")
-    bench.add_argument("which", choices=["engine"], help="engine: memory per session and time per turn")
-    bench.add_argument("--sessions", type=int, default=10_000, help="live sessions (default 10000)")
+    bench.add_argument("which", choices=["engine", "perception"], help="engine: memory per session and time per "
+                       "turn; perception: every backend scored on generated scenes")
+    bench.add_argument("--sessions", type=int, default=10_000, help="engine: live sessions (default 10000)")
+    bench.add_argument("--scenes", type=int, default=100, help="perception: scenes per set (default 100)")
+    bench.add_argument("--seed", type=int, default=10_000, help="perception: first seed (default 10000; the tests "
+                       "use seeds below it)")
+    bench.add_argument("--backend", help="perception: comma-separated backends (default: all installed)")
+    bench.add_argument("--draw", metavar="DIR", help="perception: write pictures of the failures to DIR")
+    bench.add_argument("--photos", metavar="LABELS.yaml", help="perception: also score hand-labelled photos "
+                       "(e.g. tests/data/fc_reference/lego_labels.yaml)")
     bench.add_argument("--dialog", default="thesis", metavar="FLOW")
     bench.add_argument("--json", action="store_true", help="one JSON document on stdout")
+    add_perception_commands(sub)
     return p
 
 
@@ -153,6 +168,8 @@ def cmd_test(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
 def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
     from .bench import bench_engine
 
+    if args.which == "perception":
+        return cmd_bench_perception(args, out)
     result = bench_engine(args.dialog, sessions=args.sessions)
     if args.json:
         print(json.dumps(result), file=out)
@@ -185,6 +202,10 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
             return 0
         if args.command == "test":
             return cmd_test(args, out, err)
+        if args.command == "perceive":
+            return cmd_perceive(args, out)
+        if args.command == "scenes":
+            return cmd_scenes(args, out)
         return cmd_bench(args, out)
     except ItrError as exc:
         if args.debug:

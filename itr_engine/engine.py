@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from .errors import PluginError
+from .errors import ItrError, PluginError
 from .flow.compile import CompiledFlow
 from .flow.load import load_flow, load_flow_text, packaged_flow, packaged_flows
 from .plugins import load_plugins
@@ -15,6 +15,8 @@ from .session import Session
 __all__ = ["Engine"]
 
 DEFAULT_FLOW = "thesis"
+DEFAULT_PERCEPTION = "blocks"
+PERCEPTION = "itr_engine.perception"
 
 
 class Engine:
@@ -22,6 +24,7 @@ class Engine:
 
     def __init__(self, flow: CompiledFlow) -> None:
         self.flow = flow
+        self._perceivers: dict[str, Any] = {}
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> Engine:
@@ -52,14 +55,41 @@ class Engine:
         """Continue a session from its ``to_dict()`` snapshot."""
         return Session.from_dict(self, data)
 
-    def perceive(self, image: Any, *, backend: str = "blocks") -> Scene:
-        """Find the objects in an image (a path or a BGR array) with a perception plug-in."""
-        plugins = load_plugins("itr_engine.perception")
-        if not plugins.loaded and not plugins.errors:
-            raise PluginError("no perception backend is installed, so images cannot be read yet; "
-                              "give a scene JSON file instead", group=plugins.group, plugin=backend)
-        perceiver = plugins.get(backend)
-        scene = perceiver().perceive(image)
+    def perceive(self, image: Any, *, backend: str = DEFAULT_PERCEPTION) -> Scene:
+        """Find the objects in an image with a perception plug-in.
+
+        ``image`` is a path, a BGR numpy array, a camera index or a video file (its first
+        frame); see :func:`itr_engine.perception.load_frame`. A bad image raises
+        :class:`ImageError`; a plug-in that is missing, fails to load or raises gives a
+        :class:`PluginError` naming it.
+        """
+        from .perception.image import load_frame  # OpenCV is imported only when an image is read
+
+        perceiver = self.perceiver(backend)
+        frame = load_frame(image)
+        try:
+            scene = perceiver.perceive(frame)
+        except ItrError:
+            raise
+        except Exception as exc:  # a plug-in may raise anything; report it by name
+            raise PluginError(f"raised {type(exc).__name__}: {exc}", group=PERCEPTION, plugin=backend) from exc
         if not isinstance(scene, Scene):
-            raise PluginError(f"returned {type(scene).__name__}, not a Scene", group=plugins.group, plugin=backend)
+            raise PluginError(f"returned {type(scene).__name__}, not a Scene", group=PERCEPTION, plugin=backend)
+        if isinstance(image, (str, Path)):
+            scene = Scene(width=scene.width, height=scene.height, objects=scene.objects, source=str(image))
         return scene
+
+    def perceiver(self, backend: str = DEFAULT_PERCEPTION) -> Any:
+        """The perception backend named ``backend`` (an instance, made once per engine)."""
+        if backend not in self._perceivers:
+            plugins = load_plugins(PERCEPTION)
+            if not plugins.loaded and not plugins.errors:
+                raise PluginError("no perception backend is installed, so images cannot be read; "
+                                  "give a scene JSON file instead", group=PERCEPTION, plugin=backend)
+            factory = plugins.get(backend)
+            try:
+                self._perceivers[backend] = factory()
+            except Exception as exc:  # a plug-in's constructor may raise anything
+                raise PluginError(f"could not be created: {type(exc).__name__}: {exc}", group=PERCEPTION,
+                                  plugin=backend) from exc
+        return self._perceivers[backend]

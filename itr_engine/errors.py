@@ -14,6 +14,7 @@ __all__ = [
     "FlowRuntimeError",
     "FlowSyntaxError",
     "FlowValidationError",
+    "ImageError",
     "ItrError",
     "PluginError",
     "Problem",
@@ -85,6 +86,10 @@ class SceneError(ItrError):
     def __init__(self, message: str, *, source: str | None = None) -> None:
         self.source = source
         super().__init__(f"{source}: {message}" if source else message)
+
+
+class ImageError(SceneError):
+    """An image cannot be read: missing, empty, corrupt, too large, or an unsupported format."""
 
 
 class SessionError(ItrError):

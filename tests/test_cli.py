@@ -47,9 +47,9 @@ def test_chat_bad_scene_is_one_line(tmp_path: Path) -> None:
     assert "did you mean 'purple'" in err and "Traceback" not in err
 
 
-def test_chat_image_without_backend_is_clear(tmp_path: Path) -> None:
+def test_chat_on_a_missing_image_is_one_clear_line(tmp_path: Path) -> None:
     code, _, err = run("chat", str(tmp_path / "photo.png"))
-    assert code == 1 and "perception" in err and len(err.strip().splitlines()) == 1
+    assert code == 1 and "photo.png: cannot read" in err and len(err.strip().splitlines()) == 1
 
 
 def test_validate(tmp_path: Path) -> None:

@@ -13,9 +13,9 @@ from itr_engine import Engine, Option, Prompt, Result
 from .conftest import ROOT
 
 EXPECTED = {
-    "AnswerError", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError", "FlowValidationError", "ItrError",
-    "Option", "PluginError", "Problem", "Prompt", "Result", "Scene", "SceneError", "SceneObject", "ScriptError",
-    "Session", "SessionError",
+    "AnswerError", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError", "FlowValidationError", "ImageError",
+    "ItrError", "Option", "PluginError", "Problem", "Prompt", "Result", "Scene", "SceneError", "SceneObject",
+    "ScriptError", "Session", "SessionError",
 }
 
 
@@ -23,6 +23,18 @@ def test_all_is_the_contract() -> None:
     assert set(itr_engine.__all__) == EXPECTED
     for name in EXPECTED:
         assert getattr(itr_engine, name) is not None
+
+
+def test_perception_surface() -> None:
+    import itr_engine.perception as perception
+
+    assert set(perception.__all__) == {"Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image"}
+
+
+def test_importing_the_package_does_not_import_opencv() -> None:
+    code = "import sys, itr_engine; e = itr_engine.Engine.default(); print('cv2' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
 
 
 def test_errors_share_one_root() -> None:

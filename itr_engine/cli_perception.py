@@ -1,0 +1,149 @@
+"""The ``itr perceive``, ``itr scenes`` and ``itr bench perception`` commands."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any, TextIO
+
+from .engine import DEFAULT_PERCEPTION, Engine
+from .errors import ImageError
+
+__all__ = ["add_commands", "cmd_bench_perception", "cmd_perceive", "cmd_scenes"]
+
+
+def add_commands(sub: Any) -> None:
+    p = sub.add_parser("perceive", help="find the objects in an image", description="Find the blocks in an image "
+                       "(PNG, JPEG, BMP, PNM, WebP), a video file's first frame, or a camera frame, and print them.")
+    p.add_argument("image", metavar="IMAGE|VIDEO|CAMERA", help="an image or video file, or a camera index (0, 1, ...)")
+    p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception plug-in (default: {DEFAULT_PERCEPTION}; "
+                   "'itr perceive --list' shows the installed ones)")
+    p.add_argument("--json", action="store_true", help="one JSON document: width, height, objects")
+    p.add_argument("--contours", action="store_true", help="with --json: include each object's outline")
+    p.add_argument("--draw", metavar="OUT.png", help="write the image with the detections drawn over it")
+    p.add_argument("--list", action="store_true", help="list the installed perception backends and exit")
+
+    s = sub.add_parser("scenes", help="render generated scenes with ground truth", description="Render "
+                       "photo-like scenes of blocks on a table (deterministic by seed): IMAGE.jpg and its truth "
+                       "IMAGE.json (the scene format, plus each object's visible fraction).")
+    s.add_argument("out", metavar="DIR")
+    s.add_argument("--count", type=int, default=10, help="how many scenes (default 10)")
+    s.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
+    s.add_argument("--objects", type=int, help="blocks per scene (default: 3-10 at random)")
+    s.add_argument("--touching", type=float, default=0.0, help="chance a block is placed against another (0-1)")
+    s.add_argument("--border", type=float, default=0.0, help="chance a block is cut by the image border (0-1)")
+    s.add_argument("--size", default="640x480", help="WIDTHxHEIGHT (default 640x480)")
+    s.add_argument("--figure", choices=["figure23", "figure26"], help="render a thesis figure's layout instead")
+
+
+def _source(text: str) -> Any:
+    return int(text) if text.isdigit() else text
+
+
+def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
+    from .plugins import load_plugins
+
+    if args.list:
+        plugins = load_plugins("itr_engine.perception")
+        for name in plugins.names:
+            print(f"{name}{'  (default)' if name == DEFAULT_PERCEPTION else ''}", file=out)
+        for name, err in plugins.errors.items():
+            print(f"{name}  FAILED: {err}", file=out)
+        return 0
+    engine = Engine.default()
+    source = _source(args.image)
+    scene = engine.perceive(source, backend=args.backend)
+    if args.draw:
+        import cv2
+
+        from .perception import draw_scene, load_frame
+
+        picture = draw_scene(load_frame(source), scene)
+        if not cv2.imwrite(args.draw, picture):
+            raise ImageError("cannot write the picture (is the folder there, is the suffix .png or .jpg?)",
+                             source=args.draw)
+    if args.json:
+        data = scene.to_dict()
+        if not args.contours:
+            for obj in data["objects"]:
+                obj.pop("contour", None)
+        print(json.dumps(data), file=out)
+        return 0
+    print(f"{args.image}: {scene.width}x{scene.height}, {len(scene.objects)} objects ({args.backend})", file=out)
+    for o in scene.objects:
+        x, y, w, h = o.bbox
+        print(f"  {o.id:>2}  {o.shape:<9} {o.color:<7} alpha {o.alpha}  at ({x}, {y}) size {w}x{h}", file=out)
+    if args.draw:
+        print(f"drawn: {args.draw}", file=out)
+    return 0
+
+
+def cmd_scenes(args: argparse.Namespace, out: TextIO) -> int:
+    import cv2
+
+    from .perception.generate import figure_scene, generate_scene
+
+    try:
+        width, height = (int(v) for v in args.size.lower().split("x"))
+    except ValueError as exc:
+        raise ImageError(f"--size must be WIDTHxHEIGHT, got {args.size!r}") from exc
+    folder = Path(args.out)
+    folder.mkdir(parents=True, exist_ok=True)
+    jobs = [(args.figure, 0)] if args.figure else [(f"scene_{args.seed + i:05d}", args.seed + i)
+                                                    for i in range(args.count)]
+    for name, seed in jobs:
+        g = figure_scene(name) if args.figure else generate_scene(
+            seed, n=args.objects, width=width, height=height, touching=args.touching, border=args.border)
+        cv2.imwrite(str(folder / f"{name}.jpg"), g.image, [cv2.IMWRITE_JPEG_QUALITY, 95])
+        truth = g.truth_dict()
+        truth["image"] = f"{name}.jpg"
+        (folder / f"{name}.json").write_text(json.dumps(truth, indent=1) + "\n", "utf-8")
+        print(f"{folder / name}.jpg  {len(g.truth.objects)} objects", file=out)
+    return 0
+
+
+def cmd_bench_perception(args: argparse.Namespace, out: TextIO) -> int:
+    from .perception.bench import bench_perception
+
+    backends = args.backend.split(",") if args.backend else None
+    report = bench_perception(scenes=args.scenes, seed=args.seed, draw=args.draw, backends=backends)
+    if args.photos:
+        from .perception.bench import bench_photos
+
+        report["photos"] = bench_photos(args.photos, backends=backends, draw=args.draw)
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    cols = ["precision", "recall", "shape_accuracy", "color_accuracy", "alpha_accuracy", "median_ms"]
+    heads = ["precision", "recall", "shape", "colour", "alpha", "ms/image"]
+    print(f"{report['scenes_per_set']} generated {report['size'][0]}x{report['size'][1]} scenes per set, seeds "
+          f"{report['first_seed']}-{report['first_seed'] + report['scenes_per_set'] - 1}; shape and colour on fully "
+          "visible objects", file=out)
+    for set_name, data in report["sets"].items():
+        print(f"\n[{set_name}]", file=out)
+        print(f"{'backend':<10}" + "".join(f"{h:>11}" for h in heads) + f"{'objects':>9}", file=out)
+        for backend, row in data.items():
+            if not isinstance(row, dict):
+                continue
+            print(f"{backend:<10}" + "".join(f"{row[c]:>11}" for c in cols) + f"{row['truth']:>9}", file=out)
+        if "thesis_ms_per_blocks_ms" in data:
+            print(f"thesis time / blocks time: {data['thesis_ms_per_blocks_ms']}", file=out)
+        for backend, row in data.items():
+            if isinstance(row, dict):
+                for kind in ("shape_confusion", "color_confusion"):
+                    wrong = {t: {f: c for f, c in fs.items() if f != t} for t, fs in row[kind].items()}
+                    wrong = {t: fs for t, fs in wrong.items() if fs}
+                    if wrong:
+                        print(f"  {backend} {kind.split('_')[0]} errors (truth -> found: count): "
+                              + "; ".join(f"{t} -> " + ", ".join(f"{f}: {c}" for f, c in fs.items())
+                                          for t, fs in wrong.items()), file=out)
+    if args.photos:
+        print(f"\n[photos: {args.photos}]", file=out)
+        print(f"{'backend':<10}{'bricks':>8}{'found':>8}{'shape':>8}{'colour':>8}{'false +':>9}", file=out)
+        for backend, row in report["photos"].items():
+            print(f"{backend:<10}{row['bricks']:>8}{row['found']:>8}{row['shape_ok']:>8}{row['color_ok']:>8}"
+                  f"{row['false_positives']:>9}", file=out)
+    if args.draw:
+        print(f"\npictures of the failures: {args.draw}", file=out)
+    return 0

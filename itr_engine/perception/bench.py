@@ -1,0 +1,109 @@
+"""``itr bench perception``: every backend over the same generated scenes, scored against truth."""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections import Counter
+from pathlib import Path
+from typing import Any, cast
+
+import cv2
+
+from ..plugins import load_plugins
+from ..progress import progress
+from .draw import draw_scene
+from .evaluate import Score, match, score_scene
+from .generate import generate_scene
+
+__all__ = ["BENCH_SEED", "SCENE_SETS", "bench_perception", "confusion_table"]
+
+BENCH_SEED = 10_000  # tests use seeds below this, so the benchmark never scores scenes a test tuned on
+SCENE_SETS: dict[str, dict[str, float]] = {
+    "apart": {"touching": 0.0, "border": 0.1},  # blocks stand apart; some are cut by the image border
+    "touching": {"touching": 0.3, "border": 0.1},  # some blocks lie against or partly over others
+}
+
+
+def bench_perception(*, scenes: int = 100, seed: int = BENCH_SEED, backends: list[str] | None = None,
+                     sets: list[str] | None = None, draw: str | Path | None = None,
+                     width: int = 640, height: int = 480) -> dict[str, Any]:
+    """Score each backend on ``scenes`` generated scenes of each set; optionally draw the failures."""
+    plugins = load_plugins("itr_engine.perception")
+    names = backends or plugins.names
+    perceivers = {n: plugins.get(n)() for n in names}
+    out_dir = Path(draw) if draw else None
+    if out_dir:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    report: dict[str, Any] = {"scenes_per_set": scenes, "first_seed": seed, "size": [width, height], "sets": {}}
+    for set_name in sets or list(SCENE_SETS):
+        opts = SCENE_SETS[set_name]
+        scores = {n: Score() for n in names}
+        times: dict[str, list[float]] = {n: [] for n in names}
+        for i in progress(range(scenes), scenes, f"perception/{set_name}"):
+            g = generate_scene(seed + i, width=width, height=height, touching=opts["touching"], border=opts["border"])
+            for n, p in perceivers.items():
+                t0 = time.perf_counter()
+                found = p.perceive(g.image)
+                times[n].append(time.perf_counter() - t0)
+                s = score_scene(g.truth, found, g.visible)
+                scores[n].add(s)
+                if out_dir and _failed(s):
+                    matched = {t.id for t, _ in match(g.truth, found)}
+                    missed = [t for t in g.truth.objects if t.id not in matched]
+                    cv2.imwrite(str(out_dir / f"{set_name}_{seed + i}_{n}.png"),
+                                draw_scene(g.image, found, missed=missed))
+        report["sets"][set_name] = {
+            n: {**scores[n].summary(), "median_ms": round(1000 * statistics.median(times[n]), 2),
+                "shape_confusion": confusion_table(scores[n].shapes),
+                "color_confusion": confusion_table(scores[n].colors),
+                "alpha_confusion": confusion_table(scores[n].alphas)}
+            for n in names}
+    if "blocks" in names and "thesis" in names:
+        for data in report["sets"].values():
+            data["thesis_ms_per_blocks_ms"] = round(data["thesis"]["median_ms"] / max(data["blocks"]["median_ms"],
+                                                                                       1e-9), 2)
+    return report
+
+
+def _failed(s: Score) -> bool:
+    return s.matched < s.truth or s.matched < s.found or s.shape_ok < s.visible or s.color_ok < s.visible
+
+
+def confusion_table(counts: Counter[Any]) -> dict[str, dict[str, int]]:
+    """``{truth: {found: count}}`` from ``(truth, found)`` counts."""
+    table: dict[str, dict[str, int]] = {}
+    for (t, f), c in sorted(counts.items(), key=lambda kv: (str(kv[0][0]), str(kv[0][1]))):
+        table.setdefault(str(t), {})[str(f)] = c
+    return table
+
+
+def bench_photos(labels: str | Path, *, backends: list[str] | None = None,
+                 draw: str | Path | None = None) -> dict[str, Any]:
+    """Score each backend on hand-labelled photographs (a labels YAML beside the images)."""
+    from ..yaml12 import load_yaml12
+    from .evaluate import score_labels
+    from .image import load_image
+
+    path = Path(labels)
+    table = cast(dict[str, Any], load_yaml12(path.read_text("utf-8")))
+    plugins = load_plugins("itr_engine.perception")
+    names = backends or plugins.names
+    out: dict[str, Any] = {}
+    for n in names:
+        p = plugins.get(n)()
+        totals = {"bricks": 0, "found": 0, "shape_ok": 0, "color_ok": 0, "false_positives": 0}
+        images = {}
+        for image_name, spec in table.items():
+            img = load_image(path.parent / image_name)
+            found = p.perceive(img)
+            s = score_labels(found, spec["bricks"], spec.get("ignore", []))
+            images[image_name] = s
+            totals["bricks"] += len(spec["bricks"])
+            for k in ("found", "shape_ok", "color_ok", "false_positives"):
+                totals[k] += s[k]
+            if draw:
+                Path(draw).mkdir(parents=True, exist_ok=True)
+                cv2.imwrite(str(Path(draw) / f"photo_{Path(image_name).stem}_{n}.png"), draw_scene(img, found))
+        out[n] = {**totals, "images": images}
+    return out

@@ -1,0 +1,268 @@
+"""The ``blocks`` backend (the default): coloured blocks on a table, found robustly.
+
+1. The table is modelled as a smooth surface (a quadratic in x and y per colour channel,
+   fitted with outlier rejection on a 1/8 image), which absorbs uneven light.
+2. Foreground is what differs from the table by more than ``threshold`` in CIE L*a*b*;
+   a pixel only darker than the table, with the same chroma, is a shadow and is not counted.
+3. Each blob's pixels are named against the palette after the local light is divided out;
+   blobs of two colours are split along the colours; a blob of one colour that no shape
+   fits is split at the necks of its distance transform (watershed).
+4. Shape from contour geometry (:mod:`.shapes`), colour from the median of the blob
+   (:mod:`.palette`), α from contacts (:mod:`.regions`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import cv2
+import numpy as np
+
+from ..scene import Scene, SceneObject
+from .image import load_frame
+from .palette import Palette, palette, to_lab
+from .regions import MIN_OBJECT_FRACTION, alpha_from_labels, object_from_mask
+from .shapes import MIN_FILL, fit_shape
+
+__all__ = ["BlocksPerceiver"]
+
+WORK_SIDE = 640  # images are analysed with their longer side at most this
+_CORE = np.ones((5, 5), np.uint8)
+_OPEN = np.ones((3, 3), np.uint8)
+_CLOSE = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
+_RIM = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9))
+
+
+def _design(xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
+    return np.stack([np.ones_like(xs), xs, ys, xs * xs, xs * ys, ys * ys], axis=-1)
+
+
+def fit_background(image: np.ndarray) -> np.ndarray:
+    """A smooth model of the table under its light: float32, same size and channels as ``image`` (8-bit)."""
+    h, w = image.shape[:2]
+    sh, sw = max(h // 8, 4), max(w // 8, 4)
+    small = cv2.resize(image, (sw, sh), interpolation=cv2.INTER_AREA).reshape(-1, 3).astype(np.float32)
+    yy, xx = np.mgrid[0:sh, 0:sw].astype(np.float32)
+    a = _design(xx.ravel() / sw - 0.5, yy.ravel() / sh - 0.5)
+    med = np.median(small, axis=0)
+    dist = np.linalg.norm(small - med, axis=1)
+    inliers = dist <= np.quantile(dist, 0.5)
+    coef = np.zeros((6, 3), np.float32)
+    for _ in range(6):
+        coef, *_ = np.linalg.lstsq(a[inliers], small[inliers], rcond=None)
+        resid = np.linalg.norm(small - a @ coef, axis=1)
+        sigma = 1.4826 * float(np.median(resid[inliers]))
+        new = resid <= max(3.0 * sigma, 5.0)
+        if new.sum() < 12 or np.array_equal(new, inliers):
+            break
+        inliers = new
+    model = (a @ coef).reshape(sh, sw, 3).astype(np.float32)
+    out: np.ndarray = np.clip(cv2.resize(model, (w, h), interpolation=cv2.INTER_LINEAR), 1.0, 255.0)
+    return out
+
+
+def _split_by_color(names: np.ndarray, comp: np.ndarray, min_piece: int) -> list[np.ndarray]:
+    """Split a blob (crop mask ``comp``) where its pixels take different colour names."""
+    inside = names[comp]
+    counts = np.bincount(inside, minlength=int(names.max()) + 1)
+    order = np.argsort(counts)[::-1]
+    if counts[order[1]] < max(0.12 * comp.sum(), min_piece):
+        return [comp]
+    lab_img = np.where(comp, names + 1, 0).astype(np.uint8)
+    lab_img = cv2.medianBlur(lab_img, 5)
+    seeds = np.zeros(comp.shape, np.int32)
+    pieces = 0
+    for value in np.unique(lab_img[comp]):
+        if value == 0:
+            continue
+        # opening drops the thin rims where a block's edge blends with the table
+        body = cv2.morphologyEx((lab_img == value).astype(np.uint8), cv2.MORPH_OPEN, _RIM)
+        n, cc, stats, _ = cv2.connectedComponentsWithStats(body, connectivity=4)
+        for k in range(1, n):
+            if stats[k, cv2.CC_STAT_AREA] >= min_piece:
+                pieces += 1
+                seeds[cc == k] = pieces
+    if pieces < 2:
+        return [comp]
+    # give every pixel of the blob to its nearest piece
+    _, nearest = cv2.distanceTransformWithLabels((seeds == 0).astype(np.uint8), cv2.DIST_L2, 5,
+                                                 labelType=cv2.DIST_LABEL_PIXEL)
+    ys, xs = np.nonzero(seeds)
+    owner = np.zeros(int(nearest.max()) + 1, np.int32)
+    owner[nearest[ys, xs]] = seeds[ys, xs]
+    assigned = owner[nearest]
+    return [comp & (assigned == k) for k in range(1, pieces + 1)]
+
+
+def _merge_alike(pieces: list[np.ndarray], norm: np.ndarray, distance: float) -> list[np.ndarray]:
+    """Merge pieces of a blob whose median colours are near (highlights and shading of one block)."""
+    if len(pieces) < 2:
+        return pieces
+    pal = palette()
+    w = np.array([pal.lightness_weight, 1.0, 1.0], np.float32)
+    labs = [to_lab(np.median(norm[p], axis=0)[::-1].reshape(1, 3).astype(np.float32) / 255.0)[0] * w for p in pieces]
+    groups = list(range(len(pieces)))
+    for i in range(len(pieces)):
+        for j in range(i):
+            if float(np.linalg.norm(labs[i] - labs[j])) < distance:
+                old, new = groups[i], groups[j]
+                groups = [new if g == old else g for g in groups]
+    merged: dict[int, np.ndarray] = {}
+    for g, p in zip(groups, pieces, strict=True):
+        merged[g] = merged[g] | p if g in merged else p
+    return list(merged.values())
+
+
+def _solid(comp: np.ndarray, *, thickness: float = 8.0, solidity: float = 0.5) -> bool:
+    """Is this blob a body (at least ``thickness`` px thick, not a ragged streak of texture or an edge)?"""
+    hull = cv2.convexHull(_largest_contour(comp))
+    if float(comp.sum()) < solidity * max(float(cv2.contourArea(hull)), 1.0):
+        return False
+    dist = cv2.distanceTransform(comp.astype(np.uint8), cv2.DIST_L2, 3)
+    return 2.0 * float(dist.max()) >= thickness
+
+
+def _largest_contour(mask: np.ndarray) -> np.ndarray:
+    contours, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    return max(contours, key=cv2.contourArea)
+
+
+def _split_by_necks(piece: np.ndarray, min_piece: int) -> tuple[list[np.ndarray], int]:
+    """Watershed on the distance transform; returns the parts and how many cores were found."""
+    m = piece.astype(np.uint8)
+    dist = cv2.distanceTransform(m, cv2.DIST_L2, 5)
+    cores = (dist >= 0.55 * float(dist.max())).astype(np.uint8)
+    n, markers = cv2.connectedComponents(cores)
+    if n <= 2:
+        return [piece], n - 1
+    markers = markers.astype(np.int32) + 1
+    markers[(m > 0) & (cores == 0)] = 0
+    relief = cv2.cvtColor(cv2.normalize(-dist, None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8), cv2.COLOR_GRAY2BGR)
+    cv2.watershed(relief, markers)
+    parts = [piece & (markers == k) for k in range(2, n + 1)]
+    parts = [p for p in parts if p.sum() >= min_piece]
+    return (parts if len(parts) >= 2 else [piece]), n - 1
+
+
+@dataclass
+class BlocksPerceiver:
+    """Find blocks on a table; see the module docstring for the method."""
+
+    threshold: float = 12.0  # CIE76 distance from the table
+    shadow_ratio: float = 0.72  # darker than the table down to this lightness ratio: maybe a shadow
+    shadow_chroma: float = 8.0  # ... if its chroma differs by less than this
+    split_distance: float = 22.0  # pieces of a blob nearer than this in colour are one block
+    texture_k: float = 6.0  # ... or this many robust deviations above the table's typical difference
+    min_area: float = MIN_OBJECT_FRACTION  # blobs smaller than this fraction of the image are noise
+    colors: Palette | None = None
+
+    name = "blocks"
+    last_threshold: float = 0.0
+
+    def perceive(self, image: Any) -> Scene:
+        bgr = load_frame(image)
+        full_h, full_w = bgr.shape[:2]
+        scale = max(full_w, full_h) / WORK_SIDE
+        if scale > 1:
+            bgr = cv2.resize(bgr, (round(full_w / scale), round(full_h / scale)), interpolation=cv2.INTER_AREA)
+        else:
+            scale = 1.0
+        pal = self.colors or palette()
+        smooth = cv2.GaussianBlur(bgr, (0, 0), 1.2)
+        bg = fit_background(smooth)
+        mask = self._foreground(smooth, bg)
+        h, w = mask.shape
+        min_px = max(int(self.min_area * h * w), 12)
+        # the image with the table's uneven light divided out (only where there is foreground)
+        ref = np.median(bg[::8, ::8].reshape(-1, 3), axis=0)
+        norm = cv2.divide(smooth.astype(np.float32), bg)
+        norm *= ref.astype(np.float32)
+        norm = np.clip(norm, 0, 255).astype(np.uint8)
+        labels = np.zeros((h, w), np.int32)
+        found: list[tuple[np.ndarray, int, int, str]] = []  # (crop mask, x, y, shape)
+        inseparable: set[int] = set()
+        n, cc, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
+        for k in range(1, n):
+            x, y, bw, bh, area = (int(v) for v in stats[k])
+            if area < min_px:
+                continue
+            sl = (slice(y, y + bh), slice(x, x + bw))
+            comp = cc[sl] == k
+            if not _solid(comp):
+                continue
+            names = np.zeros((bh, bw), np.int32)
+            names[comp] = pal.name_rgb8(norm[sl][comp][:, ::-1])
+            for part, shape, cores in self._objects(comp, names, norm[sl], min_px):
+                found.append((part, x, y, shape))
+                labels[sl][part] = len(found)
+                if shape == "unknown" and cores > 1:
+                    inseparable.add(len(found))
+        boxes = [(x, y, p.shape[1], p.shape[0]) for p, x, y, _ in found]
+        alphas = alpha_from_labels(labels, range(1, len(found) + 1), boxes=boxes,
+                                   inseparable=frozenset(inseparable))
+        objects = []
+        for idx, ((part, x, y, shape), alpha) in enumerate(zip(found, alphas, strict=True), start=1):
+            crop = norm[y:y + part.shape[0], x:x + part.shape[1]]
+            core = cv2.erode(part.astype(np.uint8), _CORE).astype(bool)
+            sample = crop[core if core.sum() >= 20 else part]
+            rgb = np.median(sample, axis=0)[::-1].astype(np.float32) / 255.0
+            color = pal.name(to_lab(rgb.reshape(1, 3)))
+            objects.append(object_from_mask(part, id=idx, shape=shape, color=color, alpha=alpha, scale=scale,
+                                            offset=(x, y)))
+        return _reading_order(objects, full_w, full_h)
+
+    def _objects(self, comp: np.ndarray, names: np.ndarray, norm: np.ndarray,
+                 min_px: int) -> list[tuple[np.ndarray, str, int]]:
+        """The objects in one blob: (mask, shape, distance-transform cores found)."""
+        out = []
+        for piece in _merge_alike(_split_by_color(names, comp, min_px), norm, self.split_distance):
+            if not _solid(piece):
+                continue
+            fit = fit_shape(_largest_contour(piece))
+            parts, cores = [piece], 1
+            if fit.fill < MIN_FILL + 0.08 and piece.sum() >= 2 * min_px:
+                parts, cores = _split_by_necks(piece, min_px)
+                if len(parts) > 1 and min(fit_shape(_largest_contour(p)).fill for p in parts) < fit.fill:
+                    parts = [piece]
+            for part in parts:
+                if part.sum() >= min_px and (len(parts) == 1 or _solid(part)):
+                    shape = fit.shape if len(parts) == 1 else fit_shape(_largest_contour(part)).shape
+                    out.append((part, shape, cores))
+        return out
+
+    def _foreground(self, smooth: np.ndarray, bg: np.ndarray) -> np.ndarray:
+        lab = cv2.cvtColor(smooth, cv2.COLOR_BGR2LAB)
+        lab_bg = cv2.cvtColor(bg.astype(np.uint8), cv2.COLOR_BGR2LAB)
+        d = cv2.subtract(lab, lab_bg, dtype=cv2.CV_32F)
+        dl, da, db = cv2.split(d)
+        dl *= 100.0 / 255.0
+        dab = cv2.magnitude(da, db)
+        dist = cv2.magnitude(dl, dab)
+        # a shadow: darker than the table, no lighter than shadow_ratio of it, with the table's chroma
+        l_img, l_bg = lab[:, :, 0], lab_bg[:, :, 0]
+        floor = cv2.multiply(l_bg, np.array([self.shadow_ratio]), dtype=cv2.CV_8U)
+        shadow = (l_img < l_bg) & (l_img >= floor) & (dab < self.shadow_chroma)
+        score = np.where(shadow, dab, dist)
+        # a textured table (wood grain, planks) raises the bar: threshold at the table's own spread
+        sample = score[::4, ::4]
+        med = float(np.median(sample))
+        spread = 1.4826 * float(np.median(np.abs(sample - med)))
+        self.last_threshold = max(self.threshold, med + self.texture_k * spread)
+        mask = score > self.last_threshold
+        mask_u8 = cv2.morphologyEx(mask.view(np.uint8), cv2.MORPH_OPEN, _OPEN)
+        mask_u8 = cv2.morphologyEx(mask_u8, cv2.MORPH_CLOSE, _CLOSE)
+        contours, _ = cv2.findContours(mask_u8, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+        filled = np.zeros_like(mask_u8)
+        cv2.drawContours(filled, contours, -1, 1, thickness=cv2.FILLED)
+        out: np.ndarray = filled.astype(bool)
+        return out
+
+
+def _reading_order(objects: list[SceneObject], width: int, height: int) -> Scene:
+    """Number objects in reading order (top to bottom in bands, then left to right)."""
+    band = height / 4
+    ordered = sorted(objects, key=lambda o: (int(o.center[1] // band), o.center[0]))
+    renumbered = [SceneObject(id=i, shape=o.shape, color=o.color, bbox=o.bbox, centroid=o.centroid, area=o.area,
+                              alpha=o.alpha, contour=o.contour) for i, o in enumerate(ordered)]
+    return Scene(width=width, height=height, objects=renumbered)

@@ -1,0 +1,55 @@
+"""Pictures of detections: each object's outline, id, shape, colour and α drawn over the image."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import cv2
+import numpy as np
+
+from ..scene import Scene, SceneObject
+
+__all__ = ["draw_scene"]
+
+_ALPHA_BGR = {0: (60, 200, 60), 1: (0, 190, 255), 4: (40, 40, 230)}  # free: green, touching: amber, 4: red
+
+
+def _outline(obj: SceneObject) -> np.ndarray:
+    if obj.contour:
+        return np.array(obj.contour, np.int32).reshape(-1, 1, 2)
+    x, y, w, h = obj.bbox
+    return np.array([[x, y], [x + w, y], [x + w, y + h], [x, y + h]], np.int32).reshape(-1, 1, 2)
+
+
+def draw_scene(image: np.ndarray, scene: Scene, *, highlight: Iterable[int] = (), missed: Iterable[SceneObject] = ()
+               ) -> np.ndarray:
+    """A copy of ``image`` (BGR) with ``scene``'s objects drawn; outline colour tells α
+    (green 0, amber 1, red 4). ``highlight`` ids are drawn thicker; ``missed`` objects (from a
+    ground truth) are drawn dashed in magenta."""
+    out = image.copy()
+    h, w = out.shape[:2]
+    thick = max(1, round(max(w, h) / 500))
+    font = max(0.35, max(w, h) / 1600)
+    marked = set(highlight)
+    for obj in missed:
+        x, y, bw, bh = obj.bbox
+        for i in range(x, x + bw, 8):
+            cv2.line(out, (i, y), (min(i + 4, x + bw), y), (255, 0, 255), thick)
+            cv2.line(out, (i, y + bh), (min(i + 4, x + bw), y + bh), (255, 0, 255), thick)
+        for j in range(y, y + bh, 8):
+            cv2.line(out, (x, j), (x, min(j + 4, y + bh)), (255, 0, 255), thick)
+            cv2.line(out, (x + bw, j), (x + bw, min(j + 4, y + bh)), (255, 0, 255), thick)
+        cv2.putText(out, f"missed {obj.shape} {obj.color}", (x, max(y - 4, 10)), cv2.FONT_HERSHEY_SIMPLEX, font,
+                    (255, 0, 255), thick, cv2.LINE_AA)
+    for obj in scene.objects:
+        color = _ALPHA_BGR.get(obj.alpha, (255, 255, 255))
+        cv2.polylines(out, [_outline(obj)], True, color, thick * (3 if obj.id in marked else 1) + 1, cv2.LINE_AA)
+        cx, cy = (int(v) for v in obj.center)
+        cv2.drawMarker(out, (cx, cy), color, cv2.MARKER_CROSS, 8 * thick, thick)
+        label = f"{obj.id} {obj.shape} {obj.color} a={obj.alpha}"
+        (tw, th), base = cv2.getTextSize(label, cv2.FONT_HERSHEY_SIMPLEX, font, thick)
+        x = min(max(obj.bbox[0], 0), max(w - tw - 2, 0))
+        y = obj.bbox[1] - 4 if obj.bbox[1] - th - 6 > 0 else min(obj.bbox[1] + obj.bbox[3] + th + 4, h - 2)
+        cv2.rectangle(out, (x - 1, y - th - 2), (x + tw + 1, y + base), (255, 255, 255), cv2.FILLED)
+        cv2.putText(out, label, (x, y), cv2.FONT_HERSHEY_SIMPLEX, font, (20, 20, 20), thick, cv2.LINE_AA)
+    return out

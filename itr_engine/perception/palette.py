@@ -1,0 +1,82 @@
+"""Naming colours: the palette of ``data/palette.yaml`` in CIE L*a*b*, and vectorised lookup."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property, lru_cache
+from importlib import resources
+from typing import Any, cast
+
+import cv2
+import numpy as np
+
+from ..yaml12 import load_yaml12
+
+__all__ = ["Palette", "palette", "to_lab"]
+
+
+def to_lab(rgb01: np.ndarray) -> np.ndarray:
+    """float RGB in [0, 1] (any shape ending in 3) to CIE L*a*b* (L in 0-100)."""
+    flat = np.ascontiguousarray(rgb01.reshape(-1, 1, 3).astype(np.float32))
+    out: np.ndarray = cv2.cvtColor(flat, cv2.COLOR_RGB2LAB).reshape(rgb01.shape)
+    return out
+
+
+@dataclass(frozen=True)
+class Palette:
+    names: tuple[str, ...]
+    labs: np.ndarray  # (k, 3) prototypes in L*a*b*
+    owner: np.ndarray  # (k,) index into names for each prototype
+    lightness_weight: float
+    neutral_chroma: float
+    white_l: float
+    black_l: float
+
+    def name_lab(self, lab: np.ndarray) -> np.ndarray:
+        """Index into ``names`` for each L*a*b* row of ``lab`` (shape (n, 3))."""
+        lab = lab.reshape(-1, 3)
+        w = np.array([self.lightness_weight, 1.0, 1.0], np.float32)
+        chromatic = [i for i, n in enumerate(self.names) if n not in ("white", "grey", "black")]
+        keep = np.isin(self.owner, chromatic)
+        d = (((lab[:, None, :] - self.labs[None, keep, :]) * w) ** 2).sum(axis=2)
+        out = self.owner[keep][np.argmin(d, axis=1)]
+        chroma = np.hypot(lab[:, 1], lab[:, 2])
+        neutral = chroma < self.neutral_chroma
+        light = lab[:, 0]
+        grey = np.where(light >= self.white_l, self.names.index("white"),
+                        np.where(light < self.black_l, self.names.index("black"), self.names.index("grey")))
+        return np.where(neutral, grey, out)
+
+    @cached_property
+    def lut(self) -> np.ndarray:
+        """Name index for every RGB colour quantised to 32 levels a channel (``lut[r >> 3, g >> 3, b >> 3]``)."""
+        levels = (np.arange(32, dtype=np.float32) * 8 + 4) / 255.0
+        r, g, b = np.meshgrid(levels, levels, levels, indexing="ij")
+        rgb = np.stack([r, g, b], axis=-1)
+        return self.name_lab(to_lab(rgb).reshape(-1, 3)).reshape(32, 32, 32).astype(np.uint8)
+
+    def name_rgb8(self, rgb: np.ndarray) -> np.ndarray:
+        """Name index of each 8-bit RGB row of ``rgb`` (shape (n, 3)), through :attr:`lut`."""
+        q = (rgb >> 3).astype(np.intp)
+        out: np.ndarray = self.lut[q[:, 0], q[:, 1], q[:, 2]]
+        return out
+
+    def name(self, lab: np.ndarray) -> str:
+        """The name of one L*a*b* colour."""
+        return self.names[int(self.name_lab(np.asarray(lab, np.float32))[0])]
+
+
+@lru_cache(maxsize=1)
+def palette() -> Palette:
+    """The packaged palette (``data/palette.yaml``)."""
+    text = resources.files("itr_engine").joinpath("data/palette.yaml").read_text("utf-8")
+    raw = cast(dict[str, Any], load_yaml12(text))
+    names = tuple(raw["prototypes"])
+    rgb, owner = [], []
+    for i, name in enumerate(names):
+        for proto in raw["prototypes"][name]:
+            rgb.append(proto)
+            owner.append(i)
+    labs = to_lab(np.array(rgb, np.float32) / 255.0)
+    return Palette(names, labs.astype(np.float32), np.array(owner), float(raw["lightness_weight"]),
+                   float(raw["neutral_chroma"]), float(raw["neutral"]["white"]), float(raw["neutral"]["black"]))

@@ -1,0 +1,64 @@
+"""Shape from contour geometry, rotation invariant: how well each ideal shape fills the blob.
+
+For a blob of area A: fill of its minimum-area rectangle, of its minimum enclosing circle,
+of its minimum enclosing triangle. An ideal shape fills its own enclosure (1.0) and clearly
+less of the others (a circle fills pi/4 of its rectangle, a square 2/pi of its circle, a
+triangle at most 1/2 of its rectangle), so the best fill names the shape; below ``MIN_FILL``
+the blob is ``unknown``. Square or rectangle is decided by the rectangle's side ratio.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+__all__ = ["HULL_MARGIN", "MIN_FILL", "SQUARE_RATIO", "ShapeFit", "fit_shape"]
+
+MIN_FILL = 0.84
+HULL_MARGIN = 0.06
+SQUARE_RATIO = 1.3  # long/short side at or below: a square
+
+
+@dataclass(frozen=True)
+class ShapeFit:
+    shape: str
+    fill: float  # how well the named shape fits (0-1)
+    aspect: float  # long/short side of the minimum-area rectangle
+
+
+def fit_shape(contour: np.ndarray) -> ShapeFit:
+    """Name the shape of one contour (as ``cv2.findContours`` gives it).
+
+    A ragged outline (texture, studs, soft shadow along an edge) that fits nothing is tried
+    again by its convex hull, with a stricter bar (``MIN_FILL + HULL_MARGIN``).
+    """
+    fit = _fit(contour, MIN_FILL)
+    if fit.shape != "unknown":
+        return fit
+    hull = _fit(cv2.convexHull(contour), MIN_FILL + HULL_MARGIN)
+    return hull if hull.shape != "unknown" else fit
+
+
+def _fit(contour: np.ndarray, least: float) -> ShapeFit:
+    area = float(cv2.contourArea(contour))
+    if area <= 4 or len(contour) < 3:
+        return ShapeFit("unknown", 0.0, 1.0)
+    (_, _), (rw, rh), _ = cv2.minAreaRect(contour)
+    aspect = max(rw, rh) / max(min(rw, rh), 1e-6)
+    (_, _), radius = cv2.minEnclosingCircle(contour)
+    tri_area, _ = cv2.minEnclosingTriangle(contour.astype(np.float32))
+    fills = {
+        "rectangle": area / max(rw * rh, 1e-6),
+        "circle": area / max(math.pi * radius * radius, 1e-6),
+        "triangle": area / max(float(tri_area), 1e-6),
+    }
+    best = max(fills, key=lambda k: fills[k])
+    fill = min(fills[best], 1.0)
+    if fill < least:
+        return ShapeFit("unknown", fill, aspect)
+    if best == "rectangle" and aspect <= SQUARE_RATIO:
+        best = "square"
+    return ShapeFit(best, fill, aspect)

@@ -1,0 +1,109 @@
+"""The `blocks` backend: accuracy on generated scenes, the bundled scenes, rotations, real photos."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from itr_engine import Scene
+from itr_engine.perception.bench import bench_photos
+from itr_engine.perception.blocks import BlocksPerceiver
+from itr_engine.perception.evaluate import Score, match, score_scene
+from itr_engine.perception.generate import Block, Style, generate_scene, render
+
+from ..conftest import SCENES
+from .conftest import FC
+
+PERCEIVER = BlocksPerceiver()
+
+
+def test_accuracy_on_generated_scenes_apart() -> None:
+    total = Score()
+    for seed in range(30):  # test seeds; the benchmark uses seeds from 10000
+        g = generate_scene(seed, border=0.1)
+        total.add(score_scene(g.truth, PERCEIVER.perceive(g.image), g.visible))
+    assert total.truth > 150
+    assert total.precision >= 0.98 and total.recall >= 0.98, total.summary()
+    assert total.shape_accuracy >= 0.98 and total.color_accuracy >= 0.98, total.summary()
+    assert total.alpha_accuracy >= 0.95, total.summary()
+
+
+def test_touching_blocks_are_mostly_split() -> None:
+    total = Score()
+    for seed in range(30, 45):
+        g = generate_scene(seed, touching=0.3, border=0.1)
+        total.add(score_scene(g.truth, PERCEIVER.perceive(g.image), g.visible))
+    assert total.recall >= 0.85 and total.precision >= 0.9, total.summary()
+    assert total.shape_accuracy >= 0.95 and total.color_accuracy >= 0.98, total.summary()
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in SCENES.glob("*.jpg")))
+def test_bundled_scenes(name: str) -> None:
+    truth = Scene.load(SCENES / f"{name}.json")
+    data = json.loads((SCENES / f"{name}.json").read_text())
+    found = PERCEIVER.perceive(SCENES / data["image"])
+    visible = [o.get("visible", 1.0) for o in data["objects"]]
+    s = score_scene(truth, found, visible)
+    assert s.shape_ok == s.visible and s.color_ok == s.visible, s.summary()
+    if "touching" in data.get("description", ""):  # piles: blocks of one colour lying over each other merge
+        assert s.recall >= 0.6 and s.precision >= 0.8, s.summary()
+    else:
+        assert s.recall == 1.0 and s.precision == 1.0, s.summary()
+
+
+def test_figure23_the_red_square_is_the_only_red_square() -> None:
+    found = PERCEIVER.perceive(SCENES / "figure23.jpg")
+    assert sorted((o.shape, o.color) for o in found.objects) == sorted(
+        [("rectangle", "red"), ("rectangle", "red"), ("rectangle", "blue"), ("square", "red"),
+         ("square", "blue"), ("circle", "green")])
+
+
+def test_figure26_the_hidden_green_rectangle_is_found_as_occluded() -> None:
+    found = PERCEIVER.perceive(SCENES / "figure26.jpg")
+    hidden = [o for o in found.objects if o.color == "green" and o.alpha == 4]
+    assert len(hidden) == 1
+    assert 280 <= hidden[0].center[0] <= 360
+
+
+@pytest.mark.parametrize("shape", ["square", "rectangle", "triangle"])
+def test_shape_is_rotation_invariant(shape: str) -> None:
+    size = (150.0, 70.0) if shape == "rectangle" else (100.0, 100.0)
+    for angle in range(0, 180, 15):
+        blocks = [Block(shape, "blue", (320.0, 240.0), size, float(angle))]
+        g = render(blocks, Style(table="oak", light=(1.0, 0.3, 45.0)), seed=angle)
+        found = PERCEIVER.perceive(g.image)
+        assert [(o.shape, o.color) for o in found.objects] == [(shape, "blue")], angle
+
+
+def test_uneven_light_and_strong_shadow() -> None:
+    blocks = [Block("circle", "white", (160.0, 240.0), (100.0, 100.0)),
+              Block("square", "grey", (320.0, 240.0), (90.0, 90.0), 20.0),
+              Block("rectangle", "black", (490.0, 240.0), (140.0, 60.0), 70.0)]
+    style = Style(table="concrete", light=(0.95, 0.6, 0.0), vignette=0.3, shadow=0.25,
+                  shadow_offset=(10.0, 12.0), noise=4.0, blur=1.0, jpeg=70)
+    found = PERCEIVER.perceive(render(blocks, style, seed=5).image)
+    assert sorted((o.shape, o.color) for o in found.objects) == [
+        ("circle", "white"), ("rectangle", "black"), ("square", "grey")]
+
+
+def test_coordinates_scale_back_for_large_images() -> None:
+    g = generate_scene(11, width=1280, height=960)
+    found = PERCEIVER.perceive(g.image)
+    assert (found.width, found.height) == (1280, 960)
+    assert len(match(g.truth, found)) == len(g.truth.objects)
+    for t, f in match(g.truth, found):
+        assert math.dist(t.center, f.center) < 6
+
+
+def test_real_lego_photos_are_reported_not_hidden() -> None:
+    """Four real photos, labelled by hand (tests/data/fc_reference/lego_labels.yaml).
+
+    The numbers are what `itr bench perception --photos` reports; this guards them against
+    regressions: 12 of 15 bricks found, 7 shapes and 6 colours right, 5 false detections.
+    """
+    r = bench_photos(FC / "lego_labels.yaml", backends=["blocks"])["blocks"]
+    assert r["bricks"] == 15
+    assert r["found"] >= 12 and r["shape_ok"] >= 7 and r["color_ok"] >= 6
+    assert r["false_positives"] <= 5

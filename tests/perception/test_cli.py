@@ -1,0 +1,73 @@
+"""`itr perceive`, `itr scenes`, `itr bench perception` from the command line."""
+
+from __future__ import annotations
+
+import io
+import json
+from pathlib import Path
+
+import cv2
+
+from itr_engine.cli import main
+
+from ..conftest import SCENES
+from .conftest import FC
+
+
+def run(*argv: str, stdin: str = "") -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    code = main(list(argv), stdin=io.StringIO(stdin), stdout=out, stderr=err)
+    return code, out.getvalue(), err.getvalue()
+
+
+def test_perceive_json_is_the_design_format(tmp_path: Path) -> None:
+    drawn = tmp_path / "drawn.png"
+    code, out, _ = run("perceive", str(SCENES / "figure23.jpg"), "--json", "--draw", str(drawn))
+    assert code == 0
+    data = json.loads(out)
+    assert set(data) == {"width", "height", "objects"}
+    assert len(data["objects"]) == 6
+    for obj in data["objects"]:
+        assert set(obj) == {"id", "shape", "color", "bbox", "centroid", "area", "alpha"}
+    picture = cv2.imread(str(drawn))
+    assert picture is not None and picture.shape == (480, 640, 3)
+    _, out, _ = run("perceive", str(SCENES / "figure23.jpg"), "--json", "--contours")
+    assert all(len(o["contour"]) >= 3 for o in json.loads(out)["objects"])
+
+
+def test_perceive_table_and_backends() -> None:
+    code, out, _ = run("perceive", str(SCENES / "figure23.jpg"), "--backend", "thesis")
+    assert code == 0 and "(thesis)" in out
+    code, out, _ = run("perceive", "x", "--list")
+    assert "blocks  (default)" in out and "thesis" in out
+    code, _, err = run("perceive", str(SCENES / "figure23.jpg"), "--backend", "nope")
+    assert code == 1 and "no such plug-in" in err
+
+
+def test_chat_on_an_image_runs_perception() -> None:
+    code, out, _ = run("chat", str(SCENES / "figure23.jpg"), stdin="square\nred\nyes\n")
+    assert code == 0
+    assert "[identified, 2 questions]" in out
+
+
+def test_scenes_writes_images_and_truth(tmp_path: Path) -> None:
+    code, _, _ = run("scenes", str(tmp_path), "--count", "2", "--seed", "3", "--objects", "4")
+    assert code == 0
+    truth = json.loads((tmp_path / "scene_00003.json").read_text())
+    assert len(truth["objects"]) == 4 and truth["image"] == "scene_00003.jpg"
+    assert (tmp_path / "scene_00004.jpg").exists()
+    code, _, err = run("scenes", str(tmp_path), "--size", "big")
+    assert code == 1 and "WIDTHxHEIGHT" in err
+
+
+def test_bench_perception_small(tmp_path: Path) -> None:
+    code, out, _ = run("bench", "perception", "--scenes", "2", "--json", "--draw", str(tmp_path / "fail"))
+    assert code == 0
+    report = json.loads(out)
+    for set_name in ("apart", "touching"):
+        row = report["sets"][set_name]["blocks"]
+        assert 0 <= row["precision"] <= 1 and row["median_ms"] > 0
+        assert "thesis" in report["sets"][set_name]
+    code, out, _ = run("bench", "perception", "--scenes", "1", "--backend", "blocks",
+                       "--photos", str(FC / "lego_labels.yaml"))
+    assert code == 0 and "[apart]" in out and "[photos:" in out

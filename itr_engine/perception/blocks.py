@@ -158,7 +158,6 @@ class BlocksPerceiver:
     colors: Palette | None = None
 
     name = "blocks"
-    last_threshold: float = 0.0
 
     def perceive(self, image: Any) -> Scene:
         bgr = load_frame(image)
@@ -174,13 +173,9 @@ class BlocksPerceiver:
         mask = self._foreground(smooth, bg)
         h, w = mask.shape
         min_px = max(int(self.min_area * h * w), 12)
-        # the image with the table's uneven light divided out (only where there is foreground)
-        ref = np.median(bg[::8, ::8].reshape(-1, 3), axis=0)
-        norm = cv2.divide(smooth.astype(np.float32), bg)
-        norm *= ref.astype(np.float32)
-        norm = np.clip(norm, 0, 255).astype(np.uint8)
+        ref = np.median(bg[::8, ::8].reshape(-1, 3), axis=0).astype(np.float32)
         labels = np.zeros((h, w), np.int32)
-        found: list[tuple[np.ndarray, int, int, str]] = []  # (crop mask, x, y, shape)
+        found: list[tuple[np.ndarray, int, int, str, np.ndarray]] = []  # (crop mask, x, y, shape, crop colours)
         inseparable: set[int] = set()
         n, cc, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
         for k in range(1, n):
@@ -191,19 +186,20 @@ class BlocksPerceiver:
             comp = cc[sl] == k
             if not _solid(comp):
                 continue
+            # the blob's colours with the table's uneven light divided out
+            norm = np.clip(smooth[sl].astype(np.float32) / bg[sl] * ref, 0, 255).astype(np.uint8)
             names = np.zeros((bh, bw), np.int32)
-            names[comp] = pal.name_rgb8(norm[sl][comp][:, ::-1])
-            for part, shape, cores in self._objects(comp, names, norm[sl], min_px):
-                found.append((part, x, y, shape))
+            names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
+            for part, shape, cores in self._objects(comp, names, norm, min_px):
+                found.append((part, x, y, shape, norm))
                 labels[sl][part] = len(found)
                 if shape == "unknown" and cores > 1:
                     inseparable.add(len(found))
-        boxes = [(x, y, p.shape[1], p.shape[0]) for p, x, y, _ in found]
+        boxes = [(x, y, p.shape[1], p.shape[0]) for p, x, y, _, _ in found]
         alphas = alpha_from_labels(labels, range(1, len(found) + 1), boxes=boxes,
                                    inseparable=frozenset(inseparable))
         objects = []
-        for idx, ((part, x, y, shape), alpha) in enumerate(zip(found, alphas, strict=True), start=1):
-            crop = norm[y:y + part.shape[0], x:x + part.shape[1]]
+        for idx, ((part, x, y, shape, crop), alpha) in enumerate(zip(found, alphas, strict=True), start=1):
             core = cv2.erode(part.astype(np.uint8), _CORE).astype(bool)
             sample = crop[core if core.sum() >= 20 else part]
             rgb = np.median(sample, axis=0)[::-1].astype(np.float32) / 255.0
@@ -232,8 +228,12 @@ class BlocksPerceiver:
         return out
 
     def _foreground(self, smooth: np.ndarray, bg: np.ndarray) -> np.ndarray:
-        lab = cv2.cvtColor(smooth, cv2.COLOR_BGR2LAB)
-        lab_bg = cv2.cvtColor(bg.astype(np.uint8), cv2.COLOR_BGR2LAB)
+        """Pixels that differ from the table. The difference is computed at half size (it is
+        smooth after the blur) and interpolated back, which halves the cost twice over."""
+        h, w = smooth.shape[:2]
+        half = (max(w // 2, 1), max(h // 2, 1))
+        lab = cv2.cvtColor(cv2.resize(smooth, half, interpolation=cv2.INTER_AREA), cv2.COLOR_BGR2LAB)
+        lab_bg = cv2.cvtColor(cv2.resize(bg, half, interpolation=cv2.INTER_AREA).astype(np.uint8), cv2.COLOR_BGR2LAB)
         d = cv2.subtract(lab, lab_bg, dtype=cv2.CV_32F)
         dl, da, db = cv2.split(d)
         dl *= 100.0 / 255.0
@@ -243,13 +243,13 @@ class BlocksPerceiver:
         l_img, l_bg = lab[:, :, 0], lab_bg[:, :, 0]
         floor = cv2.multiply(l_bg, np.array([self.shadow_ratio]), dtype=cv2.CV_8U)
         shadow = (l_img < l_bg) & (l_img >= floor) & (dab < self.shadow_chroma)
-        score = np.where(shadow, dab, dist)
+        score = np.where(shadow, dab, dist).astype(np.float32)
         # a textured table (wood grain, planks) raises the bar: threshold at the table's own spread
-        sample = score[::4, ::4]
+        sample = score[::2, ::2]
         med = float(np.median(sample))
         spread = 1.4826 * float(np.median(np.abs(sample - med)))
-        self.last_threshold = max(self.threshold, med + self.texture_k * spread)
-        mask = score > self.last_threshold
+        bar = max(self.threshold, med + self.texture_k * spread)
+        mask = cv2.resize(score, (w, h), interpolation=cv2.INTER_LINEAR) > bar
         mask_u8 = cv2.morphologyEx(mask.view(np.uint8), cv2.MORPH_OPEN, _OPEN)
         mask_u8 = cv2.morphologyEx(mask_u8, cv2.MORPH_CLOSE, _CLOSE)
         contours, _ = cv2.findContours(mask_u8, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)

@@ -101,9 +101,9 @@ def test_real_lego_photos_are_reported_not_hidden() -> None:
     """Four real photos, labelled by hand (tests/data/fc_reference/lego_labels.yaml).
 
     The numbers are what `itr bench perception --photos` reports; this guards them against
-    regressions: 12 of 15 bricks found, 7 shapes and 6 colours right, 5 false detections.
+    regressions: 12 of 15 bricks found, 8 shapes and 6 colours right, 4 false detections.
     """
     r = bench_photos(FC / "lego_labels.yaml", backends=["blocks"])["blocks"]
     assert r["bricks"] == 15
-    assert r["found"] >= 12 and r["shape_ok"] >= 7 and r["color_ok"] >= 6
-    assert r["false_positives"] <= 5
+    assert r["found"] >= 12 and r["shape_ok"] >= 8 and r["color_ok"] >= 6
+    assert r["false_positives"] <= 4

@@ -1,0 +1,239 @@
+"""Feature Congestion clutter (Rosenholtz, Li & Nakano 2007), vectorised with OpenCV and numpy.
+
+By default it reproduces ``visual-clutter`` 1.0.7 (``Vlc(path).getClutter_FC(p=1)``), the
+reference implementation, including its quirks:
+
+* its Lab conversion divides XYZ by 95.047/100/108.833 instead of 0.95047/1/1.08883, so
+  nearly every value falls on the linear branch of the cube root;
+* its Gaussian pyramid (pyrtools ``binom5``) carries a gain of sqrt(2) per pass, i.e. 2 per
+  level; ``unit_gain=True`` gives the MATLAB-faithful pyramid whose levels keep the scale;
+* the maps of coarser levels are brought back to full size by zero-insertion with a
+  unit-sum kernel (a quarter of the value in the interior) before the maximum over scales.
+
+Features, each over a 3-level pyramid: colour (the volume of the local L*a*b* covariance
+ellipsoid, Gaussian window sigma 3), luminance contrast (local spread of a difference of
+Gaussians), orientation (local covariance of cos/sin 2θ from oriented second-derivative
+energy, window sigma 14). Maximum over scales, weighted sum over features (1/0.2088,
+1/0.0660, 1/0.0269), mean over the image.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import cv2
+import numpy as np
+
+__all__ = ["FeatureCongestion", "feature_congestion"]
+
+_REFLECT = cv2.BORDER_REFLECT_101
+_ZERO = cv2.BORDER_CONSTANT
+_BINOM5 = np.array([1, 4, 6, 4, 1], np.float64) / 16.0
+_COLLAPSE = np.array([0.05, 0.25, 0.4, 0.25, 0.05])
+WEIGHTS = {"color": 0.2088, "contrast": 0.0660, "orientation": 0.0269}
+
+
+def gauss1d(half: int, sigma: float, center: float = 0.0) -> np.ndarray:
+    t = np.arange(-half, half + 1, dtype=np.float64)
+    k = np.exp(-((t - center) ** 2) / (2 * sigma**2))
+    out: np.ndarray = k / k.sum()
+    return out
+
+
+def reference_lab(rgb: np.ndarray) -> np.ndarray:
+    """The reference's sRGB -> 'Lab' (with its XYZ scaling), float64, shape (H, W, 3)."""
+    im = rgb.astype(np.float32) / np.float32(255)
+    lin = np.where(im >= 0.04045, ((im + 0.055) / 1.055) ** 2.4, im / 12.92).astype(np.float32)
+    m = np.array([[0.412453, 0.357580, 0.180423], [0.212671, 0.715160, 0.072169], [0.019334, 0.119193, 0.950227]])
+    xyz = lin.astype(np.float64) @ m.T
+    xyz /= np.array([95.047, 100.0, 108.833])
+    f = np.where(xyz >= 0.008856, np.cbrt(xyz), 7.787 * xyz + 16 / 116)
+    return np.stack([116 * f[..., 1] - 16, 500 * (f[..., 0] - f[..., 1]), 200 * (f[..., 1] - f[..., 2])], axis=-1)
+
+
+def _sep(img: np.ndarray, kx: np.ndarray, ky: np.ndarray, border: int) -> np.ndarray:
+    out: np.ndarray = cv2.sepFilter2D(img, cv2.CV_64F, kx, ky, borderType=border)
+    return out
+
+
+class _Pooler:
+    """Normalised Gaussian pooling (the reference's RRoverlapconv, applied in x then y):
+    zero outside the image, rescaled by how much of the window overlaps it."""
+
+    def __init__(self, kernel: np.ndarray) -> None:
+        self.k = kernel
+        self._norm: dict[tuple[int, int], np.ndarray] = {}
+
+    def __call__(self, img: np.ndarray) -> np.ndarray:
+        key = img.shape[:2]
+        if key not in self._norm:
+            ones = np.ones(key, np.float64)
+            nx = _sep(ones, self.k, np.array([1.0]), _ZERO)
+            self._norm[key] = nx * _sep(ones, np.array([1.0]), self.k, _ZERO)
+        out: np.ndarray = _sep(img, self.k, self.k, _ZERO) / self._norm[key]
+        return out
+
+
+def pyramid(channel: np.ndarray, levels: int, *, unit_gain: bool = False) -> list[np.ndarray]:
+    """pyrtools' Gaussian pyramid: binom5 (gain sqrt 2 per pass unless ``unit_gain``), reflect1 edges,
+    every other sample from the first."""
+    k = _BINOM5 * (1.0 if unit_gain else math.sqrt(2.0))
+    out = [channel]
+    for _ in range(1, levels):
+        out.append(_sep(out[-1], k, k, _REFLECT)[::2, ::2].copy())
+    return out
+
+
+def _upsample(img: np.ndarray) -> np.ndarray:
+    """pyrtools ``upConv`` with the collapse kernel, step 2: zero-insertion, then the unit-sum 5x5."""
+    h, w = img.shape
+    up = np.zeros((2 * h, 2 * w), np.float64)
+    up[::2, ::2] = img
+    return _sep(up, _COLLAPSE, _COLLAPSE, _REFLECT)
+
+
+def collapse(levels: list[np.ndarray]) -> np.ndarray:
+    """Maximum over scales, each coarser level brought up to the finest's size."""
+    out = levels[0].copy()
+    for scale in range(1, len(levels)):
+        here = levels[scale]
+        for _ in range(scale):
+            here = _upsample(here)
+        h, w = min(out.shape[0], here.shape[0]), min(out.shape[1], here.shape[1])
+        np.maximum(out[:h, :w], here[:h, :w], out=out[:h, :w])
+    return out
+
+
+def _color(lab_pyr: list[list[np.ndarray]], pool: _Pooler) -> list[np.ndarray]:
+    deltas = (0.0007**2, 0.1**2, 0.05**2)
+    out = []
+    for lv in range(len(lab_pyr[0])):
+        ch = [lab_pyr[c][lv] for c in range(3)]
+        mean = [pool(x) for x in ch]
+        cov = {}
+        for i in range(3):
+            for j in range(i, 3):
+                cov[i, j] = pool(ch[i] * ch[j]) - mean[i] * mean[j] + (deltas[i] if i == j else 0.0)
+        det = (cov[0, 0] * (cov[1, 1] * cov[2, 2] - cov[1, 2] ** 2)
+               - cov[0, 1] * (cov[0, 1] * cov[2, 2] - cov[1, 2] * cov[0, 2])
+               + cov[0, 2] * (cov[0, 1] * cov[1, 2] - cov[1, 1] * cov[0, 2]))
+        out.append(np.sqrt(np.maximum(det, 0.0)) ** (1 / 3))
+    return out
+
+
+def _contrast(l_pyr: list[np.ndarray], pool: _Pooler, sigma: float) -> list[np.ndarray]:
+    half = round(3 * sigma)
+    inner, outer = gauss1d(half, 0.71 * sigma), gauss1d(half, 1.14 * sigma)
+    out = []
+    for level in l_pyr:
+        c = np.abs(_sep(level, inner, inner, _REFLECT) - _sep(level, outer, outer, _REFLECT))
+        m = pool(c)
+        out.append(np.sqrt(np.abs(pool(c * c) - m * m)))
+    return out
+
+
+def _rotated_gaussian(half: int, sigma: float, dy: float, angle: float) -> np.ndarray:
+    """A sampled isotropic Gaussian centred at (dy along y, rotated by ``angle`` degrees), sum 1.
+
+    The reference rotates the sampled kernels with bicubic interpolation; for a Gaussian this
+    wide (sigma 2 px) sampling it rotated directly is the same to well under 0.1 %.
+    """
+    a = math.radians(angle)
+    cy, cx = dy * math.cos(a), dy * math.sin(a)
+    t = np.arange(-half, half + 1, dtype=np.float64)
+    yy, xx = np.meshgrid(t, t, indexing="ij")
+    g = np.exp(-((yy - cy) ** 2 + (xx - cx) ** 2) / (2 * sigma**2))
+    out: np.ndarray = g / g.sum()
+    return out
+
+
+def orientation_filters(sigma: float) -> list[np.ndarray]:
+    """Second-derivative filters across 0, 90, 45 and 135 degrees (-G(-s) + 2 G(0) - G(+s))."""
+    half = round(3 * sigma)
+    out = []
+    for angle in (0.0, 90.0, 45.0, -45.0):
+        ga, gb, gc = (_rotated_gaussian(half, sigma, d, angle) for d in (sigma, 0.0, -sigma))
+        out.append(-ga + 2 * gb - gc)
+    return out
+
+
+def _expand_pool_reduce(img: np.ndarray, k: np.ndarray) -> np.ndarray:
+    """The reference's ``reduce(RRoverlapconvexpand(x, k), k)``: double by zero-insertion with a
+    normalised filter of gain 2, then filter and take every other sample."""
+    h, w = img.shape
+    k2 = k * 2
+    tmp = np.zeros((h, 2 * w), np.float64)
+    tmp[:, ::2] = img
+    ones = np.ones_like(tmp)
+    tmp = k2.sum() * _sep(tmp, k2, np.array([1.0]), _ZERO) / _sep(ones, k2, np.array([1.0]), _ZERO)
+    big = np.zeros((2 * h, 2 * w), np.float64)
+    big[::2, :] = tmp
+    ones = np.ones_like(big)
+    big = k2.sum() * _sep(big, np.array([1.0]), k2, _ZERO) / _sep(ones, np.array([1.0]), k2, _ZERO)
+    small = _sep(big, k, np.array([1.0]), _REFLECT)[:, ::2]
+    return _sep(small, np.array([1.0]), k, _REFLECT)[::2, :]
+
+
+def _orientation(l_pyr: list[np.ndarray]) -> list[np.ndarray]:
+    filters = orientation_filters(16 / 14 * 1.75)
+    pool_k = gauss1d(round(2 * 1.75), 1.75)
+    big = _Pooler(gauss1d(round(8 * 3.5), 4 * 3.5))
+    noise = 0.001
+    out = []
+    for level in l_pyr:
+        energy = [_expand_pool_reduce(cv2.filter2D(level, cv2.CV_64F, f, borderType=_REFLECT) ** 2, pool_k)
+                  for f in filters]
+        total = energy[0] + energy[1] + energy[2] + energy[3] + 1.0
+        c = (energy[0] - energy[1]) / total
+        s = (energy[3] - energy[2]) / total
+        mc, ms = big(c), big(s)
+        c00 = big(c * c) - mc * mc + noise
+        c11 = big(s * s) - ms * ms + noise
+        c01 = big(c * s) - mc * ms
+        out.append(np.maximum(c00 * c11 - c01 * c01, 0.0) ** 0.25)
+    return out
+
+
+@dataclass
+class FeatureCongestion:
+    """The ``feature_congestion`` metric plug-in: ``measure(scene, image) -> dict``."""
+
+    levels: int = 3
+    contrast_sigma: float = 1.0
+    pool_sigma: float = 3.0
+    unit_gain: bool = False  # True: MATLAB-faithful pyramid (no gain of 2 per level)
+
+    name = "feature_congestion"
+    needs_image = True
+
+    def maps(self, image_bgr: np.ndarray) -> dict[str, np.ndarray]:
+        """The collapsed colour, contrast and orientation maps, and their weighted sum (``combined``)."""
+        from ..perception.image import as_bgr
+
+        bgr = as_bgr(image_bgr)
+        lab = reference_lab(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+        lab_pyr = [pyramid(np.ascontiguousarray(lab[..., c]), self.levels, unit_gain=self.unit_gain)
+                   for c in range(3)]
+        pool = _Pooler(gauss1d(round(2 * self.pool_sigma), self.pool_sigma))
+        color = collapse(_color(lab_pyr, pool))
+        contrast = collapse(_contrast(lab_pyr[0], pool, self.contrast_sigma))
+        orientation = collapse(_orientation(lab_pyr[0]))
+        combined = color / WEIGHTS["color"] + contrast / WEIGHTS["contrast"] + orientation / WEIGHTS["orientation"]
+        return {"color": color, "contrast": contrast, "orientation": orientation, "combined": combined}
+
+    def measure(self, scene: Any, image: Any) -> dict[str, Any]:
+        from ..perception.image import load_frame
+
+        m = self.maps(load_frame(image))
+        return {"feature_congestion": float(m["combined"].mean()),
+                "color": float(m["color"].mean() / WEIGHTS["color"]),
+                "contrast": float(m["contrast"].mean() / WEIGHTS["contrast"]),
+                "orientation": float(m["orientation"].mean() / WEIGHTS["orientation"]),
+                "pyramid": "unit gain (MATLAB)" if self.unit_gain else "gain 2 per level (visual-clutter 1.0.7)"}
+
+
+def feature_congestion(image: Any, **options: Any) -> float:
+    """The Feature Congestion value of an image (path, array, ...)."""
+    return float(FeatureCongestion(**options).measure(None, image)["feature_congestion"])

@@ -1,0 +1,80 @@
+"""The thesis' workload model (Equations 1-5) over a Scene.
+
+For an object: s = objects sharing its shape, h = objects sharing its colour (itself included);
+V = 1 / (s h) (Eq. 1); E = V / 2^α (Eq. 2); C(object) = 1 / (M E) (Eq. 4); W = e^C (Eq. 5).
+For the scene: C(scene) = 1 / (M Σ E) (Eq. 3), and the averaged object clutter (Section 3.5.2).
+M = 100 (the thesis' maximum number of items). An ``unknown`` shape or colour cannot be asked
+about, so every object of the scene counts as sharing it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from typing import Any
+
+from ..scene import Scene, SceneObject
+from .tables import category, tables, upper_category, workload_category
+
+__all__ = ["WorkloadMetric", "clutter_of", "ease", "object_workload", "scene_workload", "variability", "workload"]
+
+
+def variability(s: int, h: int) -> float:
+    return 1.0 / (s * h)
+
+
+def ease(v: float, alpha: int) -> float:
+    return v / 2**alpha
+
+
+def clutter_of(e_sum: float, m: float | None = None) -> float:
+    """Equations 3 and 4: 1 / (M Σ E)."""
+    return 1.0 / ((m if m is not None else float(tables()["M"])) * e_sum)
+
+
+def workload(c: float) -> float:
+    return math.exp(c)
+
+
+def _shared(scene: Scene) -> dict[int, tuple[int, int]]:
+    shapes = Counter(o.shape for o in scene.objects)
+    colors = Counter(o.color for o in scene.objects)
+    n = len(scene.objects)
+    return {o.id: (n if o.shape == "unknown" else shapes[o.shape], n if o.color == "unknown" else colors[o.color])
+            for o in scene.objects}
+
+
+def object_workload(obj: SceneObject, s: int, h: int) -> dict[str, Any]:
+    v = variability(s, h)
+    e = ease(v, obj.alpha)
+    c = clutter_of(e)
+    w = workload(c)
+    cat = category(workload_category(w))
+    return {"id": obj.id, "shape": obj.shape, "color": obj.color, "alpha": obj.alpha, "s": s, "h": h,
+            "V": v, "E": e, "C": c, "W": w, "category": cat.to_dict()}
+
+
+def scene_workload(scene: Scene) -> dict[str, Any]:
+    """Per object V, E, C, W and category; the scene's clutter and averaged object clutter."""
+    shared = _shared(scene)
+    objects = [object_workload(o, *shared[o.id]) for o in scene.objects]
+    out: dict[str, Any] = {"objects": objects}
+    if objects:
+        c_scene = clutter_of(sum(o["E"] for o in objects))
+        averaged = sum(o["C"] for o in objects) / len(objects)
+        out["scene_clutter"] = {"value": c_scene,
+                                "category": category(upper_category(c_scene, "scene_clutter_upper")).to_dict()}
+        out["averaged_object_clutter"] = {
+            "value": averaged,
+            "category": category(upper_category(averaged, "averaged_object_clutter_upper")).to_dict()}
+    return out
+
+
+class WorkloadMetric:
+    """The ``workload`` metric plug-in: ``measure(scene, image=None) -> dict``."""
+
+    name = "workload"
+    needs_image = False
+
+    def measure(self, scene: Scene, image: Any = None) -> dict[str, Any]:
+        return scene_workload(scene)

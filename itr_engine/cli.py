@@ -11,6 +11,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
+from .cli_metrics import add_commands as add_metric_commands
+from .cli_metrics import cmd_bench_clutter, cmd_clutter, cmd_reproduce, cmd_workload
 from .cli_perception import add_commands as add_perception_commands
 from .cli_perception import cmd_bench_perception, cmd_perceive, cmd_scenes
 from .engine import Engine
@@ -32,6 +34,10 @@ EPILOG = """examples:
   itr chat examples/scenes/figure23.jpg          the dialogue on what perception found
   itr scenes out/ --count 20 --touching 0.3      render scenes with ground truth
   itr bench perception --scenes 100              blocks vs thesis backends, scored
+  itr workload examples/scenes/figure26.jpg      how hard each object is to single out
+  itr clutter photo.jpg                          Feature Congestion clutter
+  itr clutter photos/ --csv fc.csv --jobs 2      a folder, in parallel
+  itr reproduce                                  the thesis' tables recomputed
 """
 
 
@@ -65,10 +71,12 @@ def _parser() -> argparse.ArgumentParser:
     test.add_argument("scripts", nargs="+", metavar="SCRIPT.yaml")
 
     bench = sub.add_parser("bench", help="benchmarks, printed as tables")
-    bench.add_argument("which", choices=["engine", "perception"], help="engine: memory per session and time per "
-                       "turn; perception: every backend scored on generated scenes")
+    bench.add_argument("which", choices=["engine", "perception", "clutter"], help="engine: memory per session and "
+                       "time per turn; perception: every backend scored on generated scenes; clutter: Feature "
+                       "Congestion time per image")
     bench.add_argument("--sessions", type=int, default=10_000, help="engine: live sessions (default 10000)")
-    bench.add_argument("--scenes", type=int, default=100, help="perception: scenes per set (default 100)")
+    bench.add_argument("--scenes", type=int, default=100, help="perception: scenes per set; clutter: images per "
+                       "size (default 100)")
     bench.add_argument("--seed", type=int, default=10_000, help="perception: first seed (default 10000; the tests "
                        "use seeds below it)")
     bench.add_argument("--backend", help="perception: comma-separated backends (default: all installed)")
@@ -78,6 +86,7 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--dialog", default="thesis", metavar="FLOW")
     bench.add_argument("--json", action="store_true", help="one JSON document on stdout")
     add_perception_commands(sub)
+    add_metric_commands(sub)
     return p
 
 
@@ -170,6 +179,8 @@ def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
 
     if args.which == "perception":
         return cmd_bench_perception(args, out)
+    if args.which == "clutter":
+        return cmd_bench_clutter(args, out)
     result = bench_engine(args.dialog, sessions=args.sessions)
     if args.json:
         print(json.dumps(result), file=out)
@@ -206,6 +217,12 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
             return cmd_perceive(args, out)
         if args.command == "scenes":
             return cmd_scenes(args, out)
+        if args.command == "workload":
+            return cmd_workload(args, out)
+        if args.command == "clutter":
+            return cmd_clutter(args, out, err)
+        if args.command == "reproduce":
+            return cmd_reproduce(args, out)
         return cmd_bench(args, out)
     except ItrError as exc:
         if args.debug:

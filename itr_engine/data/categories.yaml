@@ -6,5 +6,5 @@ categories:
   2: {words: Moderately Cluttered, short: moderate, color: "#9ccc3c", questions: "3-4"}
   3: {words: Very Cluttered, short: harder, color: "#f2c12e", questions: "5-6"}
   4: {words: "Very, Very Cluttered", short: hard, color: "#f07f22", questions: "7-8"}
-  5: {words: Extremely Cluttered, short: very hard, color: "#d7301f", questions: "9 or more, or it may not be found"}
+  5: {words: Extremely Cluttered, short: "very hard (it may not be found)", color: "#d7301f", questions: "9 or more"}
 sentence: "{short}: expect {questions} questions"

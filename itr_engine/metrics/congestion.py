@@ -54,7 +54,8 @@ def reference_lab(rgb: np.ndarray) -> np.ndarray:
 
 
 def _sep(img: np.ndarray, kx: np.ndarray, ky: np.ndarray, border: int) -> np.ndarray:
-    out: np.ndarray = cv2.sepFilter2D(img, cv2.CV_64F, kx, ky, borderType=border)
+    """Separable filtering in ``img``'s own precision (float64 for colour, float32 elsewhere)."""
+    out: np.ndarray = cv2.sepFilter2D(img, -1, kx, ky, borderType=border)
     return out
 
 
@@ -64,12 +65,12 @@ class _Pooler:
 
     def __init__(self, kernel: np.ndarray) -> None:
         self.k = kernel
-        self._norm: dict[tuple[int, int], np.ndarray] = {}
+        self._norm: dict[tuple[Any, ...], np.ndarray] = {}
 
     def __call__(self, img: np.ndarray) -> np.ndarray:
-        key = img.shape[:2]
+        key = (*img.shape[:2], img.dtype.str)
         if key not in self._norm:
-            ones = np.ones(key, np.float64)
+            ones = np.ones(img.shape[:2], img.dtype)
             nx = _sep(ones, self.k, np.array([1.0]), _ZERO)
             self._norm[key] = nx * _sep(ones, np.array([1.0]), self.k, _ZERO)
         out: np.ndarray = _sep(img, self.k, self.k, _ZERO) / self._norm[key]
@@ -89,7 +90,7 @@ def pyramid(channel: np.ndarray, levels: int, *, unit_gain: bool = False) -> lis
 def _upsample(img: np.ndarray) -> np.ndarray:
     """pyrtools ``upConv`` with the collapse kernel, step 2: zero-insertion, then the unit-sum 5x5."""
     h, w = img.shape
-    up = np.zeros((2 * h, 2 * w), np.float64)
+    up = np.zeros((2 * h, 2 * w), img.dtype)
     up[::2, ::2] = img
     return _sep(up, _COLLAPSE, _COLLAPSE, _REFLECT)
 
@@ -159,21 +160,31 @@ def orientation_filters(sigma: float) -> list[np.ndarray]:
     return out
 
 
+_ONE = np.array([1.0])
+
+
+def _overlap_1d(n: int, k: np.ndarray) -> np.ndarray:
+    """How much of kernel ``k`` overlaps each of ``n`` samples (its sum in the interior)."""
+    half = len(k) // 2
+    out: np.ndarray = np.convolve(np.ones(n), k, mode="full")[half:half + n]
+    return out
+
+
 def _expand_pool_reduce(img: np.ndarray, k: np.ndarray) -> np.ndarray:
     """The reference's ``reduce(RRoverlapconvexpand(x, k), k)``: double by zero-insertion with a
-    normalised filter of gain 2, then filter and take every other sample."""
+    normalised filter of gain 2 (x, then y), then filter with reflection and take every other
+    sample (x, then y). The overlap normalisation is separable, so it is a per-row/column scale."""
     h, w = img.shape
     k2 = k * 2
-    tmp = np.zeros((h, 2 * w), np.float64)
+    s = float(k2.sum())
+    tmp = np.zeros((h, 2 * w), img.dtype)
     tmp[:, ::2] = img
-    ones = np.ones_like(tmp)
-    tmp = k2.sum() * _sep(tmp, k2, np.array([1.0]), _ZERO) / _sep(ones, k2, np.array([1.0]), _ZERO)
-    big = np.zeros((2 * h, 2 * w), np.float64)
-    big[::2, :] = tmp
-    ones = np.ones_like(big)
-    big = k2.sum() * _sep(big, np.array([1.0]), k2, _ZERO) / _sep(ones, np.array([1.0]), k2, _ZERO)
-    small = _sep(big, k, np.array([1.0]), _REFLECT)[:, ::2]
-    return _sep(small, np.array([1.0]), k, _REFLECT)[::2, :]
+    tmp = _sep(tmp, k2, _ONE, _ZERO) * (s / _overlap_1d(2 * w, k2))[None, :].astype(img.dtype)
+    small = _sep(tmp, k, _ONE, _REFLECT)[:, ::2]  # x is done: reduce x before expanding y
+    big = np.zeros((2 * h, w), img.dtype)
+    big[::2, :] = small
+    big = _sep(big, _ONE, k2, _ZERO) * (s / _overlap_1d(2 * h, k2))[:, None].astype(img.dtype)
+    return _sep(big, _ONE, k, _REFLECT)[::2, :]
 
 
 def _orientation(l_pyr: list[np.ndarray]) -> list[np.ndarray]:
@@ -183,7 +194,8 @@ def _orientation(l_pyr: list[np.ndarray]) -> list[np.ndarray]:
     noise = 0.001
     out = []
     for level in l_pyr:
-        energy = [_expand_pool_reduce(cv2.filter2D(level, cv2.CV_64F, f, borderType=_REFLECT) ** 2, pool_k)
+        level32 = level.astype(np.float32)
+        energy = [_expand_pool_reduce(cv2.filter2D(level32, -1, f, borderType=_REFLECT) ** 2, pool_k)
                   for f in filters]
         total = energy[0] + energy[1] + energy[2] + energy[3] + 1.0
         c = (energy[0] - energy[1]) / total
@@ -219,7 +231,7 @@ class FeatureCongestion:
         pool = _Pooler(gauss1d(round(2 * self.pool_sigma), self.pool_sigma))
         color = collapse(_color(lab_pyr, pool))
         contrast = collapse(_contrast(lab_pyr[0], pool, self.contrast_sigma))
-        orientation = collapse(_orientation(lab_pyr[0]))
+        orientation = collapse(_orientation(lab_pyr[0])).astype(np.float64)
         combined = color / WEIGHTS["color"] + contrast / WEIGHTS["contrast"] + orientation / WEIGHTS["orientation"]
         return {"color": color, "contrast": contrast, "orientation": orientation, "combined": combined}
 

@@ -24,7 +24,7 @@ def variability(s: int, h: int) -> float:
 
 
 def ease(v: float, alpha: int) -> float:
-    return v / 2**alpha
+    return float(v / 2**alpha)
 
 
 def clutter_of(e_sum: float, m: float | None = None) -> float:
@@ -33,7 +33,7 @@ def clutter_of(e_sum: float, m: float | None = None) -> float:
 
 
 def workload(c: float) -> float:
-    return math.exp(c)
+    return float(math.exp(c))
 
 
 def _shared(scene: Scene) -> dict[int, tuple[int, int]]:

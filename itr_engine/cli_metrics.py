@@ -1,0 +1,201 @@
+"""The ``itr workload``, ``itr clutter``, ``itr reproduce`` and ``itr bench clutter`` commands."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import statistics
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any, TextIO
+
+from .engine import DEFAULT_PERCEPTION, Engine
+from .errors import ImageError, ItrError
+from .progress import progress
+from .scene import Scene
+
+__all__ = ["IMAGE_SUFFIXES", "add_commands", "cmd_bench_clutter", "cmd_clutter", "cmd_reproduce", "cmd_workload"]
+
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".webp", ".ppm", ".pgm", ".pnm")
+
+
+def add_commands(sub: Any) -> None:
+    w = sub.add_parser("workload", help="how hard each object is to single out (thesis Equations 1-5)",
+                       description="Per object: s, h, alpha, V, E, C, W and the W category (Table 10); the "
+                       "scene's clutter and averaged object clutter with their categories (Table 13).")
+    w.add_argument("scene", metavar="IMAGE|SCENE.json")
+    w.add_argument("--backend", default=DEFAULT_PERCEPTION, help="perception backend for an image")
+    w.add_argument("--json", action="store_true", help="one JSON document")
+
+    c = sub.add_parser("clutter", help="Feature Congestion clutter of an image or a folder",
+                       description="Feature Congestion (Rosenholtz et al. 2007), agreeing with visual-clutter "
+                       "1.0.7. A folder is measured image by image into --csv, in parallel with --jobs.")
+    c.add_argument("image", metavar="IMAGE|DIR")
+    c.add_argument("--json", action="store_true", help="one JSON document")
+    c.add_argument("--unit-gain", action="store_true", help="MATLAB-faithful pyramid (no gain of 2 per level)")
+    c.add_argument("--csv", metavar="OUT.csv", help="with a folder: write one row per image here")
+    c.add_argument("--jobs", type=int, default=1, help="with a folder: processes to use (default 1)")
+
+    r = sub.add_parser("reproduce", help="the thesis' tables recomputed from Appendix B",
+                       description="Recompute Appendix B's E, C and W columns, Table 12 and the 16.92 %% figure, "
+                       "the worked examples and Table 14, and say which reproduce and which do not.")
+    r.add_argument("--json", action="store_true", help="one JSON document")
+
+
+def _scene_of(ref: str, backend: str) -> Scene:
+    if ref.lower().endswith(".json"):
+        return Scene.load(ref)
+    return Engine.default().perceive(ref, backend=backend)
+
+
+def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
+    from .metrics import measure
+
+    report = measure("workload", _scene_of(args.scene, args.backend))
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    print(f"{'id':>3} {'shape':<10}{'colour':<8}{'s':>3}{'h':>3}{'a':>3}{'V':>9}{'E':>10}{'C':>9}{'W':>11}  category",
+          file=out)
+    for o in report["objects"]:
+        cat = o["category"]
+        print(f"{o['id']:>3} {o['shape']:<10}{o['color']:<8}{o['s']:>3}{o['h']:>3}{o['alpha']:>3}{o['V']:>9.4f}"
+              f"{o['E']:>10.6f}{o['C']:>9.4f}{o['W']:>11.4f}  {cat['level']} {cat['words']} ({cat['sentence']})",
+              file=out)
+    for key, label in (("scene_clutter", "scene clutter (Eq. 3)"), ("averaged_object_clutter",
+                                                                     "averaged object clutter")):
+        if key in report:
+            v = report[key]
+            print(f"{label}: {v['value']:.4f}, category {v['category']['level']} {v['category']['words']}", file=out)
+    return 0
+
+
+def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
+    from .metrics.congestion import FeatureCongestion
+
+    t0 = time.perf_counter()
+    try:
+        result = FeatureCongestion(unit_gain=unit_gain).measure(None, path)
+    except ItrError as exc:
+        return {"image": path, "error": str(exc)}
+    return {"image": path, **result, "seconds": round(time.perf_counter() - t0, 3)}
+
+
+def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
+    src = Path(args.image)
+    if not src.is_dir():
+        result = _measure_file(str(src), args.unit_gain)
+        if "error" in result:
+            raise ImageError(result["error"].split(": ", 1)[-1], source=str(src))
+        if args.json:
+            print(json.dumps(result), file=out)
+        else:
+            print(f"{src}: Feature Congestion {result['feature_congestion']:.4f} (colour {result['color']:.3f}, "
+                  f"contrast {result['contrast']:.3f}, orientation {result['orientation']:.3f}; "
+                  f"{result['seconds']} s)", file=out)
+        return 0
+    files = sorted(str(p) for p in src.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
+    if not files:
+        raise ImageError(f"no images ({', '.join(IMAGE_SUFFIXES)}) in the folder", source=str(src))
+    if not args.csv:
+        raise ItrError(f"itr clutter {src}: a folder needs --csv OUT.csv")
+    jobs = max(1, min(args.jobs, os.cpu_count() or 1, len(files)))
+    rows: list[dict[str, Any]] = []
+    if jobs == 1:
+        results: Any = (_measure_file(f, args.unit_gain) for f in files)
+        rows = list(progress(results, len(files), "clutter", stream=err))
+    else:
+        with ProcessPoolExecutor(jobs) as pool:
+            results = pool.map(_measure_file, files, [args.unit_gain] * len(files))
+            rows = list(progress(results, len(files), "clutter", stream=err))
+    fields = ["image", "feature_congestion", "color", "contrast", "orientation", "seconds", "error"]
+    with Path(args.csv).open("w", newline="", encoding="utf-8") as fh:
+        writer = csv.DictWriter(fh, fieldnames=fields, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+    bad = [r for r in rows if "error" in r]
+    for r in bad:
+        print(f"skipped {r['error']}", file=err)
+    print(f"{len(rows) - len(bad)} images measured, {len(bad)} unreadable: {args.csv}", file=out)
+    return 0
+
+
+def cmd_reproduce(args: argparse.Namespace, out: TextIO) -> int:
+    from .metrics import reproduce
+
+    r = reproduce()
+    if args.json:
+        print(json.dumps(r), file=out)
+        return 0
+    cols = r["appendix_b_columns"]
+    worst = ", ".join(f"{k} {100 * v:.3f} %" for k, v in cols["worst_relative_error"].items())
+    print(f"Appendix B, E/C/W of {cols['rows']} objects: {'REPRODUCED' if cols['reproduced'] else 'NOT reproduced'} "
+          f"(worst relative error {worst})", file=out)
+    t12 = r["table12"]
+    print(f"Table 12 (NOQ category k with W category k): {'REPRODUCED' if t12['reproduced'] else 'NOT reproduced'}",
+          file=out)
+    for k, v in t12["percent_match"].items():
+        print(f"  category {k}: {v:6.2f} %  (printed {t12['printed'][int(k)]:.2f} %, "
+              f"{t12['objects_per_noq_category'][k]} objects)", file=out)
+    c34 = t12["combined_3_4"]
+    print(f"  categories 3 and 4 merged: {c34['percent_match']:.2f} % (printed {c34['printed']:.2f} %) "
+          f"{'REPRODUCED' if c34['reproduced'] else 'NOT reproduced'}", file=out)
+    print("Worked examples (Equations 6-13, Tables 2-5):", file=out)
+    for ex in r["worked_examples"]:
+        got = ex["recomputed"]
+        print(f"  {ex['name']}: V {got['V']:.5f} E {got['E']:.6f} C {got['C']:.4f} W {got['W']:.4f} "
+              f"(printed W {ex['printed']['W']}) {'REPRODUCED' if ex['reproduced'] else 'NOT reproduced'}", file=out)
+    t14 = r["table14"]
+    n = len(t14["images"])
+    print(f"Table 14: averaged object clutter category matches {t14['averaged_categories_matching']}/{n}, "
+          f"scene clutter category {t14['scene_categories_matching']}/{n}: NOT reproduced", file=out)
+    print(f"  {t14['why_not']}", file=out)
+    return 0
+
+
+def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
+    from .metrics.congestion import FeatureCongestion
+    from .perception.generate import generate_scene
+
+    metric = FeatureCongestion()
+    report: dict[str, Any] = {"images_per_size": args.scenes, "sizes": {}}
+    for w, h in ((640, 480), (1280, 720)):
+        times = []
+        for i in progress(range(args.scenes), args.scenes, f"clutter {w}x{h}"):
+            img = generate_scene(args.seed + i, width=w, height=h).image
+            t0 = time.perf_counter()
+            metric.maps(img)
+            times.append(time.perf_counter() - t0)
+        report["sizes"][f"{w}x{h}"] = {"median_s": round(statistics.median(times), 4),
+                                       "min_s": round(min(times), 4), "max_s": round(max(times), 4)}
+    ref = _reference_seconds()
+    ours = report["sizes"]["640x480"]["median_s"]
+    report["reference_640x480_median_s"] = ref
+    report["speedup_640x480"] = round(ref / ours, 1) if ref else None
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    print(f"Feature Congestion, {args.scenes} generated scenes per size (seeds from {args.seed})", file=out)
+    for size, row in report["sizes"].items():
+        print(f"  {size:>9}: median {row['median_s'] * 1000:.0f} ms (min {row['min_s'] * 1000:.0f}, "
+              f"max {row['max_s'] * 1000:.0f})", file=out)
+    if ref:
+        print(f"  visual-clutter 1.0.7 took a median {ref:.2f} s per 640x480 image on a 2-core machine "
+              f"(tests/data/fc_reference/values.json): {report['speedup_640x480']}x faster", file=out)
+    return 0
+
+
+def _reference_seconds() -> float | None:
+    """The reference's median wall time per 640x480 image, as recorded beside its values."""
+    from importlib import resources
+
+    try:
+        text = resources.files("itr_engine").joinpath("data/fc_reference_times.json").read_text("utf-8")
+    except OSError:
+        return None
+    data = json.loads(text)
+    times = [v["reference_seconds"] for v in data["images"].values() if (v["width"], v["height"]) == (640, 480)]
+    return statistics.median(times) if times else None

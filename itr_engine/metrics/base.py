@@ -1,0 +1,41 @@
+"""The metric plug-in interface, and one call that runs a metric by name."""
+
+from __future__ import annotations
+
+from typing import Any, Protocol, runtime_checkable
+
+from ..errors import ItrError, PluginError
+from ..plugins import load_plugins
+from ..scene import Scene
+
+__all__ = ["METRICS", "Metric", "measure"]
+
+METRICS = "itr_engine.metrics"
+
+
+@runtime_checkable
+class Metric(Protocol):
+    """A metric backend, registered in the ``itr_engine.metrics`` entry-point group.
+
+    ``measure(scene, image)`` returns a JSON-ready dict. ``needs_image`` says whether the image
+    is used (Feature Congestion) or only the scene (workload); ``image`` may then be ``None``.
+    """
+
+    name: str
+    needs_image: bool
+
+    def measure(self, scene: Scene | None, image: Any) -> dict[str, Any]: ...
+
+
+def measure(name: str, scene: Scene | None, image: Any = None) -> dict[str, Any]:
+    """Run the metric plug-in ``name``; a plug-in that raises is reported by name."""
+    factory = load_plugins(METRICS).get(name)
+    try:
+        result = factory().measure(scene, image)
+    except ItrError:
+        raise
+    except Exception as exc:  # a plug-in may raise anything
+        raise PluginError(f"raised {type(exc).__name__}: {exc}", group=METRICS, plugin=name) from exc
+    if not isinstance(result, dict):
+        raise PluginError(f"returned {type(result).__name__}, not a dict", group=METRICS, plugin=name)
+    return result

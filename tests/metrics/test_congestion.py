@@ -1,0 +1,61 @@
+"""Feature Congestion agrees with visual-clutter 1.0.7 and survives any image."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from itr_engine import ImageError
+from itr_engine.metrics.congestion import FeatureCongestion, feature_congestion
+
+FC = Path(__file__).resolve().parent.parent / "data" / "fc_reference"
+VALUES = json.loads((FC / "values.json").read_text())["images"]
+
+
+@pytest.mark.parametrize("name", sorted(VALUES))
+def test_within_one_percent_of_the_reference(name: str) -> None:
+    ref = VALUES[name]["feature_congestion"]
+    ours = feature_congestion(FC / name)
+    assert abs(ours - ref) <= 0.01 * ref, (ours, ref)
+
+
+def test_unit_gain_pyramid_is_an_option_and_differs() -> None:
+    path = FC / "640x480_shapes40.png"
+    default = FeatureCongestion().measure(None, path)
+    matlab = FeatureCongestion(unit_gain=True).measure(None, path)
+    assert matlab["pyramid"].startswith("unit gain")
+    assert matlab["feature_congestion"] != pytest.approx(default["feature_congestion"], rel=1e-3)
+
+
+@pytest.mark.parametrize("kind", ["blank", "tiny", "grey", "rgba", "16bit"])
+def test_finite_on_awkward_images(kind: str) -> None:
+    rng = np.random.default_rng(1)
+    images = {
+        "blank": np.full((480, 640, 3), 255, np.uint8),
+        "tiny": rng.integers(0, 256, (8, 8, 3)).astype(np.uint8),
+        "grey": rng.integers(0, 256, (120, 160)).astype(np.uint8),
+        "rgba": rng.integers(0, 256, (120, 160, 4)).astype(np.uint8),
+        "16bit": rng.integers(0, 65536, (120, 160, 3)).astype(np.uint16),
+    }
+    result = FeatureCongestion().measure(None, images[kind])
+    for key in ("feature_congestion", "color", "contrast", "orientation"):
+        assert np.isfinite(result[key]) and result[key] >= 0, (key, result)
+
+
+def test_finite_on_a_large_image() -> None:
+    img = np.full((3000, 4000, 3), 200, np.uint8)
+    cv2.rectangle(img, (500, 500), (1500, 1200), (30, 40, 200), -1)
+    cv2.circle(img, (3000, 2000), 600, (200, 120, 30), -1)
+    value = FeatureCongestion().measure(None, img)["feature_congestion"]
+    assert np.isfinite(value) and value > 1.0
+
+
+def test_unreadable_file_is_a_clear_error(tmp_path: Path) -> None:
+    bad = tmp_path / "x.jpg"
+    bad.write_bytes(b"\xff\xd8\xff garbage")
+    with pytest.raises(ImageError, match=r"x\.jpg"):
+        feature_congestion(bad)

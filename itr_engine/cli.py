@@ -81,6 +81,8 @@ def _parser() -> argparse.ArgumentParser:
                        "use seeds below it)")
     bench.add_argument("--backend", help="perception: comma-separated backends (default: all installed)")
     bench.add_argument("--draw", metavar="DIR", help="perception: write pictures of the failures to DIR")
+    bench.add_argument("--reference", metavar="PYTHON", help="clutter: also time visual-clutter 1.0.7 in this "
+                       "interpreter (a separate virtual environment; never install it in the project's)")
     bench.add_argument("--photos", metavar="LABELS.yaml", help="perception: also score hand-labelled photos "
                        "(e.g. tests/data/fc_reference/lego_labels.yaml)")
     bench.add_argument("--dialog", default="thesis", metavar="FLOW")

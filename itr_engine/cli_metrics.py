@@ -156,35 +156,85 @@ def cmd_reproduce(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
+_REFERENCE_SCRIPT = """
+import json, sys, time
+from visual_clutter import Vlc
+for path in sys.argv[1:]:
+    t0 = time.perf_counter()
+    value, _ = Vlc(path).getClutter_FC(p=1, pix=0)
+    print(json.dumps({"path": path, "value": float(value), "seconds": time.perf_counter() - t0}), flush=True)
+"""
+
+
+def _run_reference(python: str, paths: list[str]) -> dict[str, dict[str, float]]:
+    """Time visual-clutter in its own interpreter (a separate virtual environment) on ``paths``."""
+    import subprocess
+
+    try:
+        done = subprocess.run([python, "-c", _REFERENCE_SCRIPT, *paths], capture_output=True, text=True,
+                              timeout=60 * len(paths) + 60, check=False)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        raise ItrError(f"itr bench clutter: the reference could not run with {python}: {exc}") from exc
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or ["no output"])[-1]
+        raise ItrError(f"itr bench clutter: the reference failed with {python}: {last}")
+    rows = [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
+    return {r["path"]: r for r in rows}
+
+
 def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
+    import tempfile
+
+    import cv2
+
     from .metrics.congestion import FeatureCongestion
     from .perception.generate import generate_scene
 
     metric = FeatureCongestion()
-    report: dict[str, Any] = {"images_per_size": args.scenes, "sizes": {}}
-    for w, h in ((640, 480), (1280, 720)):
-        times = []
-        for i in progress(range(args.scenes), args.scenes, f"clutter {w}x{h}"):
-            img = generate_scene(args.seed + i, width=w, height=h).image
-            t0 = time.perf_counter()
-            metric.maps(img)
-            times.append(time.perf_counter() - t0)
-        report["sizes"][f"{w}x{h}"] = {"median_s": round(statistics.median(times), 4),
-                                       "min_s": round(min(times), 4), "max_s": round(max(times), 4)}
-    ref = _reference_seconds()
-    ours = report["sizes"]["640x480"]["median_s"]
-    report["reference_640x480_median_s"] = ref
-    report["speedup_640x480"] = round(ref / ours, 1) if ref else None
+    metric.measure(None, generate_scene(args.seed - 1).image)  # warm-up, not timed
+    report: dict[str, Any] = {"images_per_size": args.scenes, "timing": "read the PNG and compute, per image",
+                              "sizes": {}}
+    with tempfile.TemporaryDirectory() as tmp:
+        for w, h in ((640, 480), (1280, 720)):
+            paths = []
+            for i in range(args.scenes):
+                path = str(Path(tmp) / f"{w}x{h}_{i}.png")
+                cv2.imwrite(path, generate_scene(args.seed + i, width=w, height=h).image)
+                paths.append(path)
+            times, values = [], {}
+            for path in progress(paths, len(paths), f"clutter {w}x{h}"):
+                t0 = time.perf_counter()
+                values[path] = metric.measure(None, path)["feature_congestion"]
+                times.append(time.perf_counter() - t0)
+            row: dict[str, Any] = {"median_s": round(statistics.median(times), 4), "min_s": round(min(times), 4),
+                                   "max_s": round(max(times), 4)}
+            if args.reference:
+                ref = _run_reference(args.reference, paths)
+                ref_times = [ref[p]["seconds"] for p in paths]
+                row["reference_median_s"] = round(statistics.median(ref_times), 3)
+                row["speedup"] = round(row["reference_median_s"] / row["median_s"], 1)
+                row["worst_relative_difference"] = round(max(abs(values[p] / ref[p]["value"] - 1) for p in paths), 5)
+            report["sizes"][f"{w}x{h}"] = row
+    recorded = _reference_seconds()
+    report["recorded_reference_640x480_median_s"] = recorded
+    report["speedup_640x480_vs_recorded"] = round(recorded / report["sizes"]["640x480"]["median_s"], 1) \
+        if recorded else None
     if args.json:
         print(json.dumps(report), file=out)
         return 0
-    print(f"Feature Congestion, {args.scenes} generated scenes per size (seeds from {args.seed})", file=out)
+    print(f"Feature Congestion, {args.scenes} generated scenes per size (seeds from {args.seed}); "
+          "time to read a PNG and compute", file=out)
     for size, row in report["sizes"].items():
-        print(f"  {size:>9}: median {row['median_s'] * 1000:.0f} ms (min {row['min_s'] * 1000:.0f}, "
-              f"max {row['max_s'] * 1000:.0f})", file=out)
-    if ref:
-        print(f"  visual-clutter 1.0.7 took a median {ref:.2f} s per 640x480 image on a 2-core machine "
-              f"(tests/data/fc_reference/values.json): {report['speedup_640x480']}x faster", file=out)
+        line = (f"  {size:>9}: median {row['median_s'] * 1000:.0f} ms (min {row['min_s'] * 1000:.0f}, "
+                f"max {row['max_s'] * 1000:.0f})")
+        if "speedup" in row:
+            line += (f"; visual-clutter 1.0.7 median {row['reference_median_s']:.2f} s in the same run: "
+                     f"{row['speedup']}x faster; values within {100 * row['worst_relative_difference']:.2f} %")
+        print(line, file=out)
+    if recorded and not args.reference:
+        print(f"  visual-clutter 1.0.7 took a median {recorded:.2f} s per 640x480 image on a 2-core machine "
+              f"(recorded with its values): {report['speedup_640x480_vs_recorded']}x faster; give --reference "
+              "PYTHON (an interpreter with visual-clutter installed) to time it in this run", file=out)
     return 0
 
 

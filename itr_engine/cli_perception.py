@@ -103,6 +103,19 @@ def cmd_scenes(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
+def _print_confusion(title: str, table: dict[str, dict[str, int]], out: TextIO) -> None:
+    """A confusion matrix: a row per true label, a column per label found."""
+    found = sorted({f for fs in table.values() for f in fs})
+    if not found:
+        return
+    width = max(7, *(len(f) for f in found))
+    print(f"  {title} (rows: truth, columns: found)", file=out)
+    print("    " + " " * width + "".join(f"{f:>{width + 1}}" for f in found), file=out)
+    for t, fs in table.items():
+        print(f"    {t:<{width}}" + "".join(f"{fs.get(f, '.') if fs.get(f) else '.':>{width + 1}}" for f in found),
+              file=out)
+
+
 def cmd_bench_perception(args: argparse.Namespace, out: TextIO) -> int:
     from .perception.bench import bench_perception
 
@@ -131,13 +144,8 @@ def cmd_bench_perception(args: argparse.Namespace, out: TextIO) -> int:
             print(f"thesis time / blocks time: {data['thesis_ms_per_blocks_ms']}", file=out)
         for backend, row in data.items():
             if isinstance(row, dict):
-                for kind in ("shape_confusion", "color_confusion"):
-                    wrong = {t: {f: c for f, c in fs.items() if f != t} for t, fs in row[kind].items()}
-                    wrong = {t: fs for t, fs in wrong.items() if fs}
-                    if wrong:
-                        print(f"  {backend} {kind.split('_')[0]} errors (truth -> found: count): "
-                              + "; ".join(f"{t} -> " + ", ".join(f"{f}: {c}" for f, c in fs.items())
-                                          for t, fs in wrong.items()), file=out)
+                for kind in ("shape_confusion", "color_confusion", "alpha_confusion"):
+                    _print_confusion(f"{backend}, {kind.split('_')[0]}", row[kind], out)
     if args.photos:
         print(f"\n[photos: {args.photos}]", file=out)
         print(f"{'backend':<10}{'bricks':>8}{'found':>8}{'shape':>8}{'colour':>8}{'false +':>9}", file=out)

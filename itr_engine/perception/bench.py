@@ -32,6 +32,9 @@ def bench_perception(*, scenes: int = 100, seed: int = BENCH_SEED, backends: lis
     plugins = load_plugins("itr_engine.perception")
     names = backends or plugins.names
     perceivers = {n: plugins.get(n)() for n in names}
+    warm = generate_scene(seed - 1, width=width, height=height).image
+    for p in perceivers.values():  # one-time set-up (palette tables, caches) is not timed
+        p.perceive(warm)
     out_dir = Path(draw) if draw else None
     if out_dir:
         out_dir.mkdir(parents=True, exist_ok=True)

@@ -66,4 +66,4 @@ def test_bench_clutter_small() -> None:
     assert code == 0
     report = json.loads(out)
     assert set(report["sizes"]) == {"640x480", "1280x720"}
-    assert report["speedup_640x480"] > 1
+    assert report["speedup_640x480_vs_recorded"] > 1

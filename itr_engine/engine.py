@@ -25,6 +25,7 @@ class Engine:
     def __init__(self, flow: CompiledFlow) -> None:
         self.flow = flow
         self._perceivers: dict[str, Any] = {}
+        self._policy: Any = None
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> Engine:
@@ -47,9 +48,22 @@ class Engine:
     def name(self) -> str:
         return self.flow.spec.name
 
-    def start(self, scene: Scene, *, locale: str | None = None) -> Session:
-        """A new dialogue about ``scene``."""
-        return Session(self, scene, locale=locale)
+    def start(self, scene: Scene, *, locale: str | None = None, prior: dict[int, float] | None = None) -> Session:
+        """A new dialogue about ``scene``. ``prior`` weighs the objects (e.g. those this person
+        fetched before) for policies that use one; uniform when not given."""
+        return Session(self, scene, locale=locale, prior=prior)
+
+    def policy(self) -> Any:
+        """The flow's question policy (a plug-in, made once per engine)."""
+        if self._policy is None:
+            name = self.flow.spec.policy
+            factory = load_plugins("itr_engine.policies").get(name)
+            try:
+                self._policy = factory()
+            except Exception as exc:  # a plug-in's constructor may raise anything
+                raise PluginError(f"could not be created: {type(exc).__name__}: {exc}",
+                                  group="itr_engine.policies", plugin=name) from exc
+        return self._policy
 
     def resume(self, data: dict[str, Any]) -> Session:
         """Continue a session from its ``to_dict()`` snapshot."""

@@ -21,7 +21,7 @@ if TYPE_CHECKING:
     from .flow.spec import StateSpec
     from .session import Session
 
-__all__ = ["Question", "apply", "question", "read"]
+__all__ = ["Question", "apply", "asked_kind", "question", "read"]
 
 Region = tuple[float, float, float, float]
 NONE = "none"
@@ -58,9 +58,31 @@ def _axis(s: Session, state: StateSpec) -> str:
     return state.split[s.split_step % len(state.split)]
 
 
+def _cut_region(s: Session, axis: str, threshold: float) -> tuple[Region, Region]:
+    """The part of the image on the asked side of a cut (left/top), and the other part."""
+    w, h = float(s.scene.width), float(s.scene.height)
+    if axis == "x":
+        return (0.0, 0.0, threshold, h), (threshold, 0.0, w, h)
+    return (0.0, 0.0, w, threshold), (0.0, threshold, w, h)
+
+
+def asked_kind(s: Session, state: StateSpec) -> str:
+    """What a state asks now: its kind, or for a ``best`` state the kind its policy chose."""
+    if state.kind == "best":
+        q = s.pending_inquiry()
+        return q.kind if q is not None else "say"
+    return state.kind
+
+
 def question(s: Session, state: StateSpec) -> Question:
     vocab = vocabulary()
-    kind = state.kind
+    kind = asked_kind(s, state)
+    if state.kind == "best" and kind == "location":
+        q = s.pending_inquiry()
+        assert q is not None
+        asked, other = _cut_region(s, q.axis, q.threshold)
+        return Question({"side": q.side, "n": str(len(q.members))}, region=asked, other=other,
+                        known=f"yes, no, {q.side}, {vocab.opposite[q.side]}")
     if kind == "shape":
         return Question(known=", ".join(vocab.shapes))
     if kind == "color":
@@ -89,7 +111,7 @@ def question(s: Session, state: StateSpec) -> Question:
 def read(s: Session, state: StateSpec, q: Question, text: str) -> str | None:
     """The canonical meaning of ``text`` for this question, or ``None``."""
     vocab = vocabulary()
-    kind = state.kind
+    kind = asked_kind(s, state)
     if kind in ("shape", "color"):
         return hear(text, vocab.shapes if kind == "shape" else vocab.colors).value
     if kind == "location":
@@ -145,9 +167,23 @@ def _read_description(s: Session, text: str, options: list[Option]) -> str | Non
     return keep[0] if len(keep) == 1 else None
 
 
+def _apply_best(s: Session, value: str) -> dict[str, bool]:
+    inquiry = s.pending_inquiry()
+    assert inquiry is not None
+    s.remember(inquiry.key)
+    if inquiry.kind in ("shape", "color"):
+        s.slots[inquiry.kind] = value
+        return s.filter_to([i for i in s.candidates if getattr(s.scene.by_id(i), inquiry.kind) == value])
+    members = set(inquiry.members)
+    yes = value == "yes"
+    return s.filter_to([i for i in s.candidates if (i in members) == yes])
+
+
 def apply(s: Session, state: StateSpec, q: Question, value: str) -> dict[str, bool]:
     """Change the session for the understood answer ``value``; return the guards that hold."""
     kind = state.kind
+    if kind == "best":
+        return _apply_best(s, value)
     if kind in ("shape", "color"):
         pool = s.scene.ids if state.scope == "scene" else s.candidates
         attr = "shape" if kind == "shape" else "color"
@@ -165,9 +201,12 @@ def apply(s: Session, state: StateSpec, q: Question, value: str) -> dict[str, bo
             s.region = half
         return {**env, "yes": yes, "no": not yes}
     if kind == "confirm":
+        if value != "yes" and q.highlight is not None:
+            s.rejected.append(q.highlight)
         return {"yes": value == "yes", "no": value != "yes"}
     if kind == "choose":
         if value == NONE:
+            s.rejected.extend(o.object_id for o in q.options if o.object_id is not None)
             return {"chosen": False, "no": True}
         chosen = next(o.object_id for o in q.options if o.key == value)
         assert chosen is not None

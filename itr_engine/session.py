@@ -9,11 +9,12 @@ from typing import TYPE_CHECKING, Any
 
 from .answers import hear_command
 from .describe import describe, distinct_count, inventory
-from .errors import AnswerError, FlowRuntimeError, SessionError
+from .errors import AnswerError, FlowRuntimeError, PluginError, SessionError
 from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS
 from .flow.kinds import KINDS
 from .flow.spec import StateSpec, Text
-from .inquiries import Question, apply, question, read
+from .inquiries import Question, apply, asked_kind, question, read
+from .policies.base import Inquiry
 from .prompts import Prompt, Result
 from .scene import Scene
 
@@ -26,7 +27,8 @@ SNAPSHOT_FORMAT = 1
 MAX_ANSWER = 500
 MAX_AUTO_MOVES = 200
 _ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
-_FIELDS = ("candidates", "split_step", "slots", "questions", "retries", "menu_choice", "messages", "transcript")
+_FIELDS = ("candidates", "split_step", "slots", "questions", "retries", "menu_choice", "messages", "transcript",
+           "asked", "rejected", "history")
 
 
 def render(template: str, values: dict[str, str]) -> str:
@@ -39,6 +41,21 @@ def render(template: str, values: dict[str, str]) -> str:
     return "".join(out)
 
 
+def _check_prior(prior: dict[int, float] | None, scene: Scene) -> dict[int, float] | None:
+    """A host's prior over the scene's objects: non-negative weights by object id."""
+    if prior is None:
+        return None
+    if not isinstance(prior, dict):
+        raise SessionError(f"a prior is a mapping of object id to weight, got {type(prior).__name__}")
+    out = {}
+    for key, weight in prior.items():
+        scene.by_id(int(key))
+        if not isinstance(weight, (int, float)) or isinstance(weight, bool) or weight < 0 or weight != weight:
+            raise SessionError(f"prior weight of object {key} must be a number >= 0, got {weight!r}")
+        out[int(key)] = float(weight)
+    return out
+
+
 class Session:
     """A dialogue in progress. Create with ``Engine.start(scene)``."""
 
@@ -47,13 +64,16 @@ class Session:
     trigger: Callable[..., bool]
 
     def __init__(self, engine: Engine, scene: Scene, *, locale: str | None = None,
-                 _snapshot: dict[str, Any] | None = None) -> None:
+                 prior: dict[int, float] | None = None, _snapshot: dict[str, Any] | None = None) -> None:
         self._engine = engine
         self._flow = engine.flow
         self.scene = scene
         self.locale = locale or self._flow.spec.locale
+        self.prior = _check_prior(prior, scene)
         self.menu_choice: str | None = None
         self.guard_env: dict[str, Any] = {}
+        self.rejected: list[int] = []
+        self._pending: tuple[tuple[Any, ...], Inquiry | None] | None = None
         self._reset_inquiry()
         self.questions = 0
         self.retries = 0
@@ -130,6 +150,7 @@ class Session:
                                 "region": list(self.region), "reprompt": self._reprompt,
                                 "result": self._result.to_dict() if self._result else None}
         data.update({k: getattr(self, k) for k in _FIELDS})
+        data["prior"] = [[i, w] for i, w in self.prior.items()] if self.prior is not None else None
         return data
 
     @classmethod
@@ -143,8 +164,12 @@ class Session:
                                f"runs {spec.name!r} ({spec.digest}); the flow has changed")
         if data.get("state") not in spec.states:
             raise SessionError(f"snapshot state {data.get('state')!r} is not in flow {spec.name!r}")
+        try:
+            prior = {int(i): float(w) for i, w in data["prior"]} if data.get("prior") else None
+        except (TypeError, ValueError) as exc:
+            raise SessionError(f"malformed prior in snapshot: {exc}") from exc
         return cls(engine, Scene.from_dict(data["scene"], source="snapshot"), locale=data.get("locale"),
-                   _snapshot=data)
+                   prior=prior, _snapshot=data)
 
     # -- machine callbacks -----------------------------------------------------------------------
     def entered(self) -> None:
@@ -165,11 +190,42 @@ class Session:
         return text.get(self.locale, self._flow.spec.locale)
 
     def _reset_inquiry(self) -> None:
-        self.candidates: list[int] = self.scene.ids
+        rejected = set(self.rejected)
+        self.candidates: list[int] = [i for i in self.scene.ids if i not in rejected]
         self.region: tuple[float, float, float, float] = (0.0, 0.0, float(self.scene.width),
                                                           float(self.scene.height))
         self.split_step = 0
         self.slots: dict[str, str] = {}
+        self.asked: list[str] = []
+        self.history: list[list[int]] = []
+
+    def _undo(self) -> None:
+        """Back to the candidates as they were before the last answer (a ``reset: last`` state)."""
+        if self.history:
+            rejected = set(self.rejected)
+            self.candidates = [i for i in self.history.pop() if i not in rejected]
+            if self.asked:
+                self.asked.pop()
+        else:
+            self._reset_inquiry()
+
+    def pending_inquiry(self) -> Inquiry | None:
+        """The question a ``best`` state asks now, as its policy chooses it (cached per candidates)."""
+        state = self._spec
+        key = (state.name, tuple(self.candidates), tuple(self.asked))
+        if self._pending is None or self._pending[0] != key:
+            policy = self._engine.policy()
+            objects = [self.scene.by_id(i) for i in self.candidates]
+            try:
+                choice = policy.choose(objects, prior=self.prior, asked=tuple(self.asked), order=state.order)
+            except Exception as exc:  # a policy plug-in may raise anything; report it by name
+                raise PluginError(f"raised {type(exc).__name__}: {exc}", group="itr_engine.policies",
+                                  plugin=self._flow.spec.policy) from exc
+            self._pending = (key, choice)
+        return self._pending[1]
+
+    def remember(self, key: str) -> None:
+        self.asked.append(key)
 
     def filter_to(self, matches: list[int]) -> dict[str, bool]:
         """Narrow the candidates to ``matches`` unless that would leave none; the guards that hold."""
@@ -201,6 +257,7 @@ class Session:
         self._reprompt = None
         if state.counted:
             self.questions += 1
+            self.history.append(list(self.candidates))
         self.guard_env = {**self._numbers(), **{g: False for g in KINDS[state.kind].guards}}
         self.guard_env.update(apply(self, state, q, value))
         self.guard_env["count"] = len(self.candidates)
@@ -219,7 +276,8 @@ class Session:
         texts = retries.nomatch if why == "nomatch" else retries.noinput
         q = question(self, self._spec)
         base = self._values(q)
-        original = render(self.text(self._spec.prompt), base) if self._spec.prompt else ""
+        prompt = self._prompt_text(self._spec)
+        original = render(self.text(prompt), base) if prompt else ""
         template = self.text(texts[min(self.retries, len(texts)) - 1])
         self._reprompt = render(template, {**base, "known": q.known, "prompt": original, "heard": text.strip()})
         self._present()
@@ -237,11 +295,22 @@ class Session:
         values.update(q.placeholders)
         return values
 
+    def _prompt_text(self, state: StateSpec) -> Text | None:
+        if state.kind == "best":
+            return state.prompts.get(asked_kind(self, state))
+        return state.prompt
+
     def _arrive(self) -> None:
         state = self._spec
         if state.kind == "subflow":
             self._reset_inquiry()
             self.questions = 0
+        if state.reset == "everything":
+            self.rejected = []
+        if state.reset in ("all", "everything"):
+            self._reset_inquiry()
+        elif state.reset == "last":
+            self._undo()
         if state.final or state.kind in ("say", "subflow"):
             if state.prompt:
                 self.messages.append(render(self.text(state.prompt), self._values(Question())))
@@ -256,7 +325,29 @@ class Session:
             self._prompt = None
             self.trigger(EXIT_TRIGGERS["max_questions"])
             return
+        if state.kind == "best" and self._best_moves_on(state):
+            return
         self._present()
+
+    def _best_moves_on(self, state: StateSpec) -> bool:
+        """A ``best`` state asks nothing when one candidate is left (``unique``), or none
+        (``none_found``), or when its ``choose_when`` holds or no question can tell the
+        candidates apart (``choose``); it then moves on at once."""
+        n = len(self.candidates)
+        numbers = self._numbers()
+        if n == 1:
+            env = {"found": True, "unique": True}
+        elif n == 0:
+            env = {"none_found": True}
+        elif (state.choose_when is not None and state.choose_when.evaluate(numbers)) or \
+                self.pending_inquiry() is None:
+            env = {"choose": True}
+        else:
+            return False
+        self._prompt = None
+        self.guard_env = {**numbers, **{g: False for g in KINDS["best"].guards}, **env, "always": True}
+        self.trigger(ADVANCE)
+        return True
 
     def _present(self) -> None:
         self._prompt = self._build_prompt()
@@ -268,10 +359,11 @@ class Session:
             return Prompt("say", self.messages[-1] if self.messages else "", candidates=list(self.candidates),
                           messages=self.messages[:-1], state=state.name)
         q = question(self, state)
-        assert state.prompt is not None
-        text = self._reprompt or render(self.text(state.prompt), self._values(q))
+        prompt = self._prompt_text(state)
+        assert prompt is not None
+        text = self._reprompt or render(self.text(prompt), self._values(q))
         region = tuple(round(v) for v in q.region) if q.region else None
-        return Prompt(state.kind, text, options=list(q.options), region=region,  # type: ignore[arg-type]
+        return Prompt(asked_kind(self, state), text, options=list(q.options), region=region,  # type: ignore[arg-type]
                       candidates=list(self.candidates), messages=list(self.messages), state=state.name,
                       highlight=q.highlight, reprompt=self._reprompt is not None)
 

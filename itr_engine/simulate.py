@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import random
+
 from .inquiries import inside
 from .prompts import Prompt
 from .scene import Scene, SceneObject
+from .vocabulary import vocabulary
 
-__all__ = ["truthful_answer"]
+__all__ = ["noisy_answer", "truthful_answer"]
 
 
 def truthful_answer(prompt: Prompt, target: SceneObject, scene: Scene) -> str:
@@ -29,3 +32,21 @@ def truthful_answer(prompt: Prompt, target: SceneObject, scene: Scene) -> str:
     if kind == "menu":
         return prompt.options[0].key if prompt.options else "0"
     return ""
+
+
+def noisy_answer(prompt: Prompt, target: SceneObject, scene: Scene, rng: random.Random, p: float) -> str:
+    """Like :func:`truthful_answer`, but wrong with probability ``p`` (another shape or colour,
+    the opposite yes/no, another option of a choice)."""
+    truth = truthful_answer(prompt, target, scene)
+    if p <= 0 or rng.random() >= p:
+        return truth
+    vocab = vocabulary()
+    if prompt.kind in ("shape", "color"):
+        names = [n for n in (vocab.shapes if prompt.kind == "shape" else vocab.colors) if n != truth]
+        return rng.choice(names)
+    if prompt.kind in ("location", "confirm"):
+        return "no" if truth == "yes" else "yes"
+    if prompt.kind == "choose":
+        keys = [o.key for o in prompt.options if o.key != truth] + (["none"] if truth != "none" else [])
+        return rng.choice(keys) if keys else truth
+    return truth

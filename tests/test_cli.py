@@ -54,7 +54,7 @@ def test_chat_on_a_missing_image_is_one_clear_line(tmp_path: Path) -> None:
 
 def test_validate(tmp_path: Path) -> None:
     code, out, _ = run("validate", *map(str, sorted(DIALOGS.glob("*.yaml"))))
-    assert code == 0 and out.count(": ok") == 2
+    assert code == 0 and out.count(": ok") == len(list(DIALOGS.glob("*.yaml")))
     bad = tmp_path / "bad.yaml"
     bad.write_text((DIALOGS / "thesis.yaml").read_text().replace("unique: confirm", "unique: confrim", 1)
                    .replace("{object}?", "{obj}?"))

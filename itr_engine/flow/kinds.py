@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["COMMON_PLACEHOLDERS", "KINDS", "NUMBERS", "OUTCOMES", "Kind"]
+__all__ = ["BEST_ASKS", "COMMON_PLACEHOLDERS", "KINDS", "NUMBERS", "OUTCOMES", "RESETS", "Kind"]
 
 #: Numbers every guard expression may read.
 NUMBERS = frozenset({"count", "matched", "questions", "max_questions", "objects", "retries"})
@@ -21,6 +21,14 @@ COMMON_PLACEHOLDERS = frozenset({
 
 #: Placeholders reprompts may use on top of their state's.
 REPROMPT_PLACEHOLDERS = frozenset({"known", "prompt", "heard"})
+
+#: What the policy of a ``best`` state may ask, each with its own prompt.
+BEST_ASKS = ("shape", "color", "location")
+
+#: How a ``say`` state may reset the inquiry: ``all`` (every object not yet rejected at a
+#: "no"), ``last`` (the candidates as they were before the last answer), or ``everything``
+#: (every object, the rejections forgotten: the person may have said "no" by mistake).
+RESETS = ("all", "last", "everything")
 
 #: Outcomes of a final state, as in ``Result.outcome``.
 OUTCOMES = ("identified", "not_identified", "abandoned")
@@ -60,6 +68,8 @@ KINDS: dict[str, Kind] = {k.name: k for k in (
         ("yes, none there", "yes none_found"), ("no, one left", "no found unique"),
         ("no, several left", "no found ambiguous"), ("no, none there", "no none_found"),
     )),
+    _k("best", "found none_found unique ambiguous choose", True, "side n", cases=(
+        *_FILTER_CASES, ("a numbered choice is due, or nothing is left to ask", "choose"))),
     _k("choose", "chosen no", True, "options", cases=(("a choice", "chosen"), ("none of these", "no"))),
     _k("confirm", "yes no", False, "", cases=(("yes", "yes"), ("no", "no"))),
     _k("menu", "", False, "options"),

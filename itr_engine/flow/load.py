@@ -12,7 +12,7 @@ from rapidfuzz import process
 
 from ..errors import FlowError, FlowValidationError, Problem
 from .expr import ExprError, parse
-from .kinds import COMMON_PLACEHOLDERS, KINDS, NUMBERS, OUTCOMES, REPROMPT_PLACEHOLDERS
+from .kinds import BEST_ASKS, COMMON_PLACEHOLDERS, KINDS, NUMBERS, OUTCOMES, REPROMPT_PLACEHOLDERS, RESETS
 from .source import Path, Source, load_source
 from .spec import FlowSpec, MenuOption, Retries, StateSpec, Text, TransitionSpec
 
@@ -20,8 +20,8 @@ __all__ = ["load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
 
 FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "policy", "start", "retries",
              "exits", "subflows", "states")
-STATE_KEYS = ("inquiry", "final", "subflow", "prompt", "scope", "split", "options", "back", "next",
-              "retries", "counted")
+STATE_KEYS = ("inquiry", "final", "subflow", "prompt", "prompts", "scope", "split", "options", "back", "next",
+              "retries", "counted", "choose_when", "order", "reset")
 RETRY_KEYS = ("max", "nomatch", "noinput")
 EXIT_KEYS = ("nomatch", "quit", "max_questions")
 OPTION_KEYS = ("key", "label", "goto")
@@ -310,6 +310,8 @@ def _state(r: _Reader, name: str, raw: Any, retries: Retries | None, exits: dict
     allowed = COMMON_PLACEHOLDERS | (kind.placeholders if kind else frozenset())
     if "prompt" in data:
         state.prompt = r.text(data["prompt"], (*path, "prompt"), allowed, locales)
+    elif state.kind == "best":
+        state.prompts = _best_prompts(r, data.get("prompts"), (*path, "prompts"), allowed, locales)
     elif state.kind != "subflow":
         r.fail(path, f"state {name!r} has no 'prompt' (what to {'say' if state.final else 'ask'})", key=True)
     state.counted = bool(data.get("counted", kind.counted if kind else False))
@@ -320,6 +322,7 @@ def _state(r: _Reader, name: str, raw: Any, retries: Retries | None, exits: dict
         state.split = _split(r, data["split"], (*path, "split"))
     state.retries = _retries(r, data.get("retries"), (*path, "retries"), retries, locales, required=False)
     state.back = r.string(data, "back", path)
+    _best_keys(r, data, path, state)
     if "options" in data:
         state.options = _options(r, data["options"], (*path, "options"), locales)
     elif state.kind == "menu":
@@ -332,13 +335,49 @@ def _state(r: _Reader, name: str, raw: Any, retries: Retries | None, exits: dict
     if "next" in data:
         state.transitions = _transitions(r, data["next"], (*path, "next"), guards, state)
     for key, kinds in (("options", ("menu",)), ("back", ("menu",)), ("split", ("location",)),
-                       ("scope", ("shape", "color"))):
+                       ("scope", ("shape", "color")), ("prompts", ("best",)), ("choose_when", ("best",)),
+                       ("order", ("best",)), ("reset", ("say",))):
         if key in data and state.kind not in kinds:
             r.fail((*path, key), f"{key!r} has no meaning for a {state.kind} state (only {', '.join(kinds)})",
                    key=True)
     if state.final and "next" in data:
         r.fail((*path, "next"), "a final state has no 'next'", key=True)
     return state
+
+
+def _best_prompts(r: _Reader, raw: Any, path: Path, allowed: frozenset[str], locales: set[str]) -> dict[str, Text]:
+    """A ``best`` state's prompts: one per kind of question its policy may ask."""
+    if raw is None:
+        r.fail(path[:-1], f"a best state needs 'prompts' ({', '.join(BEST_ASKS)}: what to ask for each)", key=True)
+        return {}
+    data = r.mapping(raw, path, "'prompts'", BEST_ASKS)
+    out = {}
+    for ask in BEST_ASKS:
+        if ask not in data:
+            r.fail(path, f"'prompts' has no {ask!r} (the policy may ask it)", key=True)
+            continue
+        text = r.text(data[ask], (*path, ask), allowed if ask == "location" else allowed - {"side", "n"}, locales)
+        if text is not None:
+            out[ask] = text
+    return out
+
+
+def _best_keys(r: _Reader, data: dict[str, Any], path: Path, state: StateSpec) -> None:
+    """``choose_when`` and ``order`` of a best state, ``reset`` of a say state."""
+    if "choose_when" in data and state.kind == "best":
+        raw = data["choose_when"]
+        try:
+            state.choose_when = parse(str(raw), guards=set(), numbers=set(NUMBERS))
+        except ExprError as exc:
+            r.fail((*path, "choose_when"), f"{exc} (choose_when reads numbers such as count)", offset=exc.offset)
+    if "order" in data and state.kind == "best":
+        raw = data["order"]
+        if not isinstance(raw, list) or not raw or any(a not in BEST_ASKS for a in raw) or len(set(raw)) != len(raw):
+            r.fail((*path, "order"), f"'order' must list some of {', '.join(BEST_ASKS)}, each once")
+        else:
+            state.order = tuple(raw)
+    if "reset" in data and state.kind == "say":
+        state.reset = r.string(data, "reset", path, choices=RESETS)
 
 
 def _split(r: _Reader, raw: Any, path: Path) -> tuple[str, ...]:

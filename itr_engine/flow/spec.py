@@ -66,6 +66,10 @@ class StateSpec:
     subflow: str | None = None
     exits: dict[str, str] = field(default_factory=dict)  # nomatch / quit / max_questions targets
     flow_file: str = ""
+    prompts: dict[str, Text] = field(default_factory=dict)  # best: a prompt per kind of question
+    choose_when: Expr | None = None  # best: when to offer a numbered choice instead of a question
+    order: tuple[str, ...] = ("shape", "color", "location")  # best: the inquiries, in the fixed order
+    reset: str | None = None  # say: reset the inquiry (all / last)
     broken: bool = False  # had a problem already reported; skip checks that would only echo it
 
     @property

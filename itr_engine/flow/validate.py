@@ -11,12 +11,20 @@ from ..errors import Problem
 from .kinds import KINDS
 from .spec import FlowSpec, StateSpec, Text
 
-__all__ = ["POLICIES", "validate"]
+__all__ = ["POLICIES", "known_policies", "validate"]
 
 Fail = Callable[..., None]
 
-#: Policies a flow may name (the policy plug-in group extends this).
-POLICIES = ("fixed",)
+#: Policies a flow may name when no policy plug-in is installed (the built-ins are plug-ins too).
+POLICIES = ("fixed", "information_gain")
+
+
+def known_policies() -> list[str]:
+    """The installed policy plug-ins (``itr_engine.policies`` entry points)."""
+    from ..plugins import load_plugins
+
+    plugins = load_plugins("itr_engine.policies")
+    return sorted(set(plugins.names) | set(plugins.errors)) or list(POLICIES)
 
 
 def _suggest(word: str, known: list[str]) -> str:
@@ -38,8 +46,10 @@ def validate(flow: FlowSpec) -> list[Problem]:
         problems.append(flow.problem(state.flow_file if state else flow.file, path, message, key=key))
 
     names = list(flow.states)
-    if flow.policy not in POLICIES:
-        fail(None, ("policy",), f"unknown policy {flow.policy!r} (known: {', '.join(POLICIES)})")
+    policies = known_policies()
+    if flow.policy not in policies:
+        fail(None, ("policy",), f"unknown policy {flow.policy!r} (known: {', '.join(policies)})"
+                                f"{_suggest(flow.policy, policies)}")
     if flow.start and flow.start not in flow.states:
         fail(None, ("start",), f"start state {flow.start!r} does not exist{_suggest(flow.start, names)}")
     for state in flow.states.values():
@@ -110,6 +120,7 @@ def _check_cases(state: StateSpec, fail: Fail) -> None:
 
 def _texts(state: StateSpec) -> list[Text]:
     out = [state.prompt] if state.prompt else []
+    out += list(state.prompts.values())
     out += [o.label for o in state.options]
     if state.retries:
         out += list(state.retries.nomatch) + list(state.retries.noinput)

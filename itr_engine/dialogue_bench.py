@@ -1,0 +1,131 @@
+"""``itr bench dialogue``: the thesis order, the information-gain policy, and the exact optimum.
+
+Over generated scenes of 3-12 objects, every object in turn is the target of a simulated
+person (truthful, or wrong with probability ``noise``). For each scene size: success rate and
+mean questions of ``thesis.yaml`` (fixed order), ``adaptive.yaml`` (information gain) with the
+numbered choice off (the optimum's repertoire) and on, the exact optimum of that repertoire
+(dynamic programming over candidate subsets), and log2 N.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import statistics
+from pathlib import Path
+from typing import Any
+
+from .bench import random_scene
+from .engine import Engine
+from .flow.load import packaged_flow
+from .policies import optimal_questions
+from .progress import progress
+from .scene import Scene
+from .simulate import noisy_answer
+
+__all__ = ["FLOWS", "adaptive_without_choice", "bench_dialogue", "plot"]
+
+FLOWS = ("thesis", "adaptive", "adaptive_no_choice")
+CHOOSE_LINE = "    choose_when: count <= 4\n"
+
+
+def adaptive_without_choice() -> Engine:
+    """adaptive.yaml with its numbered choice switched off (``choose_when`` never holds), so it
+    asks only shape, colour and location questions, the repertoire of the optimum."""
+    text = packaged_flow("adaptive").read_text("utf-8")
+    if CHOOSE_LINE not in text:
+        raise ValueError("adaptive.yaml no longer has the choose_when line this benchmark switches off")
+    return Engine.from_text(text.replace(CHOOSE_LINE, "    choose_when: count < 0\n"), "adaptive_no_choice")
+
+
+def _run(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: float) -> tuple[bool, int]:
+    session = engine.start(scene)
+    obj = scene.by_id(target)
+    while not session.finished:
+        session.answer(noisy_answer(session.prompt, obj, scene, rng, noise))
+    result = session.result
+    assert result is not None
+    found = result.outcome == "identified" and result.object is not None and result.object.id == target
+    return found, result.questions
+
+
+def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0) -> dict[str, Any]:
+    engines = {"thesis": Engine.from_yaml("thesis"), "adaptive": Engine.from_yaml("adaptive"),
+               "adaptive_no_choice": adaptive_without_choice()}
+    rng = random.Random(seed)
+    by_size: dict[int, dict[str, list[float]]] = {}
+    success: dict[str, list[bool]] = {f: [] for f in FLOWS}
+    for i in progress(range(scenes), scenes, "dialogue"):
+        n = 3 + i % 10
+        scene = random_scene(seed + i, n)
+        row = by_size.setdefault(n, {k: [] for k in (*FLOWS, "optimum", "log2")})
+        best = optimal_questions(scene.objects)
+        for target in scene.ids:
+            for name, engine in engines.items():
+                ok, questions = _run(engine, scene, target, rng, noise)
+                success[name].append(ok)
+                row[name].append(questions)
+            row["optimum"].append(best[target])
+            row["log2"].append(math.log2(n))
+    sizes = {n: {k: round(statistics.mean(v), 4) for k, v in row.items()} for n, row in sorted(by_size.items())}
+    overall = {k: round(statistics.mean([q for row in by_size.values() for q in row[k]]), 4)
+               for k in (*FLOWS, "optimum", "log2")}
+    return {
+        "scenes": scenes, "first_seed": seed, "noise": noise,
+        "dialogues_per_flow": len(success["thesis"]),
+        "success": {k: round(sum(v) / len(v), 4) for k, v in success.items()},
+        "mean_questions": overall,
+        "information_gain_over_optimum": round(overall["adaptive_no_choice"] / overall["optimum"] - 1, 4),
+        "fewer_than_thesis": round(1 - overall["adaptive_no_choice"] / overall["thesis"], 4),
+        "fewer_than_thesis_with_choice": round(1 - overall["adaptive"] / overall["thesis"], 4),
+        "by_objects": sizes,
+    }
+
+
+def plot(report: dict[str, Any], path: str | Path) -> None:
+    """Mean questions against the number of objects, one line per method, as a PNG."""
+    import cv2
+    import numpy as np
+
+    w, h, left, right, top, bottom = 900, 560, 80, 230, 50, 70
+    img = np.full((h, w, 3), 255, np.uint8)
+    sizes = sorted(int(n) for n in report["by_objects"])
+    series = [("thesis (fixed order)", "thesis", (40, 40, 210)),
+              ("information gain", "adaptive_no_choice", (200, 110, 20)),
+              ("information gain + choice", "adaptive", (190, 60, 170)),
+              ("exact optimum", "optimum", (40, 150, 40)),
+              ("log2 N", "log2", (120, 120, 120))]
+    top_q = max(max(report["by_objects"][n][k] for n in report["by_objects"]) for _, k, _ in series)
+    ymax = max(1.0, math.ceil(top_q))
+
+    def at(n: float, q: float) -> tuple[int, int]:
+        x = left + (n - sizes[0]) / max(sizes[-1] - sizes[0], 1) * (w - left - right)
+        y = h - bottom - q / ymax * (h - top - bottom)
+        return round(x), round(y)
+
+    font = cv2.FONT_HERSHEY_SIMPLEX
+    cv2.line(img, at(sizes[0], 0), at(sizes[-1], 0), (0, 0, 0), 1)
+    cv2.line(img, at(sizes[0], 0), at(sizes[0], ymax), (0, 0, 0), 1)
+    for q in range(int(ymax) + 1):
+        x, y = at(sizes[0], q)
+        cv2.line(img, (x - 5, y), (x, y), (0, 0, 0), 1)
+        cv2.line(img, (x + 1, y), at(sizes[-1], q), (230, 230, 230), 1)
+        cv2.putText(img, str(q), (x - 25, y + 5), font, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
+    for n in sizes:
+        x, y = at(n, 0)
+        cv2.line(img, (x, y), (x, y + 5), (0, 0, 0), 1)
+        cv2.putText(img, str(n), (x - 6, y + 22), font, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
+    cv2.putText(img, "objects in the scene", (w // 2 - 120, h - 20), font, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
+    cv2.putText(img, "mean questions", (10, 30), font, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
+    title = f"{report['dialogues_per_flow']} dialogues per method, noise {report['noise']}"
+    cv2.putText(img, title, (left + 120, 30), font, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
+    for i, (label, key, color) in enumerate(series):
+        pts = [at(n, report["by_objects"][n][key]) for n in sorted(report["by_objects"])]
+        cv2.polylines(img, [np.array(pts, np.int32)], False, color, 2, cv2.LINE_AA)
+        for p in pts:
+            cv2.circle(img, p, 3, color, -1, cv2.LINE_AA)
+        ly = top + 20 + 26 * i
+        cv2.line(img, (w - right + 15, ly), (w - right + 45, ly), color, 2, cv2.LINE_AA)
+        cv2.putText(img, label, (w - right + 52, ly + 5), font, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
+    if not cv2.imwrite(str(path), img):
+        raise OSError(f"cannot write {path}")

@@ -1,0 +1,101 @@
+"""Inquiries a policy can choose, what each answer keeps, and the policy interface."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+from ..scene import SceneObject
+
+__all__ = ["ATTRIBUTES", "Inquiry", "Policy", "cuts", "entropy", "median_cut", "partition"]
+
+ATTRIBUTES = ("shape", "color")
+_SIDES = {"x": ("left", "right"), "y": ("top", "bottom")}
+
+
+@dataclass(frozen=True)
+class Inquiry:
+    """One question: an open ``shape``/``color`` question, or a yes/no ``location`` cut.
+
+    A cut asks whether the object is one of ``members`` (the candidates on ``side`` of
+    ``threshold`` along ``axis``); the rest are on the other side.
+    """
+
+    kind: str
+    axis: str = ""
+    threshold: float = 0.0
+    side: str = ""
+    members: tuple[int, ...] = ()
+
+    @property
+    def key(self) -> str:
+        return self.kind if self.kind in ATTRIBUTES else f"{self.axis}<{self.threshold:g}"
+
+
+def partition(inquiry: Inquiry, candidates: Sequence[SceneObject]) -> dict[str, list[int]]:
+    """The candidates each possible answer would keep (answers with none are left out)."""
+    groups: dict[str, list[int]] = {}
+    if inquiry.kind in ATTRIBUTES:
+        for o in candidates:
+            groups.setdefault(getattr(o, inquiry.kind), []).append(o.id)
+        return groups
+    inside = set(inquiry.members)
+    yes = [o.id for o in candidates if o.id in inside]
+    no = [o.id for o in candidates if o.id not in inside]
+    return {k: v for k, v in (("yes", yes), ("no", no)) if v}
+
+
+def entropy(groups: Mapping[str, Sequence[int]], weight: Mapping[int, float]) -> float:
+    """Expected information (bits) of an answer that picks one of ``groups``, objects weighted."""
+    total = sum(weight[i] for g in groups.values() for i in g)
+    if total <= 0:
+        return 0.0
+    h = 0.0
+    for g in groups.values():
+        p = sum(weight[i] for i in g) / total
+        if p > 0:
+            h -= p * math.log2(p)
+    return h
+
+
+def _cut(axis: str, ordered: Sequence[SceneObject], k: int) -> Inquiry:
+    coord = 0 if axis == "x" else 1
+    lo, hi = ordered[k - 1].center[coord], ordered[k].center[coord]
+    members = tuple(sorted(o.id for o in ordered[:k]))
+    return Inquiry("location", axis, (lo + hi) / 2, _SIDES[axis][0], members)
+
+
+def cuts(candidates: Sequence[SceneObject], axis: str) -> list[Inquiry]:
+    """Every yes/no cut of the candidates along ``axis`` (between distinct centroid coordinates)."""
+    coord = 0 if axis == "x" else 1
+    ordered = sorted(candidates, key=lambda o: (o.center[coord], o.id))
+    return [_cut(axis, ordered, k) for k in range(1, len(ordered))
+            if ordered[k - 1].center[coord] < ordered[k].center[coord]]
+
+
+def median_cut(candidates: Sequence[SceneObject], axis: str) -> Inquiry | None:
+    """The cut along ``axis`` nearest the median of the centroids, or ``None`` if they all line up."""
+    options = cuts(candidates, axis)
+    if not options:
+        return None
+    n = len(candidates)
+    return min(options, key=lambda q: (abs(2 * len(q.members) - n), q.threshold))
+
+
+@runtime_checkable
+class Policy(Protocol):
+    """A question policy, registered in the ``itr_engine.policies`` entry-point group.
+
+    ``choose`` picks the next inquiry for the candidates still possible, or ``None`` when
+    nothing is left to ask. ``prior`` weighs the objects (uniform when ``None``); ``asked``
+    holds the keys of the inquiries already answered since the candidates were last reset;
+    ``order`` is the flow's inquiry order (the ``fixed`` policy follows it).
+    """
+
+    name: str
+
+    def choose(self, candidates: Sequence[SceneObject], *, prior: Mapping[int, float] | None = None,
+               asked: Sequence[str] = (), order: Sequence[str] = ("shape", "color", "location")
+               ) -> Inquiry | None: ...

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from .cli_metrics import add_commands as add_metric_commands
-from .cli_metrics import cmd_bench_clutter, cmd_clutter, cmd_reproduce, cmd_workload
+from .cli_metrics import cmd_bench_clutter, cmd_bench_dialogue, cmd_clutter, cmd_reproduce, cmd_workload
 from .cli_perception import add_commands as add_perception_commands
 from .cli_perception import cmd_bench_perception, cmd_perceive, cmd_scenes
 from .engine import Engine
@@ -38,6 +38,7 @@ EPILOG = """examples:
   itr clutter photo.jpg                          Feature Congestion clutter
   itr clutter photos/ --csv fc.csv --jobs 2      a folder, in parallel
   itr reproduce                                  the thesis' tables recomputed
+  itr bench dialogue --scenes 200 --plot q.png   thesis order vs information gain vs optimum
 """
 
 
@@ -71,9 +72,10 @@ def _parser() -> argparse.ArgumentParser:
     test.add_argument("scripts", nargs="+", metavar="SCRIPT.yaml")
 
     bench = sub.add_parser("bench", help="benchmarks, printed as tables")
-    bench.add_argument("which", choices=["engine", "perception", "clutter"], help="engine: memory per session and "
-                       "time per turn; perception: every backend scored on generated scenes; clutter: Feature "
-                       "Congestion time per image")
+    bench.add_argument("which", choices=["engine", "perception", "clutter", "dialogue"], help="engine: memory per "
+                       "session and time per turn; perception: every backend scored on generated scenes; clutter: "
+                       "Feature Congestion time per image; dialogue: questions of the thesis order, information "
+                       "gain and the exact optimum")
     bench.add_argument("--sessions", type=int, default=10_000, help="engine: live sessions (default 10000)")
     bench.add_argument("--scenes", type=int, default=100, help="perception: scenes per set; clutter: images per "
                        "size (default 100)")
@@ -81,6 +83,9 @@ def _parser() -> argparse.ArgumentParser:
                        "use seeds below it)")
     bench.add_argument("--backend", help="perception: comma-separated backends (default: all installed)")
     bench.add_argument("--draw", metavar="DIR", help="perception: write pictures of the failures to DIR")
+    bench.add_argument("--noise", type=float, default=0.0, help="dialogue: chance that each simulated answer is "
+                       "wrong (default 0)")
+    bench.add_argument("--plot", metavar="OUT.png", help="dialogue: draw mean questions against objects")
     bench.add_argument("--reference", metavar="PYTHON", help="clutter: also time visual-clutter 1.0.7 in this "
                        "interpreter (a separate virtual environment; never install it in the project's)")
     bench.add_argument("--photos", metavar="LABELS.yaml", help="perception: also score hand-labelled photos "
@@ -183,6 +188,8 @@ def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
         return cmd_bench_perception(args, out)
     if args.which == "clutter":
         return cmd_bench_clutter(args, out)
+    if args.which == "dialogue":
+        return cmd_bench_dialogue(args, out)
     result = bench_engine(args.dialog, sessions=args.sessions)
     if args.json:
         print(json.dumps(result), file=out)

@@ -29,6 +29,8 @@ def add_commands(sub: Any) -> None:
     w.add_argument("scene", metavar="IMAGE|SCENE.json")
     w.add_argument("--backend", default=DEFAULT_PERCEPTION, help="perception backend for an image")
     w.add_argument("--json", action="store_true", help="one JSON document")
+    w.add_argument("--dialog", default="adaptive", metavar="FLOW", help="the flow whose questions are predicted for "
+                   "each object (default: adaptive; 'thesis' for the thesis order)")
 
     c = sub.add_parser("clutter", help="Feature Congestion clutter of an image or a folder",
                        description="Feature Congestion (Rosenholtz et al. 2007), agreeing with visual-clutter "
@@ -53,18 +55,25 @@ def _scene_of(ref: str, backend: str) -> Scene:
 
 def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
     from .metrics import measure
+    from .predict import predict_questions
 
-    report = measure("workload", _scene_of(args.scene, args.backend))
+    scene = _scene_of(args.scene, args.backend)
+    report = measure("workload", scene)
+    predicted = predict_questions(Engine.from_yaml(args.dialog), scene)
+    report["predicted_with"] = args.dialog
+    for o in report["objects"]:
+        o["predicted_questions"] = predicted[o["id"]]
     if args.json:
         print(json.dumps(report), file=out)
         return 0
-    print(f"{'id':>3} {'shape':<10}{'colour':<8}{'s':>3}{'h':>3}{'a':>3}{'V':>9}{'E':>10}{'C':>9}{'W':>11}  category",
-          file=out)
+    print(f"{'id':>3} {'shape':<10}{'colour':<8}{'s':>3}{'h':>3}{'a':>3}{'V':>9}{'E':>10}{'C':>9}{'W':>11}"
+          f"{'asks':>6}  category (W)", file=out)
     for o in report["objects"]:
         cat = o["category"]
         print(f"{o['id']:>3} {o['shape']:<10}{o['color']:<8}{o['s']:>3}{o['h']:>3}{o['alpha']:>3}{o['V']:>9.4f}"
-              f"{o['E']:>10.6f}{o['C']:>9.4f}{o['W']:>11.4f}  {cat['level']} {cat['words']} ({cat['sentence']})",
-              file=out)
+              f"{o['E']:>10.6f}{o['C']:>9.4f}{o['W']:>11.4f}{o['predicted_questions']:>6}  {cat['level']} "
+              f"{cat['words']} ({cat['sentence']})", file=out)
+    print(f"asks: the questions {args.dialog}.yaml would ask for that object (truthful answers)", file=out)
     for key, label in (("scene_clutter", "scene clutter (Eq. 3)"), ("averaged_object_clutter",
                                                                      "averaged object clutter")):
         if key in report:
@@ -235,6 +244,35 @@ def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
         print(f"  visual-clutter 1.0.7 took a median {recorded:.2f} s per 640x480 image on a 2-core machine "
               f"(recorded with its values): {report['speedup_640x480_vs_recorded']}x faster; give --reference "
               "PYTHON (an interpreter with visual-clutter installed) to time it in this run", file=out)
+    return 0
+
+
+def cmd_bench_dialogue(args: argparse.Namespace, out: TextIO) -> int:
+    from .dialogue_bench import bench_dialogue, plot
+
+    seed = args.seed if args.seed != 10_000 else 20_000
+    report = bench_dialogue(scenes=args.scenes, seed=seed, noise=args.noise)
+    if args.plot:
+        plot(report, args.plot)
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    mq, ok = report["mean_questions"], report["success"]
+    print(f"{report['scenes']} scenes of 3-12 objects (seeds from {seed}), every object the target once: "
+          f"{report['dialogues_per_flow']} dialogues per flow; wrong answers: {100 * args.noise:g} %", file=out)
+    print(f"{'objects':>8}{'thesis':>9}{'info gain':>11}{'+ choice':>10}{'optimum':>9}{'log2 N':>8}", file=out)
+    for n, row in report["by_objects"].items():
+        print(f"{n:>8}{row['thesis']:>9.3f}{row['adaptive_no_choice']:>11.3f}{row['adaptive']:>10.3f}"
+              f"{row['optimum']:>9.3f}{row['log2']:>8.3f}", file=out)
+    print(f"{'all':>8}{mq['thesis']:>9.3f}{mq['adaptive_no_choice']:>11.3f}{mq['adaptive']:>10.3f}"
+          f"{mq['optimum']:>9.3f}{mq['log2']:>8.3f}", file=out)
+    print(f"success: thesis {100 * ok['thesis']:.1f} %, information gain {100 * ok['adaptive_no_choice']:.1f} %, "
+          f"with numbered choice {100 * ok['adaptive']:.1f} %", file=out)
+    print(f"information gain vs optimum: {100 * report['information_gain_over_optimum']:+.2f} %; "
+          f"{100 * report['fewer_than_thesis']:.1f} % fewer questions than the thesis order "
+          f"({100 * report['fewer_than_thesis_with_choice']:.1f} % with the numbered choice)", file=out)
+    if args.plot:
+        print(f"plot: {args.plot}", file=out)
     return 0
 
 

@@ -66,6 +66,12 @@ def _cut_region(s: Session, axis: str, threshold: float) -> tuple[Region, Region
     return (0.0, 0.0, w, threshold), (0.0, threshold, w, h)
 
 
+def _count_word(n: int) -> str:
+    """"two" for 2 (the vocabulary's number words, 1-9), digits beyond."""
+    names = vocabulary().numbers.get(str(n))
+    return names[0] if names else str(n)
+
+
 def asked_kind(s: Session, state: StateSpec) -> str:
     """What a state asks now: its kind, or for a ``best`` state the kind its policy chose."""
     if state.kind == "best":
@@ -81,7 +87,7 @@ def question(s: Session, state: StateSpec) -> Question:
         q = s.pending_inquiry()
         assert q is not None
         asked, other = _cut_region(s, q.axis, q.threshold)
-        return Question({"side": q.side, "n": str(len(q.members))}, region=asked, other=other,
+        return Question({"side": q.side, "n": _count_word(len(q.members))}, region=asked, other=other,
                         known=f"yes, no, {q.side}, {vocab.opposite[q.side]}")
     if kind == "shape":
         return Question(known=", ".join(vocab.shapes))

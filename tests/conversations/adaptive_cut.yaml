@@ -3,7 +3,7 @@ flow: adaptive
 scene: ../data/six_red_squares.json
 turns:
   - asks: location
-    text: "Is it one of the 3 on the left?"
+    text: "Is it one of the three on the left?"
     candidates: [0, 1, 2, 3, 4, 5]
     region: [0, 0, 320, 480]
     answer: right

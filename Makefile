@@ -2,7 +2,7 @@
 PYTHON ?= python3
 VENV   ?= .venv
 BIN     = $(VENV)/bin
-SCENE  ?= examples/scenes/figure6.json
+SCENE  ?=
 
 .PHONY: setup run test lint bench clean
 
@@ -15,10 +15,10 @@ $(BIN)/itr: pyproject.toml
 setup: $(BIN)/itr
 
 run: setup
-	$(BIN)/itr chat $(SCENE)
+	$(BIN)/itr tui $(SCENE)
 
 lint: setup
-	$(BIN)/ruff check itr_engine tests examples
+	$(BIN)/ruff check itr_engine tui tests examples
 	$(BIN)/mypy
 
 test: lint

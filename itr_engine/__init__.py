@@ -3,6 +3,7 @@
 The public API is what ``__all__`` lists; everything else is private and may change.
 """
 
+from .describe import describe, position
 from .engine import Engine
 from .errors import (
     AnswerError,
@@ -42,6 +43,8 @@ __all__ = [
     "ScriptError",
     "Session",
     "SessionError",
+    "describe",
+    "position",
 ]
 
 __version__ = "0.1.0"

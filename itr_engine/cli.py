@@ -7,7 +7,7 @@ import contextlib
 import json
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -24,6 +24,8 @@ from .session import Session
 __all__ = ["main"]
 
 EPILOG = """examples:
+  itr tui                                        the terminal app on the bundled scene
+  itr tui examples/scenes/figure23.jpg --dialog thesis
   itr chat examples/scenes/figure6.json          talk through the thesis dialogue
   itr chat examples/scenes/figure6.json --dialog menu --transcript talk.jsonl
   itr validate my_flow.yaml                      file:line:col: message for each problem
@@ -49,6 +51,12 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--debug", action="store_true", help="show a traceback on errors")
     sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
+    tui = sub.add_parser("tui", help="the terminal app (the main job): scene, candidates, workload, dialogue",
+                         description="The Textual app: the scene drawn in the terminal, the candidates with their "
+                         "workload, a clutter indicator and the dialogue. 'itr tui --help' shows its options.",
+                         add_help=False)
+    tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
+                     "[--backend NAME] [--ascii]")
     chat = sub.add_parser("chat", help="the dialogue on a plain terminal", description="Find an object by answering "
                           "the engine's questions on stdin/stdout. Type 'quit' to stop, 'repeat' to hear a question "
                           "again.")
@@ -208,6 +216,12 @@ def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
 def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdout: TextIO | None = None,
          stderr: TextIO | None = None) -> int:
     stdin, out, err = stdin or sys.stdin, stdout or sys.stdout, stderr or sys.stderr
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    if args_list[:1] == ["tui"]:
+        import importlib
+
+        tui_main: Callable[[list[str]], int] = importlib.import_module("itr_tui").main  # the app lives in tui/
+        return tui_main(args_list[1:])
     args = _parser().parse_args(argv)
     try:
         if args.command == "chat":

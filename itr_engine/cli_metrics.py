@@ -55,7 +55,7 @@ def _scene_of(ref: str, backend: str) -> Scene:
 
 def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
     from .metrics import measure
-    from .predict import predict_questions
+    from .metrics.predict import predict_questions
 
     scene = _scene_of(args.scene, args.backend)
     report = measure("workload", scene)

@@ -30,7 +30,8 @@ class Prompt:
     ``region`` is set for location questions ("is it inside this region?"),
     ``candidates`` are the ids still possible, ``messages`` are things said
     since the last answer (by ``say`` states or a reprompt's reason), to show
-    before ``text``; ``highlight`` is the object a ``confirm`` asks about.
+    before ``text``; ``highlight`` is the object a ``confirm`` asks about;
+    ``known`` lists the answers it understands (synonyms and misspellings aside).
     """
 
     kind: str
@@ -42,13 +43,14 @@ class Prompt:
     state: str = ""
     highlight: int | None = None
     reprompt: bool = False
+    known: tuple[str, ...] = ()  # the words an answer may be (for completion, or a speech grammar)
 
     def to_dict(self) -> dict[str, Any]:
         return {
             "kind": self.kind, "text": self.text, "options": [o.to_dict() for o in self.options],
             "region": list(self.region) if self.region else None, "candidates": list(self.candidates),
             "messages": list(self.messages), "state": self.state, "highlight": self.highlight,
-            "reprompt": self.reprompt,
+            "reprompt": self.reprompt, "known": list(self.known),
         }
 
 

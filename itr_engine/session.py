@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import re
 import string
 from collections.abc import Callable
@@ -149,7 +150,7 @@ class Session:
                                 "state": self.state, "locale": self.locale, "scene": self.scene.to_dict(),
                                 "region": list(self.region), "reprompt": self._reprompt,
                                 "result": self._result.to_dict() if self._result else None}
-        data.update({k: getattr(self, k) for k in _FIELDS})
+        data.update({k: copy.deepcopy(getattr(self, k)) for k in _FIELDS})  # a snapshot shares nothing
         data["prior"] = [[i, w] for i, w in self.prior.items()] if self.prior is not None else None
         return data
 
@@ -365,7 +366,9 @@ class Session:
         region = tuple(round(v) for v in q.region) if q.region else None
         return Prompt(asked_kind(self, state), text, options=list(q.options), region=region,  # type: ignore[arg-type]
                       candidates=list(self.candidates), messages=list(self.messages), state=state.name,
-                      highlight=q.highlight, reprompt=self._reprompt is not None)
+                      highlight=q.highlight, reprompt=self._reprompt is not None,
+                      known=tuple(w.strip() for w in q.known.replace("(", ",").replace(")", "").split(",")
+                                  if w.strip() and " " not in w.strip()))
 
     def _finish(self, state: StateSpec) -> None:
         outcome = state.outcome or "abandoned"
@@ -388,7 +391,7 @@ class Session:
         try:
             for key in _FIELDS:
                 if key in data:
-                    setattr(self, key, data[key])
+                    setattr(self, key, copy.deepcopy(data[key]))
             self.region = tuple(float(v) for v in data["region"])  # type: ignore[assignment]
             self._reprompt = data.get("reprompt")
             self.candidates = [int(c) for c in self.candidates]

@@ -15,7 +15,7 @@ from .conftest import ROOT
 EXPECTED = {
     "AnswerError", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError", "FlowValidationError", "ImageError",
     "ItrError", "Option", "PluginError", "Problem", "Prompt", "Result", "Scene", "SceneError", "SceneObject",
-    "ScriptError", "Session", "SessionError",
+    "ScriptError", "Session", "SessionError", "describe", "position",
 }
 
 
@@ -28,7 +28,8 @@ def test_all_is_the_contract() -> None:
 def test_perception_surface() -> None:
     import itr_engine.perception as perception
 
-    assert set(perception.__all__) == {"Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image"}
+    assert set(perception.__all__) == {"Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image",
+                                       "render_scene"}
 
 
 def test_importing_the_package_does_not_import_opencv() -> None:

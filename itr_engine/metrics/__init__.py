@@ -6,8 +6,10 @@ Built-ins (``itr_engine.metrics`` entry points): ``workload`` (thesis Equations 
 
 from .base import Metric, measure
 from .congestion import feature_congestion
+from .predict import expected_questions, mean_expected, predict_questions
 from .reproduce import reproduce
-from .tables import Category, category
+from .tables import Category, category, noq_category, workload_category
 from .workload import scene_workload
 
-__all__ = ["Category", "Metric", "category", "feature_congestion", "measure", "reproduce", "scene_workload"]
+__all__ = ["Category", "Metric", "category", "expected_questions", "feature_congestion", "mean_expected", "measure",
+           "noq_category", "predict_questions", "reproduce", "scene_workload", "workload_category"]

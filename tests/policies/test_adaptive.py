@@ -9,9 +9,9 @@ from itr_engine import Engine, Scene, SceneObject
 from itr_engine.bench import random_scene
 from itr_engine.dialogue_bench import adaptive_without_choice, bench_dialogue
 from itr_engine.inquiries import inside
+from itr_engine.metrics.predict import predict_questions
 from itr_engine.perception.generate import generate_scene
 from itr_engine.policies import InformationGainPolicy, optimal_questions, partition
-from itr_engine.predict import predict_questions
 from itr_engine.simulate import noisy_answer, truthful_answer
 
 
@@ -122,6 +122,22 @@ def test_snapshot_round_trip_mid_dialogue() -> None:
     while not again.finished:
         again.answer(truthful_answer(again.prompt, target, scene))
     assert again.result is not None and again.result.object is not None and again.result.object.id == target.id
+
+
+def test_looking_ahead_leaves_the_session_as_it_was() -> None:
+    from itr_engine.metrics import expected_questions
+
+    engine = Engine.from_yaml("adaptive")
+    scene = random_scene(6, 11)
+    s = engine.start(scene)
+    before = (s.prompt.kind, s.prompt.text, list(s.prompt.candidates))
+    ahead = expected_questions(engine, s)
+    assert set(ahead) == set(scene.ids)
+    assert (s.prompt.kind, s.prompt.text, list(s.prompt.candidates)) == before
+    snapshot = s.to_dict()
+    copy = engine.resume(snapshot)
+    copy.answer(truthful_answer(copy.prompt, scene.objects[0], scene))
+    assert s.to_dict() == snapshot
 
 
 def test_partition_covers_every_candidate() -> None:

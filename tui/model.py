@@ -1,0 +1,138 @@
+"""What the app shows, computed from itr_engine's public API, without any Textual."""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from itr_engine import Engine, ImageError, ItrError, Scene, Session, describe, position
+from itr_engine.metrics import (
+    category,
+    feature_congestion,
+    mean_expected,
+    noq_category,
+    predict_questions,
+    scene_workload,
+)
+from itr_engine.perception import load_frame, render_scene
+
+__all__ = ["Loaded", "Row", "bundled_scene", "load_source", "rows_for"]
+
+
+def bundled_scene() -> Path:
+    """The scene the app opens with no argument (thesis Figure 26, rendered)."""
+    return Path(str(resources.files("itr_engine").joinpath("data/figure26.jpg")))
+
+
+@dataclass
+class Loaded:
+    """A scene ready for a dialogue: its picture, its objects and their workload."""
+
+    source: str
+    image: np.ndarray  # BGR
+    scene: Scene
+    workload: dict[str, Any]
+    predicted: dict[int, int]
+    seconds: float = 0.0
+    clutter: float | None = None  # Feature Congestion, measured later (it takes longer)
+
+
+def load_source(source: str | int, engine: Engine, *, backend: str = "blocks") -> Loaded:
+    """Read an image, video frame, camera frame or scene JSON and work out what the app shows."""
+    t0 = time.perf_counter()
+    if isinstance(source, str) and source.lower().endswith(".json"):
+        scene = Scene.load(source)
+        image = render_scene(scene)
+    else:
+        image = load_frame(source)
+        scene = engine.perceive(image, backend=backend)
+    if not scene.objects:
+        raise ImageError("no objects were found in this image", source=str(source))
+    workload = scene_workload(scene)
+    predicted = predict_questions(engine, scene)
+    return Loaded(str(source), image, scene, workload, predicted, time.perf_counter() - t0)
+
+
+def measure_clutter(image: np.ndarray) -> float:
+    return feature_congestion(image)
+
+
+@dataclass(frozen=True)
+class Row:
+    number: int
+    object_id: int
+    what: str
+    where: str
+    w: float
+    asks: int
+    level: int
+    words: str
+    color: str
+
+
+def rows_for(loaded: Loaded, candidates: list[int]) -> list[Row]:
+    """The candidate list: numbered in the order the dialogue holds them."""
+    by_id = {o["id"]: o for o in loaded.workload["objects"]}
+    rows = []
+    for n, cid in enumerate(candidates, start=1):
+        obj = loaded.scene.by_id(cid)
+        info = by_id[cid]
+        cat = info["category"]
+        what = f"{obj.color} {obj.shape if obj.shape != 'unknown' else 'object'}"
+        rows.append(Row(n, cid, what, position(obj, loaded.scene), info["W"], loaded.predicted.get(cid, 0),
+                        cat["level"], cat["words"], cat["color"]))
+    return rows
+
+
+@dataclass
+class Outlook:
+    """The indicator: how cluttered the scene is, and what is still to come."""
+
+    scene_value: float
+    scene_level: int
+    remaining: float
+    remaining_level: int
+    sentence: str
+    color: str
+    scene_color: str
+    scene_words: str
+
+
+def outlook(loaded: Loaded, engine: Engine, session: Session) -> Outlook:
+    sc = loaded.workload["scene_clutter"]
+    remaining = mean_expected(engine, session) if not session.finished else 0.0
+    level = noq_category(max(1, round(remaining))) if remaining > 0 else 1
+    cat = category(level)
+    scat = category(sc["category"]["level"])
+    sentence = "done" if session.finished else (f"{remaining:.1f} more questions expected" if remaining else
+                                                "no more questions: just confirm")
+    return Outlook(sc["value"], scat.level, remaining, level, sentence, cat.color, scat.color, scat.words)
+
+
+@dataclass
+class Transcript:
+    lines: list[dict[str, Any]] = field(default_factory=list)
+
+    def add(self, role: str, text: str, **extra: Any) -> None:
+        self.lines.append({"time": round(time.time(), 3), "role": role, "text": text, **extra})
+
+    def save(self, folder: Path) -> Path:
+        path = folder / time.strftime("itr-transcript-%Y%m%d-%H%M%S.jsonl")
+        with path.open("w", encoding="utf-8") as fh:
+            for line in self.lines:
+                fh.write(json.dumps(line) + "\n")
+        return path
+
+
+def describe_object(loaded: Loaded, object_id: int) -> str:
+    return describe(loaded.scene.by_id(object_id), loaded.scene)
+
+
+def error_text(exc: ItrError) -> str:
+    return str(exc)

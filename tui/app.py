@@ -172,9 +172,10 @@ class ItrApp(App[None]):
         box = self.query_one("#options", Horizontal)
         box.remove_children()
         if prompt.kind in ("menu", "choose") and not (self.session and self.session.finished):
-            buttons = [Button(f"{o.key}: {o.label}", id=f"opt-{o.key}", classes="option") for o in prompt.options]
+            buttons = [Button(f"{o.key}: {o.label.removeprefix('the ')}", id=f"opt-{o.key}", classes="option",
+                              compact=True) for o in prompt.options]
             if prompt.kind == "choose":
-                buttons.append(Button("none of these", id="opt-none", classes="option"))
+                buttons.append(Button("none of these", id="opt-none", classes="option", compact=True))
             box.mount(*buttons)
         box.set_class(not box.children and prompt.kind not in ("menu", "choose"), "empty")
 
@@ -198,6 +199,9 @@ class ItrApp(App[None]):
     def on_button_pressed(self, event: Button.Pressed) -> None:
         if event.button.id and event.button.id.startswith("opt-"):
             self.answer(event.button.id[4:])
+            answer = self.query_one("#answer", Input)
+            if not answer.disabled:
+                answer.focus()
 
     # -- panes ---------------------------------------------------------------------------------
     def _refresh_candidates(self, prompt: Prompt) -> None:

@@ -1,0 +1,191 @@
+"""The TUI driven by Textual's Pilot, as a person would: whole dialogues to the end."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from itr_tui import ItrApp
+from itr_tui.thumbnail import Thumbnail
+from textual.widgets import DataTable, Input, RichLog, Static
+
+from itr_engine import Scene
+
+from ..conftest import SCENES
+
+
+async def _ready(pilot) -> None:  # type: ignore[no-untyped-def]
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+
+
+async def _say(pilot, text: str) -> None:  # type: ignore[no-untyped-def]
+    answer = pilot.app.query_one("#answer", Input)
+    answer.focus()
+    answer.value = text
+    await pilot.press("enter")
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+
+
+def _rows(app: ItrApp) -> int:
+    return app.query_one("#candidates", DataTable).row_count
+
+
+def _marked(app: ItrApp) -> tuple[int, ...]:
+    return app.query_one("#thumb", Thumbnail).marks.candidates
+
+
+def _indicator(app: ItrApp) -> str:
+    return str(app.query_one("#indicator", Static).render())
+
+
+def _log(app: ItrApp) -> str:
+    return "\n".join(str(line.text) for line in app.query_one("#dialogue", RichLog).lines)
+
+
+async def test_figure6_with_the_thesis_flow_to_the_end() -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        assert "What shape is the object?" in _log(app)
+        assert _rows(app) == 6 and _marked(app) == (0, 1, 2, 3, 4, 5)
+        assert "Not Cluttered" in _indicator(app)
+        await _say(pilot, "sqaure")
+        assert _marked(app) == (0, 1, 2, 3) and _rows(app) == 4
+        await _say(pilot, "purple")
+        assert _marked(app) == (0, 1) and "Is it on the left?" in _log(app)
+        await _say(pilot, "yes")
+        thumb = app.query_one("#thumb", Thumbnail)
+        assert thumb.marks.candidates == (0,) and thumb.marks.highlight == 0
+        assert "just confirm" in _indicator(app)
+        await _say(pilot, "yes")
+        assert app.session is not None and app.session.result is not None
+        assert app.session.result.outcome == "identified" and app.session.result.questions == 3
+        assert thumb.marks.found == 0 and "done" in _indicator(app)
+        assert app.query_one("#answer", Input).disabled
+
+
+async def test_cluttered_bundled_scene_with_the_adaptive_flow() -> None:
+    app = ItrApp(dialog="adaptive", measure=True)  # the bundled scene: thesis Figure 26, 11 blocks
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        assert app.loaded is not None and len(app.loaded.scene.objects) == 11
+        assert _rows(app) == 11
+        assert "Feature Congestion: measuring" not in _indicator(app)  # measured in a worker
+        before = app.session.prompt if app.session else None
+        assert before is not None and before.kind == "color"
+        hidden = next(o for o in app.loaded.scene.objects if o.alpha == 4 and o.color == "green")
+        await _say(pilot, "green")
+        assert _marked(app) == tuple(app.session.prompt.candidates) and 1 < _rows(app) <= 4
+        assert app.query("#options Button")  # the numbered choice is clickable
+        key = next(o.key for o in app.session.prompt.options if o.object_id == hidden.id)
+        await pilot.click(f"#opt-{key}")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert app.query_one("#thumb", Thumbnail).marks.highlight == hidden.id
+        await _say(pilot, "yes")
+        assert app.session.result is not None and app.session.result.object is not None
+        assert app.session.result.object.id == hidden.id
+        assert "Extremely Cluttered" in str(app.query_one("#candidates", DataTable).get_row_at(0)[-1])
+
+
+async def test_an_unreadable_image_from_the_picker_keeps_the_scene(tmp_path: Path) -> None:
+    bad = tmp_path / "broken.png"
+    bad.write_text("not an image")
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        scene = app.loaded.scene if app.loaded else None
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        path = app.screen.query_one("#path", Input)
+        path.focus()
+        path.value = str(bad)
+        await pilot.press("enter")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert app.loaded is not None and app.loaded.scene is scene
+        assert any("broken.png" in str(n.message) for n in app._notifications)
+        assert "What shape" in _log(app)
+
+
+async def test_opening_another_scene_and_restarting(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        path = app.screen.query_one("#path", Input)
+        path.focus()
+        path.value = str(SCENES / "figure23.jpg")
+        await pilot.press("enter")
+        await _ready(pilot)
+        assert app.loaded is not None and app.loaded.source.endswith("figure23.jpg") and _rows(app) == 6
+        await _say(pilot, "square")
+        assert _rows(app) == 2
+        await pilot.press("ctrl+r")
+        await pilot.pause()
+        assert _rows(app) == 6
+        monkeypatch.chdir(tmp_path)
+        await pilot.press("ctrl+t")
+        await pilot.pause()
+        saved = list(tmp_path.glob("itr-transcript-*.jsonl"))
+        assert saved and "square" in saved[0].read_text()
+
+
+async def test_a_small_terminal_still_works() -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(40, 12)) as pilot:
+        await _ready(pilot)
+        assert app.screen.has_class("small")
+        assert app.query_one("#answer", Input).region.height > 0
+        assert app.query_one("#dialogue", RichLog).region.height > 0
+        await _say(pilot, "circle")
+        await _say(pilot, "yes")
+        assert app.session is not None and app.session.result is not None
+        assert app.session.result.outcome == "identified"
+
+
+async def test_help_and_camera_without_one() -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        await pilot.press("f1")
+        await pilot.pause()
+        assert "Finding an object" in str(app.screen.query_one("Static").render())
+        await pilot.press("escape")
+        await pilot.pause()
+        await pilot.press("escape")  # leave the answer box: plain keys work
+        await pilot.press("c")
+        await pilot.pause()
+        assert any("No camera" in str(n.message) for n in app._notifications)
+
+
+async def test_camera_is_a_video_file(tmp_path: Path) -> None:
+    import cv2
+
+    from itr_engine.perception import generate_scene
+
+    clip = tmp_path / "cam.avi"
+    writer = cv2.VideoWriter(str(clip), cv2.VideoWriter_fourcc(*"MJPG"), 5, (640, 480))
+    for s in (1, 2):
+        writer.write(generate_scene(s, n=4).image)
+    writer.release()
+    app = ItrApp(None, dialog="adaptive", camera=str(clip), measure=False)
+    app.source = str(clip)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        assert app.loaded is not None and len(app.loaded.scene.objects) == 4
+
+
+def test_ascii_thumbnail_has_no_colour() -> None:
+    from itr_tui.thumbnail import RAMP, Marks, cells
+
+    from itr_engine.perception import render_scene
+
+    scene = Scene.load(SCENES / "figure6.json")
+    rgb, labels = cells(render_scene(scene), scene, Marks(tuple(scene.ids)), 40, 12)
+    assert rgb.shape[1] <= 40 and rgb.shape[0] <= 24
+    assert set(labels.values()) == {str(i) for i in range(1, 7)}
+    assert RAMP[0] == " "

@@ -1,0 +1,19 @@
+"""SVG snapshots of the main screen (pytest-textual-snapshot)."""
+
+from __future__ import annotations
+
+import pytest
+from itr_tui import ItrApp
+
+from ..conftest import SCENES
+
+
+async def _settle(pilot) -> None:  # type: ignore[no-untyped-def]
+    await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+
+
+@pytest.mark.parametrize("size", [(80, 24), (160, 50)])
+def test_main_screen(snap_compare, size: tuple[int, int]) -> None:  # type: ignore[no-untyped-def]
+    app = ItrApp(str(SCENES / "figure23.jpg"), dialog="adaptive", measure=True)
+    assert snap_compare(app, terminal_size=size, run_before=_settle)

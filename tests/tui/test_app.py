@@ -189,3 +189,25 @@ def test_ascii_thumbnail_has_no_colour() -> None:
     assert rgb.shape[1] <= 40 and rgb.shape[0] <= 24
     assert set(labels.values()) == {str(i) for i in range(1, 7)}
     assert RAMP[0] == " "
+
+
+async def test_ascii_mode_draws_without_half_blocks() -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False, mode="ascii")
+    async with app.run_test(size=(100, 30)) as pilot:
+        await _ready(pilot)
+        thumb = app.query_one("#thumb", Thumbnail)
+        text = "".join(thumb.render_line(y).text for y in range(thumb.size.height))
+        assert "▀" not in text and set(text) & set("@%#*+=-:.")
+        assert all(str(n) in text for n in range(1, 7))
+
+
+async def test_colour_mode_draws_half_blocks_in_true_colour() -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False, mode="colour")
+    async with app.run_test(size=(100, 30)) as pilot:
+        await _ready(pilot)
+        thumb = app.query_one("#thumb", Thumbnail)
+        segments = [seg for y in range(thumb.size.height) for seg in thumb.render_line(y)]
+        blocks = [s for s in segments if s.text == "▀"]
+        assert len(blocks) > 500
+        assert all(s.style is not None and s.style.color is not None and s.style.bgcolor is not None
+                   for s in blocks[:50])

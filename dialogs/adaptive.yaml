@@ -12,6 +12,7 @@ version: 1
 description: The information-gain policy, a numbered choice when few are left, recovery from wrong answers.
 locale: en
 max_questions: 20
+on_flow_change: restart
 policy: information_gain
 start: ask
 

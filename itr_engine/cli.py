@@ -100,6 +100,15 @@ def _parser() -> argparse.ArgumentParser:
                        "(e.g. tests/data/fc_reference/lego_labels.yaml)")
     bench.add_argument("--dialog", default="thesis", metavar="FLOW")
     bench.add_argument("--json", action="store_true", help="one JSON document on stdout")
+    serve = sub.add_parser("serve", help="the JSON-lines protocol for other robot stacks", description="Serve the "
+                           "JSON-lines protocol (docs/protocol.md) on stdin/stdout or on a TCP port. Sessions are "
+                           "kept in a store after every turn, so a restarted server continues them.")
+    where = serve.add_mutually_exclusive_group(required=True)
+    where.add_argument("--stdio", action="store_true", help="one request per line on stdin, replies on stdout")
+    where.add_argument("--tcp", metavar="[HOST:]PORT", help="listen on HOST:PORT (HOST defaults to 127.0.0.1)")
+    serve.add_argument("--store", default="itr-sessions.db", help="SQLite file (default itr-sessions.db), "
+                       "redis://HOST:PORT/DB for a shared Redis, or 'memory'")
+    serve.add_argument("--flow", default="thesis", help="flow for 'start' requests that name none (default thesis)")
     add_perception_commands(sub)
     add_metric_commands(sub)
     return p
@@ -213,6 +222,34 @@ def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
+def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
+    import asyncio
+
+    from .server import Server, serve_stdio, serve_tcp
+    from .store import open_store
+
+    server = Server(open_store(args.store), default_flow=args.flow)
+    if args.stdio:
+        serve_stdio(server)
+        return 0
+    host, _, port_text = args.tcp.rpartition(":")
+    host = host or "127.0.0.1"
+    if not port_text.isdigit():
+        raise ItrError(f"itr serve: --tcp wants [HOST:]PORT, got {args.tcp!r}")
+    if host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"itr serve: listening on {host}, not only this machine; the protocol has no authentication",
+              file=err)
+
+    def ready(port: int) -> None:
+        print(f"itr serve: listening on {host}:{port} (store {args.store})", file=err, flush=True)
+
+    try:
+        asyncio.run(serve_tcp(server, host, int(port_text), ready=ready))
+    except OSError as exc:
+        raise ItrError(f"itr serve: cannot listen on {host}:{port_text}: {exc.strerror or exc}") from exc
+    return 0
+
+
 def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdout: TextIO | None = None,
          stderr: TextIO | None = None) -> int:
     stdin, out, err = stdin or sys.stdin, stdout or sys.stdout, stderr or sys.stderr
@@ -240,6 +277,8 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
             return cmd_perceive(args, out)
         if args.command == "scenes":
             return cmd_scenes(args, out)
+        if args.command == "serve":
+            return cmd_serve(args, err)
         if args.command == "workload":
             return cmd_workload(args, out)
         if args.command == "clutter":

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -26,6 +27,8 @@ class Engine:
         self.flow = flow
         self._perceivers: dict[str, Any] = {}
         self._policy: Any = None
+        # sessions of one engine share one transitions machine: one thread moves it at a time
+        self.lock = threading.RLock()
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> Engine:
@@ -51,7 +54,8 @@ class Engine:
     def start(self, scene: Scene, *, locale: str | None = None, prior: dict[int, float] | None = None) -> Session:
         """A new dialogue about ``scene``. ``prior`` weighs the objects (e.g. those this person
         fetched before) for policies that use one; uniform when not given."""
-        return Session(self, scene, locale=locale, prior=prior)
+        with self.lock:
+            return Session(self, scene, locale=locale, prior=prior)
 
     def policy(self) -> Any:
         """The flow's question policy (a plug-in, made once per engine)."""
@@ -67,9 +71,10 @@ class Engine:
 
     def resume(self, data: dict[str, Any]) -> Session:
         """Continue a session from its ``to_dict()`` snapshot."""
-        return Session.from_dict(self, data)
+        with self.lock:
+            return Session.from_dict(self, data)
 
-    def perceive(self, image: Any, *, backend: str = DEFAULT_PERCEPTION) -> Scene:
+    def perceive(self, image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None) -> Scene:
         """Find the objects in an image with a perception plug-in.
 
         ``image`` is a path, a BGR numpy array, a camera index or a video file (its first
@@ -80,9 +85,9 @@ class Engine:
         from .perception.image import load_frame  # OpenCV is imported only when an image is read
 
         perceiver = self.perceiver(backend)
-        frame = load_frame(image)
+        picture = load_frame(image, frame=frame)
         try:
-            scene = perceiver.perceive(frame)
+            scene = perceiver.perceive(picture)
         except ItrError:
             raise
         except Exception as exc:  # a plug-in may raise anything; report it by name

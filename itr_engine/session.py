@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any
 
 from .answers import hear_command
 from .describe import describe, distinct_count, inventory
-from .errors import AnswerError, FlowRuntimeError, PluginError, SessionError
+from .errors import AnswerError, FlowRuntimeError, ItrError, PluginError, SessionError
 from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS
 from .flow.kinds import KINDS
 from .flow.spec import StateSpec, Text
@@ -25,6 +25,7 @@ if TYPE_CHECKING:
 __all__ = ["Session"]
 
 SNAPSHOT_FORMAT = 1
+EVENTS = ("prompt", "candidates", "result", "error")
 MAX_ANSWER = 500
 MAX_AUTO_MOVES = 200
 _ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
@@ -74,6 +75,7 @@ class Session:
         self.menu_choice: str | None = None
         self.guard_env: dict[str, Any] = {}
         self.rejected: list[int] = []
+        self._listeners: dict[str, list[Callable[[Any], None]]] = {}
         self._pending: tuple[tuple[Any, ...], Inquiry | None] | None = None
         self._reset_inquiry()
         self.questions = 0
@@ -107,8 +109,43 @@ class Session:
                                    "(no transition held)", flow=self._flow.spec.name, state=self.state)
         return self._prompt
 
+    def notice(self, text: str) -> Prompt:
+        """Put ``text`` before the current prompt's messages (a host's notice, e.g. "the dialogue
+        has changed, so I start again"); returns the prompt as it now reads."""
+        self.messages.insert(0, text)
+        if not self.finished:
+            self._prompt = self._build_prompt()
+        return self.prompt
+
+    def on(self, event: str, callback: Callable[[Any], None]) -> None:
+        """Call ``callback`` on ``prompt`` (a new Prompt), ``candidates`` (the ids, when they
+        change), ``result`` (the Result, once) or ``error`` (the ItrError an answer raised)."""
+        if event not in EVENTS:
+            raise SessionError(f"unknown event {event!r} (known: {', '.join(EVENTS)})")
+        self._listeners.setdefault(event, []).append(callback)
+
+    def _emit(self, event: str, value: Any) -> None:
+        for callback in self._listeners.get(event, ()):
+            callback(value)
+
     def answer(self, text: str) -> Prompt:
-        """Give the person's answer (free text); returns the next prompt."""
+        """Give the person's answer (free text); returns the next prompt. Thread-safe: the
+        sessions of one engine take turns on its machine."""
+        before = list(self.candidates)
+        try:
+            with self._engine.lock:
+                prompt = self._answer(text)
+        except ItrError as exc:
+            self._emit("error", exc)
+            raise
+        self._emit("prompt", prompt)
+        if prompt.candidates != before:
+            self._emit("candidates", list(prompt.candidates))
+        if self._result is not None:
+            self._emit("result", self._result)
+        return prompt
+
+    def _answer(self, text: str) -> Prompt:
         if self.finished:
             raise AnswerError(f"the dialogue has finished ({self.result.outcome if self.result else ''}); "
                               "start a new session")
@@ -141,7 +178,8 @@ class Session:
 
     def close(self) -> None:
         """Detach from the flow's machine (done by itself when the dialogue ends)."""
-        self._flow.remove(self)
+        with self._engine.lock:
+            self._flow.remove(self)
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-able snapshot; ``Session.from_dict(engine, data)`` continues it."""

@@ -18,8 +18,8 @@ from .spec import FlowSpec, MenuOption, Retries, StateSpec, Text, TransitionSpec
 
 __all__ = ["load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
 
-FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "policy", "start", "retries",
-             "exits", "subflows", "states")
+FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "policy", "on_flow_change", "start",
+             "retries", "exits", "subflows", "states")
 STATE_KEYS = ("inquiry", "final", "subflow", "prompt", "prompts", "scope", "split", "options", "back", "next",
               "retries", "counted", "choose_when", "order", "reset")
 RETRY_KEYS = ("max", "nomatch", "noinput")
@@ -187,6 +187,7 @@ def _build(r: _Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowS
     locale = r.string(top, "locale", (), default="en") or "en"
     policy = r.string(top, "policy", (), default="fixed") or "fixed"
     max_questions = r.integer(top, "max_questions", (), 50, 1, 1000)
+    on_change = r.string(top, "on_flow_change", (), default="refuse", choices=("refuse", "restart")) or "refuse"
     start = r.string(top, "start", (), required=True) or ""
     description = r.string(top, "description", (), default="") or ""
     locales: set[str] = set()
@@ -205,7 +206,7 @@ def _build(r: _Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowS
             states[state_name] = spec
     flow = FlowSpec(name=name, file=r.src.file, digest=_digest(text), version=version, description=description,
                     locale=locale, max_questions=max_questions, policy=policy, start=start, states=states,
-                    sources={r.src.file: r.src})
+                    sources={r.src.file: r.src}, on_flow_change=on_change)
     for sub in subflows.values():
         flow.sources.update(sub.sources)
     for state in list(states.values()):

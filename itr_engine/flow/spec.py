@@ -102,6 +102,7 @@ class FlowSpec:
     states: dict[str, StateSpec]
     locales: tuple[str, ...] = ()
     sources: dict[str, Source] = field(default_factory=dict)
+    on_flow_change: str = "refuse"  # a snapshot of an older version of this flow: refuse it, or restart
 
     def problem(self, file: str, path: Path, message: str, *, key: bool = False) -> Problem:
         source = self.sources.get(file) or Source(file, None)

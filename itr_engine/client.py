@@ -1,0 +1,90 @@
+"""A Python client of the JSON-lines protocol: over TCP, or to an ``itr serve --stdio`` child."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import socket
+import subprocess
+from collections.abc import Sequence
+from typing import IO, Any
+
+from .errors import ItrError
+
+__all__ = ["Client", "ProtocolError"]
+
+
+class ProtocolError(ItrError):
+    """The server refused a request; ``code`` is the protocol's error code."""
+
+    def __init__(self, code: str, message: str) -> None:
+        super().__init__(f"{code}: {message}")
+        self.code = code
+        self.message = message
+
+
+class Client:
+    """``Client.connect(port)`` or ``Client.spawn()``; then ``request(op, **fields)``."""
+
+    def __init__(self, reader: IO[str], writer: IO[str], *, closer: Any = None) -> None:
+        self._reader = reader
+        self._writer = writer
+        self._closer = closer
+        self._ids = itertools.count(1)
+
+    @classmethod
+    def connect(cls, port: int, host: str = "127.0.0.1", *, timeout: float = 30.0) -> Client:
+        sock = socket.create_connection((host, port), timeout=timeout)
+        stream = sock.makefile("rw", encoding="utf-8", newline="\n")
+
+        def close() -> None:
+            stream.close()
+            sock.close()
+
+        return cls(stream, stream, closer=close)
+
+    @classmethod
+    def spawn(cls, args: Sequence[str] = ("itr", "serve", "--stdio")) -> Client:
+        proc = subprocess.Popen(list(args), stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
+        assert proc.stdin is not None and proc.stdout is not None
+
+        def close() -> None:
+            assert proc.stdin is not None and proc.stdout is not None
+            proc.stdin.close()
+            proc.wait(timeout=30)
+            proc.stdout.close()
+
+        client = cls(proc.stdout, proc.stdin, closer=close)
+        client.process = proc  # type: ignore[attr-defined]
+        return client
+
+    def send_raw(self, line: str) -> dict[str, Any]:
+        """Send one line as it is (for tests of bad requests); the reply, parsed."""
+        self._writer.write(line.rstrip("\n") + "\n")
+        self._writer.flush()
+        reply = self._reader.readline()
+        if not reply:
+            raise ProtocolError("closed", "the server closed the connection")
+        data: dict[str, Any] = json.loads(reply)
+        return data
+
+    def request(self, op: str, **fields: Any) -> dict[str, Any]:
+        """One request; the reply, or a :class:`ProtocolError` if the server refused it."""
+        rid = next(self._ids)
+        reply = self.send_raw(json.dumps({"op": op, "id": rid, **fields}))
+        if "error" in reply:
+            raise ProtocolError(reply["error"]["code"], reply["error"]["message"])
+        if reply.get("id") != rid:
+            raise ProtocolError("out_of_order", f"reply {reply.get('id')} to request {rid}")
+        return reply
+
+    def close(self) -> None:
+        if self._closer is not None:
+            self._closer()
+            self._closer = None
+
+    def __enter__(self) -> Client:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -1,0 +1,310 @@
+"""The JSON-lines protocol (``itr serve``): one JSON object per line each way, for robot stacks
+that are not Python. Every message is documented in ``docs/protocol.md``.
+
+``Server.handle(line)`` turns one request line into one reply line and never raises: bad
+JSON, unknown ops, unknown sessions, oversized or deeply nested lines all get an error reply
+and the server goes on. Sessions are kept in a :class:`~itr_engine.store.SessionStore`
+after every turn, so a server that is killed and started again continues them.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import sys
+import threading
+import uuid
+from collections.abc import Callable
+from typing import Any, BinaryIO
+
+from .engine import Engine
+from .errors import ImageError, ItrError, PluginError, SceneError, SessionError
+from .scene import Scene
+from .session import Session
+from .store import MemoryStore, SessionStore
+
+__all__ = ["MAX_DEPTH", "MAX_LINE", "Server", "serve_stdio", "serve_tcp"]
+
+MAX_LINE = 1 << 20  # bytes in one request line (an inline scene of many objects fits)
+MAX_DEPTH = 32  # nesting of JSON arrays and objects
+MAX_LIVE = 10_000  # sessions kept in memory; older ones are reloaded from the store when needed
+OPS = ("ping", "flows", "start", "answer", "prompt", "snapshot", "resume", "close", "perceive", "workload")
+
+
+class RequestError(Exception):
+    """A request the server refuses; ``code`` is stable, ``message`` says what is wrong."""
+
+    def __init__(self, code: str, message: str) -> None:
+        super().__init__(message)
+        self.code = code
+        self.message = message
+
+
+def _depth(value: Any, limit: int) -> int:
+    stack = [(value, 1)]
+    deepest = 0
+    while stack:
+        v, d = stack.pop()
+        deepest = max(deepest, d)
+        if deepest > limit:
+            return deepest
+        if isinstance(v, dict):
+            stack.extend((x, d + 1) for x in v.values())
+        elif isinstance(v, list):
+            stack.extend((x, d + 1) for x in v)
+    return deepest
+
+
+class Server:
+    """The protocol's state: loaded flows, live sessions and the store behind them."""
+
+    def __init__(self, store: SessionStore | None = None, *, default_flow: str = "thesis",
+                 max_line: int = MAX_LINE, max_depth: int = MAX_DEPTH) -> None:
+        self.store = store if store is not None else MemoryStore()
+        self.default_flow = default_flow
+        self.max_line = max_line
+        self.max_depth = max_depth
+        self._engines: dict[str, Engine] = {}
+        self._live: dict[str, tuple[str, Session]] = {}
+        self._lock = threading.RLock()
+
+    # -- one line in, one line out ----------------------------------------------------------
+    def handle(self, line: bytes | str) -> str:
+        raw = line.encode("utf-8", "replace") if isinstance(line, str) else line
+        request_id: Any = None
+        try:
+            if len(raw) > self.max_line:
+                raise RequestError("too_large", f"a request line is at most {self.max_line} bytes, got {len(raw)}")
+            try:
+                request = json.loads(raw)
+            except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+                raise RequestError("bad_json", f"not JSON: {exc}") from exc
+            except RecursionError as exc:
+                raise RequestError("too_deep", f"nested more than {self.max_depth} levels") from exc
+            if _depth(request, self.max_depth) > self.max_depth:
+                raise RequestError("too_deep", f"nested more than {self.max_depth} levels")
+            if not isinstance(request, dict):
+                raise RequestError("bad_request", f"a request is a JSON object, got {type(request).__name__}")
+            request_id = request.get("id")
+            op = request.get("op")
+            if op not in OPS:
+                raise RequestError("unknown_op", f"unknown op {op!r} (known: {', '.join(OPS)})")
+            with self._lock:
+                reply = getattr(self, f"_op_{op}")(request)
+            reply = {"id": request_id, "ok": True, **reply}
+        except RequestError as exc:
+            reply = {"id": request_id, "error": {"code": exc.code, "message": exc.message}}
+        except ItrError as exc:
+            reply = {"id": request_id, "error": {"code": _code(exc), "message": str(exc)}}
+        except Exception as exc:  # a bug must not end the server; it is reported, not hidden
+            reply = {"id": request_id, "error": {"code": "internal", "message": f"{type(exc).__name__}: {exc}"}}
+        return json.dumps(reply)
+
+    # -- helpers ------------------------------------------------------------------------------
+    def engine(self, flow: str) -> Engine:
+        if flow not in self._engines:
+            self._engines[flow] = Engine.from_yaml(flow)
+        return self._engines[flow]
+
+    def _field(self, request: dict[str, Any], name: str, kind: type | tuple[type, ...]) -> Any:
+        if name not in request:
+            raise RequestError("bad_request", f"{request.get('op')!r} needs {name!r}")
+        value = request[name]
+        if not isinstance(value, kind) or (isinstance(value, bool) and kind is not bool):
+            raise RequestError("bad_request", f"{name!r} has the wrong type ({type(value).__name__})")
+        return value
+
+    def _session(self, request: dict[str, Any]) -> tuple[str, Session]:
+        sid = self._field(request, "session", str)
+        if sid in self._live:
+            return sid, self._live[sid][1]
+        record = self.store.load(sid)
+        if record is None:
+            raise RequestError("unknown_session", f"no session {sid!r} (it ended, or never was)")
+        return sid, self._revive(sid, record)
+
+    def _revive(self, sid: str, record: dict[str, Any]) -> Session:
+        """A stored session, continued; if its flow has changed, as the flow declares."""
+        flow = str(record.get("flow", self.default_flow))
+        engine = self.engine(flow)
+        snapshot = record["snapshot"]
+        try:
+            session = engine.resume(snapshot)
+        except SessionError as exc:
+            if "has changed" not in str(exc) or engine.flow.spec.on_flow_change != "restart":
+                raise RequestError("flow_changed" if "has changed" in str(exc) else "bad_snapshot", str(exc)) from exc
+            session = engine.start(Scene.from_dict(snapshot["scene"], source="snapshot"))
+            session.notice("The dialogue has changed since we last spoke, so I start again.")
+        self._keep(sid, flow, session)
+        return session
+
+    def _keep(self, sid: str, flow: str, session: Session) -> None:
+        self._live[sid] = (flow, session)
+        if len(self._live) > MAX_LIVE:
+            oldest = next(iter(self._live))
+            self._live.pop(oldest)
+        self._save(sid, flow, session)
+
+    def _save(self, sid: str, flow: str, session: Session) -> None:
+        self.store.save(sid, {"flow": flow, "snapshot": session.to_dict()})
+
+    def _state(self, sid: str, session: Session) -> dict[str, Any]:
+        result = session.result
+        return {"session": sid, "prompt": session.prompt.to_dict(), "finished": session.finished,
+                "result": result.to_dict() if result else None}
+
+    def _scene(self, request: dict[str, Any], engine: Engine) -> Scene:
+        sources = [k for k in ("scene", "image", "camera", "video") if k in request]
+        if len(sources) != 1:
+            raise RequestError("bad_request", "give exactly one of 'scene', 'image', 'camera' or 'video'")
+        key = sources[0]
+        value = request[key]
+        if key == "scene":
+            return Scene.from_dict(value, source="request")
+        if key == "camera":
+            if not isinstance(value, int) or isinstance(value, bool):
+                raise RequestError("bad_request", "'camera' is a camera index (0, 1, ...)")
+            return engine.perceive(value, backend=str(request.get("backend", "blocks")))
+        if not isinstance(value, str):
+            raise RequestError("bad_request", f"{key!r} is a file path")
+        frame = -1 if key == "video" else None  # a video gives its latest frame
+        return engine.perceive(value, backend=str(request.get("backend", "blocks")), frame=frame)
+
+    # -- ops ----------------------------------------------------------------------------------
+    def _op_ping(self, request: dict[str, Any]) -> dict[str, Any]:
+        return {"pong": True, "sessions": len(self._live)}
+
+    def _op_flows(self, request: dict[str, Any]) -> dict[str, Any]:
+        from .flow.load import packaged_flows
+
+        return {"flows": packaged_flows()}
+
+    def _op_start(self, request: dict[str, Any]) -> dict[str, Any]:
+        flow = str(request.get("flow", self.default_flow))
+        engine = self.engine(flow)
+        scene = self._scene(request, engine)
+        prior = request.get("prior")
+        if prior is not None:
+            if not isinstance(prior, dict):
+                raise RequestError("bad_request", "'prior' maps object ids to weights")
+            prior = {int(k): v for k, v in prior.items()} if all(str(k).lstrip("-").isdigit() for k in prior) \
+                else prior
+        session = engine.start(scene, locale=request.get("locale"), prior=prior)
+        sid = uuid.uuid4().hex
+        self._keep(sid, flow, session)
+        return self._state(sid, session)
+
+    def _op_answer(self, request: dict[str, Any]) -> dict[str, Any]:
+        sid, session = self._session(request)
+        text = self._field(request, "text", str)
+        session.answer(text)
+        self._save(sid, self._live[sid][0], session)
+        return self._state(sid, session)
+
+    def _op_prompt(self, request: dict[str, Any]) -> dict[str, Any]:
+        sid, session = self._session(request)
+        return self._state(sid, session)
+
+    def _op_snapshot(self, request: dict[str, Any]) -> dict[str, Any]:
+        sid, session = self._session(request)
+        return {"session": sid, "flow": self._live[sid][0], "snapshot": session.to_dict()}
+
+    def _op_resume(self, request: dict[str, Any]) -> dict[str, Any]:
+        snapshot = self._field(request, "snapshot", dict)
+        flow = str(request.get("flow", snapshot.get("flow", self.default_flow)))
+        sid = str(request.get("session") or uuid.uuid4().hex)
+        session = self._revive(sid, {"flow": flow, "snapshot": snapshot})
+        return self._state(sid, session)
+
+    def _op_close(self, request: dict[str, Any]) -> dict[str, Any]:
+        sid, session = self._session(request)
+        session.close()
+        self._live.pop(sid, None)
+        self.store.delete(sid)
+        return {"session": sid, "closed": True}
+
+    def _op_perceive(self, request: dict[str, Any]) -> dict[str, Any]:
+        engine = self.engine(str(request.get("flow", self.default_flow)))
+        return {"scene": self._scene(request, engine).to_dict()}
+
+    def _op_workload(self, request: dict[str, Any]) -> dict[str, Any]:
+        from .metrics import scene_workload
+
+        engine = self.engine(str(request.get("flow", self.default_flow)))
+        return {"workload": scene_workload(self._scene(request, engine))}
+
+
+def _code(exc: ItrError) -> str:
+    if isinstance(exc, ImageError):
+        return "bad_image"
+    if isinstance(exc, SceneError):
+        return "bad_scene"
+    if isinstance(exc, PluginError):
+        return "plugin"
+    if isinstance(exc, SessionError):
+        return "session"
+    return "refused"
+
+
+def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = None) -> None:
+    """Answer request lines from ``stdin`` until it closes (one reply line each)."""
+    src = stdin or sys.stdin.buffer
+    out = stdout or sys.stdout
+    while True:
+        line = src.readline(server.max_line + 2)
+        if not line:
+            return
+        if len(line) > server.max_line and not line.endswith(b"\n"):
+            while line and not line.endswith(b"\n"):  # drop the rest of an oversized line
+                line = src.readline(server.max_line)
+            out.write(json.dumps({"id": None, "error": {"code": "too_large", "message":
+                      f"a request line is at most {server.max_line} bytes"}}) + "\n")
+            out.flush()
+            continue
+        if not line.strip():
+            continue
+        out.write(server.handle(line.rstrip(b"\r\n")) + "\n")
+        out.flush()
+
+
+async def _client(server: Server, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
+    try:
+        while True:
+            try:
+                line = await reader.readuntil(b"\n")
+            except asyncio.IncompleteReadError as exc:
+                line = exc.partial
+                if not line.strip():
+                    return
+            except asyncio.LimitOverrunError:
+                while True:  # drop the oversized line, then carry on with the next
+                    try:
+                        await reader.readuntil(b"\n")
+                        break
+                    except asyncio.LimitOverrunError as more:
+                        await reader.readexactly(more.consumed)
+                writer.write((json.dumps({"id": None, "error": {"code": "too_large", "message":
+                              f"a request line is at most {server.max_line} bytes"}}) + "\n").encode())
+                await writer.drain()
+                continue
+            if line.strip():
+                reply = await asyncio.to_thread(server.handle, line.rstrip(b"\r\n"))
+                writer.write(reply.encode() + b"\n")
+                await writer.drain()
+            if reader.at_eof():
+                return
+    except (ConnectionResetError, BrokenPipeError):
+        return
+    finally:
+        writer.close()
+
+
+async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,
+                    ready: Callable[[int], None] | None = None) -> None:
+    """Serve clients on ``host:port`` (loopback by default) until cancelled."""
+    srv = await asyncio.start_server(lambda r, w: _client(server, r, w), host, port, limit=server.max_line + 2)
+    bound = srv.sockets[0].getsockname()[1]
+    if ready is not None:
+        ready(bound)
+    async with srv:
+        await srv.serve_forever()

@@ -1,0 +1,88 @@
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from itr_engine.client import Client
+
+SERVE = [sys.executable, "-m", "itr_engine.cli", "serve"]
+
+
+class TcpServer:
+    def __init__(self, store: str, *extra: str) -> None:
+        self.store = store
+        self.extra = extra
+        self.proc: subprocess.Popen[str] | None = None
+        self.port = 0
+
+    def start(self) -> TcpServer:
+        self.proc = subprocess.Popen([*SERVE, "--tcp", "127.0.0.1:0", "--store", self.store, *self.extra],
+                                     stderr=subprocess.PIPE, text=True)
+        assert self.proc.stderr is not None
+        line = self.proc.stderr.readline()
+        found = re.search(r"listening on 127\.0\.0\.1:(\d+)", line)
+        assert found, line
+        self.port = int(found.group(1))
+        return self
+
+    def client(self) -> Client:
+        return Client.connect(self.port)
+
+    def kill(self) -> None:
+        assert self.proc is not None
+        self.proc.kill()  # SIGKILL: no clean-up at all
+        self.proc.wait(timeout=10)
+        self._close()
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()
+            self.proc.wait(timeout=10)
+        self._close()
+
+    def _close(self) -> None:
+        if self.proc is not None and self.proc.stderr is not None:
+            self.proc.stderr.close()
+
+
+@pytest.fixture
+def tcp_server(tmp_path: Path) -> Iterator[TcpServer]:
+    server = TcpServer(str(tmp_path / "sessions.db")).start()
+    yield server
+    server.stop()
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+@pytest.fixture
+def redis_url(tmp_path: Path) -> Iterator[str]:
+    binary = shutil.which("redis-server")
+    if binary is None:
+        if os.environ.get("CI"):
+            pytest.fail("redis-server is not installed; the test command installs it (Debian package)")
+        pytest.skip("redis-server is not installed (make test installs it)")
+    port = _free_port()
+    proc = subprocess.Popen([binary, "--port", str(port), "--bind", "127.0.0.1", "--save", "", "--appendonly",
+                             "no", "--dir", str(tmp_path)], stdout=subprocess.DEVNULL)
+    for _ in range(100):
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=0.2):
+                break
+        except OSError:
+            time.sleep(0.05)
+    yield f"redis://127.0.0.1:{port}/0"
+    proc.terminate()
+    proc.wait(timeout=10)

@@ -1,0 +1,200 @@
+"""The JSON-lines protocol through real processes, over stdio and TCP loopback."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import cv2
+import pytest
+
+from itr_engine import Scene
+from itr_engine.client import Client, ProtocolError
+from itr_engine.perception import generate_scene
+from itr_engine.prompts import Option, Prompt
+from itr_engine.simulate import truthful_answer
+
+from ..conftest import ROOT, SCENES
+from .conftest import SERVE, TcpServer
+
+FIG6 = json.loads((SCENES / "figure6.json").read_text())
+
+
+def _prompt(data: dict) -> Prompt:  # type: ignore[type-arg]
+    return Prompt(data["kind"], data["text"], [Option(**o) for o in data["options"]],
+                  tuple(data["region"]) if data["region"] else None, data["candidates"], highlight=data["highlight"])
+
+
+def _finish(client: Client, reply: dict, scene: Scene, target: int) -> dict:  # type: ignore[type-arg]
+    obj = scene.by_id(target)
+    while not reply["finished"]:
+        reply = client.request("answer", session=reply["session"], text=truthful_answer(_prompt(reply["prompt"]),
+                                                                                        obj, scene))
+    return reply
+
+
+def test_stdio_dialogue_to_the_end(tmp_path: Path) -> None:
+    with Client.spawn([*SERVE, "--stdio", "--store", str(tmp_path / "s.db")]) as client:
+        assert client.request("ping")["pong"] is True
+        reply = client.request("start", scene=FIG6)
+        assert reply["prompt"]["kind"] == "shape"
+        for text in ("square", "purple", "yes", "yes"):
+            reply = client.request("answer", session=reply["session"], text=text)
+        assert reply["finished"] and reply["result"]["outcome"] == "identified"
+        assert reply["result"]["object"]["id"] == 0 and reply["result"]["questions"] == 3
+
+
+def test_tcp_every_op(tcp_server: TcpServer, tmp_path: Path) -> None:
+    image = tmp_path / "scene.png"
+    g = generate_scene(3, n=5)
+    cv2.imwrite(str(image), g.image)
+    with tcp_server.client() as client:
+        assert "adaptive" in client.request("flows")["flows"]
+        found = client.request("perceive", image=str(image))["scene"]
+        assert len(found["objects"]) == 5
+        workload = client.request("workload", scene=FIG6)["workload"]
+        assert len(workload["objects"]) == 6 and "scene_clutter" in workload
+        reply = client.request("start", image=str(image), flow="adaptive")
+        sid = reply["session"]
+        assert client.request("prompt", session=sid)["prompt"] == reply["prompt"]
+        snap = client.request("snapshot", session=sid)["snapshot"]
+        copy = client.request("resume", snapshot=snap, flow="adaptive")
+        assert copy["session"] != sid and copy["prompt"] == reply["prompt"]
+        scene = Scene.from_dict(found)
+        done = _finish(client, reply, scene, scene.ids[2])
+        assert done["result"]["object"]["id"] == scene.ids[2]
+        assert client.request("close", session=copy["session"])["closed"]
+        with pytest.raises(ProtocolError, match="unknown_session"):
+            client.request("prompt", session=copy["session"])
+
+
+@pytest.mark.parametrize("transport", ["stdio", "tcp"])
+def test_bad_requests_get_error_replies_and_the_server_goes_on(transport: str, tmp_path: Path) -> None:
+    server = None
+    if transport == "stdio":
+        client = Client.spawn([*SERVE, "--stdio", "--store", str(tmp_path / "s.db")])
+    else:
+        server = TcpServer(str(tmp_path / "s.db")).start()
+        client = server.client()
+    try:
+        cases = {
+            "{not json": "bad_json",
+            "[1, 2, 3]": "bad_request",
+            '"just a string"': "bad_request",
+            '{"op": "fly", "id": 1}': "unknown_op",
+            '{"id": 2}': "unknown_op",
+            '{"op": "answer", "id": 3, "session": "nope", "text": "red"}': "unknown_session",
+            '{"op": "answer", "id": 4, "text": "red"}': "bad_request",
+            '{"op": "answer", "id": 5, "session": 7, "text": "red"}': "bad_request",
+            '{"op": "start", "id": 6}': "bad_request",
+            '{"op": "start", "id": 7, "scene": {"width": 10}}': "bad_scene",
+            '{"op": "start", "id": 8, "image": "/no/such.png"}': "bad_image",
+            '{"op": "start", "id": 9, "scene": {"width": 10, "height": 10, "objects": []}, "flow": "nope"}':
+                "refused",
+            '{"op": "start", "id": 10, "camera": "zero"}': "bad_request",
+            '{"op": "resume", "id": 11, "snapshot": {"format": 99}}': "bad_snapshot",
+            "[" * 50 + "]" * 50: "too_deep",
+            '{"op": "ping", "id": 12, "x": ' + "[" * 100000 + "]" * 100000 + "}": "too_deep",
+            '{"op": "ping", "id": 13, "pad": "' + "x" * (1 << 20) + '"}': "too_large",
+            "\xff\xfe garbage \x00": "bad_json",
+        }
+        for line, code in cases.items():
+            reply = client.send_raw(line)
+            assert reply.get("error", {}).get("code") == code, (line[:60], reply)
+        assert client.request("ping")["pong"] is True
+        reply = client.request("start", scene=FIG6)
+        assert reply["prompt"]["kind"] == "shape"
+        assert client.request("answer", session=reply["session"], text="")["prompt"]["reprompt"] is True
+    finally:
+        client.close()
+        if server is not None:
+            server.stop()
+
+
+def test_sigkill_mid_dialogue_then_resume_with_nothing_lost(tmp_path: Path) -> None:
+    store = str(tmp_path / "sessions.db")
+    first = TcpServer(store).start()
+    sessions = []
+    with first.client() as client:
+        for _ in range(3):
+            reply = client.request("start", scene=FIG6)
+            reply = client.request("answer", session=reply["session"], text="square")
+            sessions.append(reply)
+    first.kill()
+    second = TcpServer(store).start()
+    try:
+        with second.client() as client:
+            for reply in sessions:
+                again = client.request("prompt", session=reply["session"])
+                assert again["prompt"] == reply["prompt"]  # where it was
+                assert again["prompt"]["candidates"] == [0, 1, 2, 3]
+                for text in ("purple", "yes", "yes"):
+                    again = client.request("answer", session=reply["session"], text=text)
+                assert again["result"]["outcome"] == "identified" and again["result"]["questions"] == 3
+    finally:
+        second.stop()
+
+
+def test_a_changed_flow_is_refused_or_restarted_as_the_flow_declares(tcp_server: TcpServer) -> None:
+    with tcp_server.client() as client:
+        for flow, expect in (("thesis", "refuse"), ("adaptive", "restart")):
+            reply = client.request("start", scene=FIG6, flow=flow)
+            client.request("answer", session=reply["session"], text="purple" if flow == "adaptive" else "square")
+            snap = client.request("snapshot", session=reply["session"])["snapshot"]
+            snap["digest"] = "0" * 16  # as if the flow file had been edited since
+            if expect == "refuse":
+                with pytest.raises(ProtocolError, match="flow_changed.*has changed"):
+                    client.request("resume", snapshot=snap, flow=flow)
+            else:
+                again = client.request("resume", snapshot=snap, flow=flow)
+                assert "changed since" in " ".join(again["prompt"]["messages"])
+                assert again["prompt"]["candidates"] == [0, 1, 2, 3, 4, 5]
+
+
+def test_two_servers_share_a_redis_store(redis_url: str) -> None:
+    a, b = TcpServer(redis_url).start(), TcpServer(redis_url).start()
+    try:
+        with a.client() as ca, b.client() as cb:
+            reply = ca.request("start", scene=FIG6)
+            ca.request("answer", session=reply["session"], text="square")
+            reply = cb.request("answer", session=reply["session"], text="purple")  # the other process
+            assert reply["prompt"]["candidates"] == [0, 1]
+            for text in ("yes", "yes"):
+                reply = cb.request("answer", session=reply["session"], text=text)
+            assert reply["result"]["outcome"] == "identified"
+    finally:
+        a.stop()
+        b.stop()
+
+
+def test_start_on_a_video_takes_its_latest_frame(tcp_server: TcpServer, tmp_path: Path) -> None:
+    clip = tmp_path / "robot.avi"
+    writer = cv2.VideoWriter(str(clip), cv2.VideoWriter_fourcc(*"MJPG"), 5, (640, 480))
+    for seed, n in ((1, 3), (2, 6)):
+        writer.write(generate_scene(seed, n=n).image)
+    writer.release()
+    with tcp_server.client() as client:
+        reply = client.request("start", video=str(clip), flow="adaptive")
+        assert len(reply["prompt"]["candidates"]) == 6  # the last frame, not the first
+
+
+def test_a_client_in_another_language(tcp_server: TcpServer) -> None:
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("node is not installed")
+    done = subprocess.run([node, str(ROOT / "examples" / "client.js"), str(tcp_server.port),
+                           str(SCENES / "figure6.json")], capture_output=True, text=True, timeout=60, check=False)
+    assert done.returncode == 0, done.stderr
+    assert "identified after 3 questions" in done.stdout
+
+
+def test_serve_refuses_a_bad_address() -> None:
+    done = subprocess.run([*SERVE, "--tcp", "127.0.0.1:notaport"], capture_output=True, text=True, timeout=30,
+                          check=False)
+    assert done.returncode == 1 and "--tcp wants [HOST:]PORT" in done.stderr and "Traceback" not in done.stderr
+    done = subprocess.run([sys.executable, "-m", "itr_engine.cli", "serve", "--stdio", "--store", "/no/such/dir/x.db"],
+                          capture_output=True, text=True, timeout=30, check=False, input="")
+    assert done.returncode == 1 and "cannot open the session store" in done.stderr

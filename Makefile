@@ -4,12 +4,13 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 SCENE  ?=
 
-.PHONY: setup run test lint bench clean
+.PHONY: setup run test lint bench clean services
 
 $(BIN)/itr: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -e plugins/itr-plugin-example
 	touch $(BIN)/itr
 
 setup: $(BIN)/itr
@@ -21,7 +22,11 @@ lint: setup
 	$(BIN)/ruff check itr_engine tui tests examples
 	$(BIN)/mypy
 
-test: lint
+services:
+	@command -v redis-server >/dev/null || (apt-get update -qq && apt-get install -y -qq redis-server >/dev/null) \
+	  || echo "note: redis-server could not be installed; the Redis store tests will be skipped"
+
+test: lint services
 	$(BIN)/pytest
 
 bench: setup

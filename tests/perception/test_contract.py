@@ -20,7 +20,7 @@ from .conftest import BACKENDS
 def test_both_builtins_are_registered_through_entry_points() -> None:
     plugins = load_plugins("itr_engine.perception")
     assert {"blocks", "thesis"} <= set(plugins.names)
-    assert not plugins.errors
+    assert set(plugins.errors) <= {"broken_example"}  # the example distribution's deliberately broken one
 
 
 @pytest.fixture(params=BACKENDS)

@@ -146,7 +146,7 @@ def test_a_changed_flow_is_refused_or_restarted_as_the_flow_declares(tcp_server:
             snap = client.request("snapshot", session=reply["session"])["snapshot"]
             snap["digest"] = "0" * 16  # as if the flow file had been edited since
             if expect == "refuse":
-                with pytest.raises(ProtocolError, match="flow_changed.*has changed"):
+                with pytest.raises(ProtocolError, match=r"flow_changed.*has changed"):
                     client.request("resume", snapshot=snap, flow=flow)
             else:
                 again = client.request("resume", snapshot=snap, flow=flow)

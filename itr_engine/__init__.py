@@ -3,6 +3,7 @@
 The public API is what ``__all__`` lists; everything else is private and may change.
 """
 
+from .aio import AsyncSession
 from .describe import describe, position
 from .engine import Engine
 from .errors import (
@@ -25,6 +26,7 @@ from .session import Session
 
 __all__ = [
     "AnswerError",
+    "AsyncSession",
     "Engine",
     "FlowError",
     "FlowRuntimeError",

@@ -57,6 +57,12 @@ class Engine:
         with self.lock:
             return Session(self, scene, locale=locale, prior=prior)
 
+    async def astart(self, scene: Scene, **options: Any) -> Any:
+        """The asyncio variant of :meth:`start`: an :class:`~itr_engine.aio.AsyncSession`."""
+        from .aio import astart
+
+        return await astart(self, scene, **options)
+
     def policy(self) -> Any:
         """The flow's question policy (a plug-in, made once per engine)."""
         if self._policy is None:

@@ -25,7 +25,7 @@ def test_a_plugin_that_raises_on_import_is_reported_by_name_and_skipped() -> Non
     err = perception.errors["broken_example"]
     assert isinstance(err, PluginError) and err.plugin == "broken_example"
     assert "broken on purpose" in str(err)
-    with pytest.raises(PluginError, match="broken_example.*broken on purpose"):
+    with pytest.raises(PluginError, match=r"broken_example.*broken on purpose"):
         Engine.default().perceiver("broken_example")
     assert Engine.default().perceiver("blocks") is not None  # the rest keep working
 

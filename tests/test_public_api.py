@@ -13,9 +13,9 @@ from itr_engine import Engine, Option, Prompt, Result
 from .conftest import ROOT
 
 EXPECTED = {
-    "AnswerError", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError", "FlowValidationError", "ImageError",
-    "ItrError", "Option", "PluginError", "Problem", "Prompt", "Result", "Scene", "SceneError", "SceneObject",
-    "ScriptError", "Session", "SessionError", "describe", "position",
+    "AnswerError", "AsyncSession", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError",
+    "FlowValidationError", "ImageError", "ItrError", "Option", "PluginError", "Problem", "Prompt", "Result",
+    "Scene", "SceneError", "SceneObject", "ScriptError", "Session", "SessionError", "describe", "position",
 }
 
 

@@ -58,7 +58,8 @@ def test_takes_a_prior(policy: Policy) -> None:
 
 
 def test_a_flow_naming_an_unknown_policy_is_refused(thesis_text: str) -> None:
-    with pytest.raises(FlowError, match=r"<flow>:\d+:\d+: unknown policy 'clever' \(known: .*fixed, information_gain"):
+    pattern = r"<flow>:\d+:\d+: unknown policy 'clever' \(known: .*fixed, information_gain"
+    with pytest.raises(FlowError, match=pattern):
         Engine.from_text(thesis_text.replace("policy: fixed", "policy: clever"))
 
 

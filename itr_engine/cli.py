@@ -80,11 +80,13 @@ def _parser() -> argparse.ArgumentParser:
     test.add_argument("scripts", nargs="+", metavar="SCRIPT.yaml")
 
     bench = sub.add_parser("bench", help="benchmarks, printed as tables")
-    bench.add_argument("which", choices=["engine", "perception", "clutter", "dialogue"], help="engine: memory per "
-                       "session and time per turn; perception: every backend scored on generated scenes; clutter: "
-                       "Feature Congestion time per image; dialogue: questions of the thesis order, information "
-                       "gain and the exact optimum")
-    bench.add_argument("--sessions", type=int, default=10_000, help="engine: live sessions (default 10000)")
+    bench.add_argument("which", choices=["engine", "perception", "clutter", "dialogue", "serve"], help="engine: "
+                       "memory per session and time per turn; perception: every backend scored on generated scenes; "
+                       "clutter: Feature Congestion time per image; dialogue: questions of the thesis order, "
+                       "information gain and the exact optimum; serve: concurrent sessions over TCP")
+    bench.add_argument("--sessions", type=int, default=None, help="engine: live sessions (default 10000); serve: "
+                       "concurrent TCP sessions (default 200)")
+    bench.add_argument("--store", help="serve: the server's store (default: a temporary SQLite file)")
     bench.add_argument("--scenes", type=int, default=100, help="perception: scenes per set; clutter: images per "
                        "size (default 100)")
     bench.add_argument("--seed", type=int, default=10_000, help="perception: first seed (default 10000; the tests "
@@ -207,7 +209,21 @@ def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
         return cmd_bench_clutter(args, out)
     if args.which == "dialogue":
         return cmd_bench_dialogue(args, out)
-    result = bench_engine(args.dialog, sessions=args.sessions)
+    if args.which == "serve":
+        from .serve_bench import bench_serve
+
+        report = bench_serve(args.sessions or 200, flow=args.dialog if args.dialog != "thesis" else "adaptive",
+                             store=args.store)
+        if args.json:
+            print(json.dumps(report), file=out)
+        else:
+            lat = report["latency_ms"]
+            print(f"{report['sessions']} concurrent sessions over TCP ({report['flow']}, {report['store']} store): "
+                  f"{report['requests']} requests ({report['turns']} answers) in {report['seconds']} s = "
+                  f"{report['requests_per_second']} requests/s; latency p50 {lat['p50']} ms, p99 {lat['p99']} ms, "
+                  f"max {lat['max']} ms; outcomes {report['outcomes']}", file=out)
+        return 0
+    result = bench_engine(args.dialog, sessions=args.sessions or 10_000)
     if args.json:
         print(json.dumps(result), file=out)
         return 0

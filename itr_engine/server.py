@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import re
 import sys
 import threading
 import uuid
@@ -246,6 +247,9 @@ def _code(exc: ItrError) -> str:
     return "refused"
 
 
+_SLOW = re.compile(rb'"(image|video|camera|perceive|workload)"')
+
+
 def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = None) -> None:
     """Answer request lines from ``stdin`` until it closes (one reply line each)."""
     src = stdin or sys.stdin.buffer
@@ -288,7 +292,11 @@ async def _client(server: Server, reader: asyncio.StreamReader, writer: asyncio.
                 await writer.drain()
                 continue
             if line.strip():
-                reply = await asyncio.to_thread(server.handle, line.rstrip(b"\r\n"))
+                request = line.rstrip(b"\r\n")
+                if _SLOW.search(request):  # images are read in a worker thread; the loop serves others meanwhile
+                    reply = await asyncio.to_thread(server.handle, request)
+                else:  # a turn takes about a millisecond: a thread hop would cost more than it saves
+                    reply = server.handle(request)
                 writer.write(reply.encode() + b"\n")
                 await writer.drain()
             if reader.at_eof():

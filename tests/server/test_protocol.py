@@ -198,3 +198,11 @@ def test_serve_refuses_a_bad_address() -> None:
     done = subprocess.run([sys.executable, "-m", "itr_engine.cli", "serve", "--stdio", "--store", "/no/such/dir/x.db"],
                           capture_output=True, text=True, timeout=30, check=False, input="")
     assert done.returncode == 1 and "cannot open the session store" in done.stderr
+
+
+def test_bench_serve_small() -> None:
+    from itr_engine.serve_bench import bench_serve
+
+    report = bench_serve(12)
+    assert report["outcomes"] == {"identified": 12}
+    assert report["requests"] >= 24 and report["latency_ms"]["p99"] >= report["latency_ms"]["p50"] > 0

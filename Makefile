@@ -19,7 +19,7 @@ run: setup
 	$(BIN)/itr tui $(SCENE)
 
 lint: setup
-	$(BIN)/ruff check itr_engine tui tests examples
+	$(BIN)/ruff check itr_engine tui tests examples plugins
 	$(BIN)/mypy
 
 services:

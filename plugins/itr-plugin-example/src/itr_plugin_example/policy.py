@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from itr_engine import SceneObject
-from itr_engine.policies import Inquiry, InformationGainPolicy, partition
+from itr_engine.policies import InformationGainPolicy, Inquiry, partition
 
 __all__ = ["ColorFirstPolicy"]
 

@@ -1,21 +1,12 @@
 from __future__ import annotations
 
-import io
 import json
 import re
 import subprocess
 import sys
 from pathlib import Path
 
-from itr_engine.cli import main
-
-from .conftest import DIALOGS, ROOT, SCENES
-
-
-def run(*args: str, stdin: str = "") -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    code = main(list(args), stdin=io.StringIO(stdin), stdout=out, stderr=err)
-    return code, out.getvalue(), err.getvalue()
+from .conftest import DIALOGS, ROOT, SCENES, run
 
 
 def test_chat_figure6(tmp_path: Path) -> None:

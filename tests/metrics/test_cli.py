@@ -3,22 +3,13 @@
 from __future__ import annotations
 
 import csv
-import io
 import json
 import shutil
 from pathlib import Path
 
-from itr_engine.cli import main
-
-from ..conftest import SCENES
+from ..conftest import SCENES, run
 
 FC = Path(__file__).resolve().parent.parent / "data" / "fc_reference"
-
-
-def run(*argv: str) -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    code = main(list(argv), stdin=io.StringIO(), stdout=out, stderr=err)
-    return code, out.getvalue(), err.getvalue()
 
 
 def test_workload_json_on_a_scene_and_an_image() -> None:

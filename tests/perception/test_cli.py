@@ -2,22 +2,13 @@
 
 from __future__ import annotations
 
-import io
 import json
 from pathlib import Path
 
 import cv2
 
-from itr_engine.cli import main
-
-from ..conftest import SCENES
+from ..conftest import SCENES, run
 from .conftest import FC
-
-
-def run(*argv: str, stdin: str = "") -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    code = main(list(argv), stdin=io.StringIO(stdin), stdout=out, stderr=err)
-    return code, out.getvalue(), err.getvalue()
 
 
 def test_perceive_json_is_the_design_format(tmp_path: Path) -> None:

@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-import io
 import json
 from pathlib import Path
 
 import pytest
 
 from itr_engine import Engine, FlowError
-from itr_engine.cli import main
 
-from ..conftest import DIALOGS, SCENES
+from ..conftest import DIALOGS, SCENES, run
 
 ADAPTIVE = (DIALOGS / "adaptive.yaml").read_text("utf-8")
 
@@ -69,12 +67,6 @@ def test_reset_last_undoes_the_last_answer(tmp_path: Path) -> None:
     s.answer("no")  # not that one: undo the location answer, back to the two purple squares less the rejected
     assert "went wrong" in " ".join(s.prompt.messages)
     assert s.prompt.candidates == [0]
-
-
-def run(*argv: str) -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    code = main(list(argv), stdin=io.StringIO(), stdout=out, stderr=err)
-    return code, out.getvalue(), err.getvalue()
 
 
 def test_bench_dialogue_and_predicted_workload(tmp_path: Path) -> None:

@@ -41,6 +41,8 @@ EPILOG = """examples:
   itr clutter photos/ --csv fc.csv --jobs 2      a folder, in parallel
   itr reproduce                                  the thesis' tables recomputed
   itr bench dialogue --scenes 200 --plot q.png   thesis order vs information gain vs optimum
+  itr serve --tcp 8765 --store sessions.db       the JSON-lines protocol on 127.0.0.1:8765
+  itr bench serve --sessions 200                 concurrent sessions over TCP
 """
 
 

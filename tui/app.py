@@ -69,6 +69,7 @@ class ItrApp(App[None]):
                 yield Thumbnail(mode=self.mode, id="thumb")
                 yield Static("Reading the scene...", id="indicator")
             with Vertical(id="right"):
+                yield Static("", id="mini")
                 yield DataTable(id="candidates", zebra_stripes=True, cursor_type="row")
                 yield RichLog(id="dialogue", wrap=True, markup=False, min_width=20)
                 yield Horizontal(id="options")
@@ -239,6 +240,12 @@ class ItrApp(App[None]):
         text.append("Still to come: ", style="bold")
         text.append(f" {o.sentence} ", style=f"bold black on {o.color}")
         self.query_one("#indicator", Static).update(text)
+        mini = Text()  # the indicator in one line, for small terminals
+        mini.append(f" {len(self.session.prompt.candidates)}/{len(self.loaded.scene.objects)} ")
+        mini.append(f" {o.scene_words} ", style=f"bold black on {o.scene_color}")
+        mini.append(" ")
+        mini.append(f" {o.sentence} ", style=f"bold black on {o.color}")
+        self.query_one("#mini", Static).update(mini)
 
     # -- actions ----------------------------------------------------------------------------------
     def action_restart(self) -> None:

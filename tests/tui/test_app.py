@@ -140,6 +140,8 @@ async def test_a_small_terminal_still_works() -> None:
         await _ready(pilot)
         assert app.screen.has_class("small")
         assert app.query_one("#answer", Input).region.height > 0
+        mini = app.query_one("#mini", Static)
+        assert mini.region.height == 1 and "Not Cluttered" in str(mini.render())
         assert app.query_one("#dialogue", RichLog).region.height > 0
         await _say(pilot, "circle")
         await _say(pilot, "yes")

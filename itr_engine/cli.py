@@ -86,13 +86,13 @@ def _parser() -> argparse.ArgumentParser:
                        "memory per session and time per turn; perception: every backend scored on generated scenes; "
                        "clutter: Feature Congestion time per image; dialogue: questions of the thesis order, "
                        "information gain and the exact optimum; serve: concurrent sessions over TCP")
-    bench.add_argument("--sessions", type=int, default=None, help="engine: live sessions (default 10000); serve: "
+    bench.add_argument("--sessions", type=int, help="engine: live sessions (default 10000); serve: "
                        "concurrent TCP sessions (default 200)")
     bench.add_argument("--store", help="serve: the server's store (default: a temporary SQLite file)")
     bench.add_argument("--scenes", type=int, default=100, help="perception: scenes per set; clutter: images per "
                        "size (default 100)")
-    bench.add_argument("--seed", type=int, default=10_000, help="perception: first seed (default 10000; the tests "
-                       "use seeds below it)")
+    bench.add_argument("--seed", type=int, help="first seed (default 10000 for perception and clutter, 20000 for "
+                       "dialogue; the tests use seeds below them)")
     bench.add_argument("--backend", help="perception: comma-separated backends (default: all installed)")
     bench.add_argument("--draw", metavar="DIR", help="perception: write pictures of the failures to DIR")
     bench.add_argument("--noise", type=float, default=0.0, help="dialogue: chance that each simulated answer is "
@@ -102,7 +102,8 @@ def _parser() -> argparse.ArgumentParser:
                        "interpreter (a separate virtual environment; never install it in the project's)")
     bench.add_argument("--photos", metavar="LABELS.yaml", help="perception: also score hand-labelled photos "
                        "(e.g. tests/data/fc_reference/lego_labels.yaml)")
-    bench.add_argument("--dialog", default="thesis", metavar="FLOW")
+    bench.add_argument("--dialog", metavar="FLOW", help="engine: the flow (default thesis); serve: the flow "
+                       "(default adaptive)")
     bench.add_argument("--json", action="store_true", help="one JSON document on stdout")
     serve = sub.add_parser("serve", help="the JSON-lines protocol for other robot stacks", description="Serve the "
                            "JSON-lines protocol (docs/protocol.md) on stdin/stdout or on a TCP port. Sessions are "
@@ -202,9 +203,22 @@ def cmd_test(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     return 1 if failed else 0
 
 
+#: Each benchmark's defaults for the options it shares with the others.
+BENCH_DEFAULTS: dict[str, dict[str, Any]] = {
+    "engine": {"dialog": "thesis", "sessions": 10_000},
+    "perception": {"seed": 10_000},
+    "clutter": {"seed": 10_000},
+    "dialogue": {"seed": 20_000},
+    "serve": {"dialog": "adaptive", "sessions": 200},
+}
+
+
 def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
     from .bench import bench_engine
 
+    for name, value in BENCH_DEFAULTS[args.which].items():
+        if getattr(args, name) is None:
+            setattr(args, name, value)
     if args.which == "perception":
         return cmd_bench_perception(args, out)
     if args.which == "clutter":
@@ -214,8 +228,7 @@ def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
     if args.which == "serve":
         from .serve_bench import bench_serve
 
-        report = bench_serve(args.sessions or 200, flow=args.dialog if args.dialog != "thesis" else "adaptive",
-                             store=args.store)
+        report = bench_serve(args.sessions, flow=args.dialog, store=args.store)
         if args.json:
             print(json.dumps(report), file=out)
         else:
@@ -225,7 +238,7 @@ def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
                   f"{report['requests_per_second']} requests/s; latency p50 {lat['p50']} ms, p99 {lat['p99']} ms, "
                   f"max {lat['max']} ms; outcomes {report['outcomes']}", file=out)
         return 0
-    result = bench_engine(args.dialog, sessions=args.sessions or 10_000)
+    result = bench_engine(args.dialog, sessions=args.sessions)
     if args.json:
         print(json.dumps(result), file=out)
         return 0

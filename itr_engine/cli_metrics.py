@@ -82,23 +82,26 @@ def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
-def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
+def _measure(path: str, unit_gain: bool) -> dict[str, Any]:
     from .metrics.congestion import FeatureCongestion
 
     t0 = time.perf_counter()
+    result = FeatureCongestion(unit_gain=unit_gain).measure(None, path)
+    return {"image": path, **result, "seconds": round(time.perf_counter() - t0, 3)}
+
+
+def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
+    """One row of a folder's CSV: an unreadable file becomes a row with its error, not a stop."""
     try:
-        result = FeatureCongestion(unit_gain=unit_gain).measure(None, path)
+        return _measure(path, unit_gain)
     except ItrError as exc:
         return {"image": path, "error": str(exc)}
-    return {"image": path, **result, "seconds": round(time.perf_counter() - t0, 3)}
 
 
 def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     src = Path(args.image)
     if not src.is_dir():
-        result = _measure_file(str(src), args.unit_gain)
-        if "error" in result:
-            raise ImageError(result["error"].split(": ", 1)[-1], source=str(src))
+        result = _measure(str(src), args.unit_gain)
         if args.json:
             print(json.dumps(result), file=out)
         else:
@@ -250,7 +253,7 @@ def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_bench_dialogue(args: argparse.Namespace, out: TextIO) -> int:
     from .dialogue_bench import bench_dialogue, plot
 
-    seed = args.seed if args.seed != 10_000 else 20_000
+    seed = args.seed
     report = bench_dialogue(scenes=args.scenes, seed=seed, noise=args.noise)
     if args.plot:
         plot(report, args.plot)

@@ -21,7 +21,7 @@ from .flow.load import packaged_flow
 from .policies import optimal_questions
 from .progress import progress
 from .scene import Scene
-from .simulate import noisy_answer
+from .simulate import play
 
 __all__ = ["FLOWS", "adaptive_without_choice", "bench_dialogue", "plot"]
 
@@ -39,12 +39,7 @@ def adaptive_without_choice() -> Engine:
 
 
 def _run(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: float) -> tuple[bool, int]:
-    session = engine.start(scene)
-    obj = scene.by_id(target)
-    while not session.finished:
-        session.answer(noisy_answer(session.prompt, obj, scene, rng, noise))
-    result = session.result
-    assert result is not None
+    result = play(engine.start(scene), scene.by_id(target), rng=rng, noise=noise)
     found = result.outcome == "identified" and result.object is not None and result.object.id == target
     return found, result.questions
 

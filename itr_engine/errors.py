@@ -93,10 +93,14 @@ class ImageError(SceneError):
 
 
 class SessionError(ItrError):
-    """A session cannot do what was asked (finished, bad snapshot, changed flow)."""
+    """A session cannot do what was asked (finished, bad snapshot, changed flow).
 
-    def __init__(self, message: str, *, state: str | None = None) -> None:
+    ``flow_changed`` is true when a snapshot was refused because its flow has changed since.
+    """
+
+    def __init__(self, message: str, *, state: str | None = None, flow_changed: bool = False) -> None:
         self.state = state
+        self.flow_changed = flow_changed
         super().__init__(f"state {state!r}: {message}" if state else message)
 
 

@@ -53,6 +53,15 @@ class Prompt:
             "reprompt": self.reprompt, "known": list(self.known),
         }
 
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Prompt:
+        """The inverse of :meth:`to_dict` (e.g. a prompt that came over the JSON-lines protocol)."""
+        region = data.get("region")
+        return cls(data["kind"], data["text"], [Option(**o) for o in data.get("options", [])],
+                   (int(region[0]), int(region[1]), int(region[2]), int(region[3])) if region else None,
+                   list(data.get("candidates", [])), list(data.get("messages", [])), data.get("state", ""),
+                   data.get("highlight"), bool(data.get("reprompt", False)), tuple(data.get("known", ())))
+
 
 @dataclass(frozen=True)
 class Result:

@@ -14,16 +14,10 @@ from pathlib import Path
 from typing import Any
 
 from .bench import random_scene
-from .prompts import Option, Prompt
+from .prompts import Prompt
 from .simulate import truthful_answer
 
 __all__ = ["bench_serve"]
-
-
-def _prompt(data: dict[str, Any]) -> Prompt:
-    return Prompt(data["kind"], data["text"], [Option(**o) for o in data["options"]],
-                  tuple(data["region"]) if data["region"] else None, data["candidates"],  # type: ignore[arg-type]
-                  highlight=data["highlight"])
 
 
 async def _dialogue(port: int, seed: int, flow: str, latencies: list[float]) -> tuple[int, str]:
@@ -46,7 +40,7 @@ async def _dialogue(port: int, seed: int, flow: str, latencies: list[float]) -> 
     reply = await ask({"op": "start", "id": 0, "scene": scene.to_dict(), "flow": flow})
     while not reply["finished"]:
         turns += 1
-        text = truthful_answer(_prompt(reply["prompt"]), target, scene)
+        text = truthful_answer(Prompt.from_dict(reply["prompt"]), target, scene)
         reply = await ask({"op": "answer", "id": turns, "session": reply["session"], "text": text})
     writer.close()
     await writer.wait_closed()

@@ -132,8 +132,8 @@ class Server:
         try:
             session = engine.resume(snapshot)
         except SessionError as exc:
-            if "has changed" not in str(exc) or engine.flow.spec.on_flow_change != "restart":
-                raise RequestError("flow_changed" if "has changed" in str(exc) else "bad_snapshot", str(exc)) from exc
+            if not exc.flow_changed or engine.flow.spec.on_flow_change != "restart":
+                raise RequestError("flow_changed" if exc.flow_changed else "bad_snapshot", str(exc)) from exc
             session = engine.start(Scene.from_dict(snapshot["scene"], source="snapshot"))
             session.notice("The dialogue has changed since we last spoke, so I start again.")
         self._keep(sid, flow, session)
@@ -185,11 +185,8 @@ class Server:
         engine = self.engine(flow)
         scene = self._scene(request, engine)
         prior = request.get("prior")
-        if prior is not None:
-            if not isinstance(prior, dict):
-                raise RequestError("bad_request", "'prior' maps object ids to weights")
-            prior = {int(k): v for k, v in prior.items()} if all(str(k).lstrip("-").isdigit() for k in prior) \
-                else prior
+        if prior is not None and not isinstance(prior, dict):
+            raise RequestError("bad_request", "'prior' maps object ids to weights")
         session = engine.start(scene, locale=request.get("locale"), prior=prior)
         sid = uuid.uuid4().hex
         self._keep(sid, flow, session)

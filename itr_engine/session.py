@@ -51,7 +51,10 @@ def _check_prior(prior: dict[int, float] | None, scene: Scene) -> dict[int, floa
         raise SessionError(f"a prior is a mapping of object id to weight, got {type(prior).__name__}")
     out = {}
     for key, weight in prior.items():
-        scene.by_id(int(key))
+        try:
+            scene.by_id(int(key))  # JSON gives ids as strings
+        except (TypeError, ValueError) as exc:
+            raise SessionError(f"prior keys are object ids, got {key!r}") from exc
         if not isinstance(weight, (int, float)) or isinstance(weight, bool) or weight < 0 or weight != weight:
             raise SessionError(f"prior weight of object {key} must be a number >= 0, got {weight!r}")
         out[int(key)] = float(weight)
@@ -200,7 +203,8 @@ class Session:
         spec = engine.flow.spec
         if data.get("flow") != spec.name or data.get("digest") != spec.digest:
             raise SessionError(f"snapshot is of flow {data.get('flow')!r} ({data.get('digest')}), but this engine "
-                               f"runs {spec.name!r} ({spec.digest}); the flow has changed")
+                               f"runs {spec.name!r} ({spec.digest}); the flow has changed",
+                               flow_changed=data.get("flow") == spec.name)
         if data.get("state") not in spec.states:
             raise SessionError(f"snapshot state {data.get('state')!r} is not in flow {spec.name!r}")
         try:

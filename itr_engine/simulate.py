@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import random
+from typing import TYPE_CHECKING
 
 from .inquiries import inside
-from .prompts import Prompt
+from .prompts import Prompt, Result
 from .scene import Scene, SceneObject
 from .vocabulary import vocabulary
 
-__all__ = ["noisy_answer", "truthful_answer"]
+if TYPE_CHECKING:
+    from .session import Session
+
+__all__ = ["noisy_answer", "play", "truthful_answer"]
 
 
 def truthful_answer(prompt: Prompt, target: SceneObject, scene: Scene) -> str:
@@ -50,3 +54,13 @@ def noisy_answer(prompt: Prompt, target: SceneObject, scene: Scene, rng: random.
         keys = [o.key for o in prompt.options if o.key != truth] + (["none"] if truth != "none" else [])
         return rng.choice(keys) if keys else truth
     return truth
+
+
+def play(session: Session, target: SceneObject, *, rng: random.Random | None = None, noise: float = 0.0) -> Result:
+    """Answer as a person who wants ``target`` until the dialogue ends (each answer wrong with
+    probability ``noise``); the session's result."""
+    chance = rng or random.Random(0)
+    while not session.finished:
+        session.answer(noisy_answer(session.prompt, target, session.scene, chance, noise))
+    assert session.result is not None
+    return session.result

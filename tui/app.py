@@ -16,8 +16,9 @@ from textual.suggester import SuggestFromList
 from textual.widgets import Button, DataTable, Footer, Header, Input, RichLog, Static
 
 from itr_engine import Engine, ItrError, Prompt, Session
+from itr_engine.metrics import feature_congestion
 
-from .model import Loaded, Transcript, bundled_scene, load_source, measure_clutter, outlook, rows_for
+from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
 from .screens import HelpScreen, OpenScreen
 from .thumbnail import Marks, Thumbnail
 
@@ -60,6 +61,7 @@ class ItrApp(App[None]):
         self.session: Session | None = None
         self.transcript = Transcript()
         self.clutter: float | None = None
+        self._outlook: Outlook | None = None
 
     # -- layout ----------------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
@@ -103,7 +105,7 @@ class ItrApp(App[None]):
 
     @work(thread=True, exclusive=True, group="clutter")
     def measure_scene(self, loaded: Loaded) -> None:
-        value = measure_clutter(loaded.image)
+        value = feature_congestion(loaded.image)
         self.call_from_thread(self._clutter_ready, loaded, value)
 
     def _load_failed(self, source: str | int, exc: ItrError) -> None:
@@ -149,10 +151,7 @@ class ItrApp(App[None]):
         for message in prompt.messages:
             self._say(message)
             self.transcript.add("engine", message)
-        if prompt.reprompt:
-            self._say(prompt.text)
-        else:
-            self._say(prompt.text)
+        self._say(prompt.text)
         self.transcript.add("engine", prompt.text, kind=prompt.kind, candidates=list(prompt.candidates))
         answer = self.query_one("#answer", Input)
         words = [*prompt.known, *(o.key for o in prompt.options), *COMMANDS]
@@ -160,6 +159,8 @@ class ItrApp(App[None]):
         self._show_options(prompt)
         self._refresh_candidates(prompt)
         self._refresh_thumb(prompt)
+        assert self.loaded is not None and self.session is not None
+        self._outlook = outlook(self.loaded, self.engine, self.session)
         self._refresh_indicator()
         if self.session is not None and self.session.finished:
             result = self.session.result
@@ -228,9 +229,9 @@ class ItrApp(App[None]):
                                                  Marks(candidates, prompt.highlight, found))
 
     def _refresh_indicator(self) -> None:
-        if self.loaded is None or self.session is None:
+        o = self._outlook
+        if self.loaded is None or self.session is None or o is None:
             return
-        o = outlook(self.loaded, self.engine, self.session)
         text = Text()
         text.append("Scene: ", style="bold")
         text.append(f"{len(self.loaded.scene.objects)} objects, clutter C {o.scene_value:.4f} ")

@@ -11,10 +11,9 @@ from typing import Any
 
 import numpy as np
 
-from itr_engine import Engine, ImageError, ItrError, Scene, Session, describe, position
+from itr_engine import Engine, ImageError, Scene, Session, position
 from itr_engine.metrics import (
     category,
-    feature_congestion,
     mean_expected,
     noq_category,
     predict_questions,
@@ -39,13 +38,10 @@ class Loaded:
     scene: Scene
     workload: dict[str, Any]
     predicted: dict[int, int]
-    seconds: float = 0.0
-    clutter: float | None = None  # Feature Congestion, measured later (it takes longer)
 
 
 def load_source(source: str | int, engine: Engine, *, backend: str = "blocks") -> Loaded:
     """Read an image, video frame, camera frame or scene JSON and work out what the app shows."""
-    t0 = time.perf_counter()
     if isinstance(source, str) and source.lower().endswith(".json"):
         scene = Scene.load(source)
         image = render_scene(scene)
@@ -56,11 +52,7 @@ def load_source(source: str | int, engine: Engine, *, backend: str = "blocks") -
         raise ImageError("no objects were found in this image", source=str(source))
     workload = scene_workload(scene)
     predicted = predict_questions(engine, scene)
-    return Loaded(str(source), image, scene, workload, predicted, time.perf_counter() - t0)
-
-
-def measure_clutter(image: np.ndarray) -> float:
-    return feature_congestion(image)
+    return Loaded(str(source), image, scene, workload, predicted)
 
 
 @dataclass(frozen=True)
@@ -128,11 +120,3 @@ class Transcript:
             for line in self.lines:
                 fh.write(json.dumps(line) + "\n")
         return path
-
-
-def describe_object(loaded: Loaded, object_id: int) -> str:
-    return describe(loaded.scene.by_id(object_id), loaded.scene)
-
-
-def error_text(exc: ItrError) -> str:
-    return str(exc)

@@ -66,17 +66,17 @@ def cells(image: np.ndarray, scene: Scene, marks: Marks, cols: int, rows: int
         faded = (0.35 * grey + 0.65 * 200).astype(np.uint8)
         small[dim > 0] = faded[dim > 0]
     labels: dict[tuple[int, int], str] = {}
-    for n, cid in enumerate(marks.candidates, start=1):
-        o = scene.by_id(cid)
-        color = _HIGHLIGHT if cid == marks.highlight else _CANDIDATE
+
+    def mark(object_id: int, color: tuple[int, int, int], label: str) -> None:
+        o = scene.by_id(object_id)
         cv2.polylines(small, [_outline(o.contour, o.bbox, pw / w, ph / h)], True, color, 1)
         cx, cy = o.center
-        labels[(min(int(cx * pw / w), pw - 1), min(int(cy * ph / h) // 2, (ph - 1) // 2))] = str(n)
+        labels[(min(int(cx * pw / w), pw - 1), min(int(cy * ph / h) // 2, (ph - 1) // 2))] = label
+
+    for n, cid in enumerate(marks.candidates, start=1):
+        mark(cid, _HIGHLIGHT if cid == marks.highlight else _CANDIDATE, str(n))
     if marks.found is not None:
-        o = scene.by_id(marks.found)
-        cv2.polylines(small, [_outline(o.contour, o.bbox, pw / w, ph / h)], True, _FOUND, 1)
-        cx, cy = o.center
-        labels[(min(int(cx * pw / w), pw - 1), min(int(cy * ph / h) // 2, (ph - 1) // 2))] = "✓"
+        mark(marks.found, _FOUND, "✓")
     return cv2.cvtColor(small, cv2.COLOR_BGR2RGB), labels
 
 
@@ -114,6 +114,7 @@ class Thumbnail(Widget):
         pad = max((width - pw) // 2, 0)
         label_style = Style(color="black", bgcolor="rgb(255,220,40)", bold=True)
         found_style = Style(color="black", bgcolor="rgb(60,230,60)", bold=True)
+        ascii_art = self._ascii()
         for row in range((ph + 1) // 2):
             segs = [Segment(" " * pad)] if pad else []
             top = rgb[2 * row]
@@ -127,7 +128,7 @@ class Thumbnail(Widget):
                     x += len(text)
                     continue
                 t, b = top[x], bottom[x]
-                if self._ascii():
+                if ascii_art:
                     lum = (0.299 * (int(t[0]) + int(b[0])) + 0.587 * (int(t[1]) + int(b[1]))
                            + 0.114 * (int(t[2]) + int(b[2]))) / 2
                     segs.append(Segment(RAMP[min(int(lum / 256 * len(RAMP)), len(RAMP) - 1)]))

@@ -7,7 +7,7 @@ import statistics
 from ..engine import Engine
 from ..scene import Scene
 from ..session import Session
-from ..simulate import truthful_answer
+from ..simulate import play
 
 __all__ = ["expected_questions", "mean_expected", "predict_questions"]
 
@@ -19,12 +19,9 @@ def predict_questions(engine: Engine, scene: Scene, *, prior: dict[int, float] |
     for target in scene.objects:
         session = engine.start(scene, prior=prior)
         try:
-            while not session.finished:
-                session.answer(truthful_answer(session.prompt, target, scene))
+            out[target.id] = play(session, target).questions
         finally:
             session.close()
-        assert session.result is not None
-        out[target.id] = session.result.questions
     return out
 
 
@@ -37,15 +34,11 @@ def expected_questions(engine: Engine, session: Session) -> dict[int, int]:
     out = {}
     for cid in session.prompt.candidates:
         copy = engine.resume(snapshot)
-        target = copy.scene.by_id(cid)
         asked_before = copy.questions
         try:
-            while not copy.finished:
-                copy.answer(truthful_answer(copy.prompt, target, copy.scene))
+            out[cid] = play(copy, copy.scene.by_id(cid)).questions - asked_before
         finally:
             copy.close()
-        assert copy.result is not None
-        out[cid] = copy.result.questions - asked_before
     return out
 
 

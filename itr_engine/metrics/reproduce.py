@@ -19,14 +19,18 @@ def exact_v(printed: float) -> float:
     return 1.0 / n if abs(printed * n - 1) < 1e-3 else printed
 
 
+def _recomputed(row: dict[str, Any]) -> dict[str, float]:
+    """E, C and W of one Appendix B row, from its V and α (Equations 2, 4, 5)."""
+    e = ease(exact_v(row["V"]), row["alpha"])
+    c = clutter_of(e)
+    return {"E": e, "C": c, "W": workload(c)}
+
+
 def _columns() -> dict[str, Any]:
     worst: dict[str, float] = {"E": 0.0, "C": 0.0, "W": 0.0}
     off = []
     for r in appendix_b():
-        e = ease(exact_v(r["V"]), r["alpha"])
-        c = clutter_of(e)
-        w = workload(c)
-        for key, value in (("E", e), ("C", c), ("W", w)):
+        for key, value in _recomputed(r).items():
             rel = abs(value - r[key]) / abs(r[key])
             worst[key] = max(worst[key], rel)
             if rel > 1e-3:
@@ -39,23 +43,21 @@ def _columns() -> dict[str, Any]:
 def _table12() -> dict[str, Any]:
     total: dict[int, int] = defaultdict(int)
     same: dict[int, int] = defaultdict(int)
-    for r in appendix_b():
-        k = noq_category(r["noq"])
+    pairs = [(noq_category(r["noq"]), workload_category(_recomputed(r)["W"])) for r in appendix_b()]
+    for k, w_cat in pairs:
         total[k] += 1
-        same[k] += workload_category(workload(clutter_of(ease(exact_v(r["V"]), r["alpha"])))) == k
+        same[k] += w_cat == k
     ours = {k: round(100 * same[k] / total[k], 2) for k in sorted(total)}
     merged = round(100 * (same[3] + same[4]) / (total[3] + total[4]), 2)
     # the thesis merges categories 3 and 4 of both measures: an object matches when both are in {3, 4}
-    both = sum(1 for r in appendix_b() if noq_category(r["noq"]) in (3, 4)
-               and workload_category(workload(clutter_of(ease(exact_v(r["V"]), r["alpha"])))) in (3, 4))
+    both = sum(1 for k, w_cat in pairs if k in (3, 4) and w_cat in (3, 4))
     printed = {int(k): float(v) for k, v in tables()["table12_percent_match"].items()}
     printed_merged = float(tables()["combined_3_4_percent_match"])
     merged_match = round(100 * both / (total[3] + total[4]), 2)
     return {"objects_per_noq_category": dict(sorted(total.items())), "percent_match": ours, "printed": printed,
             "reproduced": all(abs(ours[k] - printed[k]) < 0.01 for k in printed),
             "combined_3_4": {"percent_match": merged_match, "sum_of_separate_matches": merged,
-                             "printed": printed_merged, "reproduced": abs(merged_match - printed_merged) < 0.01
-                             or abs(merged - printed_merged) < 0.01}}
+                             "printed": printed_merged, "reproduced": abs(merged_match - printed_merged) < 0.01}}
 
 
 def _worked_examples() -> list[dict[str, Any]]:
@@ -87,7 +89,7 @@ def _table14() -> dict[str, Any]:
         by_image[r["image"]].append(r)
     rows = []
     for image, objs in sorted(by_image.items()):
-        es = [ease(exact_v(r["V"]), r["alpha"]) for r in objs]
+        es = [_recomputed(r)["E"] for r in objs]
         averaged = sum(clutter_of(e) for e in es) / len(es)
         scene = clutter_of(sum(es))
         fc_cat, avg_cat, scene_cat = _TABLE14[image]

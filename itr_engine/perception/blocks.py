@@ -95,12 +95,12 @@ def _split_by_color(names: np.ndarray, comp: np.ndarray, min_piece: int) -> list
     return [comp & (assigned == k) for k in range(1, pieces + 1)]
 
 
-def _merge_alike(pieces: list[np.ndarray], norm: np.ndarray, distance: float) -> list[np.ndarray]:
+def _merge_alike(pieces: list[np.ndarray], norm: np.ndarray, distance: float,
+                 lightness_weight: float) -> list[np.ndarray]:
     """Merge pieces of a blob whose median colours are near (highlights and shading of one block)."""
     if len(pieces) < 2:
         return pieces
-    pal = palette()
-    w = np.array([pal.lightness_weight, 1.0, 1.0], np.float32)
+    w = np.array([lightness_weight, 1.0, 1.0], np.float32)
     labs = [to_lab(np.median(norm[p], axis=0)[::-1].reshape(1, 3).astype(np.float32) / 255.0)[0] * w for p in pieces]
     groups = list(range(len(pieces)))
     for i in range(len(pieces)):
@@ -212,7 +212,8 @@ class BlocksPerceiver:
                  min_px: int) -> list[tuple[np.ndarray, str, int]]:
         """The objects in one blob: (mask, shape, distance-transform cores found)."""
         out = []
-        for piece in _merge_alike(_split_by_color(names, comp, min_px), norm, self.split_distance):
+        weight = (self.colors or palette()).lightness_weight
+        for piece in _merge_alike(_split_by_color(names, comp, min_px), norm, self.split_distance, weight):
             if not _solid(piece):
                 continue
             fit = fit_shape(_largest_contour(piece))

@@ -14,7 +14,7 @@ import pytest
 from itr_engine import Scene
 from itr_engine.client import Client, ProtocolError
 from itr_engine.perception import generate_scene
-from itr_engine.prompts import Option, Prompt
+from itr_engine.prompts import Prompt
 from itr_engine.simulate import truthful_answer
 
 from ..conftest import ROOT, SCENES
@@ -23,16 +23,11 @@ from .conftest import SERVE, TcpServer
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
 
-def _prompt(data: dict) -> Prompt:  # type: ignore[type-arg]
-    return Prompt(data["kind"], data["text"], [Option(**o) for o in data["options"]],
-                  tuple(data["region"]) if data["region"] else None, data["candidates"], highlight=data["highlight"])
-
-
 def _finish(client: Client, reply: dict, scene: Scene, target: int) -> dict:  # type: ignore[type-arg]
     obj = scene.by_id(target)
     while not reply["finished"]:
-        reply = client.request("answer", session=reply["session"], text=truthful_answer(_prompt(reply["prompt"]),
-                                                                                        obj, scene))
+        text = truthful_answer(Prompt.from_dict(reply["prompt"]), obj, scene)
+        reply = client.request("answer", session=reply["session"], text=text)
     return reply
 
 

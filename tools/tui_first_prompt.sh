@@ -1,0 +1,21 @@
+#!/bin/bash
+# Time from launching the TUI to its first question on screen, as a person sees it:
+# a real terminal (tmux), polling what the pane shows. Needs tmux and the project's .venv.
+#   tools/tui_first_prompt.sh [ITR TUI ARGS...]        (WIDTH/HEIGHT set the terminal size)
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+name=itr-first-prompt-$$
+tmux new-session -d -s "$name" -x "${WIDTH:-120}" -y "${HEIGHT:-36}"
+trap 'tmux kill-session -t "$name" 2>/dev/null || true' EXIT
+start=$(date +%s.%N)
+tmux send-keys -t "$name" "cd '$here' && COLORTERM=truecolor .venv/bin/itr tui $*" Enter
+for _ in $(seq 1 200); do
+  if tmux capture-pane -t "$name" -p | grep -q "robot:"; then
+    end=$(date +%s.%N)
+    python3 -c "print(f'first prompt after {$end - $start:.2f} s')"
+    exit 0
+  fi
+  sleep 0.05
+done
+echo "no prompt within 10 s" >&2
+exit 1

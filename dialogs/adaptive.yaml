@@ -29,6 +29,7 @@ exits:
   nomatch: not_understood
   quit: abandoned
   max_questions: not_found
+  empty: no_objects
 
 states:
   ask:
@@ -79,11 +80,15 @@ states:
 
   identified:
     final: identified
-    prompt: "Found it: {object}, after {questions} questions."
+    prompt: "Found it: {object}, after {asked}."
 
   not_found:
     final: not_identified
     prompt: I am unable to find it; it may be hidden.
+
+  no_objects:
+    final: not_identified
+    prompt: I see no objects here, so there is nothing to find.
 
   not_understood:
     final: abandoned

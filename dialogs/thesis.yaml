@@ -27,6 +27,7 @@ exits:
   nomatch: not_understood
   quit: abandoned
   max_questions: occluded
+  empty: no_objects
 
 states:
   ask_shape:
@@ -73,11 +74,15 @@ states:
 
   identified:
     final: identified
-    prompt: "Found it: {object}, after {questions} questions."
+    prompt: "Found it: {object}, after {asked}."
 
   occluded:
     final: not_identified
     prompt: The object may be occluded; I am unable to recognize it.
+
+  no_objects:
+    final: not_identified
+    prompt: I see no objects here, so there is nothing to find.
 
   not_understood:
     final: abandoned

@@ -16,7 +16,8 @@ function send(request) {
   socket.write(JSON.stringify({ id: nextId++, ...request }) + "\n");
 }
 
-socket.on("connect", () => send({ op: "start", scene }));
+// the thesis flow, whose questions (shape, colour, halves) this fixed list of answers fits
+socket.on("connect", () => send({ op: "start", scene, flow: "thesis" }));
 socket.on("data", (chunk) => {
   buffer += chunk.toString("utf8");
   let newline;

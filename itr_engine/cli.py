@@ -7,16 +7,17 @@ import contextlib
 import json
 import sys
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, TextIO
+from typing import Any, NamedTuple, TextIO
 
+from .cli_bench import add_commands as add_bench_commands
 from .cli_metrics import add_commands as add_metric_commands
-from .cli_metrics import cmd_bench_clutter, cmd_bench_dialogue, cmd_clutter, cmd_reproduce, cmd_workload
 from .cli_perception import add_commands as add_perception_commands
-from .cli_perception import cmd_bench_perception, cmd_perceive, cmd_scenes
+from .defaults import DEFAULT_DIALOG, default_store
 from .engine import Engine
 from .errors import FlowError, ItrError
+from .phrases import count_of
 from .prompts import Prompt
 from .scene import Scene
 from .session import Session
@@ -58,65 +59,75 @@ def _parser() -> argparse.ArgumentParser:
                          "workload, a clutter indicator and the dialogue. 'itr tui --help' shows its options.",
                          add_help=False)
     tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
-                     "[--backend NAME] [--ascii]")
+                     "[--backend NAME] [--ascii] [--debug]")
     chat = sub.add_parser("chat", help="the dialogue on a plain terminal", description="Find an object by answering "
                           "the engine's questions on stdin/stdout. Type 'quit' to stop, 'repeat' to hear a question "
                           "again.")
     chat.add_argument("scene", metavar="IMAGE|SCENE.json", help="a scene JSON file (or an image, with a perception "
                       "backend installed)")
-    chat.add_argument("--dialog", default="thesis", metavar="FLOW", help="flow file or packaged flow name "
-                      "(default: thesis)")
-    chat.add_argument("--locale", help="prompt language, if the flow has it (e.g. fr)")
+    chat.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help="flow file or packaged flow name "
+                      f"(default: {DEFAULT_DIALOG}; --dialog thesis gives the thesis method)")
+    chat.add_argument("--locale", help="prompt language, one the flow has (e.g. fr)")
     chat.add_argument("--transcript", metavar="FILE", help="append every turn to FILE as JSON lines")
+    chat.set_defaults(func=lambda args, io: cmd_chat(args, io.stdin, io.out))
 
     val = sub.add_parser("validate", help="check flow files", description="Check flow files; print "
                          "file:line:col: message for every problem. Exit 0 if all are valid, 1 if not.")
     val.add_argument("flows", nargs="+", metavar="FLOW.yaml")
+    val.set_defaults(func=lambda args, io: cmd_validate(args, io.out, io.err))
 
     graph = sub.add_parser("graph", help="a flow as a Mermaid state diagram")
     graph.add_argument("flow", metavar="FLOW.yaml")
-    graph.add_argument("--exits", action="store_true", help="also draw the nomatch/quit/max_questions exits")
+    graph.add_argument("--exits", action="store_true", help="also draw the nomatch/quit/max_questions/empty exits")
+    graph.set_defaults(func=lambda args, io: cmd_graph(args, io.out))
 
     test = sub.add_parser("test", help="run scripted conversations", description="Run scripted conversation "
-                          "files (the flow format's test syntax); exit 1 if any fails.")
+                          "files (the flow format's test syntax; a file may hold several conversations, as a list "
+                          "or as YAML documents separated by ---); exit 1 if any fails.")
     test.add_argument("scripts", nargs="+", metavar="SCRIPT.yaml")
+    test.set_defaults(func=lambda args, io: cmd_test(args, io.out, io.err))
 
-    bench = sub.add_parser("bench", help="benchmarks, printed as tables")
-    bench.add_argument("which", choices=["engine", "perception", "clutter", "dialogue", "serve"], help="engine: "
-                       "memory per session and time per turn; perception: every backend scored on generated scenes; "
-                       "clutter: Feature Congestion time per image; dialogue: questions of the thesis order, "
-                       "information gain and the exact optimum; serve: concurrent sessions over TCP")
-    bench.add_argument("--sessions", type=int, help="engine: live sessions (default 10000); serve: "
-                       "concurrent TCP sessions (default 200)")
-    bench.add_argument("--store", help="serve: the server's store (default: a temporary SQLite file)")
-    bench.add_argument("--scenes", type=int, default=100, help="perception: scenes per set; clutter: images per "
-                       "size (default 100)")
-    bench.add_argument("--seed", type=int, help="first seed (default 10000 for perception and clutter, 20000 for "
-                       "dialogue; the tests use seeds below them)")
-    bench.add_argument("--backend", help="perception: comma-separated backends (default: all installed)")
-    bench.add_argument("--draw", metavar="DIR", help="perception: write pictures of the failures to DIR")
-    bench.add_argument("--noise", type=float, default=0.0, help="dialogue: chance that each simulated answer is "
-                       "wrong (default 0)")
-    bench.add_argument("--plot", metavar="OUT.png", help="dialogue: draw mean questions against objects")
-    bench.add_argument("--reference", metavar="PYTHON", help="clutter: also time visual-clutter 1.0.7 in this "
-                       "interpreter (a separate virtual environment; never install it in the project's)")
-    bench.add_argument("--photos", metavar="LABELS.yaml", help="perception: also score hand-labelled photos "
-                       "(e.g. tests/data/fc_reference/lego_labels.yaml)")
-    bench.add_argument("--dialog", metavar="FLOW", help="engine: the flow (default thesis); serve: the flow "
-                       "(default adaptive)")
-    bench.add_argument("--json", action="store_true", help="one JSON document on stdout")
     serve = sub.add_parser("serve", help="the JSON-lines protocol for other robot stacks", description="Serve the "
                            "JSON-lines protocol (docs/protocol.md) on stdin/stdout or on a TCP port. Sessions are "
                            "kept in a store after every turn, so a restarted server continues them.")
     where = serve.add_mutually_exclusive_group(required=True)
     where.add_argument("--stdio", action="store_true", help="one request per line on stdin, replies on stdout")
     where.add_argument("--tcp", metavar="[HOST:]PORT", help="listen on HOST:PORT (HOST defaults to 127.0.0.1)")
-    serve.add_argument("--store", default="itr-sessions.db", help="SQLite file (default itr-sessions.db), "
-                       "redis://HOST:PORT/DB for a shared Redis, or 'memory'")
-    serve.add_argument("--flow", default="thesis", help="flow for 'start' requests that name none (default thesis)")
+    serve.add_argument("--store", help=f"SQLite file (default {_home(default_store())}, in the XDG state "
+                       "directory), redis://HOST:PORT/DB for a shared Redis, or 'memory'")
+    serve.add_argument("--flow", default=DEFAULT_DIALOG, help=f"flow for 'start' requests that name none (default "
+                       f"{DEFAULT_DIALOG})")
+    serve.set_defaults(func=lambda args, io: cmd_serve(args, io.err))
     add_perception_commands(sub)
     add_metric_commands(sub)
+    add_bench_commands(sub)
+    _own_errors(sub)
     return p
+
+
+def _own_errors(sub: Any) -> None:
+    """Every (sub-)command reports its own usage errors ("itr bench engine: error: ...")."""
+    for parser in sub.choices.values():
+        parser.set_defaults(usage=parser.error)
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                _own_errors(action)
+
+
+def _home(path: Path) -> str:
+    """``path`` with the home directory written as ``~``."""
+    try:
+        return "~/" + str(path.relative_to(Path.home()))
+    except ValueError:
+        return str(path)
+
+
+def cmd_graph(args: argparse.Namespace, out: TextIO) -> int:
+    from .flow.load import load_flow
+    from .graph import mermaid
+
+    print(mermaid(load_flow(args.flow), exits=args.exits), end="", file=out)
+    return 0
 
 
 def _load_scene(engine: Engine, ref: str) -> Scene:
@@ -168,7 +179,7 @@ def _converse(session: Session, stdin: TextIO, out: TextIO, log: TextIO | None) 
     result = session.result
     assert result is not None
     record("result", json.dumps(result.to_dict()))
-    print(f"[{result.outcome}, {result.questions} questions]", file=out)
+    print(f"[{result.outcome}, {count_of(result.questions, 'question', session.locale)}]", file=out)
 
 
 def cmd_validate(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
@@ -203,62 +214,15 @@ def cmd_test(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     return 1 if failed else 0
 
 
-#: Each benchmark's defaults for the options it shares with the others.
-BENCH_DEFAULTS: dict[str, dict[str, Any]] = {
-    "engine": {"dialog": "thesis", "sessions": 10_000},
-    "perception": {"seed": 10_000},
-    "clutter": {"seed": 10_000},
-    "dialogue": {"seed": 20_000},
-    "serve": {"dialog": "adaptive", "sessions": 200},
-}
-
-
-def cmd_bench(args: argparse.Namespace, out: TextIO) -> int:
-    from .bench import bench_engine
-
-    for name, value in BENCH_DEFAULTS[args.which].items():
-        if getattr(args, name) is None:
-            setattr(args, name, value)
-    if args.which == "perception":
-        return cmd_bench_perception(args, out)
-    if args.which == "clutter":
-        return cmd_bench_clutter(args, out)
-    if args.which == "dialogue":
-        return cmd_bench_dialogue(args, out)
-    if args.which == "serve":
-        from .serve_bench import bench_serve
-
-        report = bench_serve(args.sessions, flow=args.dialog, store=args.store)
-        if args.json:
-            print(json.dumps(report), file=out)
-        else:
-            lat = report["latency_ms"]
-            print(f"{report['sessions']} concurrent sessions over TCP ({report['flow']}, {report['store']} store): "
-                  f"{report['requests']} requests ({report['turns']} answers) in {report['seconds']} s = "
-                  f"{report['requests_per_second']} requests/s; latency p50 {lat['p50']} ms, p99 {lat['p99']} ms, "
-                  f"max {lat['max']} ms; outcomes {report['outcomes']}", file=out)
-        return 0
-    result = bench_engine(args.dialog, sessions=args.sessions)
-    if args.json:
-        print(json.dumps(result), file=out)
-        return 0
-    rows = [("flow", result["flow"]), ("live sessions", result["live_sessions"]),
-            ("memory per session", f"{result['bytes_per_session'] / 1024:.1f} KiB"),
-            ("turns", result["turns"]), ("time per turn (mean)", f"{result['us_per_turn_mean']} us"),
-            ("time per turn (p50 / p99)", f"{result['us_per_turn_p50']} / {result['us_per_turn_p99']} us"),
-            ("turns per second", result["turns_per_second"]), ("outcomes", result["outcomes"])]
-    width = max(len(k) for k, _ in rows)
-    for k, v in rows:
-        print(f"{k:<{width}}  {v}", file=out)
-    return 0
-
-
 def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
     import asyncio
 
     from .server import Server, serve_stdio, serve_tcp
     from .store import open_store
 
+    if args.store is None:
+        default_store().parent.mkdir(parents=True, exist_ok=True)
+        args.store = str(default_store())
     server = Server(open_store(args.store), default_flow=args.flow)
     if args.stdio:
         serve_stdio(server)
@@ -266,7 +230,7 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
     host, _, port_text = args.tcp.rpartition(":")
     host = host or "127.0.0.1"
     if not port_text.isdigit():
-        raise ItrError(f"itr serve: --tcp wants [HOST:]PORT, got {args.tcp!r}")
+        raise ItrError(f"--tcp wants [HOST:]PORT, got {args.tcp!r}")
     if host not in ("127.0.0.1", "localhost", "::1"):
         print(f"itr serve: listening on {host}, not only this machine; the protocol has no authentication",
               file=err)
@@ -277,55 +241,49 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
     try:
         asyncio.run(serve_tcp(server, host, int(port_text), ready=ready))
     except OSError as exc:
-        raise ItrError(f"itr serve: cannot listen on {host}:{port_text}: {exc.strerror or exc}") from exc
+        raise ItrError(f"cannot listen on {host}:{port_text}: {exc.strerror or exc}") from exc
     return 0
+
+
+class Streams(NamedTuple):
+    """Where a command reads and writes (tests pass their own)."""
+
+    stdin: TextIO
+    out: TextIO
+    err: TextIO
 
 
 def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdout: TextIO | None = None,
          stderr: TextIO | None = None) -> int:
-    stdin, out, err = stdin or sys.stdin, stdout or sys.stdout, stderr or sys.stderr
+    io = Streams(stdin or sys.stdin, stdout or sys.stdout, stderr or sys.stderr)
     args_list = list(sys.argv[1:] if argv is None else argv)
-    if args_list[:1] == ["tui"]:
-        import importlib
+    debug = args_list[:1] == ["--debug"]
+    if args_list[debug:debug + 1] == ["tui"]:
+        # the Textual app (tui/, installed as itr_tui), imported only for this command; mypy checks
+        # tui/ on its own, but cannot map the package name onto that folder
+        from itr_tui import main as tui_main  # type: ignore[import-not-found]
 
-        tui_main: Callable[[list[str]], int] = importlib.import_module("itr_tui").main  # the app lives in tui/
-        return tui_main(args_list[1:])
-    args = _parser().parse_args(argv)
+        status: int = tui_main(args_list[debug + 1:] + (["--debug"] if debug else []))
+        return status
+    args, extra = _parser().parse_known_args(args_list)
+    if extra:
+        args.usage(f"unrecognized arguments: {' '.join(extra)}")
     try:
-        if args.command == "chat":
-            return cmd_chat(args, stdin, out)
-        if args.command == "validate":
-            return cmd_validate(args, out, err)
-        if args.command == "graph":
-            from .flow.load import load_flow
-            from .graph import mermaid
-
-            print(mermaid(load_flow(args.flow), exits=args.exits), end="", file=out)
-            return 0
-        if args.command == "test":
-            return cmd_test(args, out, err)
-        if args.command == "perceive":
-            return cmd_perceive(args, out)
-        if args.command == "scenes":
-            return cmd_scenes(args, out)
-        if args.command == "serve":
-            return cmd_serve(args, err)
-        if args.command == "workload":
-            return cmd_workload(args, out)
-        if args.command == "clutter":
-            return cmd_clutter(args, out, err)
-        if args.command == "reproduce":
-            return cmd_reproduce(args, out)
-        return cmd_bench(args, out)
+        code: int = args.func(args, io)
+        return code
     except ItrError as exc:
         if args.debug:
             raise
         text = str(exc)
-        print(text if isinstance(exc, FlowError) else f"itr {args.command}: {text}", file=err)
+        print(text if isinstance(exc, FlowError) else f"itr {_command(args)}: {text}", file=io.err)
         return 1
     except KeyboardInterrupt:
-        print("interrupted", file=err)
+        print("interrupted", file=io.err)
         return 130
+
+
+def _command(args: argparse.Namespace) -> str:
+    return f"{args.command} {args.which}" if args.command == "bench" else str(args.command)
 
 
 if __name__ == "__main__":

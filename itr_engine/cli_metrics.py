@@ -12,7 +12,8 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any, TextIO
 
-from .engine import DEFAULT_PERCEPTION, Engine
+from .defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
+from .engine import Engine
 from .errors import ImageError, ItrError
 from .progress import progress
 from .scene import Scene
@@ -29,8 +30,9 @@ def add_commands(sub: Any) -> None:
     w.add_argument("scene", metavar="IMAGE|SCENE.json")
     w.add_argument("--backend", default=DEFAULT_PERCEPTION, help="perception backend for an image")
     w.add_argument("--json", action="store_true", help="one JSON document")
-    w.add_argument("--dialog", default="adaptive", metavar="FLOW", help="the flow whose questions are predicted for "
-                   "each object (default: adaptive; 'thesis' for the thesis order)")
+    w.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help="the flow whose questions are "
+                   f"predicted for each object (default: {DEFAULT_DIALOG}; 'thesis' for the thesis order)")
+    w.set_defaults(func=lambda args, io: cmd_workload(args, io.out))
 
     c = sub.add_parser("clutter", help="Feature Congestion clutter of an image or a folder",
                        description="Feature Congestion (Rosenholtz et al. 2007), agreeing with visual-clutter "
@@ -40,11 +42,13 @@ def add_commands(sub: Any) -> None:
     c.add_argument("--unit-gain", action="store_true", help="MATLAB-faithful pyramid (no gain of 2 per level)")
     c.add_argument("--csv", metavar="OUT.csv", help="with a folder: write one row per image here")
     c.add_argument("--jobs", type=int, default=1, help="with a folder: processes to use (default 1)")
+    c.set_defaults(func=lambda args, io: cmd_clutter(args, io.out, io.err))
 
     r = sub.add_parser("reproduce", help="the thesis' tables recomputed from Appendix B",
-                       description="Recompute Appendix B's E, C and W columns, Table 12 and the 16.92 %% figure, "
+                       description="Recompute Appendix B's E, C and W columns, Table 12 and the 16.92 % figure, "
                        "the worked examples and Table 14, and say which reproduce and which do not.")
     r.add_argument("--json", action="store_true", help="one JSON document")
+    r.set_defaults(func=lambda args, io: cmd_reproduce(args, io.out))
 
 
 def _scene_of(ref: str, backend: str) -> Scene:
@@ -113,7 +117,7 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     if not files:
         raise ImageError(f"no images ({', '.join(IMAGE_SUFFIXES)}) in the folder", source=str(src))
     if not args.csv:
-        raise ItrError(f"itr clutter {src}: a folder needs --csv OUT.csv")
+        raise ItrError(f"{src} is a folder: give --csv OUT.csv to write one row per image")
     jobs = max(1, min(args.jobs, os.cpu_count() or 1, len(files)))
     rows: list[dict[str, Any]] = []
     if jobs == 1:
@@ -186,10 +190,10 @@ def _run_reference(python: str, paths: list[str]) -> dict[str, dict[str, float]]
         done = subprocess.run([python, "-c", _REFERENCE_SCRIPT, *paths], capture_output=True, text=True,
                               timeout=60 * len(paths) + 60, check=False)
     except (OSError, subprocess.TimeoutExpired) as exc:
-        raise ItrError(f"itr bench clutter: the reference could not run with {python}: {exc}") from exc
+        raise ItrError(f"the reference could not run with {python}: {exc}") from exc
     if done.returncode != 0:
         last = (done.stderr.strip().splitlines() or ["no output"])[-1]
-        raise ItrError(f"itr bench clutter: the reference failed with {python}: {last}")
+        raise ItrError(f"the reference failed with {python}: {last}")
     rows = [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
     return {r["path"]: r for r in rows}
 

@@ -7,7 +7,8 @@ import json
 from pathlib import Path
 from typing import Any, TextIO
 
-from .engine import DEFAULT_PERCEPTION, Engine
+from .defaults import DEFAULT_PERCEPTION
+from .engine import Engine
 from .errors import ImageError
 
 __all__ = ["add_commands", "cmd_bench_perception", "cmd_perceive", "cmd_scenes"]
@@ -16,13 +17,15 @@ __all__ = ["add_commands", "cmd_bench_perception", "cmd_perceive", "cmd_scenes"]
 def add_commands(sub: Any) -> None:
     p = sub.add_parser("perceive", help="find the objects in an image", description="Find the blocks in an image "
                        "(PNG, JPEG, BMP, PNM, WebP), a video file's first frame, or a camera frame, and print them.")
-    p.add_argument("image", metavar="IMAGE|VIDEO|CAMERA", help="an image or video file, or a camera index (0, 1, ...)")
+    p.add_argument("image", nargs="?", metavar="IMAGE|VIDEO|CAMERA", help="an image or video file, or a camera "
+                   "index (0, 1, ...)")
     p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception plug-in (default: {DEFAULT_PERCEPTION}; "
                    "'itr perceive --list' shows the installed ones)")
     p.add_argument("--json", action="store_true", help="one JSON document: width, height, objects")
     p.add_argument("--contours", action="store_true", help="with --json: include each object's outline")
     p.add_argument("--draw", metavar="OUT.png", help="write the image with the detections drawn over it")
     p.add_argument("--list", action="store_true", help="list the installed perception backends and exit")
+    p.set_defaults(func=lambda args, io: cmd_perceive(args, io.out))
 
     s = sub.add_parser("scenes", help="render generated scenes with ground truth", description="Render "
                        "photo-like scenes of blocks on a table (deterministic by seed): IMAGE.jpg and its truth "
@@ -35,6 +38,7 @@ def add_commands(sub: Any) -> None:
     s.add_argument("--border", type=float, default=0.0, help="chance a block is cut by the image border (0-1)")
     s.add_argument("--size", default="640x480", help="WIDTHxHEIGHT (default 640x480)")
     s.add_argument("--figure", choices=["figure23", "figure26"], help="render a thesis figure's layout instead")
+    s.set_defaults(func=lambda args, io: cmd_scenes(args, io.out))
 
 
 def _source(text: str) -> Any:
@@ -51,6 +55,8 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
         for name, err in plugins.errors.items():
             print(f"{name}  FAILED: {err}", file=out)
         return 0
+    if args.image is None:
+        args.usage("give an IMAGE, VIDEO or CAMERA index (or --list for the installed backends)")
     engine = Engine.default()
     source = _source(args.image)
     scene = engine.perceive(source, backend=args.backend)

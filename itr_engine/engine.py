@@ -6,7 +6,8 @@ import threading
 from pathlib import Path
 from typing import Any
 
-from .errors import ItrError, PluginError
+from .defaults import DEFAULT_PERCEPTION
+from .errors import FlowValidationError, ItrError, PluginError, Problem
 from .flow.compile import CompiledFlow
 from .flow.load import load_flow, load_flow_text, packaged_flow, packaged_flows
 from .plugins import load_plugins
@@ -15,8 +16,7 @@ from .session import Session
 
 __all__ = ["Engine"]
 
-DEFAULT_FLOW = "thesis"
-DEFAULT_PERCEPTION = "blocks"
+DEFAULT_FLOW = "thesis"  # Engine.default(): the thesis method (a public contract)
 PERCEPTION = "itr_engine.perception"
 
 
@@ -34,8 +34,12 @@ class Engine:
     def from_yaml(cls, path: str | Path) -> Engine:
         """Load a flow file; a packaged flow's name ("thesis", "menu") works too."""
         p = Path(path)
-        if not p.exists() and p.suffix in ("", ".yaml") and p.stem in packaged_flows():
-            p = packaged_flow(p.stem)
+        if not p.exists():
+            if p.suffix in ("", ".yaml") and p.stem in packaged_flows():
+                p = packaged_flow(p.stem)
+            else:
+                raise FlowValidationError([Problem(str(path), 1, 1, f"no flow file {str(path)!r}, and no packaged "
+                                                   f"flow of that name (packaged: {', '.join(packaged_flows())})")])
         return cls(CompiledFlow(load_flow(p)))
 
     @classmethod

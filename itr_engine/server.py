@@ -18,6 +18,7 @@ import uuid
 from collections.abc import Callable
 from typing import Any, BinaryIO
 
+from .defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from .engine import Engine
 from .errors import ImageError, ItrError, PluginError, SceneError, SessionError
 from .scene import Scene
@@ -59,7 +60,7 @@ def _depth(value: Any, limit: int) -> int:
 class Server:
     """The protocol's state: loaded flows, live sessions and the store behind them."""
 
-    def __init__(self, store: SessionStore | None = None, *, default_flow: str = "thesis",
+    def __init__(self, store: SessionStore | None = None, *, default_flow: str = DEFAULT_DIALOG,
                  max_line: int = MAX_LINE, max_depth: int = MAX_DEPTH) -> None:
         self.store = store if store is not None else MemoryStore()
         self.default_flow = default_flow
@@ -165,11 +166,11 @@ class Server:
         if key == "camera":
             if not isinstance(value, int) or isinstance(value, bool):
                 raise RequestError("bad_request", "'camera' is a camera index (0, 1, ...)")
-            return engine.perceive(value, backend=str(request.get("backend", "blocks")))
+            return engine.perceive(value, backend=str(request.get("backend", DEFAULT_PERCEPTION)))
         if not isinstance(value, str):
             raise RequestError("bad_request", f"{key!r} is a file path")
         frame = -1 if key == "video" else None  # a video gives its latest frame
-        return engine.perceive(value, backend=str(request.get("backend", "blocks")), frame=frame)
+        return engine.perceive(value, backend=str(request.get("backend", DEFAULT_PERCEPTION)), frame=frame)
 
     # -- ops ----------------------------------------------------------------------------------
     def _op_ping(self, request: dict[str, Any]) -> dict[str, Any]:

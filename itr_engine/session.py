@@ -13,8 +13,9 @@ from .describe import describe, distinct_count, inventory
 from .errors import AnswerError, FlowRuntimeError, ItrError, PluginError, SessionError
 from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS
 from .flow.kinds import KINDS
-from .flow.spec import StateSpec, Text
+from .flow.spec import FlowSpec, StateSpec, Text
 from .inquiries import Question, apply, asked_kind, question, read
+from .phrases import count_of, phrase
 from .policies.base import Inquiry
 from .prompts import Prompt, Result
 from .scene import Scene
@@ -61,6 +62,15 @@ def _check_prior(prior: dict[int, float] | None, scene: Scene) -> dict[int, floa
     return out
 
 
+def _check_locale(locale: str | None, spec: FlowSpec) -> str:
+    """The session's locale: one the flow has prompts in (never a silent fallback)."""
+    if locale is None:
+        return spec.locale
+    if not isinstance(locale, str) or locale not in spec.locales:
+        raise SessionError(f"flow {spec.name!r} has no locale {locale!r} (it has: {', '.join(spec.locales)})")
+    return locale
+
+
 class Session:
     """A dialogue in progress. Create with ``Engine.start(scene)``."""
 
@@ -73,7 +83,7 @@ class Session:
         self._engine = engine
         self._flow = engine.flow
         self.scene = scene
-        self.locale = locale or self._flow.spec.locale
+        self.locale = _check_locale(locale, self._flow.spec)
         self.prior = _check_prior(prior, scene)
         self.menu_choice: str | None = None
         self.guard_env: dict[str, Any] = {}
@@ -330,6 +340,7 @@ class Session:
         values = {
             "count": str(len(self.candidates)), "questions": str(self.questions),
             "max_questions": str(self._flow.spec.max_questions), "objects": str(len(self.scene.objects)),
+            "asked": count_of(self.questions, "question", self.locale),
             "shape": self.slots.get("shape", ""), "color": self.slots.get("color", ""),
             "candidates": inventory(self.scene, self.candidates), "inventory": inventory(self.scene),
             "distinct": str(distinct_count(self.scene)),
@@ -367,6 +378,14 @@ class Session:
         if state.counted and self.questions >= self._flow.spec.max_questions:
             self._prompt = None
             self.trigger(EXIT_TRIGGERS["max_questions"])
+            return
+        if state.waits and KINDS[state.kind].needs_objects and not self.scene.objects:
+            # nothing to ask about: the flow's ``empty`` exit says so; a flow without one gets
+            # the engine's own sentence before its max_questions exit
+            if "empty" not in state.exits:
+                self.messages.append(phrase(self.locale, "no_objects"))
+            self._prompt = None
+            self.trigger(EXIT_TRIGGERS["empty"])
             return
         if state.kind == "best" and self._best_moves_on(state):
             return

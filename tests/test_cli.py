@@ -11,7 +11,7 @@ from .conftest import DIALOGS, ROOT, SCENES, run
 
 def test_chat_figure6(tmp_path: Path) -> None:
     log = tmp_path / "t.jsonl"
-    code, out, err = run("chat", str(SCENES / "figure6.json"), "--transcript", str(log),
+    code, out, err = run("chat", str(SCENES / "figure6.json"), "--dialog", "thesis", "--transcript", str(log),
                          stdin="sqaure\nviolet\nleft\nyep\n")
     assert code == 0, err
     assert "Found it: the purple square at top left" in out
@@ -23,9 +23,9 @@ def test_chat_figure6(tmp_path: Path) -> None:
 
 
 def test_chat_end_of_input_abandons() -> None:
-    code, out, _ = run("chat", str(SCENES / "figure6.json"), stdin="square\n")
+    code, out, _ = run("chat", str(SCENES / "figure6.json"), "--dialog", "thesis", stdin="square\n")
     assert code == 0
-    assert "[abandoned, 1 questions]" in out
+    assert "[abandoned, 1 question]" in out
 
 
 def test_chat_bad_scene_is_one_line(tmp_path: Path) -> None:

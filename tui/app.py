@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -16,6 +17,7 @@ from textual.suggester import SuggestFromList
 from textual.widgets import Button, DataTable, Footer, Header, Input, RichLog, Static
 
 from itr_engine import Engine, ItrError, Prompt, Session
+from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
 from itr_engine.metrics import feature_congestion
 
 from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
@@ -25,6 +27,15 @@ from .thumbnail import Marks, Thumbnail
 __all__ = ["ItrApp", "main"]
 
 COMMANDS = ("repeat", "back", "quit", "none")
+ANSWER_PLACEHOLDER = "your answer"
+
+
+class OptionButton(Button):
+    """A menu or choice option; ``key`` is what pressing it answers."""
+
+    def __init__(self, *, id: str) -> None:
+        super().__init__("", id=id, classes="option", compact=True)
+        self.key = ""
 
 
 class ItrApp(App[None]):
@@ -32,6 +43,10 @@ class ItrApp(App[None]):
 
     TITLE = "itr: which one do you mean?"
     CSS_PATH = "app.tcss"
+    # the layout follows the terminal's size: Textual sets these classes on the screen on every
+    # resize (app.tcss hides the scene and the candidates on -narrow or -short screens)
+    HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (70, "-wide")]
+    VERTICAL_BREAKPOINTS = [(0, "-short"), (18, "-tall")]
     BINDINGS = [
         Binding("r", "restart", "Restart", show=False),
         Binding("o", "open", "Open image", show=False),
@@ -47,9 +62,12 @@ class ItrApp(App[None]):
         Binding("escape", "leave_input", show=False),
     ]
 
-    def __init__(self, source: str | int | None = None, *, dialog: str = "adaptive", camera: str | int | None = None,
-                 backend: str = "blocks", mode: str = "auto", measure: bool = True) -> None:
+    def __init__(self, source: str | int | None = None, *, dialog: str = DEFAULT_DIALOG,
+                 camera: str | int | None = None, backend: str = DEFAULT_PERCEPTION, mode: str = "auto",
+                 measure: bool = True, debug: bool = False) -> None:
         super().__init__()
+        self.show_tracebacks = debug
+        self.failure: BaseException | None = None
         self.source: str | int = source if source is not None else str(bundled_scene())
         self.dialog = dialog
         self.camera = camera
@@ -63,6 +81,14 @@ class ItrApp(App[None]):
         self.clutter: float | None = None
         self._outlook: Outlook | None = None
 
+    def _handle_exception(self, error: Exception) -> None:
+        """An unexpected error ends the app with status 1 (Textual's own handling, so Pilot tests
+        see it too); the traceback goes to a log file, and on screen only with ``debug``."""
+        self.failure = error
+        super()._handle_exception(error)
+        if not self.show_tracebacks:
+            self._exit_renderables.clear()
+
     # -- layout ----------------------------------------------------------------------------------
     def compose(self) -> ComposeResult:
         yield Header()
@@ -75,7 +101,7 @@ class ItrApp(App[None]):
                 yield DataTable(id="candidates", zebra_stripes=True, cursor_type="row")
                 yield RichLog(id="dialogue", wrap=True, markup=False, min_width=20)
                 yield Horizontal(id="options")
-                yield Input(placeholder="your answer", id="answer")
+                yield Input(placeholder=ANSWER_PLACEHOLDER, id="answer")
         yield Footer()
 
     def on_mount(self) -> None:
@@ -83,15 +109,12 @@ class ItrApp(App[None]):
         table.add_columns("#", "object, where", "W", "asks", "category (W)")
         self.query_one("#thumb").loading = True
         self.sub_title = self.dialog
-        self._fit()
         self.load(self.source)
 
-    def on_resize(self) -> None:
-        self._fit()
-
-    def _fit(self) -> None:
-        small = self.size.width < 70 or self.size.height < 18
-        self.screen.set_class(small, "small")
+    @property
+    def compact(self) -> bool:
+        """True when the terminal is too small for the full layout (under 70x18)."""
+        return self.screen.has_class("-narrow") or self.screen.has_class("-short")
 
     # -- loading (in a worker: perception and clutter never freeze the screen) ----------------------
     @work(thread=True, exclusive=True, group="load")
@@ -140,6 +163,7 @@ class ItrApp(App[None]):
         answer = self.query_one("#answer", Input)
         answer.disabled = False
         answer.value = ""
+        answer.placeholder = ANSWER_PLACEHOLDER
         self._show(self.session.prompt)
         answer.focus()
 
@@ -157,6 +181,9 @@ class ItrApp(App[None]):
         words = [*prompt.known, *(o.key for o in prompt.options), *COMMANDS]
         answer.suggester = SuggestFromList(words, case_sensitive=False)
         self._show_options(prompt)
+        # the options above the answer box change the log's height: keep the newest line in view
+        log = self.query_one("#dialogue", RichLog)
+        self.call_after_refresh(log.scroll_end, animate=False, immediate=True)
         self._refresh_candidates(prompt)
         self._refresh_thumb(prompt)
         assert self.loaded is not None and self.session is not None
@@ -171,15 +198,28 @@ class ItrApp(App[None]):
             self.query_one("#candidates", DataTable).focus()
 
     def _show_options(self, prompt: Prompt) -> None:
+        """The options as buttons in fixed slots, relabelled for each prompt. Slots are never
+        removed: removal finishes later, so a button mounted again under the same id would clash
+        with the one still being removed (a re-shown choice used to crash the app)."""
         box = self.query_one("#options", Horizontal)
-        box.remove_children()
+        wanted: list[tuple[str, str]] = []
         if prompt.kind in ("menu", "choose") and not (self.session and self.session.finished):
-            buttons = [Button(f"{o.key}: {o.label.removeprefix('the ')}", id=f"opt-{o.key}", classes="option",
-                              compact=True) for o in prompt.options]
+            wanted = [(o.key, f"{o.key}: {o.label.removeprefix('the ')}") for o in prompt.options]
             if prompt.kind == "choose":
-                buttons.append(Button("none of these", id="opt-none", classes="option", compact=True))
-            box.mount(*buttons)
-        box.set_class(not box.children and prompt.kind not in ("menu", "choose"), "empty")
+                wanted.append(("none", "none of these"))
+        slots = list(box.query(OptionButton).results(OptionButton))
+        more = [OptionButton(id=f"opt-slot-{i}") for i in range(len(slots), len(wanted))]
+        if more:
+            box.mount(*more)
+        for i, button in enumerate([*slots, *more]):
+            if i < len(wanted):
+                button.key, button.label = wanted[i]
+            button.display = i < len(wanted)
+        box.set_class(not wanted, "empty")
+
+    def option_button(self, key: str) -> OptionButton:
+        """The button that answers ``key`` now."""
+        return next(b for b in self.query(OptionButton).results(OptionButton) if b.display and b.key == key)
 
     def answer(self, text: str) -> None:
         if self.session is None or self.session.finished:
@@ -199,8 +239,8 @@ class ItrApp(App[None]):
             self.answer(event.value)
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
-        if event.button.id and event.button.id.startswith("opt-"):
-            self.answer(event.button.id[4:])
+        if isinstance(event.button, OptionButton) and event.button.key:
+            self.answer(event.button.key)
             answer = self.query_one("#answer", Input)
             if not answer.disabled:
                 answer.focus()
@@ -261,8 +301,13 @@ class ItrApp(App[None]):
                 self.query_one("#thumb").loading = True
                 self.load(path)
 
-        start = Path(str(self.source)).parent if isinstance(self.source, str) else Path.cwd()
-        self.push_screen(OpenScreen(start if start.is_dir() else Path.cwd()), chosen)
+        # the folder of the image the person opened, else where they started the app (never the
+        # package's data folder, where the bundled scene lives)
+        start = Path.cwd()
+        if self.loaded is not None and self.loaded.source != str(bundled_scene()):
+            folder = Path(self.loaded.source).parent
+            start = folder if folder.is_dir() else start
+        self.push_screen(OpenScreen(start), chosen)
 
     def action_camera(self) -> None:
         if self.camera is None:
@@ -287,20 +332,41 @@ class ItrApp(App[None]):
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="itr tui", description="Find an object by answering the robot's questions.")
+    p = argparse.ArgumentParser(prog="itr tui", description="Find an object by answering the robot's questions: "
+                                "the scene drawn in the terminal, the candidates with their workload, a clutter "
+                                "indicator and the dialogue. Press ? in the app for its keys.")
     p.add_argument("source", nargs="?", metavar="IMAGE|SCENE.json", help="default: the bundled scene (Figure 26)")
-    p.add_argument("--dialog", default="adaptive", metavar="FLOW", help="flow file or packaged name (default adaptive)")
+    p.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"flow file or packaged name (default "
+                   f"{DEFAULT_DIALOG}: information gain; --dialog thesis gives the thesis method)")
     p.add_argument("--camera", metavar="N|VIDEO", help="camera index or video file; c takes a frame")
-    p.add_argument("--backend", default="blocks", help="perception backend (default blocks)")
+    p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception backend (default {DEFAULT_PERCEPTION})")
     p.add_argument("--ascii", action="store_true", help="draw the scene in plain ASCII")
+    p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     args = p.parse_args(argv)
     camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
     source: str | int | None = args.source if args.source else camera
     try:
         app = ItrApp(source, dialog=args.dialog, camera=camera, backend=args.backend,
-                     mode="ascii" if args.ascii else "auto")
+                     mode="ascii" if args.ascii else "auto", debug=args.debug)
     except ItrError as exc:
         print(f"itr tui: {exc}", file=sys.stderr)
         return 1
     app.run()
-    return 0
+    if app.failure is not None:
+        log = _crash_log(app.failure)
+        where = f"; the traceback is in {log}" if log else ""
+        print(f"itr tui: unexpected error: {type(app.failure).__name__}: {app.failure}{where} "
+              "(itr tui --debug shows it)", file=sys.stderr)
+    return app.return_code or (1 if app.failure is not None else 0)
+
+
+def _crash_log(error: BaseException) -> Path | None:
+    """Write the traceback to the user's state directory; None if that cannot be written."""
+    try:
+        folder = state_dir()
+        folder.mkdir(parents=True, exist_ok=True)
+        path = folder / "tui-error.log"
+        path.write_text("".join(traceback.format_exception(error)), encoding="utf-8")
+    except OSError:
+        return None
+    return path

@@ -11,7 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from itr_engine import Engine, ImageError, Scene, Session, position
+from itr_engine import Engine, Scene, Session, position
+from itr_engine.defaults import DEFAULT_PERCEPTION
 from itr_engine.metrics import (
     category,
     mean_expected,
@@ -40,7 +41,7 @@ class Loaded:
     predicted: dict[int, int]
 
 
-def load_source(source: str | int, engine: Engine, *, backend: str = "blocks") -> Loaded:
+def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PERCEPTION) -> Loaded:
     """Read an image, video frame, camera frame or scene JSON and work out what the app shows."""
     if isinstance(source, str) and source.lower().endswith(".json"):
         scene = Scene.load(source)
@@ -48,8 +49,6 @@ def load_source(source: str | int, engine: Engine, *, backend: str = "blocks") -
     else:
         image = load_frame(source)
         scene = engine.perceive(image, backend=backend)
-    if not scene.objects:
-        raise ImageError("no objects were found in this image", source=str(source))
     workload = scene_workload(scene)
     predicted = predict_questions(engine, scene)
     return Loaded(str(source), image, scene, workload, predicted)

@@ -53,6 +53,7 @@ class OpenScreen(ModalScreen[str | None]):
     """Pick an image (or a scene JSON) to open; the app checks it and keeps the current scene if it fails."""
 
     BINDINGS = [Binding("escape", "cancel", "Cancel")]
+    AUTO_FOCUS = "#path"  # typing goes to the path box first; Tab moves to the tree
     DEFAULT_CSS = """
     OpenScreen { align: center middle; }
     OpenScreen > Vertical { width: 90; max-width: 100%; height: 80%; border: round $accent;
@@ -67,9 +68,9 @@ class OpenScreen(ModalScreen[str | None]):
 
     def compose(self) -> ComposeResult:
         with Vertical():
-            yield Label("Open an image (PNG, JPEG, ...) or a scene JSON: pick a file, or type a path.")
+            yield Label("Open an image (PNG, JPEG, ...) or a scene JSON: type a path, or Tab to pick a file.")
+            yield Input(placeholder=f"path/to/image.jpg (relative to {self.start})", id="path")
             yield DirectoryTree(str(self.start), id="tree")
-            yield Input(placeholder="path/to/image.jpg", id="path")
             with Horizontal():
                 yield Button("Open", id="open", variant="primary")
                 yield Button("Cancel", id="cancel")
@@ -77,14 +78,21 @@ class OpenScreen(ModalScreen[str | None]):
     def on_directory_tree_file_selected(self, event: DirectoryTree.FileSelected) -> None:
         self.dismiss(str(event.path))
 
+    def _chosen(self, value: str) -> str | None:
+        value = value.strip()
+        if not value:
+            return None
+        path = Path(value).expanduser()
+        return str(path if path.is_absolute() or path.exists() else self.start / path)
+
     def on_input_submitted(self, event: Input.Submitted) -> None:
-        if event.value.strip():
-            self.dismiss(event.value.strip())
+        chosen = self._chosen(event.value)
+        if chosen:
+            self.dismiss(chosen)
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
         if event.button.id == "open":
-            value = self.query_one("#path", Input).value.strip()
-            self.dismiss(value or None)
+            self.dismiss(self._chosen(self.query_one("#path", Input).value))
         else:
             self.dismiss(None)
 

@@ -16,11 +16,14 @@ from transitions import EventData, Machine
 from .expr import Expr
 from .spec import FlowSpec
 
-__all__ = ["ADVANCE", "BACK", "EXIT_TRIGGERS", "CompiledFlow"]
+__all__ = ["ADVANCE", "BACK", "EXIT_TRIGGERS", "OPTIONAL_EXITS", "CompiledFlow", "exit_target"]
 
 ADVANCE = "itr_advance"
 BACK = "itr_back"
-EXIT_TRIGGERS = {"nomatch": "itr_exit_nomatch", "quit": "itr_exit_quit", "max_questions": "itr_exit_max_questions"}
+EXIT_TRIGGERS = {"nomatch": "itr_exit_nomatch", "quit": "itr_exit_quit", "max_questions": "itr_exit_max_questions",
+                 "empty": "itr_exit_empty"}
+#: An exit a flow may leave out, and the one taken in its place.
+OPTIONAL_EXITS = {"empty": "max_questions"}
 
 
 class _Model(Protocol):
@@ -57,6 +60,11 @@ def _entered(event: EventData) -> None:
     model.entered()
 
 
+def exit_target(exits: dict[str, str], name: str) -> str:
+    """Where exit ``name`` goes: the flow's own target, or that of the exit it falls back to."""
+    return exits.get(name) or exits[OPTIONAL_EXITS[name]]
+
+
 class CompiledFlow:
     """A flow spec and its machine."""
 
@@ -73,7 +81,7 @@ class CompiledFlow:
                 self.machine.add_transition(BACK, state.name, state.back)
             if state.waits:
                 for exit_name, trigger in EXIT_TRIGGERS.items():
-                    self.machine.add_transition(trigger, state.name, state.exits[exit_name])
+                    self.machine.add_transition(trigger, state.name, exit_target(state.exits, exit_name))
 
     def add(self, model: object, state: str) -> None:
         self.machine.add_model(model, initial=state)

@@ -16,7 +16,7 @@ NUMBERS = frozenset({"count", "matched", "questions", "max_questions", "objects"
 #: Placeholders every prompt may use.
 COMMON_PLACEHOLDERS = frozenset({
     "count", "questions", "max_questions", "objects", "shape", "color", "candidates", "inventory",
-    "distinct", "object",
+    "distinct", "object", "asked",
 })
 
 #: Placeholders reprompts may use on top of their state's.
@@ -41,6 +41,9 @@ class Kind:
     counted: bool
     placeholders: frozenset[str] = frozenset()
     needs_answer: bool = True
+    # asks about the scene's objects: in a scene with none, the state takes the flow's
+    # ``empty`` exit instead of asking
+    needs_objects: bool = True
     # outcome classes an answer can lead to, each with the guards true in it;
     # used to check that a state's transitions cover every case. ``unique`` and
     # ``ambiguous`` describe what the answer matched (one / several), so both are
@@ -49,9 +52,9 @@ class Kind:
 
 
 def _k(name: str, guards: str, counted: bool, placeholders: str = "", *, needs_answer: bool = True,
-       cases: tuple[tuple[str, str], ...] = ()) -> Kind:
+       needs_objects: bool = True, cases: tuple[tuple[str, str], ...] = ()) -> Kind:
     return Kind(name, frozenset(guards.split()) | {"always"}, counted, frozenset(placeholders.split()),
-                needs_answer, tuple((c, frozenset(g.split()) | {"always"}) for c, g in cases))
+                needs_answer, needs_objects, tuple((c, frozenset(g.split()) | {"always"}) for c, g in cases))
 
 
 _FILTER_CASES = (
@@ -72,7 +75,7 @@ KINDS: dict[str, Kind] = {k.name: k for k in (
         *_FILTER_CASES, ("a numbered choice is due, or nothing is left to ask", "choose"))),
     _k("choose", "chosen no", True, "options", cases=(("a choice", "chosen"), ("none of these", "no"))),
     _k("confirm", "yes no", False, "", cases=(("yes", "yes"), ("no", "no"))),
-    _k("menu", "", False, "options"),
-    _k("say", "", False, "", needs_answer=False, cases=(("always", ""),)),
-    _k("subflow", "identified not_identified abandoned", False, "", needs_answer=False),
+    _k("menu", "", False, "options", needs_objects=False),
+    _k("say", "", False, "", needs_answer=False, needs_objects=False, cases=(("always", ""),)),
+    _k("subflow", "identified not_identified abandoned", False, "", needs_answer=False, needs_objects=False),
 )}

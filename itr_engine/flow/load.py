@@ -23,7 +23,8 @@ FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "polic
 STATE_KEYS = ("inquiry", "final", "subflow", "prompt", "prompts", "scope", "split", "options", "back", "next",
               "retries", "counted", "choose_when", "order", "reset")
 RETRY_KEYS = ("max", "nomatch", "noinput")
-EXIT_KEYS = ("nomatch", "quit", "max_questions")
+EXIT_KEYS = ("nomatch", "quit", "max_questions", "empty")
+OPTIONAL_EXIT_KEYS = ("empty",)  # a scene with no objects: default, the max_questions exit
 OPTION_KEYS = ("key", "label", "goto")
 SCOPES = ("candidates", "scene")
 AXES = ("x", "y")
@@ -243,12 +244,12 @@ def _retries(r: _Reader, raw: Any, path: Path, base: Retries | None, locales: se
 
 def _exits(r: _Reader, top: dict[str, Any]) -> dict[str, str]:
     if "exits" not in top:
-        r.fail((), "missing 'exits' (the states to go to on nomatch, quit and max_questions)")
+        r.fail((), "missing 'exits' (the states to go to on nomatch, quit and max_questions; optionally empty)")
         return {}
     data = r.mapping(top["exits"], ("exits",), "'exits'", EXIT_KEYS)
     out = {}
     for key in EXIT_KEYS:
-        value = r.string(data, key, ("exits",), required=bool(data))
+        value = r.string(data, key, ("exits",), required=bool(data) and key not in OPTIONAL_EXIT_KEYS)
         if value:
             out[key] = value
     return out

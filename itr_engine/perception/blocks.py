@@ -65,7 +65,8 @@ def fit_background(image: np.ndarray) -> np.ndarray:
 def _split_by_color(names: np.ndarray, comp: np.ndarray, min_piece: int) -> list[np.ndarray]:
     """Split a blob (crop mask ``comp``) where its pixels take different colour names."""
     inside = names[comp]
-    counts = np.bincount(inside, minlength=int(names.max()) + 1)
+    # at least two bins, so the runner-up exists (zero) when every pixel has one colour name
+    counts = np.bincount(inside, minlength=max(int(names.max()) + 1, 2))
     order = np.argsort(counts)[::-1]
     if counts[order[1]] < max(0.12 * comp.sum(), min_piece):
         return [comp]

@@ -29,14 +29,14 @@ def test_perceive_json_is_the_design_format(tmp_path: Path) -> None:
 def test_perceive_table_and_backends() -> None:
     code, out, _ = run("perceive", str(SCENES / "figure23.jpg"), "--backend", "thesis")
     assert code == 0 and "(thesis)" in out
-    code, out, _ = run("perceive", "x", "--list")
+    code, out, _ = run("perceive", "--list")
     assert "blocks  (default)" in out and "thesis" in out
     code, _, err = run("perceive", str(SCENES / "figure23.jpg"), "--backend", "nope")
     assert code == 1 and "no such plug-in" in err
 
 
 def test_chat_on_an_image_runs_perception() -> None:
-    code, out, _ = run("chat", str(SCENES / "figure23.jpg"), stdin="square\nred\nyes\n")
+    code, out, _ = run("chat", str(SCENES / "figure23.jpg"), "--dialog", "thesis", stdin="square\nred\nyes\n")
     assert code == 0
     assert "[identified, 2 questions]" in out
 

@@ -34,7 +34,7 @@ def _finish(client: Client, reply: dict, scene: Scene, target: int) -> dict:  # 
 def test_stdio_dialogue_to_the_end(tmp_path: Path) -> None:
     with Client.spawn([*SERVE, "--stdio", "--store", str(tmp_path / "s.db")]) as client:
         assert client.request("ping")["pong"] is True
-        reply = client.request("start", scene=FIG6)
+        reply = client.request("start", scene=FIG6, flow="thesis")
         assert reply["prompt"]["kind"] == "shape"
         for text in ("square", "purple", "yes", "yes"):
             reply = client.request("answer", session=reply["session"], text=text)
@@ -100,7 +100,7 @@ def test_bad_requests_get_error_replies_and_the_server_goes_on(transport: str, t
             reply = client.send_raw(line)
             assert reply.get("error", {}).get("code") == code, (line[:60], reply)
         assert client.request("ping")["pong"] is True
-        reply = client.request("start", scene=FIG6)
+        reply = client.request("start", scene=FIG6, flow="thesis")
         assert reply["prompt"]["kind"] == "shape"
         assert client.request("answer", session=reply["session"], text="")["prompt"]["reprompt"] is True
     finally:
@@ -115,7 +115,7 @@ def test_sigkill_mid_dialogue_then_resume_with_nothing_lost(tmp_path: Path) -> N
     sessions = []
     with first.client() as client:
         for _ in range(3):
-            reply = client.request("start", scene=FIG6)
+            reply = client.request("start", scene=FIG6, flow="thesis")
             reply = client.request("answer", session=reply["session"], text="square")
             sessions.append(reply)
     first.kill()
@@ -153,7 +153,7 @@ def test_two_servers_share_a_redis_store(redis_url: str) -> None:
     a, b = TcpServer(redis_url).start(), TcpServer(redis_url).start()
     try:
         with a.client() as ca, b.client() as cb:
-            reply = ca.request("start", scene=FIG6)
+            reply = ca.request("start", scene=FIG6, flow="thesis")
             ca.request("answer", session=reply["session"], text="square")
             reply = cb.request("answer", session=reply["session"], text="purple")  # the other process
             assert reply["prompt"]["candidates"] == [0, 1]

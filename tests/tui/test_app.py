@@ -80,7 +80,7 @@ async def test_cluttered_bundled_scene_with_the_adaptive_flow() -> None:
         assert _marked(app) == tuple(app.session.prompt.candidates) and 1 < _rows(app) <= 4
         assert app.query("#options Button")  # the numbered choice is clickable
         key = next(o.key for o in app.session.prompt.options if o.object_id == hidden.id)
-        await pilot.click(f"#opt-{key}")
+        await pilot.click(app.option_button(key))
         await app.workers.wait_for_complete()
         await pilot.pause()
         assert app.query_one("#thumb", Thumbnail).marks.highlight == hidden.id
@@ -138,7 +138,7 @@ async def test_a_small_terminal_still_works() -> None:
     app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
     async with app.run_test(size=(40, 12)) as pilot:
         await _ready(pilot)
-        assert app.screen.has_class("small")
+        assert app.compact
         assert app.query_one("#answer", Input).region.height > 0
         mini = app.query_one("#mini", Static)
         assert mini.region.height == 1 and "Not Cluttered" in str(mini.render())

@@ -1,0 +1,33 @@
+"""Defaults every front end shares (the TUI, ``itr chat``, ``itr serve``), named once, and where
+the engine keeps state on this machine.
+
+State follows the XDG base directory specification: ``$XDG_STATE_HOME/itr`` when that
+variable holds an absolute path, else ``~/.local/state/itr``. Nothing is ever written to
+the current directory unless a command is told so.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+__all__ = ["DEFAULT_DIALOG", "DEFAULT_PERCEPTION", "default_store", "state_dir"]
+
+#: The flow a front end runs when none is named: fewest questions (``--dialog thesis`` gives
+#: the thesis method).
+DEFAULT_DIALOG = "adaptive"
+
+#: The perception backend used when none is named.
+DEFAULT_PERCEPTION = "blocks"
+
+
+def state_dir() -> Path:
+    """``$XDG_STATE_HOME/itr`` (if absolute), else ``~/.local/state/itr``; not created here."""
+    base = os.environ.get("XDG_STATE_HOME", "")
+    root = Path(base) if base and Path(base).is_absolute() else Path.home() / ".local" / "state"
+    return root / "itr"
+
+
+def default_store() -> Path:
+    """The SQLite session store ``itr serve`` uses when no ``--store`` is given."""
+    return state_dir() / "sessions.db"

@@ -1,0 +1,41 @@
+"""What the engine says in its own words, per locale, from ``data/phrases.yaml``.
+
+Loaded on first use and cached. A locale the file lacks falls back to English (the flow's
+own prompts decide which locales a dialogue offers; this only fills in around them).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from importlib import resources
+from typing import Any
+
+from .yaml12 import load_yaml12
+
+__all__ = ["count_of", "phrase"]
+
+FALLBACK = "en"
+
+
+@lru_cache(maxsize=1)
+def _phrases() -> dict[str, dict[str, Any]]:
+    text = resources.files("itr_engine").joinpath("data/phrases.yaml").read_text("utf-8")
+    data = load_yaml12(text)
+    assert isinstance(data, dict)
+    return data
+
+
+def _entry(locale: str, key: str) -> Any:
+    table = _phrases()
+    return table.get(locale, {}).get(key, table[FALLBACK][key])
+
+
+def phrase(locale: str, key: str) -> str:
+    """The sentence ``key`` in ``locale`` (English if the locale lacks it)."""
+    return str(_entry(locale, key))
+
+
+def count_of(n: int, noun: str, locale: str = FALLBACK) -> str:
+    """"1 question", "3 questions" ("1 pregunta" in es): the number with its noun agreeing."""
+    singular, plural = _entry(locale, noun)
+    return f"{n} {singular if n == 1 else plural}"

@@ -199,18 +199,26 @@ def cmd_validate(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
 
 
 def cmd_test(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
-    from .flow.script import run_script
+    from .flow.script import conversations
 
-    failed = 0
+    passed = failed = 0
     for f in args.scripts:
         try:
-            report = run_script(f)
+            todo = conversations(f)
         except ItrError as exc:
             failed += 1
             print(f"FAIL {exc}", file=err)
-        else:
-            print(f"ok   {f}: {report.name} ({report.turns} turns)", file=out)
-    print(f"{len(args.scripts) - failed} passed, {failed} failed", file=out)
+            continue
+        for conversation in todo:
+            try:
+                report = conversation.run()
+            except ItrError as exc:
+                failed += 1
+                print(f"FAIL {exc}", file=err)
+            else:
+                passed += 1
+                print(f"ok   {f}: {report.name} ({report.turns} turns)", file=out)
+    print(f"{passed} passed, {failed} failed", file=out)
     return 1 if failed else 0
 
 

@@ -77,7 +77,9 @@ def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
         print(f"{o['id']:>3} {o['shape']:<10}{o['color']:<8}{o['s']:>3}{o['h']:>3}{o['alpha']:>3}{o['V']:>9.4f}"
               f"{o['E']:>10.6f}{o['C']:>9.4f}{o['W']:>11.4f}{o['predicted_questions']:>6}  {cat['level']} "
               f"{cat['words']} ({cat['sentence']})", file=out)
-    print(f"asks: the questions {args.dialog}.yaml would ask for that object (truthful answers)", file=out)
+    print(f"asks: the questions {args.dialog} asks for that object, found by running it with truthful answers; "
+          "category (W): Table 10's workload category, with the questions the thesis' own method (shape, colour, "
+          "halving) needed for such objects (Table 11)", file=out)
     for key, label in (("scene_clutter", "scene clutter (Eq. 3)"), ("averaged_object_clutter",
                                                                      "averaged object clutter")):
         if key in report:
@@ -105,13 +107,17 @@ def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
 def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     src = Path(args.image)
     if not src.is_dir():
+        from .metrics.tables import clutter_scale
+
         result = _measure(str(src), args.unit_gain)
+        result["scale"] = clutter_scale(result["feature_congestion"])
         if args.json:
             print(json.dumps(result), file=out)
         else:
             print(f"{src}: Feature Congestion {result['feature_congestion']:.4f} (colour {result['color']:.3f}, "
                   f"contrast {result['contrast']:.3f}, orientation {result['orientation']:.3f}; "
                   f"{result['seconds']} s)", file=out)
+            print(f"  higher is more cluttered: {result['scale']['sentence']}", file=out)
         return 0
     files = sorted(str(p) for p in src.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
     if not files:

@@ -13,9 +13,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from rapidfuzz import process
-
 from .errors import SceneError
+from .suggest import suggest
 from .vocabulary import vocabulary
 
 __all__ = ["Scene", "SceneObject"]
@@ -36,9 +35,8 @@ def _check_name(kind: str, value: object, where: str) -> str:
     name = value.strip().lower()
     known = _known(kind)
     if name not in known:
-        best = process.extractOne(name, known)
-        hint = f"; did you mean {best[0]!r}?" if best and best[1] >= 60 else ""
-        raise SceneError(f"unknown {kind} {value!r} (known: {', '.join(known)}){hint}", source=where)
+        raise SceneError(f"unknown {kind} {value!r} (known: {', '.join(known)}){suggest(name, known, cutoff=60)}",
+                         source=where)
     return name
 
 

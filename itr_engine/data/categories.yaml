@@ -7,4 +7,5 @@ categories:
   3: {words: Very Cluttered, short: harder, color: "#f2c12e", questions: "5-6"}
   4: {words: "Very, Very Cluttered", short: hard, color: "#f07f22", questions: "7-8"}
   5: {words: Extremely Cluttered, short: "very hard (it may not be found)", color: "#d7301f", questions: "9 or more"}
-sentence: "{short}: expect {questions} questions"
+# the questions are what the thesis' own method needed (Table 11); a flow of ours may need fewer
+sentence: "{short}: {questions} questions with the thesis' method"

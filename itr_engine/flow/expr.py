@@ -14,6 +14,8 @@ import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
+from ..suggest import suggest
+
 __all__ = ["Expr", "ExprError", "parse"]
 
 _TOKEN = re.compile(r"\s*(?:(?P<num>\d+)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)|(?P<op><=|>=|==|!=|<|>|\(|\)))")
@@ -152,8 +154,8 @@ class _Parser:
             if value in self.numbers:
                 self.names.add(value)
                 return ("name", value), "num"
-            known = ", ".join(sorted(self.guards | self.numbers))
-            raise ExprError(f"unknown guard {value!r} (known here: {known})", pos)
+            names = sorted(self.guards | self.numbers)
+            raise ExprError(f"unknown guard {value!r} (known here: {', '.join(names)}){suggest(value, names)}", pos)
         if kind == "op" and value == "(":
             inner = self.or_()
             closing = self.take()

@@ -8,9 +8,8 @@ from importlib import resources
 from pathlib import Path as FsPath
 from typing import Any
 
-from rapidfuzz import process
-
 from ..errors import FlowError, FlowValidationError, Problem
+from ..suggest import suggest
 from .expr import ExprError, parse
 from .kinds import BEST_ASKS, COMMON_PLACEHOLDERS, KINDS, NUMBERS, OUTCOMES, REPROMPT_PLACEHOLDERS, RESETS
 from .source import Path, Source, load_source
@@ -31,11 +30,6 @@ AXES = ("x", "y")
 FORMAT_VERSION = 1
 
 
-def _suggest(word: str, known: tuple[str, ...] | list[str]) -> str:
-    best = process.extractOne(word, list(known)) if known else None
-    return f"; did you mean {best[0]!r}?" if best and best[1] >= 70 else ""
-
-
 class _Reader:
     """Reads one file's data; appends problems instead of stopping at the first."""
 
@@ -52,7 +46,7 @@ class _Reader:
             return {}
         for key in value:
             if key not in allowed:
-                self.fail((*path, key), f"unknown key {key!r} in {what}{_suggest(key, allowed)}", key=True)
+                self.fail((*path, key), f"unknown key {key!r} in {what}{suggest(key, allowed)}", key=True)
         return value
 
     def string(self, data: dict[str, Any], key: str, path: Path, *, required: bool = False,
@@ -68,7 +62,7 @@ class _Reader:
         text = str(value)
         if choices and text not in choices:
             self.fail((*path, key), f"{key!r} must be one of {', '.join(choices)}, got {text!r}"
-                      f"{_suggest(text, choices)}")
+                      f"{suggest(text, choices)}")
             return default
         return text
 
@@ -111,7 +105,7 @@ class _Reader:
                                 f"{':' + spec if spec else ''}}} must be a plain name like {{count}}")
             elif name not in allowed:
                 self.fail(path, f"unknown placeholder {{{name}}} (known here: "
-                                f"{', '.join(sorted(allowed))}){_suggest(name, sorted(allowed))}")
+                                f"{', '.join(sorted(allowed))}){suggest(name, sorted(allowed))}")
 
 
 def _typename(value: Any) -> str:

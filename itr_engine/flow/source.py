@@ -129,13 +129,43 @@ class _Walker:
         return out
 
 
+#: PyYAML's complaints in words a flow author understands: (part of PyYAML's message, what
+#: probably happened, whether the opening mark (``context``) is where to look).
+_YAML_HINTS: tuple[tuple[str, str, bool], ...] = (
+    ("mapping values are not allowed here", "a ':' where no key can start: this line is probably indented "
+     "further than the key above it (keys of one mapping line up), or a value holds ': ' and needs quotes", False),
+    ("could not find expected ':'", "a line that is not 'key: value': a ':' is missing, or the line is indented "
+     "differently from the keys around it", False),
+    ("found character '\\t' that cannot start any token", "a tab character: YAML indents with spaces only", False),
+    ("found unexpected end of stream", "a quote that is never closed (it opens here)", True),
+    ("expected <block end>", "this line's indentation does not match the lines above it (a list item '- ' and a "
+     "key mixed at one level, or a key indented less than its siblings)", False),
+    ("did not find expected key", "this line's indentation does not match the keys above it (or a list item "
+     "'- ' stands where a key was expected)", False),
+    ("did not find expected '-' indicator", "the items of this list do not line up", False),
+    ("found undefined alias", "a '*name' alias with no '&name' anchor before it", False),
+)
+
+
+def _syntax_problem(file: str, exc: yaml.MarkedYAMLError) -> Problem:
+    """One problem for a YAML syntax error: where, what probably happened, and PyYAML's words."""
+    raw = " ".join(part for part in (exc.context, exc.problem) if part)
+    hint = next(((h, ctx) for fragment, h, ctx in _YAML_HINTS if fragment in raw), None)
+    mark = (exc.context_mark if hint and hint[1] else None) or exc.problem_mark or exc.context_mark
+    line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+    text = f"{hint[0]} (YAML: {raw})" if hint else f"YAML syntax: {raw}"
+    return Problem(file, line, col, text)
+
+
 class _Budget(Exception):
     def __init__(self, node: Node) -> None:
         self.node = node
 
 
-def load_source(text: str | bytes, file: str) -> Source:
-    """Parse YAML ``text`` (from ``file``, for messages) into a :class:`Source`."""
+def load_source(text: str | bytes, file: str, *, documents: bool = False) -> Source:
+    """Parse YAML ``text`` (from ``file``, for messages) into a :class:`Source`. With
+    ``documents``, the text may be a stream of documents separated by ``---``: the data is
+    then the list of them (document ``i`` at path ``(i, ...)``)."""
     size = len(text.encode("utf-8") if isinstance(text, str) else text)
     if size > MAX_BYTES:
         raise FlowSyntaxError([Problem(file, 1, 1, f"file is {size} bytes; the limit is {MAX_BYTES}")])
@@ -148,17 +178,23 @@ def load_source(text: str | bytes, file: str) -> Source:
     loader: _Loader | None = None
     try:
         loader = _Loader(text)
-        node = loader.get_single_node()
+        node: Node | None
+        if documents:
+            nodes: list[Node] = []
+            while loader.check_node():
+                doc = loader.get_node()
+                if doc is not None:
+                    nodes.append(doc)
+            node = SequenceNode(f"{_CORE}seq", nodes, nodes[0].start_mark, nodes[-1].end_mark) if nodes else None
+        else:
+            node = loader.get_single_node()
     except yaml.reader.ReaderError as exc:
         before = text[: exc.position]
         line, col = before.count("\n") + 1, len(before) - (before.rfind("\n") + 1) + 1
         raise FlowSyntaxError([Problem(file, line, col, f"character {exc.character!r} is not allowed in YAML "
                                                         "(control characters)")]) from exc
     except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
-        what = " ".join(part for part in (exc.context, exc.problem) if part)
-        raise FlowSyntaxError([Problem(file, line, col, f"YAML syntax: {what}")]) from exc
+        raise FlowSyntaxError([_syntax_problem(file, exc)]) from exc
     except yaml.YAMLError as exc:
         raise FlowSyntaxError([Problem(file, 1, 1, f"YAML syntax: {exc}")]) from exc
     except RecursionError as exc:

@@ -5,9 +5,8 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Callable
 
-from rapidfuzz import process
-
 from ..errors import Problem
+from ..suggest import closest, suggest
 from .kinds import KINDS
 from .spec import FlowSpec, StateSpec, Text
 
@@ -27,11 +26,6 @@ def known_policies() -> list[str]:
     return sorted(set(plugins.names) | set(plugins.errors)) or list(POLICIES)
 
 
-def _suggest(word: str, known: list[str]) -> str:
-    best = process.extractOne(word, known) if known else None
-    return f"; did you mean {best[0]!r}?" if best and best[1] >= 70 else ""
-
-
 def _edges(state: StateSpec) -> list[str]:
     out = state.targets()
     if state.waits:
@@ -49,26 +43,33 @@ def validate(flow: FlowSpec) -> list[Problem]:
     policies = known_policies()
     if flow.policy not in policies:
         fail(None, ("policy",), f"unknown policy {flow.policy!r} (known: {', '.join(policies)})"
-                                f"{_suggest(flow.policy, policies)}")
+                                f"{suggest(flow.policy, policies)}")
     if flow.start and flow.start not in flow.states:
-        fail(None, ("start",), f"start state {flow.start!r} does not exist{_suggest(flow.start, names)}")
+        fail(None, ("start",), f"start state {flow.start!r} does not exist{suggest(flow.start, names)}")
     for state in flow.states.values():
         _check_targets(flow, state, fail, names)
         _check_dead_end(state, fail)
         _check_cases(state, fail)
         _check_locales(flow, state, fail)
     if flow.start in flow.states:
-        reachable = _reach(flow, [flow.start], forward=True)
+        # a misspelt target is reported once, above; for the graph checks it counts as the state it
+        # was probably meant to be, so the states behind it are not reported again as unreachable
+        meant = _meant(flow, names)
+        reachable = _reach(flow, [flow.start], forward=True, meant=meant)
+        unknown = [t for t in _unknown_targets(flow) if t not in meant]
         for state in flow.states.values():
             if state.name not in reachable and "/" not in state.name:
-                fail(state, state.path, f"state {state.name!r} cannot be reached from {flow.start!r}", key=True)
+                why = f" (perhaps because {', '.join(repr(t) for t in unknown)} above does not exist)" if unknown \
+                    else ""
+                fail(state, state.path, f"state {state.name!r} cannot be reached from {flow.start!r}{why}", key=True)
         finals = [s.name for s in flow.states.values() if s.final]
         if not finals:
             fail(None, ("states",), "the flow has no final state (one with 'final: identified' or another outcome)",
                  key=True)
-        finishing = _reach(flow, finals, forward=False)
+        finishing = _reach(flow, finals, forward=False, meant=meant)
         for state in flow.states.values():
-            if state.name in reachable and state.name not in finishing and not state.final and "/" not in state.name:
+            if state.name in reachable and state.name not in finishing and not state.final and "/" not in state.name \
+                    and not set(_edges(state)) & set(unknown):
                 fail(state, state.path, f"state {state.name!r} can never lead to a final state (a trap)", key=True)
     return problems
 
@@ -80,12 +81,12 @@ def _check_targets(flow: FlowSpec, state: StateSpec, fail: Fail, names: list[str
     for target, path in checks:
         if target not in flow.states:
             fail(state, path, f"state {state.name!r} goes to {target!r}, which does not exist"
-                              f"{_suggest(target, names)}")
+                              f"{suggest(target, names)}")
     if state.waits and "/" not in state.name:
         for exit_name, target in state.exits.items():
             if target not in flow.states:
                 fail(None, ("exits", exit_name), f"exit {exit_name!r} goes to {target!r}, which does not exist"
-                                                 f"{_suggest(target, names)}")
+                                                 f"{suggest(target, names)}")
 
 
 def _check_dead_end(state: StateSpec, fail: Fail) -> None:
@@ -134,10 +135,25 @@ def _check_locales(flow: FlowSpec, state: StateSpec, fail: Fail) -> None:
                                    f"it has {', '.join(text.by_locale)}")
 
 
-def _reach(flow: FlowSpec, roots: list[str], *, forward: bool) -> set[str]:
+def _unknown_targets(flow: FlowSpec) -> list[str]:
+    return sorted({t for s in flow.states.values() for t in _edges(s) if t not in flow.states})
+
+
+def _meant(flow: FlowSpec, names: list[str]) -> dict[str, str]:
+    """Each target that does not exist, mapped to the state its "did you mean" names."""
+    out = {}
+    for target in _unknown_targets(flow):
+        best = closest(target, names)
+        if best is not None:
+            out[target] = best
+    return out
+
+
+def _reach(flow: FlowSpec, roots: list[str], *, forward: bool, meant: dict[str, str]) -> set[str]:
     edges: dict[str, set[str]] = {name: set() for name in flow.states}
     for state in flow.states.values():
         for target in _edges(state):
+            target = meant.get(target, target)
             if target in edges:
                 if forward:
                     edges[state.name].add(target)

@@ -71,7 +71,7 @@ def test_categories_mean_something_to_a_person() -> None:
     words = [category(k).words for k in range(1, 6)]
     assert words == ["Not Cluttered", "Moderately Cluttered", "Very Cluttered", "Very, Very Cluttered",
                      "Extremely Cluttered"]
-    assert category(4).sentence == "hard: expect 7-8 questions"
+    assert category(4).sentence == "hard: 7-8 questions with the thesis' method"
     colors = [category(k).color for k in range(1, 6)]
     assert len(set(colors)) == 5 and colors[0].startswith("#")
 

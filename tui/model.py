@@ -96,13 +96,15 @@ class Outlook:
 
 
 def outlook(loaded: Loaded, engine: Engine, session: Session) -> Outlook:
-    sc = loaded.workload["scene_clutter"]
     remaining = mean_expected(engine, session) if not session.finished else 0.0
     level = noq_category(max(1, round(remaining))) if remaining > 0 else 1
     cat = category(level)
-    scat = category(sc["category"]["level"])
     sentence = "done" if session.finished else (f"{remaining:.1f} more questions expected" if remaining else
                                                 "no more questions: just confirm")
+    sc = loaded.workload.get("scene_clutter")  # absent for a scene with no objects
+    if sc is None:
+        return Outlook(0.0, 1, remaining, level, sentence, cat.color, category(1).color, "no objects")
+    scat = category(sc["category"]["level"])
     return Outlook(sc["value"], scat.level, remaining, level, sentence, cat.color, scat.color, scat.words)
 
 

@@ -6,12 +6,15 @@ from pathlib import Path
 
 import pytest
 from itr_tui import ItrApp
+from itr_tui.app import OptionButton
 from itr_tui.thumbnail import Thumbnail
 from textual.widgets import DataTable, Input, RichLog, Static
 
 from itr_engine import Scene
 
-from ..conftest import SCENES
+from ..conftest import ROOT, SCENES
+
+EMPTY = ROOT / "tests" / "data" / "empty_table.json"
 
 
 async def _ready(pilot) -> None:  # type: ignore[no-untyped-def]
@@ -213,3 +216,107 @@ async def test_colour_mode_draws_half_blocks_in_true_colour() -> None:
         assert len(blocks) > 500
         assert all(s.style is not None and s.style.color is not None and s.style.bgcolor is not None
                    for s in blocks[:50])
+
+
+async def test_options_shown_again_do_not_crash_the_app() -> None:
+    """DuplicateIds used to kill the app whenever options were shown a second time."""
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="menu", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        for text in ("0", "2", "banana", "0", "3"):
+            await _say(pilot, text)
+            assert app.failure is None
+            assert app.session is not None and app.session.prompt.kind == "menu"
+            keys = [b.key for b in app.query(OptionButton).results(OptionButton) if b.display]
+            assert keys == [o.key for o in app.session.prompt.options]
+        await _say(pilot, "1")
+        assert app.session.prompt.kind == "shape"
+        assert not [b for b in app.query(OptionButton).results(OptionButton) if b.display]
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="adaptive", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        await _say(pilot, "purple")
+        assert app.session is not None and app.session.prompt.kind == "choose"
+        for text in ("banana", "repeat", "green"):
+            await _say(pilot, text)
+            assert app.failure is None and app.session.prompt.kind == "choose"
+        await pilot.click(app.option_button("2"))
+        await _ready(pilot)
+        assert app.session.prompt.kind == "confirm" and app.session.prompt.highlight == 1
+
+
+async def test_the_layout_follows_every_resize_at_once() -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(160, 45)) as pilot:
+        await _ready(pilot)
+        assert not app.compact
+        for size, compact in (((69, 30), True), ((200, 50), False), ((120, 17), True), ((70, 18), False)):
+            await pilot.resize_terminal(*size)
+            await pilot.pause()
+            assert app.compact is compact, size
+            assert app.query_one("#left").display is not compact
+
+
+async def test_the_picker_starts_where_the_person_is(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    app = ItrApp(dialog="thesis", measure=False)  # the bundled scene, inside the package
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        assert app.screen.query_one("#tree").path == tmp_path
+        assert app.screen.focused is app.screen.query_one("#path", Input)  # typing goes to the path first
+        await pilot.press(*"figure6.json")
+        assert app.screen.query_one("#path", Input).value == "figure6.json"
+        await pilot.press("escape")
+        await pilot.pause()
+        answer = app.query_one("#answer", Input)
+        for _ in range(2):
+            await pilot.press("ctrl+o")
+            await pilot.pause()
+            app.screen.query_one("#path", Input).value = str(SCENES / "figure6.json")
+            await pilot.press("enter")
+            await _ready(pilot)
+            assert not answer.disabled and answer.placeholder == "your answer"
+            await _say(pilot, "circle")
+            await _say(pilot, "yes")
+            assert app.session is not None and app.session.finished, _log(app)
+            assert answer.disabled and "start again" in answer.placeholder
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        assert app.screen.query_one("#tree").path == SCENES  # the folder of the image opened
+
+
+async def test_the_newest_line_stays_in_view_with_options_showing() -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="menu", measure=False)
+    async with app.run_test(size=(90, 24)) as pilot:
+        await _ready(pilot)
+        log = app.query_one("#dialogue", RichLog)
+        for text in ("2", "3", "0", "banana", "2", "3"):
+            await _say(pilot, text)
+            await pilot.pause()
+            assert log.scroll_y == log.max_scroll_y, text
+
+
+async def test_an_empty_scene_says_so() -> None:
+    app = ItrApp(str(EMPTY), dialog="adaptive", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        assert app.failure is None and app.session is not None and app.session.finished
+        assert "I see no objects" in _log(app)
+        assert app.query_one("#answer", Input).disabled
+
+
+async def test_an_unexpected_error_ends_the_app_with_status_1(monkeypatch: pytest.MonkeyPatch) -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+
+    def broken(text: str) -> None:
+        raise RuntimeError("a bug")
+
+    with pytest.raises(RuntimeError, match="a bug"):  # Pilot re-raises it, as it should
+        async with app.run_test(size=(120, 36)) as pilot:
+            await _ready(pilot)
+            monkeypatch.setattr(app, "answer", broken)
+            await _say(pilot, "circle")
+    assert app.return_code == 1 and isinstance(app.failure, RuntimeError)
+    assert not app._exit_renderables  # no traceback on screen without --debug

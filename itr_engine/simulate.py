@@ -56,11 +56,20 @@ def noisy_answer(prompt: Prompt, target: SceneObject, scene: Scene, rng: random.
     return truth
 
 
-def play(session: Session, target: SceneObject, *, rng: random.Random | None = None, noise: float = 0.0) -> Result:
+#: A simulated person gives up ("quit") after this many answers: a flow may loop for ever
+#: (a menu's "try again" after a search that cannot succeed), a person does not.
+MAX_ANSWERS = 200
+
+
+def play(session: Session, target: SceneObject, *, rng: random.Random | None = None, noise: float = 0.0,
+         max_answers: int = MAX_ANSWERS) -> Result:
     """Answer as a person who wants ``target`` until the dialogue ends (each answer wrong with
-    probability ``noise``); the session's result."""
+    probability ``noise``), or say "quit" after ``max_answers``; the session's result."""
     chance = rng or random.Random(0)
+    answers = 0
     while not session.finished:
-        session.answer(noisy_answer(session.prompt, target, session.scene, chance, noise))
+        answers += 1
+        text = "quit" if answers > max_answers else noisy_answer(session.prompt, target, session.scene, chance, noise)
+        session.answer(text)
     assert session.result is not None
     return session.result

@@ -7,6 +7,7 @@ import sys
 import traceback
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from rich.text import Text
 from textual import work
@@ -80,6 +81,8 @@ class ItrApp(App[None]):
         self.transcript = Transcript()
         self.clutter: float | None = None
         self._outlook: Outlook | None = None
+        self._outlook_pending = False
+        self._turn = 0
 
     def _handle_exception(self, error: Exception) -> None:
         """An unexpected error ends the app with status 1 (Textual's own handling, so Pilot tests
@@ -125,6 +128,20 @@ class ItrApp(App[None]):
             self.call_from_thread(self._load_failed, source, exc)
             return
         self.call_from_thread(self._scene_ready, loaded)
+
+    @work(thread=True, exclusive=True, group="outlook")
+    def look_ahead(self, loaded: Loaded, snapshot: dict[str, Any], turn: int) -> None:
+        copy = self.engine.resume(snapshot)  # a copy: the session itself stays with the main thread
+        try:
+            value = outlook(loaded, self.engine, copy)
+        finally:
+            copy.close()
+        self.call_from_thread(self._outlook_ready, turn, value)
+
+    def _outlook_ready(self, turn: int, value: Outlook) -> None:
+        if turn == self._turn:
+            self._outlook, self._outlook_pending = value, False
+            self._refresh_indicator()
 
     @work(thread=True, exclusive=True, group="clutter")
     def measure_scene(self, loaded: Loaded) -> None:
@@ -187,7 +204,11 @@ class ItrApp(App[None]):
         self._refresh_candidates(prompt)
         self._refresh_thumb(prompt)
         assert self.loaded is not None and self.session is not None
-        self._outlook = outlook(self.loaded, self.engine, self.session)
+        # the look-ahead plays the rest of the dialogue once per candidate: in a worker, so the
+        # prompt shows at once; the indicator says "working it out" until it is back
+        self._turn += 1
+        self._outlook_pending = True
+        self.look_ahead(self.loaded, self.session.to_dict(), self._turn)
         self._refresh_indicator()
         if self.session is not None and self.session.finished:
             result = self.session.result
@@ -270,7 +291,10 @@ class ItrApp(App[None]):
 
     def _refresh_indicator(self) -> None:
         o = self._outlook
-        if self.loaded is None or self.session is None or o is None:
+        if self.loaded is None or self.session is None:
+            return
+        if o is None:  # the first look-ahead is still running
+            self.query_one("#indicator", Static).update(Text("Scene: working out how hard it is...", style="bold"))
             return
         text = Text()
         text.append("Scene: ", style="bold")
@@ -279,13 +303,14 @@ class ItrApp(App[None]):
         fc = "measuring..." if self.clutter is None else f"{self.clutter:.2f}"
         text.append(f"\nFeature Congestion: {fc}\n")
         text.append("Still to come: ", style="bold")
-        text.append(f" {o.sentence} ", style=f"bold black on {o.color}")
+        sentence = "working it out..." if self._outlook_pending else o.sentence
+        text.append(f" {sentence} ", style=f"bold black on {o.color}")
         self.query_one("#indicator", Static).update(text)
         mini = Text()  # the indicator in one line, for small terminals
         mini.append(f" {len(self.session.prompt.candidates)}/{len(self.loaded.scene.objects)} ")
         mini.append(f" {o.scene_words} ", style=f"bold black on {o.scene_color}")
         mini.append(" ")
-        mini.append(f" {o.sentence} ", style=f"bold black on {o.color}")
+        mini.append(f" {sentence} ", style=f"bold black on {o.color}")
         self.query_one("#mini", Static).update(mini)
 
     # -- actions ----------------------------------------------------------------------------------

@@ -14,12 +14,15 @@ __all__ = ["expected_questions", "mean_expected", "predict_questions"]
 
 def predict_questions(engine: Engine, scene: Scene, *, prior: dict[int, float] | None = None) -> dict[int, int]:
     """For every object as the target, the questions of a whole dialogue with truthful answers
-    (run through a real session, so the flow's order, numbered choice and limits all count)."""
+    (run through a real session, so the flow's order, numbered choice and limits all count).
+    An object the dialogue does not find counts the flow's ``max_questions``, as the thesis
+    counts one (a simulated person gives up on a flow that would loop for ever)."""
     out = {}
     for target in scene.objects:
         session = engine.start(scene, prior=prior)
         try:
-            out[target.id] = play(session, target).questions
+            result = play(session, target)
+            out[target.id] = result.questions if result.outcome == "identified" else engine.flow.spec.max_questions
         finally:
             session.close()
     return out

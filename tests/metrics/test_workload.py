@@ -106,3 +106,16 @@ def test_unknown_shape_counts_every_object_as_alike() -> None:
     report = scene_workload(Scene(width=100, height=100, objects=objs))
     assert report["objects"][0]["s"] == 2 and report["objects"][1]["s"] == 1
     assert scene_workload(Scene(width=10, height=10))["objects"] == []
+
+
+def test_predicted_questions_end_on_a_flow_that_loops() -> None:
+    """The menu flow offers "try again" after a failed search for ever: the simulated person
+    gives up, and an object never found counts the flow's max_questions (it used to hang the TUI)."""
+    from itr_engine import Engine
+    from itr_engine.metrics import predict_questions
+
+    engine = Engine.from_yaml("menu")
+    scene = Scene.load(SCENES / "figure26.json")
+    predicted = predict_questions(engine, scene)
+    assert set(predicted) == set(scene.ids)
+    assert all(0 < q <= engine.flow.spec.max_questions for q in predicted.values())

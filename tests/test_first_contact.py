@@ -32,7 +32,8 @@ def test_an_empty_scene_has_a_clear_result_in_every_shipped_flow(flow: str) -> N
 
 
 def test_a_flow_without_an_empty_exit_still_says_so(thesis_text: str) -> None:
-    state = "  no_objects:\n    final: not_identified\n    prompt: I see no objects here, so there is nothing to find.\n"
+    state = ("  no_objects:\n    final: not_identified\n"
+             "    prompt: I see no objects here, so there is nothing to find.\n")
     assert state in thesis_text
     text = thesis_text.replace("  empty: no_objects\n", "").replace(state, "")
     session = Engine.from_text(text).start(Scene.load(EMPTY))
@@ -58,7 +59,7 @@ def test_counts_agree_with_their_noun(fig6: Scene) -> None:
     session.answer("circle")
     assert session.answer("yes").text.endswith("after 1 question.")
     code, out, _ = run("chat", str(SCENES / "figure6.json"), "--dialog", "thesis", stdin="square\n")
-    assert "[abandoned, 1 question]" in out
+    assert code == 0 and "[abandoned, 1 question]" in out
 
 
 def test_the_default_flow_is_adaptive_everywhere() -> None:

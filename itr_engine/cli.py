@@ -9,18 +9,19 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, NamedTuple, TextIO
+from typing import TYPE_CHECKING, Any, NamedTuple, TextIO
 
 from .cli_bench import add_commands as add_bench_commands
 from .cli_metrics import add_commands as add_metric_commands
 from .cli_perception import add_commands as add_perception_commands
 from .defaults import DEFAULT_DIALOG, default_store
-from .engine import Engine
 from .errors import FlowError, ItrError
-from .phrases import count_of
-from .prompts import Prompt
-from .scene import Scene
-from .session import Session
+
+if TYPE_CHECKING:  # imported where used: 'itr --help' loads none of them
+    from .engine import Engine
+    from .prompts import Prompt
+    from .scene import Scene
+    from .session import Session
 
 __all__ = ["main"]
 
@@ -131,6 +132,8 @@ def cmd_graph(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def _load_scene(engine: Engine, ref: str) -> Scene:
+    from .scene import Scene
+
     if ref.lower().endswith(".json"):
         return Scene.load(ref)
     return engine.perceive(ref)
@@ -143,6 +146,8 @@ def _show(prompt: Prompt, out: TextIO) -> None:
 
 
 def cmd_chat(args: argparse.Namespace, stdin: TextIO, out: TextIO) -> int:
+    from .engine import Engine
+
     engine = Engine.from_yaml(args.dialog)
     scene = _load_scene(engine, args.scene)
     session = engine.start(scene, locale=args.locale)
@@ -178,6 +183,8 @@ def _converse(session: Session, stdin: TextIO, out: TextIO, log: TextIO | None) 
         session.answer(line.rstrip("\n"))
     result = session.result
     assert result is not None
+    from .phrases import count_of
+
     record("result", json.dumps(result.to_dict()))
     print(f"[{result.outcome}, {count_of(result.questions, 'question', session.locale)}]", file=out)
 

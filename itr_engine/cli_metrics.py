@@ -8,15 +8,15 @@ import json
 import os
 import statistics
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 from .defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
-from .engine import Engine
 from .errors import ImageError, ItrError
 from .progress import progress
-from .scene import Scene
+
+if TYPE_CHECKING:  # imported where used, so that 'itr --help' stays light
+    from .scene import Scene
 
 __all__ = ["IMAGE_SUFFIXES", "add_commands", "cmd_bench_clutter", "cmd_clutter", "cmd_reproduce", "cmd_workload"]
 
@@ -52,12 +52,16 @@ def add_commands(sub: Any) -> None:
 
 
 def _scene_of(ref: str, backend: str) -> Scene:
+    from .engine import Engine
+    from .scene import Scene
+
     if ref.lower().endswith(".json"):
         return Scene.load(ref)
     return Engine.default().perceive(ref, backend=backend)
 
 
 def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
+    from .engine import Engine
     from .metrics import measure
     from .metrics.predict import predict_questions
 
@@ -124,6 +128,8 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
         raise ImageError(f"no images ({', '.join(IMAGE_SUFFIXES)}) in the folder", source=str(src))
     if not args.csv:
         raise ItrError(f"{src} is a folder: give --csv OUT.csv to write one row per image")
+    from concurrent.futures import ProcessPoolExecutor
+
     jobs = max(1, min(args.jobs, os.cpu_count() or 1, len(files)))
     rows: list[dict[str, Any]] = []
     if jobs == 1:

@@ -8,7 +8,6 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from .defaults import DEFAULT_PERCEPTION
-from .engine import Engine
 from .errors import ImageError
 
 __all__ = ["add_commands", "cmd_bench_perception", "cmd_perceive", "cmd_scenes"]
@@ -57,6 +56,8 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
         return 0
     if args.image is None:
         args.usage("give an IMAGE, VIDEO or CAMERA index (or --list for the installed backends)")
+    from .engine import Engine
+
     engine = Engine.default()
     source = _source(args.image)
     scene = engine.perceive(source, backend=args.backend)

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 from rapidfuzz import fuzz, process
 
 from .answers import hear, words
-from .describe import describe
+from .descriptions import describe
 from .prompts import Option
 from .vocabulary import vocabulary
 

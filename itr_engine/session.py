@@ -9,7 +9,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from .answers import hear_command
-from .describe import describe, distinct_count, inventory
+from .descriptions import describe, distinct_count, inventory
 from .errors import AnswerError, FlowRuntimeError, ItrError, PluginError, SessionError
 from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS
 from .flow.kinds import KINDS

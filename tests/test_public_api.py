@@ -86,3 +86,27 @@ def test_examples_run(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-d
     for script in sorted((ROOT / "examples").glob("*.py")):
         runpy.run_path(str(script), run_name="__main__")
     assert "identified" in capsys.readouterr().out
+
+
+def test_lazy_names_are_never_shadowed_by_their_modules() -> None:
+    """Public names are imported on first use; a submodule of the same name would replace the
+    name on the package once imported (``itr_engine.describe`` the module, not the function)."""
+    import importlib
+
+    for package in ("itr_engine", "itr_engine.metrics", "itr_engine.perception", "itr_engine.policies"):
+        module = importlib.import_module(package)
+        homes = module._HOMES
+        assert set(homes) == set(module.__all__), package
+        assert not set(homes) & set(homes.values()), package
+        for home in set(homes.values()):
+            importlib.import_module(f"{package}.{home}")
+        for name in module.__all__:
+            assert not isinstance(getattr(module, name), type(module)), f"{package}.{name}"
+
+
+def test_the_command_line_starts_without_the_engine() -> None:
+    code = ("import sys; from itr_engine.cli import _parser; _parser().format_help(); "
+            "print(sorted(m for m in ('cv2', 'numpy', 'asyncio', 'rapidfuzz', 'transitions', 'textual', "
+            "'itr_engine.engine', 'itr_engine.session') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"

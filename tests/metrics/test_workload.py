@@ -8,7 +8,7 @@ import pytest
 
 from itr_engine import Scene, SceneObject
 from itr_engine.metrics import category, reproduce, scene_workload
-from itr_engine.metrics.reproduce import exact_v
+from itr_engine.metrics.reproduction import exact_v
 from itr_engine.metrics.tables import appendix_b, noq_category, upper_category, workload_category
 from itr_engine.metrics.workload import clutter_of, ease, workload
 

@@ -55,6 +55,10 @@ def add_commands(sub: Any) -> None:
     d.add_argument("--noise", type=float, default=0.0, help="chance that each simulated answer is wrong (default 0)")
     d.add_argument("--plot", metavar="OUT.png", help="draw mean questions against objects")
 
+    u = add("startup", "the wall time of whole commands, each against a bare Python start-up in the same run",
+            cmd_bench_startup)
+    u.add_argument("--runs", type=int, default=10, help="launches of each command (default 10)")
+
     s = add("serve", "concurrent sessions over TCP against a real server", cmd_bench_serve)
     s.add_argument("--sessions", type=int, default=200, help="concurrent TCP sessions (default 200)")
     s.add_argument("--store", help="the server's store (default: a temporary SQLite file)")
@@ -73,6 +77,21 @@ def cmd_bench_serve(args: argparse.Namespace, out: TextIO) -> int:
           f"{report['requests']} requests ({report['turns']} answers) in {report['seconds']} s = "
           f"{report['requests_per_second']} requests/s; latency p50 {lat['p50']} ms, p99 {lat['p99']} ms, "
           f"max {lat['max']} ms; outcomes {report['outcomes']}", file=out)
+    return 0
+
+
+def cmd_bench_startup(args: argparse.Namespace, out: TextIO) -> int:
+    from .startup_bench import bench_startup
+
+    report = bench_startup(runs=args.runs)
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    print(f"whole processes, median of {report['runs']} launches each (Python {report['python']}):", file=out)
+    width = max(len(k) for k in report["commands"])
+    for name, row in report["commands"].items():
+        print(f"  {name:<{width}}  {row['median_s'] * 1000:7.0f} ms  (min {row['min_s'] * 1000:.0f})  "
+              f"{row['x_python']:5.2f} x python", file=out)
     return 0
 
 

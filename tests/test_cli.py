@@ -78,3 +78,12 @@ def test_console_script_help() -> None:
     assert proc.returncode == 0 and "chat" in proc.stdout and "validate" in proc.stdout
     proc = subprocess.run([sys.executable, "-m", "itr_engine.cli", "frobnicate"], capture_output=True, text=True)
     assert proc.returncode == 2
+
+
+def test_bench_startup_measures_whole_commands_against_bare_python() -> None:
+    code, out, _ = run("bench", "startup", "--runs", "1", "--json")
+    report = json.loads(out)
+    assert code == 0 and report["commands"]["python -c pass"]["x_python"] == 1.0
+    assert {"itr --help", "itr validate thesis.yaml", "itr chat SCENE.json (quit)",
+            "itr clutter IMAGE --json (640x480)"} <= set(report["commands"])
+    assert all(row["median_s"] > 0 for row in report["commands"].values())

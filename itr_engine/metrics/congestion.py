@@ -42,15 +42,34 @@ def gauss1d(half: int, sigma: float, center: float = 0.0) -> np.ndarray:
     return out
 
 
-def reference_lab(rgb: np.ndarray) -> np.ndarray:
-    """The reference's sRGB -> 'Lab' (with its XYZ scaling), float64, shape (H, W, 3)."""
-    im = rgb.astype(np.float32) / np.float32(255)
-    lin = np.where(im >= 0.04045, ((im + 0.055) / 1.055) ** 2.4, im / 12.92).astype(np.float32)
-    m = np.array([[0.412453, 0.357580, 0.180423], [0.212671, 0.715160, 0.072169], [0.019334, 0.119193, 0.950227]])
-    xyz = lin.astype(np.float64) @ m.T
-    xyz /= np.array([95.047, 100.0, 108.833])
-    f = np.where(xyz >= 0.008856, np.cbrt(xyz), 7.787 * xyz + 16 / 116)
-    return np.stack([116 * f[..., 1] - 16, 500 * (f[..., 0] - f[..., 1]), 200 * (f[..., 1] - f[..., 2])], axis=-1)
+_RGB_TO_XYZ = np.array([[0.412453, 0.357580, 0.180423], [0.212671, 0.715160, 0.072169],
+                        [0.019334, 0.119193, 0.950227]])
+_WHITE = np.array([95.047, 100.0, 108.833])  # the reference's scaling (a hundred times the usual)
+
+
+def _linear_lut() -> np.ndarray:
+    """sRGB 0-255 -> linear light, as the reference computes it (in float32), one entry per value."""
+    im = np.arange(256, dtype=np.float32) / np.float32(255)
+    lut: np.ndarray = np.where(im >= 0.04045, ((im + 0.055) / 1.055) ** 2.4, im / 12.92).astype(np.float32)
+    return lut.astype(np.float64)
+
+
+_LINEAR = _linear_lut()
+
+
+def reference_lab(rgb: np.ndarray) -> list[np.ndarray]:
+    """The reference's sRGB -> 'Lab' (with its XYZ scaling): the L, a, b planes in float64.
+
+    8-bit input, so linearising is a table look-up; the XYZ matrix, with the reference's
+    white scaling folded in, is one ``cv2.transform``."""
+    lin = _LINEAR[rgb]  # (H, W, 3) float64
+    xyz = cv2.transform(lin, _RGB_TO_XYZ / _WHITE[:, None])
+    f = 7.787 * xyz + 16 / 116
+    high = xyz >= 0.008856
+    if high.any():  # rare with the reference's scaling: only very bright pixels
+        f[high] = np.cbrt(xyz[high])
+    fx, fy, fz = cv2.split(f)
+    return [116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)]
 
 
 def _sep(img: np.ndarray, kx: np.ndarray, ky: np.ndarray, border: int) -> np.ndarray:
@@ -69,11 +88,11 @@ class _Pooler:
 
     def __call__(self, img: np.ndarray) -> np.ndarray:
         key = (*img.shape[:2], img.dtype.str)
-        if key not in self._norm:
+        if key not in self._norm:  # kept as the reciprocal: a multiplication per call, not a division
             ones = np.ones(img.shape[:2], img.dtype)
             nx = _sep(ones, self.k, np.array([1.0]), _ZERO)
-            self._norm[key] = nx * _sep(ones, np.array([1.0]), self.k, _ZERO)
-        out: np.ndarray = _sep(img, self.k, self.k, _ZERO) / self._norm[key]
+            self._norm[key] = 1.0 / (nx * _sep(ones, np.array([1.0]), self.k, _ZERO))
+        out: np.ndarray = cv2.multiply(_sep(img, self.k, self.k, _ZERO), self._norm[key])
         return out
 
 
@@ -116,11 +135,18 @@ def _color(lab_pyr: list[list[np.ndarray]], pool: _Pooler) -> list[np.ndarray]:
         cov = {}
         for i in range(3):
             for j in range(i, 3):
-                cov[i, j] = pool(ch[i] * ch[j]) - mean[i] * mean[j] + (deltas[i] if i == j else 0.0)
-        det = (cov[0, 0] * (cov[1, 1] * cov[2, 2] - cov[1, 2] ** 2)
-               - cov[0, 1] * (cov[0, 1] * cov[2, 2] - cov[1, 2] * cov[0, 2])
-               + cov[0, 2] * (cov[0, 1] * cov[1, 2] - cov[1, 1] * cov[0, 2]))
-        out.append(np.sqrt(np.maximum(det, 0.0)) ** (1 / 3))
+                c = pool(cv2.multiply(ch[i], ch[j]))
+                c -= cv2.multiply(mean[i], mean[j])
+                if i == j:
+                    c += deltas[i]
+                cov[i, j] = c
+        a, b, c, d, e, f = cov[0, 0], cov[1, 1], cov[2, 2], cov[0, 1], cov[0, 2], cov[1, 2]
+        # det of [[a d e] [d b f] [e f c]] = a(bc - f^2) - d(dc - fe) + e(df - be), in place
+        det = cv2.multiply(a, cv2.subtract(cv2.multiply(b, c), cv2.multiply(f, f)))
+        det -= cv2.multiply(d, cv2.subtract(cv2.multiply(d, c), cv2.multiply(f, e)))
+        det += cv2.multiply(e, cv2.subtract(cv2.multiply(d, f), cv2.multiply(b, e)))
+        np.maximum(det, 0.0, out=det)
+        out.append(cv2.pow(det, 1 / 6))  # sqrt(det) ** (1/3)
     return out
 
 
@@ -226,8 +252,7 @@ class FeatureCongestion:
 
         bgr = as_bgr(image_bgr)
         lab = reference_lab(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
-        lab_pyr = [pyramid(np.ascontiguousarray(lab[..., c]), self.levels, unit_gain=self.unit_gain)
-                   for c in range(3)]
+        lab_pyr = [pyramid(plane, self.levels, unit_gain=self.unit_gain) for plane in lab]
         pool = _Pooler(gauss1d(round(2 * self.pool_sigma), self.pool_sigma))
         color = collapse(_color(lab_pyr, pool))
         contrast = collapse(_contrast(lab_pyr[0], pool, self.contrast_sigma))

@@ -42,6 +42,19 @@ class RequestError(Exception):
         self.message = message
 
 
+def _refuse_constant(name: str) -> Any:
+    """``json.loads`` hook: NaN, Infinity and -Infinity are not JSON, so a request holding one is refused."""
+    raise RequestError("bad_json", f"{name} is not a JSON number (only finite numbers are)")
+
+
+def _finite(value: Any) -> bool:
+    try:
+        json.dumps(value, allow_nan=False)
+    except (ValueError, TypeError):
+        return False
+    return True
+
+
 def _depth(value: Any, limit: int) -> int:
     stack = [(value, 1)]
     deepest = 0
@@ -78,7 +91,7 @@ class Server:
             if len(raw) > self.max_line:
                 raise RequestError("too_large", f"a request line is at most {self.max_line} bytes, got {len(raw)}")
             try:
-                request = json.loads(raw)
+                request = json.loads(raw, parse_constant=_refuse_constant)
             except (json.JSONDecodeError, UnicodeDecodeError) as exc:
                 raise RequestError("bad_json", f"not JSON: {exc}") from exc
             except RecursionError as exc:
@@ -100,7 +113,11 @@ class Server:
             reply = {"id": request_id, "error": {"code": _code(exc), "message": str(exc)}}
         except Exception as exc:  # a bug must not end the server; it is reported, not hidden
             reply = {"id": request_id, "error": {"code": "internal", "message": f"{type(exc).__name__}: {exc}"}}
-        return json.dumps(reply)
+        try:  # strict JSON out: NaN and Infinity are not JSON (Node's JSON.parse rejects them)
+            return json.dumps(reply, allow_nan=False)
+        except ValueError:
+            return json.dumps({"id": request_id if _finite(request_id) else None, "error": {
+                "code": "bad_request", "message": "the reply would hold a number that is not finite"}})
 
     # -- helpers ------------------------------------------------------------------------------
     def engine(self, flow: str) -> Engine:

@@ -175,6 +175,10 @@ def load_image(path: str | Path) -> np.ndarray:
     return as_bgr(img, source=where)
 
 
+#: Camera indices accepted (V4L2 numbers devices from 0; 64 is far more than a robot has).
+MAX_CAMERA = 64
+
+
 def _capture_frame(source: int | str, *, frame: int | None) -> np.ndarray:
     where = f"camera {source}" if isinstance(source, int) else str(source)
     cap = cv2.VideoCapture(source)
@@ -203,6 +207,9 @@ def load_frame(source: Any, *, frame: int | None = None) -> np.ndarray:
     if isinstance(source, bool):
         raise ImageError(f"not an image source: {source!r}")
     if isinstance(source, int):
+        # checked before OpenCV sees it: cv2.VideoCapture(-1) crashes the process (SIGSEGV)
+        if not 0 <= source < MAX_CAMERA:
+            raise ImageError(f"a camera index is 0 to {MAX_CAMERA - 1}, got {source}")
         return _capture_frame(source, frame=None)
     if isinstance(source, (str, Path)):
         p = Path(source)

@@ -201,3 +201,36 @@ def test_bench_serve_small() -> None:
     report = bench_serve(12)
     assert report["outcomes"] == {"identified": 12}
     assert report["requests"] >= 24 and report["latency_ms"]["p99"] >= report["latency_ms"]["p50"] > 0
+
+
+@pytest.mark.parametrize("transport", ["stdio", "tcp"])
+def test_a_negative_camera_index_is_refused_before_opencv_sees_it(transport: str, tmp_path: Path) -> None:
+    """cv2.VideoCapture(-1) segfaults: one request line used to kill the server (exit 139)."""
+    server = None
+    if transport == "stdio":
+        client = Client.spawn([*SERVE, "--stdio", "--store", "memory"])
+    else:
+        server = TcpServer("memory").start()
+        client = server.client()
+    try:
+        for camera in (-1, -99, 64, 10**30):
+            reply = client.send_raw(json.dumps({"op": "start", "id": 1, "camera": camera}))
+            assert reply["error"]["code"] == "bad_image" and "camera index is 0 to 63" in reply["error"]["message"]
+        assert client.request("ping")["pong"] is True
+    finally:
+        client.close()
+        if server is not None:
+            assert server.proc is not None and server.proc.poll() is None
+            server.stop()
+
+
+def test_replies_are_strict_json(tmp_path: Path) -> None:
+    with Client.spawn([*SERVE, "--stdio", "--store", "memory"]) as client:
+        for line, code in (('{"op": "ping", "id": NaN}', "bad_json"), ('{"op": "ping", "id": [Infinity]}', "bad_json"),
+                           ('{"op": "ping", "id": 1e999}', "bad_request")):
+            client._writer.write(line + "\n")
+            client._writer.flush()
+            raw = client._reader.readline()
+            assert "NaN" not in raw and "Infinity" not in raw, raw
+            assert json.loads(raw)["error"]["code"] == code
+        assert client.request("ping")["pong"] is True

@@ -146,7 +146,9 @@ def test_frames_from_a_video_file_and_an_array(tmp_path: Path) -> None:
 def test_missing_video_and_camera(tmp_path: Path) -> None:
     with pytest.raises(ImageError, match="no such video file"):
         load_frame(tmp_path / "nope.mp4")
-    with pytest.raises(ImageError, match="camera 99: cannot open"):
+    with pytest.raises(ImageError, match="camera 63: cannot open"):
+        load_frame(63)
+    with pytest.raises(ImageError, match="a camera index is 0 to 63, got 99"):
         load_frame(99)
     with pytest.raises(ImageError, match="not an image source"):
         load_frame(True)

@@ -224,6 +224,10 @@ def test_a_negative_camera_index_is_refused_before_opencv_sees_it(transport: str
             server.stop()
 
 
+def _not_json(constant: str) -> None:
+    raise AssertionError(f"{constant} in a reply")
+
+
 def test_replies_are_strict_json(tmp_path: Path) -> None:
     with Client.spawn([*SERVE, "--stdio", "--store", "memory"]) as client:
         for line, code in (('{"op": "ping", "id": NaN}', "bad_json"), ('{"op": "ping", "id": [Infinity]}', "bad_json"),
@@ -231,6 +235,6 @@ def test_replies_are_strict_json(tmp_path: Path) -> None:
             client._writer.write(line + "\n")
             client._writer.flush()
             raw = client._reader.readline()
-            assert "NaN" not in raw and "Infinity" not in raw, raw
-            assert json.loads(raw)["error"]["code"] == code
+            reply = json.loads(raw, parse_constant=_not_json)  # a bare NaN or Infinity would raise
+            assert reply["error"]["code"] == code
         assert client.request("ping")["pong"] is True

@@ -26,6 +26,14 @@ for _first in "yYnNoO":
     ]
 
 
+class _FastLoader(getattr(yaml, "CSafeLoader", Yaml12Loader)):  # type: ignore[misc]
+    """libyaml's C parser (about 8x faster) with the same YAML 1.2 resolvers, for packaged
+    data; flow files keep the pure-Python loader, whose errors and positions we report."""
+
+
+_FastLoader.yaml_implicit_resolvers = Yaml12Loader.yaml_implicit_resolvers
+
+
 def load_yaml12(text: str) -> object:
     """Parse trusted YAML text (packaged data) with YAML 1.2 booleans."""
-    return yaml.load(text, Loader=Yaml12Loader)
+    return yaml.load(text, Loader=_FastLoader)

@@ -19,7 +19,6 @@ from textual.widgets import Button, DataTable, Footer, Header, Input, RichLog, S
 
 from itr_engine import Engine, ItrError, Prompt, Session
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
-from itr_engine.metrics import feature_congestion
 
 from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
 from .screens import HelpScreen, OpenScreen
@@ -145,6 +144,8 @@ class ItrApp(App[None]):
 
     @work(thread=True, exclusive=True, group="clutter")
     def measure_scene(self, loaded: Loaded) -> None:
+        from itr_engine.metrics import feature_congestion
+
         value = feature_congestion(loaded.image)
         self.call_from_thread(self._clutter_ready, loaded, value)
 

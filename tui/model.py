@@ -7,9 +7,7 @@ import time
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from itr_engine import Engine, Scene, Session, position
 from itr_engine.defaults import DEFAULT_PERCEPTION
@@ -20,7 +18,9 @@ from itr_engine.metrics import (
     predict_questions,
     scene_workload,
 )
-from itr_engine.perception import load_frame, render_scene
+
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = ["Loaded", "Row", "bundled_scene", "load_source", "rows_for"]
 
@@ -42,7 +42,10 @@ class Loaded:
 
 
 def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PERCEPTION) -> Loaded:
-    """Read an image, video frame, camera frame or scene JSON and work out what the app shows."""
+    """Read an image, video frame, camera frame or scene JSON and work out what the app shows
+    (in the app's worker thread: OpenCV is imported here, while the screen is being built)."""
+    from itr_engine.perception import load_frame, render_scene
+
     if isinstance(source, str) and source.lower().endswith(".json"):
         scene = Scene.load(source)
         image = render_scene(scene)

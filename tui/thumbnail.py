@@ -10,15 +10,17 @@ dimmed, the identified object is outlined in green.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import cv2
-import numpy as np
 from rich.segment import Segment
 from rich.style import Style
 from textual.strip import Strip
 from textual.widget import Widget
 
 from itr_engine import Scene
+
+if TYPE_CHECKING:  # OpenCV and numpy are imported where a picture is drawn (by then the scene's
+    import numpy as np  # worker has loaded them), so the app's first paint does not wait for them
 
 __all__ = ["Marks", "Thumbnail", "cells"]
 
@@ -39,6 +41,8 @@ class Marks:
 
 def _outline(obj_contour: tuple[tuple[int, int], ...] | None, bbox: tuple[int, int, int, int],
              sx: float, sy: float) -> np.ndarray:
+    import numpy as np
+
     if obj_contour:
         pts = np.array(obj_contour, np.float64)
     else:
@@ -51,6 +55,9 @@ def cells(image: np.ndarray, scene: Scene, marks: Marks, cols: int, rows: int
           ) -> tuple[np.ndarray, dict[tuple[int, int], str]]:
     """The picture at ``cols`` x ``2 rows`` pixels (RGB) with the marks drawn, and the labels
     to print over it (cell -> text)."""
+    import cv2
+    import numpy as np
+
     cols, rows = max(cols, 2), max(rows, 1)
     h, w = image.shape[:2]
     scale = min(cols / w, 2 * rows / h)

@@ -41,7 +41,7 @@ def add_commands(sub: Any) -> None:
     c.add_argument("--json", action="store_true", help="one JSON document")
     c.add_argument("--unit-gain", action="store_true", help="MATLAB-faithful pyramid (no gain of 2 per level)")
     c.add_argument("--csv", metavar="OUT.csv", help="with a folder: write one row per image here")
-    c.add_argument("--jobs", type=int, default=1, help="with a folder: processes to use (default 1)")
+    c.add_argument("--jobs", type=int, help="with a folder: processes to use (default: one per core)")
     c.set_defaults(func=lambda args, io: cmd_clutter(args, io.out, io.err))
 
     r = sub.add_parser("reproduce", help="the thesis' tables recomputed from Appendix B",
@@ -100,6 +100,13 @@ def _measure(path: str, unit_gain: bool) -> dict[str, Any]:
     return {"image": path, **result, "seconds": round(time.perf_counter() - t0, 3)}
 
 
+def _one_thread() -> None:
+    """In a worker process: OpenCV on one thread, since the processes already use every core."""
+    import cv2
+
+    cv2.setNumThreads(1)
+
+
 def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
     """One row of a folder's CSV: an unreadable file becomes a row with its error, not a stop."""
     try:
@@ -130,13 +137,20 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
         raise ItrError(f"{src} is a folder: give --csv OUT.csv to write one row per image")
     from concurrent.futures import ProcessPoolExecutor
 
-    jobs = max(1, min(args.jobs, os.cpu_count() or 1, len(files)))
+    cores = os.cpu_count() or 1
+    jobs = max(1, min(args.jobs or cores, cores, len(files)))
+    t0 = time.perf_counter()
     rows: list[dict[str, Any]] = []
     if jobs == 1:
         results: Any = (_measure_file(f, args.unit_gain) for f in files)
         rows = list(progress(results, len(files), "clutter", stream=err))
     else:
-        with ProcessPoolExecutor(jobs) as pool:
+        import multiprocessing
+
+        # spawned, not forked: a fork copies OpenCV's running thread pool, and a child that
+        # touches it can hang
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(jobs, mp_context=context, initializer=_one_thread) as pool:
             results = pool.map(_measure_file, files, [args.unit_gain] * len(files))
             rows = list(progress(results, len(files), "clutter", stream=err))
     fields = ["image", "feature_congestion", "color", "contrast", "orientation", "seconds", "error"]
@@ -147,7 +161,9 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     bad = [r for r in rows if "error" in r]
     for r in bad:
         print(f"skipped {r['error']}", file=err)
-    print(f"{len(rows) - len(bad)} images measured, {len(bad)} unreadable: {args.csv}", file=out)
+    seconds = time.perf_counter() - t0
+    print(f"{len(rows) - len(bad)} images measured, {len(bad)} unreadable, in {seconds:.1f} s with {jobs} "
+          f"process{'es' if jobs > 1 else ''} ({len(rows) / seconds:.1f} images/s): {args.csv}", file=out)
     return 0
 
 

@@ -161,28 +161,39 @@ def _contrast(l_pyr: list[np.ndarray], pool: _Pooler, sigma: float) -> list[np.n
     return out
 
 
-def _rotated_gaussian(half: int, sigma: float, dy: float, angle: float) -> np.ndarray:
-    """A sampled isotropic Gaussian centred at (dy along y, rotated by ``angle`` degrees), sum 1.
+def orientation_filters(sigma: float) -> list[list[tuple[float, np.ndarray, np.ndarray]]]:
+    """Second-derivative filters across 0, 90, 45 and 135 degrees (-G(-s) + 2 G(0) - G(+s)), each as
+    separable terms ``(weight, kx, ky)``.
 
-    The reference rotates the sampled kernels with bicubic interpolation; for a Gaussian this
-    wide (sigma 2 px) sampling it rotated directly is the same to well under 0.1 %.
-    """
-    a = math.radians(angle)
-    cy, cx = dy * math.cos(a), dy * math.sin(a)
-    t = np.arange(-half, half + 1, dtype=np.float64)
-    yy, xx = np.meshgrid(t, t, indexing="ij")
-    g = np.exp(-((yy - cy) ** 2 + (xx - cx) ** 2) / (2 * sigma**2))
-    out: np.ndarray = g / g.sum()
-    return out
-
-
-def orientation_filters(sigma: float) -> list[np.ndarray]:
-    """Second-derivative filters across 0, 90, 45 and 135 degrees (-G(-s) + 2 G(0) - G(+s))."""
+    Each G is an isotropic Gaussian shifted by s along the angle; its samples are
+    G(y - cy) G(x - cx), so it is the outer product of two 1-D Gaussians, each normalised,
+    exactly as the 2-D kernel normalised by its sum (the reference rotates sampled kernels
+    with bicubic interpolation; for a Gaussian this wide, sigma 2 px, sampling it rotated is
+    the same to well under 0.1 %). Along an axis the three terms share a factor, so one
+    separable pass does it; on a diagonal it takes three."""
     half = round(3 * sigma)
     out = []
     for angle in (0.0, 90.0, 45.0, -45.0):
-        ga, gb, gc = (_rotated_gaussian(half, sigma, d, angle) for d in (sigma, 0.0, -sigma))
-        out.append(-ga + 2 * gb - gc)
+        a = math.radians(angle)
+        terms = []
+        for weight, d in ((-1.0, sigma), (2.0, 0.0), (-1.0, -sigma)):
+            cy, cx = d * math.cos(a), d * math.sin(a)
+            terms.append((weight, gauss1d(half, sigma, cx), gauss1d(half, sigma, cy)))
+        if angle == 0.0:  # cx = 0 in every term: one pass, x smoothing and the y second derivative
+            terms = [(1.0, terms[1][1], np.sum([w * ky for w, _, ky in terms], axis=0))]
+        elif angle == 90.0:  # cy ~ 0 in every term
+            terms = [(1.0, np.sum([w * kx for w, kx, _ in terms], axis=0), terms[1][2])]
+        out.append(terms)
+    return out
+
+
+def _oriented(level: np.ndarray, terms: list[tuple[float, np.ndarray, np.ndarray]]) -> np.ndarray:
+    weight, kx, ky = terms[0]
+    out = _sep(level, kx, ky, _REFLECT)
+    if weight != 1.0:
+        out *= np.float32(weight)
+    for weight, kx, ky in terms[1:]:
+        out += np.float32(weight) * _sep(level, kx, ky, _REFLECT)
     return out
 
 
@@ -221,8 +232,7 @@ def _orientation(l_pyr: list[np.ndarray]) -> list[np.ndarray]:
     out = []
     for level in l_pyr:
         level32 = level.astype(np.float32)
-        energy = [_expand_pool_reduce(cv2.filter2D(level32, -1, f, borderType=_REFLECT) ** 2, pool_k)
-                  for f in filters]
+        energy = [_expand_pool_reduce(_oriented(level32, f) ** 2, pool_k) for f in filters]
         total = energy[0] + energy[1] + energy[2] + energy[3] + 1.0
         c = (energy[0] - energy[1]) / total
         s = (energy[3] - energy[2]) / total

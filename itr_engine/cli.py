@@ -98,6 +98,8 @@ def _parser() -> argparse.ArgumentParser:
                        "directory), redis://HOST:PORT/DB for a shared Redis, or 'memory'")
     serve.add_argument("--flow", default=DEFAULT_DIALOG, help=f"flow for 'start' requests that name none (default "
                        f"{DEFAULT_DIALOG})")
+    serve.add_argument("--flows", action="append", metavar="DIR", help="a folder of flows (NAME.yaml) clients may "
+                       "name; repeat for several (default: the packaged flows). Clients name flows, never paths")
     serve.set_defaults(func=lambda args, io: cmd_serve(args, io.err))
     add_perception_commands(sub)
     add_metric_commands(sub)
@@ -238,7 +240,14 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
     if args.store is None:
         default_store().parent.mkdir(parents=True, exist_ok=True)
         args.store = str(default_store())
-    server = Server(open_store(args.store), default_flow=args.flow)
+    flow_dirs = [Path(d) for d in args.flows] if args.flows else None
+    for folder in flow_dirs or ():
+        if not folder.is_dir():
+            raise ItrError(f"--flows {folder}: not a folder")
+    server = Server(open_store(args.store), default_flow=args.flow, flow_dirs=flow_dirs)
+    if args.flow not in server.flow_names():
+        raise ItrError(f"--flow {args.flow!r} is not among the flows served (known: {', '.join(server.flow_names())})")
+    server.engine(args.flow)  # the default flow must load before any client comes
     if args.stdio:
         serve_stdio(server)
         return 0

@@ -16,6 +16,7 @@ import sys
 import threading
 import uuid
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, BinaryIO
 
 from .defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
@@ -40,6 +41,15 @@ class RequestError(Exception):
         super().__init__(message)
         self.code = code
         self.message = message
+
+
+_FLOW_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
+
+
+def _packaged_dir() -> Path:
+    from .flow.load import packaged_flow
+
+    return packaged_flow("thesis").parent
 
 
 def _refuse_constant(name: str) -> Any:
@@ -74,8 +84,9 @@ class Server:
     """The protocol's state: loaded flows, live sessions and the store behind them."""
 
     def __init__(self, store: SessionStore | None = None, *, default_flow: str = DEFAULT_DIALOG,
-                 max_line: int = MAX_LINE, max_depth: int = MAX_DEPTH) -> None:
+                 flow_dirs: list[Path] | None = None, max_line: int = MAX_LINE, max_depth: int = MAX_DEPTH) -> None:
         self.store = store if store is not None else MemoryStore()
+        self.flow_dirs = [Path(d) for d in flow_dirs] if flow_dirs else [_packaged_dir()]
         self.default_flow = default_flow
         self.max_line = max_line
         self.max_depth = max_depth
@@ -120,9 +131,23 @@ class Server:
                 "code": "bad_request", "message": "the reply would hold a number that is not finite"}})
 
     # -- helpers ------------------------------------------------------------------------------
+    def flow_names(self) -> list[str]:
+        """The flows a client may name: ``NAME.yaml`` in the server's flow folders."""
+        return sorted({p.stem for folder in self.flow_dirs for p in folder.glob("*.yaml") if _FLOW_NAME.match(p.stem)
+                       and p.is_file()})
+
     def engine(self, flow: str) -> Engine:
+        """The engine of the flow a client names. A client names a flow, never a path: only
+        ``NAME.yaml`` in the folders the server was started with is loaded, so no request
+        can make the server read another file (or echo its lines back in an error)."""
         if flow not in self._engines:
-            self._engines[flow] = Engine.from_yaml(flow)
+            path = next((folder / f"{flow}.yaml" for folder in self.flow_dirs
+                         if _FLOW_NAME.match(flow) and (folder / f"{flow}.yaml").is_file()), None)
+            if path is None:
+                known = ", ".join(self.flow_names())
+                raise RequestError("unknown_flow", f"unknown flow {flow[:64]!r} (known: {known}; a flow is named, "
+                                   "never given as a path)")
+            self._engines[flow] = Engine.from_yaml(path)
         return self._engines[flow]
 
     def _field(self, request: dict[str, Any], name: str, kind: type | tuple[type, ...]) -> Any:
@@ -194,9 +219,7 @@ class Server:
         return {"pong": True, "sessions": len(self._live)}
 
     def _op_flows(self, request: dict[str, Any]) -> dict[str, Any]:
-        from .flow.load import packaged_flows
-
-        return {"flows": packaged_flows()}
+        return {"flows": self.flow_names()}
 
     def _op_start(self, request: dict[str, Any]) -> dict[str, Any]:
         flow = str(request.get("flow", self.default_flow))

@@ -261,6 +261,10 @@ def _subflows(r: _Reader, top: dict[str, Any], stack: tuple[str, ...], base: FsP
             r.fail(path, "a subflow is a flow file path (relative to this file) or a packaged flow name")
             continue
         file = base / ref
+        if FsPath(ref).is_absolute() or not _inside(file, base):
+            r.fail(path, f"subflow {ref!r} is outside this flow's folder; a subflow is a file beside it (or below "
+                         "it), or a packaged flow name")
+            continue
         if not file.is_file() and "/" not in ref:
             try:
                 file = packaged_flow(ref)
@@ -277,6 +281,15 @@ def _subflows(r: _Reader, top: dict[str, Any], stack: tuple[str, ...], base: FsP
             r.fail(path, f"subflow {ref!r} is not valid:")
             r.problems.extend(exc.problems)
     return out
+
+
+def _inside(file: FsPath, folder: FsPath) -> bool:
+    """Whether ``file`` (symbolic links and ``..`` resolved) lies in ``folder``."""
+    try:
+        file.resolve().relative_to(folder.resolve())
+    except ValueError:
+        return False
+    return True
 
 
 def _state(r: _Reader, name: str, raw: Any, retries: Retries | None, exits: dict[str, str],

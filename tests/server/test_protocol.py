@@ -88,7 +88,7 @@ def test_bad_requests_get_error_replies_and_the_server_goes_on(transport: str, t
             '{"op": "start", "id": 7, "scene": {"width": 10}}': "bad_scene",
             '{"op": "start", "id": 8, "image": "/no/such.png"}': "bad_image",
             '{"op": "start", "id": 9, "scene": {"width": 10, "height": 10, "objects": []}, "flow": "nope"}':
-                "refused",
+                "unknown_flow",
             '{"op": "start", "id": 10, "camera": "zero"}': "bad_request",
             '{"op": "resume", "id": 11, "snapshot": {"format": 99}}': "bad_snapshot",
             "[" * 50 + "]" * 50: "too_deep",
@@ -238,3 +238,41 @@ def test_replies_are_strict_json(tmp_path: Path) -> None:
             reply = json.loads(raw, parse_constant=_not_json)  # a bare NaN or Infinity would raise
             assert reply["error"]["code"] == code
         assert client.request("ping")["pong"] is True
+
+
+def test_a_client_names_flows_and_never_reaches_a_file(tmp_path: Path) -> None:
+    """A flow path used to load any YAML-parsable file and echo its lines in errors
+    ("unknown key 'root:*:...'"); now flows are names from the server's folders."""
+    secret = tmp_path / "secret.yaml"
+    secret.write_text("SECRET_LINE: x:0:0\n")
+    mine = tmp_path / "flows"
+    mine.mkdir()
+    thesis = (ROOT / "dialogs" / "thesis.yaml").read_text()
+    (mine / "mine.yaml").write_text(thesis.replace("flow: thesis", "flow: mine"))
+    with Client.spawn([*SERVE, "--stdio", "--store", "memory", "--flows", str(mine), "--flow", "mine"]) as client:
+        assert client.request("flows")["flows"] == ["mine"]
+        for name in (str(secret), "../secret", "/etc/passwd", "thesis", "mine.yaml", "x" * 5000):
+            for op in ("start", "workload"):
+                reply = client.send_raw(json.dumps({"op": op, "id": 1, "flow": name, "scene": FIG6}))
+                assert reply["error"]["code"] == "unknown_flow", reply
+                assert "SECRET_LINE" not in reply["error"]["message"] and "known: mine" in reply["error"]["message"]
+        reply = client.request("start", scene=FIG6)
+        assert reply["prompt"]["kind"] == "shape"
+        snap = client.request("snapshot", session=reply["session"])["snapshot"]
+        refused = client.send_raw(json.dumps({"op": "resume", "id": 2, "snapshot": snap, "flow": str(secret)}))
+        assert refused["error"]["code"] == "unknown_flow"
+
+
+def test_a_subflow_stays_inside_its_flows_folder(tmp_path: Path) -> None:
+    from itr_engine import FlowError
+    from itr_engine.flow.load import load_flow
+
+    (tmp_path / "outside.yaml").write_text("SECRET_LINE: x\n")
+    inner = tmp_path / "flows"
+    inner.mkdir()
+    text = (ROOT / "dialogs" / "menu.yaml").read_text()
+    for ref in ("../outside.yaml", str(tmp_path / "outside.yaml"), "../../../../etc/passwd"):
+        (inner / "m.yaml").write_text(text.replace("find: thesis.yaml", f"find: {ref}"))
+        with pytest.raises(FlowError, match="outside this flow's folder") as caught:
+            load_flow(inner / "m.yaml")
+        assert "SECRET_LINE" not in str(caught.value)

@@ -100,6 +100,8 @@ def _parser() -> argparse.ArgumentParser:
                        f"{DEFAULT_DIALOG})")
     serve.add_argument("--flows", action="append", metavar="DIR", help="a folder of flows (NAME.yaml) clients may "
                        "name; repeat for several (default: the packaged flows). Clients name flows, never paths")
+    serve.add_argument("--images", action="append", metavar="DIR", help="a folder clients may read images and "
+                       "videos from by path; repeat for several (default: none; clients can send 'image_data' inline)")
     serve.set_defaults(func=lambda args, io: cmd_serve(args, io.err))
     add_perception_commands(sub)
     add_metric_commands(sub)
@@ -244,7 +246,11 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
     for folder in flow_dirs or ():
         if not folder.is_dir():
             raise ItrError(f"--flows {folder}: not a folder")
-    server = Server(open_store(args.store), default_flow=args.flow, flow_dirs=flow_dirs)
+    image_dirs = [Path(d) for d in args.images or ()]
+    for folder in image_dirs:
+        if not folder.is_dir():
+            raise ItrError(f"--images {folder}: not a folder")
+    server = Server(open_store(args.store), default_flow=args.flow, flow_dirs=flow_dirs, image_dirs=image_dirs)
     if args.flow not in server.flow_names():
         raise ItrError(f"--flow {args.flow!r} is not among the flows served (known: {', '.join(server.flow_names())})")
     server.engine(args.flow)  # the default flow must load before any client comes

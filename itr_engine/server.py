@@ -52,6 +52,26 @@ def _packaged_dir() -> Path:
     return packaged_flow("thesis").parent
 
 
+#: Bytes of an inline image (base64 in the request; a request line is at most MAX_LINE anyway).
+MAX_INLINE_IMAGE = 768 * 1024
+
+
+def _inline_image(text: str) -> Any:
+    """An image sent inline: base64 of a PNG, JPEG, ... file, decoded and checked like a file."""
+    import base64
+    import binascii
+
+    from .perception.image import decode_image
+
+    if len(text) > MAX_INLINE_IMAGE * 4 // 3 + 4:
+        raise RequestError("too_large", f"an inline image is at most {MAX_INLINE_IMAGE} bytes")
+    try:
+        data = base64.b64decode(text, validate=True)
+    except (binascii.Error, ValueError) as exc:
+        raise RequestError("bad_request", f"'image_data' is not base64: {exc}") from exc
+    return decode_image(data, "image_data")
+
+
 def _refuse_constant(name: str) -> Any:
     """``json.loads`` hook: NaN, Infinity and -Infinity are not JSON, so a request holding one is refused."""
     raise RequestError("bad_json", f"{name} is not a JSON number (only finite numbers are)")
@@ -84,9 +104,11 @@ class Server:
     """The protocol's state: loaded flows, live sessions and the store behind them."""
 
     def __init__(self, store: SessionStore | None = None, *, default_flow: str = DEFAULT_DIALOG,
-                 flow_dirs: list[Path] | None = None, max_line: int = MAX_LINE, max_depth: int = MAX_DEPTH) -> None:
+                 flow_dirs: list[Path] | None = None, image_dirs: list[Path] | None = None, max_line: int = MAX_LINE,
+                 max_depth: int = MAX_DEPTH) -> None:
         self.store = store if store is not None else MemoryStore()
         self.flow_dirs = [Path(d) for d in flow_dirs] if flow_dirs else [_packaged_dir()]
+        self.image_dirs = [Path(d).resolve() for d in image_dirs or ()]
         self.default_flow = default_flow
         self.max_line = max_line
         self.max_depth = max_depth
@@ -198,9 +220,9 @@ class Server:
                 "result": result.to_dict() if result else None}
 
     def _scene(self, request: dict[str, Any], engine: Engine) -> Scene:
-        sources = [k for k in ("scene", "image", "camera", "video") if k in request]
+        sources = [k for k in ("scene", "image", "image_data", "camera", "video") if k in request]
         if len(sources) != 1:
-            raise RequestError("bad_request", "give exactly one of 'scene', 'image', 'camera' or 'video'")
+            raise RequestError("bad_request", "give exactly one of 'scene', 'image', 'image_data', 'camera' or 'video'")
         key = sources[0]
         value = request[key]
         if key == "scene":
@@ -210,9 +232,27 @@ class Server:
                 raise RequestError("bad_request", "'camera' is a camera index (0, 1, ...)")
             return engine.perceive(value, backend=str(request.get("backend", DEFAULT_PERCEPTION)))
         if not isinstance(value, str):
-            raise RequestError("bad_request", f"{key!r} is a file path")
+            raise RequestError("bad_request", f"{key!r} is a {'base64 string' if key == 'image_data' else 'file path'}")
+        backend = str(request.get("backend", DEFAULT_PERCEPTION))
+        if key == "image_data":
+            return engine.perceive(_inline_image(value), backend=backend)
         frame = -1 if key == "video" else None  # a video gives its latest frame
-        return engine.perceive(value, backend=str(request.get("backend", DEFAULT_PERCEPTION)), frame=frame)
+        return engine.perceive(self._allowed(value), backend=backend, frame=frame)
+
+    def _allowed(self, value: str) -> str:
+        """A client's image or video path, if it lies in one of the server's ``--images`` folders.
+        Every other path gets the same answer, whether it exists or not, so a client learns
+        nothing about the server's files."""
+        try:
+            path = Path(value).resolve()
+            inside = any(path.is_relative_to(root) for root in self.image_dirs)
+        except (OSError, ValueError):
+            inside = False
+        if not inside:
+            roots = ", ".join(str(r) for r in self.image_dirs) or "none were given"
+            raise RequestError("bad_image", f"images are read only from the server's --images folders ({roots}), "
+                               "or sent inline as 'image_data' (base64)")
+        return str(path)
 
     # -- ops ----------------------------------------------------------------------------------
     def _op_ping(self, request: dict[str, Any]) -> dict[str, Any]:
@@ -285,7 +325,7 @@ def _code(exc: ItrError) -> str:
     return "refused"
 
 
-_SLOW = re.compile(rb'"(image|video|camera|perceive|workload)"')
+_SLOW = re.compile(rb'"(image|image_data|video|camera|perceive|workload)"')
 
 
 def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = None) -> None:

@@ -7,6 +7,7 @@ decoding, so a 20000 x 20000 PNG is refused without allocating 1.2 GB.
 
 from __future__ import annotations
 
+import stat
 import struct
 from pathlib import Path
 from typing import Any
@@ -16,7 +17,8 @@ import numpy as np
 
 from ..errors import ImageError
 
-__all__ = ["MAX_PIXELS", "MIN_SIDE", "VIDEO_SUFFIXES", "as_bgr", "image_size", "load_frame", "load_image"]
+__all__ = ["MAX_PIXELS", "MIN_SIDE", "VIDEO_SUFFIXES", "as_bgr", "decode_image", "image_size", "load_frame",
+           "load_image"]
 
 MAX_PIXELS = 50_000_000  # about 8000 x 6000; larger images are refused before decoding
 MAX_BYTES = 200 * 1024 * 1024
@@ -150,14 +152,28 @@ def load_image(path: str | Path) -> np.ndarray:
     p = Path(path)
     where = str(p)
     try:
-        size = p.stat().st_size
-        if size > MAX_BYTES:
-            raise ImageError(f"the file is {size / 2**20:.0f} MiB, more than {MAX_BYTES // 2**20} MiB", source=where)
-        data = p.read_bytes()
+        info = p.stat()
+        if stat.S_ISDIR(info.st_mode):
+            raise ImageError("is a directory, not an image", source=where)
+        if not stat.S_ISREG(info.st_mode):  # a FIFO, a device, a socket: reading could block or never end
+            raise ImageError("is not a regular file", source=where)
+        if info.st_size > MAX_BYTES:
+            raise ImageError(f"the file is {info.st_size / 2**20:.0f} MiB, more than {MAX_BYTES // 2**20} MiB",
+                             source=where)
+        with p.open("rb") as fh:
+            data = fh.read(min(info.st_size, MAX_BYTES) + 1)  # capped even if the file grows meanwhile
     except IsADirectoryError as exc:
         raise ImageError("is a directory, not an image", source=where) from exc
     except OSError as exc:
         raise ImageError(f"cannot read: {exc.strerror or exc}", source=where) from exc
+    if len(data) > MAX_BYTES:
+        raise ImageError(f"the file is more than {MAX_BYTES // 2**20} MiB", source=where)
+    return decode_image(data, where)
+
+
+def decode_image(data: bytes, where: str = "image data") -> np.ndarray:
+    """Decode an image file's bytes (PNG, JPEG, ...) as 8-bit BGR, refusing bad or huge ones
+    (the size is read from the header before anything is decoded)."""
     if not data:
         raise ImageError("the file is empty (0 bytes)", source=where)
     try:

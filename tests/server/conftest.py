@@ -56,7 +56,7 @@ class TcpServer:
 
 @pytest.fixture
 def tcp_server(tmp_path: Path) -> Iterator[TcpServer]:
-    server = TcpServer(str(tmp_path / "sessions.db")).start()
+    server = TcpServer(str(tmp_path / "sessions.db"), "--images", str(tmp_path)).start()
     yield server
     server.stop()
 

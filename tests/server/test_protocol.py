@@ -276,3 +276,42 @@ def test_a_subflow_stays_inside_its_flows_folder(tmp_path: Path) -> None:
         with pytest.raises(FlowError, match="outside this flow's folder") as caught:
             load_flow(inner / "m.yaml")
         assert "SECRET_LINE" not in str(caught.value)
+
+
+def test_images_only_from_the_servers_folders_or_inline(tmp_path: Path) -> None:
+    """A client could perceive any image the server could read, and tell missing, directory and
+    not-an-image apart; now one answer for every path outside --images, and inline images."""
+    import base64
+
+    allowed, other = tmp_path / "allowed", tmp_path / "other"
+    allowed.mkdir()
+    other.mkdir()
+    g = generate_scene(3, n=4)
+    for folder in (allowed, other):
+        cv2.imwrite(str(folder / "scene.png"), g.image)
+    (other / "notes.png").write_text("not an image")
+    with Client.spawn([*SERVE, "--stdio", "--store", "memory", "--images", str(allowed)]) as client:
+        assert len(client.request("perceive", image=str(allowed / "scene.png"))["scene"]["objects"]) == 4
+        answers = set()
+        for path in (other / "scene.png", other / "notes.png", other, other / "missing.png", "/etc/passwd",
+                     allowed / ".." / "other" / "scene.png", "/dev/zero"):
+            reply = client.send_raw(json.dumps({"op": "perceive", "id": 1, "image": str(path)}))
+            answers.add((reply["error"]["code"], reply["error"]["message"]))
+        assert len(answers) == 1 and next(iter(answers))[0] == "bad_image", answers
+        data = base64.b64encode((allowed / "scene.png").read_bytes()).decode()
+        reply = client.request("start", image_data=data, flow="adaptive")
+        assert len(reply["prompt"]["candidates"]) == 4
+        bad = client.send_raw(json.dumps({"op": "perceive", "id": 2, "image_data": "not base64!"}))
+        assert bad["error"]["code"] == "bad_request"
+
+
+def test_a_fifo_is_refused_not_read(tmp_path: Path) -> None:
+    import os
+
+    from itr_engine import ImageError
+    from itr_engine.perception import load_frame
+
+    fifo = tmp_path / "pipe.png"
+    os.mkfifo(fifo)
+    with pytest.raises(ImageError, match="not a regular file"):
+        load_frame(fifo)  # used to block for ever, waiting for a writer

@@ -29,6 +29,9 @@ SNAPSHOT_FORMAT = 1
 EVENTS = ("prompt", "candidates", "result", "error")
 MAX_ANSWER = 500
 MAX_AUTO_MOVES = 200
+#: Entries a session's transcript keeps (the newest): "repeat" for ever must not grow a session,
+#: its snapshot or the time of each answer without bound.
+MAX_TRANSCRIPT = 1000
 _ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
 _FIELDS = ("candidates", "split_step", "slots", "questions", "retries", "menu_choice", "messages", "transcript",
            "asked", "rejected", "history")
@@ -447,6 +450,8 @@ class Session:
 
     def _log(self, role: str, text: str) -> None:
         self.transcript.append({"role": role, "state": self.state, "text": text})
+        if len(self.transcript) > MAX_TRANSCRIPT:
+            del self.transcript[: len(self.transcript) - MAX_TRANSCRIPT]
 
     def _restore(self, data: dict[str, Any]) -> None:
         try:

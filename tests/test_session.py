@@ -110,3 +110,15 @@ def test_escape_sequences_and_control_characters_are_dropped(fig6: Scene) -> Non
     assert s.prompt.kind == "color"
     p = s.answer("\x1b[A")
     assert p.reprompt and "\x1b" not in p.text
+
+
+def test_repeating_for_ever_does_not_grow_the_session(fig6: Scene) -> None:
+    from itr_engine.session import MAX_TRANSCRIPT
+
+    session = Engine.from_yaml("thesis").start(fig6)
+    for _ in range(3000):
+        session.answer("repeat")
+    assert len(session.transcript) == MAX_TRANSCRIPT
+    assert session.transcript[-1]["text"] == "What shape is the object?"
+    assert len(json.dumps(session.to_dict())) < 200_000
+    assert session.answer("circle").kind == "confirm"

@@ -119,6 +119,15 @@ def _own_errors(sub: Any) -> None:
                 _own_errors(action)
 
 
+def _folders(option: str, values: list[str] | None) -> list[Path]:
+    """The folders given with a repeatable option, each checked to be one."""
+    out = [Path(v) for v in values or ()]
+    for folder in out:
+        if not folder.is_dir():
+            raise ItrError(f"{option} {folder}: not a folder")
+    return out
+
+
 def _home(path: Path) -> str:
     """``path`` with the home directory written as ``~``."""
     try:
@@ -242,15 +251,8 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
     if args.store is None:
         default_store().parent.mkdir(parents=True, exist_ok=True)
         args.store = str(default_store())
-    flow_dirs = [Path(d) for d in args.flows] if args.flows else None
-    for folder in flow_dirs or ():
-        if not folder.is_dir():
-            raise ItrError(f"--flows {folder}: not a folder")
-    image_dirs = [Path(d) for d in args.images or ()]
-    for folder in image_dirs:
-        if not folder.is_dir():
-            raise ItrError(f"--images {folder}: not a folder")
-    server = Server(open_store(args.store), default_flow=args.flow, flow_dirs=flow_dirs, image_dirs=image_dirs)
+    server = Server(open_store(args.store), default_flow=args.flow, flow_dirs=_folders("--flows", args.flows) or None,
+                    image_dirs=_folders("--images", args.images))
     if args.flow not in server.flow_names():
         raise ItrError(f"--flow {args.flow!r} is not among the flows served (known: {', '.join(server.flow_names())})")
     server.engine(args.flow)  # the default flow must load before any client comes

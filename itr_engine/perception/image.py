@@ -162,8 +162,6 @@ def load_image(path: str | Path) -> np.ndarray:
                              source=where)
         with p.open("rb") as fh:
             data = fh.read(min(info.st_size, MAX_BYTES) + 1)  # capped even if the file grows meanwhile
-    except IsADirectoryError as exc:
-        raise ImageError("is a directory, not an image", source=where) from exc
     except OSError as exc:
         raise ImageError(f"cannot read: {exc.strerror or exc}", source=where) from exc
     if len(data) > MAX_BYTES:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import cv2
 
-from itr_engine import Engine, Scene, Session, describe
+from itr_engine import AsyncSession, Engine, Scene, Session, describe
 from itr_engine.metrics import predict_questions, scene_workload
 from itr_engine.perception import generate_scene
 from itr_engine.simulate import truthful_answer
@@ -85,7 +85,7 @@ def main() -> None:
     print(f"8 sessions from 8 threads: {results.count('identified')} identified")
 
     async def with_asyncio() -> str:
-        s = await engine.astart(scene)
+        s = await AsyncSession.start(engine, scene)
         while not s.finished:
             await s.answer(truthful_answer(s.prompt, target, scene))
         return s.result.outcome if s.result else "?"

@@ -12,14 +12,22 @@ if TYPE_CHECKING:
     from .scene import Scene
     from .session import Session
 
-__all__ = ["AsyncSession", "astart"]
+__all__ = ["AsyncSession"]
 
 
 class AsyncSession:
-    """Wraps a :class:`Session`; ``await answer(text)``. Events (``on``) work as on the session."""
+    """Wraps a :class:`Session`; ``await answer(text)``. Events (``on``) work as on the session.
+
+    ``s = await AsyncSession.start(engine, scene)`` starts one without blocking the loop.
+    """
 
     def __init__(self, session: Session) -> None:
         self.session = session
+
+    @classmethod
+    async def start(cls, engine: Engine, scene: Scene, **options: Any) -> AsyncSession:
+        """``engine.start(scene, **options)`` in a worker thread."""
+        return cls(await asyncio.to_thread(engine.start, scene, **options))
 
     @property
     def prompt(self) -> Prompt:
@@ -41,8 +49,3 @@ class AsyncSession:
 
     def to_dict(self) -> dict[str, Any]:
         return self.session.to_dict()
-
-
-async def astart(engine: Engine, scene: Scene, **options: Any) -> AsyncSession:
-    """``engine.start(scene, **options)`` without blocking the event loop."""
-    return AsyncSession(await asyncio.to_thread(engine.start, scene, **options))

@@ -16,9 +16,19 @@ from rapidfuzz import fuzz, process
 
 from .vocabulary import Lexicon, Vocabulary, vocabulary
 
-__all__ = ["Hearing", "hear", "hear_command", "words"]
+__all__ = ["MAX_ANSWER", "Hearing", "clean", "hear", "hear_command", "words"]
 
 _NON_WORD = re.compile(r"[^a-z0-9*#]+")
+_ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
+#: Characters of an answer that are read; the rest is cut off.
+MAX_ANSWER = 500
+
+
+def clean(text: str) -> str:
+    """An answer as a person said it: at most MAX_ANSWER characters, without terminal escape
+    sequences and control characters (they are not part of what a person said)."""
+    text = _ESCAPES.sub("", text[:MAX_ANSWER])
+    return "".join(ch for ch in text if ch.isprintable())
 
 
 def words(text: str) -> list[str]:

@@ -4,29 +4,33 @@ from __future__ import annotations
 
 import threading
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from .defaults import DEFAULT_PERCEPTION
-from .errors import FlowValidationError, ItrError, PluginError, Problem
+from .errors import FlowValidationError, Problem
 from .flow.compile import CompiledFlow
 from .flow.load import load_flow, load_flow_text, packaged_flow, packaged_flows
-from .plugins import load_plugins
+from .plugins import guarded, load_plugin
+from .policies.base import Policy
 from .scene import Scene
 from .session import Session
 
 __all__ = ["Engine"]
 
 DEFAULT_FLOW = "thesis"  # Engine.default(): the thesis method (a public contract)
-PERCEPTION = "itr_engine.perception"
+POLICIES = "itr_engine.policies"
 
 
 class Engine:
-    """One flow compiled into one state machine; every session of the engine shares it."""
+    """One flow compiled into one state machine; every session of the engine shares it.
+
+    The engine is the :class:`~itr_engine.session.Host` of its sessions: it gives each the
+    compiled flow, the flow's policy and the lock they take turns on the machine with.
+    """
 
     def __init__(self, flow: CompiledFlow) -> None:
         self.flow = flow
-        self._perceivers: dict[str, Any] = {}
-        self._policy: Any = None
+        self._policy: Policy | None = None
         # sessions of one engine share one transitions machine: one thread moves it at a time
         self.lock = threading.RLock()
 
@@ -57,26 +61,18 @@ class Engine:
 
     def start(self, scene: Scene, *, locale: str | None = None, prior: dict[int, float] | None = None) -> Session:
         """A new dialogue about ``scene``. ``prior`` weighs the objects (e.g. those this person
-        fetched before) for policies that use one; uniform when not given."""
+        fetched before) for policies that use one; uniform when not given. For asyncio, see
+        :meth:`itr_engine.AsyncSession.start`."""
         with self.lock:
             return Session(self, scene, locale=locale, prior=prior)
 
-    async def astart(self, scene: Scene, **options: Any) -> Any:
-        """The asyncio variant of :meth:`start`: an :class:`~itr_engine.aio.AsyncSession`."""
-        from .aio import astart
-
-        return await astart(self, scene, **options)
-
-    def policy(self) -> Any:
+    def policy(self) -> Policy:
         """The flow's question policy (a plug-in, made once per engine)."""
         if self._policy is None:
             name = self.flow.spec.policy
-            factory = load_plugins("itr_engine.policies").get(name)
-            try:
-                self._policy = factory()
-            except Exception as exc:  # a plug-in's constructor may raise anything
-                raise PluginError(f"could not be created: {type(exc).__name__}: {exc}",
-                                  group="itr_engine.policies", plugin=name) from exc
+            factory = load_plugin(POLICIES, name)
+            made = guarded(factory, group=POLICIES, plugin=name, doing="could not be created:")
+            self._policy = cast(Policy, made)
         return self._policy
 
     def resume(self, data: dict[str, Any]) -> Session:
@@ -85,40 +81,8 @@ class Engine:
             return Session.from_dict(self, data)
 
     def perceive(self, image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None) -> Scene:
-        """Find the objects in an image with a perception plug-in.
+        """:func:`itr_engine.perception.perceive`: the objects in an image (no flow needed;
+        here for the embedding API's convenience)."""
+        from .perception.backends import perceive
 
-        ``image`` is a path, a BGR numpy array, a camera index or a video file (its first
-        frame); see :func:`itr_engine.perception.load_frame`. A bad image raises
-        :class:`ImageError`; a plug-in that is missing, fails to load or raises gives a
-        :class:`PluginError` naming it.
-        """
-        from .perception.image import load_frame  # OpenCV is imported only when an image is read
-
-        perceiver = self.perceiver(backend)
-        picture = load_frame(image, frame=frame)
-        try:
-            scene = perceiver.perceive(picture)
-        except ItrError:
-            raise
-        except Exception as exc:  # a plug-in may raise anything; report it by name
-            raise PluginError(f"raised {type(exc).__name__}: {exc}", group=PERCEPTION, plugin=backend) from exc
-        if not isinstance(scene, Scene):
-            raise PluginError(f"returned {type(scene).__name__}, not a Scene", group=PERCEPTION, plugin=backend)
-        if isinstance(image, (str, Path)):
-            scene = Scene(width=scene.width, height=scene.height, objects=scene.objects, source=str(image))
-        return scene
-
-    def perceiver(self, backend: str = DEFAULT_PERCEPTION) -> Any:
-        """The perception backend named ``backend`` (an instance, made once per engine)."""
-        if backend not in self._perceivers:
-            plugins = load_plugins(PERCEPTION)
-            if not plugins.loaded and not plugins.errors:
-                raise PluginError("no perception backend is installed, so images cannot be read; "
-                                  "give a scene JSON file instead", group=PERCEPTION, plugin=backend)
-            factory = plugins.get(backend)
-            try:
-                self._perceivers[backend] = factory()
-            except Exception as exc:  # a plug-in's constructor may raise anything
-                raise PluginError(f"could not be created: {type(exc).__name__}: {exc}", group=PERCEPTION,
-                                  plugin=backend) from exc
-        return self._perceivers[backend]
+        return perceive(image, backend=backend, frame=frame)

@@ -1,22 +1,26 @@
-"""Plug-ins found through Python entry points, loaded by one explicit call.
+"""Plug-ins found through Python entry points, loaded once and by name where one is asked for.
 
 Groups: ``itr_engine.perception``, ``itr_engine.metrics``, ``itr_engine.policies``.
 Built-ins are registered through the same entry points as third-party plug-ins.
 A plug-in that fails to import is reported by name (``PluginError``) and the
-others keep working; nothing is imported until :func:`load_plugins` is called.
+others keep working; nothing is imported until one is asked for. What a plug-in
+raises when called is wrapped the same way, by :func:`guarded`.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from importlib.metadata import entry_points
-from typing import Any
+from functools import cache
+from importlib.metadata import EntryPoint, entry_points
+from typing import Any, TypeVar
 
-from .errors import PluginError
+from .errors import ItrError, PluginError
 
-__all__ = ["GROUPS", "Plugins", "load_plugins"]
+__all__ = ["GROUPS", "Plugins", "guarded", "load_plugin", "load_plugins", "plugin_names"]
 
 GROUPS = ("itr_engine.perception", "itr_engine.metrics", "itr_engine.policies")
+T = TypeVar("T")
 
 
 @dataclass
@@ -40,15 +44,60 @@ class Plugins:
         raise PluginError(f"no such plug-in (known: {known})", group=self.group, plugin=name)
 
 
-def load_plugins(group: str) -> Plugins:
-    """Import every entry point of ``group``; failures are kept in ``errors``, not raised."""
+def _check(group: str) -> None:
     if group not in GROUPS:
         raise PluginError(f"unknown plug-in group (known: {', '.join(GROUPS)})", group=group, plugin="*")
+
+
+@cache
+def _entry_points(group: str) -> dict[str, EntryPoint]:
+    return {ep.name: ep for ep in entry_points(group=group)}
+
+
+@cache
+def _load(group: str, name: str) -> Any:
+    ep = _entry_points(group)[name]
+    try:
+        return ep.load()
+    except Exception as exc:  # a plug-in may raise anything on import; report it by name
+        raise PluginError(f"failed to load {ep.value!r}: {type(exc).__name__}: {exc}", group=group,
+                          plugin=name) from exc
+
+
+def plugin_names(group: str) -> list[str]:
+    """The names installed in ``group``, without importing any of them."""
+    _check(group)
+    return sorted(_entry_points(group))
+
+
+def load_plugin(group: str, name: str) -> Any:
+    """Import the one plug-in ``name`` of ``group`` (once per process)."""
+    _check(group)
+    if name not in _entry_points(group):
+        known = ", ".join(plugin_names(group)) or "none installed"
+        raise PluginError(f"no such plug-in (known: {known})", group=group, plugin=name)
+    return _load(group, name)
+
+
+def load_plugins(group: str) -> Plugins:
+    """Every plug-in of ``group`` (each imported once per process); failures are kept in
+    ``errors``, not raised."""
+    _check(group)
     out = Plugins(group)
-    for ep in entry_points(group=group):
+    for name in _entry_points(group):
         try:
-            out.loaded[ep.name] = ep.load()
-        except Exception as exc:  # a plug-in may raise anything on import; report it by name
-            out.errors[ep.name] = PluginError(f"failed to load {ep.value!r}: {type(exc).__name__}: {exc}",
-                                              group=group, plugin=ep.name)
+            out.loaded[name] = _load(group, name)
+        except PluginError as exc:
+            out.errors[name] = exc
     return out
+
+
+def guarded(call: Callable[[], T], *, group: str, plugin: str, doing: str = "raised") -> T:
+    """``call()``, with anything but an ItrError it raises reported as a PluginError naming the
+    plug-in (a plug-in may raise anything; the engine goes on with the others)."""
+    try:
+        return call()
+    except ItrError:
+        raise
+    except Exception as exc:  # a plug-in may raise anything; report it by name
+        raise PluginError(f"{doing} {type(exc).__name__}: {exc}", group=group, plugin=plugin) from exc

@@ -3,97 +3,69 @@
 from __future__ import annotations
 
 import copy
-import re
-import string
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from contextlib import AbstractContextManager
+from typing import Any, Protocol
 
-from .answers import hear_command
+from .answers import clean, hear_command
 from .descriptions import describe, distinct_count, inventory
-from .errors import AnswerError, FlowRuntimeError, ItrError, PluginError, SessionError
-from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS
-from .flow.kinds import KINDS
-from .flow.spec import FlowSpec, StateSpec, Text
-from .inquiries import Question, apply, asked_kind, question, read
+from .errors import AnswerError, FlowRuntimeError, ItrError, SessionError
+from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS, CompiledFlow
+from .flow.spec import StateSpec, Text
+from .inquiry.base import InquiryKind, KindName, Question
+from .inquiry.narrowing import Guards, Narrowing
+from .inquiry.registry import KINDS
+from .options import check_locale, check_prior, render
 from .phrases import count_of, phrase
-from .policies.base import Inquiry
+from .plugins import guarded
+from .policies.base import Inquiry, Policy
 from .prompts import Prompt, Result
 from .scene import Scene
+from .snapshots import MAX_TRANSCRIPT, SNAPSHOT_FORMAT, Snapshot, read_snapshot
 
-if TYPE_CHECKING:
-    from .engine import Engine
+__all__ = ["Host", "Session"]
 
-__all__ = ["Session"]
 
-SNAPSHOT_FORMAT = 1
+class Host(Protocol):
+    """What a session needs of whoever starts it (an :class:`~itr_engine.Engine`): the compiled
+    flow, its question policy, and the lock its sessions take turns on the flow's machine with."""
+
+    @property
+    def flow(self) -> CompiledFlow: ...
+
+    @property
+    def lock(self) -> AbstractContextManager[Any]: ...
+
+    def policy(self) -> Policy: ...
+
+
 EVENTS = ("prompt", "candidates", "result", "error")
-MAX_ANSWER = 500
 MAX_AUTO_MOVES = 200
-#: Entries a session's transcript keeps (the newest): "repeat" for ever must not grow a session,
-#: its snapshot or the time of each answer without bound.
-MAX_TRANSCRIPT = 1000
-_ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
-_FIELDS = ("candidates", "split_step", "slots", "questions", "retries", "menu_choice", "messages", "transcript",
-           "asked", "rejected", "history")
-
-
-def render(template: str, values: dict[str, str]) -> str:
-    """Fill ``{name}`` placeholders (validated when the flow loaded); no attribute access, no eval."""
-    out = []
-    for literal, name, _, _ in string.Formatter().parse(template):
-        out.append(literal)
-        if name is not None:
-            out.append(values.get(name, ""))
-    return "".join(out)
-
-
-def _check_prior(prior: dict[int, float] | None, scene: Scene) -> dict[int, float] | None:
-    """A host's prior over the scene's objects: non-negative weights by object id."""
-    if prior is None:
-        return None
-    if not isinstance(prior, dict):
-        raise SessionError(f"a prior is a mapping of object id to weight, got {type(prior).__name__}")
-    out = {}
-    for key, weight in prior.items():
-        try:
-            scene.by_id(int(key))  # JSON gives ids as strings
-        except (TypeError, ValueError) as exc:
-            raise SessionError(f"prior keys are object ids, got {key!r}") from exc
-        if not isinstance(weight, (int, float)) or isinstance(weight, bool) or weight < 0 or weight != weight:
-            raise SessionError(f"prior weight of object {key} must be a number >= 0, got {weight!r}")
-        out[int(key)] = float(weight)
-    return out
-
-
-def _check_locale(locale: str | None, spec: FlowSpec) -> str:
-    """The session's locale: one the flow has prompts in (never a silent fallback)."""
-    if locale is None:
-        return spec.locale
-    if not isinstance(locale, str) or locale not in spec.locales:
-        raise SessionError(f"flow {spec.name!r} has no locale {locale!r} (it has: {', '.join(spec.locales)})")
-    return locale
 
 
 class Session:
-    """A dialogue in progress. Create with ``Engine.start(scene)``."""
+    """A dialogue in progress. Create with ``Engine.start(scene)``.
+
+    The session holds the events, the input, the commands ("repeat", "back", "quit"),
+    the counters and snapshots; what each state asks and what an answer changes is its
+    inquiry kind's (:mod:`itr_engine.inquiry`), working on :attr:`narrowing`.
+    """
 
     # set on the instance by the transitions machine
     state: str
     trigger: Callable[..., bool]
 
-    def __init__(self, engine: Engine, scene: Scene, *, locale: str | None = None,
-                 prior: dict[int, float] | None = None, _snapshot: dict[str, Any] | None = None) -> None:
-        self._engine = engine
-        self._flow = engine.flow
+    def __init__(self, host: Host, scene: Scene, *, locale: str | None = None,
+                 prior: dict[int, float] | None = None, _snapshot: Snapshot | None = None) -> None:
+        self._host = host
+        self._flow = host.flow
         self.scene = scene
-        self.locale = _check_locale(locale, self._flow.spec)
-        self.prior = _check_prior(prior, scene)
-        self.menu_choice: str | None = None
+        self.locale = check_locale(locale, self._flow.spec)
+        self.prior = check_prior(prior, scene)
+        self.narrowing = Narrowing.of(scene)
         self.guard_env: dict[str, Any] = {}
-        self.rejected: list[int] = []
         self._listeners: dict[str, list[Callable[[Any], None]]] = {}
         self._pending: tuple[tuple[Any, ...], Inquiry | None] | None = None
-        self._reset_inquiry()
         self.questions = 0
         self.retries = 0
         self.messages: list[str] = []
@@ -117,6 +89,16 @@ class Session:
     @property
     def result(self) -> Result | None:
         return self._result
+
+    @property
+    def candidates(self) -> list[int]:
+        """The ids still possible."""
+        return self.narrowing.candidates
+
+    @property
+    def menu_choice(self) -> str | None:
+        """The key last chosen at a menu (the flow's machine reads it)."""
+        return self.narrowing.menu_choice
 
     @property
     def prompt(self) -> Prompt:
@@ -149,7 +131,7 @@ class Session:
         sessions of one engine take turns on its machine."""
         before = list(self.candidates)
         try:
-            with self._engine.lock:
+            with self._host.lock:
                 prompt = self._answer(text)
         except ItrError as exc:
             self._emit("error", exc)
@@ -167,23 +149,22 @@ class Session:
                               "start a new session")
         if not isinstance(text, str):
             raise AnswerError(f"an answer is text, got {type(text).__name__}")
-        # terminal escape sequences and control characters are not part of what a person said
-        text = _ESCAPES.sub("", text[:MAX_ANSWER])
-        text = "".join(ch for ch in text if ch.isprintable())
+        text = clean(text)
         self.messages = []
         self._moves_since_answer = 0
         self._log("person", text)
         state = self._spec
+        kind = self._kind
         stripped = text.strip()
         command = hear_command(text) if stripped else None
         if not stripped:
             self._retry("noinput", text)
         elif command == "quit":
             self._fire(EXIT_TRIGGERS["quit"])
-        elif command == "repeat" or (state.kind == "menu" and stripped == "0"):
+        elif command == "repeat" or (kind.repeat_key is not None and stripped == kind.repeat_key):
             self._reprompt = None
             self._present()
-        elif command == "back" or (state.kind == "menu" and stripped == "*"):
+        elif command == "back" or (kind.back_key is not None and stripped == kind.back_key):
             if state.back:
                 self._fire(BACK)
             else:
@@ -194,7 +175,7 @@ class Session:
 
     def close(self) -> None:
         """Detach from the flow's machine (done by itself when the dialogue ends)."""
-        with self._engine.lock:
+        with self._host.lock:
             self._flow.remove(self)
 
     def to_dict(self) -> dict[str, Any]:
@@ -202,30 +183,19 @@ class Session:
         spec = self._flow.spec
         data: dict[str, Any] = {"format": SNAPSHOT_FORMAT, "flow": spec.name, "digest": spec.digest,
                                 "state": self.state, "locale": self.locale, "scene": self.scene.to_dict(),
-                                "region": list(self.region), "reprompt": self._reprompt,
-                                "result": self._result.to_dict() if self._result else None}
-        data.update({k: copy.deepcopy(getattr(self, k)) for k in _FIELDS})  # a snapshot shares nothing
+                                "reprompt": self._reprompt, "result": self._result.to_dict() if self._result else None,
+                                "questions": self.questions, "retries": self.retries,
+                                **copy.deepcopy({"messages": self.messages, "transcript": self.transcript}),
+                                **self.narrowing.to_dict()}  # a snapshot shares nothing
         data["prior"] = [[i, w] for i, w in self.prior.items()] if self.prior is not None else None
         return data
 
     @classmethod
-    def from_dict(cls, engine: Engine, data: dict[str, Any]) -> Session:
-        """Continue a session from ``to_dict()`` output, on an engine with the same flow."""
-        if not isinstance(data, dict) or data.get("format") != SNAPSHOT_FORMAT:
-            raise SessionError("not a session snapshot (missing or unknown 'format')")
-        spec = engine.flow.spec
-        if data.get("flow") != spec.name or data.get("digest") != spec.digest:
-            raise SessionError(f"snapshot is of flow {data.get('flow')!r} ({data.get('digest')}), but this engine "
-                               f"runs {spec.name!r} ({spec.digest}); the flow has changed",
-                               flow_changed=data.get("flow") == spec.name)
-        if data.get("state") not in spec.states:
-            raise SessionError(f"snapshot state {data.get('state')!r} is not in flow {spec.name!r}")
-        try:
-            prior = {int(i): float(w) for i, w in data["prior"]} if data.get("prior") else None
-        except (TypeError, ValueError) as exc:
-            raise SessionError(f"malformed prior in snapshot: {exc}") from exc
-        return cls(engine, Scene.from_dict(data["scene"], source="snapshot"), locale=data.get("locale"),
-                   prior=prior, _snapshot=data)
+    def from_dict(cls, host: Host, data: dict[str, Any]) -> Session:
+        """Continue a session from ``to_dict()`` output, on an engine with the same flow; a
+        snapshot is checked in full first (:func:`itr_engine.snapshots.read_snapshot`)."""
+        snap = read_snapshot(data, host.flow.spec)
+        return cls(host, snap.scene, locale=snap.locale, prior=snap.prior, _snapshot=snap)
 
     # -- machine callbacks -----------------------------------------------------------------------
     def entered(self) -> None:
@@ -237,64 +207,44 @@ class Session:
                                    flow=self._flow.spec.name, state=self.state)
         self._arrive()
 
+    # -- what inquiry kinds see (itr_engine.inquiry.base.Context) --------------------------------
+    def text(self, text: Text) -> str:
+        return text.get(self.locale, self._flow.spec.locale)
+
+    def numbers(self) -> dict[str, Any]:
+        """The numbers guard expressions read, ``always`` included."""
+        return {"count": len(self.candidates), "questions": self.questions, "retries": self.retries,
+                "max_questions": self._flow.spec.max_questions, "objects": len(self.scene.objects),
+                "matched": 0, "always": True}
+
+    def pending_inquiry(self) -> Inquiry | None:
+        """The question a ``best`` state asks now, as its policy chooses it (cached per candidates)."""
+        state = self._spec
+        n = self.narrowing
+        key = (state.name, tuple(n.candidates), tuple(n.asked))
+        if self._pending is None or self._pending[0] != key:
+            policy = self._host.policy()
+            objects = [self.scene.by_id(i) for i in n.candidates]
+            choice = guarded(lambda: policy.choose(objects, prior=self.prior, asked=tuple(n.asked),
+                                                   order=state.order),
+                             group="itr_engine.policies", plugin=self._flow.spec.policy)
+            self._pending = (key, choice)
+        return self._pending[1]
+
     # -- internals -------------------------------------------------------------------------------
     @property
     def _spec(self) -> StateSpec:
         return self._flow.spec.states[self.state]
 
-    def text(self, text: Text) -> str:
-        return text.get(self.locale, self._flow.spec.locale)
+    @property
+    def _kind(self) -> InquiryKind:
+        return KINDS[self._spec.kind]
 
-    def _reset_inquiry(self) -> None:
-        rejected = set(self.rejected)
-        self.candidates: list[int] = [i for i in self.scene.ids if i not in rejected]
-        self.region: tuple[float, float, float, float] = (0.0, 0.0, float(self.scene.width),
-                                                          float(self.scene.height))
-        self.split_step = 0
-        self.slots: dict[str, str] = {}
-        self.asked: list[str] = []
-        self.history: list[list[int]] = []
-
-    def _undo(self) -> None:
-        """Back to the candidates as they were before the last answer (a ``reset: last`` state)."""
-        if self.history:
-            rejected = set(self.rejected)
-            self.candidates = [i for i in self.history.pop() if i not in rejected]
-            if self.asked:
-                self.asked.pop()
-        else:
-            self._reset_inquiry()
-
-    def pending_inquiry(self) -> Inquiry | None:
-        """The question a ``best`` state asks now, as its policy chooses it (cached per candidates)."""
-        state = self._spec
-        key = (state.name, tuple(self.candidates), tuple(self.asked))
-        if self._pending is None or self._pending[0] != key:
-            policy = self._engine.policy()
-            objects = [self.scene.by_id(i) for i in self.candidates]
-            try:
-                choice = policy.choose(objects, prior=self.prior, asked=tuple(self.asked), order=state.order)
-            except Exception as exc:  # a policy plug-in may raise anything; report it by name
-                raise PluginError(f"raised {type(exc).__name__}: {exc}", group="itr_engine.policies",
-                                  plugin=self._flow.spec.policy) from exc
-            self._pending = (key, choice)
-        return self._pending[1]
-
-    def remember(self, key: str) -> None:
-        self.asked.append(key)
-
-    def filter_to(self, matches: list[int]) -> dict[str, bool]:
-        """Narrow the candidates to ``matches`` unless that would leave none; the guards that hold."""
-        self.guard_env["matched"] = len(matches)
-        if matches:
-            self.candidates = list(matches)
-        return {"found": bool(matches), "none_found": not matches,
-                "unique": len(matches) == 1, "ambiguous": len(matches) > 1}
-
-    def _numbers(self) -> dict[str, Any]:
-        return {"count": len(self.candidates), "questions": self.questions, "retries": self.retries,
-                "max_questions": self._flow.spec.max_questions, "objects": len(self.scene.objects),
-                "matched": 0, "always": True}
+    def _guards(self, kind: InquiryKind, holds: Guards) -> dict[str, Any]:
+        """The guard environment: the numbers, every guard of ``kind`` false but those that
+        ``holds``, and ``count`` as the candidates now are."""
+        return {**self.numbers(), **{g: False for g in kind.guards}, **holds,
+                "count": len(self.candidates), "always": True}
 
     def _fire(self, trigger: str) -> None:
         before = self._moves
@@ -304,8 +254,9 @@ class Session:
                                    state=self.state)
 
     def _understand(self, state: StateSpec, text: str) -> None:
-        q = question(self, state)
-        value = read(self, state, q, text)
+        kind = self._kind
+        q = kind.question(self, state)
+        value = kind.read(self, state, q, text)
         if value is None:
             self._retry("nomatch", text)
             return
@@ -313,11 +264,8 @@ class Session:
         self._reprompt = None
         if state.counted:
             self.questions += 1
-            self.history.append(list(self.candidates))
-        self.guard_env = {**self._numbers(), **{g: False for g in KINDS[state.kind].guards}}
-        self.guard_env.update(apply(self, state, q, value))
-        self.guard_env["count"] = len(self.candidates)
-        self.guard_env["always"] = True
+            self.narrowing.history.append(list(self.candidates))
+        self.guard_env = self._guards(kind, kind.apply(self, state, q, value))
         self._fire(ADVANCE)
 
     def _retry(self, why: str, text: str) -> None:
@@ -330,59 +278,55 @@ class Session:
             self._fire(EXIT_TRIGGERS["nomatch"])
             return
         texts = retries.nomatch if why == "nomatch" else retries.noinput
-        q = question(self, self._spec)
+        q = self._kind.question(self, self._spec)
         base = self._values(q)
-        prompt = self._prompt_text(self._spec)
+        prompt = self._kind.prompt_text(self, self._spec)
         original = render(self.text(prompt), base) if prompt else ""
         template = self.text(texts[min(self.retries, len(texts)) - 1])
         self._reprompt = render(template, {**base, "known": q.known, "prompt": original, "heard": text.strip()})
         self._present()
 
     def _values(self, q: Question) -> dict[str, str]:
+        """Placeholder values: the numbers, the slots, descriptions of the scene, the question's own."""
         first = self.candidates[0] if self.candidates else None
-        values = {
-            "count": str(len(self.candidates)), "questions": str(self.questions),
-            "max_questions": str(self._flow.spec.max_questions), "objects": str(len(self.scene.objects)),
+        values = {k: str(v) for k, v in self.numbers().items()}
+        values.update({
             "asked": count_of(self.questions, "question", self.locale),
-            "shape": self.slots.get("shape", ""), "color": self.slots.get("color", ""),
+            "shape": self.narrowing.slots.get("shape", ""), "color": self.narrowing.slots.get("color", ""),
             "candidates": inventory(self.scene, self.candidates), "inventory": inventory(self.scene),
             "distinct": str(distinct_count(self.scene)),
             "object": describe(self.scene.by_id(first), self.scene) if first is not None else "",
-        }
+        })
         values.update(q.placeholders)
         return values
 
-    def _prompt_text(self, state: StateSpec) -> Text | None:
-        if state.kind == "best":
-            return state.prompts.get(asked_kind(self, state))
-        return state.prompt
-
     def _arrive(self) -> None:
         state = self._spec
-        if state.kind == "subflow":
-            self._reset_inquiry()
+        kind = KINDS.get(state.kind)
+        if state.subflow is not None:
+            self.narrowing.reset(self.scene)
             self.questions = 0
         if state.reset == "everything":
-            self.rejected = []
+            self.narrowing.rejected = []
         if state.reset in ("all", "everything"):
-            self._reset_inquiry()
+            self.narrowing.reset(self.scene)
         elif state.reset == "last":
-            self._undo()
-        if state.final or state.kind in ("say", "subflow"):
+            self.narrowing.undo(self.scene)
+        if kind is None or not kind.needs_answer:  # a final, say or subflow state
             if state.prompt:
                 self.messages.append(render(self.text(state.prompt), self._values(Question())))
             self._prompt = None
             if state.final:
                 self._finish(state)
             else:
-                self.guard_env = self._numbers()
+                self.guard_env = self.numbers()
                 self.trigger(ADVANCE)
             return
         if state.counted and self.questions >= self._flow.spec.max_questions:
             self._prompt = None
             self.trigger(EXIT_TRIGGERS["max_questions"])
             return
-        if state.waits and KINDS[state.kind].needs_objects and not self.scene.objects:
+        if kind.needs_objects and not self.scene.objects:
             # nothing to ask about: the flow's ``empty`` exit says so; a flow without one gets
             # the engine's own sentence before its max_questions exit
             if "empty" not in state.exits:
@@ -390,29 +334,13 @@ class Session:
             self._prompt = None
             self.trigger(EXIT_TRIGGERS["empty"])
             return
-        if state.kind == "best" and self._best_moves_on(state):
+        holds = kind.moves_on(self, state)
+        if holds is not None:
+            self._prompt = None
+            self.guard_env = self._guards(kind, holds)
+            self.trigger(ADVANCE)
             return
         self._present()
-
-    def _best_moves_on(self, state: StateSpec) -> bool:
-        """A ``best`` state asks nothing when one candidate is left (``unique``), or none
-        (``none_found``), or when its ``choose_when`` holds or no question can tell the
-        candidates apart (``choose``); it then moves on at once."""
-        n = len(self.candidates)
-        numbers = self._numbers()
-        if n == 1:
-            env = {"found": True, "unique": True}
-        elif n == 0:
-            env = {"none_found": True}
-        elif (state.choose_when is not None and state.choose_when.evaluate(numbers)) or \
-                self.pending_inquiry() is None:
-            env = {"choose": True}
-        else:
-            return False
-        self._prompt = None
-        self.guard_env = {**numbers, **{g: False for g in KINDS["best"].guards}, **env, "always": True}
-        self.trigger(ADVANCE)
-        return True
 
     def _present(self) -> None:
         self._prompt = self._build_prompt()
@@ -421,14 +349,16 @@ class Session:
     def _build_prompt(self) -> Prompt:
         state = self._spec
         if state.final:
-            return Prompt("say", self.messages[-1] if self.messages else "", candidates=list(self.candidates),
-                          messages=self.messages[:-1], state=state.name)
-        q = question(self, state)
-        prompt = self._prompt_text(state)
+            return Prompt(KindName("say"), self.messages[-1] if self.messages else "",
+                          candidates=list(self.candidates), messages=self.messages[:-1], state=state.name)
+        kind = self._kind
+        q = kind.question(self, state)
+        prompt = kind.prompt_text(self, state)
         assert prompt is not None
         text = self._reprompt or render(self.text(prompt), self._values(q))
-        region = tuple(round(v) for v in q.region) if q.region else None
-        return Prompt(asked_kind(self, state), text, options=list(q.options), region=region,  # type: ignore[arg-type]
+        x0, y0, x1, y1 = q.region if q.region else (0.0, 0.0, 0.0, 0.0)
+        return Prompt(kind.asked(self, state), text, options=list(q.options),
+                      region=(round(x0), round(y0), round(x1), round(y1)) if q.region else None,
                       candidates=list(self.candidates), messages=list(self.messages), state=state.name,
                       highlight=q.highlight, reprompt=self._reprompt is not None,
                       known=tuple(w.strip() for w in q.known.replace("(", ",").replace(")", "").split(",")
@@ -453,29 +383,16 @@ class Session:
         if len(self.transcript) > MAX_TRANSCRIPT:
             del self.transcript[: len(self.transcript) - MAX_TRANSCRIPT]
 
-    def _restore(self, data: dict[str, Any]) -> None:
-        try:
-            for key in _FIELDS:
-                if key in data:
-                    setattr(self, key, copy.deepcopy(data[key]))
-            self.region = tuple(float(v) for v in data["region"])  # type: ignore[assignment]
-            self._reprompt = data.get("reprompt")
-            self.candidates = [int(c) for c in self.candidates]
-            for c in self.candidates:
-                self.scene.by_id(c)
-        except (KeyError, TypeError, ValueError) as exc:
-            raise SessionError(f"malformed session snapshot: {exc}") from exc
-        state = data["state"]
-        result = data.get("result")
-        if result:
-            obj = result.get("object")
-            self._result = Result(result["outcome"], self.scene.by_id(obj["id"]) if obj else None,
-                                  int(result["questions"]))
-            self.state = state
+    def _restore(self, snap: Snapshot) -> None:
+        self.narrowing = snap.narrowing
+        self.questions, self.retries = snap.questions, snap.retries
+        self.messages, self.transcript, self._reprompt = snap.messages, snap.transcript, snap.reprompt
+        if snap.result is not None:
+            self._result = snap.result
+            self.state = snap.state
             self._prompt = self._build_prompt()
             return
-        self._flow.add(self, state)
-        spec = self._spec
-        if not spec.waits:
-            raise SessionError("snapshot stopped in a state that does not wait for an answer", state=state)
+        self._flow.add(self, snap.state)
+        if not self._spec.waits:
+            raise SessionError("snapshot stopped in a state that does not wait for an answer", state=snap.state)
         self._prompt = self._build_prompt()

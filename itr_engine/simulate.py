@@ -1,14 +1,17 @@
-"""A simulated person who knows which object they mean and answers truthfully."""
+"""A simulated person who knows which object they mean and answers truthfully.
+
+How a person answers each kind of question is the kind's (``truthful``/``mistaken`` of
+:class:`~itr_engine.inquiry.InquiryKind`); this module plays whole dialogues.
+"""
 
 from __future__ import annotations
 
 import random
 from typing import TYPE_CHECKING
 
-from .inquiries import inside
+from .inquiry.registry import KINDS
 from .prompts import Prompt, Result
 from .scene import Scene, SceneObject
-from .vocabulary import vocabulary
 
 if TYPE_CHECKING:
     from .session import Session
@@ -18,24 +21,8 @@ __all__ = ["noisy_answer", "play", "truthful_answer"]
 
 def truthful_answer(prompt: Prompt, target: SceneObject, scene: Scene) -> str:
     """What a person wanting ``target`` would type at ``prompt``."""
-    kind = prompt.kind
-    if kind == "shape":
-        return target.shape
-    if kind == "color":
-        return target.color
-    if kind == "location":
-        assert prompt.region is not None
-        return "yes" if inside(target.center, tuple(float(v) for v in prompt.region)) else "no"  # type: ignore[arg-type]
-    if kind == "confirm":
-        return "yes" if prompt.highlight == target.id else "no"
-    if kind == "choose":
-        for option in prompt.options:
-            if option.object_id == target.id:
-                return option.key
-        return "none"
-    if kind == "menu":
-        return prompt.options[0].key if prompt.options else "0"
-    return ""
+    kind = KINDS.get(prompt.kind)
+    return kind.truthful(prompt, target, scene) if kind is not None else ""
 
 
 def noisy_answer(prompt: Prompt, target: SceneObject, scene: Scene, rng: random.Random, p: float) -> str:
@@ -44,16 +31,8 @@ def noisy_answer(prompt: Prompt, target: SceneObject, scene: Scene, rng: random.
     truth = truthful_answer(prompt, target, scene)
     if p <= 0 or rng.random() >= p:
         return truth
-    vocab = vocabulary()
-    if prompt.kind in ("shape", "color"):
-        names = [n for n in (vocab.shapes if prompt.kind == "shape" else vocab.colors) if n != truth]
-        return rng.choice(names)
-    if prompt.kind in ("location", "confirm"):
-        return "no" if truth == "yes" else "yes"
-    if prompt.kind == "choose":
-        keys = [o.key for o in prompt.options if o.key != truth] + (["none"] if truth != "none" else [])
-        return rng.choice(keys) if keys else truth
-    return truth
+    kind = KINDS.get(prompt.kind)
+    return kind.mistaken(prompt, truth, rng) if kind is not None else truth
 
 
 #: A simulated person gives up ("quit") after this many answers: a flow may loop for ever

@@ -63,7 +63,7 @@ async def test_asyncio_sessions_run_together() -> None:
     scene = random_scene(3, 9)
 
     async def one(target_index: int) -> int:
-        s = await engine.astart(scene)
+        s = await AsyncSession.start(engine, scene)
         assert isinstance(s, AsyncSession)
         target = scene.objects[target_index]
         while not s.finished:

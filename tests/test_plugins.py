@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from itr_engine import Engine, PluginError
+from itr_engine.perception import perceiver
 from itr_engine.plugins import load_plugins
 
 from .conftest import DIALOGS
@@ -26,8 +27,8 @@ def test_a_plugin_that_raises_on_import_is_reported_by_name_and_skipped() -> Non
     assert isinstance(err, PluginError) and err.plugin == "broken_example"
     assert "broken on purpose" in str(err)
     with pytest.raises(PluginError, match=r"broken_example.*broken on purpose"):
-        Engine.default().perceiver("broken_example")
-    assert Engine.default().perceiver("blocks") is not None  # the rest keep working
+        perceiver("broken_example")
+    assert perceiver("blocks") is not None  # the rest keep working
 
 
 def test_the_aruco_backend_finds_tagged_objects() -> None:

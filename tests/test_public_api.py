@@ -29,7 +29,7 @@ def test_perception_surface() -> None:
     import itr_engine.perception as perception
 
     assert set(perception.__all__) == {"Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image",
-                                       "render_scene"}
+                                       "perceive", "perceiver", "render_scene"}
 
 
 def test_importing_the_package_does_not_import_opencv() -> None:

@@ -122,3 +122,31 @@ def test_repeating_for_ever_does_not_grow_the_session(fig6: Scene) -> None:
     assert session.transcript[-1]["text"] == "What shape is the object?"
     assert len(json.dumps(session.to_dict())) < 200_000
     assert session.answer("circle").kind == "confirm"
+
+
+@pytest.mark.parametrize(("field", "value", "why"), [
+    ("result", {"outcome": "PWNED", "questions": -1, "object": None}, "result must have an outcome"),
+    ("result", {"outcome": "identified", "questions": -1, "object": None}, "questions must be a whole number"),
+    ("result", {"outcome": "identified", "questions": 1, "object": {"id": 99}}, "object 99"),
+    ("reprompt", 5, "reprompt must be text"),
+    ("questions", -1, "questions must be a whole number"),
+    ("retries", 10**400, "retries must be a whole number"),
+    ("questions", True, "questions must be a whole number"),
+    ("transcript", [{"role": "root", "state": "x", "text": "y"}], "transcript entries"),
+    ("transcript", "everything", "transcript must be a list"),
+    ("slots", {"shape": ["a"]}, "slots must map"),
+    ("locale", ["en"], "locale must be text"),
+    ("candidates", [0, 77], "names object 77"),
+    ("candidates", ["0"], "candidates must be a list of object ids"),
+    ("region", [0, 0, float("nan"), 1], "region must be four finite numbers"),
+    ("messages", [{"a": 1}], "messages must be text"),
+    ("scene", {"width": 1}, "scene is missing"),
+    ("state", ["start"], "is not in flow"),
+])
+def test_a_forged_snapshot_is_refused_naming_the_field(fig6: Scene, field: str, value: object, why: str) -> None:
+    engine = Engine.default()
+    data = engine.start(fig6).to_dict()
+    data[field] = value
+    with pytest.raises(SessionError, match=why):
+        Session.from_dict(engine, data)
+    assert Session.from_dict(engine, engine.start(fig6).to_dict()).prompt.kind == "shape"  # the rest go on

@@ -19,6 +19,7 @@ from textual.widgets import Button, DataTable, Footer, Header, Input, RichLog, S
 
 from itr_engine import Engine, ItrError, Prompt, Session
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
+from itr_engine.inquiry.registry import KINDS
 
 from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
 from .screens import HelpScreen, OpenScreen
@@ -225,10 +226,10 @@ class ItrApp(App[None]):
         with the one still being removed (a re-shown choice used to crash the app)."""
         box = self.query_one("#options", Horizontal)
         wanted: list[tuple[str, str]] = []
-        if prompt.kind in ("menu", "choose") and not (self.session and self.session.finished):
+        kind = KINDS.get(prompt.kind)
+        if kind is not None and kind.shows_options and not (self.session and self.session.finished):
             wanted = [(o.key, f"{o.key}: {o.label.removeprefix('the ')}") for o in prompt.options]
-            if prompt.kind == "choose":
-                wanted.append(("none", "none of these"))
+            wanted.extend(kind.more_options)
         slots = list(box.query(OptionButton).results(OptionButton))
         more = [OptionButton(id=f"opt-slot-{i}") for i in range(len(slots), len(wanted))]
         if more:

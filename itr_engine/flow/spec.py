@@ -6,7 +6,6 @@ from dataclasses import dataclass, field
 
 from ..errors import Problem
 from .expr import Expr
-from .kinds import KINDS
 from .source import Path, Source
 
 __all__ = ["FlowSpec", "MenuOption", "Retries", "StateSpec", "Text", "TransitionSpec"]
@@ -52,7 +51,7 @@ class Retries:
 @dataclass
 class StateSpec:
     name: str
-    kind: str  # an inquiry kind, or "final"
+    kind: str  # an inquiry kind's name (itr_engine.inquiry), or "final"
     path: Path
     prompt: Text | None = None
     outcome: str | None = None  # for final states
@@ -70,16 +69,12 @@ class StateSpec:
     choose_when: Expr | None = None  # best: when to offer a numbered choice instead of a question
     order: tuple[str, ...] = ("shape", "color", "location")  # best: the inquiries, in the fixed order
     reset: str | None = None  # say: reset the inquiry (all / last)
+    waits: bool = False  # asks and waits for an answer (so retries and exits apply); set by the loader
     broken: bool = False  # had a problem already reported; skip checks that would only echo it
 
     @property
     def final(self) -> bool:
         return self.kind == "final"
-
-    @property
-    def waits(self) -> bool:
-        """True if the state asks and waits for an answer (so retries and exits apply)."""
-        return not self.final and KINDS[self.kind].needs_answer
 
     def targets(self) -> list[str]:
         out = [t.target for t in self.transitions] + [o.target for o in self.options]

@@ -6,8 +6,8 @@ from collections import deque
 from collections.abc import Callable
 
 from ..errors import Problem
+from ..inquiry.registry import KINDS
 from ..suggest import closest, suggest
-from .kinds import KINDS
 from .spec import FlowSpec, StateSpec, Text
 
 __all__ = ["POLICIES", "known_policies", "validate"]
@@ -92,8 +92,9 @@ def _check_targets(flow: FlowSpec, state: StateSpec, fail: Fail, names: list[str
 def _check_dead_end(state: StateSpec, fail: Fail) -> None:
     if state.final or state.broken:
         return
-    if state.kind == "menu":
-        return
+    kind = KINDS.get(state.kind)
+    if kind is not None and "options" in kind.keys:
+        return  # its options lead on
     if not state.transitions:
         fail(state, state.path, f"state {state.name!r} is a dead end: it has no 'next'", key=True)
         return
@@ -107,7 +108,7 @@ def _check_dead_end(state: StateSpec, fail: Fail) -> None:
 def _check_cases(state: StateSpec, fail: Fail) -> None:
     """Every kind of answer must have somewhere to go (for named guards we can check)."""
     kind = KINDS.get(state.kind)
-    if kind is None or not kind.cases or not state.transitions or state.kind == "subflow" or state.broken:
+    if kind is None or not kind.cases or not state.transitions or state.broken:
         return
     if any(set(t.guard.names) - kind.guards for t in state.transitions):
         return  # numbers in guards: decided at run time

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from itr_engine import Engine, ImageError, PluginError, Scene
-from itr_engine.perception import Perceiver
+from itr_engine.perception import Perceiver, perceive, perceiver
+from itr_engine.perception.backends import MADE
 from itr_engine.perception.generate import GeneratedScene
 from itr_engine.plugins import load_plugins
 from itr_engine.vocabulary import vocabulary
@@ -34,7 +35,7 @@ def engine() -> Engine:
 
 
 def test_is_a_perceiver(engine: Engine, backend: str) -> None:
-    p = engine.perceiver(backend)
+    p = perceiver(backend)
     assert isinstance(p, Perceiver)
     assert p.name == backend
 
@@ -97,10 +98,10 @@ def test_bad_image_is_an_image_error(engine: Engine, backend: str, tmp_path: Pat
 
 def test_unknown_backend_names_the_known_ones(engine: Engine) -> None:
     with pytest.raises(PluginError, match=r"no such plug-in.*blocks"):
-        engine.perceiver("nope")
+        perceiver("nope")
 
 
-def test_a_raising_backend_is_reported_by_name(engine: Engine, scene7: GeneratedScene) -> None:
+def test_a_raising_backend_is_reported_by_name(scene7: GeneratedScene, monkeypatch: pytest.MonkeyPatch) -> None:
     class Broken:
         name = "broken"
 
@@ -113,10 +114,10 @@ def test_a_raising_backend_is_reported_by_name(engine: Engine, scene7: Generated
         def perceive(self, image: object) -> object:
             return {"width": 1}
 
-    eng = Engine.default()
-    eng._perceivers.update(broken=Broken(), liar=Liar())
+    monkeypatch.setitem(MADE, "broken", Broken())
+    monkeypatch.setitem(MADE, "liar", Liar())
     with pytest.raises(PluginError, match=r"plug-in 'broken'.*ZeroDivisionError: boom"):
-        eng.perceive(scene7.image, backend="broken")
+        perceive(scene7.image, backend="broken")
     with pytest.raises(PluginError, match="returned dict, not a Scene"):
-        eng.perceive(scene7.image, backend="liar")
-    assert eng.perceive(scene7.image).objects  # the others keep working
+        perceive(scene7.image, backend="liar")
+    assert perceive(scene7.image).objects  # the others keep working

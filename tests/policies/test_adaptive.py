@@ -8,7 +8,7 @@ import statistics
 from itr_engine import Engine, Scene, SceneObject
 from itr_engine.bench import random_scene
 from itr_engine.dialogue_bench import adaptive_without_choice, bench_dialogue
-from itr_engine.inquiries import inside
+from itr_engine.geometry import inside
 from itr_engine.metrics.predict import predict_questions
 from itr_engine.perception.generate import generate_scene
 from itr_engine.policies import InformationGainPolicy, optimal_questions, partition

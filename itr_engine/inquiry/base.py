@@ -1,0 +1,139 @@
+"""The interface of an inquiry kind, and what it sees of a session (a small protocol).
+
+A kind never reaches into a session: it reads the scene, the session's
+:class:`~.narrowing.Narrowing` and its flow state, and changes only the narrowing.
+So Session is events, input, commands and snapshots, and a kind is one object.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, NewType, Protocol
+
+from ..geometry import Region
+from ..prompts import Option, Prompt
+from ..scene import Scene, SceneObject
+
+if TYPE_CHECKING:
+    from ..flow.spec import StateSpec, Text
+    from ..policies.base import Inquiry
+    from .narrowing import Guards, Narrowing
+
+__all__ = ["Case", "Context", "InquiryKind", "KindName", "Question", "cases"]
+
+#: The name of an inquiry kind, as a flow's ``inquiry:`` and ``Prompt.kind`` give it.
+#: Not a closed Literal: an attribute question's kind is the attribute's name, and a
+#: host may register a kind of its own.
+KindName = NewType("KindName", str)
+
+#: An outcome class of an answer, with the guards true in it.
+Case = tuple[str, frozenset[str]]
+
+
+def cases(*pairs: tuple[str, str]) -> tuple[Case, ...]:
+    """``("found, one left", "found unique")`` pairs as cases (``always`` holds in each)."""
+    return tuple((c, frozenset(g.split()) | {"always"}) for c, g in pairs)
+
+
+@dataclass(frozen=True)
+class Question:
+    """The parts of a prompt that depend on the session, not on the flow's text."""
+
+    placeholders: dict[str, str] = field(default_factory=dict)
+    options: list[Option] = field(default_factory=list)
+    region: Region | None = None
+    other: Region | None = None
+    highlight: int | None = None
+    known: str = ""
+
+
+class Context(Protocol):
+    """What a kind sees of the session asking it."""
+
+    @property
+    def scene(self) -> Scene: ...
+
+    @property
+    def narrowing(self) -> Narrowing: ...
+
+    def text(self, text: Text) -> str:
+        """A flow text in the session's locale."""
+        ...
+
+    def numbers(self) -> dict[str, Any]:
+        """The numbers guard expressions read (``count``, ``questions``, ...)."""
+        ...
+
+    def pending_inquiry(self) -> Inquiry | None:
+        """The question the flow's policy chooses now (for a ``best`` state)."""
+        ...
+
+
+@dataclass(frozen=True)
+class InquiryKind:
+    """One way of asking. Subclasses override the methods their kind needs.
+
+    ``guards`` are the names its answers set; ``cases`` the outcome classes a state's
+    transitions must cover; ``keys`` the state keys only this kind takes;
+    ``placeholders`` what its prompts may use beyond the common ones; ``counted``
+    whether its answers count as questions (the thesis' NOQ); ``needs_answer`` whether
+    a state of it waits for the person; ``needs_objects`` whether it asks about the
+    scene's objects (a scene with none then takes the flow's ``empty`` exit);
+    ``repeat_key``/``back_key`` single keys that mean "repeat"/"back" at it (a menu's
+    0 and *); ``shows_options`` whether a front end shows its options as buttons, and
+    ``more_options`` (key, label) buttons beyond the prompt's options ("none of these").
+    """
+
+    name: KindName
+    guards: frozenset[str] = frozenset({"always"})
+    cases: tuple[Case, ...] = ()
+    keys: frozenset[str] = frozenset()
+    placeholders: frozenset[str] = frozenset()
+    counted: bool = True
+    needs_answer: bool = True
+    needs_objects: bool = True
+    repeat_key: str | None = None
+    back_key: str | None = None
+    shows_options: bool = False
+    more_options: tuple[tuple[str, str], ...] = ()
+
+    # -- asking ----------------------------------------------------------------------------------
+    def asked(self, ctx: Context, state: StateSpec) -> KindName:
+        """What the state asks now (a ``best`` state: the kind its policy chose)."""
+        return self.name
+
+    def prompt_text(self, ctx: Context, state: StateSpec) -> Text | None:
+        """The flow text to show for the state now."""
+        return state.prompt
+
+    def question(self, ctx: Context, state: StateSpec) -> Question:
+        """The prompt's parts that depend on the session (a pure function of its data)."""
+        return Question()
+
+    def moves_on(self, ctx: Context, state: StateSpec) -> Guards | None:
+        """Guards to move on with at once, without asking (``None``: ask)."""
+        return None
+
+    # -- answering -------------------------------------------------------------------------------
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+        """The canonical meaning of ``text`` for this question, or ``None``."""
+        return None
+
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        """Change the narrowing for the understood answer ``value``; the guards that hold."""
+        return {}
+
+    # -- a simulated person ----------------------------------------------------------------------
+    def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:
+        """What a person wanting ``target`` answers at ``prompt``."""
+        return ""
+
+    def mistaken(self, prompt: Prompt, truth: str, rng: random.Random) -> str:
+        """A wrong answer instead of ``truth`` (for noisy simulations)."""
+        return truth
+
+
+def yes_no_mistake(truth: str) -> str:
+    """The opposite of a yes/no answer."""
+    return "no" if truth == "yes" else "yes"

@@ -1,0 +1,150 @@
+"""Numbered choices: ``choose`` (one of the candidates) and ``menu`` (an IVR menu)."""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from ..descriptions import describe
+from ..prompts import Option, Prompt
+from ..scene import Scene, SceneObject
+from ..vocabulary import vocabulary
+from .base import Context, InquiryKind, KindName, Question, cases
+
+if TYPE_CHECKING:
+    from ..flow.spec import StateSpec
+    from .narrowing import Guards
+
+__all__ = ["CHOOSE", "MENU", "NONE", "ChooseKind", "MenuKind", "read_key"]
+
+#: A choose answer meaning "none of these".
+NONE = "none"
+
+
+def read_key(text: str, options: list[Option], *, fuzzy_labels: bool) -> str | None:
+    """The key of the option ``text`` names: the key itself, a number word, or (with
+    ``fuzzy_labels``) the label it resembles most."""
+    from rapidfuzz import fuzz, process
+
+    from ..answers import hear
+
+    keys = {o.key for o in options}
+    stripped = text.strip().rstrip(".#")
+    if stripped in keys:
+        return stripped
+    number = hear(text, vocabulary().numbers, fuzzy=False).value
+    if number in keys:
+        return number
+    if fuzzy_labels and text.strip():
+        best = process.extractOne(text.lower(), {o.key: o.label.lower() for o in options},
+                                  scorer=fuzz.token_set_ratio, score_cutoff=70)
+        if best is not None:
+            return str(best[2])
+    return None
+
+
+def _listing(options: list[Option]) -> str:
+    return "; ".join(f"{o.key}: {o.label}" for o in options)
+
+
+def _read_description(ctx: Context, text: str, options: list[Option]) -> str | None:
+    """A choice named by what it is or where ("the red one", "top left")."""
+    from ..answers import hear, words
+
+    vocab = vocabulary()
+    color = hear(text, vocab.colors).value
+    shape = hear(text, vocab.shapes).value
+    tokens = set(words(text))
+    place = tokens & set(vocab.rows + vocab.columns + (vocab.centre,))
+    if not (color or shape or place):
+        return None
+    keep = []
+    for o in options:
+        assert o.object_id is not None
+        obj = ctx.scene.by_id(o.object_id)
+        if (color and obj.color != color) or (shape and obj.shape != shape):
+            continue
+        if place and not place <= set(words(o.label)):
+            continue
+        keep.append(o.key)
+    return keep[0] if len(keep) == 1 else None
+
+
+@dataclass(frozen=True)
+class ChooseKind(InquiryKind):
+    """The candidates as numbered options; the person picks one by number, by
+    description ("the red one") or says none of these."""
+
+    guards: frozenset[str] = frozenset({"always", "chosen", "no"})
+    cases: tuple[tuple[str, frozenset[str]], ...] = cases(("a choice", "chosen"), ("none of these", "no"))
+    placeholders: frozenset[str] = frozenset({"options"})
+    shows_options: bool = True
+    more_options: tuple[tuple[str, str], ...] = ((NONE, "none of these"),)
+
+    def question(self, ctx: Context, state: StateSpec) -> Question:
+        scene = ctx.scene
+        options = [Option(str(i + 1), describe(scene.by_id(c), scene), c)
+                   for i, c in enumerate(ctx.narrowing.candidates)]
+        return Question({"options": _listing(options)}, options=options,
+                        known=", ".join(o.key for o in options) + f", {NONE}")
+
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+        from ..answers import hear
+
+        key = read_key(text, q.options, fuzzy_labels=False)
+        if key is not None:
+            return key
+        if hear(text, {NONE: (NONE, "neither", "nothing", *vocabulary().no)}).value == NONE:
+            return NONE
+        return _read_description(ctx, text, q.options)
+
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        n = ctx.narrowing
+        if value == NONE:
+            n.rejected.extend(o.object_id for o in q.options if o.object_id is not None)
+            return {"chosen": False, "no": True}
+        chosen = next(o.object_id for o in q.options if o.key == value)
+        assert chosen is not None
+        n.candidates = [chosen]
+        return {"chosen": True, "no": False}
+
+    def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:
+        return next((o.key for o in prompt.options if o.object_id == target.id), NONE)
+
+    def mistaken(self, prompt: Prompt, truth: str, rng: random.Random) -> str:
+        keys = [o.key for o in prompt.options if o.key != truth] + ([NONE] if truth != NONE else [])
+        return rng.choice(keys) if keys else truth
+
+
+@dataclass(frozen=True)
+class MenuKind(InquiryKind):
+    """An IVR menu: numbered options, each with its own target; 0 repeats, * goes back."""
+
+    keys: frozenset[str] = frozenset({"options", "back"})
+    placeholders: frozenset[str] = frozenset({"options"})
+    counted: bool = False
+    needs_objects: bool = False
+    repeat_key: str | None = "0"
+    back_key: str | None = "*"
+    shows_options: bool = True
+
+    def question(self, ctx: Context, state: StateSpec) -> Question:
+        options = [Option(o.key, ctx.text(o.label), None) for o in state.options]
+        extra = ["0 repeats"] + (["* goes back"] if state.back else [])
+        return Question({"options": _listing(options)}, options=options,
+                        known=", ".join(o.key for o in options) + " (" + ", ".join(extra) + ")")
+
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+        return read_key(text, q.options, fuzzy_labels=True)
+
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        ctx.narrowing.menu_choice = value
+        return {}
+
+    def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:
+        return prompt.options[0].key if prompt.options else "0"
+
+
+CHOOSE = ChooseKind(KindName("choose"))
+MENU = MenuKind(KindName("menu"))

@@ -1,0 +1,94 @@
+"""The dialogue's narrowing state: what the answers so far have left, apart from the session.
+
+Inquiry kinds change a :class:`Narrowing` and nothing else of a session; a snapshot
+keeps its fields as they are, so a restored session narrows on from where it was.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+from ..geometry import Region, region_of
+from ..scene import Scene
+
+__all__ = ["Guards", "Narrowing"]
+
+#: The guards an answer sets: named booleans, and ``matched`` (a number).
+Guards = dict[str, bool | int]
+
+
+@dataclass
+class Narrowing:
+    """Candidates and what led to them.
+
+    ``region`` is where a location halving has narrowed to, ``split_step`` how many
+    halvings were asked, ``slots`` the attribute values heard (``{"shape": "square"}``),
+    ``asked`` the keys of a policy's questions so far, ``history`` the candidates before
+    each counted answer (for ``reset: last``), ``rejected`` objects the person said "no"
+    to, ``menu_choice`` the key last chosen at a menu.
+    """
+
+    candidates: list[int]
+    region: Region
+    split_step: int = 0
+    slots: dict[str, str] = field(default_factory=dict)
+    asked: list[str] = field(default_factory=list)
+    history: list[list[int]] = field(default_factory=list)
+    rejected: list[int] = field(default_factory=list)
+    menu_choice: str | None = None
+
+    @classmethod
+    def of(cls, scene: Scene, rejected: list[int] | None = None) -> Narrowing:
+        """A fresh inquiry over ``scene``: every object not ``rejected`` is a candidate."""
+        out = cls([], (0.0, 0.0, float(scene.width), float(scene.height)), rejected=list(rejected or []))
+        out.reset(scene)
+        return out
+
+    def reset(self, scene: Scene) -> None:
+        """Start the inquiry again; the rejections stay."""
+        rejected = set(self.rejected)
+        self.candidates = [i for i in scene.ids if i not in rejected]
+        self.region = (0.0, 0.0, float(scene.width), float(scene.height))
+        self.split_step = 0
+        self.slots = {}
+        self.asked = []
+        self.history = []
+
+    def undo(self, scene: Scene) -> None:
+        """Back to the candidates as they were before the last answer (a ``reset: last`` state)."""
+        if not self.history:
+            self.reset(scene)
+            return
+        rejected = set(self.rejected)
+        self.candidates = [i for i in self.history.pop() if i not in rejected]
+        if self.asked:
+            self.asked.pop()
+
+    def filter_to(self, matches: list[int]) -> Guards:
+        """Narrow the candidates to ``matches`` unless that would leave none; the guards that hold."""
+        if matches:
+            self.candidates = list(matches)
+        return {"matched": len(matches), "found": bool(matches), "none_found": not matches,
+                "unique": len(matches) == 1, "ambiguous": len(matches) > 1}
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain JSON-able fields (shared with nothing)."""
+        out = {f.name: getattr(self, f.name) for f in fields(self)}
+        out["region"] = list(self.region)
+        return copy.deepcopy(out)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], scene: Scene) -> Narrowing:
+        """The inverse of :meth:`to_dict`; a KeyError/TypeError/ValueError when malformed."""
+        out = cls.of(scene)
+        for f in fields(cls):
+            if f.name in data:
+                setattr(out, f.name, copy.deepcopy(data[f.name]))
+        out.region = region_of(data["region"])
+        out.candidates = [int(c) for c in out.candidates]
+        for c in out.candidates:
+            scene.by_id(c)
+        return out
+

@@ -1,0 +1,56 @@
+"""Kinds that ask nothing of the scene: ``confirm`` ("is this it?"), ``say`` and ``subflow``."""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from ..prompts import Prompt
+from ..scene import Scene, SceneObject
+from .base import Context, InquiryKind, KindName, Question, cases, yes_no_mistake
+
+if TYPE_CHECKING:
+    from ..flow.spec import StateSpec
+    from .narrowing import Guards
+
+__all__ = ["CONFIRM", "SAY", "SUBFLOW", "ConfirmKind"]
+
+
+@dataclass(frozen=True)
+class ConfirmKind(InquiryKind):
+    """Highlights the first candidate and asks "is this it?"; a "no" rejects it."""
+
+    guards: frozenset[str] = frozenset({"always", "yes", "no"})
+    cases: tuple[tuple[str, frozenset[str]], ...] = cases(("yes", "yes"), ("no", "no"))
+    counted: bool = False
+
+    def question(self, ctx: Context, state: StateSpec) -> Question:
+        candidates = ctx.narrowing.candidates
+        return Question(highlight=candidates[0] if candidates else None, known="yes, no")
+
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+        from ..answers import hear
+        from ..vocabulary import vocabulary
+
+        return hear(text, vocabulary().yes_no).value
+
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        if value != "yes" and q.highlight is not None:
+            ctx.narrowing.rejected.append(q.highlight)
+        return {"yes": value == "yes", "no": value != "yes"}
+
+    def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:
+        return "yes" if prompt.highlight == target.id else "no"
+
+    def mistaken(self, prompt: Prompt, truth: str, rng: random.Random) -> str:
+        return yes_no_mistake(truth)
+
+
+CONFIRM = ConfirmKind(KindName("confirm"))
+#: Says its prompt and moves on; ``reset`` may start the inquiry again.
+SAY = InquiryKind(KindName("say"), keys=frozenset({"reset"}), cases=cases(("always", "")), counted=False,
+                  needs_answer=False, needs_objects=False)
+#: Runs another flow; its outcome is the guard.
+SUBFLOW = InquiryKind(KindName("subflow"), guards=frozenset({"always", "identified", "not_identified", "abandoned"}),
+                      counted=False, needs_answer=False, needs_objects=False)

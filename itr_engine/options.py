@@ -1,0 +1,48 @@
+"""What a host gives when it starts a session (a locale, a prior), checked; and prompt filling."""
+
+from __future__ import annotations
+
+import string
+
+from .errors import SessionError
+from .flow.spec import FlowSpec
+from .scene import Scene
+
+__all__ = ["check_locale", "check_prior", "render"]
+
+
+def render(template: str, values: dict[str, str]) -> str:
+    """Fill ``{name}`` placeholders (validated when the flow loaded); no attribute access, no eval."""
+    out = []
+    for literal, name, _, _ in string.Formatter().parse(template):
+        out.append(literal)
+        if name is not None:
+            out.append(values.get(name, ""))
+    return "".join(out)
+
+
+def check_prior(prior: dict[int, float] | None, scene: Scene) -> dict[int, float] | None:
+    """A host's prior over the scene's objects: non-negative weights by object id."""
+    if prior is None:
+        return None
+    if not isinstance(prior, dict):
+        raise SessionError(f"a prior is a mapping of object id to weight, got {type(prior).__name__}")
+    out = {}
+    for key, weight in prior.items():
+        try:
+            scene.by_id(int(key))  # JSON gives ids as strings
+        except (TypeError, ValueError) as exc:
+            raise SessionError(f"prior keys are object ids, got {key!r}") from exc
+        if not isinstance(weight, (int, float)) or isinstance(weight, bool) or weight < 0 or weight != weight:
+            raise SessionError(f"prior weight of object {key} must be a number >= 0, got {weight!r}")
+        out[int(key)] = float(weight)
+    return out
+
+
+def check_locale(locale: str | None, spec: FlowSpec) -> str:
+    """The session's locale: one the flow has prompts in (never a silent fallback)."""
+    if locale is None:
+        return spec.locale
+    if not isinstance(locale, str) or locale not in spec.locales:
+        raise SessionError(f"flow {spec.name!r} has no locale {locale!r} (it has: {', '.join(spec.locales)})")
+    return locale

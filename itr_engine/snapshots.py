@@ -1,0 +1,158 @@
+"""Session snapshots: the one schema a snapshot must match before a session is built from it.
+
+A snapshot comes back from a store or from a client, so nothing in it is trusted: every
+field is checked for type and range (a forged ``result``, a ``reprompt`` that is not text,
+negative counters, unknown objects) and refused with one ``SessionError`` naming the field.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from .errors import SceneError, SessionError
+from .flow.names import OUTCOMES
+from .flow.spec import FlowSpec
+from .inquiry.narrowing import Narrowing
+from .prompts import Result
+from .scene import Scene
+
+__all__ = ["MAX_TRANSCRIPT", "SNAPSHOT_FORMAT", "Snapshot", "read_snapshot"]
+
+SNAPSHOT_FORMAT = 1
+#: Entries a session's transcript keeps (the newest): "repeat" for ever must not grow a session,
+#: its snapshot or the time of each answer without bound.
+MAX_TRANSCRIPT = 1000
+_MAX_COUNT = 1_000_000
+_MAX_TEXT = 10_000
+_ROLES = ("person", "engine")
+
+
+@dataclass
+class Snapshot:
+    """A checked snapshot, ready to continue a session from."""
+
+    state: str
+    locale: str | None
+    scene: Scene
+    prior: dict[int, float] | None
+    narrowing: Narrowing
+    questions: int
+    retries: int
+    messages: list[str]
+    transcript: list[dict[str, Any]]
+    reprompt: str | None
+    result: Result | None
+
+
+def _bad(field: str, why: str) -> SessionError:
+    return SessionError(f"malformed session snapshot: {field} {why}")
+
+
+def _count(data: dict[str, Any], field: str) -> int:
+    value = data.get(field, 0)
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= _MAX_COUNT:
+        raise _bad(field, f"must be a whole number from 0 to {_MAX_COUNT}")
+    return value
+
+
+def _text(value: Any, field: str, *, optional: bool = False) -> Any:
+    if value is None and optional:
+        return None
+    if not isinstance(value, str) or len(value) > _MAX_TEXT:
+        raise _bad(field, f"must be text of at most {_MAX_TEXT} characters")
+    return value
+
+
+def _ids(value: Any, field: str, scene: Scene) -> list[int]:
+    if not isinstance(value, list) or any(isinstance(v, bool) or not isinstance(v, int) for v in value):
+        raise _bad(field, "must be a list of object ids")
+    for v in value:
+        if v not in scene.ids:
+            raise _bad(field, f"names object {v}, which is not in the scene")
+    return list(value)
+
+
+def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
+    n = Narrowing.of(scene)
+    n.candidates = _ids(data.get("candidates", n.candidates), "candidates", scene)
+    n.rejected = _ids(data.get("rejected", []), "rejected", scene)
+    history = data.get("history", [])
+    if not isinstance(history, list) or len(history) > _MAX_COUNT:
+        raise _bad("history", "must be a list of lists of object ids")
+    n.history = [_ids(h, "history", scene) for h in history]
+    region = data.get("region")
+    if not isinstance(region, list) or len(region) != 4 or any(
+            isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or abs(v) > 1e9 for v in region):
+        raise _bad("region", "must be four finite numbers")
+    n.region = (float(region[0]), float(region[1]), float(region[2]), float(region[3]))
+    n.split_step = _count(data, "split_step")
+    slots = data.get("slots", {})
+    if not isinstance(slots, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in slots.items()):
+        raise _bad("slots", "must map attribute names to values (text)")
+    n.slots = dict(slots)
+    asked = data.get("asked", [])
+    if not isinstance(asked, list) or not all(isinstance(a, str) for a in asked):
+        raise _bad("asked", "must be a list of text")
+    n.asked = list(asked)
+    n.menu_choice = _text(data.get("menu_choice"), "menu_choice", optional=True)
+    return n
+
+
+def _transcript(value: Any) -> list[dict[str, Any]]:
+    if not isinstance(value, list) or len(value) > MAX_TRANSCRIPT:
+        raise _bad("transcript", f"must be a list of at most {MAX_TRANSCRIPT} entries")
+    out = []
+    for entry in value:
+        if not isinstance(entry, dict) or set(entry) != {"role", "state", "text"} or entry["role"] not in _ROLES:
+            raise _bad("transcript", "entries must be {role: person|engine, state, text}")
+        out.append({"role": entry["role"], "state": _text(entry["state"], "transcript state"),
+                    "text": _text(entry["text"], "transcript text")})
+    return out
+
+
+def _result(value: Any, scene: Scene) -> Result | None:
+    if value is None:
+        return None
+    if not isinstance(value, dict) or value.get("outcome") not in OUTCOMES:
+        raise _bad("result", f"must have an outcome of {', '.join(OUTCOMES)}")
+    obj = value.get("object")
+    if obj is not None:
+        if not isinstance(obj, dict):
+            raise _bad("result", "object must be one of the scene's")
+        _ids([obj.get("id")], "result object", scene)
+    return Result(value["outcome"], scene.by_id(obj["id"]) if obj else None, _count(value, "questions"))
+
+
+def read_snapshot(data: Any, spec: FlowSpec) -> Snapshot:
+    """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is wrong."""
+    if not isinstance(data, dict) or data.get("format") != SNAPSHOT_FORMAT:
+        raise SessionError("not a session snapshot (missing or unknown 'format')")
+    if data.get("flow") != spec.name or data.get("digest") != spec.digest:
+        raise SessionError(f"snapshot is of flow {data.get('flow')!r} ({data.get('digest')}), but this engine "
+                           f"runs {spec.name!r} ({spec.digest}); the flow has changed",
+                           flow_changed=data.get("flow") == spec.name)
+    state = data.get("state")
+    if not isinstance(state, str) or state not in spec.states:
+        raise SessionError(f"snapshot state {state!r} is not in flow {spec.name!r}")
+    try:
+        scene = Scene.from_dict(data.get("scene"), source="snapshot")
+    except SceneError as exc:
+        raise SessionError(f"malformed session snapshot: {exc}") from exc
+    locale = data.get("locale")
+    if locale is not None and not isinstance(locale, str):
+        raise _bad("locale", "must be text")
+    raw_prior = data.get("prior")
+    try:
+        prior = {int(i): float(w) for i, w in raw_prior} if raw_prior else None
+    except (TypeError, ValueError) as exc:
+        raise SessionError(f"malformed prior in snapshot: {exc}") from exc
+    messages = data.get("messages", [])
+    if not isinstance(messages, list) or len(messages) > MAX_TRANSCRIPT:
+        raise _bad("messages", "must be a list of text")
+    return Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene),
+                    questions=_count(data, "questions"), retries=_count(data, "retries"),
+                    messages=[_text(m, "messages") for m in messages],
+                    transcript=_transcript(data.get("transcript", [])),
+                    reprompt=_text(data.get("reprompt"), "reprompt", optional=True),
+                    result=_result(data.get("result"), scene))

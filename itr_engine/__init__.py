@@ -25,9 +25,12 @@ if TYPE_CHECKING:
         ItrError,
         PluginError,
         Problem,
+        ProtocolError,
+        RequestError,
         SceneError,
         ScriptError,
         SessionError,
+        StoreError,
     )
     from .prompts import Option, Prompt, Result
     from .scene import Scene, SceneObject
@@ -38,7 +41,8 @@ _HOMES = {
     "AsyncSession": "aio", "describe": "descriptions", "position": "descriptions", "Engine": "engine",
     "AnswerError": "errors", "FlowError": "errors", "FlowRuntimeError": "errors", "FlowSyntaxError": "errors",
     "FlowValidationError": "errors", "ImageError": "errors", "ItrError": "errors", "PluginError": "errors",
-    "Problem": "errors", "SceneError": "errors", "ScriptError": "errors", "SessionError": "errors",
+    "Problem": "errors", "ProtocolError": "errors", "RequestError": "errors", "SceneError": "errors",
+    "ScriptError": "errors", "SessionError": "errors", "StoreError": "errors",
     "Option": "prompts", "Prompt": "prompts", "Result": "prompts", "Scene": "scene", "SceneObject": "scene",
     "Session": "session",
 }
@@ -57,6 +61,8 @@ __all__ = [
     "PluginError",
     "Problem",
     "Prompt",
+    "ProtocolError",
+    "RequestError",
     "Result",
     "Scene",
     "SceneError",
@@ -64,6 +70,7 @@ __all__ = [
     "ScriptError",
     "Session",
     "SessionError",
+    "StoreError",
     "describe",
     "position",
 ]

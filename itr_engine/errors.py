@@ -2,11 +2,14 @@
 
 Every error carries the context a person needs to act on it: the file, line and
 column of a flow problem, the state a session was in, the plug-in that failed.
+Each class names its JSON-lines protocol error ``code`` (data on the class, read by the
+server: no isinstance chain); a few errors carry their own code per instance.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
 
 __all__ = [
     "AnswerError",
@@ -18,14 +21,20 @@ __all__ = [
     "ItrError",
     "PluginError",
     "Problem",
+    "ProtocolError",
+    "RequestError",
     "SceneError",
     "ScriptError",
     "SessionError",
+    "StoreError",
 ]
 
 
 class ItrError(Exception):
     """Root of every error itr_engine raises on purpose."""
+
+    #: The protocol's error code for this kind of error (``itr serve`` replies with it).
+    code: ClassVar[str] = "refused"
 
 
 @dataclass(frozen=True)
@@ -83,6 +92,8 @@ class FlowRuntimeError(ItrError):
 class SceneError(ItrError):
     """A scene (JSON or objects) is malformed."""
 
+    code = "bad_scene"
+
     def __init__(self, message: str, *, source: str | None = None) -> None:
         self.source = source
         super().__init__(f"{source}: {message}" if source else message)
@@ -91,12 +102,16 @@ class SceneError(ItrError):
 class ImageError(SceneError):
     """An image cannot be read: missing, empty, corrupt, too large, or an unsupported format."""
 
+    code = "bad_image"
+
 
 class SessionError(ItrError):
     """A session cannot do what was asked (finished, bad snapshot, changed flow).
 
     ``flow_changed`` is true when a snapshot was refused because its flow has changed since.
     """
+
+    code = "session"
 
     def __init__(self, message: str, *, state: str | None = None, flow_changed: bool = False) -> None:
         self.state = state
@@ -110,6 +125,8 @@ class AnswerError(ItrError):
 
 class PluginError(ItrError):
     """A plug-in could not be loaded or raised; ``plugin`` names it."""
+
+    code = "plugin"
 
     def __init__(self, message: str, *, group: str, plugin: str) -> None:
         self.group = group
@@ -126,3 +143,29 @@ class ScriptError(ItrError):
         self.column = column
         where = f"{file}:{line}:{column}" if line else file
         super().__init__(f"{where}: {message}")
+
+
+class StoreError(ItrError):
+    """A session store cannot be opened, read or written (protocol code ``store``)."""
+
+    code = "store"
+
+
+class _Coded(ItrError):
+    """An error whose protocol code is given per instance."""
+
+    def __init__(self, code: str, message: str) -> None:
+        super().__init__(message)
+        self.code = code  # type: ignore[misc]  # per instance, shadowing the class's
+        self.message = message
+
+
+class RequestError(_Coded):
+    """A request the server refuses; ``code`` is stable, ``message`` says what is wrong."""
+
+
+class ProtocolError(_Coded):
+    """The server refused a request (seen by a client); ``code`` is the protocol's error code."""
+
+    def __str__(self) -> str:
+        return f"{self.code}: {self.message}"

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from itr_engine import Scene
-from itr_engine.cli import main
+from itr_engine.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "examples" / "scenes"

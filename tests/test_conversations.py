@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from itr_engine import Engine, ScriptError
-from itr_engine.flow.script import run_script
+from itr_engine.conversations import run_script
 from itr_engine.simulate import truthful_answer
 from itr_engine.yaml12 import load_yaml12
 

@@ -12,7 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from itr_engine.client import Client
+from itr_engine.serve.client import Client
 
 from .conftest import ROOT, SCENES
 

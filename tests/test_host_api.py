@@ -8,8 +8,8 @@ import threading
 import pytest
 
 from itr_engine import AnswerError, AsyncSession, Engine, Scene, SessionError
-from itr_engine.bench import random_scene
 from itr_engine.simulate import truthful_answer
+from itr_engine.testing import random_scene
 
 from .conftest import SCENES
 

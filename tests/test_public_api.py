@@ -14,8 +14,9 @@ from .conftest import ROOT
 
 EXPECTED = {
     "AnswerError", "AsyncSession", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError",
-    "FlowValidationError", "ImageError", "ItrError", "Option", "PluginError", "Problem", "Prompt", "Result",
-    "Scene", "SceneError", "SceneObject", "ScriptError", "Session", "SessionError", "describe", "position",
+    "FlowValidationError", "ImageError", "ItrError", "Option", "PluginError", "Problem", "Prompt", "ProtocolError",
+    "RequestError", "Result", "Scene", "SceneError", "SceneObject", "ScriptError", "Session", "SessionError",
+    "StoreError", "describe", "position",
 }
 
 
@@ -105,8 +106,20 @@ def test_lazy_names_are_never_shadowed_by_their_modules() -> None:
 
 
 def test_the_command_line_starts_without_the_engine() -> None:
-    code = ("import sys; from itr_engine.cli import _parser; _parser().format_help(); "
+    code = ("import sys; from itr_engine.cli.main import _parser; _parser().format_help(); "
             "print(sorted(m for m in ('cv2', 'numpy', 'asyncio', 'rapidfuzz', 'transitions', 'textual', "
             "'itr_engine.engine', 'itr_engine.session') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_every_error_names_its_protocol_code() -> None:
+    from itr_engine import errors
+
+    codes = {name: getattr(errors, name).code for name in errors.__all__
+             if isinstance(getattr(errors, name), type) and issubclass(getattr(errors, name), Exception)}
+    assert codes["ImageError"] == "bad_image" and codes["SceneError"] == "bad_scene"
+    assert codes["PluginError"] == "plugin" and codes["SessionError"] == "session" and codes["StoreError"] == "store"
+    assert codes["ItrError"] == codes["FlowError"] == codes["ScriptError"] == "refused"
+    assert errors.RequestError("unknown_op", "no").code == "unknown_op"
+    assert str(errors.ProtocolError("unknown_op", "no such op")) == "unknown_op: no such op"

@@ -5,8 +5,9 @@ import json
 import pytest
 
 from itr_engine import AnswerError, Engine, Scene, SceneObject, Session, SessionError
-from itr_engine.bench import bench_engine, random_scene
+from itr_engine.bench.engine import bench_engine
 from itr_engine.simulate import truthful_answer
+from itr_engine.testing import random_scene
 
 
 def test_snapshot_round_trip_mid_dialogue(fig6: Scene) -> None:

@@ -44,14 +44,14 @@ class Loaded:
 def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PERCEPTION) -> Loaded:
     """Read an image, video frame, camera frame or scene JSON and work out what the app shows
     (in the app's worker thread: OpenCV is imported here, while the screen is being built)."""
-    from itr_engine.perception import load_frame, render_scene
+    from itr_engine.perception import load_frame, perceive, render_scene
 
     if isinstance(source, str) and source.lower().endswith(".json"):
         scene = Scene.load(source)
         image = render_scene(scene)
     else:
         image = load_frame(source)
-        scene = engine.perceive(image, backend=backend)
+        scene = perceive(image, backend=backend)
     workload = scene_workload(scene)
     predicted = predict_questions(engine, scene)
     return Loaded(str(source), image, scene, workload, predicted)

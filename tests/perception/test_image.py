@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from itr_engine import Engine, ImageError
-from itr_engine.cli import main
+from itr_engine.cli.main import main
 from itr_engine.perception import load_frame, load_image
 from itr_engine.perception.generate import GeneratedScene, generate_scene
 

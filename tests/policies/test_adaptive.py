@@ -6,13 +6,13 @@ import random
 import statistics
 
 from itr_engine import Engine, Scene, SceneObject
-from itr_engine.bench import random_scene
-from itr_engine.dialogue_bench import adaptive_without_choice, bench_dialogue
+from itr_engine.bench.dialogue import adaptive_without_choice, bench_dialogue
 from itr_engine.geometry import inside
 from itr_engine.metrics.predict import predict_questions
 from itr_engine.perception.generate import generate_scene
 from itr_engine.policies import InformationGainPolicy, optimal_questions, partition
 from itr_engine.simulate import noisy_answer, truthful_answer
+from itr_engine.testing import random_scene
 
 
 def _changes_something(prompt_kind: str, region: tuple[int, ...] | None, candidates: list[int],

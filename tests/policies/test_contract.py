@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 
 from itr_engine import Engine, FlowError, PluginError, Scene, SceneObject
-from itr_engine.bench import random_scene
 from itr_engine.plugins import load_plugins
 from itr_engine.policies import Inquiry, Policy, partition
+from itr_engine.testing import random_scene
 
 NAMES = load_plugins("itr_engine.policies").names
 

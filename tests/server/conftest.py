@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from itr_engine.client import Client
+from itr_engine.serve.client import Client
 
 SERVE = [sys.executable, "-m", "itr_engine.cli", "serve"]
 

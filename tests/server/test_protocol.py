@@ -12,9 +12,9 @@ import cv2
 import pytest
 
 from itr_engine import Scene
-from itr_engine.client import Client, ProtocolError
 from itr_engine.perception import generate_scene
 from itr_engine.prompts import Prompt
+from itr_engine.serve.client import Client, ProtocolError
 from itr_engine.simulate import truthful_answer
 
 from ..conftest import ROOT, SCENES
@@ -196,7 +196,7 @@ def test_serve_refuses_a_bad_address() -> None:
 
 
 def test_bench_serve_small() -> None:
-    from itr_engine.serve_bench import bench_serve
+    from itr_engine.bench.serve import bench_serve
 
     report = bench_serve(12)
     assert report["outcomes"] == {"identified": 12}

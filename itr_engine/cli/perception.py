@@ -7,8 +7,8 @@ import json
 from pathlib import Path
 from typing import Any, TextIO
 
-from .defaults import DEFAULT_PERCEPTION
-from .errors import ImageError
+from ..defaults import DEFAULT_PERCEPTION
+from ..errors import ImageError
 
 __all__ = ["add_commands", "cmd_bench_perception", "cmd_perceive", "cmd_scenes"]
 
@@ -40,12 +40,8 @@ def add_commands(sub: Any) -> None:
     s.set_defaults(func=lambda args, io: cmd_scenes(args, io.out))
 
 
-def _source(text: str) -> Any:
-    return int(text) if text.isdigit() else text
-
-
 def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
-    from .plugins import load_plugins
+    from ..plugins import load_plugins
 
     if args.list:
         plugins = load_plugins("itr_engine.perception")
@@ -56,15 +52,15 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
         return 0
     if args.image is None:
         args.usage("give an IMAGE, VIDEO or CAMERA index (or --list for the installed backends)")
-    from .engine import Engine
+    from ..perception.backends import perceive
+    from ..sources import source_of
 
-    engine = Engine.default()
-    source = _source(args.image)
-    scene = engine.perceive(source, backend=args.backend)
+    source = source_of(args.image)
+    scene = perceive(source, backend=args.backend)
     if args.draw:
         import cv2
 
-        from .perception import draw_scene, load_frame
+        from ..perception import draw_scene, load_frame
 
         picture = draw_scene(load_frame(source), scene)
         if not cv2.imwrite(args.draw, picture):
@@ -89,7 +85,7 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_scenes(args: argparse.Namespace, out: TextIO) -> int:
     import cv2
 
-    from .perception.generate import figure_scene, generate_scene
+    from ..perception.generate import figure_scene, generate_scene
 
     try:
         width, height = (int(v) for v in args.size.lower().split("x"))
@@ -124,12 +120,12 @@ def _print_confusion(title: str, table: dict[str, dict[str, int]], out: TextIO) 
 
 
 def cmd_bench_perception(args: argparse.Namespace, out: TextIO) -> int:
-    from .perception.bench import bench_perception
+    from ..bench.perception import bench_perception
 
     backends = args.backend.split(",") if args.backend else None
     report = bench_perception(scenes=args.scenes, seed=args.seed, draw=args.draw, backends=backends)
     if args.photos:
-        from .perception.bench import bench_photos
+        from ..bench.perception import bench_photos
 
         report["photos"] = bench_photos(args.photos, backends=backends, draw=args.draw)
     if args.json:

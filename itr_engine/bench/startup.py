@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from .progress import progress
+from ..progress import progress
 
 __all__ = ["bench_startup"]
 
@@ -34,7 +34,7 @@ def bench_startup(runs: int = 10) -> dict[str, Any]:
     """Median wall time of each command over ``runs`` launches, and its ratio to bare Python."""
     import cv2
 
-    from .perception.generate import generate_scene
+    from ..perception.generate import generate_scene
 
     itr = [sys.executable, "-m", "itr_engine.cli"]
     with tempfile.TemporaryDirectory() as tmp:
@@ -58,6 +58,6 @@ def bench_startup(runs: int = 10) -> dict[str, Any]:
 
 
 def _packaged(name: str) -> Path:
-    from .flow.load import packaged_flow
+    from ..flow.load import packaged_flow
 
     return packaged_flow(name)

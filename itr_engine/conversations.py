@@ -26,10 +26,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..engine import Engine
-from ..errors import FlowError, ItrError, ScriptError
-from ..scene import Scene
-from .source import Source, load_source
+from .engine import Engine
+from .errors import FlowError, ItrError, ScriptError
+from .flow.source import Source, load_source
+from .scene import Scene
 
 __all__ = ["Conversation", "ScriptReport", "conversations", "run_script", "run_scripts"]
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from .flow.spec import FlowSpec
+from .spec import FlowSpec
 
 __all__ = ["mermaid"]
 

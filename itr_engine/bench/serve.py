@@ -13,9 +13,9 @@ import time
 from pathlib import Path
 from typing import Any
 
-from .bench import random_scene
-from .prompts import Prompt
-from .simulate import truthful_answer
+from ..prompts import Prompt
+from ..simulate import truthful_answer
+from ..testing import random_scene
 
 __all__ = ["bench_serve"]
 

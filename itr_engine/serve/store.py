@@ -14,18 +14,13 @@ import sqlite3
 import threading
 import time
 from pathlib import Path
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, Protocol
 
-from .errors import ItrError
+from ..errors import StoreError
 
 __all__ = ["MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreError", "open_store"]
 
 
-class StoreError(ItrError):
-    """A session store cannot be opened, read or written."""
-
-
-@runtime_checkable
 class SessionStore(Protocol):
     def load(self, session_id: str) -> dict[str, Any] | None: ...
 

@@ -3,7 +3,7 @@ that are not Python. Every message is documented in ``docs/protocol.md``.
 
 ``Server.handle(line)`` turns one request line into one reply line and never raises: bad
 JSON, unknown ops, unknown sessions, oversized or deeply nested lines all get an error reply
-and the server goes on. Sessions are kept in a :class:`~itr_engine.store.SessionStore`
+and the server goes on. Sessions are kept in a :class:`~itr_engine.serve.store.SessionStore`
 after every turn, so a server that is killed and started again continues them.
 """
 
@@ -19,11 +19,12 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any, BinaryIO
 
-from .defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
-from .engine import Engine
-from .errors import ImageError, ItrError, PluginError, SceneError, SessionError
-from .scene import Scene
-from .session import Session
+from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
+from ..engine import Engine
+from ..errors import ItrError, RequestError, SessionError
+from ..perception.backends import perceive
+from ..scene import Scene
+from ..session import Session
 from .store import MemoryStore, SessionStore
 
 __all__ = ["MAX_DEPTH", "MAX_LINE", "Server", "serve_stdio", "serve_tcp"]
@@ -34,20 +35,11 @@ MAX_LIVE = 10_000  # sessions kept in memory; older ones are reloaded from the s
 OPS = ("ping", "flows", "start", "answer", "prompt", "snapshot", "resume", "close", "perceive", "workload")
 
 
-class RequestError(Exception):
-    """A request the server refuses; ``code`` is stable, ``message`` says what is wrong."""
-
-    def __init__(self, code: str, message: str) -> None:
-        super().__init__(message)
-        self.code = code
-        self.message = message
-
-
 _FLOW_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
 
 
 def _packaged_dir() -> Path:
-    from .flow.load import packaged_flow
+    from ..flow.load import packaged_flow
 
     return packaged_flow("thesis").parent
 
@@ -61,7 +53,7 @@ def _inline_image(text: str) -> Any:
     import base64
     import binascii
 
-    from .perception.image import decode_image
+    from ..perception.image import decode_image
 
     if len(text) > MAX_INLINE_IMAGE * 4 // 3 + 4:
         raise RequestError("too_large", f"an inline image is at most {MAX_INLINE_IMAGE} bytes")
@@ -140,10 +132,8 @@ class Server:
             with self._lock:
                 reply = getattr(self, f"_op_{op}")(request)
             reply = {"id": request_id, "ok": True, **reply}
-        except RequestError as exc:
-            reply = {"id": request_id, "error": {"code": exc.code, "message": exc.message}}
-        except ItrError as exc:
-            reply = {"id": request_id, "error": {"code": _code(exc), "message": str(exc)}}
+        except ItrError as exc:  # each error class names its protocol code
+            reply = {"id": request_id, "error": {"code": exc.code, "message": str(exc)}}
         except Exception as exc:  # a bug must not end the server; it is reported, not hidden
             reply = {"id": request_id, "error": {"code": "internal", "message": f"{type(exc).__name__}: {exc}"}}
         try:  # strict JSON out: NaN and Infinity are not JSON (Node's JSON.parse rejects them)
@@ -163,14 +153,18 @@ class Server:
         ``NAME.yaml`` in the folders the server was started with is loaded, so no request
         can make the server read another file (or echo its lines back in an error)."""
         if flow not in self._engines:
-            path = next((folder / f"{flow}.yaml" for folder in self.flow_dirs
-                         if _FLOW_NAME.match(flow) and (folder / f"{flow}.yaml").is_file()), None)
-            if path is None:
-                known = ", ".join(self.flow_names())
-                raise RequestError("unknown_flow", f"unknown flow {flow[:64]!r} (known: {known}; a flow is named, "
-                                   "never given as a path)")
-            self._engines[flow] = Engine.from_yaml(path)
+            self._engines[flow] = Engine.from_yaml(self._flow_path(flow))
         return self._engines[flow]
+
+    def _flow_path(self, flow: str) -> Path:
+        """The file of the flow a client names, if the server serves one of that name."""
+        path = next((folder / f"{flow}.yaml" for folder in self.flow_dirs
+                     if _FLOW_NAME.match(flow) and (folder / f"{flow}.yaml").is_file()), None)
+        if path is None:
+            known = ", ".join(self.flow_names())
+            raise RequestError("unknown_flow", f"unknown flow {flow[:64]!r} (known: {known}; a flow is named, "
+                               "never given as a path)")
+        return path
 
     def _field(self, request: dict[str, Any], name: str, kind: type | tuple[type, ...]) -> Any:
         if name not in request:
@@ -219,7 +213,7 @@ class Server:
         return {"session": sid, "prompt": session.prompt.to_dict(), "finished": session.finished,
                 "result": result.to_dict() if result else None}
 
-    def _scene(self, request: dict[str, Any], engine: Engine) -> Scene:
+    def _scene(self, request: dict[str, Any]) -> Scene:
         sources = [k for k in ("scene", "image", "image_data", "camera", "video") if k in request]
         if len(sources) != 1:
             raise RequestError("bad_request", "give exactly one of 'scene', 'image', 'image_data', 'camera' or 'video'")
@@ -230,14 +224,14 @@ class Server:
         if key == "camera":
             if not isinstance(value, int) or isinstance(value, bool):
                 raise RequestError("bad_request", "'camera' is a camera index (0, 1, ...)")
-            return engine.perceive(value, backend=str(request.get("backend", DEFAULT_PERCEPTION)))
+            return perceive(value, backend=str(request.get("backend", DEFAULT_PERCEPTION)))
         if not isinstance(value, str):
             raise RequestError("bad_request", f"{key!r} is a {'base64 string' if key == 'image_data' else 'file path'}")
         backend = str(request.get("backend", DEFAULT_PERCEPTION))
         if key == "image_data":
-            return engine.perceive(_inline_image(value), backend=backend)
+            return perceive(_inline_image(value), backend=backend)
         frame = -1 if key == "video" else None  # a video gives its latest frame
-        return engine.perceive(self._allowed(value), backend=backend, frame=frame)
+        return perceive(self._allowed(value), backend=backend, frame=frame)
 
     def _allowed(self, value: str) -> str:
         """A client's image or video path, if it lies in one of the server's ``--images`` folders.
@@ -264,7 +258,7 @@ class Server:
     def _op_start(self, request: dict[str, Any]) -> dict[str, Any]:
         flow = str(request.get("flow", self.default_flow))
         engine = self.engine(flow)
-        scene = self._scene(request, engine)
+        scene = self._scene(request)
         prior = request.get("prior")
         if prior is not None and not isinstance(prior, dict):
             raise RequestError("bad_request", "'prior' maps object ids to weights")
@@ -303,26 +297,14 @@ class Server:
         return {"session": sid, "closed": True}
 
     def _op_perceive(self, request: dict[str, Any]) -> dict[str, Any]:
-        engine = self.engine(str(request.get("flow", self.default_flow)))
-        return {"scene": self._scene(request, engine).to_dict()}
+        self._flow_path(str(request.get("flow", self.default_flow)))  # a flow named must be one served
+        return {"scene": self._scene(request).to_dict()}
 
     def _op_workload(self, request: dict[str, Any]) -> dict[str, Any]:
-        from .metrics import scene_workload
+        from ..metrics import scene_workload
 
-        engine = self.engine(str(request.get("flow", self.default_flow)))
-        return {"workload": scene_workload(self._scene(request, engine))}
-
-
-def _code(exc: ItrError) -> str:
-    if isinstance(exc, ImageError):
-        return "bad_image"
-    if isinstance(exc, SceneError):
-        return "bad_scene"
-    if isinstance(exc, PluginError):
-        return "plugin"
-    if isinstance(exc, SessionError):
-        return "session"
-    return "refused"
+        self._flow_path(str(request.get("flow", self.default_flow)))  # a flow named must be one served
+        return {"workload": scene_workload(self._scene(request))}
 
 
 _SLOW = re.compile(rb'"(image|image_data|video|camera|perceive|workload)"')

@@ -9,18 +9,9 @@ import subprocess
 from collections.abc import Sequence
 from typing import IO, Any
 
-from .errors import ItrError
+from ..errors import ProtocolError
 
 __all__ = ["Client", "ProtocolError"]
-
-
-class ProtocolError(ItrError):
-    """The server refused a request; ``code`` is the protocol's error code."""
-
-    def __init__(self, code: str, message: str) -> None:
-        super().__init__(f"{code}: {message}")
-        self.code = code
-        self.message = message
 
 
 class Client:

@@ -7,7 +7,7 @@ import argparse
 import json
 from typing import Any, TextIO
 
-from .defaults import DEFAULT_DIALOG
+from ..defaults import DEFAULT_DIALOG
 
 __all__ = ["add_commands"]
 
@@ -15,8 +15,8 @@ SEED_NOTE = "the tests use seeds below it"
 
 
 def add_commands(sub: Any) -> None:
-    from .cli_metrics import cmd_bench_clutter, cmd_bench_dialogue
-    from .cli_perception import cmd_bench_perception
+    from .metrics import cmd_bench_clutter, cmd_bench_dialogue
+    from .perception import cmd_bench_perception
 
     bench = sub.add_parser("bench", help="benchmarks, printed as tables", description="Benchmarks, printed as "
                            "tables ('itr bench NAME --help' for each one's options).")
@@ -66,7 +66,7 @@ def add_commands(sub: Any) -> None:
 
 
 def cmd_bench_serve(args: argparse.Namespace, out: TextIO) -> int:
-    from .serve_bench import bench_serve
+    from ..bench.serve import bench_serve
 
     report = bench_serve(args.sessions, flow=args.dialog, store=args.store)
     if args.json:
@@ -81,7 +81,7 @@ def cmd_bench_serve(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def cmd_bench_startup(args: argparse.Namespace, out: TextIO) -> int:
-    from .startup_bench import bench_startup
+    from ..bench.startup import bench_startup
 
     report = bench_startup(runs=args.runs)
     if args.json:
@@ -96,7 +96,7 @@ def cmd_bench_startup(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def cmd_bench_engine(args: argparse.Namespace, out: TextIO) -> int:
-    from .bench import bench_engine
+    from ..bench.engine import bench_engine
 
     result = bench_engine(args.dialog, sessions=args.sessions)
     if args.json:

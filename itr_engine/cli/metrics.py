@@ -11,12 +11,12 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
-from .defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
-from .errors import ImageError, ItrError
-from .progress import progress
+from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
+from ..errors import ImageError, ItrError
+from ..progress import progress
 
 if TYPE_CHECKING:  # imported where used, so that 'itr --help' stays light
-    from .scene import Scene
+    pass
 
 __all__ = ["IMAGE_SUFFIXES", "add_commands", "cmd_bench_clutter", "cmd_clutter", "cmd_reproduce", "cmd_workload"]
 
@@ -51,21 +51,13 @@ def add_commands(sub: Any) -> None:
     r.set_defaults(func=lambda args, io: cmd_reproduce(args, io.out))
 
 
-def _scene_of(ref: str, backend: str) -> Scene:
-    from .engine import Engine
-    from .scene import Scene
-
-    if ref.lower().endswith(".json"):
-        return Scene.load(ref)
-    return Engine.default().perceive(ref, backend=backend)
-
-
 def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
-    from .engine import Engine
-    from .metrics import measure
-    from .metrics.predict import predict_questions
+    from ..engine import Engine
+    from ..metrics import measure
+    from ..metrics.predict import predict_questions
+    from ..sources import read_scene, source_of
 
-    scene = _scene_of(args.scene, args.backend)
+    scene = read_scene(source_of(args.scene), backend=args.backend)
     report = measure("workload", scene)
     predicted = predict_questions(Engine.from_yaml(args.dialog), scene)
     report["predicted_with"] = args.dialog
@@ -93,7 +85,7 @@ def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def _measure(path: str, unit_gain: bool) -> dict[str, Any]:
-    from .metrics.congestion import FeatureCongestion
+    from ..metrics.congestion import FeatureCongestion
 
     t0 = time.perf_counter()
     result = FeatureCongestion(unit_gain=unit_gain).measure(None, path)
@@ -118,7 +110,7 @@ def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
 def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     src = Path(args.image)
     if not src.is_dir():
-        from .metrics.tables import clutter_scale
+        from ..metrics.tables import clutter_scale
 
         result = _measure(str(src), args.unit_gain)
         result["scale"] = clutter_scale(result["feature_congestion"])
@@ -168,7 +160,7 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
 
 
 def cmd_reproduce(args: argparse.Namespace, out: TextIO) -> int:
-    from .metrics import reproduce
+    from ..metrics import reproduce
 
     r = reproduce()
     if args.json:
@@ -231,8 +223,8 @@ def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
 
     import cv2
 
-    from .metrics.congestion import FeatureCongestion
-    from .perception.generate import generate_scene
+    from ..metrics.congestion import FeatureCongestion
+    from ..perception.generate import generate_scene
 
     metric = FeatureCongestion()
     metric.measure(None, generate_scene(args.seed - 1).image)  # warm-up, not timed
@@ -283,7 +275,7 @@ def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def cmd_bench_dialogue(args: argparse.Namespace, out: TextIO) -> int:
-    from .dialogue_bench import bench_dialogue, plot
+    from ..bench.dialogue import bench_dialogue, plot
 
     seed = args.seed
     report = bench_dialogue(scenes=args.scenes, seed=seed, noise=args.noise)

@@ -15,13 +15,13 @@ import statistics
 from pathlib import Path
 from typing import Any
 
-from .bench import random_scene
-from .engine import Engine
-from .flow.load import packaged_flow
-from .policies import optimal_questions
-from .progress import progress
-from .scene import Scene
-from .simulate import play
+from ..engine import Engine
+from ..flow.load import packaged_flow
+from ..policies import optimal_questions
+from ..progress import progress
+from ..scene import Scene
+from ..simulate import play
+from ..testing import random_scene
 
 __all__ = ["FLOWS", "adaptive_without_choice", "bench_dialogue", "plot"]
 

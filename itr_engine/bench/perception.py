@@ -10,11 +10,11 @@ from typing import Any, cast
 
 import cv2
 
+from ..perception.draw import draw_scene
+from ..perception.evaluate import Score, match, score_scene
+from ..perception.generate import generate_scene
 from ..plugins import load_plugins
 from ..progress import progress
-from .draw import draw_scene
-from .evaluate import Score, match, score_scene
-from .generate import generate_scene
 
 __all__ = ["BENCH_SEED", "SCENE_SETS", "bench_perception", "confusion_table"]
 
@@ -84,9 +84,9 @@ def confusion_table(counts: Counter[Any]) -> dict[str, dict[str, int]]:
 def bench_photos(labels: str | Path, *, backends: list[str] | None = None,
                  draw: str | Path | None = None) -> dict[str, Any]:
     """Score each backend on hand-labelled photographs (a labels YAML beside the images)."""
+    from ..perception.evaluate import score_labels
+    from ..perception.image import load_image
     from ..yaml12 import load_yaml12
-    from .evaluate import score_labels
-    from .image import load_image
 
     path = Path(labels)
     table = cast(dict[str, Any], load_yaml12(path.read_text("utf-8")))

@@ -1,0 +1,109 @@
+"""The ``itr`` command: its parser, made of each group's commands, and the dispatch. Errors are
+one line on stderr (``--debug`` for a traceback)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from typing import Any, NamedTuple, TextIO
+
+from ..errors import FlowError, ItrError
+from . import bench, dialogue, flows, metrics, perception, serve
+
+__all__ = ["main"]
+
+EPILOG = """examples:
+  itr tui                                        the terminal app on the bundled scene
+  itr tui examples/scenes/figure23.jpg --dialog thesis
+  itr chat examples/scenes/figure6.json          talk through the thesis dialogue
+  itr chat examples/scenes/figure6.json --dialog menu --transcript talk.jsonl
+  itr validate my_flow.yaml                      file:line:col: message for each problem
+  itr graph dialogs/thesis.yaml > thesis.mmd     Mermaid state diagram
+  itr test tests/conversations/*.yaml            run scripted conversations
+  itr bench engine --sessions 10000              memory per session, time per turn
+  itr perceive examples/scenes/figure23.jpg --draw found.png   the blocks in a photo
+  itr chat examples/scenes/figure23.jpg          the dialogue on what perception found
+  itr scenes out/ --count 20 --touching 0.3      render scenes with ground truth
+  itr bench perception --scenes 100              blocks vs thesis backends, scored
+  itr workload examples/scenes/figure26.jpg      how hard each object is to single out
+  itr clutter photo.jpg                          Feature Congestion clutter
+  itr clutter photos/ --csv fc.csv --jobs 2      a folder, in parallel
+  itr reproduce                                  the thesis' tables recomputed
+  itr bench dialogue --scenes 200 --plot q.png   thesis order vs information gain vs optimum
+  itr serve --tcp 8765 --store sessions.db       the JSON-lines protocol on 127.0.0.1:8765
+  itr bench serve --sessions 200                 concurrent sessions over TCP
+"""
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="itr", description="Interactive Text Response: the robot asks short questions "
+                                "(shape? colour? is it on the left?) until it finds the object you mean.",
+                                epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--debug", action="store_true", help="show a traceback on errors")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    tui = sub.add_parser("tui", help="the terminal app (the main job): scene, candidates, workload, dialogue",
+                         description="The Textual app: the scene drawn in the terminal, the candidates with their "
+                         "workload, a clutter indicator and the dialogue. 'itr tui --help' shows its options.",
+                         add_help=False)
+    tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
+                     "[--backend NAME] [--ascii] [--debug]")
+    for group in (dialogue, flows, serve, perception, metrics, bench):
+        group.add_commands(sub)
+    _own_errors(sub)
+    return p
+
+
+def _own_errors(sub: Any) -> None:
+    """Every (sub-)command reports its own usage errors ("itr bench engine: error: ...")."""
+    for parser in sub.choices.values():
+        parser.set_defaults(usage=parser.error)
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                _own_errors(action)
+
+
+class Streams(NamedTuple):
+    """Where a command reads and writes (tests pass their own)."""
+
+    stdin: TextIO
+    out: TextIO
+    err: TextIO
+
+
+def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdout: TextIO | None = None,
+         stderr: TextIO | None = None) -> int:
+    io = Streams(stdin or sys.stdin, stdout or sys.stdout, stderr or sys.stderr)
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    debug = args_list[:1] == ["--debug"]
+    if args_list[debug:debug + 1] == ["tui"]:
+        # the Textual app (tui/, installed as itr_tui), imported only for this command; mypy checks
+        # tui/ on its own, but cannot map the package name onto that folder
+        from itr_tui import main as tui_main  # type: ignore[import-not-found]
+
+        status: int = tui_main(args_list[debug + 1:] + (["--debug"] if debug else []))
+        return status
+    args, extra = _parser().parse_known_args(args_list)
+    if extra:
+        args.usage(f"unrecognized arguments: {' '.join(extra)}")
+    try:
+        code: int = args.func(args, io)
+        return code
+    except ItrError as exc:
+        if args.debug:
+            raise
+        text = str(exc)
+        print(text if isinstance(exc, FlowError) else f"itr {_command(args)}: {text}", file=io.err)
+        return 1
+    except KeyboardInterrupt:
+        print("interrupted", file=io.err)
+        return 130
+
+
+def _command(args: argparse.Namespace) -> str:
+    return f"{args.command} {args.which}" if args.command == "bench" else str(args.command)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

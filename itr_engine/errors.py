@@ -9,7 +9,6 @@ server: no isinstance chain); a few errors carry their own code per instance.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar
 
 __all__ = [
     "AnswerError",
@@ -34,7 +33,7 @@ class ItrError(Exception):
     """Root of every error itr_engine raises on purpose."""
 
     #: The protocol's error code for this kind of error (``itr serve`` replies with it).
-    code: ClassVar[str] = "refused"
+    code: str = "refused"
 
 
 @dataclass(frozen=True)
@@ -156,7 +155,7 @@ class _Coded(ItrError):
 
     def __init__(self, code: str, message: str) -> None:
         super().__init__(message)
-        self.code = code  # type: ignore[misc]  # per instance, shadowing the class's
+        self.code = code  # per instance, shadowing the class's
         self.message = message
 
 

@@ -17,7 +17,7 @@ from typing import Any, TypeVar
 
 from .errors import ItrError, PluginError
 
-__all__ = ["GROUPS", "Plugins", "guarded", "load_plugin", "load_plugins", "plugin_names"]
+__all__ = ["GROUPS", "Plugins", "forget", "guarded", "load_plugin", "load_plugins", "plugin_names"]
 
 GROUPS = ("itr_engine.perception", "itr_engine.metrics", "itr_engine.policies")
 T = TypeVar("T")
@@ -90,6 +90,13 @@ def load_plugins(group: str) -> Plugins:
         except PluginError as exc:
             out.errors[name] = exc
     return out
+
+
+def forget() -> None:
+    """Drop the entry points found and the plug-ins imported, so the next call looks again
+    (for a host that installs plug-ins while it runs, and for tests)."""
+    _entry_points.cache_clear()
+    _load.cache_clear()
 
 
 def guarded(call: Callable[[], T], *, group: str, plugin: str, doing: str = "raised") -> T:

@@ -114,8 +114,8 @@ class SceneObject:
                 id=data["id"],
                 shape=data["shape"],
                 color=str(data.get("color", data.get("colour"))),
-                bbox=tuple(data["bbox"]),  # type: ignore[arg-type]
-                centroid=tuple(data["centroid"]) if data.get("centroid") is not None else None,  # type: ignore[arg-type]
+                bbox=tuple(data["bbox"]),
+                centroid=tuple(data["centroid"]) if data.get("centroid") is not None else None,
                 area=float(data["area"]) if data.get("area") is not None else None,
                 alpha=data.get("alpha", 0),
                 contour=tuple((int(p[0]), int(p[1])) for p in contour) if contour else None,

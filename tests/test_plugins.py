@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from itr_engine import Engine, PluginError
 from itr_engine.perception import perceiver
-from itr_engine.plugins import load_plugins
+from itr_engine.perception.backends import MADE
+from itr_engine.plugins import forget, load_plugins
 
 from .conftest import DIALOGS
 
@@ -20,7 +24,28 @@ def test_the_example_distribution_is_discovered() -> None:
     assert "color_first" in load_plugins("itr_engine.policies").names
 
 
-def test_a_plugin_that_raises_on_import_is_reported_by_name_and_skipped() -> None:
+@pytest.fixture
+def broken_plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
+    """A distribution whose perception entry point raises on import, installed for this test only
+    (an environment a user sets up with 'make setup' carries no broken plug-in)."""
+    (tmp_path / "itr_broken_fixture.py").write_text('raise ImportError("this plug-in is broken on purpose")\n')
+    info = tmp_path / "itr_broken_fixture-0.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: itr-broken-fixture\nVersion: 0.0\n")
+    (info / "entry_points.txt").write_text("[itr_engine.perception]\nbroken_example = itr_broken_fixture:Nothing\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    forget()
+    yield
+    monkeypatch.undo()
+    forget()
+    MADE.pop("broken_example", None)
+
+
+def test_the_user_environment_has_no_broken_plugin() -> None:
+    assert load_plugins("itr_engine.perception").errors == {}
+
+
+def test_a_plugin_that_raises_on_import_is_reported_by_name_and_skipped(broken_plugin: None) -> None:
     perception = load_plugins("itr_engine.perception")
     assert "broken_example" not in perception.names
     err = perception.errors["broken_example"]

@@ -123,3 +123,31 @@ def test_every_error_names_its_protocol_code() -> None:
     assert codes["ItrError"] == codes["FlowError"] == codes["ScriptError"] == "refused"
     assert errors.RequestError("unknown_op", "no").code == "unknown_op"
     assert str(errors.ProtocolError("unknown_op", "no such op")) == "unknown_op: no such op"
+
+
+_WITHOUT_TEXTUAL = """
+import sys
+class _NoTextual:
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in ("textual", "rich"):
+            raise ModuleNotFoundError(f"No module named {name!r}", name=name.split(".")[0])
+sys.meta_path.insert(0, _NoTextual())
+"""
+
+
+def test_the_engine_works_without_textual() -> None:
+    """An embedder installs the engine without the 'tui' extra: everything but 'itr tui' works,
+    and 'itr tui' says what to install."""
+    code = _WITHOUT_TEXTUAL + (
+        "from itr_engine import Engine, Scene, SceneObject\n"
+        "from itr_engine.simulate import play\n"
+        "scene = Scene(width=100, height=100, objects=[SceneObject(id=0, shape='square', color='red', "
+        "bbox=(10, 10, 20, 20)), SceneObject(id=1, shape='circle', color='blue', bbox=(60, 60, 20, 20))])\n"
+        "r = play(Engine.from_yaml('adaptive').start(scene), scene.objects[1])\n"
+        "from itr_engine.cli import main\n"
+        "print(r.outcome, main(['tui']))\n"
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in ('textual', 'rich')))\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines() == ["identified 1", "[]"]
+    assert "pip install 'itr_engine[tui]'" in done.stderr

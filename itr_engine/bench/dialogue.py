@@ -12,11 +12,13 @@ from __future__ import annotations
 import math
 import random
 import statistics
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from ..engine import Engine
-from ..flow.load import packaged_flow
+from ..flow.compile import CompiledFlow
+from ..flow.load import load_flow, packaged_flow
 from ..policies import optimal_questions
 from ..progress import progress
 from ..scene import Scene
@@ -26,16 +28,16 @@ from ..testing import random_scene
 __all__ = ["FLOWS", "adaptive_without_choice", "bench_dialogue", "plot"]
 
 FLOWS = ("thesis", "adaptive", "adaptive_no_choice")
-CHOOSE_LINE = "    choose_when: count <= 4\n"
-
-
 def adaptive_without_choice() -> Engine:
-    """adaptive.yaml with its numbered choice switched off (``choose_when`` never holds), so it
-    asks only shape, colour and location questions, the repertoire of the optimum."""
-    text = packaged_flow("adaptive").read_text("utf-8")
-    if CHOOSE_LINE not in text:
-        raise ValueError("adaptive.yaml no longer has the choose_when line this benchmark switches off")
-    return Engine.from_text(text.replace(CHOOSE_LINE, "    choose_when: count < 0\n"), "adaptive_no_choice")
+    """adaptive.yaml with its numbered choice switched off (no ``choose_when``), so it asks only
+    shape, colour and location questions, the repertoire of the optimum. Built from the loaded
+    flow, not by editing its text."""
+    spec = load_flow(packaged_flow("adaptive"))
+    states = {name: replace(state, choose_when=None) if state.choose_when is not None else state
+              for name, state in spec.states.items()}
+    if states == spec.states:
+        raise ValueError("adaptive.yaml no longer has a choose_when for this benchmark to switch off")
+    return Engine(CompiledFlow(replace(spec, name="adaptive_no_choice", states=states)))
 
 
 def _run(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: float) -> tuple[bool, int]:

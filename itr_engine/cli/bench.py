@@ -15,9 +15,6 @@ SEED_NOTE = "the tests use seeds below it"
 
 
 def add_commands(sub: Any) -> None:
-    from .metrics import cmd_bench_clutter, cmd_bench_dialogue
-    from .perception import cmd_bench_perception
-
     bench = sub.add_parser("bench", help="benchmarks, printed as tables", description="Benchmarks, printed as "
                            "tables ('itr bench NAME --help' for each one's options).")
     which = bench.add_subparsers(dest="which", metavar="NAME", required=True)
@@ -110,4 +107,111 @@ def cmd_bench_engine(args: argparse.Namespace, out: TextIO) -> int:
     width = max(len(k) for k, _ in rows)
     for k, v in rows:
         print(f"{k:<{width}}  {v}", file=out)
+    return 0
+
+
+def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
+    from ..bench.clutter import bench_clutter
+
+    report = bench_clutter(scenes=args.scenes, seed=args.seed, reference=args.reference)
+    recorded = report["recorded_reference_640x480_median_s"]
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    print(f"Feature Congestion, {args.scenes} generated scenes per size (seeds from {args.seed}); "
+          "time to read a PNG and compute", file=out)
+    for size, row in report["sizes"].items():
+        line = (f"  {size:>9}: median {row['median_s'] * 1000:.0f} ms (min {row['min_s'] * 1000:.0f}, "
+                f"max {row['max_s'] * 1000:.0f})")
+        if "speedup" in row:
+            line += (f"; visual-clutter 1.0.7 median {row['reference_median_s']:.2f} s in the same run: "
+                     f"{row['speedup']}x faster; values within {100 * row['worst_relative_difference']:.2f} %")
+        print(line, file=out)
+    if recorded and not args.reference:
+        print(f"  visual-clutter 1.0.7 took a median {recorded:.2f} s per 640x480 image on a 2-core machine "
+              f"(recorded with its values): {report['speedup_640x480_vs_recorded']}x faster; give --reference "
+              "PYTHON (an interpreter with visual-clutter installed) to time it in this run", file=out)
+    return 0
+
+
+def cmd_bench_dialogue(args: argparse.Namespace, out: TextIO) -> int:
+    from ..bench.dialogue import bench_dialogue, plot
+
+    seed = args.seed
+    report = bench_dialogue(scenes=args.scenes, seed=seed, noise=args.noise)
+    if args.plot:
+        plot(report, args.plot)
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    mq, ok = report["mean_questions"], report["success"]
+    print(f"{report['scenes']} scenes of 3-12 objects (seeds from {seed}), every object the target once: "
+          f"{report['dialogues_per_flow']} dialogues per flow; wrong answers: {100 * args.noise:g} %", file=out)
+    print(f"{'objects':>8}{'thesis':>9}{'info gain':>11}{'+ choice':>10}{'optimum':>9}{'log2 N':>8}", file=out)
+    for n, row in report["by_objects"].items():
+        print(f"{n:>8}{row['thesis']:>9.3f}{row['adaptive_no_choice']:>11.3f}{row['adaptive']:>10.3f}"
+              f"{row['optimum']:>9.3f}{row['log2']:>8.3f}", file=out)
+    print(f"{'all':>8}{mq['thesis']:>9.3f}{mq['adaptive_no_choice']:>11.3f}{mq['adaptive']:>10.3f}"
+          f"{mq['optimum']:>9.3f}{mq['log2']:>8.3f}", file=out)
+    print(f"success: thesis {100 * ok['thesis']:.1f} %, information gain {100 * ok['adaptive_no_choice']:.1f} %, "
+          f"with numbered choice {100 * ok['adaptive']:.1f} %", file=out)
+    print(f"information gain vs optimum: {100 * report['information_gain_over_optimum']:+.2f} %; "
+          f"{100 * report['fewer_than_thesis']:.1f} % fewer questions than the thesis order "
+          f"({100 * report['fewer_than_thesis_with_choice']:.1f} % with the numbered choice)", file=out)
+    if args.plot:
+        print(f"plot: {args.plot}", file=out)
+    return 0
+
+
+def _print_confusion(title: str, table: dict[str, dict[str, int]], out: TextIO) -> None:
+    """A confusion matrix: a row per true label, a column per label found."""
+    found = sorted({f for fs in table.values() for f in fs})
+    if not found:
+        return
+    width = max(7, *(len(f) for f in found))
+    print(f"  {title} (rows: truth, columns: found)", file=out)
+    print("    " + " " * width + "".join(f"{f:>{width + 1}}" for f in found), file=out)
+    for t, fs in table.items():
+        print(f"    {t:<{width}}" + "".join(f"{fs.get(f, '.') if fs.get(f) else '.':>{width + 1}}" for f in found),
+              file=out)
+
+
+def cmd_bench_perception(args: argparse.Namespace, out: TextIO) -> int:
+    from ..bench.perception import bench_perception
+
+    backends = args.backend.split(",") if args.backend else None
+    report = bench_perception(scenes=args.scenes, seed=args.seed, draw=args.draw, backends=backends)
+    if args.photos:
+        from ..bench.perception import bench_photos
+
+        report["photos"] = bench_photos(args.photos, backends=backends, draw=args.draw)
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    cols = ["precision", "recall", "shape_accuracy", "color_accuracy", "alpha_accuracy", "median_ms"]
+    heads = ["precision", "recall", "shape", "colour", "alpha", "ms/image"]
+    print(f"{report['scenes_per_set']} generated {report['size'][0]}x{report['size'][1]} scenes per set, seeds "
+          f"{report['first_seed']}-{report['first_seed'] + report['scenes_per_set'] - 1}; shape and colour on fully "
+          "visible objects", file=out)
+    for set_name, data in report["sets"].items():
+        print(f"\n[{set_name}]", file=out)
+        print(f"{'backend':<10}" + "".join(f"{h:>11}" for h in heads) + f"{'objects':>9}", file=out)
+        for backend, row in data.items():
+            if not isinstance(row, dict):
+                continue
+            print(f"{backend:<10}" + "".join(f"{row[c]:>11}" for c in cols) + f"{row['truth']:>9}", file=out)
+        if "thesis_ms_per_blocks_ms" in data:
+            print(f"thesis time / blocks time: {data['thesis_ms_per_blocks_ms']}", file=out)
+        for backend, row in data.items():
+            if isinstance(row, dict):
+                for kind in ("shape_confusion", "color_confusion", "alpha_confusion"):
+                    _print_confusion(f"{backend}, {kind.split('_')[0]}", row[kind], out)
+    if args.photos:
+        print(f"\n[photos: {args.photos}]", file=out)
+        print(f"{'backend':<10}{'bricks':>8}{'found':>8}{'shape':>8}{'colour':>8}{'false +':>9}", file=out)
+        for backend, row in report["photos"].items():
+            print(f"{backend:<10}{row['bricks']:>8}{row['found']:>8}{row['shape_ok']:>8}{row['color_ok']:>8}"
+                  f"{row['false_positives']:>9}", file=out)
+    if args.draw:
+        print(f"\npictures of the failures: {args.draw}", file=out)
     return 0

@@ -80,8 +80,14 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
     if args_list[debug:debug + 1] == ["tui"]:
         # the Textual app (tui/, installed as itr_tui), imported only for this command; mypy checks
         # tui/ on its own, but cannot map the package name onto that folder
-        from itr_tui import main as tui_main  # type: ignore[import-not-found]
-
+        try:
+            from itr_tui import main as tui_main  # type: ignore[import-not-found]
+        except ModuleNotFoundError as exc:
+            if exc.name not in ("textual", "rich", "itr_tui"):
+                raise
+            print("itr tui: the terminal app needs Textual, which is not installed here: "
+                  "pip install 'itr_engine[tui]' (make setup installs everything)", file=io.err)
+            return 1
         status: int = tui_main(args_list[debug + 1:] + (["--debug"] if debug else []))
         return status
     args, extra = _parser().parse_known_args(args_list)

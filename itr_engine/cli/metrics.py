@@ -6,19 +6,15 @@ import argparse
 import csv
 import json
 import os
-import statistics
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TextIO
+from typing import Any, TextIO
 
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..errors import ImageError, ItrError
 from ..progress import progress
 
-if TYPE_CHECKING:  # imported where used, so that 'itr --help' stays light
-    pass
-
-__all__ = ["IMAGE_SUFFIXES", "add_commands", "cmd_bench_clutter", "cmd_clutter", "cmd_reproduce", "cmd_workload"]
+__all__ = ["IMAGE_SUFFIXES", "add_commands", "cmd_clutter", "cmd_reproduce", "cmd_workload"]
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".webp", ".ppm", ".pgm", ".pnm")
 
@@ -190,127 +186,3 @@ def cmd_reproduce(args: argparse.Namespace, out: TextIO) -> int:
           f"scene clutter category {t14['scene_categories_matching']}/{n}: NOT reproduced", file=out)
     print(f"  {t14['why_not']}", file=out)
     return 0
-
-
-_REFERENCE_SCRIPT = """
-import json, sys, time
-from visual_clutter import Vlc
-for path in sys.argv[1:]:
-    t0 = time.perf_counter()
-    value, _ = Vlc(path).getClutter_FC(p=1, pix=0)
-    print(json.dumps({"path": path, "value": float(value), "seconds": time.perf_counter() - t0}), flush=True)
-"""
-
-
-def _run_reference(python: str, paths: list[str]) -> dict[str, dict[str, float]]:
-    """Time visual-clutter in its own interpreter (a separate virtual environment) on ``paths``."""
-    import subprocess
-
-    try:
-        done = subprocess.run([python, "-c", _REFERENCE_SCRIPT, *paths], capture_output=True, text=True,
-                              timeout=60 * len(paths) + 60, check=False)
-    except (OSError, subprocess.TimeoutExpired) as exc:
-        raise ItrError(f"the reference could not run with {python}: {exc}") from exc
-    if done.returncode != 0:
-        last = (done.stderr.strip().splitlines() or ["no output"])[-1]
-        raise ItrError(f"the reference failed with {python}: {last}")
-    rows = [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
-    return {r["path"]: r for r in rows}
-
-
-def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
-    import tempfile
-
-    import cv2
-
-    from ..metrics.congestion import FeatureCongestion
-    from ..perception.generate import generate_scene
-
-    metric = FeatureCongestion()
-    metric.measure(None, generate_scene(args.seed - 1).image)  # warm-up, not timed
-    report: dict[str, Any] = {"images_per_size": args.scenes, "timing": "read the PNG and compute, per image",
-                              "sizes": {}}
-    with tempfile.TemporaryDirectory() as tmp:
-        for w, h in ((640, 480), (1280, 720)):
-            paths = []
-            for i in range(args.scenes):
-                path = str(Path(tmp) / f"{w}x{h}_{i}.png")
-                cv2.imwrite(path, generate_scene(args.seed + i, width=w, height=h).image)
-                paths.append(path)
-            times, values = [], {}
-            for path in progress(paths, len(paths), f"clutter {w}x{h}"):
-                t0 = time.perf_counter()
-                values[path] = metric.measure(None, path)["feature_congestion"]
-                times.append(time.perf_counter() - t0)
-            row: dict[str, Any] = {"median_s": round(statistics.median(times), 4), "min_s": round(min(times), 4),
-                                   "max_s": round(max(times), 4)}
-            if args.reference:
-                ref = _run_reference(args.reference, paths)
-                ref_times = [ref[p]["seconds"] for p in paths]
-                row["reference_median_s"] = round(statistics.median(ref_times), 3)
-                row["speedup"] = round(row["reference_median_s"] / row["median_s"], 1)
-                row["worst_relative_difference"] = round(max(abs(values[p] / ref[p]["value"] - 1) for p in paths), 5)
-            report["sizes"][f"{w}x{h}"] = row
-    recorded = _reference_seconds()
-    report["recorded_reference_640x480_median_s"] = recorded
-    report["speedup_640x480_vs_recorded"] = round(recorded / report["sizes"]["640x480"]["median_s"], 1) \
-        if recorded else None
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
-    print(f"Feature Congestion, {args.scenes} generated scenes per size (seeds from {args.seed}); "
-          "time to read a PNG and compute", file=out)
-    for size, row in report["sizes"].items():
-        line = (f"  {size:>9}: median {row['median_s'] * 1000:.0f} ms (min {row['min_s'] * 1000:.0f}, "
-                f"max {row['max_s'] * 1000:.0f})")
-        if "speedup" in row:
-            line += (f"; visual-clutter 1.0.7 median {row['reference_median_s']:.2f} s in the same run: "
-                     f"{row['speedup']}x faster; values within {100 * row['worst_relative_difference']:.2f} %")
-        print(line, file=out)
-    if recorded and not args.reference:
-        print(f"  visual-clutter 1.0.7 took a median {recorded:.2f} s per 640x480 image on a 2-core machine "
-              f"(recorded with its values): {report['speedup_640x480_vs_recorded']}x faster; give --reference "
-              "PYTHON (an interpreter with visual-clutter installed) to time it in this run", file=out)
-    return 0
-
-
-def cmd_bench_dialogue(args: argparse.Namespace, out: TextIO) -> int:
-    from ..bench.dialogue import bench_dialogue, plot
-
-    seed = args.seed
-    report = bench_dialogue(scenes=args.scenes, seed=seed, noise=args.noise)
-    if args.plot:
-        plot(report, args.plot)
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
-    mq, ok = report["mean_questions"], report["success"]
-    print(f"{report['scenes']} scenes of 3-12 objects (seeds from {seed}), every object the target once: "
-          f"{report['dialogues_per_flow']} dialogues per flow; wrong answers: {100 * args.noise:g} %", file=out)
-    print(f"{'objects':>8}{'thesis':>9}{'info gain':>11}{'+ choice':>10}{'optimum':>9}{'log2 N':>8}", file=out)
-    for n, row in report["by_objects"].items():
-        print(f"{n:>8}{row['thesis']:>9.3f}{row['adaptive_no_choice']:>11.3f}{row['adaptive']:>10.3f}"
-              f"{row['optimum']:>9.3f}{row['log2']:>8.3f}", file=out)
-    print(f"{'all':>8}{mq['thesis']:>9.3f}{mq['adaptive_no_choice']:>11.3f}{mq['adaptive']:>10.3f}"
-          f"{mq['optimum']:>9.3f}{mq['log2']:>8.3f}", file=out)
-    print(f"success: thesis {100 * ok['thesis']:.1f} %, information gain {100 * ok['adaptive_no_choice']:.1f} %, "
-          f"with numbered choice {100 * ok['adaptive']:.1f} %", file=out)
-    print(f"information gain vs optimum: {100 * report['information_gain_over_optimum']:+.2f} %; "
-          f"{100 * report['fewer_than_thesis']:.1f} % fewer questions than the thesis order "
-          f"({100 * report['fewer_than_thesis_with_choice']:.1f} % with the numbered choice)", file=out)
-    if args.plot:
-        print(f"plot: {args.plot}", file=out)
-    return 0
-
-
-def _reference_seconds() -> float | None:
-    """The reference's median wall time per 640x480 image, as recorded beside its values."""
-    from importlib import resources
-
-    try:
-        text = resources.files("itr_engine").joinpath("data/fc_reference_times.json").read_text("utf-8")
-    except OSError:
-        return None
-    data = json.loads(text)
-    times = [v["reference_seconds"] for v in data["images"].values() if (v["width"], v["height"]) == (640, 480)]
-    return statistics.median(times) if times else None

@@ -10,7 +10,7 @@ from typing import Any, TextIO
 from ..defaults import DEFAULT_PERCEPTION
 from ..errors import ImageError
 
-__all__ = ["add_commands", "cmd_bench_perception", "cmd_perceive", "cmd_scenes"]
+__all__ = ["add_commands", "cmd_perceive", "cmd_scenes"]
 
 
 def add_commands(sub: Any) -> None:
@@ -103,58 +103,4 @@ def cmd_scenes(args: argparse.Namespace, out: TextIO) -> int:
         truth["image"] = f"{name}.jpg"
         (folder / f"{name}.json").write_text(json.dumps(truth, indent=1) + "\n", "utf-8")
         print(f"{folder / name}.jpg  {len(g.truth.objects)} objects", file=out)
-    return 0
-
-
-def _print_confusion(title: str, table: dict[str, dict[str, int]], out: TextIO) -> None:
-    """A confusion matrix: a row per true label, a column per label found."""
-    found = sorted({f for fs in table.values() for f in fs})
-    if not found:
-        return
-    width = max(7, *(len(f) for f in found))
-    print(f"  {title} (rows: truth, columns: found)", file=out)
-    print("    " + " " * width + "".join(f"{f:>{width + 1}}" for f in found), file=out)
-    for t, fs in table.items():
-        print(f"    {t:<{width}}" + "".join(f"{fs.get(f, '.') if fs.get(f) else '.':>{width + 1}}" for f in found),
-              file=out)
-
-
-def cmd_bench_perception(args: argparse.Namespace, out: TextIO) -> int:
-    from ..bench.perception import bench_perception
-
-    backends = args.backend.split(",") if args.backend else None
-    report = bench_perception(scenes=args.scenes, seed=args.seed, draw=args.draw, backends=backends)
-    if args.photos:
-        from ..bench.perception import bench_photos
-
-        report["photos"] = bench_photos(args.photos, backends=backends, draw=args.draw)
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
-    cols = ["precision", "recall", "shape_accuracy", "color_accuracy", "alpha_accuracy", "median_ms"]
-    heads = ["precision", "recall", "shape", "colour", "alpha", "ms/image"]
-    print(f"{report['scenes_per_set']} generated {report['size'][0]}x{report['size'][1]} scenes per set, seeds "
-          f"{report['first_seed']}-{report['first_seed'] + report['scenes_per_set'] - 1}; shape and colour on fully "
-          "visible objects", file=out)
-    for set_name, data in report["sets"].items():
-        print(f"\n[{set_name}]", file=out)
-        print(f"{'backend':<10}" + "".join(f"{h:>11}" for h in heads) + f"{'objects':>9}", file=out)
-        for backend, row in data.items():
-            if not isinstance(row, dict):
-                continue
-            print(f"{backend:<10}" + "".join(f"{row[c]:>11}" for c in cols) + f"{row['truth']:>9}", file=out)
-        if "thesis_ms_per_blocks_ms" in data:
-            print(f"thesis time / blocks time: {data['thesis_ms_per_blocks_ms']}", file=out)
-        for backend, row in data.items():
-            if isinstance(row, dict):
-                for kind in ("shape_confusion", "color_confusion", "alpha_confusion"):
-                    _print_confusion(f"{backend}, {kind.split('_')[0]}", row[kind], out)
-    if args.photos:
-        print(f"\n[photos: {args.photos}]", file=out)
-        print(f"{'backend':<10}{'bricks':>8}{'found':>8}{'shape':>8}{'colour':>8}{'false +':>9}", file=out)
-        for backend, row in report["photos"].items():
-            print(f"{backend:<10}{row['bricks']:>8}{row['found']:>8}{row['shape_ok']:>8}{row['color_ok']:>8}"
-                  f"{row['false_positives']:>9}", file=out)
-    if args.draw:
-        print(f"\npictures of the failures: {args.draw}", file=out)
     return 0

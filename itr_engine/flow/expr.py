@@ -13,6 +13,7 @@ import operator
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 from ..suggest import suggest
 
@@ -46,19 +47,19 @@ class Expr:
         return bool(_eval(self.tree, env))
 
 
-def _eval(node: tuple[object, ...], env: Mapping[str, bool | int]) -> bool | int:
+def _eval(node: tuple[Any, ...], env: Mapping[str, bool | int]) -> bool | int:
     tag = node[0]
     if tag == "name":
         return int(env[str(node[1])])
     if tag == "num":
         return int(str(node[1]))
     if tag == "not":
-        return not _eval(node[1], env)  # type: ignore[arg-type]
+        return not _eval(node[1], env)
     if tag == "and":
-        return all(_eval(child, env) for child in node[1:])  # type: ignore[arg-type]
+        return all(_eval(child, env) for child in node[1:])
     if tag == "or":
-        return any(_eval(child, env) for child in node[1:])  # type: ignore[arg-type]
-    left, right = _eval(node[1], env), _eval(node[2], env)  # type: ignore[arg-type]
+        return any(_eval(child, env) for child in node[1:])
+    left, right = _eval(node[1], env), _eval(node[2], env)
     return _COMPARE[str(tag)](int(left), int(right))
 
 

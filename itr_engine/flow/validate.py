@@ -20,10 +20,9 @@ POLICIES = ("fixed", "information_gain")
 
 def known_policies() -> list[str]:
     """The installed policy plug-ins (``itr_engine.policies`` entry points)."""
-    from ..plugins import load_plugins
+    from ..plugins import plugin_names
 
-    plugins = load_plugins("itr_engine.policies")
-    return sorted(set(plugins.names) | set(plugins.errors)) or list(POLICIES)
+    return plugin_names("itr_engine.policies") or list(POLICIES)  # names only: no plug-in is imported
 
 
 def _edges(state: StateSpec) -> list[str]:

@@ -308,7 +308,7 @@ def render_scene(scene: Scene, *, table: str = "linen", seed: int = 0) -> np.nda
         rgb = tuple(colors[o.color][0]) if o.color in colors else (128, 128, 128)
         size = (float(min(w, h)), float(min(w, h))) if shape in ("circle", "square", "triangle") else (float(w),
                                                                                                       float(h))
-        blocks.append(Block(shape, o.color, (float(cx), float(cy)), size, 0.0, rgb))  # type: ignore[arg-type]
+        blocks.append(Block(shape, o.color, (float(cx), float(cy)), size, 0.0, rgb))
     style = Style(width=scene.width, height=scene.height, table=table, shadow=0.1, noise=0.0, blur=0.0, jpeg=None,
                   shading=0.0)
     return render(blocks, style, seed=seed).image

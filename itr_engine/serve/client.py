@@ -22,6 +22,8 @@ class Client:
         self._writer = writer
         self._closer = closer
         self._ids = itertools.count(1)
+        #: the ``itr serve --stdio`` child of a spawned client
+        self.process: subprocess.Popen[str] | None = None
 
     @classmethod
     def connect(cls, port: int, host: str = "127.0.0.1", *, timeout: float = 30.0) -> Client:
@@ -46,7 +48,7 @@ class Client:
             proc.stdout.close()
 
         client = cls(proc.stdout, proc.stdin, closer=close)
-        client.process = proc  # type: ignore[attr-defined]
+        client.process = proc
         return client
 
     def send_raw(self, line: str) -> dict[str, Any]:

@@ -3,11 +3,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NewType
 
 from .scene import SceneObject
 
-__all__ = ["Option", "Prompt", "Result"]
+__all__ = ["KindName", "Option", "Prompt", "Result"]
+
+#: The name of an inquiry kind, as a flow's ``inquiry:`` and ``Prompt.kind`` give it. Not a
+#: closed Literal: an attribute question's kind is the attribute's name, and a host may
+#: register a kind of its own (:mod:`itr_engine.inquiry`).
+KindName = NewType("KindName", str)
 
 
 @dataclass(frozen=True)
@@ -34,7 +39,7 @@ class Prompt:
     ``known`` lists the answers it understands (synonyms and misspellings aside).
     """
 
-    kind: str
+    kind: KindName
     text: str
     options: list[Option] = field(default_factory=list)
     region: tuple[int, int, int, int] | None = None
@@ -57,7 +62,7 @@ class Prompt:
     def from_dict(cls, data: dict[str, Any]) -> Prompt:
         """The inverse of :meth:`to_dict` (e.g. a prompt that came over the JSON-lines protocol)."""
         region = data.get("region")
-        return cls(data["kind"], data["text"], [Option(**o) for o in data.get("options", [])],
+        return cls(KindName(str(data["kind"])), data["text"], [Option(**o) for o in data.get("options", [])],
                    (int(region[0]), int(region[1]), int(region[2]), int(region[3])) if region else None,
                    list(data.get("candidates", [])), list(data.get("messages", [])), data.get("state", ""),
                    data.get("highlight"), bool(data.get("reprompt", False)), tuple(data.get("known", ())))

@@ -3,7 +3,7 @@ video or camera index read by a perception backend (no flow is compiled to read 
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, TypeGuard
 
 from .defaults import DEFAULT_PERCEPTION
 from .scene import Scene
@@ -11,7 +11,7 @@ from .scene import Scene
 __all__ = ["is_scene_file", "read_scene", "source_of"]
 
 
-def is_scene_file(ref: Any) -> bool:
+def is_scene_file(ref: Any) -> TypeGuard[str]:
     """True for a reference that names a scene JSON file rather than an image."""
     return isinstance(ref, str) and ref.lower().endswith(".json")
 

@@ -45,8 +45,9 @@ def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PER
     """Read an image, video frame, camera frame or scene JSON and work out what the app shows
     (in the app's worker thread: OpenCV is imported here, while the screen is being built)."""
     from itr_engine.perception import load_frame, perceive, render_scene
+    from itr_engine.sources import is_scene_file
 
-    if isinstance(source, str) and source.lower().endswith(".json"):
+    if is_scene_file(source):
         scene = Scene.load(source)
         image = render_scene(scene)
     else:

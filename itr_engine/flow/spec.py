@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from ..errors import Problem
+from ..prompts import KindName
 from .expr import Expr
 from .source import Path, Source
 
@@ -51,7 +52,7 @@ class Retries:
 @dataclass
 class StateSpec:
     name: str
-    kind: str  # an inquiry kind's name (itr_engine.inquiry), or "final"
+    kind: KindName  # an inquiry kind's name (itr_engine.inquiry), or "final"
     path: Path
     prompt: Text | None = None
     outcome: str | None = None  # for final states
@@ -74,7 +75,7 @@ class StateSpec:
 
     @property
     def final(self) -> bool:
-        return self.kind == "final"
+        return self.kind == "final"  # states.FINAL
 
     def targets(self) -> list[str]:
         out = [t.target for t in self.transitions] + [o.target for o in self.options]

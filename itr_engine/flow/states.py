@@ -6,13 +6,17 @@ from typing import Any
 
 from ..inquiry.registry import BEST_ASKS, KINDS
 from ..inquiry.simple import SAY, SUBFLOW
+from ..prompts import KindName
 from .expr import ExprError, parse
 from .names import COMMON_PLACEHOLDERS, NUMBERS, OUTCOMES, REPROMPT_PLACEHOLDERS, RESETS
 from .reader import Reader, typename
 from .source import Path
 from .spec import FlowSpec, MenuOption, Retries, StateSpec, Text, TransitionSpec
 
-__all__ = ["STATE_KEYS", "read_retries", "read_state"]
+__all__ = ["FINAL", "STATE_KEYS", "read_retries", "read_state"]
+
+#: The kind of a final state (it asks nothing; not an inquiry kind).
+FINAL = KindName("final")
 
 STATE_KEYS = ("inquiry", "final", "subflow", "prompt", "prompts", "scope", "split", "options", "back", "next",
               "retries", "counted", "choose_when", "order", "reset")
@@ -36,7 +40,7 @@ def read_state(r: Reader, name: str, raw: Any, retries: Retries | None, exits: d
         r.fail(path, f"state {name!r} needs exactly one of 'inquiry', 'final' or 'subflow'"
                + (f" (has {', '.join(chosen)})" if chosen else ""), key=True)
         return None
-    state = StateSpec(name=name, kind="final", path=path, exits=dict(exits), flow_file=r.src.file)
+    state = StateSpec(name=name, kind=FINAL, path=path, exits=dict(exits), flow_file=r.src.file)
     if "final" in data:
         state.outcome = r.string(data, "final", path, choices=OUTCOMES)
     elif "subflow" in data:
@@ -44,7 +48,7 @@ def read_state(r: Reader, name: str, raw: Any, retries: Retries | None, exits: d
         state.subflow = r.string(data, "subflow", path, choices=tuple(subflows) or ("<none declared>",))
     else:
         kind_name = r.string(data, "inquiry", path, choices=tuple(k for k in KINDS if k != SUBFLOW.name))
-        state.kind = kind_name or SAY.name
+        state.kind = KINDS[kind_name].name if kind_name else SAY.name
         state.broken = kind_name is None
     kind = KINDS.get(state.kind)
     state.waits = kind is not None and kind.needs_answer

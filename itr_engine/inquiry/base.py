@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, NewType, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from ..geometry import Region
-from ..prompts import Option, Prompt
+from ..prompts import KindName, Option, Prompt
 from ..scene import Scene, SceneObject
 
 if TYPE_CHECKING:
@@ -22,10 +22,6 @@ if TYPE_CHECKING:
 
 __all__ = ["Case", "Context", "InquiryKind", "KindName", "Question", "cases"]
 
-#: The name of an inquiry kind, as a flow's ``inquiry:`` and ``Prompt.kind`` give it.
-#: Not a closed Literal: an attribute question's kind is the attribute's name, and a
-#: host may register a kind of its own.
-KindName = NewType("KindName", str)
 
 #: An outcome class of an answer, with the guards true in it.
 Case = tuple[str, frozenset[str]]

@@ -19,7 +19,7 @@ __all__ = ["Guards", "Narrowing"]
 Guards = dict[str, bool | int]
 
 
-@dataclass
+@dataclass(slots=True)
 class Narrowing:
     """Candidates and what led to them.
 

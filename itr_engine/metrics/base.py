@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from typing import Any, Protocol, runtime_checkable
 
-from ..errors import ItrError, PluginError
-from ..plugins import load_plugins
+from ..errors import PluginError
+from ..plugins import guarded, load_plugin
 from ..scene import Scene
 
 __all__ = ["METRICS", "Metric", "measure"]
@@ -29,13 +29,8 @@ class Metric(Protocol):
 
 def measure(name: str, scene: Scene | None, image: Any = None) -> dict[str, Any]:
     """Run the metric plug-in ``name``; a plug-in that raises is reported by name."""
-    factory = load_plugins(METRICS).get(name)
-    try:
-        result = factory().measure(scene, image)
-    except ItrError:
-        raise
-    except Exception as exc:  # a plug-in may raise anything
-        raise PluginError(f"raised {type(exc).__name__}: {exc}", group=METRICS, plugin=name) from exc
+    factory = load_plugin(METRICS, name)
+    result = guarded(lambda: factory().measure(scene, image), group=METRICS, plugin=name)
     if not isinstance(result, dict):
         raise PluginError(f"returned {type(result).__name__}, not a dict", group=METRICS, plugin=name)
     return result

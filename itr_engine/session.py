@@ -27,8 +27,7 @@ __all__ = ["Host", "Session"]
 
 
 class Host(Protocol):
-    """What a session needs of whoever starts it (an :class:`~itr_engine.Engine`): the compiled
-    flow, its question policy, and the lock its sessions take turns on the flow's machine with."""
+    """What a session needs of who starts it (an Engine): the flow, its policy, the machine's lock."""
 
     @property
     def flow(self) -> CompiledFlow: ...
@@ -75,11 +74,15 @@ class Session:
         self._prompt: Prompt | None = None
         self._moves = 0
         self._moves_since_answer = 0
-        if _snapshot is None:
-            self._flow.add(self, self._flow.spec.start)
-            self._arrive()
-        else:
-            self._restore(_snapshot)
+        try:
+            if _snapshot is None:
+                self._flow.add(self, self._flow.spec.start)
+                self._arrive()
+            else:
+                self._restore(_snapshot)
+        except BaseException:
+            self._flow.remove(self)  # a session that failed to start leaves nothing on the machine
+            raise
 
     # -- public API ------------------------------------------------------------------------------
     @property
@@ -108,8 +111,7 @@ class Session:
         return self._prompt
 
     def notice(self, text: str) -> Prompt:
-        """Put ``text`` before the current prompt's messages (a host's notice, e.g. "the dialogue
-        has changed, so I start again"); returns the prompt as it now reads."""
+        """Put a host's notice before the current prompt's messages; the prompt as it now reads."""
         self.messages.insert(0, text)
         if not self.finished:
             self._prompt = self._build_prompt()

@@ -14,24 +14,23 @@ import json
 import re
 import sys
 import threading
-import uuid
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, BinaryIO
 
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..engine import Engine
-from ..errors import ItrError, RequestError, SessionError
+from ..errors import ItrError, RequestError
 from ..perception.backends import perceive
 from ..scene import Scene
 from ..session import Session
+from .sessions import Sessions
 from .store import MemoryStore, SessionStore
 
 __all__ = ["MAX_DEPTH", "MAX_LINE", "Server", "serve_stdio", "serve_tcp"]
 
 MAX_LINE = 1 << 20  # bytes in one request line (an inline scene of many objects fits)
 MAX_DEPTH = 32  # nesting of JSON arrays and objects
-MAX_LIVE = 10_000  # sessions kept in memory; older ones are reloaded from the store when needed
 OPS = ("ping", "flows", "start", "answer", "prompt", "snapshot", "resume", "close", "perceive", "workload")
 
 
@@ -105,8 +104,8 @@ class Server:
         self.max_line = max_line
         self.max_depth = max_depth
         self._engines: dict[str, Engine] = {}
-        self._live: dict[str, tuple[str, Session]] = {}
-        self._lock = threading.RLock()
+        self._engines_lock = threading.Lock()
+        self.sessions = Sessions(self.store, self.engine)
 
     # -- one line in, one line out ----------------------------------------------------------
     def handle(self, line: bytes | str) -> str:
@@ -129,8 +128,7 @@ class Server:
             op = request.get("op")
             if op not in OPS:
                 raise RequestError("unknown_op", f"unknown op {op!r} (known: {', '.join(OPS)})")
-            with self._lock:
-                reply = getattr(self, f"_op_{op}")(request)
+            reply = getattr(self, f"_op_{op}")(request)
             reply = {"id": request_id, "ok": True, **reply}
         except ItrError as exc:  # each error class names its protocol code
             reply = {"id": request_id, "error": {"code": exc.code, "message": str(exc)}}
@@ -152,9 +150,10 @@ class Server:
         """The engine of the flow a client names. A client names a flow, never a path: only
         ``NAME.yaml`` in the folders the server was started with is loaded, so no request
         can make the server read another file (or echo its lines back in an error)."""
-        if flow not in self._engines:
-            self._engines[flow] = Engine.from_yaml(self._flow_path(flow))
-        return self._engines[flow]
+        with self._engines_lock:
+            if flow not in self._engines:
+                self._engines[flow] = Engine.from_yaml(self._flow_path(flow))
+            return self._engines[flow]
 
     def _flow_path(self, flow: str) -> Path:
         """The file of the flow a client names, if the server serves one of that name."""
@@ -174,39 +173,8 @@ class Server:
             raise RequestError("bad_request", f"{name!r} has the wrong type ({type(value).__name__})")
         return value
 
-    def _session(self, request: dict[str, Any]) -> tuple[str, Session]:
-        sid = self._field(request, "session", str)
-        if sid in self._live:
-            return sid, self._live[sid][1]
-        record = self.store.load(sid)
-        if record is None:
-            raise RequestError("unknown_session", f"no session {sid!r} (it ended, or never was)")
-        return sid, self._revive(sid, record)
-
-    def _revive(self, sid: str, record: dict[str, Any]) -> Session:
-        """A stored session, continued; if its flow has changed, as the flow declares."""
-        flow = str(record.get("flow", self.default_flow))
-        engine = self.engine(flow)
-        snapshot = record["snapshot"]
-        try:
-            session = engine.resume(snapshot)
-        except SessionError as exc:
-            if not exc.flow_changed or engine.flow.spec.on_flow_change != "restart":
-                raise RequestError("flow_changed" if exc.flow_changed else "bad_snapshot", str(exc)) from exc
-            session = engine.start(Scene.from_dict(snapshot["scene"], source="snapshot"))
-            session.notice("The dialogue has changed since we last spoke, so I start again.")
-        self._keep(sid, flow, session)
-        return session
-
-    def _keep(self, sid: str, flow: str, session: Session) -> None:
-        self._live[sid] = (flow, session)
-        if len(self._live) > MAX_LIVE:
-            oldest = next(iter(self._live))
-            self._live.pop(oldest)
-        self._save(sid, flow, session)
-
-    def _save(self, sid: str, flow: str, session: Session) -> None:
-        self.store.save(sid, {"flow": flow, "snapshot": session.to_dict()})
+    def _sid(self, request: dict[str, Any]) -> str:
+        return Sessions.check_id(self._field(request, "session", str))
 
     def _state(self, sid: str, session: Session) -> dict[str, Any]:
         result = session.result
@@ -250,7 +218,7 @@ class Server:
 
     # -- ops ----------------------------------------------------------------------------------
     def _op_ping(self, request: dict[str, Any]) -> dict[str, Any]:
-        return {"pong": True, "sessions": len(self._live)}
+        return {"pong": True, "sessions": self.sessions.live_count()}
 
     def _op_flows(self, request: dict[str, Any]) -> dict[str, Any]:
         return {"flows": self.flow_names()}
@@ -263,37 +231,41 @@ class Server:
         if prior is not None and not isinstance(prior, dict):
             raise RequestError("bad_request", "'prior' maps object ids to weights")
         session = engine.start(scene, locale=request.get("locale"), prior=prior)
-        sid = uuid.uuid4().hex
-        self._keep(sid, flow, session)
-        return self._state(sid, session)
+        return self._state(self.sessions.create(flow, session), session)
 
     def _op_answer(self, request: dict[str, Any]) -> dict[str, Any]:
-        sid, session = self._session(request)
+        sid = self._sid(request)
         text = self._field(request, "text", str)
-        session.answer(text)
-        self._save(sid, self._live[sid][0], session)
-        return self._state(sid, session)
+        turn = request.get("turn")
+        if turn is not None and (isinstance(turn, bool) or not isinstance(turn, int) or not 1 <= turn <= 10**9):
+            raise RequestError("bad_request", "'turn' is the number of the answer (1 for the first)")
+        with self.sessions.locked(sid):
+            return self.sessions.answer(sid, text, turn, self._state)
 
     def _op_prompt(self, request: dict[str, Any]) -> dict[str, Any]:
-        sid, session = self._session(request)
-        return self._state(sid, session)
+        sid = self._sid(request)
+        with self.sessions.locked(sid):
+            live, record = self.sessions.current(sid)
+            return {**self._state(sid, live.session), "turn": int(record.get("turns", 0))}
 
     def _op_snapshot(self, request: dict[str, Any]) -> dict[str, Any]:
-        sid, session = self._session(request)
-        return {"session": sid, "flow": self._live[sid][0], "snapshot": session.to_dict()}
+        sid = self._sid(request)
+        with self.sessions.locked(sid):
+            live, _ = self.sessions.current(sid)
+            return {"session": sid, "flow": live.flow, "snapshot": live.session.to_dict()}
 
     def _op_resume(self, request: dict[str, Any]) -> dict[str, Any]:
         snapshot = self._field(request, "snapshot", dict)
         flow = str(request.get("flow", snapshot.get("flow", self.default_flow)))
-        sid = str(request.get("session") or uuid.uuid4().hex)
-        session = self._revive(sid, {"flow": flow, "snapshot": snapshot})
-        return self._state(sid, session)
+        sid = Sessions.check_id(request["session"]) if request.get("session") is not None else None
+        live = self.sessions.revive({"flow": flow, "snapshot": snapshot})
+        sid = self.sessions.create(flow, live.session, sid)
+        return self._state(sid, live.session)
 
     def _op_close(self, request: dict[str, Any]) -> dict[str, Any]:
-        sid, session = self._session(request)
-        session.close()
-        self._live.pop(sid, None)
-        self.store.delete(sid)
+        sid = self._sid(request)
+        with self.sessions.locked(sid):
+            self.sessions.close(sid)
         return {"session": sid, "closed": True}
 
     def _op_perceive(self, request: dict[str, Any]) -> dict[str, Any]:

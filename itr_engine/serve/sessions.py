@@ -1,0 +1,191 @@
+"""The server's sessions: the store is the truth, a bounded cache keeps recent ones ready.
+
+Every turn reads the session's record and version from the store, applies the answer (to
+the cached session only if it is of that very version, else to one revived from the
+record), writes the result with a compare-and-set on the version, and only then keeps the
+session and replies. So an answer is never half-applied: a failed or conflicting write
+drops the changed session (it is never published), and an answer another server wrote in
+between is never overwritten. A request may name the ``turn`` it answers (1 for the first
+answer): a repeat of the last turn gets the stored reply again instead of being applied
+twice, any other turn is refused with the session's turn count.
+
+Sessions of different ids run at the same time (one lock per stripe of ids, not one for
+the server); at most ``max_live`` are cached, and an evicted one is detached from its
+flow's machine (its record stays in the store).
+"""
+
+from __future__ import annotations
+
+import re
+import threading
+import uuid
+import zlib
+from collections import OrderedDict
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Any
+
+from ..errors import RequestError, SessionError
+from ..scene import Scene
+from ..session import Session
+from .store import SessionStore, StoreConflict
+
+__all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
+
+MAX_LIVE = 10_000  # sessions cached in memory; the others are revived from the store when needed
+SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
+STRIPES = 256
+LOCK_WAIT = 30.0  # seconds a request waits for another request on the same session
+RETRIES = 3  # compare-and-set attempts of an answer without a turn number
+
+Engines = Callable[[str], Any]  # flow name -> Engine
+
+
+@dataclass
+class Live:
+    flow: str
+    session: Session
+    version: int
+
+
+def new_id() -> str:
+    """A session id made by the server: random and unguessable (122 bits)."""
+    return uuid.uuid4().hex
+
+
+class Sessions:
+    """Sessions by id over a store (see the module's docstring)."""
+
+    def __init__(self, store: SessionStore, engines: Engines, *, max_live: int = MAX_LIVE) -> None:
+        self.store = store
+        self._engines = engines
+        self.max_live = max_live
+        self._live: OrderedDict[str, Live] = OrderedDict()
+        self._guard = threading.Lock()
+        self._stripes = [threading.Lock() for _ in range(STRIPES)]
+
+    # -- locking and the cache ---------------------------------------------------------------
+    @contextmanager
+    def locked(self, sid: str) -> Iterator[None]:
+        lock = self._stripes[zlib.crc32(sid.encode()) % STRIPES]
+        if not lock.acquire(timeout=LOCK_WAIT):
+            raise RequestError("busy", f"session {sid!r} is busy with another request; try again")
+        try:
+            yield
+        finally:
+            lock.release()
+
+    def live_count(self) -> int:
+        """Cached sessions still in a dialogue (finished ones are not kept)."""
+        with self._guard:
+            return sum(1 for live in self._live.values() if not live.session.finished)
+
+    def _cache(self, sid: str, live: Live) -> None:
+        if live.session.finished:  # nothing more to answer: its record serves prompt and snapshot
+            self._drop(sid)
+            return
+        with self._guard:
+            old = self._live.pop(sid, None)
+            self._live[sid] = live
+            evicted = [self._live.popitem(last=False)[1] for _ in range(len(self._live) - self.max_live)]
+        for gone in [*evicted, *([old] if old is not None and old.session is not live.session else [])]:
+            gone.session.close()  # detached from the flow's machine; the store keeps it
+
+    def _drop(self, sid: str) -> None:
+        with self._guard:
+            old = self._live.pop(sid, None)
+        if old is not None:
+            old.session.close()
+
+    @staticmethod
+    def check_id(sid: Any) -> str:
+        if not isinstance(sid, str) or not SESSION_ID.match(sid):
+            raise RequestError("bad_request", "a session id is 1-64 letters, digits, '_' or '-'")
+        return sid
+
+    # -- reading ----------------------------------------------------------------------------
+    def current(self, sid: str) -> tuple[Live, dict[str, Any]]:
+        """The session as the store has it now (the cached one if it is that version)."""
+        stored = self.store.get(sid)
+        if stored is None:
+            self._drop(sid)
+            raise RequestError("unknown_session", f"no session {sid!r} (it ended, or never was)")
+        with self._guard:
+            cached = self._live.get(sid)
+        if cached is not None and cached.version == stored.version:
+            return cached, stored.record
+        live = self.revive(stored.record, stored.version)
+        self._cache(sid, live)
+        return live, stored.record
+
+    def revive(self, record: dict[str, Any], version: int = 0) -> Live:
+        """A stored session, continued; if its flow has changed, as the flow declares."""
+        flow = str(record.get("flow", ""))
+        engine = self._engines(flow)
+        snapshot = record.get("snapshot")
+        try:
+            session = engine.resume(snapshot)
+        except SessionError as exc:
+            if not exc.flow_changed or engine.flow.spec.on_flow_change != "restart":
+                raise RequestError("flow_changed" if exc.flow_changed else "bad_snapshot", str(exc)) from exc
+            assert isinstance(snapshot, dict)
+            session = engine.start(Scene.from_dict(snapshot["scene"], source="snapshot"))
+            session.notice("The dialogue has changed since we last spoke, so I start again.")
+        return Live(flow, session, version)
+
+    # -- writing ----------------------------------------------------------------------------
+    def create(self, flow: str, session: Session, sid: str | None = None) -> str:
+        """Store a new session under a new server-made id (or ``sid``, which must be free)."""
+        sid = sid or new_id()
+        record = {"flow": flow, "snapshot": session.to_dict(), "turns": 0}
+        try:
+            version = self.store.put(sid, record, version=None)
+        except StoreConflict as exc:
+            session.close()
+            raise RequestError("session_exists", f"session {sid!r} exists already; resume under a new id "
+                               "(leave 'session' out and the server makes one)") from exc
+        except BaseException:
+            session.close()
+            raise
+        self._cache(sid, Live(flow, session, version))
+        return sid
+
+    def answer(self, sid: str, text: str, turn: int | None, reply: Callable[[str, Session], dict[str, Any]]
+               ) -> dict[str, Any]:
+        """Apply one answer (see the module's docstring); the reply, as stored with the turn."""
+        for attempt in range(RETRIES):
+            live, record = self.current(sid)
+            done = int(record.get("turns", 0))
+            if turn is not None:
+                last = record.get("last")
+                if turn == done and isinstance(last, dict) and last.get("turn") == turn:
+                    return {**last["reply"], "repeated": True}  # a retry of an answer already applied
+                if turn != done + 1:
+                    raise RequestError("turn_mismatch", f"session {sid!r} has had {done} answers; the next is "
+                                       f"turn {done + 1}, not {turn}")
+            try:
+                live.session.answer(text)
+                out = {**reply(sid, live.session), "turn": done + 1}
+                new = {"flow": live.flow, "snapshot": live.session.to_dict(), "turns": done + 1,
+                       "last": {"turn": done + 1, "reply": out}}
+                version = self.store.put(sid, new, version=live.version)
+            except StoreConflict:
+                self._drop(sid)  # the changed copy is never published
+                if turn is not None or attempt == RETRIES - 1:
+                    raise
+                continue  # another server answered first: read its version and apply on top of it
+            except BaseException:
+                self._drop(sid)
+                raise
+            live.version = version
+            self._cache(sid, live)
+            return out
+        raise AssertionError("unreachable")  # pragma: no cover
+
+    def close(self, sid: str) -> None:
+        if self.store.get(sid) is None:
+            self._drop(sid)
+            raise RequestError("unknown_session", f"no session {sid!r} (it ended, or never was)")
+        self.store.delete(sid)
+        self._drop(sid)

@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from typing import Any, NamedTuple, TextIO
 
 from ..errors import FlowError, ItrError
-from . import bench, dialogue, flows, metrics, perception, serve
+from . import bench, dialogue, flows, metrics, perception, serve, store
 
 __all__ = ["main"]
 
@@ -33,6 +33,7 @@ EPILOG = """examples:
   itr bench dialogue --scenes 200 --plot q.png   thesis order vs information gain vs optimum
   itr serve --tcp 8765 --store sessions.db       the JSON-lines protocol on 127.0.0.1:8765
   itr bench serve --sessions 200                 concurrent sessions over TCP
+  itr store backup sessions-copy.db              a consistent copy of the session store
 """
 
 
@@ -49,7 +50,7 @@ def _parser() -> argparse.ArgumentParser:
                          add_help=False)
     tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
                      "[--backend NAME] [--ascii] [--debug]")
-    for group in (dialogue, flows, serve, perception, metrics, bench):
+    for group in (dialogue, flows, serve, store, perception, metrics, bench):
         group.add_commands(sub)
     _own_errors(sub)
     return p
@@ -108,7 +109,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
 
 
 def _command(args: argparse.Namespace) -> str:
-    return f"{args.command} {args.which}" if args.command == "bench" else str(args.command)
+    return f"{args.command} {args.which}" if args.command in ("bench", "store") else str(args.command)
 
 
 if __name__ == "__main__":

@@ -19,6 +19,8 @@ def add_commands(sub: Any) -> None:
     where = serve.add_mutually_exclusive_group(required=True)
     where.add_argument("--stdio", action="store_true", help="one request per line on stdin, replies on stdout")
     where.add_argument("--tcp", metavar="[HOST:]PORT", help="listen on HOST:PORT (HOST defaults to 127.0.0.1)")
+    where.add_argument("--unix", metavar="PATH", help="listen on a Unix-domain socket at PATH (mode 0600: only "
+                       "this user's processes can connect)")
     serve.add_argument("--store", help=f"SQLite file (default {_home(default_store())}, in the XDG state "
                        "directory), redis://HOST:PORT/DB for a shared Redis, or 'memory'")
     serve.add_argument("--flow", default=DEFAULT_DIALOG, help=f"flow for 'start' requests that name none (default "
@@ -27,6 +29,11 @@ def add_commands(sub: Any) -> None:
                        "name; repeat for several (default: the packaged flows). Clients name flows, never paths")
     serve.add_argument("--images", action="append", metavar="DIR", help="a folder clients may read images and "
                        "videos from by path; repeat for several (default: none; clients can send 'image_data' inline)")
+    serve.add_argument("--token-file", metavar="FILE", help="require every TCP or Unix-socket connection to begin "
+                       "with {\"op\": \"auth\", \"token\": ...} holding FILE's first line (default: the ITR_TOKEN "
+                       "environment variable, if set; else no token)")
+    serve.add_argument("--timeout", type=float, default=30.0, metavar="SECONDS", help="time limit of one request "
+                       "(default 30); a slower one gets a 'timeout' reply and the server goes on")
     serve.set_defaults(func=lambda args, io: cmd_serve(args, io.err))
 
 
@@ -48,35 +55,69 @@ def _home(path: Path) -> str:
 
 
 def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
-    import asyncio
 
-    from ..serve.server import Server, serve_stdio, serve_tcp
+    from ..serve.server import Server
     from ..serve.store import open_store
+    from ..serve.transport import read_token, serve_stdio, serve_tcp, serve_unix
 
+    if not 0 < args.timeout <= 3600:
+        args.usage("--timeout is a number of seconds above 0 and at most 3600")
     if args.store is None:
         default_store().parent.mkdir(parents=True, exist_ok=True)
         args.store = str(default_store())
-    server = Server(open_store(args.store), default_flow=args.flow, flow_dirs=_folders("--flows", args.flows) or None,
+    try:
+        token = read_token(args.token_file)
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ItrError(f"--token-file {args.token_file}: cannot read it ({exc})") from exc
+    store = open_store(args.store)
+    server = Server(store, default_flow=args.flow, flow_dirs=_folders("--flows", args.flows) or None,
                     image_dirs=_folders("--images", args.images))
     if args.flow not in server.flow_names():
         raise ItrError(f"--flow {args.flow!r} is not among the flows served (known: {', '.join(server.flow_names())})")
     server.engine(args.flow)  # the default flow must load before any client comes
-    if args.stdio:
-        serve_stdio(server)
-        return 0
-    host, _, port_text = args.tcp.rpartition(":")
-    host = host or "127.0.0.1"
-    if not port_text.isdigit():
-        raise ItrError(f"--tcp wants [HOST:]PORT, got {args.tcp!r}")
-    if host not in ("127.0.0.1", "localhost", "::1"):
-        print(f"itr serve: listening on {host}, not only this machine; the protocol has no authentication",
-              file=err)
-
-    def ready(port: int) -> None:
-        print(f"itr serve: listening on {host}:{port} (store {args.store})", file=err, flush=True)
-
     try:
-        asyncio.run(serve_tcp(server, host, int(port_text), ready=ready))
-    except OSError as exc:
-        raise ItrError(f"cannot listen on {host}:{port_text}: {exc.strerror or exc}") from exc
+        if args.stdio:
+            serve_stdio(server, timeout=args.timeout)
+        elif args.unix:
+            _listen(lambda: serve_unix(server, args.unix, ready=lambda p: _ready(err, p, args, token),
+                                       timeout=args.timeout, token=token, log=err), args.unix)
+        else:
+            host, port = _address(args.tcp)
+            if host not in ("127.0.0.1", "localhost", "::1") and token is None:
+                print(f"itr serve: listening on {host}, not only this machine, without a token: any host that "
+                      "reaches the port can use it (give --token-file)", file=err)
+            _listen(lambda: serve_tcp(server, host, port, ready=lambda p: _ready(err, f"{host}:{p}", args, token),
+                                      timeout=args.timeout, token=token, log=err), f"{host}:{port}")
+    finally:
+        close = getattr(store, "close", None)
+        if close is not None:
+            close()  # SQLite: the log folded into the .db, so the file alone is a backup
     return 0
+
+
+def _address(text: str) -> tuple[str, int]:
+    host, _, port_text = text.rpartition(":")
+    if not port_text.isdigit() or int(port_text) > 65535:
+        raise ItrError(f"--tcp wants [HOST:]PORT, got {text!r}")
+    return host or "127.0.0.1", int(port_text)
+
+
+def _ready(err: TextIO, where: str, args: argparse.Namespace, token: str | None) -> None:
+    auth = ", token required" if token else ""
+    print(f"itr serve: listening on {where} (store {args.store}{auth})", file=err, flush=True)
+
+
+def _listen(serve: Any, where: str) -> None:
+    import asyncio
+    import signal
+
+    def stop(*_: object) -> None:
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, stop)  # a clean stop: the store is closed (and checkpointed)
+    try:
+        asyncio.run(serve())
+    except KeyboardInterrupt:
+        return
+    except OSError as exc:
+        raise ItrError(f"cannot listen on {where}: {exc.strerror or exc}") from exc

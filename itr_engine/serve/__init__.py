@@ -12,14 +12,16 @@ from ..lazy import exports
 
 if TYPE_CHECKING:
     from .client import Client
-    from .server import Server, serve_stdio, serve_tcp
+    from .server import Server
     from .store import MemoryStore, RedisStore, SessionStore, SQLiteStore, open_store
+    from .transport import serve_stdio, serve_tcp, serve_unix
 
-_HOMES = {"Client": "client", "Server": "server", "serve_stdio": "server", "serve_tcp": "server",
+_HOMES = {"Client": "client", "Server": "server", "serve_stdio": "transport", "serve_tcp": "transport",
+          "serve_unix": "transport",
           "MemoryStore": "store", "RedisStore": "store", "SQLiteStore": "store", "SessionStore": "store",
           "open_store": "store"}
 
 __all__ = ["Client", "MemoryStore", "RedisStore", "SQLiteStore", "Server", "SessionStore", "open_store",
-           "serve_stdio", "serve_tcp"]
+           "serve_stdio", "serve_tcp", "serve_unix"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

@@ -26,15 +26,35 @@ class Client:
         self.process: subprocess.Popen[str] | None = None
 
     @classmethod
-    def connect(cls, port: int, host: str = "127.0.0.1", *, timeout: float = 30.0) -> Client:
-        sock = socket.create_connection((host, port), timeout=timeout)
+    def connect(cls, port: int, host: str = "127.0.0.1", *, timeout: float = 30.0, token: str | None = None
+                ) -> Client:
+        """A client over TCP; ``token`` for a server started with ``--token-file``."""
+        return cls._over(socket.create_connection((host, port), timeout=timeout), token)
+
+    @classmethod
+    def connect_unix(cls, path: str, *, timeout: float = 30.0, token: str | None = None) -> Client:
+        """A client over the Unix-domain socket of ``itr serve --unix PATH``."""
+        sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+        sock.settimeout(timeout)
+        sock.connect(path)
+        return cls._over(sock, token)
+
+    @classmethod
+    def _over(cls, sock: socket.socket, token: str | None) -> Client:
         stream = sock.makefile("rw", encoding="utf-8", newline="\n")
 
         def close() -> None:
             stream.close()
             sock.close()
 
-        return cls(stream, stream, closer=close)
+        client = cls(stream, stream, closer=close)
+        if token is not None:
+            try:
+                client.request("auth", token=token)
+            except BaseException:
+                client.close()
+                raise
+        return client
 
     @classmethod
     def spawn(cls, args: Sequence[str] = ("itr", "serve", "--stdio")) -> Client:

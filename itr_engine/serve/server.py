@@ -9,14 +9,11 @@ after every turn, so a server that is killed and started again continues them.
 
 from __future__ import annotations
 
-import asyncio
 import json
 import re
-import sys
 import threading
-from collections.abc import Callable
 from pathlib import Path
-from typing import Any, BinaryIO
+from typing import Any
 
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..engine import Engine
@@ -27,7 +24,7 @@ from ..session import Session
 from .sessions import Sessions
 from .store import MemoryStore, SessionStore
 
-__all__ = ["MAX_DEPTH", "MAX_LINE", "Server", "serve_stdio", "serve_tcp"]
+__all__ = ["MAX_DEPTH", "MAX_LINE", "Server", "error_line", "request_id"]
 
 MAX_LINE = 1 << 20  # bytes in one request line (an inline scene of many objects fits)
 MAX_DEPTH = 32  # nesting of JSON arrays and objects
@@ -279,72 +276,16 @@ class Server:
         return {"workload": scene_workload(self._scene(request))}
 
 
-_SLOW = re.compile(rb'"(image|image_data|video|camera|perceive|workload)"')
-
-
-def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = None) -> None:
-    """Answer request lines from ``stdin`` until it closes (one reply line each)."""
-    src = stdin or sys.stdin.buffer
-    out = stdout or sys.stdout
-    while True:
-        line = src.readline(server.max_line + 2)
-        if not line:
-            return
-        if len(line) > server.max_line and not line.endswith(b"\n"):
-            while line and not line.endswith(b"\n"):  # drop the rest of an oversized line
-                line = src.readline(server.max_line)
-            out.write(json.dumps({"id": None, "error": {"code": "too_large", "message":
-                      f"a request line is at most {server.max_line} bytes"}}) + "\n")
-            out.flush()
-            continue
-        if not line.strip():
-            continue
-        out.write(server.handle(line.rstrip(b"\r\n")) + "\n")
-        out.flush()
-
-
-async def _client(server: Server, reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
+def request_id(line: bytes) -> Any:
+    """The ``id`` of a request line, if it has a usable one (for a reply the server makes itself)."""
     try:
-        while True:
-            try:
-                line = await reader.readuntil(b"\n")
-            except asyncio.IncompleteReadError as exc:
-                line = exc.partial
-                if not line.strip():
-                    return
-            except asyncio.LimitOverrunError:
-                while True:  # drop the oversized line, then carry on with the next
-                    try:
-                        await reader.readuntil(b"\n")
-                        break
-                    except asyncio.LimitOverrunError as more:
-                        await reader.readexactly(more.consumed)
-                writer.write((json.dumps({"id": None, "error": {"code": "too_large", "message":
-                              f"a request line is at most {server.max_line} bytes"}}) + "\n").encode())
-                await writer.drain()
-                continue
-            if line.strip():
-                request = line.rstrip(b"\r\n")
-                if _SLOW.search(request):  # images are read in a worker thread; the loop serves others meanwhile
-                    reply = await asyncio.to_thread(server.handle, request)
-                else:  # a turn takes about a millisecond: a thread hop would cost more than it saves
-                    reply = server.handle(request)
-                writer.write(reply.encode() + b"\n")
-                await writer.drain()
-            if reader.at_eof():
-                return
-    except (ConnectionResetError, BrokenPipeError):
-        return
-    finally:
-        writer.close()
+        data = json.loads(line, parse_constant=_refuse_constant)
+    except (ValueError, RequestError, RecursionError):
+        return None
+    rid = data.get("id") if isinstance(data, dict) else None
+    return rid if isinstance(rid, (str, int)) and not isinstance(rid, bool) and _finite(rid) else None
 
 
-async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,
-                    ready: Callable[[int], None] | None = None) -> None:
-    """Serve clients on ``host:port`` (loopback by default) until cancelled."""
-    srv = await asyncio.start_server(lambda r, w: _client(server, r, w), host, port, limit=server.max_line + 2)
-    bound = srv.sockets[0].getsockname()[1]
-    if ready is not None:
-        ready(bound)
-    async with srv:
-        await srv.serve_forever()
+def error_line(rid: Any, code: str, message: str) -> str:
+    """A reply line the transport makes (a time limit, an oversized line)."""
+    return json.dumps({"id": rid, "error": {"code": code, "message": message}})

@@ -162,6 +162,35 @@ class SQLiteStore:
     def ids(self) -> list[str]:
         return [r[0] for r in self._run("list sessions", "SELECT id FROM sessions ORDER BY id")]
 
+    def backup(self, dest: str | Path) -> int:
+        """A consistent copy of the store in the SQLite file ``dest`` (sqlite3's online backup,
+        safe while servers write); the number of sessions copied."""
+        target = Path(dest)
+        if target.exists():
+            raise StoreError(f"{target}: exists already; give a new file to back up into")
+        try:
+            with sqlite3.connect(target) as out, self._lock:
+                self._db.backup(out)
+            with sqlite3.connect(target) as out:
+                return int(out.execute("SELECT COUNT(*) FROM sessions").fetchone()[0])
+        except sqlite3.Error as exc:
+            target.unlink(missing_ok=True)
+            raise StoreError(f"cannot back up {self.path} into {target}: {exc}") from exc
+
+    def check(self) -> dict[str, Any]:
+        """SQLite's integrity check, the sessions and how many of their records read back."""
+        verdict = self._run("check the file", "PRAGMA integrity_check")
+        rows = self._run("read sessions", "SELECT id, data FROM sessions")
+        readable = 0
+        for sid, data in rows:
+            try:
+                _decode(sid, data)
+                readable += 1
+            except StoreError:
+                pass
+        return {"store": self.path, "integrity": ", ".join(str(r[0]) for r in verdict), "sessions": len(rows),
+                "readable": readable}
+
     def checkpoint(self) -> None:
         """Fold the write-ahead log into the database file (so the .db alone holds everything)."""
         self._run("checkpoint", "PRAGMA wal_checkpoint(TRUNCATE)")

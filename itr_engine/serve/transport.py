@@ -1,0 +1,177 @@
+"""How requests reach the server: stdio, TCP or a Unix socket; never on the event loop.
+
+Every request runs in a worker thread with a time limit (``timeout``): a slow image, a
+locked store or a stuck plug-in costs its own client an error reply (``timeout``), while
+every other client is served meanwhile. A connection over TCP or a Unix socket may have to
+begin with ``{"op": "auth", "token": "..."}`` (``--token-file``); the token is compared in
+constant time, and a refused connection is logged and closed.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hmac
+import json
+import os
+import sys
+from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
+from pathlib import Path
+from typing import Any, BinaryIO, TextIO
+
+from .server import Server, error_line, request_id
+
+__all__ = ["REQUEST_TIMEOUT", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
+
+REQUEST_TIMEOUT = 30.0  # seconds one request may take before its client gets a 'timeout' reply
+WORKERS = 32  # requests in progress at once (each in a worker thread)
+
+
+class _Runner:
+    """Runs ``server.handle`` in worker threads, each request within the time limit."""
+
+    def __init__(self, server: Server, timeout: float) -> None:
+        self.server = server
+        self.timeout = timeout
+        self.pool = ThreadPoolExecutor(WORKERS, thread_name_prefix="itr-request")
+
+    def _late(self, line: bytes) -> str:
+        return error_line(request_id(line), "timeout", f"the request took more than {self.timeout:g} s; "
+                          "the server goes on (an answer still running is applied or not as a whole)")
+
+    def run(self, line: bytes) -> str:
+        future: Future[str] = self.pool.submit(self.server.handle, line)
+        try:
+            return future.result(timeout=self.timeout)
+        except FutureTimeout:
+            return self._late(line)
+
+    async def arun(self, line: bytes) -> str:
+        future = asyncio.get_running_loop().run_in_executor(self.pool, self.server.handle, line)
+        try:
+            return await asyncio.wait_for(asyncio.shield(future), self.timeout)
+        except TimeoutError:
+            return self._late(line)
+
+
+def _too_large(server: Server) -> str:
+    return error_line(None, "too_large", f"a request line is at most {server.max_line} bytes")
+
+
+def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = None, *,
+                timeout: float = REQUEST_TIMEOUT) -> None:
+    """Answer request lines from ``stdin`` until it closes (one reply line each, in order)."""
+    src = stdin or sys.stdin.buffer
+    out = stdout or sys.stdout
+    runner = _Runner(server, timeout)
+    while True:
+        line = src.readline(server.max_line + 2)
+        if not line:
+            return
+        if len(line) > server.max_line and not line.endswith(b"\n"):
+            while line and not line.endswith(b"\n"):  # drop the rest of an oversized line
+                line = src.readline(server.max_line)
+            out.write(_too_large(server) + "\n")
+            out.flush()
+            continue
+        if not line.strip():
+            continue
+        out.write(runner.run(line.rstrip(b"\r\n")) + "\n")
+        out.flush()
+
+
+def read_token(path: str | None) -> str | None:
+    """The shared token: the file's first line, or ``ITR_TOKEN`` from the environment."""
+    text = Path(path).read_text("utf-8") if path is not None else os.environ.get("ITR_TOKEN", "")
+    lines = text.strip().splitlines()
+    return lines[0].strip() if lines else None
+
+
+async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter, token: str,
+                      log: TextIO) -> bool:
+    peer = writer.get_extra_info("peername") or "a Unix socket client"
+    try:
+        line = await asyncio.wait_for(reader.readline(), 10)
+        data = json.loads(line)
+        given = data.get("token") if isinstance(data, dict) and data.get("op") == "auth" else None
+    except (TimeoutError, ValueError, asyncio.LimitOverrunError):
+        given, data = None, None
+    ok = isinstance(given, str) and hmac.compare_digest(given.encode(), token.encode())
+    rid = data.get("id") if isinstance(data, dict) else None
+    if ok:
+        writer.write((json.dumps({"id": rid, "ok": True, "auth": True}) + "\n").encode())
+    else:
+        print(f"itr serve: refused a connection from {peer}: no valid token", file=log, flush=True)
+        writer.write((error_line(None, "unauthorized", "the first request must be "
+                                 '{"op": "auth", "token": "..."} with the server\'s token') + "\n").encode())
+    await writer.drain()
+    return ok
+
+
+async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio.StreamWriter,
+                  token: str | None, log: TextIO) -> None:
+    server = runner.server
+    try:
+        if token is not None and not await _authorised(reader, writer, token, log):
+            return
+        while True:
+            try:
+                line = await reader.readuntil(b"\n")
+            except asyncio.IncompleteReadError as exc:
+                line = exc.partial
+                if not line.strip():
+                    return
+            except asyncio.LimitOverrunError:
+                while True:  # drop the oversized line, then carry on with the next
+                    try:
+                        await reader.readuntil(b"\n")
+                        break
+                    except asyncio.LimitOverrunError as more:
+                        await reader.readexactly(more.consumed)
+                writer.write((_too_large(server) + "\n").encode())
+                await writer.drain()
+                continue
+            if line.strip():
+                writer.write((await runner.arun(line.rstrip(b"\r\n"))).encode() + b"\n")
+                await writer.drain()
+            if reader.at_eof():
+                return
+    except (ConnectionResetError, BrokenPipeError):
+        return
+    finally:
+        writer.close()
+
+
+async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,
+                    ready: Callable[[int], None] | None = None, *, timeout: float = REQUEST_TIMEOUT,
+                    token: str | None = None, log: TextIO | None = None) -> None:
+    """Serve clients on ``host:port`` (loopback by default) until cancelled."""
+    runner = _Runner(server, timeout)
+    srv = await asyncio.start_server(lambda r, w: _client(runner, r, w, token, log or sys.stderr), host, port,
+                                     limit=server.max_line + 2)
+    bound = srv.sockets[0].getsockname()[1]
+    if ready is not None:
+        ready(bound)
+    async with srv:
+        await srv.serve_forever()
+
+
+async def serve_unix(server: Server, path: str, ready: Callable[[str], None] | None = None, *,
+                     timeout: float = REQUEST_TIMEOUT, token: str | None = None, log: TextIO | None = None) -> None:
+    """Serve clients on a Unix-domain socket at ``path``, readable and writable by its owner only."""
+    runner = _Runner(server, timeout)
+    old = os.umask(0o177)  # the socket is made 0600, with no moment at which others may connect
+    try:
+        srv = await asyncio.start_unix_server(lambda r, w: _client(runner, r, w, token, log or sys.stderr), path,
+                                              limit=server.max_line + 2)
+    finally:
+        os.umask(old)
+    os.chmod(path, 0o600)
+    if ready is not None:
+        ready(path)
+    try:
+        async with srv:
+            await srv.serve_forever()
+    finally:
+        Path(path).unlink(missing_ok=True)

@@ -1,0 +1,36 @@
+"""``itr store check`` and ``itr store backup`` (issue 12 item 11)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from itr_engine.serve.store import SQLiteStore
+
+from ..conftest import run
+
+
+def test_backup_and_check_a_store_in_use(tmp_path: Path) -> None:
+    db = tmp_path / "s.db"
+    live = SQLiteStore(db)  # a server still has it open: the sessions are in the -wal file
+    for i in range(3):
+        live.put(f"s{i}", {"flow": "thesis", "snapshot": {}}, version=None)
+    code, out, _ = run("store", "backup", str(tmp_path / "copy.db"), "--store", str(db))
+    assert code == 0 and "3 sessions backed up" in out
+    code, out, _ = run("store", "check", "--store", str(tmp_path / "copy.db"))
+    assert code == 0 and "integrity ok; 3 sessions, 3 readable" in out
+    live._db.execute("UPDATE sessions SET data = 'not json' WHERE id = 's1'")
+    code, out, _ = run("store", "check", "--store", str(db))
+    assert code == 1 and "3 sessions, 2 readable" in out
+    live.close()
+
+
+def test_store_commands_refuse_what_they_cannot_do(tmp_path: Path) -> None:
+    db = tmp_path / "s.db"
+    SQLiteStore(db).close()
+    (tmp_path / "there.db").write_text("")
+    code, _, err = run("store", "backup", str(tmp_path / "there.db"), "--store", str(db))
+    assert code == 1 and "exists already" in err
+    code, _, err = run("store", "check", "--store", str(tmp_path / "missing.db"))
+    assert code == 1 and "no session store there" in err
+    code, _, err = run("store", "check", "--store", "redis://127.0.0.1:1/0")
+    assert code == 1 and "BGSAVE" in err

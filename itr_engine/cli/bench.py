@@ -56,10 +56,40 @@ def add_commands(sub: Any) -> None:
             cmd_bench_startup)
     u.add_argument("--runs", type=int, default=10, help="launches of each command (default 10)")
 
+    f = add("fleet", "servers on one Redis, robots that reconnect, a chaos loop that kills servers", cmd_bench_fleet)
+    f.add_argument("--servers", type=int, default=3, help="itr serve --tcp processes (default 3)")
+    f.add_argument("--robots", type=int, default=300, help="simulated robots, one dialogue each (default 300)")
+    f.add_argument("--chaos", type=float, default=2.0, metavar="SECONDS", help="SIGKILL and restart a random "
+                   "server every SECONDS (default 2; 0: never)")
+    f.add_argument("--think", type=float, default=1.0, metavar="SECONDS", help="a person's mean time per answer "
+                   "(default 1)")
+    f.add_argument("--redis", metavar="URL", help="a Redis to use (default: a redis-server of its own on loopback)")
+
     s = add("serve", "concurrent sessions over TCP against a real server", cmd_bench_serve)
     s.add_argument("--sessions", type=int, default=200, help="concurrent TCP sessions (default 200)")
     s.add_argument("--store", help="the server's store (default: a temporary SQLite file)")
     s.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"the flow (default {DEFAULT_DIALOG})")
+
+
+def cmd_bench_fleet(args: argparse.Namespace, out: TextIO) -> int:
+    from ..bench.fleet import bench_fleet
+
+    report = bench_fleet(servers=args.servers, robots=args.robots, chaos=args.chaos, redis=args.redis,
+                         think=args.think)
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    lat = report["turn_latency_ms"]
+    print(f"{report['robots']} robots on {report['servers']} servers sharing one Redis, a server SIGKILLed and "
+          f"restarted every {report['chaos_every_s']:g} s ({report['kills']} kills) over {report['seconds']} s:",
+          file=out)
+    print(f"  dialogues finished {report['dialogues_finished']}/{report['robots']} ({report['identified']} "
+          f"identified), {report['answers']} answers; acknowledged answers lost {report['acknowledged_lost']}, "
+          f"applied twice {report['applied_twice']}", file=out)
+    print(f"  answers resent after a server died and found applied already: {report['resent_and_found_applied']}; "
+          f"reconnects {report['reconnects']}; turn latency p50 {lat.get('p50')} ms, p99 {lat.get('p99')} ms",
+          file=out)
+    return 0 if report["acknowledged_lost"] == 0 and report["applied_twice"] == 0 else 1
 
 
 def cmd_bench_serve(args: argparse.Namespace, out: TextIO) -> int:

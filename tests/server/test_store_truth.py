@@ -158,3 +158,14 @@ def test_finished_sessions_are_not_counted_live() -> None:
 def test_open_store_kinds(tmp_path: Path) -> None:
     assert isinstance(open_store("memory"), MemoryStore)
     assert isinstance(open_store(str(tmp_path / "x.db")), SQLiteStore)
+
+
+def test_a_fleet_survives_servers_killed_mid_dialogue(redis_url: str) -> None:
+    """3 real servers on one real Redis, 60 robots, a server SIGKILLed and restarted every 0.5 s:
+    every dialogue ends, no acknowledged answer is lost, none is applied twice."""
+    from itr_engine.bench.fleet import bench_fleet
+
+    report = bench_fleet(servers=3, robots=60, chaos=0.5, redis=redis_url, think=0.3)
+    assert report["kills"] >= 2, report
+    assert report["dialogues_finished"] == 60 and report["identified"] == 60
+    assert report["acknowledged_lost"] == 0 and report["applied_twice"] == 0

@@ -65,6 +65,14 @@ def add_commands(sub: Any) -> None:
                    "(default 1)")
     f.add_argument("--redis", metavar="URL", help="a Redis to use (default: a redis-server of its own on loopback)")
 
+    i = add("isolation", "ping and answer latency while other clients' requests are stuck (slow images, a locked "
+            "store)", cmd_bench_isolation)
+    i.add_argument("--seconds", type=float, default=4.0, help="seconds each case is measured (default 4)")
+    i.add_argument("--stuck", type=int, default=2, help="clients stuck at once (default 2)")
+
+    m = add("memory", "a server's resident memory as sessions are started and abandoned", cmd_bench_memory)
+    m.add_argument("--sessions", type=int, default=30_000, help="sessions started (default 30000)")
+
     s = add("serve", "concurrent sessions over TCP against a real server", cmd_bench_serve)
     s.add_argument("--sessions", type=int, default=200, help="concurrent TCP sessions (default 200)")
     s.add_argument("--store", help="the server's store (default: a temporary SQLite file)")
@@ -90,6 +98,40 @@ def cmd_bench_fleet(args: argparse.Namespace, out: TextIO) -> int:
           f"reconnects {report['reconnects']}; turn latency p50 {lat.get('p50')} ms, p99 {lat.get('p99')} ms",
           file=out)
     return 0 if report["acknowledged_lost"] == 0 and report["applied_twice"] == 0 else 1
+
+
+def cmd_bench_isolation(args: argparse.Namespace, out: TextIO) -> int:
+    from ..bench.isolation import bench_isolation
+
+    report = bench_isolation(seconds=args.seconds, stuck=args.stuck)
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    print(f"one client's pings and answers while {report['stuck_clients']} other clients are stuck "
+          f"({report['seconds_each']:g} s each case):", file=out)
+    names = {"idle": "idle server (baseline)", "slow_images": "slow images being read",
+             "locked_store_pings": "store file locked (pings)"}
+    for key, name in names.items():
+        row = report[key]
+        print(f"  {name:<28} p50 {row['p50_ms']:7.2f} ms  p99 {row['p99_ms']:7.2f} ms  max {row['max_ms']:7.2f} ms"
+              f"  ({row['requests']} requests)", file=out)
+    return 0
+
+
+def cmd_bench_memory(args: argparse.Namespace, out: TextIO) -> int:
+    from ..bench.memory import bench_memory
+
+    report = bench_memory(sessions=args.sessions)
+    if args.json:
+        print(json.dumps(report), file=out)
+        return 0
+    print(f"resident memory of itr serve (SQLite store) as {report['sessions']} sessions are started and "
+          "abandoned:", file=out)
+    for n, mib in report["rss_mib"].items():
+        print(f"  {n:>7} sessions  {mib:7.1f} MiB", file=out)
+    print(f"  {report['ratio_to_1000']}x its memory after 1000; {report['cached_live_at_end']} kept in memory "
+          "(the rest are in the store)", file=out)
+    return 0
 
 
 def cmd_bench_serve(args: argparse.Namespace, out: TextIO) -> int:

@@ -81,6 +81,18 @@ class Client:
         data: dict[str, Any] = json.loads(reply)
         return data
 
+    def send_many(self, lines: Sequence[str]) -> list[dict[str, Any]]:
+        """Send several lines before reading their replies (pipelining); the replies, in order."""
+        self._writer.write("".join(line.rstrip("\n") + "\n" for line in lines))
+        self._writer.flush()
+        replies = []
+        for _ in lines:
+            reply = self._reader.readline()
+            if not reply:
+                raise ProtocolError("closed", "the server closed the connection")
+            replies.append(json.loads(reply))
+        return replies
+
     def request(self, op: str, **fields: Any) -> dict[str, Any]:
         """One request; the reply, or a :class:`ProtocolError` if the server refused it."""
         rid = next(self._ids)

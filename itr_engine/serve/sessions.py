@@ -33,7 +33,7 @@ from .store import SessionStore, StoreConflict
 
 __all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
 
-MAX_LIVE = 10_000  # sessions cached in memory; the others are revived from the store when needed
+MAX_LIVE = 1_000  # sessions cached in memory (a cache only: the store is the truth; others are revived)
 SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
 STRIPES = 256
 LOCK_WAIT = 30.0  # seconds a request waits for another request on the same session

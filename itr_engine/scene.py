@@ -9,11 +9,13 @@ convention); ``centroid`` is ``(cx, cy)`` and defaults to the centre of the box;
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from .errors import SceneError
+from .files import read_capped
 from .suggest import suggest
 from .vocabulary import vocabulary
 
@@ -21,6 +23,33 @@ __all__ = ["Scene", "SceneObject"]
 
 _ALPHAS = (0, 1, 4)
 UNKNOWN = "unknown"
+#: Coordinates and sizes are pixels: finite, and at most this far from the origin.
+MAX_COORD = 1_000_000
+#: Bytes of a scene JSON file at most (10 000 objects with contours fit).
+MAX_SCENE_FILE = 64 * 2**20
+#: Objects in one scene at most (a detector's few hundred fit many times over).
+MAX_OBJECTS = 10_000
+_MAX_ID = 2**53  # ids stay exact in every JSON reader (JavaScript's numbers included)
+
+
+def _show(value: object) -> str:
+    """A value for a message: short, and safe for a 5000-digit integer (Python refuses to print one)."""
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 64:
+        return f"an integer of {value.bit_length()} bits"
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
+def _number(value: object, what: str, where: str, *, low: float = -MAX_COORD, high: float = MAX_COORD) -> float:
+    """A finite number within [low, high]: never NaN, infinity, a 4000-digit integer or a bool."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise SceneError(f"{what} must be a number, got {_show(value)}", source=where)
+    if isinstance(value, int) and not low <= value <= high:
+        raise SceneError(f"{what} must be from {low:g} to {high:g}, got {_show(value)}", source=where)
+    number = float(value)
+    if not math.isfinite(number) or not low <= number <= high:
+        raise SceneError(f"{what} must be a finite number from {low:g} to {high:g}, got {number!r}", source=where)
+    return number
 
 
 def _known(kind: str) -> tuple[str, ...]:
@@ -31,11 +60,11 @@ def _known(kind: str) -> tuple[str, ...]:
 
 def _check_name(kind: str, value: object, where: str) -> str:
     if not isinstance(value, str) or not value.strip():
-        raise SceneError(f"{kind} must be a non-empty string, got {value!r}", source=where)
+        raise SceneError(f"{kind} must be a non-empty string, got {_show(value)}", source=where)
     name = value.strip().lower()
     known = _known(kind)
     if name not in known:
-        raise SceneError(f"unknown {kind} {value!r} (known: {', '.join(known)}){suggest(name, known, cutoff=60)}",
+        raise SceneError(f"unknown {kind} {_show(value)} (known: {', '.join(known)}){suggest(name, known, cutoff=60)}",
                          source=where)
     return name
 
@@ -55,29 +84,29 @@ class SceneObject:
 
     def __post_init__(self) -> None:
         where = f"object {self.id!r}"
-        if not isinstance(self.id, int) or isinstance(self.id, bool):
-            raise SceneError(f"id must be an integer, got {self.id!r}", source=where)
+        if not isinstance(self.id, int) or isinstance(self.id, bool) or not -_MAX_ID <= self.id <= _MAX_ID:
+            raise SceneError(f"id must be an integer of at most 2^53, got {_show(self.id)}", source="an object")
         object.__setattr__(self, "shape", _check_name("shape", self.shape, where))
         object.__setattr__(self, "color", _check_name("color", self.color, where))
-        try:
-            x, y, w, h = (int(v) for v in self.bbox)
-        except (TypeError, ValueError) as exc:
-            raise SceneError(f"bbox must be four integers (x, y, w, h), got {self.bbox!r}", source=where) from exc
+        if not isinstance(self.bbox, (tuple, list)) or len(self.bbox) != 4:
+            raise SceneError(f"bbox must be four integers (x, y, w, h), got {_show(self.bbox)}", source=where)
+        x, y, w, h = (int(_number(v, "bbox", where)) for v in self.bbox)
         if w <= 0 or h <= 0:
             raise SceneError(f"bbox width and height must be positive, got {self.bbox!r}", source=where)
         object.__setattr__(self, "bbox", (x, y, w, h))
         if self.centroid is None:
             object.__setattr__(self, "centroid", (x + w / 2.0, y + h / 2.0))
         else:
-            try:
-                cx, cy = (float(v) for v in self.centroid)
-            except (TypeError, ValueError) as exc:
-                raise SceneError(f"centroid must be two numbers, got {self.centroid!r}", source=where) from exc
+            if not isinstance(self.centroid, (tuple, list)) or len(self.centroid) != 2:
+                raise SceneError(f"centroid must be two numbers, got {_show(self.centroid)}", source=where)
+            cx, cy = (_number(v, "centroid", where) for v in self.centroid)
             object.__setattr__(self, "centroid", (cx, cy))
         if self.area is None:
             object.__setattr__(self, "area", float(w * h))
+        else:
+            object.__setattr__(self, "area", _number(self.area, "area", where, low=0, high=float(MAX_COORD) ** 2))
         if self.alpha not in _ALPHAS:
-            raise SceneError(f"alpha must be one of {_ALPHAS}, got {self.alpha!r}", source=where)
+            raise SceneError(f"alpha must be one of {_ALPHAS}, got {_show(self.alpha)}", source=where)
 
     @property
     def center(self) -> tuple[float, float]:
@@ -116,14 +145,14 @@ class SceneObject:
                 color=str(data.get("color", data.get("colour"))),
                 bbox=tuple(data["bbox"]),
                 centroid=tuple(data["centroid"]) if data.get("centroid") is not None else None,
-                area=float(data["area"]) if data.get("area") is not None else None,
+                area=data.get("area"),
                 alpha=data.get("alpha", 0),
                 contour=tuple((int(p[0]), int(p[1])) for p in contour) if contour else None,
             )
         except SceneError as exc:
             raise SceneError(str(exc), source=source) from exc
         except (TypeError, ValueError, IndexError) as exc:
-            raise SceneError(f"malformed object {data!r}: {exc}", source=source) from exc
+            raise SceneError(f"malformed object: {exc}", source=source) from exc
 
 
 @dataclass(frozen=True)
@@ -137,8 +166,12 @@ class Scene:
     _index: dict[int, SceneObject] = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.width, int) and isinstance(self.height, int)) or self.width <= 0 or self.height <= 0:
-            raise SceneError(f"width and height must be positive integers, got {self.width!r}x{self.height!r}",
+        if not all(isinstance(v, int) and not isinstance(v, bool) and 0 < v <= MAX_COORD
+                   for v in (self.width, self.height)):
+            raise SceneError(f"width and height must be whole numbers from 1 to {MAX_COORD}, got "
+                             f"{_show(self.width)} x {_show(self.height)}", source=self.source)
+        if len(self.objects) > MAX_OBJECTS:
+            raise SceneError(f"a scene holds at most {MAX_OBJECTS} objects, got {len(self.objects)}",
                              source=self.source)
         object.__setattr__(self, "objects", list(self.objects))
         for obj in self.objects:
@@ -184,14 +217,17 @@ class Scene:
         except json.JSONDecodeError as exc:
             raise SceneError(f"not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}",
                              source=source) from exc
+        except (ValueError, RecursionError) as exc:  # a 5000-digit number, nesting beyond Python's stack
+            raise SceneError(f"not acceptable JSON: {str(exc)[:120]}", source=source) from exc
         return cls.from_dict(data, source=source)
 
     @classmethod
     def load(cls, path: str | Path) -> Scene:
         """Read a scene JSON file (the format ``itr perceive --json`` prints)."""
-        p = Path(path)
+        where = str(path)
+        data = read_capped(path, MAX_SCENE_FILE, lambda why: SceneError(why, source=where))
         try:
-            text = p.read_text("utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise SceneError(f"cannot read scene: {exc}", source=str(p)) from exc
-        return cls.from_json(text, source=str(p))
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise SceneError("a scene file is UTF-8 JSON text", source=where) from exc
+        return cls.from_json(text, source=where)

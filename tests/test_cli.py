@@ -6,6 +6,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from .conftest import DIALOGS, ROOT, SCENES, run
 
 
@@ -87,3 +89,15 @@ def test_bench_startup_measures_whole_commands_against_bare_python() -> None:
     assert {"itr --help", "itr validate thesis.yaml", "itr chat SCENE.json (quit)",
             "itr clutter IMAGE --json (640x480)"} <= set(report["commands"])
     assert all(row["median_s"] > 0 for row in report["commands"].values())
+
+
+@pytest.mark.parametrize("command", ["validate", "perceive", "clutter", "workload", "chat", "graph"])
+def test_devices_and_fifos_are_refused_not_read(command: str, tmp_path: Path) -> None:
+    """/dev/zero used to fill gigabytes, a FIFO to block for ever (issue 12 item 5)."""
+    import os
+
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    for path in ("/dev/zero", str(fifo)):
+        code, _, err = run(command, path)
+        assert code == 1 and "is not a regular file" in err, err

@@ -117,6 +117,10 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
                   f"contrast {result['contrast']:.3f}, orientation {result['orientation']:.3f}; "
                   f"{result['seconds']} s)", file=out)
             print(f"  higher is more cluttered: {result['scale']['sentence']}", file=out)
+            if "downsampled" in result:
+                (w, h), (w2, h2) = result["downsampled"]["from"], result["downsampled"]["to"]
+                print(f"  the {w}x{h} image was downsampled to {w2}x{h2} first (Feature Congestion is "
+                      "computed on at most 4 megapixels)", file=out)
         return 0
     files = sorted(str(p) for p in src.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES)
     if not files:

@@ -8,10 +8,11 @@ from pathlib import Path as FsPath
 from typing import Any
 
 from ..errors import FlowError, FlowValidationError, Problem
+from ..files import read_capped
 from ..inquiry.simple import SAY
 from .expr import parse
 from .reader import Reader
-from .source import load_source
+from .source import MAX_BYTES, load_source
 from .spec import FlowSpec, MenuOption, StateSpec, TransitionSpec
 from .states import read_retries, read_state
 
@@ -50,10 +51,8 @@ def load_flow(path: str | FsPath) -> FlowSpec:
 
 
 def _read(path: FsPath) -> str:
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise FlowValidationError([Problem(str(path), 1, 1, f"cannot read flow: {exc.strerror or exc}")]) from exc
+    data = read_capped(path, MAX_BYTES + 1, lambda why: FlowValidationError([Problem(str(path), 1, 1,
+                                                                                     f"cannot read flow: {why}")]))
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:

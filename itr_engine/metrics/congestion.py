@@ -28,6 +28,10 @@ import numpy as np
 
 __all__ = ["FeatureCongestion", "feature_congestion"]
 
+#: Pixels Feature Congestion is computed on at most (4 megapixels, about 2300x1700): a larger
+#: image is first downsampled (area averaging) and the result says so ("downsampled").
+MAX_PIXELS = 4_000_000
+
 _REFLECT = cv2.BORDER_REFLECT_101
 _ZERO = cv2.BORDER_CONSTANT
 _BINOM5 = np.array([1, 4, 6, 4, 1], np.float64) / 16.0
@@ -273,8 +277,16 @@ class FeatureCongestion:
     def measure(self, scene: Any, image: Any) -> dict[str, Any]:
         from ..perception.image import load_frame
 
-        m = self.maps(load_frame(image))
-        return {"feature_congestion": float(m["combined"].mean()),
+        picture = load_frame(image)
+        h, w = picture.shape[:2]
+        note: dict[str, Any] = {}
+        if h * w > MAX_PIXELS:  # float64 maps of a 7000x7000 image would take gigabytes
+            k = math.sqrt(MAX_PIXELS / (h * w))
+            size = (max(8, int(w * k)), max(8, int(h * k)))
+            picture = cv2.resize(picture, size, interpolation=cv2.INTER_AREA)
+            note = {"downsampled": {"from": [w, h], "to": list(size)}}
+        m = self.maps(picture)
+        return {**note, "feature_congestion": float(m["combined"].mean()),
                 "color": float(m["color"].mean() / WEIGHTS["color"]),
                 "contrast": float(m["contrast"].mean() / WEIGHTS["contrast"]),
                 "orientation": float(m["orientation"].mean() / WEIGHTS["orientation"]),

@@ -10,6 +10,7 @@ about, so every object of the scene counts as sharing it.
 from __future__ import annotations
 
 import math
+import sys
 from collections import Counter
 from typing import Any
 
@@ -32,8 +33,13 @@ def clutter_of(e_sum: float, m: float | None = None) -> float:
     return 1.0 / ((m if m is not None else float(tables()["M"])) * e_sum)
 
 
+#: W saturates at the largest float: e^C overflows above C of about 709 (a thousand objects of
+#: one unknown shape and colour); every such W is far into the top category anyway.
+MAX_W = sys.float_info.max
+
+
 def workload(c: float) -> float:
-    return float(math.exp(c))
+    return math.exp(c) if c < math.log(MAX_W) else MAX_W
 
 
 def _shared(scene: Scene) -> dict[int, tuple[int, int]]:

@@ -7,7 +7,6 @@ decoding, so a 20000 x 20000 PNG is refused without allocating 1.2 GB.
 
 from __future__ import annotations
 
-import stat
 import struct
 from pathlib import Path
 from typing import Any
@@ -16,12 +15,16 @@ import cv2
 import numpy as np
 
 from ..errors import ImageError
+from ..files import read_capped
 
 __all__ = ["MAX_PIXELS", "MIN_SIDE", "VIDEO_SUFFIXES", "as_bgr", "decode_image", "image_size", "load_frame",
            "load_image"]
 
 MAX_PIXELS = 50_000_000  # about 8000 x 6000; larger images are refused before decoding
 MAX_BYTES = 200 * 1024 * 1024
+#: Bytes the decoded pixels may take (width x height x channels x bytes per sample, from the
+#: header): a small 16-bit RGBA PNG under the pixel limit would otherwise decode to gigabytes.
+MAX_DECODED = 160 * 1024 * 1024
 MIN_SIDE = 8
 VIDEO_SUFFIXES = frozenset({".mp4", ".avi", ".mkv", ".mov", ".webm", ".m4v", ".mpg", ".mpeg"})
 
@@ -31,6 +34,19 @@ def _png(head: bytes) -> tuple[int, int] | None:
         return None
     w, h = struct.unpack(">II", head[16:24])
     return int(w), int(h)
+
+
+#: Channels a PNG colour type decodes to (grey, -, RGB, palette -> RGB, grey+alpha, -, RGBA).
+_PNG_CHANNELS = {0: 1, 2: 3, 3: 3, 4: 2, 6: 4}
+
+
+def decoded_bytes(data: bytes, w: int, h: int) -> int:
+    """The bytes an image's pixels take once decoded: from a PNG's bit depth and colour type,
+    else 8-bit with up to 4 channels."""
+    if data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) >= 26:
+        depth, color_type = data[24], data[25]
+        return w * h * _PNG_CHANNELS.get(color_type, 4) * (2 if depth == 16 else 1)
+    return w * h * 4
 
 
 def _jpeg(data: bytes) -> tuple[int, int] | None:
@@ -128,7 +144,7 @@ def as_bgr(array: Any, *, source: str = "array") -> np.ndarray:
     if img.dtype == np.uint8:
         pass
     elif img.dtype == np.uint16:
-        img = (img.astype(np.float32) * (255.0 / 65535.0) + 0.5).astype(np.uint8)
+        img = cv2.convertScaleAbs(img, alpha=255.0 / 65535.0)  # to 8 bits without a float copy
     elif img.dtype in (np.float32, np.float64):
         if not np.isfinite(img).all():
             raise ImageError("the image has NaN or infinite values", source=source)
@@ -140,32 +156,16 @@ def as_bgr(array: Any, *, source: str = "array") -> np.ndarray:
         raise ImageError(f"unsupported pixel type {img.dtype}", source=source)
     if img.ndim == 2:
         img = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR)
-    elif img.shape[2] == 4:
-        alpha = img[:, :, 3:4].astype(np.float32) / 255.0
-        white = np.full_like(img[:, :, :3], 255, dtype=np.float32)
-        img = (img[:, :, :3].astype(np.float32) * alpha + white * (1.0 - alpha) + 0.5).astype(np.uint8)
+    elif img.shape[2] == 4:  # over white: 255 - (255 - c) * a / 255, in 8 bits (no float copies)
+        alpha = cv2.merge([img[:, :, 3]] * 3)
+        img = cv2.subtract(255, cv2.multiply(cv2.subtract(255, img[:, :, :3].copy()), alpha, scale=1.0 / 255.0))
     return np.ascontiguousarray(img)
 
 
 def load_image(path: str | Path) -> np.ndarray:
     """Read an image file as 8-bit BGR, refusing bad or huge files with an :class:`ImageError`."""
-    p = Path(path)
-    where = str(p)
-    try:
-        info = p.stat()
-        if stat.S_ISDIR(info.st_mode):
-            raise ImageError("is a directory, not an image", source=where)
-        if not stat.S_ISREG(info.st_mode):  # a FIFO, a device, a socket: reading could block or never end
-            raise ImageError("is not a regular file", source=where)
-        if info.st_size > MAX_BYTES:
-            raise ImageError(f"the file is {info.st_size / 2**20:.0f} MiB, more than {MAX_BYTES // 2**20} MiB",
-                             source=where)
-        with p.open("rb") as fh:
-            data = fh.read(min(info.st_size, MAX_BYTES) + 1)  # capped even if the file grows meanwhile
-    except OSError as exc:
-        raise ImageError(f"cannot read: {exc.strerror or exc}", source=where) from exc
-    if len(data) > MAX_BYTES:
-        raise ImageError(f"the file is more than {MAX_BYTES // 2**20} MiB", source=where)
+    where = str(path)
+    data = read_capped(path, MAX_BYTES, lambda why: ImageError(why.replace("not a file", "not an image"), source=where))
     return decode_image(data, where)
 
 
@@ -183,6 +183,10 @@ def decode_image(data: bytes, where: str = "image data") -> np.ndarray:
     if w * h > MAX_PIXELS:
         raise ImageError(f"the {fmt} image is {w}x{h} pixels, more than the limit of {MAX_PIXELS:,}; "
                          "it was not decoded", source=where)
+    need = decoded_bytes(data, w, h)
+    if need > MAX_DECODED:
+        raise ImageError(f"the {fmt} image ({w}x{h}) would take {need / 2**20:.0f} MiB decoded, more than "
+                         f"{MAX_DECODED // 2**20} MiB; it was not decoded", source=where)
     img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise ImageError(f"the {fmt} data cannot be decoded (truncated or corrupt)", source=where)

@@ -113,8 +113,8 @@ class Server:
                 raise RequestError("too_large", f"a request line is at most {self.max_line} bytes, got {len(raw)}")
             try:
                 request = json.loads(raw, parse_constant=_refuse_constant)
-            except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-                raise RequestError("bad_json", f"not JSON: {exc}") from exc
+            except (ValueError, UnicodeDecodeError) as exc:  # ValueError: also a 5000-digit number
+                raise RequestError("bad_json", f"not JSON: {str(exc)[:160]}") from exc
             except RecursionError as exc:
                 raise RequestError("too_deep", f"nested more than {self.max_depth} levels") from exc
             if _depth(request, self.max_depth) > self.max_depth:

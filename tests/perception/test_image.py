@@ -18,17 +18,21 @@ from itr_engine.cli.main import main
 from itr_engine.perception import load_frame, load_image
 from itr_engine.perception.generate import GeneratedScene, generate_scene
 
+from ..conftest import run
+
 
 def _chunk(kind: bytes, data: bytes) -> bytes:
     return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
 
 
-def huge_png(path: Path, side: int = 20000) -> Path:
-    """A valid 1-bit PNG of side x side pixels (a few hundred KB; 1.2 GB once decoded as BGR)."""
-    row = b"\x00" + b"\x00" * ((side + 7) // 8)
+def huge_png(path: Path, side: int = 20000, *, depth: int = 1, color_type: int = 0) -> Path:
+    """A valid PNG of side x side pixels (a few hundred KB; 1.2 GB once decoded as BGR); a
+    1-bit grey one unless ``depth``/``color_type`` say otherwise (16, 6: 16-bit RGBA)."""
+    channels = {0: 1, 2: 3, 4: 2, 6: 4}[color_type]
+    row = b"\x00" + b"\x00" * ((side * channels * depth + 7) // 8)
     comp = zlib.compressobj(9)
     body = b"".join(comp.compress(row) for _ in range(side)) + comp.flush()
-    ihdr = struct.pack(">IIBBBBB", side, side, 1, 0, 0, 0, 0)
+    ihdr = struct.pack(">IIBBBBB", side, side, depth, color_type, 0, 0, 0)
     path.write_bytes(b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", ihdr) + _chunk(b"IDAT", body) + _chunk(b"IEND", b""))
     return path
 
@@ -92,6 +96,36 @@ def test_huge_image_is_refused_before_decoding(tmp_path: Path) -> None:
     finally:
         tracemalloc.stop()
     assert peak < 50_000_000  # the file is read (a few MB); 1.2 GB of pixels never are
+
+
+def test_a_png_bomb_under_the_pixel_limit_is_refused_by_its_decoded_size(tmp_path: Path) -> None:
+    p = huge_png(tmp_path / "bomb.png", 5000, depth=16, color_type=6)  # 25 Mpx: 200 MB as 16-bit RGBA
+    assert p.stat().st_size < 2_000_000
+    tracemalloc.start()
+    try:
+        with pytest.raises(ImageError, match=r"5000x5000\) would take 191 MiB decoded, more than 160 MiB"):
+            load_image(p)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 20_000_000
+
+
+def test_clutter_of_a_large_image_is_computed_downsampled(tmp_path: Path) -> None:
+    from itr_engine.metrics import feature_congestion
+    from itr_engine.metrics.congestion import FeatureCongestion
+
+    big = cv2.resize(generate_scene(5).image, (3200, 2400), interpolation=cv2.INTER_NEAREST)  # 7.7 Mpx
+    result = FeatureCongestion().measure(None, big)
+    assert result["downsampled"] == {"from": [3200, 2400], "to": [2309, 1732]}
+    assert 0.5 < result["feature_congestion"] < 10 and feature_congestion(generate_scene(5).image) > 0
+    code, out, _ = run("clutter", str(_write(tmp_path / "big.png", big)))
+    assert code == 0 and "downsampled to 2309x1732 first" in out
+
+
+def _write(path: Path, img: np.ndarray) -> Path:
+    cv2.imwrite(str(path), img)
+    return path
 
 
 def test_greyscale_rgba_and_16bit_pngs_read_as_bgr(tmp_path: Path, scene: GeneratedScene) -> None:

@@ -1,0 +1,40 @@
+"""Reading a file someone named: only a regular file, and never more than a cap.
+
+A FIFO or ``/dev/stdin`` would block for ever, ``/dev/zero`` would fill the memory, a file
+that grows while it is read would pass a size check made before: so the type is checked,
+the size is checked, and the read itself is capped. Every reader of a named file (images,
+flows, scenes) goes through :func:`read_capped`.
+"""
+
+from __future__ import annotations
+
+import stat
+from collections.abc import Callable
+from pathlib import Path
+
+__all__ = ["read_capped"]
+
+
+def read_capped(path: str | Path, limit: int, fail: Callable[[str], Exception]) -> bytes:
+    """The bytes of the regular file ``path``, at most ``limit`` of them; anything else raises
+    ``fail(reason)`` (the caller's own error, with the caller's context)."""
+    p = Path(path)
+    try:
+        info = p.stat()
+        if stat.S_ISDIR(info.st_mode):
+            raise fail("is a directory, not a file")
+        if not stat.S_ISREG(info.st_mode):  # a FIFO, a device, a socket: reading could block or never end
+            raise fail("is not a regular file")
+        if info.st_size > limit:
+            raise fail(f"the file is {_size(info.st_size)}, more than {_size(limit)}")
+        with p.open("rb") as fh:
+            data = fh.read(min(info.st_size, limit) + 1)  # capped even if the file grows meanwhile
+    except OSError as exc:
+        raise fail(f"cannot read: {exc.strerror or exc}") from exc
+    if len(data) > limit:
+        raise fail(f"the file is more than {_size(limit)}")
+    return data
+
+
+def _size(n: int) -> str:
+    return f"{n / 2**20:.0f} MiB" if n >= 2**20 else f"{n / 1024:.0f} KiB" if n >= 1024 else f"{n} bytes"

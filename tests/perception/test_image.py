@@ -85,30 +85,29 @@ def test_one_pixel_image(tmp_path: Path) -> None:
         load_image(p)
 
 
-def test_huge_image_is_refused_before_decoding(tmp_path: Path) -> None:
-    p = huge_png(tmp_path / "huge.png")
-    assert p.stat().st_size < 5_000_000
+def _refused_peak(path: Path, message: str) -> int:
+    """The peak memory (bytes traced) of refusing the image at ``path`` with ``message``."""
     tracemalloc.start()
     try:
-        with pytest.raises(ImageError, match=r"20000x20000 pixels, more than the limit.*not decoded"):
-            load_image(p)
+        with pytest.raises(ImageError, match=message):
+            load_image(path)
         _, peak = tracemalloc.get_traced_memory()
     finally:
         tracemalloc.stop()
-    assert peak < 50_000_000  # the file is read (a few MB); 1.2 GB of pixels never are
+    return int(peak)
+
+
+def test_huge_image_is_refused_before_decoding(tmp_path: Path) -> None:
+    p = huge_png(tmp_path / "huge.png")
+    assert p.stat().st_size < 5_000_000
+    # the file is read (a few MB); 1.2 GB of pixels never are
+    assert _refused_peak(p, r"20000x20000 pixels, more than the limit.*not decoded") < 50_000_000
 
 
 def test_a_png_bomb_under_the_pixel_limit_is_refused_by_its_decoded_size(tmp_path: Path) -> None:
     p = huge_png(tmp_path / "bomb.png", 5000, depth=16, color_type=6)  # 25 Mpx: 200 MB as 16-bit RGBA
     assert p.stat().st_size < 2_000_000
-    tracemalloc.start()
-    try:
-        with pytest.raises(ImageError, match=r"5000x5000\) would take 191 MiB decoded, more than 160 MiB"):
-            load_image(p)
-        _, peak = tracemalloc.get_traced_memory()
-    finally:
-        tracemalloc.stop()
-    assert peak < 20_000_000
+    assert _refused_peak(p, r"5000x5000\) would take 191 MiB decoded, more than 160 MiB") < 20_000_000
 
 
 def test_clutter_of_a_large_image_is_computed_downsampled(tmp_path: Path) -> None:

@@ -8,7 +8,10 @@ from .errors import SessionError
 from .flow.spec import FlowSpec
 from .scene import Scene
 
-__all__ = ["check_locale", "check_prior", "render"]
+__all__ = ["MAX_WEIGHT", "check_locale", "check_prior", "render"]
+
+#: A prior weight at most (weights are relative; a larger one says nothing more).
+MAX_WEIGHT = 1e12
 
 
 def render(template: str, values: dict[str, str]) -> str:
@@ -33,8 +36,10 @@ def check_prior(prior: dict[int, float] | None, scene: Scene) -> dict[int, float
             scene.by_id(int(key))  # JSON gives ids as strings
         except (TypeError, ValueError) as exc:
             raise SessionError(f"prior keys are object ids, got {key!r}") from exc
-        if not isinstance(weight, (int, float)) or isinstance(weight, bool) or weight < 0 or weight != weight:
-            raise SessionError(f"prior weight of object {key} must be a number >= 0, got {weight!r}")
+        if not isinstance(weight, (int, float)) or isinstance(weight, bool) or not 0 <= weight <= MAX_WEIGHT:
+            shown = f"an integer of {weight.bit_length()} bits" if isinstance(weight, int) and weight > 10**18 \
+                else repr(weight)[:40]
+            raise SessionError(f"prior weight of object {key} must be a number from 0 to {MAX_WEIGHT:g}, got {shown}")
         out[int(key)] = float(weight)
     return out
 

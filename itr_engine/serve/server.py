@@ -24,7 +24,7 @@ from ..session import Session
 from .sessions import Sessions
 from .store import MemoryStore, SessionStore
 
-__all__ = ["MAX_DEPTH", "MAX_LINE", "Server", "error_line", "request_id"]
+__all__ = ["MAX_DEPTH", "MAX_LINE", "MAX_PER_CONNECTION", "Connection", "Server", "error_line", "request_id"]
 
 MAX_LINE = 1 << 20  # bytes in one request line (an inline scene of many objects fits)
 MAX_DEPTH = 32  # nesting of JSON arrays and objects
@@ -88,6 +88,26 @@ def _depth(value: Any, limit: int) -> int:
     return deepest
 
 
+#: Sessions one connection may start or resume (a client that needs more opens another).
+MAX_PER_CONNECTION = 10_000
+
+
+class Connection:
+    """What one client connection has made, to bound it."""
+
+    def __init__(self, limit: int = MAX_PER_CONNECTION) -> None:
+        self.limit = limit
+        self.sessions = 0
+        self._lock = threading.Lock()
+
+    def new_session(self) -> None:
+        with self._lock:
+            if self.sessions >= self.limit:
+                raise RequestError("too_many", f"this connection has started {self.sessions} sessions, the most "
+                                   "one connection may; close it and open another")
+            self.sessions += 1
+
+
 class Server:
     """The protocol's state: loaded flows, live sessions and the store behind them."""
 
@@ -105,7 +125,8 @@ class Server:
         self.sessions = Sessions(self.store, self.engine)
 
     # -- one line in, one line out ----------------------------------------------------------
-    def handle(self, line: bytes | str) -> str:
+    def handle(self, line: bytes | str, connection: Connection | None = None) -> str:
+        """One request line in, one reply line out; ``connection`` counts what one client made."""
         raw = line.encode("utf-8", "replace") if isinstance(line, str) else line
         request_id: Any = None
         try:
@@ -125,6 +146,8 @@ class Server:
             op = request.get("op")
             if op not in OPS:
                 raise RequestError("unknown_op", f"unknown op {op!r} (known: {', '.join(OPS)})")
+            if op in ("start", "resume") and connection is not None:
+                connection.new_session()
             reply = getattr(self, f"_op_{op}")(request)
             reply = {"id": request_id, "ok": True, **reply}
         except ItrError as exc:  # each error class names its protocol code

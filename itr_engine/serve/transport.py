@@ -20,7 +20,7 @@ from concurrent.futures import TimeoutError as FutureTimeout
 from pathlib import Path
 from typing import Any, BinaryIO, TextIO
 
-from .server import Server, error_line, request_id
+from .server import Connection, Server, error_line, request_id
 
 __all__ = ["REQUEST_TIMEOUT", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
 
@@ -40,15 +40,15 @@ class _Runner:
         return error_line(request_id(line), "timeout", f"the request took more than {self.timeout:g} s; "
                           "the server goes on (an answer still running is applied or not as a whole)")
 
-    def run(self, line: bytes) -> str:
-        future: Future[str] = self.pool.submit(self.server.handle, line)
+    def run(self, line: bytes, connection: Connection) -> str:
+        future: Future[str] = self.pool.submit(self.server.handle, line, connection)
         try:
             return future.result(timeout=self.timeout)
         except FutureTimeout:
             return self._late(line)
 
-    async def arun(self, line: bytes) -> str:
-        future = asyncio.get_running_loop().run_in_executor(self.pool, self.server.handle, line)
+    async def arun(self, line: bytes, connection: Connection) -> str:
+        future = asyncio.get_running_loop().run_in_executor(self.pool, self.server.handle, line, connection)
         try:
             return await asyncio.wait_for(asyncio.shield(future), self.timeout)
         except TimeoutError:
@@ -65,6 +65,7 @@ def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = Non
     src = stdin or sys.stdin.buffer
     out = stdout or sys.stdout
     runner = _Runner(server, timeout)
+    connection = Connection()
     while True:
         line = src.readline(server.max_line + 2)
         if not line:
@@ -77,7 +78,7 @@ def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = Non
             continue
         if not line.strip():
             continue
-        out.write(runner.run(line.rstrip(b"\r\n")) + "\n")
+        out.write(runner.run(line.rstrip(b"\r\n"), connection) + "\n")
         out.flush()
 
 
@@ -112,6 +113,7 @@ async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter
 async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio.StreamWriter,
                   token: str | None, log: TextIO) -> None:
     server = runner.server
+    connection = Connection()
     try:
         if token is not None and not await _authorised(reader, writer, token, log):
             return
@@ -133,7 +135,7 @@ async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio
                 await writer.drain()
                 continue
             if line.strip():
-                writer.write((await runner.arun(line.rstrip(b"\r\n"))).encode() + b"\n")
+                writer.write((await runner.arun(line.rstrip(b"\r\n"), connection)).encode() + b"\n")
                 await writer.drain()
             if reader.at_eof():
                 return

@@ -169,3 +169,60 @@ def test_a_fleet_survives_servers_killed_mid_dialogue(redis_url: str) -> None:
     assert report["kills"] >= 2, report
     assert report["dialogues_finished"] == 60 and report["identified"] == 60
     assert report["acknowledged_lost"] == 0 and report["applied_twice"] == 0
+
+
+def test_one_connection_may_start_only_so_many_sessions() -> None:
+    from itr_engine.serve.server import Connection
+
+    server, connection = Server(MemoryStore()), Connection(limit=3)
+    line = json.dumps({"op": "start", "id": 1, "scene": FIG6, "flow": "thesis"})
+    replies = [json.loads(server.handle(line, connection)) for _ in range(4)]
+    assert ["error" in r for r in replies] == [False, False, False, True]
+    assert replies[-1]["error"]["code"] == "too_many"
+    assert "error" not in json.loads(server.handle(line, Connection(limit=3)))  # another connection may
+
+
+def test_a_prior_weight_is_bounded() -> None:
+    server = Server(MemoryStore())
+    for weight in (10**400, -1, 1e13):
+        reply = _request(server, op="start", scene=FIG6, flow="adaptive", prior={"0": weight})
+        assert reply["error"]["code"] == "session" and len(reply["error"]["message"]) < 200
+
+
+def test_a_stopped_redis_is_an_error_reply_and_the_server_goes_on(tmp_path: Path) -> None:
+    import shutil
+    import signal
+    import socket
+    import subprocess
+    import time
+
+    from .conftest import _free_port
+
+    binary = shutil.which("redis-server")
+    if binary is None:
+        pytest.skip("redis-server is not installed (make test installs it)")
+    port = _free_port()
+    redis = subprocess.Popen([binary, "--port", str(port), "--bind", "127.0.0.1", "--save", "", "--appendonly", "no",
+                              "--dir", str(tmp_path)], stdout=subprocess.DEVNULL)
+    try:
+        for _ in range(100):
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=0.2).close()
+                break
+            except OSError:
+                time.sleep(0.05)
+        server = TcpServer(f"redis://127.0.0.1:{port}/0").start()
+        try:
+            with server.client() as client:
+                sid = client.request("start", scene=FIG6, flow="thesis")["session"]
+                redis.send_signal(signal.SIGSTOP)  # Redis stops answering
+                reply = client.send_raw(json.dumps({"op": "answer", "id": 1, "session": sid, "text": "square"}))
+                assert reply["error"]["code"] == "store"
+                assert client.request("ping")["pong"] is True
+                redis.send_signal(signal.SIGCONT)
+                assert client.request("answer", session=sid, text="square", turn=1)["turn"] == 1
+        finally:
+            server.stop()
+    finally:
+        redis.kill()
+        redis.wait(timeout=10)

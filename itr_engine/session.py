@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Callable
 from contextlib import AbstractContextManager
 from typing import Any, Protocol
@@ -187,7 +186,7 @@ class Session:
                                 "state": self.state, "locale": self.locale, "scene": self.scene.to_dict(),
                                 "reprompt": self._reprompt, "result": self._result.to_dict() if self._result else None,
                                 "questions": self.questions, "retries": self.retries,
-                                **copy.deepcopy({"messages": self.messages, "transcript": self.transcript}),
+                                "messages": list(self.messages), "transcript": [dict(t) for t in self.transcript],
                                 **self.narrowing.to_dict()}  # a snapshot shares nothing
         data["prior"] = [[i, w] for i, w in self.prior.items()] if self.prior is not None else None
         return data

@@ -6,11 +6,10 @@ keeps its fields as they are, so a restored session narrows on from where it was
 
 from __future__ import annotations
 
-import copy
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 from typing import Any
 
-from ..geometry import Region, region_of
+from ..geometry import Region
 from ..scene import Scene
 
 __all__ = ["Guards", "Narrowing"]
@@ -74,21 +73,7 @@ class Narrowing:
                 "unique": len(matches) == 1, "ambiguous": len(matches) > 1}
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain JSON-able fields (shared with nothing)."""
-        out = {f.name: getattr(self, f.name) for f in fields(self)}
-        out["region"] = list(self.region)
-        return copy.deepcopy(out)
-
-    @classmethod
-    def from_dict(cls, data: dict[str, Any], scene: Scene) -> Narrowing:
-        """The inverse of :meth:`to_dict`; a KeyError/TypeError/ValueError when malformed."""
-        out = cls.of(scene)
-        for f in fields(cls):
-            if f.name in data:
-                setattr(out, f.name, copy.deepcopy(data[f.name]))
-        out.region = region_of(data["region"])
-        out.candidates = [int(c) for c in out.candidates]
-        for c in out.candidates:
-            scene.by_id(c)
-        return out
-
+        """Plain JSON-able fields, shared with nothing (copied field by field: they are flat)."""
+        return {"candidates": list(self.candidates), "region": list(self.region), "split_step": self.split_step,
+                "slots": dict(self.slots), "asked": list(self.asked), "history": [list(h) for h in self.history],
+                "rejected": list(self.rejected), "menu_choice": self.menu_choice}

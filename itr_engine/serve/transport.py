@@ -25,7 +25,7 @@ from .server import Connection, Server, error_line, request_id
 __all__ = ["REQUEST_TIMEOUT", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
 
 REQUEST_TIMEOUT = 30.0  # seconds one request may take before its client gets a 'timeout' reply
-WORKERS = 32  # requests in progress at once (each in a worker thread)
+WORKERS = 16  # requests in progress at once (each in a worker thread)
 
 
 class _Runner:
@@ -50,7 +50,8 @@ class _Runner:
     async def arun(self, line: bytes, connection: Connection) -> str:
         future = asyncio.get_running_loop().run_in_executor(self.pool, self.server.handle, line, connection)
         try:
-            return await asyncio.wait_for(asyncio.shield(future), self.timeout)
+            async with asyncio.timeout(self.timeout):  # no task per request (wait_for would make one)
+                return await asyncio.shield(future)
         except TimeoutError:
             return self._late(line)
 

@@ -1,6 +1,7 @@
 """Reading a file someone named: only a regular file, and never more than a cap.
 
 A FIFO or ``/dev/stdin`` would block for ever, ``/dev/zero`` would fill the memory, a file
+under ``/proc`` says it is empty and may block (``/proc/kmsg``), a file
 that grows while it is read would pass a size check made before: so the type is checked,
 the size is checked, and the read itself is capped. Every reader of a named file (images,
 flows, scenes) goes through :func:`read_capped`.
@@ -27,6 +28,8 @@ def read_capped(path: str | Path, limit: int, fail: Callable[[str], Exception]) 
             raise fail("is not a regular file")
         if info.st_size > limit:
             raise fail(f"the file is {_size(info.st_size)}, more than {_size(limit)}")
+        if info.st_size == 0:  # empty, or a /proc or /sys file whose size is not known (one may block)
+            return b""
         with p.open("rb") as fh:
             data = fh.read(min(info.st_size, limit) + 1)  # capped even if the file grows meanwhile
     except OSError as exc:

@@ -101,3 +101,9 @@ def test_devices_and_fifos_are_refused_not_read(command: str, tmp_path: Path) ->
     for path in ("/dev/zero", str(fifo)):
         code, _, err = run(command, path)
         assert code == 1 and "is not a regular file" in err, err
+
+
+def test_a_proc_file_is_read_as_empty_not_waited_on() -> None:
+    for command in ("perceive", "workload"):
+        code, _, err = run(command, "/proc/self/environ")
+        assert code == 1 and "empty" in err

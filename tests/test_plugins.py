@@ -77,3 +77,23 @@ def test_a_flow_can_use_the_plugin_policy() -> None:
 
     session = engine.start(Scene.load(SCENES / "figure23.json"))
     assert session.prompt.kind == "color"  # information_gain would ask shape first here
+
+
+def test_plugins_are_imported_once_and_only_when_named() -> None:
+    """Validating a flow reads the policy names without importing a plug-in; a flow's policy
+    is the only one its engine imports; a second engine imports nothing again."""
+    import subprocess
+    import sys
+
+    code = ("import sys\n"
+            "from itr_engine.flow.load import load_flow, packaged_flow\n"
+            "load_flow(packaged_flow('thesis'))\n"
+            "print('itr_plugin_example.policy' in sys.modules, 'itr_engine.policies.builtin' in sys.modules)\n"
+            "from itr_engine import Engine\n"
+            "Engine.from_yaml('adaptive').policy()\n"
+            "print('itr_plugin_example.policy' in sys.modules, 'itr_plugin_example.aruco' in sys.modules)\n"
+            "from itr_engine.plugins import _load\n"
+            "Engine.from_yaml('adaptive').policy()\n"
+            "print(_load.cache_info().misses)\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=60)
+    assert done.stdout.split() == ["False", "False", "False", "False", "1"]

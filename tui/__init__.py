@@ -2,9 +2,24 @@
 
 It uses only itr_engine's public API (``itr_engine``, ``itr_engine.perception``,
 ``itr_engine.metrics``, ``itr_engine.inquiry``). It needs Textual, the ``tui`` extra
-(``pip install 'itr_engine[tui]'``); the engine itself does not.
+(``pip install 'itr_engine[tui]'``); the engine itself does not. Textual is imported when
+the app is (``itr_tui.ItrApp``, ``itr_tui.main``), so ``itr_tui.prefetch`` can start reading
+the scene first.
 """
 
-from .app import ItrApp, main
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from .app import ItrApp, main
 
 __all__ = ["ItrApp", "main"]
+
+
+def __getattr__(name: str) -> Any:
+    if name in __all__:
+        from . import app
+
+        return getattr(app, name)
+    raise AttributeError(f"module 'itr_tui' has no attribute {name!r}")

@@ -44,18 +44,21 @@ class Loaded:
 def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PERCEPTION) -> Loaded:
     """Read an image, video frame, camera frame or scene JSON and work out what the app shows
     (in the app's worker thread: OpenCV is imported here, while the screen is being built)."""
-    from itr_engine.perception import load_frame, perceive, render_scene
-    from itr_engine.sources import is_scene_file
+    from . import prefetch
 
-    if is_scene_file(source):
-        scene = Scene.load(source)
-        image = render_scene(scene)
-    else:
-        image = load_frame(source)
-        scene = perceive(image, backend=backend)
+    started = prefetch.take(source, backend)
+    image, scene = started.result() if started is not None else prefetch.read(str(source), backend) \
+        if not isinstance(source, int) else _camera(source, backend)
     workload = scene_workload(scene)
     predicted = predict_questions(engine, scene)
     return Loaded(str(source), image, scene, workload, predicted)
+
+
+def _camera(index: int, backend: str) -> tuple[Any, Scene]:
+    from itr_engine.perception import load_frame, perceive
+
+    image = load_frame(index)
+    return image, perceive(image, backend=backend)
 
 
 @dataclass(frozen=True)

@@ -80,9 +80,12 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
     debug = args_list[:1] == ["--debug"]
     if args_list[debug:debug + 1] == ["tui"]:
         # the Textual app (tui/, installed as itr_tui), imported only for this command; mypy checks
-        # tui/ on its own, but cannot map the package name onto that folder
+        # tui/ on its own, but cannot map the package name onto that folder (pyproject: overrides)
         try:
-            from itr_tui import main as tui_main  # type: ignore[import-not-found]
+            from itr_tui.prefetch import start_from_argv
+
+            start_from_argv(args_list[debug + 1:])  # read the scene while Textual is imported
+            from itr_tui import main as tui_main
         except ModuleNotFoundError as exc:
             if exc.name not in ("textual", "rich", "itr_tui"):
                 raise

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from importlib import resources
+from pathlib import Path
 from typing import Any, cast
 
 import cv2
@@ -12,7 +14,7 @@ import numpy as np
 
 from ..yaml12 import load_yaml12
 
-__all__ = ["Palette", "palette", "to_lab"]
+__all__ = ["LUT_FILE", "Palette", "palette", "to_lab", "write_lut"]
 
 
 def to_lab(rgb01: np.ndarray) -> np.ndarray:
@@ -47,9 +49,22 @@ class Palette:
                         np.where(light < self.black_l, self.names.index("black"), self.names.index("grey")))
         return np.where(neutral, grey, out)
 
+    digest: str = ""  # of the palette file this palette was read from
+
     @cached_property
     def lut(self) -> np.ndarray:
-        """Name index for every RGB colour quantised to 32 levels a channel (``lut[r >> 3, g >> 3, b >> 3]``)."""
+        """Name index for every RGB colour quantised to 32 levels a channel (``lut[r >> 3, g >> 3, b >> 3]``):
+        the packaged table (``data/palette_lut.npz``) when it was made from this very palette, else
+        computed (about 70 ms)."""
+        try:
+            with resources.files("itr_engine").joinpath(LUT_FILE).open("rb") as fh, np.load(fh) as data:
+                if bytes(data["digest"]).decode() == self.digest and self.digest:
+                    return np.array(data["lut"], np.uint8)
+        except (OSError, KeyError, ValueError):
+            pass
+        return self.compute_lut()
+
+    def compute_lut(self) -> np.ndarray:
         levels = (np.arange(32, dtype=np.float32) * 8 + 4) / 255.0
         r, g, b = np.meshgrid(levels, levels, levels, indexing="ij")
         rgb = np.stack([r, g, b], axis=-1)
@@ -66,10 +81,16 @@ class Palette:
         return self.names[int(self.name_lab(np.asarray(lab, np.float32))[0])]
 
 
+#: The colour-name table made from ``data/palette.yaml``, shipped so that the first image of a
+#: process is named at once; ``python -m itr_engine.perception.palette`` writes it again.
+LUT_FILE = "data/palette_lut.npz"
+
+
 @lru_cache(maxsize=1)
 def palette() -> Palette:
     """The packaged palette (``data/palette.yaml``)."""
-    text = resources.files("itr_engine").joinpath("data/palette.yaml").read_text("utf-8")
+    raw_bytes = resources.files("itr_engine").joinpath("data/palette.yaml").read_bytes()
+    text = raw_bytes.decode("utf-8")
     raw = cast(dict[str, Any], load_yaml12(text))
     names = tuple(raw["prototypes"])
     rgb, owner = [], []
@@ -79,4 +100,17 @@ def palette() -> Palette:
             owner.append(i)
     labs = to_lab(np.array(rgb, np.float32) / 255.0)
     return Palette(names, labs.astype(np.float32), np.array(owner), float(raw["lightness_weight"]),
-                   float(raw["neutral_chroma"]), float(raw["neutral"]["white"]), float(raw["neutral"]["black"]))
+                   float(raw["neutral_chroma"]), float(raw["neutral"]["white"]), float(raw["neutral"]["black"]),
+                   hashlib.sha256(raw_bytes).hexdigest())
+
+
+def write_lut(path: str | Path) -> None:
+    """Write the colour-name table of the packaged palette to ``path`` (an .npz)."""
+    p = palette()
+    np.savez_compressed(path, lut=p.compute_lut(), digest=np.frombuffer(p.digest.encode(), np.uint8))
+
+
+if __name__ == "__main__":
+    out = Path(str(resources.files("itr_engine").joinpath(LUT_FILE)))
+    write_lut(out)
+    print(f"wrote {out}")

@@ -107,3 +107,16 @@ def test_real_lego_photos_are_reported_not_hidden() -> None:
     assert r["bricks"] == 15
     assert r["found"] >= 12 and r["shape_ok"] >= 8 and r["color_ok"] >= 6
     assert r["false_positives"] <= 4
+
+
+def test_the_shipped_colour_name_table_is_the_palettes_own() -> None:
+    """data/palette_lut.npz must be made from data/palette.yaml as it is now; if this fails,
+    run 'python -m itr_engine.perception.palette' to write it again."""
+    import numpy as np
+
+    from itr_engine.perception.palette import palette
+
+    p = palette()
+    assert np.array_equal(p.lut, p.compute_lut())
+    stale = type(p)(p.names, p.labs, p.owner, p.lightness_weight, p.neutral_chroma, p.white_l, p.black_l, "other")
+    assert np.array_equal(stale.lut, p.compute_lut())  # a table of another palette is not used

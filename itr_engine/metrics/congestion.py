@@ -20,6 +20,7 @@ energy, window sigma 14). Maximum over scales, weighted sum over features (1/0.2
 from __future__ import annotations
 
 import math
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
@@ -248,6 +249,18 @@ def _orientation(l_pyr: list[np.ndarray]) -> list[np.ndarray]:
     return out
 
 
+_POOL: list[ThreadPoolExecutor] = []
+
+
+def _workers() -> ThreadPoolExecutor | None:
+    """A thread for the orientation feature, unless OpenCV runs on one thread (then none)."""
+    if cv2.getNumThreads() <= 1:
+        return None
+    if not _POOL:
+        _POOL.append(ThreadPoolExecutor(1, thread_name_prefix="itr-congestion"))
+    return _POOL[0]
+
+
 @dataclass
 class FeatureCongestion:
     """The ``feature_congestion`` metric plug-in: ``measure(scene, image) -> dict``."""
@@ -268,9 +281,13 @@ class FeatureCongestion:
         lab = reference_lab(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
         lab_pyr = [pyramid(plane, self.levels, unit_gain=self.unit_gain) for plane in lab]
         pool = _Pooler(gauss1d(round(2 * self.pool_sigma), self.pool_sigma))
+        # orientation on one core, colour and contrast on another: OpenCV's filters release the GIL,
+        # and they are most of the time (one thread when OpenCV is told to use one: itr clutter DIR)
+        workers = _workers()
+        later = workers.submit(_orientation, lab_pyr[0]) if workers else None
         color = collapse(_color(lab_pyr, pool))
         contrast = collapse(_contrast(lab_pyr[0], pool, self.contrast_sigma))
-        orientation = collapse(_orientation(lab_pyr[0])).astype(np.float64)
+        orientation = collapse(later.result() if later else _orientation(lab_pyr[0])).astype(np.float64)
         combined = color / WEIGHTS["color"] + contrast / WEIGHTS["contrast"] + orientation / WEIGHTS["orientation"]
         return {"color": color, "contrast": contrast, "orientation": orientation, "combined": combined}
 

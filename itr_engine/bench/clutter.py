@@ -40,6 +40,39 @@ def run_reference(python: str, paths: list[str]) -> dict[str, dict[str, float]]:
     return {r["path"]: r for r in rows}
 
 
+_REFERENCE_COMMAND = """
+import sys
+from visual_clutter import Vlc
+print(float(Vlc(sys.argv[1]).getClutter_FC(p=1, pix=0)[0]))
+"""
+#: Images per size timed as whole processes (each launch costs the reference 5-15 s).
+WHOLE = 3
+
+
+def _whole(argv: list[str]) -> float:
+    """The wall time of one whole process, as a person who types the command waits for it."""
+    import subprocess
+
+    t0 = time.perf_counter()
+    done = subprocess.run(argv, capture_output=True, text=True, timeout=600, check=False)
+    if done.returncode != 0:
+        raise ItrError(f"{argv[0]} failed: {(done.stderr.strip().splitlines() or ['no output'])[-1]}")
+    return time.perf_counter() - t0
+
+
+def whole_processes(paths: list[str], reference: str | None) -> dict[str, Any]:
+    """``itr clutter PATH --json`` and (with ``reference``) the reference, each a whole process."""
+    import sys
+
+    ours = [_whole([sys.executable, "-m", "itr_engine.cli", "clutter", p, "--json"]) for p in paths]
+    row: dict[str, Any] = {"images": len(paths), "ours_median_s": round(statistics.median(ours), 3)}
+    if reference:
+        theirs = [_whole([reference, "-c", _REFERENCE_COMMAND, p]) for p in paths]
+        row["reference_median_s"] = round(statistics.median(theirs), 3)
+        row["speedup"] = round(row["reference_median_s"] / row["ours_median_s"], 1)
+    return row
+
+
 def bench_clutter(*, scenes: int = 100, seed: int = 10_000, reference: str | None = None) -> dict[str, Any]:
     """Feature Congestion time per image at 640x480 and 1280x720 (reading a PNG and computing),
     against visual-clutter 1.0.7 run in the interpreter ``reference`` when given."""
@@ -74,6 +107,7 @@ def bench_clutter(*, scenes: int = 100, seed: int = 10_000, reference: str | Non
                 row["reference_median_s"] = round(statistics.median(ref_times), 3)
                 row["speedup"] = round(row["reference_median_s"] / row["median_s"], 1)
                 row["worst_relative_difference"] = round(max(abs(values[p] / ref[p]["value"] - 1) for p in paths), 5)
+            row["whole_process"] = whole_processes(paths[:WHOLE], reference)
             report["sizes"][f"{w}x{h}"] = row
     recorded = reference_seconds()
     report["recorded_reference_640x480_median_s"] = recorded

@@ -199,6 +199,12 @@ def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
             line += (f"; visual-clutter 1.0.7 median {row['reference_median_s']:.2f} s in the same run: "
                      f"{row['speedup']}x faster; values within {100 * row['worst_relative_difference']:.2f} %")
         print(line, file=out)
+        whole = row["whole_process"]
+        line = f"  {'':>9}  whole process 'itr clutter IMAGE --json': median {whole['ours_median_s'] * 1000:.0f} ms"
+        if "speedup" in whole:
+            line += (f"; the reference as a whole process {whole['reference_median_s']:.2f} s: "
+                     f"{whole['speedup']}x faster")
+        print(line + f" ({whole['images']} images)", file=out)
     if recorded and not args.reference:
         print(f"  visual-clutter 1.0.7 took a median {recorded:.2f} s per 640x480 image on a 2-core machine "
               f"(recorded with its values): {report['speedup_640x480_vs_recorded']}x faster; give --reference "

@@ -94,9 +94,8 @@ class _Pooler:
     def __call__(self, img: np.ndarray) -> np.ndarray:
         key = (*img.shape[:2], img.dtype.str)
         if key not in self._norm:  # kept as the reciprocal: a multiplication per call, not a division
-            ones = np.ones(img.shape[:2], img.dtype)
-            nx = _sep(ones, self.k, np.array([1.0]), _ZERO)
-            self._norm[key] = 1.0 / (nx * _sep(ones, np.array([1.0]), self.k, _ZERO))
+            h, w = img.shape[:2]  # the overlap is separable: a column of row sums times a row of column sums
+            self._norm[key] = (1.0 / np.outer(_overlap_1d(h, self.k), _overlap_1d(w, self.k))).astype(img.dtype)
         out: np.ndarray = cv2.multiply(_sep(img, self.k, self.k, _ZERO), self._norm[key])
         return out
 

@@ -60,6 +60,7 @@ def _linear_lut() -> np.ndarray:
 
 
 _LINEAR = _linear_lut()
+_LINEAR_LUT = _LINEAR.reshape(1, 256)
 
 
 def reference_lab(rgb: np.ndarray) -> list[np.ndarray]:
@@ -67,7 +68,7 @@ def reference_lab(rgb: np.ndarray) -> list[np.ndarray]:
 
     8-bit input, so linearising is a table look-up; the XYZ matrix, with the reference's
     white scaling folded in, is one ``cv2.transform``."""
-    lin = _LINEAR[rgb]  # (H, W, 3) float64
+    lin = cv2.LUT(rgb, _LINEAR_LUT)  # (H, W, 3) float64; OpenCV's look-up, several times numpy's indexing
     xyz = cv2.transform(lin, _RGB_TO_XYZ / _WHITE[:, None])
     f = 7.787 * xyz + 16 / 116
     high = xyz >= 0.008856

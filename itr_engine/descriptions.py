@@ -25,23 +25,36 @@ def position(obj: SceneObject, scene: Scene) -> str:
     return f"{vocab.rows[row]} {vocab.columns[col]}"
 
 
-def _noun(shape: str, n: int = 1) -> str:
-    word = "object" if shape == UNKNOWN else shape
+def _what(obj: SceneObject) -> str:
+    """What the object is called: its category ("mug"), else its shape ("square"), else "object"."""
+    for name in ("category", "shape"):
+        if obj.attribute(name) != UNKNOWN:
+            return obj.attribute(name)
+    return "object"
+
+
+def _noun(word: str, n: int = 1) -> str:
     return word if n == 1 else f"{word}s"
 
 
+def _words(obj: SceneObject) -> str:
+    """"red mug", "red square", "mug" (no colour known), "object"."""
+    return f"{obj.color} {_what(obj)}" if obj.color != UNKNOWN else _what(obj)
+
+
 def describe(obj: SceneObject, scene: Scene) -> str:
-    """"the red square at top left"."""
-    return f"the {obj.color} {_noun(obj.shape)} at {position(obj, scene)}"
+    """"the red square at top left", "the red mug at top left" for an object of a category."""
+    return f"the {_words(obj)} at {position(obj, scene)}"
 
 
 def inventory(scene: Scene, ids: list[int] | None = None) -> str:
-    """"2 red squares, 1 blue circle" for the objects ``ids`` (all by default)."""
+    """"2 red squares, 1 blue circle" (or "2 red mugs") for the objects ``ids`` (all by default)."""
     wanted = set(scene.ids if ids is None else ids)
-    counts = Counter((o.color, o.shape) for o in scene.objects if o.id in wanted)
+    counts = Counter((o.color, _what(o)) for o in scene.objects if o.id in wanted)
     if not counts:
         return "nothing"
-    return ", ".join(f"{n} {color} {_noun(shape, n)}" for (color, shape), n in counts.most_common())
+    return ", ".join(f"{n} {color + ' ' if color != UNKNOWN else ''}{_noun(word, n)}"
+                     for (color, word), n in counts.most_common())
 
 
 def distinct_count(scene: Scene) -> int:

@@ -10,19 +10,24 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from .attributes import CLOSED, UNKNOWN, check_attributes, check_value
 from .errors import SceneError
 from .files import read_capped
 from .suggest import suggest
-from .vocabulary import vocabulary
 
-__all__ = ["Scene", "SceneObject"]
+__all__ = ["UNKNOWN", "Scene", "SceneObject"]
 
 _ALPHAS = (0, 1, 4)
-UNKNOWN = "unknown"
+_NO_BOX = (0, 0, 0, 0)
+#: Keys an object may have in JSON; ``shape``, ``color``/``colour`` and ``category`` are
+#: shorthand for the same attributes.
+OBJECT_KEYS = ("id", "bbox", "centroid", "area", "alpha", "contour", "score", "visible", "attributes", "shape",
+               "color", "colour", "category")
 #: Coordinates and sizes are pixels: finite, and at most this far from the origin.
 MAX_COORD = 1_000_000
 #: Bytes of a scene JSON file at most (10 000 objects with contours fit).
@@ -52,42 +57,44 @@ def _number(value: object, what: str, where: str, *, low: float = -MAX_COORD, hi
     return number
 
 
-def _known(kind: str) -> tuple[str, ...]:
-    vocab = vocabulary()
-    names = vocab.shapes if kind == "shape" else vocab.colors
-    return (*names, UNKNOWN)
-
-
-def _check_name(kind: str, value: object, where: str) -> str:
-    if not isinstance(value, str) or not value.strip():
-        raise SceneError(f"{kind} must be a non-empty string, got {_show(value)}", source=where)
-    name = value.strip().lower()
-    known = _known(kind)
-    if name not in known:
-        raise SceneError(f"unknown {kind} {_show(value)} (known: {', '.join(known)}){suggest(name, known, cutoff=60)}",
-                         source=where)
-    return name
-
-
 @dataclass(frozen=True)
 class SceneObject:
-    """One object of a scene."""
+    """One object of a scene: its box, and its attributes (name -> value, any names).
+
+    ``shape`` and ``color`` are attributes too (``attributes["shape"]``), kept as fields for
+    the thesis' blocks; a detector's objects carry ``category`` and whatever else it knows.
+    Missing ones are ``unknown``.
+    """
 
     id: int
-    shape: str
-    color: str
-    bbox: tuple[int, int, int, int]
+    shape: str = UNKNOWN
+    color: str = UNKNOWN
+    bbox: tuple[int, int, int, int] = _NO_BOX
     centroid: tuple[float, float] | None = None
     area: float | None = None
     alpha: int = 0
     contour: tuple[tuple[int, int], ...] | None = field(default=None, compare=False, repr=False)
+    attributes: Mapping[str, str] = field(default_factory=dict, hash=False)
+    score: float | None = None  # a detector's confidence, 0-1
+    visible: float | None = field(default=None, compare=False)  # ground truth: the fraction not occluded
 
     def __post_init__(self) -> None:
         where = f"object {self.id!r}"
         if not isinstance(self.id, int) or isinstance(self.id, bool) or not -_MAX_ID <= self.id <= _MAX_ID:
             raise SceneError(f"id must be an integer of at most 2^53, got {_show(self.id)}", source="an object")
-        object.__setattr__(self, "shape", _check_name("shape", self.shape, where))
-        object.__setattr__(self, "color", _check_name("color", self.color, where))
+        attrs = check_attributes(self.attributes, where)
+        for name in CLOSED:  # the field and the attribute are one value
+            given = check_value(name, getattr(self, name), where)
+            if given != UNKNOWN and attrs.get(name, given) != given:
+                raise SceneError(f"{name} is {given!r} but attributes say {attrs[name]!r}", source=where)
+            attrs[name] = given if given != UNKNOWN else attrs.get(name, UNKNOWN)
+            object.__setattr__(self, name, attrs[name])
+        object.__setattr__(self, "attributes", attrs)
+        for name in ("score", "visible"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, _number(getattr(self, name), name, where, low=0.0, high=1.0))
+        if self.bbox == _NO_BOX:
+            raise SceneError("an object needs a bbox (x, y, w, h)", source=where)
         if not isinstance(self.bbox, (tuple, list)) or len(self.bbox) != 4:
             raise SceneError(f"bbox must be four integers (x, y, w, h), got {_show(self.bbox)}", source=where)
         x, y, w, h = (int(_number(v, "bbox", where)) for v in self.bbox)
@@ -108,6 +115,15 @@ class SceneObject:
         if self.alpha not in _ALPHAS:
             raise SceneError(f"alpha must be one of {_ALPHAS}, got {_show(self.alpha)}", source=where)
 
+    def attribute(self, name: str) -> str:
+        """The value of attribute ``name`` (``unknown`` when the object does not carry it)."""
+        return self.attributes.get(name, UNKNOWN)
+
+    @property
+    def category(self) -> str:
+        """What the object is ("mug"), or ``unknown``."""
+        return self.attribute("category")
+
     @property
     def center(self) -> tuple[float, float]:
         """The centroid, never ``None``."""
@@ -123,7 +139,11 @@ class SceneObject:
             "centroid": list(self.center),
             "area": self.area,
             "alpha": self.alpha,
+            "attributes": dict(self.attributes),
         }
+        for name in ("score", "visible"):
+            if getattr(self, name) is not None:
+                data[name] = getattr(self, name)
         if self.contour is not None:
             data["contour"] = [list(p) for p in self.contour]
         return data
@@ -132,22 +152,40 @@ class SceneObject:
     def from_dict(cls, data: Any, *, source: str | None = None) -> SceneObject:
         if not isinstance(data, dict):
             raise SceneError(f"an object must be a JSON object, got {type(data).__name__}", source=source)
-        missing = [k for k in ("id", "shape", "bbox") if k not in data]
-        if "color" not in data and "colour" not in data:
-            missing.append("color")
+        unknown = [k for k in data if k not in OBJECT_KEYS]
+        if unknown:
+            key = str(unknown[0])[:40]
+            raise SceneError(f"unknown key {key!r} in an object (known: {', '.join(OBJECT_KEYS)})"
+                             f"{suggest(key, OBJECT_KEYS)}; other things perception knows go in 'attributes'",
+                             source=source)
+        missing = [k for k in ("id", "bbox") if k not in data]
         if missing:
             raise SceneError(f"object is missing {', '.join(missing)}", source=source)
+        if "color" in data and "colour" in data:
+            raise SceneError("give 'color' or 'colour', not both", source=source)
+        attributes = data.get("attributes", {})
+        if not isinstance(attributes, dict):
+            raise SceneError("'attributes' must be a mapping of name to value", source=source)
+        if "category" in data:
+            if "category" in attributes and attributes["category"] != data["category"]:
+                raise SceneError(f"category is {data['category']!r} but attributes say {attributes['category']!r}",
+                                 source=source)
+            attributes = {**attributes, "category": data["category"]}
         contour = data.get("contour")
         try:
             return cls(
                 id=data["id"],
-                shape=data["shape"],
-                color=str(data.get("color", data.get("colour"))),
-                bbox=tuple(data["bbox"]),
+                shape=data.get("shape", UNKNOWN),
+                color=str(data.get("color", data.get("colour", UNKNOWN))) if data.get("color", data.get("colour"))
+                is not None else UNKNOWN,
+                bbox=tuple(data["bbox"]) if isinstance(data["bbox"], (list, tuple)) else data["bbox"],
                 centroid=tuple(data["centroid"]) if data.get("centroid") is not None else None,
                 area=data.get("area"),
                 alpha=data.get("alpha", 0),
                 contour=tuple((int(p[0]), int(p[1])) for p in contour) if contour else None,
+                attributes=attributes,
+                score=data.get("score"),
+                visible=data.get("visible"),
             )
         except SceneError as exc:
             raise SceneError(str(exc), source=source) from exc

@@ -20,7 +20,7 @@ def test_round_trip_json(fig6: Scene) -> None:
     assert again == fig6
     data = json.loads(fig6.to_json())
     assert set(data) == {"width", "height", "objects"}
-    assert set(data["objects"][0]) == {"id", "shape", "color", "bbox", "centroid", "area", "alpha"}
+    assert set(data["objects"][0]) == {"id", "shape", "color", "bbox", "centroid", "area", "alpha", "attributes"}
 
 
 @pytest.mark.parametrize(("obj", "message"), [
@@ -61,7 +61,7 @@ def test_bad_scene_files(tmp_path) -> None:  # type: ignore[no-untyped-def]
     ({"area": "big"}, "area must be a number"),
     ({"alpha": 10**5000}, "alpha must be one of"),
     ({"id": 10**400}, "id must be an integer of at most 2\\^53"),
-    ({"shape": "x" * 5000}, "unknown shape 'xxxxx"),
+    ({"shape": "x" * 5000}, "shape must be printable text of at most 64 characters"),
 ])
 def test_numbers_in_a_scene_are_finite_and_bounded(change: dict[str, object], why: str) -> None:
     obj = {"id": 0, "shape": "square", "color": "red", "bbox": [1, 2, 30, 40], **change}

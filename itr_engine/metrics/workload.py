@@ -1,7 +1,9 @@
-"""The thesis' workload model (Equations 1-5) over a Scene.
+"""The thesis' workload model (Equations 1-5) over a Scene, for any attributes.
 
-For an object: s = objects sharing its shape, h = objects sharing its colour (itself included);
-V = 1 / (s h) (Eq. 1); E = V / 2^α (Eq. 2); C(object) = 1 / (M E) (Eq. 4); W = e^C (Eq. 5).
+For an object and the attributes a flow asks about (the thesis: shape and colour), n_a =
+objects sharing its value of attribute a (itself included); V = 1 / Π_a n_a, which for shape
+and colour is the thesis' V = 1 / (s h) (Eq. 1); E = V / 2^α (Eq. 2); C(object) = 1 / (M E)
+(Eq. 4); W = e^C (Eq. 5).
 For the scene: C(scene) = 1 / (M Σ E) (Eq. 3), and the averaged object clutter (Section 3.5.2).
 M = 100 (the thesis' maximum number of items). An ``unknown`` shape or colour cannot be asked
 about, so every object of the scene counts as sharing it.
@@ -14,10 +16,11 @@ import sys
 from collections import Counter
 from typing import Any
 
-from ..scene import Scene, SceneObject
+from ..scene import UNKNOWN, Scene, SceneObject
 from .tables import category, tables, upper_category, workload_category
 
-__all__ = ["WorkloadMetric", "clutter_of", "ease", "object_workload", "scene_workload", "variability", "workload"]
+__all__ = ["THESIS_ATTRIBUTES", "WorkloadMetric", "clutter_of", "ease", "object_workload", "scene_workload",
+           "variability", "workload"]
 
 
 def variability(s: int, h: int) -> float:
@@ -42,28 +45,40 @@ def workload(c: float) -> float:
     return math.exp(c) if c < math.log(MAX_W) else MAX_W
 
 
-def _shared(scene: Scene) -> dict[int, tuple[int, int]]:
-    shapes = Counter(o.shape for o in scene.objects)
-    colors = Counter(o.color for o in scene.objects)
+#: The attributes the thesis asks about, and so the workload's default.
+THESIS_ATTRIBUTES = ("shape", "color")
+
+
+def _shared(scene: Scene, attributes: tuple[str, ...]) -> dict[int, dict[str, int]]:
+    """For each object, how many objects share its value of each attribute. A value that is
+    ``unknown`` cannot be asked about, so every object of the scene counts as sharing it."""
+    counts = {a: Counter(o.attribute(a) for o in scene.objects) for a in attributes}
     n = len(scene.objects)
-    return {o.id: (n if o.shape == "unknown" else shapes[o.shape], n if o.color == "unknown" else colors[o.color])
+    return {o.id: {a: n if o.attribute(a) == UNKNOWN else counts[a][o.attribute(a)] for a in attributes}
             for o in scene.objects}
 
 
-def object_workload(obj: SceneObject, s: int, h: int) -> dict[str, Any]:
-    v = variability(s, h)
+def object_workload(obj: SceneObject, s: int, h: int, shared: dict[str, int] | None = None) -> dict[str, Any]:
+    """One object's V, E, C, W: the thesis' s and h, or ``shared`` (attribute -> objects sharing it)."""
+    v = 1.0 / math.prod(shared.values()) if shared else variability(s, h)
     e = ease(v, obj.alpha)
     c = clutter_of(e)
     w = workload(c)
     cat = category(workload_category(w))
-    return {"id": obj.id, "shape": obj.shape, "color": obj.color, "alpha": obj.alpha, "s": s, "h": h,
-            "V": v, "E": e, "C": c, "W": w, "category": cat.to_dict()}
+    out = {"id": obj.id, "shape": obj.shape, "color": obj.color, "alpha": obj.alpha, "s": s, "h": h,
+           "V": v, "E": e, "C": c, "W": w, "category": cat.to_dict()}
+    if shared is not None:
+        out["shared"] = dict(shared)
+    return out
 
 
-def scene_workload(scene: Scene) -> dict[str, Any]:
-    """Per object V, E, C, W and category; the scene's clutter and averaged object clutter."""
-    shared = _shared(scene)
-    objects = [object_workload(o, *shared[o.id]) for o in scene.objects]
+def scene_workload(scene: Scene, attributes: tuple[str, ...] = THESIS_ATTRIBUTES) -> dict[str, Any]:
+    """Per object V, E, C, W and category over ``attributes`` (the thesis' shape and colour by
+    default); the scene's clutter and averaged object clutter."""
+    shared = _shared(scene, attributes)
+    objects = [object_workload(o, shared[o.id].get("shape", 1), shared[o.id].get("color", 1),
+                               shared[o.id] if attributes != THESIS_ATTRIBUTES else None)
+               for o in scene.objects]
     out: dict[str, Any] = {"objects": objects}
     if objects:
         c_scene = clutter_of(sum(o["E"] for o in objects))

@@ -19,7 +19,8 @@ def test_perceive_json_is_the_design_format(tmp_path: Path) -> None:
     assert set(data) == {"width", "height", "objects"}
     assert len(data["objects"]) == 6
     for obj in data["objects"]:
-        assert set(obj) == {"id", "shape", "color", "bbox", "centroid", "area", "alpha"}
+        assert set(obj) == {"id", "shape", "color", "bbox", "centroid", "area", "alpha", "attributes"}
+        assert obj["attributes"] == {"shape": obj["shape"], "color": obj["color"]}
     picture = cv2.imread(str(drawn))
     assert picture is not None and picture.shape == (480, 640, 3)
     _, out, _ = run("perceive", str(SCENES / "figure23.jpg"), "--json", "--contours")

@@ -1,0 +1,65 @@
+"""What a scene object may carry besides its box: attributes, name -> value, for any names.
+
+``shape`` and ``color`` take the vocabulary's words (or ``unknown``), as the thesis' blocks
+do; every other attribute (``category``, ``material``, ``pattern``, ...) takes any word a
+perception or a detector gives: the vocabulary is open. Names and values are normalised
+(lower case, single spaces) and bounded, so a caller's data is never dropped and never
+grows without limit.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+
+from .errors import SceneError
+from .suggest import suggest
+from .vocabulary import vocabulary
+
+__all__ = ["CLOSED", "MAX_ATTRIBUTES", "UNKNOWN", "check_attributes", "check_value"]
+
+UNKNOWN = "unknown"
+#: Attributes whose values come from the vocabulary (the others are open).
+CLOSED = ("shape", "color")
+MAX_ATTRIBUTES = 32
+MAX_VALUE = 64
+_NAME = re.compile(r"^[a-z][a-z0-9_]{0,31}$")
+_SPACES = re.compile(r"\s+")
+
+
+def _known(name: str) -> tuple[str, ...]:
+    vocab = vocabulary()
+    return (*(vocab.shapes if name == "shape" else vocab.colors), UNKNOWN)
+
+
+def check_value(name: str, value: object, where: str) -> str:
+    """``value`` of attribute ``name``, normalised; a SceneError says what is wrong."""
+    if not isinstance(value, str) or not value.strip():
+        shown = repr(value)[:60] if not isinstance(value, int) or abs(value) < 10**20 else "a huge number"
+        raise SceneError(f"{name} must be a non-empty string, got {shown}", source=where)
+    word = _SPACES.sub(" ", value.strip().lower())
+    if len(word) > MAX_VALUE or not word.isprintable():
+        raise SceneError(f"{name} must be printable text of at most {MAX_VALUE} characters", source=where)
+    if name in CLOSED:
+        known = _known(name)
+        if word not in known:
+            raise SceneError(f"unknown {name} {word!r} (known: {', '.join(known)}){suggest(word, known, cutoff=60)}",
+                             source=where)
+    return word
+
+
+def check_attributes(raw: object, where: str) -> dict[str, str]:
+    """A mapping of attribute name to value, each checked and normalised."""
+    if not isinstance(raw, Mapping):
+        raise SceneError(f"attributes must be a mapping of name to value, got {type(raw).__name__}", source=where)
+    if len(raw) > MAX_ATTRIBUTES:
+        raise SceneError(f"an object has at most {MAX_ATTRIBUTES} attributes, got {len(raw)}", source=where)
+    out: dict[str, str] = {}
+    for name, value in raw.items():
+        key = name.strip().lower() if isinstance(name, str) else ""
+        key = "color" if key == "colour" else key
+        if not _NAME.match(key):
+            raise SceneError(f"an attribute name is a word of letters, digits and '_' (at most 32), got "
+                             f"{str(name)[:40]!r}", source=where)
+        out[key] = check_value(key, value, where)
+    return out

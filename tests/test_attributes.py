@@ -3,6 +3,8 @@ dropped, category words open, shape and colour from the vocabulary."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from itr_engine import Scene, SceneError, SceneObject, describe
@@ -67,3 +69,27 @@ def test_the_workload_over_any_attributes_is_the_thesis_for_shape_and_colour() -
     assert [o["V"] for o in same] == [o["V"] for o in thesis]
     kitchen = scene_workload(scene, ("category", "color"))["objects"]
     assert [o["V"] for o in kitchen] == [1 / 4, 1 / 2, 1 / 2] and kitchen[2]["shared"] == {"category": 1, "color": 2}
+
+
+def test_workload_over_chosen_attributes_from_the_cli_and_the_server(tmp_path: Path) -> None:
+    import json
+
+    from itr_engine.serve.server import Server
+    from itr_engine.serve.store import MemoryStore
+
+    from .conftest import run
+
+    scene = {"width": 300, "height": 300, "objects": [MUG, {**MUG, "id": 1, "color": "blue",
+                                                             "bbox": [200, 20, 50, 50]}]}
+    path = tmp_path / "kitchen.json"
+    path.write_text(json.dumps(scene))
+    code, out, _ = run("workload", str(path), "--attributes", "category,color", "--json")
+    assert code == 0 and [o["shared"] for o in json.loads(out)["objects"]] == [{"category": 2, "color": 1}] * 2
+    code, out, _ = run("workload", str(path), "--attributes", "category,color")
+    assert code == 0 and "red mug" in out and "category" in out.splitlines()[0]
+    reply = json.loads(Server(MemoryStore()).handle(json.dumps({"op": "workload", "id": 1, "scene": scene,
+                                                                 "attributes": ["category"]})))
+    assert [o["V"] for o in reply["workload"]["objects"]] == [0.5, 0.5]
+    bad = json.loads(Server(MemoryStore()).handle(json.dumps({"op": "workload", "id": 1, "scene": scene,
+                                                               "attributes": "category"})))
+    assert bad["error"]["code"] == "bad_request"

@@ -28,6 +28,9 @@ def add_commands(sub: Any) -> None:
     w.add_argument("--json", action="store_true", help="one JSON document")
     w.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help="the flow whose questions are "
                    f"predicted for each object (default: {DEFAULT_DIALOG}; 'thesis' for the thesis order)")
+    w.add_argument("--attributes", metavar="A,B", help="the attributes V is computed over, e.g. category,color "
+                   "(default shape,color: the thesis' V = 1/(s h)); V = 1 / the product of how many objects share "
+                   "each value")
     w.set_defaults(func=lambda args, io: cmd_workload(args, io.out))
 
     c = sub.add_parser("clutter", help="Feature Congestion clutter of an image or a folder",
@@ -47,14 +50,26 @@ def add_commands(sub: Any) -> None:
     r.set_defaults(func=lambda args, io: cmd_reproduce(args, io.out))
 
 
+def _attributes(args: argparse.Namespace) -> tuple[str, ...] | None:
+    """The attributes asked for with --attributes (None: the thesis' shape and colour)."""
+    if args.attributes is None:
+        return None
+    names = tuple(a.strip().lower() for a in args.attributes.split(",") if a.strip())
+    if not names or any(not a.replace("_", "a").isalnum() for a in names) or len(set(names)) != len(names):
+        args.usage("--attributes is a comma-separated list of attribute names, each once (e.g. category,color)")
+    return names
+
+
 def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
+    from ..descriptions import describe
     from ..engine import Engine
-    from ..metrics import measure
+    from ..metrics import measure, scene_workload
     from ..metrics.predict import predict_questions
     from ..sources import read_scene, source_of
 
     scene = read_scene(source_of(args.scene), backend=args.backend)
-    report = measure("workload", scene)
+    attributes = _attributes(args)
+    report = measure("workload", scene) if attributes is None else scene_workload(scene, attributes)
     predicted = predict_questions(Engine.from_yaml(args.dialog), scene)
     report["predicted_with"] = args.dialog
     for o in report["objects"]:
@@ -62,13 +77,21 @@ def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
     if args.json:
         print(json.dumps(report), file=out)
         return 0
-    print(f"{'id':>3} {'shape':<10}{'colour':<8}{'s':>3}{'h':>3}{'a':>3}{'V':>9}{'E':>10}{'C':>9}{'W':>11}"
-          f"{'asks':>6}  category (W)", file=out)
+    if attributes is None:
+        print(f"{'id':>3} {'shape':<10}{'colour':<8}{'s':>3}{'h':>3}{'a':>3}{'V':>9}{'E':>10}{'C':>9}{'W':>11}"
+              f"{'asks':>6}  category (W)", file=out)
+    else:
+        print(f"{'id':>3} {'object':<24}" + "".join(f"{a[:8]:>9}" for a in attributes)
+              + f"{'a':>3}{'V':>9}{'E':>10}{'C':>9}{'W':>11}{'asks':>6}  category (W)", file=out)
     for o in report["objects"]:
         cat = o["category"]
-        print(f"{o['id']:>3} {o['shape']:<10}{o['color']:<8}{o['s']:>3}{o['h']:>3}{o['alpha']:>3}{o['V']:>9.4f}"
-              f"{o['E']:>10.6f}{o['C']:>9.4f}{o['W']:>11.4f}{o['predicted_questions']:>6}  {cat['level']} "
-              f"{cat['words']} ({cat['sentence']})", file=out)
+        if attributes is None:
+            head = f"{o['id']:>3} {o['shape']:<10}{o['color']:<8}{o['s']:>3}{o['h']:>3}"
+        else:
+            words = describe(scene.by_id(o["id"]), scene).removeprefix("the ").split(" at ")[0]
+            head = f"{o['id']:>3} {words[:23]:<24}" + "".join(f"{o['shared'][a]:>9}" for a in attributes)
+        print(f"{head}{o['alpha']:>3}{o['V']:>9.4f}{o['E']:>10.6f}{o['C']:>9.4f}{o['W']:>11.4f}"
+              f"{o['predicted_questions']:>6}  {cat['level']} {cat['words']} ({cat['sentence']})", file=out)
     print(f"asks: the questions {args.dialog} asks for that object, found by running it with truthful answers; "
           "category (W): Table 10's workload category, with the questions the thesis' own method (shape, colour, "
           "halving) needed for such objects (Table 11)", file=out)

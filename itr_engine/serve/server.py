@@ -296,7 +296,11 @@ class Server:
         from ..metrics import scene_workload
 
         self._flow_path(str(request.get("flow", self.default_flow)))  # a flow named must be one served
-        return {"workload": scene_workload(self._scene(request))}
+        names = request.get("attributes", ["shape", "color"])
+        if not isinstance(names, list) or not 1 <= len(names) <= 32 or not all(
+                isinstance(a, str) and a.replace("_", "a").isalnum() and len(a) <= 32 for a in names):
+            raise RequestError("bad_request", "'attributes' is a list of attribute names (default shape, color)")
+        return {"workload": scene_workload(self._scene(request), tuple(a.lower() for a in names))}
 
 
 def request_id(line: bytes) -> Any:

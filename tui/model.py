@@ -47,18 +47,10 @@ def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PER
     from . import prefetch
 
     started = prefetch.take(source, backend)
-    image, scene = started.result() if started is not None else prefetch.read(str(source), backend) \
-        if not isinstance(source, int) else _camera(source, backend)
+    image, scene = started.result() if started is not None else prefetch.read(source, backend)
     workload = scene_workload(scene)
     predicted = predict_questions(engine, scene)
     return Loaded(str(source), image, scene, workload, predicted)
-
-
-def _camera(index: int, backend: str) -> tuple[Any, Scene]:
-    from itr_engine.perception import load_frame, perceive
-
-    image = load_frame(index)
-    return image, perceive(image, backend=backend)
 
 
 @dataclass(frozen=True)

@@ -20,8 +20,9 @@ _lock = threading.Lock()
 _pending: dict[tuple[str, str], Future[tuple[Any, Any]]] = {}
 
 
-def read(source: str, backend: str) -> tuple[Any, Any]:
-    """(image, scene) of ``source``, as the app's loading would read them."""
+def read(source: str | int, backend: str) -> tuple[Any, Any]:
+    """(image, scene) of ``source`` (a scene file, an image, a video, a camera index), as the
+    app shows them: a scene file is drawn, anything else perceived."""
     from itr_engine.perception import load_frame, perceive, render_scene
     from itr_engine.scene import Scene
     from itr_engine.sources import is_scene_file

@@ -13,13 +13,11 @@ twice*; both must be 0.
 from __future__ import annotations
 
 import random
-import re
 import shutil
 import signal
 import socket
 import statistics
 import subprocess
-import sys
 import tempfile
 import threading
 import time
@@ -31,10 +29,10 @@ from ..prompts import Prompt
 from ..serve.client import Client
 from ..simulate import truthful_answer
 from ..testing import random_scene
+from .processes import start_server, stop_server
 
 __all__ = ["bench_fleet"]
 
-SERVE = [sys.executable, "-m", "itr_engine.cli", "serve"]
 MOVE = 0.3  # chance that a robot's next answer goes to another server (as behind a load balancer)
 
 
@@ -79,22 +77,16 @@ class Fleet:
     def __init__(self, n: int, store: str) -> None:
         self.store = store
         self.lock = threading.Lock()
-        self.procs: list[subprocess.Popen[str] | None] = [None] * n
+        self.procs: list[subprocess.Popen[bytes] | None] = [None] * n
         self.port_of: list[int] = [0] * n
         self.kills = 0
         for i in range(n):
             self.start(i)
 
     def start(self, i: int) -> None:
-        proc = subprocess.Popen([*SERVE, "--tcp", "127.0.0.1:0", "--store", self.store], stderr=subprocess.PIPE,
-                                text=True)
-        assert proc.stderr is not None
-        found = re.search(r"127\.0\.0\.1:(\d+)", proc.stderr.readline())
-        if not found:
-            raise ItrError("a fleet server did not start")
-        proc.stderr.close()
+        proc, port = start_server("--store", self.store)
         with self.lock:
-            self.procs[i], self.port_of[i] = proc, int(found.group(1))
+            self.procs[i], self.port_of[i] = proc, port
 
     def kill(self, i: int) -> None:
         with self.lock:
@@ -113,8 +105,7 @@ class Fleet:
             with self.lock:
                 proc = self.procs[i]
             if proc is not None:
-                proc.terminate()
-                proc.wait(timeout=10)
+                stop_server(proc)
 
 
 @dataclass

@@ -10,12 +10,9 @@ measured on an idle server is the baseline in the same run.
 from __future__ import annotations
 
 import json
-import re
 import socket
 import sqlite3
 import statistics
-import subprocess
-import sys
 import tempfile
 import threading
 import time
@@ -23,17 +20,18 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from ..errors import ItrError
 from ..serve.client import Client
+from .processes import running_server
 
-__all__ = ["bench_isolation"]
+__all__ = ["bench_isolation", "slow_image"]
 
 _SCENE = {"width": 640, "height": 480, "objects": [
     {"id": i, "shape": s, "color": c, "bbox": [20 + 150 * i, 40 + 90 * (i % 3), 60, 60]}
     for i, (s, c) in enumerate([("square", "red"), ("circle", "blue"), ("square", "blue"), ("circle", "red")])]}
 
 
-def _slow_image(folder: Path) -> Path:
+def slow_image(folder: Path) -> Path:
+    """A 7000x6000 picture in ``folder``: about a second of perception, small on disk."""
     import cv2
     import numpy as np
 
@@ -95,16 +93,9 @@ def bench_isolation(*, seconds: float = 4.0, stuck: int = 2) -> dict[str, Any]:
     """The latencies above, for ``stuck`` clients asking for the slow image, and a locked store."""
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        image = _slow_image(folder)
+        image = slow_image(folder)
         db = folder / "s.db"
-        proc = subprocess.Popen([sys.executable, "-m", "itr_engine.cli", "serve", "--tcp", "127.0.0.1:0", "--store",
-                                 str(db), "--images", tmp], stderr=subprocess.PIPE, text=True)
-        try:
-            assert proc.stderr is not None
-            found = re.search(r"127\.0\.0\.1:(\d+)", proc.stderr.readline())
-            if not found:
-                raise ItrError("the server did not start")
-            port = int(found.group(1))
+        with running_server("--store", str(db), "--images", tmp) as (_, port):
             report: dict[str, Any] = {"idle": _percentiles(_probe(port, seconds, answers=True))}
             stop = threading.Event()
             hammers = [threading.Thread(target=_hammer, args=(port, image, stop)) for _ in range(stuck)]
@@ -134,8 +125,3 @@ def bench_isolation(*, seconds: float = 4.0, stuck: int = 2) -> dict[str, Any]:
             report["stuck_clients"] = stuck
             report["seconds_each"] = seconds
             return report
-        finally:
-            proc.terminate()
-            proc.wait(timeout=30)
-            if proc.stderr is not None:
-                proc.stderr.close()

@@ -4,10 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import json
-import re
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -16,6 +13,7 @@ from typing import Any
 from ..prompts import Prompt
 from ..simulate import truthful_answer
 from ..testing import random_scene
+from .processes import running_server
 
 __all__ = ["bench_serve"]
 
@@ -67,18 +65,7 @@ def bench_serve(sessions: int = 200, flow: str = "adaptive", store: str | None =
     at once against it from this process."""
     with tempfile.TemporaryDirectory() as tmp:
         db = store or str(Path(tmp) / "bench.db")
-        proc = subprocess.Popen([sys.executable, "-m", "itr_engine.cli", "serve", "--tcp", "127.0.0.1:0",
-                                 "--store", db], stderr=subprocess.PIPE, text=True)
-        try:
-            assert proc.stderr is not None
-            found = re.search(r":(\d+) ", proc.stderr.readline())
-            if not found:
-                raise RuntimeError("the server did not start")
-            report = asyncio.run(_run(int(found.group(1)), sessions, flow))
-            report["store"] = "sqlite" if store is None or not store.startswith("redis") else "redis"
-            return report
-        finally:
-            proc.terminate()
-            proc.wait(timeout=10)
-            if proc.stderr is not None:
-                proc.stderr.close()
+        with running_server("--store", db) as (_, port):
+            report = asyncio.run(_run(port, sessions, flow))
+        report["store"] = "sqlite" if store is None or not store.startswith("redis") else "redis"
+        return report

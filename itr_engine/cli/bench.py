@@ -5,11 +5,15 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Callable
 from typing import Any, TextIO
 
 from ..defaults import DEFAULT_DIALOG
 
 __all__ = ["add_commands"]
+
+Run = Callable[[argparse.Namespace], dict[str, Any]]
+Show = Callable[[dict[str, Any], argparse.Namespace, TextIO], int]
 
 SEED_NOTE = "the tests use seeds below it"
 
@@ -19,19 +23,19 @@ def add_commands(sub: Any) -> None:
                            "tables ('itr bench NAME --help' for each one's options).")
     which = bench.add_subparsers(dest="which", metavar="NAME", required=True)
 
-    def add(name: str, help_text: str, func: Any) -> argparse.ArgumentParser:
+    def add(name: str, help_text: str) -> argparse.ArgumentParser:
         p: argparse.ArgumentParser = which.add_parser(name, help=help_text, description=help_text[0].upper() +
                                                       help_text[1:] + ".")
         p.add_argument("--json", action="store_true", help="one JSON document on stdout")
-        p.set_defaults(func=lambda args, io: func(args, io.out))
+        run, show = globals()[f"_run_{name}"], globals()[f"_show_{name}"]
+        p.set_defaults(func=lambda args, io: _bench(args, io.out, run, show))
         return p
 
-    e = add("engine", "memory per live session and time per turn, a simulated person answering", cmd_bench_engine)
+    e = add("engine", "memory per live session and time per turn, a simulated person answering")
     e.add_argument("--sessions", type=int, default=10_000, help="live sessions (default 10000)")
     e.add_argument("--dialog", default="thesis", metavar="FLOW", help="the flow (default thesis)")
 
-    p = add("perception", "every perception backend scored on generated scenes (and labelled photos)",
-            cmd_bench_perception)
+    p = add("perception", "every perception backend scored on generated scenes (and labelled photos)")
     p.add_argument("--scenes", type=int, default=100, help="scenes per set (default 100)")
     p.add_argument("--seed", type=int, default=10_000, help=f"first seed (default 10000; {SEED_NOTE})")
     p.add_argument("--backend", help="comma-separated backends (default: all installed)")
@@ -39,24 +43,22 @@ def add_commands(sub: Any) -> None:
     p.add_argument("--photos", metavar="LABELS.yaml", help="also score hand-labelled photos "
                    "(e.g. tests/data/fc_reference/lego_labels.yaml)")
 
-    c = add("clutter", "Feature Congestion time per image, against visual-clutter with --reference",
-            cmd_bench_clutter)
+    c = add("clutter", "Feature Congestion time per image, against visual-clutter with --reference")
     c.add_argument("--scenes", type=int, default=100, help="images per size (default 100)")
     c.add_argument("--seed", type=int, default=10_000, help=f"first seed (default 10000; {SEED_NOTE})")
     c.add_argument("--reference", metavar="PYTHON", help="also time visual-clutter 1.0.7 in this interpreter (a "
                    "separate virtual environment; never install it in the project's)")
 
-    d = add("dialogue", "questions of the thesis order, information gain and the exact optimum", cmd_bench_dialogue)
+    d = add("dialogue", "questions of the thesis order, information gain and the exact optimum")
     d.add_argument("--scenes", type=int, default=100, help="scenes (default 100)")
     d.add_argument("--seed", type=int, default=20_000, help=f"first seed (default 20000; {SEED_NOTE})")
     d.add_argument("--noise", type=float, default=0.0, help="chance that each simulated answer is wrong (default 0)")
     d.add_argument("--plot", metavar="OUT.png", help="draw mean questions against objects")
 
-    u = add("startup", "the wall time of whole commands, each against a bare Python start-up in the same run",
-            cmd_bench_startup)
+    u = add("startup", "the wall time of whole commands, each against a bare Python start-up in the same run")
     u.add_argument("--runs", type=int, default=10, help="launches of each command (default 10)")
 
-    f = add("fleet", "servers on one Redis, robots that reconnect, a chaos loop that kills servers", cmd_bench_fleet)
+    f = add("fleet", "servers on one Redis, robots that reconnect, a chaos loop that kills servers")
     f.add_argument("--servers", type=int, default=3, help="itr serve --tcp processes (default 3)")
     f.add_argument("--robots", type=int, default=300, help="simulated robots, one dialogue each (default 300)")
     f.add_argument("--chaos", type=float, default=2.0, metavar="SECONDS", help="SIGKILL and restart a random "
@@ -66,27 +68,36 @@ def add_commands(sub: Any) -> None:
     f.add_argument("--redis", metavar="URL", help="a Redis to use (default: a redis-server of its own on loopback)")
 
     i = add("isolation", "ping and answer latency while other clients' requests are stuck (slow images, a locked "
-            "store)", cmd_bench_isolation)
+            "store)")
     i.add_argument("--seconds", type=float, default=4.0, help="seconds each case is measured (default 4)")
     i.add_argument("--stuck", type=int, default=2, help="clients stuck at once (default 2)")
 
-    m = add("memory", "a server's resident memory as sessions are started and abandoned", cmd_bench_memory)
+    m = add("memory", "a server's resident memory as sessions are started and abandoned")
     m.add_argument("--sessions", type=int, default=30_000, help="sessions started (default 30000)")
 
-    s = add("serve", "concurrent sessions over TCP against a real server", cmd_bench_serve)
+    s = add("serve", "concurrent sessions over TCP against a real server")
     s.add_argument("--sessions", type=int, default=200, help="concurrent TCP sessions (default 200)")
     s.add_argument("--store", help="the server's store (default: a temporary SQLite file)")
     s.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"the flow (default {DEFAULT_DIALOG})")
 
 
-def cmd_bench_fleet(args: argparse.Namespace, out: TextIO) -> int:
-    from ..bench.fleet import bench_fleet
-
-    report = bench_fleet(servers=args.servers, robots=args.robots, chaos=args.chaos, redis=args.redis,
-                         think=args.think)
+def _bench(args: argparse.Namespace, out: TextIO, run: Run, show: Show) -> int:
+    """Run one benchmark (``_run_NAME``); its report as one JSON document, or as ``_show_NAME`` prints it."""
+    report = run(args)
     if args.json:
         print(json.dumps(report), file=out)
         return 0
+    return show(report, args, out)
+
+
+def _run_fleet(args: argparse.Namespace) -> dict[str, Any]:
+    from ..bench.fleet import bench_fleet
+
+    return bench_fleet(servers=args.servers, robots=args.robots, chaos=args.chaos, redis=args.redis,
+                         think=args.think)
+
+
+def _show_fleet(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     lat = report["turn_latency_ms"]
     print(f"{report['robots']} robots on {report['servers']} servers sharing one Redis, a server SIGKILLed and "
           f"restarted every {report['chaos_every_s']:g} s ({report['kills']} kills) over {report['seconds']} s:",
@@ -100,13 +111,13 @@ def cmd_bench_fleet(args: argparse.Namespace, out: TextIO) -> int:
     return 0 if report["acknowledged_lost"] == 0 and report["applied_twice"] == 0 else 1
 
 
-def cmd_bench_isolation(args: argparse.Namespace, out: TextIO) -> int:
+def _run_isolation(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.isolation import bench_isolation
 
-    report = bench_isolation(seconds=args.seconds, stuck=args.stuck)
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
+    return bench_isolation(seconds=args.seconds, stuck=args.stuck)
+
+
+def _show_isolation(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     print(f"one client's pings and answers while {report['stuck_clients']} other clients are stuck "
           f"({report['seconds_each']:g} s each case):", file=out)
     names = {"idle": "idle server (baseline)", "slow_images": "slow images being read",
@@ -118,13 +129,13 @@ def cmd_bench_isolation(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
-def cmd_bench_memory(args: argparse.Namespace, out: TextIO) -> int:
+def _run_memory(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.memory import bench_memory
 
-    report = bench_memory(sessions=args.sessions)
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
+    return bench_memory(sessions=args.sessions)
+
+
+def _show_memory(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     print(f"resident memory of itr serve (SQLite store) as {report['sessions']} sessions are started and "
           "abandoned:", file=out)
     for n, mib in report["rss_mib"].items():
@@ -134,13 +145,13 @@ def cmd_bench_memory(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
-def cmd_bench_serve(args: argparse.Namespace, out: TextIO) -> int:
+def _run_serve(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.serve import bench_serve
 
-    report = bench_serve(args.sessions, flow=args.dialog, store=args.store)
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
+    return bench_serve(args.sessions, flow=args.dialog, store=args.store)
+
+
+def _show_serve(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     lat = report["latency_ms"]
     print(f"{report['sessions']} concurrent sessions over TCP ({report['flow']}, {report['store']} store): "
           f"{report['requests']} requests ({report['turns']} answers) in {report['seconds']} s = "
@@ -149,13 +160,13 @@ def cmd_bench_serve(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
-def cmd_bench_startup(args: argparse.Namespace, out: TextIO) -> int:
+def _run_startup(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.startup import bench_startup
 
-    report = bench_startup(runs=args.runs)
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
+    return bench_startup(runs=args.runs)
+
+
+def _show_startup(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     print(f"whole processes, median of {report['runs']} launches each (Python {report['python']}):", file=out)
     width = max(len(k) for k in report["commands"])
     for name, row in report["commands"].items():
@@ -164,32 +175,32 @@ def cmd_bench_startup(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
-def cmd_bench_engine(args: argparse.Namespace, out: TextIO) -> int:
+def _run_engine(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.engine import bench_engine
 
-    result = bench_engine(args.dialog, sessions=args.sessions)
-    if args.json:
-        print(json.dumps(result), file=out)
-        return 0
-    rows = [("flow", result["flow"]), ("live sessions", result["live_sessions"]),
-            ("memory per session", f"{result['bytes_per_session'] / 1024:.1f} KiB"),
-            ("turns", result["turns"]), ("time per turn (mean)", f"{result['us_per_turn_mean']} us"),
-            ("time per turn (p50 / p99)", f"{result['us_per_turn_p50']} / {result['us_per_turn_p99']} us"),
-            ("turns per second", result["turns_per_second"]), ("outcomes", result["outcomes"])]
+    return bench_engine(args.dialog, sessions=args.sessions)
+
+
+def _show_engine(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
+    rows = [("flow", report["flow"]), ("live sessions", report["live_sessions"]),
+            ("memory per session", f"{report['bytes_per_session'] / 1024:.1f} KiB"),
+            ("turns", report["turns"]), ("time per turn (mean)", f"{report['us_per_turn_mean']} us"),
+            ("time per turn (p50 / p99)", f"{report['us_per_turn_p50']} / {report['us_per_turn_p99']} us"),
+            ("turns per second", report["turns_per_second"]), ("outcomes", report["outcomes"])]
     width = max(len(k) for k, _ in rows)
     for k, v in rows:
         print(f"{k:<{width}}  {v}", file=out)
     return 0
 
 
-def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
+def _run_clutter(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.clutter import bench_clutter
 
-    report = bench_clutter(scenes=args.scenes, seed=args.seed, reference=args.reference)
+    return bench_clutter(scenes=args.scenes, seed=args.seed, reference=args.reference)
+
+
+def _show_clutter(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     recorded = report["recorded_reference_640x480_median_s"]
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
     print(f"Feature Congestion, {args.scenes} generated scenes per size (seeds from {args.seed}); "
           "time to read a PNG and compute", file=out)
     for size, row in report["sizes"].items():
@@ -212,16 +223,17 @@ def cmd_bench_clutter(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
-def cmd_bench_dialogue(args: argparse.Namespace, out: TextIO) -> int:
+def _run_dialogue(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.dialogue import bench_dialogue, plot
 
-    seed = args.seed
-    report = bench_dialogue(scenes=args.scenes, seed=seed, noise=args.noise)
+    report = bench_dialogue(scenes=args.scenes, seed=args.seed, noise=args.noise)
     if args.plot:
         plot(report, args.plot)
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
+    return report
+
+
+def _show_dialogue(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
+    seed = args.seed
     mq, ok = report["mean_questions"], report["success"]
     print(f"{report['scenes']} scenes of 3-12 objects (seeds from {seed}), every object the target once: "
           f"{report['dialogues_per_flow']} dialogues per flow; wrong answers: {100 * args.noise:g} %", file=out)
@@ -254,7 +266,7 @@ def _print_confusion(title: str, table: dict[str, dict[str, int]], out: TextIO) 
               file=out)
 
 
-def cmd_bench_perception(args: argparse.Namespace, out: TextIO) -> int:
+def _run_perception(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.perception import bench_perception
 
     backends = args.backend.split(",") if args.backend else None
@@ -263,9 +275,10 @@ def cmd_bench_perception(args: argparse.Namespace, out: TextIO) -> int:
         from ..bench.perception import bench_photos
 
         report["photos"] = bench_photos(args.photos, backends=backends, draw=args.draw)
-    if args.json:
-        print(json.dumps(report), file=out)
-        return 0
+    return report
+
+
+def _show_perception(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     cols = ["precision", "recall", "shape_accuracy", "color_accuracy", "alpha_accuracy", "median_ms"]
     heads = ["precision", "recall", "shape", "colour", "alpha", "ms/image"]
     print(f"{report['scenes_per_set']} generated {report['size'][0]}x{report['size'][1]} scenes per set, seeds "

@@ -14,10 +14,9 @@ import subprocess
 import time
 from pathlib import Path
 
-import cv2
-import numpy as np
 import pytest
 
+from itr_engine.bench.isolation import slow_image
 from itr_engine.serve.client import Client, ProtocolError
 
 from ..conftest import SCENES
@@ -26,18 +25,8 @@ from .conftest import SERVE, TcpServer
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
 
-def _slow_image(folder: Path) -> Path:
-    """A 7000x6000 picture: a second or so of perception, small on disk."""
-    img = np.full((6000, 7000, 3), 200, np.uint8)
-    for i in range(30):
-        cv2.rectangle(img, (100 + i * 200, 300 + i * 150), (200 + i * 200, 420 + i * 150), (0, 0, 220), -1)
-    path = folder / "big.png"
-    cv2.imwrite(str(path), img)
-    return path
-
-
 def test_a_slow_request_does_not_hold_up_other_clients(tmp_path: Path) -> None:
-    big = _slow_image(tmp_path)
+    big = slow_image(tmp_path)
     server = TcpServer(str(tmp_path / "s.db"), "--images", str(tmp_path)).start()
     try:
         with socket.create_connection(("127.0.0.1", server.port)) as slow, server.client() as other:
@@ -56,7 +45,7 @@ def test_a_slow_request_does_not_hold_up_other_clients(tmp_path: Path) -> None:
 
 
 def test_a_request_over_the_time_limit_gets_a_timeout_reply(tmp_path: Path) -> None:
-    big = _slow_image(tmp_path)
+    big = slow_image(tmp_path)
     server = TcpServer(str(tmp_path / "s.db"), "--images", str(tmp_path), "--timeout", "0.2").start()
     try:
         with server.client() as client:

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from itr_engine.bench.fleet import Redis
 from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore, RedisStore, SessionStore, SQLiteStore, StoreConflict, open_store
 
@@ -189,40 +190,20 @@ def test_a_prior_weight_is_bounded() -> None:
         assert reply["error"]["code"] == "session" and len(reply["error"]["message"]) < 200
 
 
-def test_a_stopped_redis_is_an_error_reply_and_the_server_goes_on(tmp_path: Path) -> None:
-    import shutil
+def test_a_stopped_redis_is_an_error_reply_and_the_server_goes_on(redis_server: Redis) -> None:
     import signal
-    import socket
-    import subprocess
-    import time
 
-    from .conftest import _free_port
-
-    binary = shutil.which("redis-server")
-    if binary is None:
-        pytest.skip("redis-server is not installed (make test installs it)")
-    port = _free_port()
-    redis = subprocess.Popen([binary, "--port", str(port), "--bind", "127.0.0.1", "--save", "", "--appendonly", "no",
-                              "--dir", str(tmp_path)], stdout=subprocess.DEVNULL)
+    redis = redis_server.proc
+    server = TcpServer(redis_server.url).start()
     try:
-        for _ in range(100):
-            try:
-                socket.create_connection(("127.0.0.1", port), timeout=0.2).close()
-                break
-            except OSError:
-                time.sleep(0.05)
-        server = TcpServer(f"redis://127.0.0.1:{port}/0").start()
-        try:
-            with server.client() as client:
-                sid = client.request("start", scene=FIG6, flow="thesis")["session"]
-                redis.send_signal(signal.SIGSTOP)  # Redis stops answering
-                reply = client.send_raw(json.dumps({"op": "answer", "id": 1, "session": sid, "text": "square"}))
-                assert reply["error"]["code"] == "store"
-                assert client.request("ping")["pong"] is True
-                redis.send_signal(signal.SIGCONT)
-                assert client.request("answer", session=sid, text="square", turn=1)["turn"] == 1
-        finally:
-            server.stop()
+        with server.client() as client:
+            sid = client.request("start", scene=FIG6, flow="thesis")["session"]
+            redis.send_signal(signal.SIGSTOP)  # Redis stops answering
+            reply = client.send_raw(json.dumps({"op": "answer", "id": 1, "session": sid, "text": "square"}))
+            assert reply["error"]["code"] == "store"
+            assert client.request("ping")["pong"] is True
+            redis.send_signal(signal.SIGCONT)
+            assert client.request("answer", session=sid, text="square", turn=1)["turn"] == 1
     finally:
-        redis.kill()
-        redis.wait(timeout=10)
+        redis.send_signal(signal.SIGCONT)
+        server.stop()

@@ -3,7 +3,6 @@ from __future__ import annotations
 import os
 import re
 import shutil
-import socket
 import subprocess
 import sys
 from collections.abc import Iterator
@@ -59,12 +58,6 @@ def tcp_server(tmp_path: Path) -> Iterator[TcpServer]:
     server = TcpServer(str(tmp_path / "sessions.db"), "--images", str(tmp_path)).start()
     yield server
     server.stop()
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 @pytest.fixture

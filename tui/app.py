@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 import traceback
 from collections.abc import Sequence
 from pathlib import Path
@@ -28,6 +29,7 @@ from .thumbnail import Marks, Thumbnail
 __all__ = ["ItrApp", "main"]
 
 COMMANDS = ("repeat", "back", "quit", "none")
+QUIT_AGAIN = 3.0  # seconds within which a second q quits
 ANSWER_PLACEHOLDER = "your answer"
 
 
@@ -54,7 +56,7 @@ class ItrApp(App[None]):
         Binding("c", "camera", "Camera", show=False),
         Binding("t", "transcript", "Transcript", show=False),
         Binding("question_mark", "help", "Help", show=False),
-        Binding("q", "quit", "Quit", show=False),
+        Binding("q", "ask_quit", "Quit", show=False),
         Binding("ctrl+r", "restart", "Restart", priority=True),
         Binding("ctrl+o", "open", "Open", priority=True),
         Binding("ctrl+t", "transcript", "Transcript", priority=True),
@@ -83,6 +85,7 @@ class ItrApp(App[None]):
         self._outlook: Outlook | None = None
         self._outlook_pending = False
         self._turn = 0
+        self._quit_asked = -1e9
 
     def _handle_exception(self, error: Exception) -> None:
         """An unexpected error ends the app with status 1 (Textual's own handling, so Pilot tests
@@ -217,7 +220,7 @@ class ItrApp(App[None]):
             assert result is not None
             self.transcript.add("result", result.outcome, questions=result.questions)
             answer.disabled = True
-            answer.placeholder = "r: start again · o: open another image · q: quit"
+            answer.placeholder = "r: start again · o: open another image · q q: quit"
             self.query_one("#candidates", DataTable).focus()
 
     def _show_options(self, prompt: Prompt) -> None:
@@ -353,6 +356,16 @@ class ItrApp(App[None]):
 
     def action_help(self) -> None:
         self.push_screen(HelpScreen())
+
+    def action_ask_quit(self) -> None:
+        """A bare q quits only when pressed twice (a word typed after the dialogue ended, such as
+        "square", must not close the app); Ctrl+Q quits at once."""
+        now = time.monotonic()
+        if now - self._quit_asked < QUIT_AGAIN:
+            self.exit()
+            return
+        self._quit_asked = now
+        self.notify("Press q again to quit (Ctrl+Q quits at once).", timeout=QUIT_AGAIN)
 
     def action_leave_input(self) -> None:
         self.query_one("#candidates", DataTable).focus()

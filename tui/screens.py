@@ -21,7 +21,7 @@ are fine. [b]repeat[/b] asks again, [b]back[/b] goes back in a menu, [b]quit[/b]
 [b]Keys[/b] (Esc leaves the answer box; Ctrl works from anywhere)
   r / Ctrl+R   start the dialogue again        o / Ctrl+O   open another image
   c            take a camera frame (--camera)  t / Ctrl+T   save the transcript
-  ? / F1       this help                       q / Ctrl+Q   quit
+  ? / F1       this help                       q q / Ctrl+Q quit
   Tab          accept the suggested word       1-9          pick a numbered option
 
 [b]The screen[/b]

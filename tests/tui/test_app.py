@@ -320,3 +320,18 @@ async def test_an_unexpected_error_ends_the_app_with_status_1(monkeypatch: pytes
             await _say(pilot, "circle")
     assert app.return_code == 1 and isinstance(app.failure, RuntimeError)
     assert not app._exit_renderables  # no traceback on screen without --debug
+
+
+async def test_a_word_typed_after_the_end_does_not_close_the_app() -> None:
+    """After the dialogue ends the box is disabled and letters are keys: "square" used to reach q
+    (quit). One q now only asks; a second q within 3 s quits, Ctrl+Q at once."""
+    app = ItrApp(str(EMPTY), dialog="adaptive", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        assert app.session is not None and app.session.finished
+        await pilot.press(*"sq")
+        await pilot.pause()
+        assert app.is_running and app.failure is None
+        await pilot.press("q")
+        await pilot.pause()
+        assert not app.is_running

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from rich.text import Text
-from textual import work
+from textual import events, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -31,6 +31,15 @@ __all__ = ["ItrApp", "main"]
 COMMANDS = ("repeat", "back", "quit", "none")
 QUIT_AGAIN = 3.0  # seconds within which a second q quits
 ANSWER_PLACEHOLDER = "your answer"
+
+
+class DialogueLog(RichLog):
+    """The dialogue: its newest line stays in view when the terminal is resized (a new size
+    used to leave it scrolled up, or at the top)."""
+
+    def on_resize(self, event: events.Resize) -> None:
+        super().on_resize(event)
+        self.call_after_refresh(self.scroll_end, animate=False, immediate=True)
 
 
 class OptionButton(Button):
@@ -105,7 +114,7 @@ class ItrApp(App[None]):
             with Vertical(id="right"):
                 yield Static("", id="mini")
                 yield DataTable(id="candidates", zebra_stripes=True, cursor_type="row")
-                yield RichLog(id="dialogue", wrap=True, markup=False, min_width=20)
+                yield DialogueLog(id="dialogue", wrap=True, markup=False, min_width=20)
                 yield Horizontal(id="options")
                 yield Input(placeholder=ANSWER_PLACEHOLDER, id="answer")
         yield Footer()

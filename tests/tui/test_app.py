@@ -335,3 +335,19 @@ async def test_a_word_typed_after_the_end_does_not_close_the_app() -> None:
         await pilot.press("q")
         await pilot.pause()
         assert not app.is_running
+
+
+async def test_the_newest_line_stays_in_view_after_resizes() -> None:
+    """Found in tmux: after a resize to a small terminal and back, the dialogue stayed scrolled up
+    (or went to its top), hiding the robot's last words."""
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        for text in ("square", "", "9", "purple", "", "maybe", "repeat", "7"):
+            app.answer(text)
+            await pilot.pause()
+        log = app.query_one("#dialogue", RichLog)
+        for size in ((50, 15), (120, 36), (69, 30), (200, 50)):
+            await pilot.resize_terminal(*size)
+            await pilot.pause(0.2)
+            assert log.scroll_y == log.max_scroll_y, size

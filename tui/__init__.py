@@ -12,14 +12,19 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from .app import ItrApp, main
+    from .app import ItrApp
+    from .launch import main
 
 __all__ = ["ItrApp", "main"]
 
 
 def __getattr__(name: str) -> Any:
-    if name in __all__:
-        from . import app
+    if name == "ItrApp":
+        from .app import ItrApp
 
-        return getattr(app, name)
+        return ItrApp
+    if name == "main":
+        from .launch import main
+
+        return main
     raise AttributeError(f"module 'itr_tui' has no attribute {name!r}")

@@ -2,16 +2,12 @@
 
 from __future__ import annotations
 
-import argparse
-import sys
 import time
-import traceback
-from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from rich.text import Text
-from textual import events, work
+from textual import work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -19,35 +15,19 @@ from textual.suggester import SuggestFromList
 from textual.widgets import Button, DataTable, Footer, Header, Input, RichLog, Static
 
 from itr_engine import Engine, ItrError, Prompt, Session
-from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
+from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from itr_engine.inquiry.registry import KINDS
 
 from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
 from .screens import HelpScreen, OpenScreen
 from .thumbnail import Marks, Thumbnail
+from .widgets import DialogueLog, OptionButton
 
-__all__ = ["ItrApp", "main"]
+__all__ = ["ItrApp", "OptionButton"]
 
 COMMANDS = ("repeat", "back", "quit", "none")
 QUIT_AGAIN = 3.0  # seconds within which a second q quits
 ANSWER_PLACEHOLDER = "your answer"
-
-
-class DialogueLog(RichLog):
-    """The dialogue: its newest line stays in view when the terminal is resized (a new size
-    used to leave it scrolled up, or at the top)."""
-
-    def on_resize(self, event: events.Resize) -> None:
-        super().on_resize(event)
-        self.call_after_refresh(self.scroll_end, animate=False, immediate=True)
-
-
-class OptionButton(Button):
-    """A menu or choice option; ``key`` is what pressing it answers."""
-
-    def __init__(self, *, id: str) -> None:
-        super().__init__("", id=id, classes="option", compact=True)
-        self.key = ""
 
 
 class ItrApp(App[None]):
@@ -378,44 +358,3 @@ class ItrApp(App[None]):
 
     def action_leave_input(self) -> None:
         self.query_one("#candidates", DataTable).focus()
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="itr tui", description="Find an object by answering the robot's questions: "
-                                "the scene drawn in the terminal, the candidates with their workload, a clutter "
-                                "indicator and the dialogue. Press ? in the app for its keys.")
-    p.add_argument("source", nargs="?", metavar="IMAGE|SCENE.json", help="default: the bundled scene (Figure 26)")
-    p.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"flow file or packaged name (default "
-                   f"{DEFAULT_DIALOG}: information gain; --dialog thesis gives the thesis method)")
-    p.add_argument("--camera", metavar="N|VIDEO", help="camera index or video file; c takes a frame")
-    p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception backend (default {DEFAULT_PERCEPTION})")
-    p.add_argument("--ascii", action="store_true", help="draw the scene in plain ASCII")
-    p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
-    args = p.parse_args(argv)
-    camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
-    source: str | int | None = args.source if args.source else camera
-    try:
-        app = ItrApp(source, dialog=args.dialog, camera=camera, backend=args.backend,
-                     mode="ascii" if args.ascii else "auto", debug=args.debug)
-    except ItrError as exc:
-        print(f"itr tui: {exc}", file=sys.stderr)
-        return 1
-    app.run()
-    if app.failure is not None:
-        log = _crash_log(app.failure)
-        where = f"; the traceback is in {log}" if log else ""
-        print(f"itr tui: unexpected error: {type(app.failure).__name__}: {app.failure}{where} "
-              "(itr tui --debug shows it)", file=sys.stderr)
-    return app.return_code or (1 if app.failure is not None else 0)
-
-
-def _crash_log(error: BaseException) -> Path | None:
-    """Write the traceback to the user's state directory; None if that cannot be written."""
-    try:
-        folder = state_dir()
-        folder.mkdir(parents=True, exist_ok=True)
-        path = folder / "tui-error.log"
-        path.write_text("".join(traceback.format_exception(error)), encoding="utf-8")
-    except OSError:
-        return None
-    return path

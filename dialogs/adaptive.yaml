@@ -1,6 +1,7 @@
 # Fewer questions than the thesis (its Chapter 4 names the two faults this fixes):
-#   - the information-gain policy picks each question, shape, colour or a cut through the
-#     candidates ("Is it one of the 3 on the left?"), for the most expected information,
+#   - the information-gain policy picks each question, about any attribute the objects
+#     carry (shape, colour; what kind of thing, material for a detector's objects) or a cut
+#     through the candidates ("Is it one of the 3 on the left?"), for the most expected information,
 #     and never asks a question whose every answer would leave the candidates as they are;
 #   - when few candidates are left (choose_when), it offers them as a numbered choice;
 #   - a wrong answer is recovered from: an answer that matches nothing is set aside and
@@ -38,6 +39,7 @@ states:
     prompts:
       shape: "{count} objects could be it. What shape is it?"
       color: "{count} objects could be it. What colour is it?"
+      attribute: "{count} objects could be it. {question}"
       location: "Is it one of the {n} on the {side}?"
     next:
       choose: pick

@@ -16,7 +16,7 @@ from .errors import SceneError
 from .suggest import suggest
 from .vocabulary import vocabulary
 
-__all__ = ["CLOSED", "MAX_ATTRIBUTES", "UNKNOWN", "check_attributes", "check_value"]
+__all__ = ["CLOSED", "MAX_ATTRIBUTES", "UNKNOWN", "check_attributes", "check_name", "check_value"]
 
 UNKNOWN = "unknown"
 #: Attributes whose values come from the vocabulary (the others are open).
@@ -28,8 +28,7 @@ _SPACES = re.compile(r"\s+")
 
 
 def _known(name: str) -> tuple[str, ...]:
-    vocab = vocabulary()
-    return (*(vocab.shapes if name == "shape" else vocab.colors), UNKNOWN)
+    return (*(vocabulary().closed(name) or {}), UNKNOWN)
 
 
 def check_value(name: str, value: object, where: str) -> str:
@@ -48,6 +47,16 @@ def check_value(name: str, value: object, where: str) -> str:
     return word
 
 
+def check_name(name: object, where: str) -> str:
+    """An attribute name, normalised (``colour`` is ``color``); a SceneError says what is wrong."""
+    key = name.strip().lower() if isinstance(name, str) else ""
+    key = "color" if key == "colour" else key
+    if not _NAME.match(key):
+        raise SceneError(f"an attribute name is a word of letters, digits and '_' (at most 32), got "
+                         f"{str(name)[:40]!r}", source=where)
+    return key
+
+
 def check_attributes(raw: object, where: str) -> dict[str, str]:
     """A mapping of attribute name to value, each checked and normalised."""
     if not isinstance(raw, Mapping):
@@ -56,10 +65,6 @@ def check_attributes(raw: object, where: str) -> dict[str, str]:
         raise SceneError(f"an object has at most {MAX_ATTRIBUTES} attributes, got {len(raw)}", source=where)
     out: dict[str, str] = {}
     for name, value in raw.items():
-        key = name.strip().lower() if isinstance(name, str) else ""
-        key = "color" if key == "colour" else key
-        if not _NAME.match(key):
-            raise SceneError(f"an attribute name is a word of letters, digits and '_' (at most 32), got "
-                             f"{str(name)[:40]!r}", source=where)
+        key = check_name(name, where)
         out[key] = check_value(key, value, where)
     return out

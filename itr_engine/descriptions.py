@@ -7,7 +7,7 @@ from collections import Counter
 from .scene import UNKNOWN, Scene, SceneObject
 from .vocabulary import vocabulary
 
-__all__ = ["describe", "distinct_count", "inventory", "position"]
+__all__ = ["describe", "distinct_count", "inventory", "position", "what_it_is"]
 
 
 def position(obj: SceneObject, scene: Scene) -> str:
@@ -34,17 +34,23 @@ def _what(obj: SceneObject) -> str:
 
 
 def _noun(word: str, n: int = 1) -> str:
-    return word if n == 1 else f"{word}s"
+    """``word``, or its plural for ``n`` != 1 (the vocabulary's, else English's regular one)."""
+    if n == 1:
+        return word
+    words = vocabulary().values["category"].get(word, ())
+    if len(words) > 1:
+        return words[1]
+    return f"{word}es" if word.endswith(("s", "x", "ch", "sh")) else f"{word}s"
 
 
-def _words(obj: SceneObject) -> str:
+def what_it_is(obj: SceneObject) -> str:
     """"red mug", "red square", "mug" (no colour known), "object"."""
     return f"{obj.color} {_what(obj)}" if obj.color != UNKNOWN else _what(obj)
 
 
 def describe(obj: SceneObject, scene: Scene) -> str:
     """"the red square at top left", "the red mug at top left" for an object of a category."""
-    return f"the {_words(obj)} at {position(obj, scene)}"
+    return f"the {what_it_is(obj)} at {position(obj, scene)}"
 
 
 def inventory(scene: Scene, ids: list[int] | None = None) -> str:

@@ -12,7 +12,7 @@ from typing import Any
 
 from .yaml12 import load_yaml12
 
-__all__ = ["count_of", "phrase"]
+__all__ = ["ask", "count_of", "phrase"]
 
 FALLBACK = "en"
 
@@ -33,6 +33,12 @@ def _entry(locale: str, key: str) -> Any:
 def phrase(locale: str, key: str) -> str:
     """The sentence ``key`` in ``locale`` (English if the locale lacks it)."""
     return str(_entry(locale, key))
+
+
+def ask(locale: str, attribute: str) -> str:
+    """The question for ``attribute`` in ``locale`` ("What kind of thing is it?" for category)."""
+    table = _entry(locale, "ask")
+    return str(table.get(attribute) or table["other"].replace("{attribute}", attribute.replace("_", " ")))
 
 
 def count_of(n: int, noun: str, locale: str = FALLBACK) -> str:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping, Sequence
 from contextlib import AbstractContextManager
 from typing import Any, Protocol
 
@@ -13,11 +13,11 @@ from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS, CompiledFlow
 from .flow.spec import StateSpec, Text
 from .inquiry.base import InquiryKind, KindName, Question
 from .inquiry.narrowing import Guards, Narrowing
-from .inquiry.registry import KINDS
+from .inquiry.registry import find, kind_of
 from .options import check_locale, check_prior, render
 from .phrases import count_of, phrase
 from .plugins import guarded
-from .policies.base import Inquiry, Policy
+from .policies.base import LOCATION, Inquiry, Policy, asked_attributes
 from .prompts import Prompt, Result
 from .scene import Scene
 from .snapshots import MAX_TRANSCRIPT, SNAPSHOT_FORMAT, Snapshot, read_snapshot
@@ -64,15 +64,13 @@ class Session:
         self.guard_env: dict[str, Any] = {}
         self._listeners: dict[str, list[Callable[[Any], None]]] = {}
         self._pending: tuple[tuple[Any, ...], Inquiry | None] | None = None
-        self.questions = 0
-        self.retries = 0
+        self.questions = self.retries = 0
         self.messages: list[str] = []
         self.transcript: list[dict[str, Any]] = []
         self._reprompt: str | None = None
         self._result: Result | None = None
         self._prompt: Prompt | None = None
-        self._moves = 0
-        self._moves_since_answer = 0
+        self._moves = self._moves_since_answer = 0
         try:
             if _snapshot is None:
                 self._flow.add(self, self._flow.spec.start)
@@ -212,6 +210,9 @@ class Session:
     def text(self, text: Text) -> str:
         return text.get(self.locale, self._flow.spec.locale)
 
+    def synonyms(self, attribute: str) -> Mapping[str, Sequence[str]]:
+        return self._flow.spec.vocabulary.get(attribute, {})
+
     def numbers(self) -> dict[str, Any]:
         """The numbers guard expressions read, ``always`` included."""
         return {"count": len(self.candidates), "questions": self.questions, "retries": self.retries,
@@ -226,8 +227,8 @@ class Session:
         if self._pending is None or self._pending[0] != key:
             policy = self._host.policy()
             objects = [self.scene.by_id(i) for i in n.candidates]
-            choice = guarded(lambda: policy.choose(objects, prior=self.prior, asked=tuple(n.asked),
-                                                   order=state.order),
+            order = (*asked_attributes(objects, state.order), *(o for o in state.order if o == LOCATION))
+            choice = guarded(lambda: policy.choose(objects, prior=self.prior, asked=tuple(n.asked), order=order),
                              group="itr_engine.policies", plugin=self._flow.spec.policy)
             self._pending = (key, choice)
         return self._pending[1]
@@ -239,7 +240,7 @@ class Session:
 
     @property
     def _kind(self) -> InquiryKind:
-        return KINDS[self._spec.kind]
+        return kind_of(self._spec.kind)
 
     def _guards(self, kind: InquiryKind, holds: Guards) -> dict[str, Any]:
         """The guard environment: the numbers, every guard of ``kind`` false but those that
@@ -303,7 +304,7 @@ class Session:
 
     def _arrive(self) -> None:
         state = self._spec
-        kind = KINDS.get(state.kind)
+        kind = find(state.kind)
         if state.subflow is not None:
             self.narrowing.reset(self.scene)
             self.questions = 0
@@ -362,8 +363,7 @@ class Session:
                       region=(round(x0), round(y0), round(x1), round(y1)) if q.region else None,
                       candidates=list(self.candidates), messages=list(self.messages), state=state.name,
                       highlight=q.highlight, reprompt=self._reprompt is not None,
-                      known=tuple(w.strip() for w in q.known.replace("(", ",").replace(")", "").split(",")
-                                  if w.strip() and " " not in w.strip()))
+                      known=q.known_words)
 
     def _finish(self, state: StateSpec) -> None:
         outcome = state.outcome or "abandoned"

@@ -9,7 +9,7 @@ from __future__ import annotations
 import random
 from typing import TYPE_CHECKING
 
-from .inquiry.registry import KINDS
+from .inquiry.registry import find
 from .prompts import Prompt, Result
 from .scene import Scene, SceneObject
 
@@ -21,7 +21,7 @@ __all__ = ["noisy_answer", "play", "truthful_answer"]
 
 def truthful_answer(prompt: Prompt, target: SceneObject, scene: Scene) -> str:
     """What a person wanting ``target`` would type at ``prompt``."""
-    kind = KINDS.get(prompt.kind)
+    kind = find(prompt.kind)
     return kind.truthful(prompt, target, scene) if kind is not None else ""
 
 
@@ -31,7 +31,7 @@ def noisy_answer(prompt: Prompt, target: SceneObject, scene: Scene, rng: random.
     truth = truthful_answer(prompt, target, scene)
     if p <= 0 or rng.random() >= p:
         return truth
-    kind = KINDS.get(prompt.kind)
+    kind = find(prompt.kind)
     return kind.mistaken(prompt, truth, rng) if kind is not None else truth
 
 

@@ -6,7 +6,7 @@ of words: add a synonym to the data file and every inquiry understands it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
 from typing import Any
@@ -39,6 +39,8 @@ class Vocabulary:
     centre: str
     fuzzy_cutoff: float
     fuzzy_min_length: int
+    attributes: tuple[str, ...] = ()
+    values: dict[str, Lexicon] = field(default_factory=dict)
 
     @property
     def yes_no(self) -> Lexicon:
@@ -48,6 +50,15 @@ class Vocabulary:
         """Yes/no words for "is it on the <side>?", side words included."""
         other = self.opposite[side]
         return {"yes": self.yes + self.sides[side], "no": self.no + self.sides[other]}
+
+    def closed(self, attribute: str) -> Lexicon | None:
+        """The word list of a closed attribute (shape, colour), ``None`` for an open one."""
+        return {"shape": self.shapes, "color": self.colors}.get(attribute)
+
+    def rank(self, attribute: str) -> tuple[int, str]:
+        """Where ``attribute`` comes in the order a policy tries attributes in."""
+        order = self.attributes
+        return (order.index(attribute) if attribute in order else len(order), attribute)
 
 
 @lru_cache(maxsize=1)
@@ -71,4 +82,6 @@ def vocabulary() -> Vocabulary:
         centre=str(raw["positions"]["centre"]),
         fuzzy_cutoff=float(raw["fuzzy"]["cutoff"]),
         fuzzy_min_length=int(raw["fuzzy"]["min_length"]),
+        attributes=tuple(str(a) for a in raw["attributes"]),
+        values={str(a): _lexicon(words) for a, words in raw["values"].items()},
     )

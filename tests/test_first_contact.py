@@ -115,7 +115,7 @@ def test_workload_says_which_figure_is_the_thesis_and_which_this_flow() -> None:
 
 
 def test_an_unknown_flow_names_the_known_ones() -> None:
-    with pytest.raises(FlowError, match=r"no packaged flow of that name \(packaged: adaptive, menu, thesis\)"):
+    with pytest.raises(FlowError, match=r"no packaged flow of that name \(packaged: adaptive, kitchen, menu, thesis\)"):
         Engine.from_yaml("nope")
 
 

@@ -16,7 +16,7 @@ from textual.widgets import Button, DataTable, Footer, Header, Input, RichLog, S
 
 from itr_engine import Engine, ItrError, Prompt, Session
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
-from itr_engine.inquiry.registry import KINDS
+from itr_engine.inquiry.registry import find
 
 from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
 from .screens import HelpScreen, OpenScreen
@@ -218,7 +218,7 @@ class ItrApp(App[None]):
         with the one still being removed (a re-shown choice used to crash the app)."""
         box = self.query_one("#options", Horizontal)
         wanted: list[tuple[str, str]] = []
-        kind = KINDS.get(prompt.kind)
+        kind = find(prompt.kind)
         if kind is not None and kind.shows_options and not (self.session and self.session.finished):
             wanted = [(o.key, f"{o.key}: {o.label.removeprefix('the ')}") for o in prompt.options]
             wanted.extend(kind.more_options)

@@ -11,8 +11,10 @@ from typing import TYPE_CHECKING, Any
 
 from itr_engine import Engine, Scene, Session, position
 from itr_engine.defaults import DEFAULT_PERCEPTION
+from itr_engine.descriptions import what_it_is
 from itr_engine.metrics import (
     category,
+    flow_attributes,
     mean_expected,
     noq_category,
     predict_questions,
@@ -48,7 +50,7 @@ def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PER
 
     started = prefetch.take(source, backend)
     image, scene = started.result() if started is not None else prefetch.read(source, backend)
-    workload = scene_workload(scene)
+    workload = scene_workload(scene, flow_attributes(engine.flow.spec, scene))
     predicted = predict_questions(engine, scene)
     return Loaded(str(source), image, scene, workload, predicted)
 
@@ -74,7 +76,7 @@ def rows_for(loaded: Loaded, candidates: list[int]) -> list[Row]:
         obj = loaded.scene.by_id(cid)
         info = by_id[cid]
         cat = info["category"]
-        what = f"{obj.color} {obj.shape if obj.shape != 'unknown' else 'object'}"
+        what = what_it_is(obj)
         rows.append(Row(n, cid, what, position(obj, loaded.scene), info["W"], loaded.predicted.get(cid, 0),
                         cat["level"], cat["words"], cat["color"]))
     return rows

@@ -1,10 +1,14 @@
-"""``itr bench dialogue``: the thesis order, the information-gain policy, and the exact optimum.
+"""``itr bench dialogue``: a fixed order, the information-gain policy, and the exact optimum.
 
 Over generated scenes of 3-12 objects, every object in turn is the target of a simulated
 person (truthful, or wrong with probability ``noise``). For each scene size: success rate and
-mean questions of ``thesis.yaml`` (fixed order), ``adaptive.yaml`` (information gain) with the
+mean questions of the world's fixed-order flow, ``adaptive.yaml`` (information gain) with the
 numbered choice off (the optimum's repertoire) and on, the exact optimum of that repertoire
-(dynamic programming over candidate subsets), and log2 N.
+(dynamic programming over candidate subsets, over the attributes the objects carry), and log2 N.
+
+Worlds: ``blocks`` (the thesis' coloured blocks; fixed order: ``thesis.yaml``, shape, colour,
+halving) and ``kitchen`` (kitchen tables as in the thesis' Appendix B, objects with a category,
+a colour and a material; fixed order: ``kitchen.yaml``, what kind of thing, then colour).
 """
 
 from __future__ import annotations
@@ -12,6 +16,7 @@ from __future__ import annotations
 import math
 import random
 import statistics
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -23,11 +28,14 @@ from ..policies import optimal_questions
 from ..progress import progress
 from ..scene import Scene
 from ..simulate import play
-from ..testing import random_scene
+from ..testing import kitchen_scene, random_scene
 
-__all__ = ["FLOWS", "adaptive_without_choice", "bench_dialogue", "plot"]
+__all__ = ["FLOWS", "WORLDS", "adaptive_without_choice", "bench_dialogue", "plot"]
 
-FLOWS = ("thesis", "adaptive", "adaptive_no_choice")
+FLOWS = ("fixed", "adaptive", "adaptive_no_choice")
+#: Each world: how its scenes are made, and its fixed-order flow.
+WORLDS: dict[str, tuple[Callable[[int, int], Scene], str]] = {
+    "blocks": (random_scene, "thesis"), "kitchen": (kitchen_scene, "kitchen")}
 def adaptive_without_choice() -> Engine:
     """adaptive.yaml with its numbered choice switched off (no ``choose_when``), so it asks only
     shape, colour and location questions, the repertoire of the optimum. Built from the loaded
@@ -46,15 +54,17 @@ def _run(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: f
     return found, result.questions
 
 
-def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0) -> dict[str, Any]:
-    engines = {"thesis": Engine.from_yaml("thesis"), "adaptive": Engine.from_yaml("adaptive"),
+def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0, world: str = "blocks"
+                   ) -> dict[str, Any]:
+    make, fixed = WORLDS[world]
+    engines = {"fixed": Engine.from_yaml(fixed), "adaptive": Engine.from_yaml("adaptive"),
                "adaptive_no_choice": adaptive_without_choice()}
     rng = random.Random(seed)
     by_size: dict[int, dict[str, list[float]]] = {}
     success: dict[str, list[bool]] = {f: [] for f in FLOWS}
     for i in progress(range(scenes), scenes, "dialogue"):
         n = 3 + i % 10
-        scene = random_scene(seed + i, n)
+        scene = make(seed + i, n)
         row = by_size.setdefault(n, {k: [] for k in (*FLOWS, "optimum", "log2")})
         best = optimal_questions(scene.objects)
         for target in scene.ids:
@@ -68,13 +78,13 @@ def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0)
     overall = {k: round(statistics.mean([q for row in by_size.values() for q in row[k]]), 4)
                for k in (*FLOWS, "optimum", "log2")}
     return {
-        "scenes": scenes, "first_seed": seed, "noise": noise,
-        "dialogues_per_flow": len(success["thesis"]),
+        "world": world, "fixed_flow": fixed, "scenes": scenes, "first_seed": seed, "noise": noise,
+        "dialogues_per_flow": len(success["fixed"]),
         "success": {k: round(sum(v) / len(v), 4) for k, v in success.items()},
         "mean_questions": overall,
         "information_gain_over_optimum": round(overall["adaptive_no_choice"] / overall["optimum"] - 1, 4),
-        "fewer_than_thesis": round(1 - overall["adaptive_no_choice"] / overall["thesis"], 4),
-        "fewer_than_thesis_with_choice": round(1 - overall["adaptive"] / overall["thesis"], 4),
+        "fewer_than_fixed": round(1 - overall["adaptive_no_choice"] / overall["fixed"], 4),
+        "fewer_than_fixed_with_choice": round(1 - overall["adaptive"] / overall["fixed"], 4),
         "by_objects": sizes,
     }
 
@@ -87,7 +97,7 @@ def plot(report: dict[str, Any], path: str | Path) -> None:
     w, h, left, right, top, bottom = 900, 560, 80, 230, 50, 70
     img = np.full((h, w, 3), 255, np.uint8)
     sizes = sorted(int(n) for n in report["by_objects"])
-    series = [("thesis (fixed order)", "thesis", (40, 40, 210)),
+    series = [(f"{report['fixed_flow']} (fixed order)", "fixed", (40, 40, 210)),
               ("information gain", "adaptive_no_choice", (200, 110, 20)),
               ("information gain + choice", "adaptive", (190, 60, 170)),
               ("exact optimum", "optimum", (40, 150, 40)),
@@ -114,7 +124,7 @@ def plot(report: dict[str, Any], path: str | Path) -> None:
         cv2.putText(img, str(n), (x - 6, y + 22), font, 0.45, (0, 0, 0), 1, cv2.LINE_AA)
     cv2.putText(img, "objects in the scene", (w // 2 - 120, h - 20), font, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
     cv2.putText(img, "mean questions", (10, 30), font, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
-    title = f"{report['dialogues_per_flow']} dialogues per method, noise {report['noise']}"
+    title = f"{report['world']}: {report['dialogues_per_flow']} dialogues per method, noise {report['noise']}"
     cv2.putText(img, title, (left + 120, 30), font, 0.55, (0, 0, 0), 1, cv2.LINE_AA)
     for i, (label, key, color) in enumerate(series):
         pts = [at(n, report["by_objects"][n][key]) for n in sorted(report["by_objects"])]

@@ -49,7 +49,10 @@ def add_commands(sub: Any) -> None:
     c.add_argument("--reference", metavar="PYTHON", help="also time visual-clutter 1.0.7 in this interpreter (a "
                    "separate virtual environment; never install it in the project's)")
 
-    d = add("dialogue", "questions of the thesis order, information gain and the exact optimum")
+    d = add("dialogue", "questions of a fixed order, information gain and the exact optimum")
+    d.add_argument("--world", choices=("blocks", "kitchen"), default="blocks",
+                   help="blocks: the thesis' coloured blocks against thesis.yaml; kitchen: kitchen tables "
+                   "(category, colour, material) against kitchen.yaml (default blocks)")
     d.add_argument("--scenes", type=int, default=100, help="scenes (default 100)")
     d.add_argument("--seed", type=int, default=20_000, help=f"first seed (default 20000; {SEED_NOTE})")
     d.add_argument("--noise", type=float, default=0.0, help="chance that each simulated answer is wrong (default 0)")
@@ -226,28 +229,27 @@ def _show_clutter(report: dict[str, Any], args: argparse.Namespace, out: TextIO)
 def _run_dialogue(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.dialogue import bench_dialogue, plot
 
-    report = bench_dialogue(scenes=args.scenes, seed=args.seed, noise=args.noise)
+    report = bench_dialogue(scenes=args.scenes, seed=args.seed, noise=args.noise, world=args.world)
     if args.plot:
         plot(report, args.plot)
     return report
 
 
 def _show_dialogue(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
-    seed = args.seed
+    seed, fixed = args.seed, report["fixed_flow"]
     mq, ok = report["mean_questions"], report["success"]
-    print(f"{report['scenes']} scenes of 3-12 objects (seeds from {seed}), every object the target once: "
-          f"{report['dialogues_per_flow']} dialogues per flow; wrong answers: {100 * args.noise:g} %", file=out)
-    print(f"{'objects':>8}{'thesis':>9}{'info gain':>11}{'+ choice':>10}{'optimum':>9}{'log2 N':>8}", file=out)
-    for n, row in report["by_objects"].items():
-        print(f"{n:>8}{row['thesis']:>9.3f}{row['adaptive_no_choice']:>11.3f}{row['adaptive']:>10.3f}"
+    print(f"{report['world']}: {report['scenes']} scenes of 3-12 objects (seeds from {seed}), every object the "
+          f"target once: {report['dialogues_per_flow']} dialogues per flow; wrong answers: {100 * args.noise:g} %",
+          file=out)
+    print(f"{'objects':>8}{fixed:>9}{'info gain':>11}{'+ choice':>10}{'optimum':>9}{'log2 N':>8}", file=out)
+    for n, row in [*report["by_objects"].items(), ("all", mq)]:
+        print(f"{n:>8}{row['fixed']:>9.3f}{row['adaptive_no_choice']:>11.3f}{row['adaptive']:>10.3f}"
               f"{row['optimum']:>9.3f}{row['log2']:>8.3f}", file=out)
-    print(f"{'all':>8}{mq['thesis']:>9.3f}{mq['adaptive_no_choice']:>11.3f}{mq['adaptive']:>10.3f}"
-          f"{mq['optimum']:>9.3f}{mq['log2']:>8.3f}", file=out)
-    print(f"success: thesis {100 * ok['thesis']:.1f} %, information gain {100 * ok['adaptive_no_choice']:.1f} %, "
+    print(f"success: {fixed} {100 * ok['fixed']:.1f} %, information gain {100 * ok['adaptive_no_choice']:.1f} %, "
           f"with numbered choice {100 * ok['adaptive']:.1f} %", file=out)
     print(f"information gain vs optimum: {100 * report['information_gain_over_optimum']:+.2f} %; "
-          f"{100 * report['fewer_than_thesis']:.1f} % fewer questions than the thesis order "
-          f"({100 * report['fewer_than_thesis_with_choice']:.1f} % with the numbered choice)", file=out)
+          f"{100 * report['fewer_than_fixed']:.1f} % fewer questions than {fixed}.yaml's fixed order "
+          f"({100 * report['fewer_than_fixed_with_choice']:.1f} % with the numbered choice)", file=out)
     if args.plot:
         print(f"plot: {args.plot}", file=out)
     return 0

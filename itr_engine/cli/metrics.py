@@ -29,8 +29,8 @@ def add_commands(sub: Any) -> None:
     w.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help="the flow whose questions are "
                    f"predicted for each object (default: {DEFAULT_DIALOG}; 'thesis' for the thesis order)")
     w.add_argument("--attributes", metavar="A,B", help="the attributes V is computed over, e.g. category,color "
-                   "(default shape,color: the thesis' V = 1/(s h)); V = 1 / the product of how many objects share "
-                   "each value")
+                   "(default: those the --dialog flow asks about in this scene; shape,color for the thesis' blocks, "
+                   "the thesis' V = 1/(s h)); V = 1 / the product of how many objects share each value")
     w.set_defaults(func=lambda args, io: cmd_workload(args, io.out))
 
     c = sub.add_parser("clutter", help="Feature Congestion clutter of an image or a folder",
@@ -64,13 +64,16 @@ def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
     from ..descriptions import describe
     from ..engine import Engine
     from ..metrics import measure, scene_workload
-    from ..metrics.predict import predict_questions
+    from ..metrics.predict import flow_attributes, predict_questions
+    from ..metrics.workload import THESIS_ATTRIBUTES
     from ..sources import read_scene, source_of
 
     scene = read_scene(source_of(args.scene), backend=args.backend)
-    attributes = _attributes(args)
+    engine = Engine.from_yaml(args.dialog)
+    asked = _attributes(args) or flow_attributes(engine.flow.spec, scene)
+    attributes = None if asked == THESIS_ATTRIBUTES else asked  # None: the thesis' own table
     report = measure("workload", scene) if attributes is None else scene_workload(scene, attributes)
-    predicted = predict_questions(Engine.from_yaml(args.dialog), scene)
+    predicted = predict_questions(engine, scene)
     report["predicted_with"] = args.dialog
     for o in report["objects"]:
         o["predicted_questions"] = predicted[o["id"]]

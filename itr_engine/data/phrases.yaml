@@ -1,11 +1,38 @@
 # What the engine itself says or fills into prompts, per locale (a flow's own prompts live
 # in the flow). `question` is the noun of the {asked} placeholder: [singular, plural].
+# `ask` is the {question} placeholder of an attribute question (a flow's prompt for it,
+# or the whole prompt when a best state's flow gives none for that attribute); `other`
+# is used for an attribute not listed, with its name for {attribute}.
 en:
   question: [question, questions]
   no_objects: I see no objects here, so there is nothing to find.
+  ask:
+    category: What kind of thing is it?
+    shape: What shape is it?
+    color: What colour is it?
+    size: How big is it?
+    material: What is it made of?
+    pattern: What pattern does it have?
+    other: "What {attribute} is it?"
 fr:
   question: [question, questions]
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
+  ask:
+    category: "Qu'est-ce que c'est ?"
+    shape: "De quelle forme est-il ?"
+    color: "De quelle couleur est-il ?"
+    size: "Quelle taille fait-il ?"
+    material: "En quoi est-il fait ?"
+    pattern: "Quel motif a-t-il ?"
+    other: "Quel est son attribut « {attribute} » ?"
 es:
   question: [pregunta, preguntas]
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
+  ask:
+    category: "¿Qué es?"
+    shape: "¿De qué forma es?"
+    color: "¿De qué color es?"
+    size: "¿De qué tamaño es?"
+    material: "¿De qué material es?"
+    pattern: "¿Qué dibujo tiene?"
+    other: "¿Cuál es su {attribute}?"

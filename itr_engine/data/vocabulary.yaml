@@ -73,6 +73,62 @@ positions:
   columns: [left, centre, right]
   centre: centre
 
+# Attributes a policy may ask about, in the order it tries them (a tie in information
+# goes to the earlier: "what kind of thing" before "what colour"). An attribute not
+# listed comes after these, alphabetically.
+attributes: [category, shape, color, size, material, pattern]
+
+# Words for the values of open attributes (a detector's categories, materials): each
+# value with its plural (second, for a noun) and the words people use for exactly that
+# thing. A value not listed is understood as itself and its plural (+s, +es). Near-synonyms such as
+# cup/mug, glass/tumbler or pan/skillet are *not* merged here: a flow's `vocabulary:`
+# (or a deployment's) says so where it holds.
+values:
+  category:
+    mug: [mug, mugs]
+    cup: [cup, cups]
+    plate: [plate, plates]
+    half plate: [half plate, half plates, side plate, side plates]
+    bowl: [bowl, bowls]
+    glass: [glass, glasses]
+    fork: [fork, forks]
+    knife: [knife, knives]
+    spoon: [spoon, spoons]
+    spatula: [spatula, spatulas]
+    utensil: [utensil, utensils]
+    pan: [pan, pans, frying pan, frying pans]
+    pot: [pot, pots]
+    tall pot: [tall pot, tall pots, stockpot, stock pot]
+    lid: [lid, lids]
+    kettle: [kettle, kettles]
+    strainer: [strainer, strainers, sieve, colander]
+    napkin: [napkin, napkins, serviette, serviettes]
+    bottle: [bottle, bottles]
+    wine glass: [wine glass, wine glasses]
+    banana: [banana, bananas]
+    apple: [apple, apples]
+    orange: [orange, oranges]
+    book: [book, books]
+    remote: [remote, remotes, remote control, tv remote]
+    cell phone: [cell phone, cell phones, phone, mobile, mobile phone, smartphone]
+    scissors: [scissors, pair of scissors]
+    toothbrush: [toothbrush, toothbrushes]
+    vase: [vase, vases]
+    keyboard: [keyboard, keyboards]
+    mouse: [mouse, computer mouse]
+  size:
+    small: [small, smaller, smallest, little, tiny]
+    medium: [medium, middle sized, mid sized, average]
+    large: [large, big, bigger, biggest, larger, largest, huge]
+  material:
+    metal: [metal, metallic, steel, stainless, aluminium, aluminum]
+    ceramic: [ceramic, porcelain, china, stoneware]
+    glass: [glass, glassy]
+    plastic: [plastic]
+    wood: [wood, wooden]
+    paper: [paper, cardboard]
+    cloth: [cloth, fabric, cotton, linen]
+
 # Fuzzy matching: a word within this similarity (0-100, rapidfuzz ratio) of a
 # known word is taken for it; shorter words need to be nearer.
 fuzzy:

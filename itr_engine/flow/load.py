@@ -7,19 +7,20 @@ from importlib import resources
 from pathlib import Path as FsPath
 from typing import Any
 
-from ..errors import FlowError, FlowValidationError, Problem
+from ..attributes import check_name
+from ..errors import FlowError, FlowValidationError, ItrError, Problem
 from ..files import read_capped
 from ..inquiry.simple import SAY
 from .expr import parse
 from .reader import Reader
-from .source import MAX_BYTES, load_source
+from .source import MAX_BYTES, Path, load_source
 from .spec import FlowSpec, MenuOption, StateSpec, TransitionSpec
 from .states import read_retries, read_state
 
 __all__ = ["load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
 
 FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "policy", "on_flow_change", "start",
-             "retries", "exits", "subflows", "states")
+             "retries", "exits", "subflows", "states", "vocabulary")
 EXIT_KEYS = ("nomatch", "quit", "max_questions", "empty")
 OPTIONAL_EXIT_KEYS = ("empty",)  # a scene with no objects: default, the max_questions exit
 FORMAT_VERSION = 1
@@ -100,6 +101,7 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
     if "retries" not in top:
         r.fail((), "missing 'retries' (max, nomatch and noinput reprompts)")
     exits = _exits(r, top)
+    words = _vocabulary(r, top.get("vocabulary", {}))
     subflows = _subflows(r, top, stack, base)
     raw_states = r.mapping(top.get("states"), ("states",), "'states'", tuple(top.get("states") or ()))
     if "states" not in top:
@@ -111,7 +113,7 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
             states[state_name] = spec
     flow = FlowSpec(name=name, file=r.src.file, digest=_digest(text), version=version, description=description,
                     locale=locale, max_questions=max_questions, policy=policy, start=start, states=states,
-                    sources={r.src.file: r.src}, on_flow_change=on_change)
+                    sources={r.src.file: r.src}, on_flow_change=on_change, vocabulary=words)
     for sub in subflows.values():
         flow.sources.update(sub.sources)
     for state in list(states.values()):
@@ -119,6 +121,30 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
             _inline(flow, state, subflows[state.subflow])
     flow.locales = tuple(sorted((locales | {locale}) - {""}))
     return flow
+
+
+def _vocabulary(r: Reader, raw: Any) -> dict[str, dict[str, tuple[str, ...]]]:
+    """``vocabulary:``: for attributes, each value's words (``category: {mug: [cup, beaker]}``)."""
+    path: Path = ("vocabulary",)
+    if not isinstance(raw, dict):
+        r.fail(path, "'vocabulary' maps attributes to their values' words, e.g. {category: {mug: [cup]}}")
+        return {}
+    out: dict[str, dict[str, tuple[str, ...]]] = {}
+    for attribute, values in raw.items():
+        where = (*path, str(attribute))
+        try:
+            name = check_name(attribute, "vocabulary")
+        except ItrError as exc:
+            r.fail(where, str(exc), key=True)
+            continue
+        if not isinstance(values, dict) or not all(
+                isinstance(v, str) and isinstance(ws, list) and all(isinstance(w, str) and w.strip() for w in ws)
+                for v, ws in values.items()):
+            r.fail(where, f"the words for {name} map each value to a list of words (e.g. mug: [cup, beaker])")
+            continue
+        out[name] = {" ".join(v.lower().split()): tuple(" ".join(w.lower().split()) for w in ws)
+                     for v, ws in values.items()}
+    return out
 
 
 def _exits(r: Reader, top: dict[str, Any]) -> dict[str, str]:

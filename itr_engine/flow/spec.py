@@ -68,7 +68,7 @@ class StateSpec:
     flow_file: str = ""
     prompts: dict[str, Text] = field(default_factory=dict)  # best: a prompt per kind of question
     choose_when: Expr | None = None  # best: when to offer a numbered choice instead of a question
-    order: tuple[str, ...] = ("shape", "color", "location")  # best: the inquiries, in the fixed order
+    order: tuple[str, ...] = ("attributes", "location")  # best: what its policy may ask, in order
     reset: str | None = None  # say: reset the inquiry (all / last)
     waits: bool = False  # asks and waits for an answer (so retries and exits apply); set by the loader
     broken: bool = False  # had a problem already reported; skip checks that would only echo it
@@ -99,6 +99,7 @@ class FlowSpec:
     locales: tuple[str, ...] = ()
     sources: dict[str, Source] = field(default_factory=dict)
     on_flow_change: str = "refuse"  # a snapshot of an older version of this flow: refuse it, or restart
+    vocabulary: dict[str, dict[str, tuple[str, ...]]] = field(default_factory=dict)  # attribute -> value -> words
 
     def problem(self, file: str, path: Path, message: str, *, key: bool = False) -> Problem:
         source = self.sources.get(file) or Source(file, None)

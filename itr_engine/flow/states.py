@@ -4,8 +4,12 @@ from __future__ import annotations
 
 from typing import Any
 
-from ..inquiry.registry import BEST_ASKS, KINDS
+from ..errors import ItrError
+from ..inquiry.attribute import attribute_kind
+from ..inquiry.base import InquiryKind
+from ..inquiry.registry import ATTRIBUTE, KINDS, find
 from ..inquiry.simple import SAY, SUBFLOW
+from ..policies.base import ANY_ATTRIBUTE, DEFAULT_ORDER, LOCATION
 from ..prompts import KindName
 from .expr import ExprError, parse
 from .names import COMMON_PLACEHOLDERS, NUMBERS, OUTCOMES, REPROMPT_PLACEHOLDERS, RESETS
@@ -19,7 +23,7 @@ __all__ = ["FINAL", "STATE_KEYS", "read_retries", "read_state"]
 FINAL = KindName("final")
 
 STATE_KEYS = ("inquiry", "final", "subflow", "prompt", "prompts", "scope", "split", "options", "back", "next",
-              "retries", "counted", "choose_when", "order", "reset")
+              "retries", "counted", "choose_when", "order", "reset", "attribute")
 #: State keys that only some inquiry kinds take (each kind lists its own in ``keys``).
 RETRY_KEYS = ("max", "nomatch", "noinput")
 KIND_KEYS = ("options", "back", "split", "scope", "prompts", "choose_when", "order", "reset")
@@ -47,10 +51,13 @@ def read_state(r: Reader, name: str, raw: Any, retries: Retries | None, exits: d
         state.kind = SUBFLOW.name
         state.subflow = r.string(data, "subflow", path, choices=tuple(subflows) or ("<none declared>",))
     else:
-        kind_name = r.string(data, "inquiry", path, choices=tuple(k for k in KINDS if k != SUBFLOW.name))
-        state.kind = KINDS[kind_name].name if kind_name else SAY.name
-        state.broken = kind_name is None
-    kind = KINDS.get(state.kind)
+        kind_name = r.string(data, "inquiry", path, choices=(*(k for k in KINDS if k != SUBFLOW.name), ATTRIBUTE))
+        asked = _attribute(r, data, path) if kind_name == ATTRIBUTE else KINDS.get(kind_name or "")
+        if "attribute" in data and kind_name not in (ATTRIBUTE, None):
+            r.fail((*path, "attribute"), f"'attribute' goes with 'inquiry: attribute', not {kind_name}", key=True)
+        state.kind = asked.name if asked else SAY.name
+        state.broken = asked is None
+    kind = find(state.kind)
     state.waits = kind is not None and kind.needs_answer
     takes = kind.keys if kind else frozenset()
     allowed = COMMON_PLACEHOLDERS | (kind.placeholders if kind else frozenset())
@@ -89,19 +96,46 @@ def read_state(r: Reader, name: str, raw: Any, retries: Retries | None, exits: d
     return state
 
 
+def _attribute(r: Reader, data: dict[str, Any], path: Path) -> InquiryKind | None:
+    """The attribute an ``inquiry: attribute`` state asks about (``attribute: category``)."""
+    name = r.string(data, "attribute", path)
+    if name is None:
+        if "attribute" not in data:
+            r.fail(path, "an attribute question names its attribute ('attribute: category', 'attribute: color', ...)",
+                   key=True)
+        return None
+    if name in KINDS and name not in ("shape", "color"):
+        r.fail((*path, "attribute"), f"{name!r} is a kind of question, not an attribute")
+        return None
+    try:
+        return attribute_kind(name)
+    except ItrError as exc:
+        r.fail((*path, "attribute"), str(exc))
+        return None
+
+
 def _best_prompts(r: Reader, raw: Any, path: Path, allowed: frozenset[str], locales: set[str]) -> dict[str, Text]:
-    """A ``best`` state's prompts: one per kind of question its policy may ask."""
+    """A ``best`` state's prompts: ``location`` (a cut), one per attribute it names, and
+    ``attribute`` for any other attribute (without one, the engine's own question is asked)."""
     if raw is None:
-        r.fail(path[:-1], f"a best state needs 'prompts' ({', '.join(BEST_ASKS)}: what to ask for each)", key=True)
+        r.fail(path[:-1], "a best state needs 'prompts' (at least 'location'; 'attribute' for any attribute, or "
+               "one per attribute: category, color, ...)", key=True)
         return {}
-    data = r.mapping(raw, path, "'prompts'", tuple(BEST_ASKS))
+    if not isinstance(raw, dict):
+        r.fail(path, f"'prompts' must be a mapping of what is asked to its prompt, got {typename(raw)}")
+        return {}
+    if LOCATION not in raw:
+        r.fail(path, f"'prompts' has no {LOCATION!r} (the policy may cut the candidates in two)", key=True)
     out = {}
-    for ask in BEST_ASKS:
-        if ask not in data:
-            r.fail(path, f"'prompts' has no {ask!r} (the policy may ask it)", key=True)
+    for ask, value in raw.items():
+        if ask not in (LOCATION, ATTRIBUTE) and (not isinstance(ask, str) or find(ask) is None
+                                                 or (ask in KINDS and ask not in ("shape", "color"))):
+            r.fail((*path, str(ask)), f"{str(ask)!r} is not an attribute (a prompt here is for 'location', "
+                   "'attribute', or an attribute such as category or color)", key=True)
             continue
-        own = allowed if BEST_ASKS[ask].placeholders else allowed - {"side", "n"}  # side, n: a location cut's
-        text = r.text(data[ask], (*path, ask), own, locales)
+        own = allowed - {"side", "n"} if ask != LOCATION else allowed  # side, n: a location cut's
+        own = own | {"question"} if ask != LOCATION else own - {"question"}
+        text = r.text(value, (*path, ask), own, locales)
         if text is not None:
             out[ask] = text
     return out
@@ -117,8 +151,12 @@ def _kind_keys(r: Reader, data: dict[str, Any], path: Path, state: StateSpec, ta
             r.fail((*path, "choose_when"), f"{exc} (choose_when reads numbers such as count)", offset=exc.offset)
     if "order" in data and "order" in takes:
         raw = data["order"]
-        if not isinstance(raw, list) or not raw or any(a not in BEST_ASKS for a in raw) or len(set(raw)) != len(raw):
-            r.fail((*path, "order"), f"'order' must list some of {', '.join(BEST_ASKS)}, each once")
+        fine = isinstance(raw, list) and raw and len(set(map(str, raw))) == len(raw) and all(
+            a in (ANY_ATTRIBUTE, LOCATION) or (isinstance(a, str) and find(a) is not None and a not in KINDS)
+            or a in ("shape", "color") for a in raw)
+        if not fine:
+            r.fail((*path, "order"), f"'order' must list attributes (category, color, ...), {ANY_ATTRIBUTE!r} for "
+                   f"every one the scene carries, and {LOCATION!r}, each once (default: {', '.join(DEFAULT_ORDER)})")
         else:
             state.order = tuple(raw)
     if "reset" in data and "reset" in takes:

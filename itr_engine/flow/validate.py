@@ -6,7 +6,7 @@ from collections import deque
 from collections.abc import Callable
 
 from ..errors import Problem
-from ..inquiry.registry import KINDS
+from ..inquiry.registry import find
 from ..suggest import closest, suggest
 from .spec import FlowSpec, StateSpec, Text
 
@@ -91,7 +91,7 @@ def _check_targets(flow: FlowSpec, state: StateSpec, fail: Fail, names: list[str
 def _check_dead_end(state: StateSpec, fail: Fail) -> None:
     if state.final or state.broken:
         return
-    kind = KINDS.get(state.kind)
+    kind = find(state.kind)
     if kind is not None and "options" in kind.keys:
         return  # its options lead on
     if not state.transitions:
@@ -106,7 +106,7 @@ def _check_dead_end(state: StateSpec, fail: Fail) -> None:
 
 def _check_cases(state: StateSpec, fail: Fail) -> None:
     """Every kind of answer must have somewhere to go (for named guards we can check)."""
-    kind = KINDS.get(state.kind)
+    kind = find(state.kind)
     if kind is None or not kind.cases or not state.transitions or state.broken:
         return
     if any(set(t.guard.names) - kind.guards for t in state.transitions):

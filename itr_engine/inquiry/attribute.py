@@ -1,11 +1,21 @@
-"""Attribute questions: "What shape is it?", "What colour is it?" (one kind per attribute)."""
+"""Attribute questions: "What kind of thing is it?", "What colour is it?" (one kind per attribute).
+
+Any attribute the scene's objects carry can be asked about. ``shape`` and ``color`` are
+closed (their words are the vocabulary's); every other attribute is open: its answers are
+the values the scene holds, each with the words the packaged vocabulary and the flow's own
+``vocabulary:`` give for it, and its plural.
+"""
 
 from __future__ import annotations
 
 import random
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from ..attributes import UNKNOWN, check_name
+from ..errors import SceneError
+from ..phrases import ask
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import Lexicon, vocabulary
@@ -15,54 +25,115 @@ if TYPE_CHECKING:
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["FILTER_CASES", "FILTER_GUARDS", "AttributeKind"]
+__all__ = ["FILTER_CASES", "FILTER_GUARDS", "AttributeKind", "attribute_kind", "lexicon", "plurals"]
 
 FILTER_GUARDS = frozenset({"always", "found", "none_found", "unique", "ambiguous"})
 FILTER_CASES = cases(("found, one left", "found unique"), ("found, several left", "found ambiguous"),
                      ("nothing matched", "none_found"))
 
 
+def plurals(word: str) -> tuple[str, ...]:
+    """English plurals of ``word`` a person may use for it ("mugs", "glasses"; the last word)."""
+    return (f"{word}s", f"{word}es")
+
+
+def lexicon(attribute: str, present: Sequence[str], extra: Mapping[str, Sequence[str]]) -> Lexicon:
+    """The words for ``attribute``'s values: closed attributes' from the vocabulary, open ones'
+    for every value ``present`` in the scene, the packaged vocabulary's and the flow's
+    (``extra``). A word means one value: a value present in the scene by its own name, then
+    what the flow says, then the packaged vocabulary."""
+    vocab = vocabulary()
+    closed = vocab.closed(attribute)
+    if closed is not None:
+        return {v: (*ws, *(w.lower() for w in extra.get(v, ()))) for v, ws in closed.items()}
+    known = vocab.values.get(attribute, {})
+    owner: dict[str, str] = {}
+    for source in ({v: known.get(v, (v, *plurals(v))) for v in known.keys() | set(present)},
+                   {v: (v, *(w.lower() for w in ws)) for v, ws in extra.items()},
+                   {v: (v,) for v in present}):
+        for value, words in source.items():
+            for word in words:
+                owner[word] = value  # later sources win
+    out: dict[str, tuple[str, ...]] = {}
+    for word, value in owner.items():
+        out[value] = (*out.get(value, ()), word)
+    return out
+
+
 @dataclass(frozen=True)
 class AttributeKind(InquiryKind):
     """An open question about one attribute of the objects; the answer keeps those with
-    that value. ``lexicon`` names the vocabulary's word list for the values."""
+    that value. Its name is the attribute's (``Prompt.kind`` is ``category``, ``color``, ...)."""
 
-    lexicon: str = ""
     guards: frozenset[str] = FILTER_GUARDS
     cases: tuple[tuple[str, frozenset[str]], ...] = FILTER_CASES
     keys: frozenset[str] = frozenset({"scope"})
+    placeholders: frozenset[str] = frozenset({"question"})
 
     @property
     def attribute(self) -> str:
         return str(self.name)
 
-    def values(self) -> Lexicon:
-        lexicon: Lexicon = getattr(vocabulary(), self.lexicon)
-        return lexicon
+    def present(self, scene: Scene, pool: Sequence[int]) -> list[str]:
+        """The values of the objects ``pool`` (unknown left out): the vocabulary's order for a
+        closed attribute, alphabetical for an open one."""
+        values = {scene.by_id(i).attribute(self.attribute) for i in pool} - {UNKNOWN}
+        closed = vocabulary().closed(self.attribute)
+        return [v for v in closed if v in values] if closed is not None else sorted(values)
+
+    def values(self, ctx: Context) -> Lexicon:
+        """Every value an answer may name, with its words."""
+        return lexicon(self.attribute, self.present(ctx.scene, ctx.scene.ids), ctx.synonyms(self.attribute))
+
+    def _pool(self, ctx: Context, state: StateSpec) -> list[int]:
+        return ctx.scene.ids if state.scope == "scene" else ctx.narrowing.candidates
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
-        return Question(known=", ".join(self.values()))
+        words = tuple(self.present(ctx.scene, self._pool(ctx, state))) or tuple(
+            vocabulary().closed(self.attribute) or ())
+        return Question(placeholders={"question": ask(ctx.locale, self.attribute)},
+                        known=", ".join(words), words=words)
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
         from ..answers import hear
 
-        return hear(text, self.values()).value
+        return hear(text, self.values(ctx)).value
 
     def keep(self, ctx: Context, pool: list[int], value: str) -> Guards:
         """Narrow to the objects of ``pool`` whose attribute is ``value``; remember the value."""
         ctx.narrowing.slots[self.attribute] = value
-        return ctx.narrowing.filter_to([i for i in pool if getattr(ctx.scene.by_id(i), self.attribute) == value])
+        return ctx.narrowing.filter_to([i for i in pool if ctx.scene.by_id(i).attribute(self.attribute) == value])
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
-        pool = ctx.scene.ids if state.scope == "scene" else ctx.narrowing.candidates
-        return self.keep(ctx, pool, value)
+        return self.keep(ctx, self._pool(ctx, state), value)
 
     def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:
-        return str(getattr(target, self.attribute))
+        return target.attribute(self.attribute)
 
     def mistaken(self, prompt: Prompt, truth: str, rng: random.Random) -> str:
-        return rng.choice([n for n in self.values() if n != truth])
+        closed = vocabulary().closed(self.attribute)
+        others = [w for w in (closed or prompt.known) if w != truth]
+        return rng.choice(others) if others else truth
 
 
-SHAPE = AttributeKind(KindName("shape"), lexicon="shapes")
-COLOR = AttributeKind(KindName("color"), lexicon="colors")
+SHAPE = AttributeKind(KindName("shape"))
+COLOR = AttributeKind(KindName("color"))
+#: Names of flow parts that are never an attribute question (a final state's kind, the
+#: ``inquiry: attribute`` marker, a best state's ``order`` words).
+RESERVED = frozenset({"final", "attribute", "attributes", "location", "say", "best"})
+MAX_MADE = 1024  # attribute kinds kept (names come from flows and scenes; a new one is cheap)
+_MADE: dict[str, AttributeKind] = {k.attribute: k for k in (SHAPE, COLOR)}
+
+
+def attribute_kind(name: str) -> AttributeKind:
+    """The question about attribute ``name`` (one object per attribute, made on first use)."""
+    key = check_name(name, "an attribute question")
+    if key in RESERVED:
+        raise SceneError(f"{key!r} names a part of a flow, not an attribute that can be asked about",
+                         source="an attribute question")
+    kind = _MADE.get(key)
+    if kind is None:
+        kind = AttributeKind(KindName(key))
+        if len(_MADE) < MAX_MADE:
+            _MADE[key] = kind
+    return kind

@@ -8,6 +8,7 @@ So Session is events, input, commands and snapshots, and a kind is one object.
 from __future__ import annotations
 
 import random
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -42,6 +43,15 @@ class Question:
     other: Region | None = None
     highlight: int | None = None
     known: str = ""
+    words: tuple[str, ...] | None = None  # Prompt.known, when not the words of ``known``
+
+    @property
+    def known_words(self) -> tuple[str, ...]:
+        """``Prompt.known``: ``words``, else the single words of ``known`` ("1, 2 (0, *)")."""
+        if self.words is not None:
+            return self.words
+        return tuple(w.strip() for w in self.known.replace("(", ",").replace(")", "").split(",")
+                     if w.strip() and " " not in w.strip())
 
 
 class Context(Protocol):
@@ -52,6 +62,15 @@ class Context(Protocol):
 
     @property
     def narrowing(self) -> Narrowing: ...
+
+    @property
+    def locale(self) -> str:
+        """The locale the session speaks."""
+        ...
+
+    def synonyms(self, attribute: str) -> Mapping[str, Sequence[str]]:
+        """The flow's own words for ``attribute``'s values (its ``vocabulary:``)."""
+        ...
 
     def text(self, text: Text) -> str:
         """A flow text in the session's locale."""

@@ -5,16 +5,22 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from ..flow.spec import Text
+from ..policies.base import LOCATION
 from ..vocabulary import vocabulary
-from .attribute import FILTER_CASES, FILTER_GUARDS, AttributeKind
+from .attribute import FILTER_CASES, FILTER_GUARDS, AttributeKind, attribute_kind
 from .base import Context, InquiryKind, KindName, Question, cases
 from .location import side_question
 
 if TYPE_CHECKING:
-    from ..flow.spec import StateSpec, Text
+    from ..flow.spec import StateSpec
     from .narrowing import Guards
 
 __all__ = ["BestKind"]
+
+
+#: The prompt of an attribute question when the flow gives none: the engine's own question.
+_JUST_THE_QUESTION = Text({"": "{question}"}, ())
 
 
 def _count_word(n: int) -> str:
@@ -25,30 +31,37 @@ def _count_word(n: int) -> str:
 
 @dataclass(frozen=True)
 class BestKind(InquiryKind):
-    """Asks what the policy chooses among ``asks`` (the kinds a policy's inquiries name);
-    moves on without asking when one candidate or none is left, when ``choose_when``
-    holds, or when no question tells the candidates apart (``choose``)."""
+    """Asks what the policy chooses: an attribute question (any attribute) or one of ``asks``
+    (a location cut); moves on without asking when one candidate or none is left, when
+    ``choose_when`` holds, or when no question tells the candidates apart (``choose``)."""
 
     asks: dict[str, InquiryKind] = field(default_factory=dict)
     guards: frozenset[str] = FILTER_GUARDS | {"choose"}
     cases: tuple[tuple[str, frozenset[str]], ...] = (
         *FILTER_CASES, *cases(("a numbered choice is due, or nothing is left to ask", "choose")))
     keys: frozenset[str] = frozenset({"prompts", "choose_when", "order"})
-    placeholders: frozenset[str] = frozenset({"side", "n"})
+    placeholders: frozenset[str] = frozenset({"side", "n", "question"})
+
+    def _ask(self, name: str) -> InquiryKind:
+        return self.asks.get(name) or attribute_kind(name)
 
     def asked(self, ctx: Context, state: StateSpec) -> KindName:
         inquiry = ctx.pending_inquiry()
         return KindName(inquiry.kind) if inquiry is not None else KindName("say")
 
     def prompt_text(self, ctx: Context, state: StateSpec) -> Text | None:
-        return state.prompts.get(self.asked(ctx, state))
+        asked = self.asked(ctx, state)
+        if asked == LOCATION or asked == "say":
+            return state.prompts.get(asked)
+        return state.prompts.get(asked) or state.prompts.get("attribute") or _JUST_THE_QUESTION
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         inquiry = ctx.pending_inquiry()
         if inquiry is None:
             return Question()
-        if inquiry.kind in self.asks and isinstance(self.asks[inquiry.kind], AttributeKind):
-            return self.asks[inquiry.kind].question(ctx, state)
+        kind = self._ask(inquiry.kind)
+        if isinstance(kind, AttributeKind):
+            return kind.question(ctx, state)
         w, h = float(ctx.scene.width), float(ctx.scene.height)
         t = inquiry.threshold
         asked, other = ((0.0, 0.0, t, h), (t, 0.0, w, h)) if inquiry.axis == "x" else \
@@ -57,15 +70,15 @@ class BestKind(InquiryKind):
         return q
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
-        kind = self.asks.get(self.asked(ctx, state))
-        return kind.read(ctx, state, q, text) if kind is not None else None
+        asked = self.asked(ctx, state)
+        return self._ask(asked).read(ctx, state, q, text) if asked != "say" else None
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
         inquiry = ctx.pending_inquiry()
         assert inquiry is not None
         n = ctx.narrowing
         n.asked.append(inquiry.key)
-        kind = self.asks.get(inquiry.kind)
+        kind = self._ask(inquiry.kind)
         if isinstance(kind, AttributeKind):
             return kind.keep(ctx, n.candidates, value)
         members = set(inquiry.members)

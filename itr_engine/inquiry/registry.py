@@ -3,19 +3,23 @@
 
 from __future__ import annotations
 
-from ..errors import PluginError
-from .attribute import COLOR, SHAPE
+from ..errors import ItrError, PluginError
+from .attribute import COLOR, SHAPE, attribute_kind
 from .base import InquiryKind, KindName
 from .best import BestKind
 from .choices import CHOOSE, MENU
 from .location import LOCATION
 from .simple import CONFIRM, SAY, SUBFLOW
 
-__all__ = ["BEST_ASKS", "GROUP", "KINDS", "kind_of", "register"]
+__all__ = ["ATTRIBUTE", "BEST_ASKS", "GROUP", "KINDS", "find", "kind_of", "register"]
 
 GROUP = "inquiry kinds"
 
-#: What the policy of a ``best`` state may ask, each with its own prompt.
+#: ``inquiry: attribute`` (with ``attribute: NAME``) asks about any attribute; its kind is the
+#: attribute's own (:func:`~.attribute.attribute_kind`), named as the attribute is.
+ATTRIBUTE = "attribute"
+
+#: What the policy of a ``best`` state may ask beyond the scene's attributes.
 BEST_ASKS: dict[str, InquiryKind] = {"shape": SHAPE, "color": COLOR, "location": LOCATION}
 
 KINDS: dict[str, InquiryKind] = {k.name: k for k in (
@@ -31,8 +35,21 @@ def register(kind: InquiryKind) -> InquiryKind:
 
 
 def kind_of(name: str) -> InquiryKind:
-    """The kind named ``name``."""
+    """The kind named ``name`` (see :func:`find`)."""
+    kind = find(name)
+    if kind is None:
+        raise PluginError(f"no such inquiry kind (known: {', '.join(KINDS)}, or an attribute's name)", group=GROUP,
+                          plugin=name)
+    return kind
+
+
+def find(name: str) -> InquiryKind | None:
+    """The kind a state or a prompt names: a registered kind, else the question about the
+    attribute ``name``; ``None`` when it is neither (not a word an attribute may be named)."""
+    kind = KINDS.get(name)
+    if kind is not None or name == ATTRIBUTE:
+        return kind
     try:
-        return KINDS[name]
-    except KeyError:
-        raise PluginError(f"no such inquiry kind (known: {', '.join(KINDS)})", group=GROUP, plugin=name) from None
+        return attribute_kind(name)
+    except ItrError:
+        return None

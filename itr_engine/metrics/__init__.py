@@ -14,17 +14,19 @@ from ..lazy import exports
 if TYPE_CHECKING:
     from .base import Metric, measure
     from .congestion import feature_congestion
-    from .predict import expected_questions, mean_expected, predict_questions
+    from .predict import expected_questions, flow_attributes, mean_expected, predict_questions
     from .reproduction import reproduce
     from .tables import Category, category, noq_category, workload_category
     from .workload import scene_workload
 
 _HOMES = {"Metric": "base", "measure": "base", "feature_congestion": "congestion", "expected_questions": "predict",
-          "mean_expected": "predict", "predict_questions": "predict", "reproduce": "reproduction",
+          "flow_attributes": "predict", "mean_expected": "predict", "predict_questions": "predict",
+          "reproduce": "reproduction",
           "Category": "tables", "category": "tables", "noq_category": "tables", "workload_category": "tables",
           "scene_workload": "workload"}
 
-__all__ = ["Category", "Metric", "category", "expected_questions", "feature_congestion", "mean_expected", "measure",
+__all__ = ["Category", "Metric", "category", "expected_questions", "feature_congestion", "flow_attributes",
+           "mean_expected", "measure",
            "noq_category", "predict_questions", "reproduce", "scene_workload", "workload_category"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

@@ -5,11 +5,29 @@ from __future__ import annotations
 import statistics
 
 from ..engine import Engine
+from ..flow.spec import FlowSpec
+from ..inquiry.attribute import AttributeKind
+from ..inquiry.registry import find
+from ..policies.base import asked_attributes
 from ..scene import Scene
 from ..session import Session
 from ..simulate import play
+from .workload import THESIS_ATTRIBUTES
 
-__all__ = ["expected_questions", "mean_expected", "predict_questions"]
+__all__ = ["expected_questions", "flow_attributes", "mean_expected", "predict_questions"]
+
+
+def flow_attributes(flow: FlowSpec, scene: Scene) -> tuple[str, ...]:
+    """The attributes ``flow`` may ask about in ``scene``: its attribute states', and what its
+    ``best`` states' policies may choose among (the attributes the objects carry). The thesis'
+    shape and colour when it asks none. The workload's V is computed over these."""
+    out: list[str] = []
+    for state in flow.states.values():
+        kind = find(state.kind)
+        names = [kind.attribute] if isinstance(kind, AttributeKind) else \
+            asked_attributes(scene.objects, state.order) if state.prompts else []
+        out += [a for a in names if a not in out]
+    return tuple(out) or THESIS_ATTRIBUTES
 
 
 def predict_questions(engine: Engine, scene: Scene, *, prior: dict[int, float] | None = None) -> dict[int, int]:

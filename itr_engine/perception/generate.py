@@ -298,13 +298,22 @@ def figure_scene(name: str, *, seed: int = 0) -> GeneratedScene:
 
 def render_scene(scene: Scene, *, table: str = "linen", seed: int = 0) -> np.ndarray:
     """A clean picture of a scene given as objects (a scene JSON has no image): each object drawn
-    as its shape and colour in its bbox, on a plain table (no noise, blur or compression)."""
+    as its shape and colour in its bbox, on a plain table (no noise, blur or compression). An
+    object of a category and no shape is drawn as what it is, seen from above: a kitchen's
+    round things (plates, mugs, pans) as discs, its long ones (forks, knives) as bars, anything
+    else as its box."""
+    from ..testing import kitchen_categories
+
     colors = scene_colors()["blocks"]
+    kitchen = kitchen_categories()
     blocks = []
     for o in scene.objects:
         _, _, w, h = o.bbox
         cx, cy = o.center
-        shape = "square" if o.shape == "unknown" else o.shape
+        shape = o.shape
+        if shape == "unknown":
+            kind = kitchen.get(o.category)
+            shape = "rectangle" if kind is None or kind.get("long") else "circle"
         rgb = tuple(colors[o.color][0]) if o.color in colors else (128, 128, 128)
         size = (float(min(w, h)), float(min(w, h))) if shape in ("circle", "square", "triangle") else (float(w),
                                                                                                       float(h))

@@ -7,17 +7,27 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
+from ..attributes import UNKNOWN
 from ..scene import SceneObject
+from ..vocabulary import vocabulary
 
-__all__ = ["ATTRIBUTES", "Inquiry", "Policy", "cuts", "entropy", "median_cut", "partition"]
+__all__ = ["ANY_ATTRIBUTE", "ATTRIBUTES", "DEFAULT_ORDER", "LOCATION", "Inquiry", "Policy", "asked_attributes",
+           "cuts", "entropy", "median_cut", "partition"]
 
+#: The thesis' attributes (its flow asks these, in this order).
 ATTRIBUTES = ("shape", "color")
+#: The yes/no location cut.
+LOCATION = "location"
+#: In a flow's ``order``: every attribute the candidates carry (in the vocabulary's order).
+ANY_ATTRIBUTE = "attributes"
+DEFAULT_ORDER = (ANY_ATTRIBUTE, LOCATION)
 _SIDES = {"x": ("left", "right"), "y": ("top", "bottom")}
 
 
 @dataclass(frozen=True)
 class Inquiry:
-    """One question: an open ``shape``/``color`` question, or a yes/no ``location`` cut.
+    """One question: an open question about the attribute ``kind`` (``category``, ``color``,
+    ...), or a yes/no ``location`` cut.
 
     A cut asks whether the object is one of ``members`` (the candidates on ``side`` of
     ``threshold`` along ``axis``); the rest are on the other side.
@@ -31,15 +41,28 @@ class Inquiry:
 
     @property
     def key(self) -> str:
-        return self.kind if self.kind in ATTRIBUTES else f"{self.axis}<{self.threshold:g}"
+        return self.kind if self.kind != LOCATION else f"{self.axis}<{self.threshold:g}"
+
+
+def asked_attributes(candidates: Sequence[SceneObject], order: Sequence[str]) -> list[str]:
+    """The attributes ``order`` names, in its order; ``attributes`` there stands for every
+    attribute some candidate carries (a known value), in the vocabulary's order."""
+    out: list[str] = []
+    for entry in order:
+        if entry == ANY_ATTRIBUTE:
+            carried = {a for o in candidates for a, v in o.attributes.items() if v != UNKNOWN}
+            out += sorted(carried - set(order) - set(out), key=vocabulary().rank)
+        elif entry != LOCATION and entry not in out:
+            out.append(entry)
+    return out
 
 
 def partition(inquiry: Inquiry, candidates: Sequence[SceneObject]) -> dict[str, list[int]]:
     """The candidates each possible answer would keep (answers with none are left out)."""
     groups: dict[str, list[int]] = {}
-    if inquiry.kind in ATTRIBUTES:
+    if inquiry.kind != LOCATION:
         for o in candidates:
-            groups.setdefault(getattr(o, inquiry.kind), []).append(o.id)
+            groups.setdefault(o.attribute(inquiry.kind), []).append(o.id)
         return groups
     inside = set(inquiry.members)
     yes = [o.id for o in candidates if o.id in inside]
@@ -64,7 +87,7 @@ def _cut(axis: str, ordered: Sequence[SceneObject], k: int) -> Inquiry:
     coord = 0 if axis == "x" else 1
     lo, hi = ordered[k - 1].center[coord], ordered[k].center[coord]
     members = tuple(sorted(o.id for o in ordered[:k]))
-    return Inquiry("location", axis, (lo + hi) / 2, _SIDES[axis][0], members)
+    return Inquiry(LOCATION, axis, (lo + hi) / 2, _SIDES[axis][0], members)
 
 
 def cuts(candidates: Sequence[SceneObject], axis: str) -> list[Inquiry]:
@@ -91,11 +114,13 @@ class Policy(Protocol):
     ``choose`` picks the next inquiry for the candidates still possible, or ``None`` when
     nothing is left to ask. ``prior`` weighs the objects (uniform when ``None``); ``asked``
     holds the keys of the inquiries already answered since the candidates were last reset;
-    ``order`` is the flow's inquiry order (the ``fixed`` policy follows it).
+    ``order`` is the flow's inquiry order (the ``fixed`` policy follows it): attribute names
+    and ``location``; a session has replaced the flow's ``attributes`` by the attributes the
+    candidates carry (:func:`asked_attributes`), so a policy sees names only.
     """
 
     name: str
 
     def choose(self, candidates: Sequence[SceneObject], *, prior: Mapping[int, float] | None = None,
-               asked: Sequence[str] = (), order: Sequence[str] = ("shape", "color", "location")
+               asked: Sequence[str] = (), order: Sequence[str] = DEFAULT_ORDER
                ) -> Inquiry | None: ...

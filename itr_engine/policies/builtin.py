@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from ..scene import SceneObject
-from .base import ATTRIBUTES, Inquiry, entropy, median_cut, partition
+from .base import DEFAULT_ORDER, LOCATION, Inquiry, asked_attributes, entropy, median_cut, partition
 
 __all__ = ["FixedPolicy", "InformationGainPolicy"]
 
@@ -17,20 +17,20 @@ def _weights(candidates: Sequence[SceneObject], prior: Mapping[int, float] | Non
 
 
 class FixedPolicy:
-    """The thesis' way: each kind of ``order`` once (shape, colour), then location cuts at the
-    median, alternating x and y, whatever their answers can change."""
+    """The thesis' way: each attribute of ``order`` once (shape, colour), then location cuts at
+    the median, alternating x and y, whatever their answers can change."""
 
     name = "fixed"
 
     def choose(self, candidates: Sequence[SceneObject], *, prior: Mapping[int, float] | None = None,
-               asked: Sequence[str] = (), order: Sequence[str] = ("shape", "color", "location")
+               asked: Sequence[str] = (), order: Sequence[str] = DEFAULT_ORDER
                ) -> Inquiry | None:
         if len(candidates) <= 1:
             return None
-        for kind in order:
-            if kind in ATTRIBUTES and kind not in asked:
+        for kind in asked_attributes(candidates, order):
+            if kind not in asked:
                 return Inquiry(kind)
-        if "location" not in order:
+        if LOCATION not in order:
             return None
         n_cuts = sum(1 for a in asked if "<" in a)
         for axis in (("x", "y") if n_cuts % 2 == 0 else ("y", "x")):
@@ -42,19 +42,20 @@ class FixedPolicy:
 
 class InformationGainPolicy:
     """The inquiry whose answer is expected to tell the most (entropy of the split it makes),
-    over shape, colour, and a median cut on each axis. A question whose every answer would
+    over the attributes of ``order`` (every one the candidates carry, by default) and a median
+    cut on each axis. A question whose every answer would
     leave the candidates as they are carries no information and is never asked."""
 
     name = "information_gain"
 
     def choose(self, candidates: Sequence[SceneObject], *, prior: Mapping[int, float] | None = None,
-               asked: Sequence[str] = (), order: Sequence[str] = ("shape", "color", "location")
+               asked: Sequence[str] = (), order: Sequence[str] = DEFAULT_ORDER
                ) -> Inquiry | None:
         if len(candidates) <= 1:
             return None
         weight = _weights(candidates, prior)
-        options: list[Inquiry] = [Inquiry(k) for k in order if k in ATTRIBUTES and k not in asked]
-        if "location" in order:
+        options = [Inquiry(k) for k in asked_attributes(candidates, order) if k not in asked]
+        if LOCATION in order:
             options += [c for c in (median_cut(candidates, "x"), median_cut(candidates, "y")) if c is not None]
         best: Inquiry | None = None
         best_h = 1e-9

@@ -1,7 +1,8 @@
 """The exact optimum for a question repertoire, by dynamic programming over candidate subsets.
 
-Repertoire: the open shape question, the open colour question, and every yes/no cut between
-distinct centroid coordinates along x or along y. The cost of a set is the expected number
+Repertoire: an open question about each attribute (by default every one the objects carry:
+shape and colour for the thesis' blocks, category and colour for a kitchen), and every yes/no
+cut between distinct centroid coordinates along x or along y. The cost of a set is the expected number
 of questions (uniform target) until one candidate is left; it is the minimum over questions
 that split the set of 1 + the size-weighted cost of the parts.
 """
@@ -12,20 +13,21 @@ from collections.abc import Sequence
 from functools import cache
 
 from ..scene import SceneObject
-from .base import Inquiry, cuts, partition
+from .base import DEFAULT_ORDER, Inquiry, asked_attributes, cuts, partition
 
 __all__ = ["optimal_questions"]
 
 
-def optimal_questions(objects: Sequence[SceneObject]) -> dict[int, int]:
+def optimal_questions(objects: Sequence[SceneObject], attributes: Sequence[str] | None = None) -> dict[int, int]:
     """Questions the optimal decision tree asks for each object as the target (mean = optimum)."""
     by_id = {o.id: o for o in objects}
+    asks = [Inquiry(a) for a in (asked_attributes(objects, DEFAULT_ORDER) if attributes is None else attributes)]
 
     def split(ids: frozenset[int]) -> list[list[frozenset[int]]]:
         cands = [by_id[i] for i in sorted(ids)]
         out = []
         seen = set()
-        qs = [Inquiry("shape"), Inquiry("color"), *cuts(cands, "x"), *cuts(cands, "y")]
+        qs = [*asks, *cuts(cands, "x"), *cuts(cands, "y")]
         for q in qs:
             parts = tuple(sorted((frozenset(g) for g in partition(q, cands).values()), key=sorted))
             if len(parts) < 2 or parts in seen:

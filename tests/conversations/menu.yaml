@@ -35,7 +35,7 @@ turns:
     answer: banana
   - asks: color
     reprompt: true
-    text: "I know: red, orange"
+    text: "I know: yellow, green, purple"
     answer: pruple
   - asks: location
     answer: left

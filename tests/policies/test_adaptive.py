@@ -62,10 +62,10 @@ def test_the_thesis_order_does_ask_needless_questions() -> None:
 
 def test_within_3_percent_of_the_optimum_and_20_percent_fewer_than_the_thesis() -> None:
     report = bench_dialogue(scenes=120, seed=500)  # test seeds; the benchmark starts at 20000
-    assert report["success"]["thesis"] >= 0.99 and report["success"]["adaptive"] >= 0.99
+    assert report["success"]["fixed"] >= 0.99 and report["success"]["adaptive"] >= 0.99
     assert report["success"]["adaptive_no_choice"] >= 0.99
     assert report["information_gain_over_optimum"] <= 0.03, report["mean_questions"]
-    assert report["fewer_than_thesis"] >= 0.20, report["mean_questions"]
+    assert report["fewer_than_fixed"] >= 0.20, report["mean_questions"]
     assert report["mean_questions"]["adaptive"] <= report["mean_questions"]["adaptive_no_choice"]
 
 

@@ -24,7 +24,7 @@ ADAPTIVE = (DIALOGS / "adaptive.yaml").read_text("utf-8")
     ("    reset: everything\n", "    reset: sometimes\n", "'reset' must be one of all, last, everything"),
     ("  pick:\n    inquiry: choose\n", "  pick:\n    inquiry: choose\n    reset: all\n",
      "'reset' has no meaning for a choose state"),
-    ("    choose_when: count <= 4\n", "    choose_when: count <= 4\n    order: [shape, smell]\n", "'order' must list"),
+    ("    choose_when: count <= 4\n", "    choose_when: count <= 4\n    order: [shape, final]\n", "'order' must list"),
     ("    prompts:\n", "    scope: scene\n    prompts:\n", "'scope' has no meaning for a best state"),
 ])
 def test_misuse_is_reported_with_a_position(old: str, new: str, message: str) -> None:
@@ -40,8 +40,10 @@ def test_a_best_state_without_prompts() -> None:
     broken = ADAPTIVE.replace('''    prompts:
       shape: "{count} objects could be it. What shape is it?"
       color: "{count} objects could be it. What colour is it?"
+      attribute: "{count} objects could be it. {question}"
       location: "Is it one of the {n} on the {side}?"
 ''', "")
+    assert broken != ADAPTIVE
     with pytest.raises(FlowError, match="a best state needs 'prompts'"):
         Engine.from_text(broken, "adaptive.yaml")
 
@@ -72,7 +74,7 @@ def test_reset_last_undoes_the_last_answer(tmp_path: Path) -> None:
 def test_bench_dialogue_and_predicted_workload(tmp_path: Path) -> None:
     picture = tmp_path / "q.png"
     code, out, _ = run("bench", "dialogue", "--scenes", "10", "--plot", str(picture))
-    assert code == 0 and "optimum" in out and "fewer questions than the thesis order" in out
+    assert code == 0 and "optimum" in out and "fewer questions than thesis.yaml" in out
     assert picture.stat().st_size > 1000
     code, out, _ = run("bench", "dialogue", "--scenes", "5", "--noise", "0.1", "--json")
     assert json.loads(out)["noise"] == 0.1

@@ -1,0 +1,129 @@
+"""Attribute questions over any attribute (issue 14): kitchen scenes, `inquiry: attribute`,
+a flow's own vocabulary, the policies and the optimum over whatever the objects carry."""
+
+from __future__ import annotations
+
+import pytest
+
+from itr_engine import Engine, FlowError, Scene
+from itr_engine.bench.dialogue import bench_dialogue
+from itr_engine.descriptions import inventory
+from itr_engine.policies import InformationGainPolicy, optimal_questions
+from itr_engine.simulate import play
+from itr_engine.testing import kitchen_scene
+
+from .conftest import DIALOGS, SCENES
+
+KITCHEN = (DIALOGS / "kitchen.yaml").read_text("utf-8")
+
+
+def _table(*objects: tuple[str, str], width: int = 640) -> Scene:
+    """Objects (category, colour) in a row, left to right."""
+    step = width // (len(objects) + 1)
+    return Scene.from_dict({"width": width, "height": 200, "objects": [
+        {"id": i, "category": c, "color": col, "bbox": [step * (i + 1) - 20, 80, 40, 40]}
+        for i, (c, col) in enumerate(objects)]})
+
+
+def test_an_attribute_question_is_named_for_its_attribute_and_knows_the_values_present() -> None:
+    session = Engine.from_yaml("kitchen").start(Scene.load(SCENES / "kitchen_01.json"))
+    prompt = session.prompt
+    assert prompt.kind == "category" and prompt.known == ("fork", "kettle", "mug", "plate", "spoon")
+    prompt = session.answer("plates")
+    assert prompt.kind == "color" and prompt.known == ("red", "yellow", "blue", "white")  # the plates' colours
+    assert prompt.to_dict()["kind"] == "color"
+
+
+def test_a_flows_vocabulary_merges_words_only_where_it_says_so() -> None:
+    scene = _table(("mug", "red"), ("glass", "blue"), ("pan", "black"))
+    kitchen = Engine.from_yaml("kitchen")
+    for word, found in (("a cup", 0), ("tumbler", 1), ("the skillet", 2)):
+        session = kitchen.start(scene)
+        assert session.answer(word).kind == "confirm" and session.prompt.highlight == found, word
+    plain = Engine.from_yaml("adaptive").start(_table(*[("mug", "white"), ("glass", "white")] * 3))
+    assert plain.prompt.kind == "category"
+    assert "fits none" in " ".join(plain.answer("a cup").messages)  # no vocabulary says a cup is a mug here
+
+
+def test_an_objects_own_name_wins_over_a_synonym() -> None:
+    session = Engine.from_yaml("kitchen").start(_table(("mug", "red"), ("cup", "red"), ("plate", "red")))
+    assert session.answer("cup").kind == "confirm" and session.prompt.highlight == 1
+
+
+def test_information_gain_asks_what_tells_the_objects_apart() -> None:
+    policy = InformationGainPolicy()
+    white = _table(*[("mug", "white"), ("plate", "white")] * 4)
+    assert policy.choose(white.objects).kind == "category"  # colour cannot split these
+    mixed = _table(("mug", "red"), ("mug", "blue"), ("mug", "green"), ("mug", "yellow"))
+    assert policy.choose(mixed.objects).kind == "color"
+    assert policy.choose(mixed.objects, order=("category", "location")).kind == "location"
+
+
+def test_the_optimum_works_over_any_attributes() -> None:
+    scene = kitchen_scene(7, 9)
+    every = optimal_questions(scene.objects)
+    only_place = optimal_questions(scene.objects, attributes=())
+    assert sum(every.values()) <= sum(only_place.values())
+    assert set(every) == set(scene.ids)
+
+
+def test_kitchen_dialogues_succeed_and_information_gain_is_near_the_optimum() -> None:
+    report = bench_dialogue(scenes=60, seed=900, world="kitchen")  # test seeds; the benchmark starts at 20000
+    assert report["fixed_flow"] == "kitchen"
+    assert all(v == 1.0 for v in report["success"].values()), report["success"]
+    assert report["information_gain_over_optimum"] <= 0.03, report["mean_questions"]
+
+
+def test_a_simulated_person_finds_every_object_of_a_kitchen_with_the_kitchen_flow() -> None:
+    engine = Engine.from_yaml("kitchen")
+    scene = Scene.load(SCENES / "kitchen_02.json")
+    for target in scene.objects:
+        result = play(engine.start(scene), target)
+        assert result.outcome == "identified" and result.object == target
+
+
+def test_plural_words_come_from_the_vocabulary() -> None:
+    scene = _table(("knife", "grey"), ("knife", "grey"), ("glass", "blue"), ("glass", "blue"), ("bus", "red"),
+                   ("bus", "red"))
+    assert inventory(scene) == "2 grey knives, 2 blue glasses, 2 red buses"
+
+
+@pytest.mark.parametrize(("state", "message"), [
+    ("    inquiry: attribute\n", "names its attribute"),
+    ("    inquiry: attribute\n    attribute: confirm\n", "'confirm' is a kind of question, not an attribute"),
+    ("    inquiry: attribute\n    attribute: final\n", "names a part of a flow"),
+    ("    inquiry: attribute\n    attribute: 2nd colour\n", "an attribute name is a word"),
+    ("    inquiry: shape\n    attribute: category\n", "'attribute' goes with 'inquiry: attribute', not shape"),
+])
+def test_a_misused_attribute_state_is_reported_with_its_position(state: str, message: str) -> None:
+    text = KITCHEN.replace("    inquiry: attribute\n    attribute: category\n", state, 1)
+    with pytest.raises(FlowError) as info:
+        Engine.from_text(text, "kitchen.yaml")
+    assert message in str(info.value) and all(p.line > 1 for p in info.value.problems), str(info.value)
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ("    mug: [cup, cups, coffee cup, teacup]\n", "    mug: cup\n", "map each value to a list of words"),
+    ("  category:\n    mug:", "  2d:\n    mug:", "an attribute name is a word"),
+    ("      attribute: \"{count} could be it. {question}\"\n",
+     "      confirm: \"{count} could be it.\"\n", "'confirm' is not an attribute"),
+    ("      attribute: \"{count} could be it. {question}\"\n",
+     "      attribute: \"{count} could be it, {side}?\"\n", "side"),
+])
+def test_misused_vocabulary_and_prompts_are_reported(old: str, new: str, message: str) -> None:
+    assert old in KITCHEN
+    with pytest.raises(FlowError) as info:
+        Engine.from_text(KITCHEN.replace(old, new), "kitchen.yaml")
+    assert message in str(info.value), str(info.value)
+
+
+def test_a_best_state_without_an_attribute_prompt_asks_the_engines_own_question() -> None:
+    text = (DIALOGS / "adaptive.yaml").read_text("utf-8")
+    generic = "      attribute: \"{count} objects could be it. {question}\"\n"
+    assert generic in text
+    text = text.replace(generic, "")
+    white = _table(*[("mug", "white"), ("plate", "white")] * 4)
+    assert Engine.from_text(text).start(white).prompt.text == "What kind of thing is it?"
+    spanish = Engine.from_text(text.replace('prompt: "Is this it: {object}?"',
+                                            'prompt: {en: "Is this it: {object}?", es: "¿Es este: {object}?"}'))
+    assert spanish.start(white, locale="es").prompt.text == "¿Qué es?"

@@ -260,6 +260,42 @@ class Scene:
         return cls.from_dict(data, source=source)
 
     @classmethod
+    def from_detections(cls, data: Any, labels: Any = None, image: Any = None, *, width: int | None = None,
+                        height: int | None = None, min_score: float | None = None, nms_iou: float | None = None,
+                        source: str | None = None) -> Scene:
+        """A scene from a detector's output: a ROS vision_msgs/Detection2DArray or COCO results
+        (parsed JSON, or a file), with ``labels`` naming numeric classes (a file, a COCO
+        ``categories`` list or a mapping). With ``image`` (a BGR array or a path) each object's
+        colour is measured from its pixels; without one, give ``width`` and ``height``.
+        Detections scored below ``min_score`` are dropped, and duplicates of one category
+        overlapping by more than ``nms_iou`` merged (:mod:`itr_engine.detections`)."""
+        from . import detections as d
+
+        for name, value in (("min_score", min_score), ("nms_iou", nms_iou)):
+            if value is not None:
+                _number(value, name, source or "detections", low=0.0, high=1.0)
+        if isinstance(data, (str, Path)):
+            where = str(data)
+            raw = read_capped(data, d.MAX_FILE, lambda why: SceneError(why, source=where))
+            try:
+                data = json.loads(raw.decode("utf-8"))
+            except (ValueError, RecursionError) as exc:
+                raise SceneError(f"detections are not valid JSON: {str(exc)[:100]}", source=where) from exc
+            source = source or where
+        names = d.read_labels(labels) if labels is not None else None
+        found = d.select(d.read_detections(data, names), min_score=d.MIN_SCORE if min_score is None else min_score,
+                         nms_iou=d.NMS_IOU if nms_iou is None else nms_iou)
+        if image is not None:
+            from .perception.image import load_frame
+
+            image = load_frame(image)
+            height, width = image.shape[:2]
+        if width is None or height is None:
+            raise SceneError("detections do not say how big the image is: give the image, or width and height",
+                             source=source)
+        return cls.from_dict(d.scene_data(found, width, height, image), source=source)
+
+    @classmethod
     def load(cls, path: str | Path) -> Scene:
         """Read a scene JSON file (the format ``itr perceive --json`` prints)."""
         where = str(path)

@@ -15,7 +15,11 @@ __all__ = ["add_commands", "cmd_perceive", "cmd_scenes"]
 
 def add_commands(sub: Any) -> None:
     p = sub.add_parser("perceive", help="find the objects in an image", description="Find the blocks in an image "
-                       "(PNG, JPEG, BMP, PNM, WebP), a video file's first frame, or a camera frame, and print them.")
+                       "(PNG, JPEG, BMP, PNM, WebP), a video file's first frame, or a camera frame, and print them. "
+                       "With --detections, a detector's boxes (ROS vision_msgs/Detection2DArray as JSON, or COCO "
+                       "results) give the objects and their categories; their colours are measured from the "
+                       "image's pixels, their sizes from the areas.",
+                       epilog="example: itr perceive kitchen.jpg --detections boxes.json --labels coco.json --json")
     p.add_argument("image", nargs="?", metavar="IMAGE|VIDEO|CAMERA", help="an image or video file, or a camera "
                    "index (0, 1, ...)")
     p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception plug-in (default: {DEFAULT_PERCEPTION}; "
@@ -24,6 +28,14 @@ def add_commands(sub: Any) -> None:
     p.add_argument("--contours", action="store_true", help="with --json: include each object's outline")
     p.add_argument("--draw", metavar="OUT.png", help="write the image with the detections drawn over it")
     p.add_argument("--list", action="store_true", help="list the installed perception backends and exit")
+    p.add_argument("--detections", metavar="FILE", help="a detector's output for the image: a vision_msgs/"
+                   "Detection2DArray as JSON, or COCO results ([{category_id, bbox: [x, y, w, h], score}])")
+    p.add_argument("--labels", metavar="FILE", help="names of numeric classes: a COCO dataset (its categories), a "
+                   "JSON {id: name}, or one name per line (line 0 is class 0)")
+    p.add_argument("--min-score", type=float, default=None, metavar="S", help="drop detections scored below S "
+                   "(default 0.3)")
+    p.add_argument("--nms", type=float, default=None, metavar="IOU", help="one object for boxes of a category "
+                   "overlapping by more than IOU (default 0.5)")
     p.set_defaults(func=lambda args, io: cmd_perceive(args, io.out))
 
     s = sub.add_parser("scenes", help="render generated scenes with ground truth", description="Render "
@@ -41,6 +53,7 @@ def add_commands(sub: Any) -> None:
 
 
 def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
+    from ..descriptions import what_it_is
     from ..plugins import load_plugins
 
     if args.list:
@@ -52,11 +65,20 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
         return 0
     if args.image is None:
         args.usage("give an IMAGE, VIDEO or CAMERA index (or --list for the installed backends)")
+    if args.labels and not args.detections:
+        args.usage("--labels names the classes of --detections; give --detections FILE too")
     from ..perception.backends import perceive
     from ..sources import source_of
 
     source = source_of(args.image)
-    scene = perceive(source, backend=args.backend)
+    if args.detections:
+        from ..perception import load_frame
+        from ..scene import Scene
+
+        scene = Scene.from_detections(args.detections, args.labels, load_frame(source), min_score=args.min_score,
+                                      nms_iou=args.nms, source=str(args.image))
+    else:
+        scene = perceive(source, backend=args.backend)
     if args.draw:
         import cv2
 
@@ -73,10 +95,14 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
                 obj.pop("contour", None)
         print(json.dumps(data), file=out)
         return 0
-    print(f"{args.image}: {scene.width}x{scene.height}, {len(scene.objects)} objects ({args.backend})", file=out)
+    by = f"detections from {args.detections}" if args.detections else args.backend
+    print(f"{args.image}: {scene.width}x{scene.height}, {len(scene.objects)} objects ({by})", file=out)
     for o in scene.objects:
         x, y, w, h = o.bbox
-        print(f"  {o.id:>2}  {o.shape:<9} {o.color:<7} alpha {o.alpha}  at ({x}, {y}) size {w}x{h}", file=out)
+        extra = "".join(f"  {k} {v}" for k, v in o.attributes.items() if k not in ("shape", "color", "category")
+                        and v != "unknown") + (f"  score {o.score:.2f}" if o.score is not None else "")
+        what = f"{o.shape:<9} {o.color:<7}" if o.category == "unknown" else f"{what_it_is(o):<17}"
+        print(f"  {o.id:>2}  {what} alpha {o.alpha}  at ({x}, {y}) size {w}x{h}{extra}", file=out)
     if args.draw:
         print(f"drawn: {args.draw}", file=out)
     return 0

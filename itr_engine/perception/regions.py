@@ -12,21 +12,14 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 
+from ..geometry import CONTACT_PX, alpha_for
 from ..scene import SceneObject
 
 __all__ = ["CONTACT_PX", "MIN_OBJECT_FRACTION", "alpha_for", "alpha_from_labels", "alpha_from_masks",
            "object_from_mask"]
 
-CONTACT_PX = 3  # objects this close (in pixels) touch
 MIN_OBJECT_FRACTION = 0.0012  # an object shows at least this fraction of the image (370 px at 640 x 480)
 _KERNEL = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * CONTACT_PX + 1, 2 * CONTACT_PX + 1))
-
-
-def alpha_for(contacts: int, *, separable: bool = True) -> int:
-    """The thesis' α for an object with ``contacts`` contacts (other objects, plus one for the border)."""
-    if not separable or contacts > 1:
-        return 4
-    return 1 if contacts == 1 else 0
 
 
 def alpha_from_labels(labels: np.ndarray, ids: Sequence[int], *, boxes: Sequence[tuple[int, int, int, int]] = (),

@@ -44,6 +44,10 @@ def _packaged_dir() -> Path:
 MAX_INLINE_IMAGE = 768 * 1024
 
 
+#: The keys a request may give a scene or an image by.
+IMAGE_KEYS = ("scene", "image", "image_data", "camera", "video")
+
+
 def _inline_image(text: str) -> Any:
     """An image sent inline: base64 of a PNG, JPEG, ... file, decoded and checked like a file."""
     import base64
@@ -202,24 +206,48 @@ class Server:
                 "result": result.to_dict() if result else None}
 
     def _scene(self, request: dict[str, Any]) -> Scene:
-        sources = [k for k in ("scene", "image", "image_data", "camera", "video") if k in request]
+        """The scene a request gives: inline, perceived from an image, or a detector's output
+        (``detections``, with the image to measure colours in, or ``width`` and ``height``)."""
+        sources = [k for k in IMAGE_KEYS if k in request]
+        if "detections" in request:
+            return self._detected(request, sources)
         if len(sources) != 1:
-            raise RequestError("bad_request", "give exactly one of 'scene', 'image', 'image_data', 'camera' or 'video'")
+            raise RequestError("bad_request", "give exactly one of 'scene', 'image', 'image_data', 'camera' or "
+                               "'video' (or 'detections')")
         key = sources[0]
-        value = request[key]
         if key == "scene":
-            return Scene.from_dict(value, source="request")
+            return Scene.from_dict(request[key], source="request")
+        ref = self._picture(request, key)
+        return perceive(ref, backend=str(request.get("backend", DEFAULT_PERCEPTION)),
+                        frame=-1 if key == "video" else None)  # a video gives its latest frame
+
+    def _picture(self, request: dict[str, Any], key: str) -> Any:
+        """What ``perceive`` reads for the image key ``key``: an array, an allowed path, a camera."""
+        value = request[key]
         if key == "camera":
             if not isinstance(value, int) or isinstance(value, bool):
                 raise RequestError("bad_request", "'camera' is a camera index (0, 1, ...)")
-            return perceive(value, backend=str(request.get("backend", DEFAULT_PERCEPTION)))
+            return value
         if not isinstance(value, str):
             raise RequestError("bad_request", f"{key!r} is a {'base64 string' if key == 'image_data' else 'file path'}")
-        backend = str(request.get("backend", DEFAULT_PERCEPTION))
-        if key == "image_data":
-            return perceive(_inline_image(value), backend=backend)
-        frame = -1 if key == "video" else None  # a video gives its latest frame
-        return perceive(self._allowed(value), backend=backend, frame=frame)
+        return _inline_image(value) if key == "image_data" else self._allowed(value)
+
+    def _detected(self, request: dict[str, Any], sources: list[str]) -> Scene:
+        data, labels = request["detections"], request.get("labels")
+        if not isinstance(data, (dict, list)) or not isinstance(labels, (dict, list, type(None))):
+            raise RequestError("bad_request", "'detections' is a vision_msgs/Detection2DArray or a list of COCO "
+                               "results, inline; 'labels' a list of {id, name} or a mapping of id to name")
+        if sources == ["scene"] or len(sources) > 1:
+            raise RequestError("bad_request", "give 'detections' with at most one image ('image', 'image_data', "
+                               "'camera' or 'video'), or with 'width' and 'height'")
+        picture = None
+        if sources:
+            from ..perception.image import load_frame
+
+            picture = load_frame(self._picture(request, sources[0]), frame=-1 if sources[0] == "video" else None)
+        size = {k: self._field(request, k, int) for k in ("width", "height") if k in request}
+        return Scene.from_detections(data, labels, picture, **size, min_score=request.get("min_score"),
+                                     nms_iou=request.get("nms"), source="request")
 
     def _allowed(self, value: str) -> str:
         """A client's image or video path, if it lies in one of the server's ``--images`` folders.

@@ -1,0 +1,238 @@
+"""A detector's output as a scene: ROS ``vision_msgs/Detection2DArray`` and COCO results.
+
+The detector says what each thing is (its category) and where (a box); with the image, each
+object's colour is measured from its own pixels (:mod:`itr_engine.perception.colours`), α
+from the boxes' contacts, and ``size`` from the areas (:mod:`itr_engine.sizes`). Formats:
+
+- **vision_msgs/Detection2DArray** as JSON, with the message's field names: ``detections[]``
+  each with ``results[].hypothesis.class_id`` and ``.score`` (ROS 2; ROS 1 and Foxy's
+  ``results[].id``/``.score`` too), ``bbox.center.position.x/y`` (or ``bbox.center.x/y``),
+  ``bbox.size_x/size_y`` (pixels, the box's centre and size) and ``id``. A ``class_id`` may be
+  a name ("cup") or a number ("47", looked up in the labels).
+- **COCO results**: ``[{image_id, category_id, bbox: [x, y, w, h], score}]``; the names of
+  the categories come from the labels (a COCO dataset's ``categories``).
+
+Labels: a COCO dataset (or just its ``categories`` list of ``{id, name}``), a mapping of id to
+name, or a text file of one name per line (line 0 is id 0, as a YOLO ``.names`` file).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from .errors import SceneError
+from .files import read_capped
+from .geometry import CONTACT_PX, alpha_for
+
+__all__ = ["MAX_DETECTIONS", "MIN_SCORE", "NMS_IOU", "Detection", "read_detections", "read_labels",
+           "scene_data", "select"]
+
+#: Detections in one message at most (a detector gives a few hundred; COCO keeps 100).
+MAX_DETECTIONS = 5000
+#: Bytes of a detections or labels file at most.
+MAX_FILE = 16 * 2**20
+#: Defaults: detections scored below this are dropped; boxes of one category overlapping by
+#: more than this intersection over union are one object (non-maximum suppression).
+MIN_SCORE = 0.3
+NMS_IOU = 0.5
+
+
+@dataclass(frozen=True)
+class Detection:
+    """One box from a detector: what it is, how sure, where (x, y, w, h in pixels)."""
+
+    label: str
+    score: float
+    bbox: tuple[float, float, float, float]
+    ref: str = ""  # the detection's own id, if it had one
+
+    def to_object(self, id: int, width: int, height: int) -> dict[str, Any]:
+        """The object in scene JSON (the box clipped to the image)."""
+        x, y, w, h = self.bbox
+        x0, y0 = max(0, math.floor(x)), max(0, math.floor(y))
+        x1, y1 = min(width, math.ceil(x + w)), min(height, math.ceil(y + h))
+        return {"id": id, "category": self.label, "score": round(self.score, 4),
+                "bbox": [x0, y0, max(1, x1 - x0), max(1, y1 - y0)]}
+
+
+def _bad(where: str, why: str) -> SceneError:
+    return SceneError(why, source=where)
+
+
+def _number(value: Any, where: str, *, low: float = -1e6, high: float = 1e6) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(float(value)) \
+            or not low <= float(value) <= high:
+        raise _bad(where, f"must be a finite number from {low:g} to {high:g}, got {str(value)[:40]!r}")
+    return float(value)
+
+
+def _get(data: Any, where: str, *keys: str) -> Any:
+    """``data[k0][k1]...``; a SceneError names the missing field."""
+    for key in keys:
+        if not isinstance(data, dict) or key not in data:
+            raise _bad(where, f"has no {key!r}")
+        data, where = data[key], f"{where}.{key}"
+    return data
+
+
+def _label(raw: Any, labels: Mapping[str, str], where: str) -> str:
+    """A category name from a class id: the name itself, or a number looked up in ``labels``."""
+    if isinstance(raw, bool) or not isinstance(raw, (str, int)):
+        raise _bad(where, f"a class id is a name or a number, got {str(raw)[:40]!r}")
+    key = str(raw).strip()
+    if key in labels:
+        return labels[key]
+    if key.lstrip("-").isdigit():
+        hint = f" (the labels have {len(labels)} names)" if labels else "; give the labels (--labels FILE)"
+        raise _bad(where, f"class {key} has no name{hint}")
+    if not key:
+        raise _bad(where, "a class id is empty")
+    return key
+
+
+def _vision_msgs(data: dict[str, Any], labels: Mapping[str, str]) -> list[Detection]:
+    items = data["detections"]
+    if not isinstance(items, list):
+        raise _bad("detections", "must be a list (of vision_msgs/Detection2D)")
+    out = []
+    for i, det in enumerate(items[: MAX_DETECTIONS + 1]):
+        where = f"detections[{i}]"
+        results = _get(det, where, "results")
+        if not isinstance(results, list) or not results:
+            raise _bad(f"{where}.results", "must be a non-empty list of hypotheses")
+        best = None
+        for j, r in enumerate(results):
+            at = f"{where}.results[{j}]"
+            hyp = r.get("hypothesis", r) if isinstance(r, dict) else r
+            raw = _get(hyp, at, "class_id") if isinstance(hyp, dict) and "class_id" in hyp else _get(hyp, at, "id")
+            score = _number(_get(hyp, at, "score"), f"{at}.score", low=0.0, high=1.0)
+            if best is None or score > best[1]:
+                best = (_label(raw, labels, f"{at}.class_id"), score)
+        assert best is not None
+        box = _get(det, where, "bbox")
+        center = _get(box, f"{where}.bbox", "center")
+        point = center.get("position", center) if isinstance(center, dict) else center
+        cx = _number(_get(point, f"{where}.bbox.center", "x"), f"{where}.bbox.center.x")
+        cy = _number(_get(point, f"{where}.bbox.center", "y"), f"{where}.bbox.center.y")
+        w = _number(_get(box, f"{where}.bbox", "size_x"), f"{where}.bbox.size_x", low=0.0)
+        h = _number(_get(box, f"{where}.bbox", "size_y"), f"{where}.bbox.size_y", low=0.0)
+        out.append(Detection(best[0], best[1], (cx - w / 2, cy - h / 2, w, h), str(det.get("id", ""))[:64]))
+    return out
+
+
+def _coco(items: list[Any], labels: Mapping[str, str]) -> list[Detection]:
+    out = []
+    for i, det in enumerate(items[: MAX_DETECTIONS + 1]):
+        where = f"[{i}]"
+        box = _get(det, where, "bbox")
+        if not isinstance(box, list) or len(box) != 4:
+            raise _bad(f"{where}.bbox", "must be [x, y, width, height]")
+        x, y = (_number(v, f"{where}.bbox") for v in box[:2])
+        w, h = (_number(v, f"{where}.bbox", low=0.0) for v in box[2:])
+        score = _number(det.get("score", 1.0), f"{where}.score", low=0.0, high=1.0)
+        out.append(Detection(_label(_get(det, where, "category_id"), labels, f"{where}.category_id"), score,
+                             (x, y, w, h), str(det.get("id", ""))[:64]))
+    return out
+
+
+def read_detections(data: Any, labels: Mapping[str, str] | None = None) -> list[Detection]:
+    """The detections of a Detection2DArray (a mapping with ``detections``) or of COCO results
+    (a list); a SceneError says which field is wrong."""
+    names = dict(labels or {})
+    if isinstance(data, dict) and "detections" in data:
+        found = _vision_msgs(data, names)
+    elif isinstance(data, list):
+        found = _coco(data, names)
+    else:
+        raise _bad("detections", "expected a vision_msgs/Detection2DArray ({\"detections\": [...]}) or COCO "
+                   "results ([{\"category_id\", \"bbox\", \"score\"}, ...])")
+    if len(found) > MAX_DETECTIONS:
+        raise _bad("detections", f"at most {MAX_DETECTIONS} detections, got more")
+    return found
+
+
+def read_labels(source: str | Path | Any) -> dict[str, str]:
+    """Category names by id, from a file (JSON or one name per line) or from its parsed JSON."""
+    if isinstance(source, (str, Path)):
+        where = str(source)
+        text = read_capped(source, MAX_FILE, lambda why: _bad(where, why)).decode("utf-8", "replace")
+        if not text.lstrip().startswith(("{", "[")):
+            return {str(i): line.strip() for i, line in enumerate(text.splitlines()) if line.strip()}
+        try:
+            source = json.loads(text)
+        except (ValueError, RecursionError) as exc:
+            raise _bad(where, f"labels are not valid JSON: {str(exc)[:80]}") from exc
+    if isinstance(source, dict) and "categories" in source:
+        source = source["categories"]
+    if isinstance(source, list) and all(isinstance(c, dict) and "id" in c and "name" in c for c in source):
+        return {str(c["id"]): str(c["name"]) for c in source}
+    if isinstance(source, dict) and all(isinstance(v, str) for v in source.values()):
+        return {str(k): v for k, v in source.items()}
+    if isinstance(source, list) and all(isinstance(v, str) for v in source):
+        return {str(i): v for i, v in enumerate(source)}
+    raise _bad("labels", "labels are a COCO 'categories' list ([{id, name}]), a mapping of id to name, or names "
+               "in class order (a list, or one per line)")
+
+
+def _iou(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
+    ix = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
+    iy = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+    inter = ix * iy
+    union = a[2] * a[3] + b[2] * b[3] - inter
+    return inter / union if union > 0 else 0.0
+
+
+def select(found: list[Detection], *, min_score: float = MIN_SCORE, nms_iou: float = NMS_IOU) -> list[Detection]:
+    """The detections scored at least ``min_score``, with duplicates of one category (boxes
+    overlapping by more than ``nms_iou``) reduced to the best scored: non-maximum suppression."""
+    kept: list[Detection] = []
+    for det in sorted((d for d in found if d.score >= min_score and d.bbox[2] > 0 and d.bbox[3] > 0),
+                      key=lambda d: -d.score):
+        if all(k.label != det.label or _iou(k.bbox, det.bbox) <= nms_iou for k in kept):
+            kept.append(det)
+    return kept
+
+
+def _alphas(boxes: list[list[int]], width: int, height: int) -> list[int]:
+    """The thesis' α from the boxes: contacts with other boxes (touching within CONTACT_PX)
+    and with the image border; a box more than half covered by another is inseparable."""
+    out = []
+    for i, (x, y, w, h) in enumerate(boxes):
+        contacts = int(x <= 0 or y <= 0 or x + w >= width or y + h >= height)
+        separable = True
+        for j, (u, v, s, t) in enumerate(boxes):
+            if i == j:
+                continue
+            ix = min(x + w, u + s) - max(x, u)
+            iy = min(y + h, v + t) - max(y, v)
+            if ix >= -CONTACT_PX and iy >= -CONTACT_PX:
+                contacts += 1
+                if ix > 0 and iy > 0 and ix * iy > 0.5 * w * h:
+                    separable = False
+        out.append(alpha_for(contacts, separable=separable))
+    return out
+
+
+def scene_data(found: list[Detection], width: int, height: int, image: Any = None) -> dict[str, Any]:
+    """Scene JSON for ``found`` in an image of ``width`` x ``height``: category and score from the
+    detector, α from the boxes, ``size`` from the areas; with ``image`` (BGR), the colour of each
+    object measured from its pixels."""
+    from .sizes import size_words
+
+    objects = [d.to_object(i, width, height) for i, d in enumerate(found)]
+    for o, a in zip(objects, _alphas([o["bbox"] for o in objects], width, height), strict=True):
+        o["alpha"] = a
+    if image is not None:
+        from .perception.colours import object_colors
+
+        for o, color in zip(objects, object_colors(image, [o["bbox"] for o in objects]), strict=True):
+            o["color"] = color
+    sizes = size_words([(o["category"], o["bbox"][2] * o["bbox"][3]) for o in objects])
+    for o, size in zip(objects, sizes, strict=True):
+        o["attributes"] = {"size": size}
+    return {"width": width, "height": height, "objects": objects}

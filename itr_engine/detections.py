@@ -220,10 +220,8 @@ def _alphas(boxes: list[list[int]], width: int, height: int) -> list[int]:
 
 def scene_data(found: list[Detection], width: int, height: int, image: Any = None) -> dict[str, Any]:
     """Scene JSON for ``found`` in an image of ``width`` x ``height``: category and score from the
-    detector, α from the boxes, ``size`` from the areas; with ``image`` (BGR), the colour of each
-    object measured from its pixels."""
-    from .sizes import size_words
-
+    detector, α from the boxes; with ``image`` (BGR), the colour of each object measured from
+    its pixels (the scene adds ``size`` from the areas)."""
     objects = [d.to_object(i, width, height) for i, d in enumerate(found)]
     for o, a in zip(objects, _alphas([o["bbox"] for o in objects], width, height), strict=True):
         o["alpha"] = a
@@ -232,7 +230,4 @@ def scene_data(found: list[Detection], width: int, height: int, image: Any = Non
 
         for o, color in zip(objects, object_colors(image, [o["bbox"] for o in objects]), strict=True):
             o["color"] = color
-    sizes = size_words([(o["category"], o["bbox"][2] * o["bbox"][3]) for o in objects])
-    for o, size in zip(objects, sizes, strict=True):
-        o["attributes"] = {"size": size}
     return {"width": width, "height": height, "objects": objects}

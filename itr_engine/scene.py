@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -193,9 +193,22 @@ class SceneObject:
             raise SceneError(f"malformed object: {exc}", source=source) from exc
 
 
+def _sized(objects: list[SceneObject]) -> list[SceneObject]:
+    """``objects``, each of a category given its ``size`` from the areas if it has none
+    (:mod:`itr_engine.sizes`: "the big plate", "the small one")."""
+    if not any(o.category != UNKNOWN and "size" not in o.attributes for o in objects):
+        return objects
+    from .sizes import size_words
+
+    words = size_words([(o.category, o.area or 0.0) for o in objects])
+    return [replace(o, attributes={**o.attributes, "size": w}) if o.category != UNKNOWN and "size" not in o.attributes
+            else o for o, w in zip(objects, words, strict=True)]
+
+
 @dataclass(frozen=True)
 class Scene:
-    """What a robot sees: the image size and the objects in it."""
+    """What a robot sees: the image size and the objects in it. Objects of a category that
+    carry no ``size`` get one from the areas."""
 
     width: int
     height: int
@@ -211,10 +224,11 @@ class Scene:
         if len(self.objects) > MAX_OBJECTS:
             raise SceneError(f"a scene holds at most {MAX_OBJECTS} objects, got {len(self.objects)}",
                              source=self.source)
-        object.__setattr__(self, "objects", list(self.objects))
         for obj in self.objects:
             if not isinstance(obj, SceneObject):
                 raise SceneError(f"objects must be SceneObject, got {type(obj).__name__}", source=self.source)
+        object.__setattr__(self, "objects", _sized(list(self.objects)))
+        for obj in self.objects:
             if obj.id in self._index:
                 raise SceneError(f"duplicate object id {obj.id}", source=self.source)
             self._index[obj.id] = obj

@@ -21,7 +21,7 @@ def _scene(*objects: dict[str, object]) -> Scene:
 def test_a_detectors_object_is_a_valid_object() -> None:
     obj = _scene(MUG).objects[0]
     assert obj.category == "mug" and obj.color == "red" and obj.shape == "unknown"
-    assert obj.attributes == {"category": "mug", "color": "red", "shape": "unknown"}
+    assert obj.attributes == {"category": "mug", "color": "red", "shape": "unknown", "size": "medium"}  # sized
     assert describe(obj, _scene(MUG)) == "the red mug at top left"
 
 
@@ -29,7 +29,8 @@ def test_attributes_of_any_name_round_trip_and_shorthand_is_the_same_attribute()
     data = {"id": 1, "bbox": [0, 0, 5, 5], "score": 0.8,
             "attributes": {"Category": " Coffee  Mug ", "material": "ceramic", "colour": "blue"}}
     obj = _scene(data).objects[0]
-    assert obj.attributes == {"category": "coffee mug", "material": "ceramic", "color": "blue", "shape": "unknown"}
+    assert obj.attributes == {"category": "coffee mug", "material": "ceramic", "color": "blue", "shape": "unknown",
+                              "size": "medium"}
     again = SceneObject.from_dict(obj.to_dict())
     assert again == obj and again.score == 0.8 and again.attribute("pattern") == "unknown"
     assert SceneObject.from_dict({"id": 2, "shape": "square", "colour": "red", "bbox": [0, 0, 5, 5]}).color == "red"

@@ -29,7 +29,7 @@ def test_all_is_the_contract() -> None:
 def test_perception_surface() -> None:
     import itr_engine.perception as perception
 
-    assert set(perception.__all__) == {"Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image",
+    assert set(perception.__all__) == {"Frame", "Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image",
                                        "perceive", "perceiver", "render_scene"}
 
 

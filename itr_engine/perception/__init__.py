@@ -13,16 +13,17 @@ from ..lazy import exports
 
 if TYPE_CHECKING:
     from .backends import perceive, perceiver
-    from .base import Perceiver
+    from .base import Frame, Perceiver
     from .draw import draw_scene
     from .generate import generate_scene, render_scene
     from .image import load_frame, load_image
 
 _HOMES = {"perceive": "backends", "perceiver": "backends",
-          "Perceiver": "base", "draw_scene": "draw", "generate_scene": "generate", "render_scene": "generate",
+          "Frame": "base", "Perceiver": "base", "draw_scene": "draw", "generate_scene": "generate",
+          "render_scene": "generate",
           "load_frame": "image", "load_image": "image"}
 
-__all__ = ["Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image", "perceive", "perceiver",
+__all__ = ["Frame", "Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image", "perceive", "perceiver",
            "render_scene"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

@@ -3,6 +3,7 @@ backend plug-in; no flow is compiled to read one."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, cast
 
@@ -10,7 +11,7 @@ from ..defaults import DEFAULT_PERCEPTION
 from ..errors import PluginError
 from ..plugins import guarded, load_plugin, plugin_names
 from ..scene import Scene
-from .base import Perceiver
+from .base import Frame, Perceiver
 
 __all__ = ["GROUP", "MADE", "perceive", "perceiver"]
 
@@ -32,19 +33,25 @@ def perceiver(backend: str = DEFAULT_PERCEPTION) -> Perceiver:
     return MADE[backend]
 
 
-def perceive(image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None) -> Scene:
+def perceive(image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None,
+             metadata: Mapping[str, Any] | None = None, detections: Any = None) -> Scene:
     """Find the objects in an image with a perception plug-in.
 
     ``image`` is a path, a BGR numpy array, a camera index or a video file (its first
-    frame); see :func:`itr_engine.perception.load_frame`. A bad image raises
-    :class:`ImageError`; a plug-in that is missing, fails to load or raises gives a
-    :class:`PluginError` naming it.
+    frame); see :func:`itr_engine.perception.load_frame`. A backend with ``perceive_frame``
+    gets a :class:`Frame`: the pixels with the source, ``metadata`` and ``detections``. A bad
+    image raises :class:`ImageError`; a plug-in that is missing, fails to load or raises
+    gives a :class:`PluginError` naming it.
     """
     from .image import load_frame  # OpenCV is imported only when an image is read
 
     chosen = perceiver(backend)
     picture = load_frame(image, frame=frame)
-    scene = guarded(lambda: chosen.perceive(picture), group=GROUP, plugin=backend)
+    source = str(image) if isinstance(image, (str, Path)) else f"camera {image}" if isinstance(image, int) else None
+    whole = Frame(picture, source, dict(metadata or {}), detections)
+    by_frame = getattr(chosen, "perceive_frame", None)
+    scene = guarded(lambda: by_frame(whole) if callable(by_frame) else chosen.perceive(picture), group=GROUP,
+                    plugin=backend)
     if not isinstance(scene, Scene):
         raise PluginError(f"returned {type(scene).__name__}, not a Scene", group=GROUP, plugin=backend)
     if isinstance(image, (str, Path)):

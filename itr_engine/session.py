@@ -56,8 +56,7 @@ class Session:
     def __init__(self, host: Host, scene: Scene, *, locale: str | None = None,
                  prior: dict[int, float] | None = None, _snapshot: Snapshot | None = None) -> None:
         self._host = host
-        self._flow = host.flow
-        self.scene = scene
+        self._flow, self.scene = host.flow, scene
         self.locale = check_locale(locale, self._flow.spec)
         self.prior = check_prior(prior, scene)
         self.narrowing = Narrowing.of(scene)
@@ -211,7 +210,9 @@ class Session:
         return text.get(self.locale, self._flow.spec.locale)
 
     def synonyms(self, attribute: str) -> Mapping[str, Sequence[str]]:
-        return self._flow.spec.vocabulary.get(attribute, {})
+        words = self._flow.spec.vocabulary
+        every, here = words.get("", {}).get(attribute, {}), words.get(self.locale, {}).get(attribute, {})
+        return {v: (*every.get(v, ()), *here.get(v, ())) for v in {**every, **here}}
 
     def numbers(self) -> dict[str, Any]:
         """The numbers guard expressions read, ``always`` included."""

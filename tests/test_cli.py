@@ -107,3 +107,18 @@ def test_a_proc_file_is_read_as_empty_not_waited_on() -> None:
     for command in ("perceive", "workload"):
         code, _, err = run(command, "/proc/self/environ")
         assert code == 1 and "empty" in err
+
+
+def test_a_reader_that_goes_away_ends_the_command_quietly() -> None:
+    """``itr workload ... | head -1``: the pipe closes; no traceback, the exit status of cat's."""
+    import io
+
+    from itr_engine.cli.main import main
+
+    class Closed(io.StringIO):
+        def write(self, text: str) -> int:
+            raise BrokenPipeError(32, "Broken pipe")
+
+    err = io.StringIO()
+    code = main(["workload", str(SCENES / "kitchen_01.json")], stdout=Closed(), stderr=err)
+    assert code == 141 and err.getvalue() == ""

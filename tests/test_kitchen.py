@@ -3,6 +3,8 @@ a flow's own vocabulary, the policies and the optimum over whatever the objects 
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from itr_engine import Engine, FlowError, Scene
@@ -127,3 +129,25 @@ def test_a_best_state_without_an_attribute_prompt_asks_the_engines_own_question(
     spanish = Engine.from_text(text.replace('prompt: "Is this it: {object}?"',
                                             'prompt: {en: "Is this it: {object}?", es: "¿Es este: {object}?"}'))
     assert spanish.start(white, locale="es").prompt.text == "¿Qué es?"
+
+
+def test_a_flows_words_per_locale_and_from_a_file_beside_it(tmp_path: Path) -> None:
+    words = tmp_path / "words.yaml"
+    words.write_text("category:\n  mug: [beaker]\nes:\n  category:\n    mug: [taza, tazas]\n")
+    text = KITCHEN.replace(KITCHEN[KITCHEN.index("vocabulary:"):KITCHEN.index("retries:")], "vocabulary: words.yaml\n")
+    text = text.replace('prompt: "I see {inventory}. What kind of thing is it?"',
+                        'prompt: {en: "I see {inventory}. What kind of thing is it?", es: "Veo {inventory}. ¿Qué es?"}')
+    flow = tmp_path / "kitchen.yaml"
+    flow.write_text(text)
+    engine = Engine.from_yaml(str(flow))
+    scene = _table(("mug", "red"), ("plate", "red"), ("glass", "blue"))
+    assert engine.start(scene, locale="es").answer("la taza").highlight == 0
+    assert engine.start(scene).answer("beaker").highlight == 0
+    assert engine.start(scene).answer("taza").reprompt  # Spanish words are for Spanish dialogues
+    words.write_text("category:\n  mug: cup\n")
+    with pytest.raises(FlowError) as info:
+        Engine.from_yaml(str(flow))
+    assert str(info.value).startswith(f"{words}:2:")
+    flow.write_text(text.replace("vocabulary: words.yaml", "vocabulary: ../words.yaml"))
+    with pytest.raises(FlowError, match="outside this flow's folder"):
+        Engine.from_yaml(str(flow))

@@ -110,16 +110,16 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
         print("interrupted", file=io.err)
         return 130
     except BrokenPipeError:  # the reader went away (itr workload ... | head): stop quietly, as cat does
-        _silence_stdout()
+        _silence(io.out)
         return 141
 
 
-def _silence_stdout() -> None:
-    """Point stdout at /dev/null, so the interpreter's final flush does not fail again."""
-    import contextlib
+def _silence(stream: Any) -> None:
+    """Point the process's stdout at /dev/null when ``stream`` is it, so the interpreter's final
+    flush does not fail again (another stream, such as a caller's StringIO, is left alone)."""
     import os
 
-    with contextlib.suppress(OSError, ValueError):  # stdout is not a file (a test's StringIO): nothing to flush
+    if stream is sys.stdout:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 
 

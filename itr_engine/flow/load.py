@@ -7,15 +7,15 @@ from importlib import resources
 from pathlib import Path as FsPath
 from typing import Any
 
-from ..attributes import check_name
-from ..errors import FlowError, FlowValidationError, ItrError, Problem
+from ..errors import FlowError, FlowValidationError, Problem
 from ..files import read_capped
 from ..inquiry.simple import SAY
 from .expr import parse
 from .reader import Reader
-from .source import MAX_BYTES, Path, load_source
+from .source import MAX_BYTES, load_source
 from .spec import FlowSpec, MenuOption, StateSpec, TransitionSpec
 from .states import read_retries, read_state
+from .words import read_vocabulary
 
 __all__ = ["load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
 
@@ -101,7 +101,7 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
     if "retries" not in top:
         r.fail((), "missing 'retries' (max, nomatch and noinput reprompts)")
     exits = _exits(r, top)
-    words = _vocabulary(r, top.get("vocabulary", {}))
+    words = read_vocabulary(r, top.get("vocabulary", {}), base)
     subflows = _subflows(r, top, stack, base)
     raw_states = r.mapping(top.get("states"), ("states",), "'states'", tuple(top.get("states") or ()))
     if "states" not in top:
@@ -121,30 +121,6 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
             _inline(flow, state, subflows[state.subflow])
     flow.locales = tuple(sorted((locales | {locale}) - {""}))
     return flow
-
-
-def _vocabulary(r: Reader, raw: Any) -> dict[str, dict[str, tuple[str, ...]]]:
-    """``vocabulary:``: for attributes, each value's words (``category: {mug: [cup, beaker]}``)."""
-    path: Path = ("vocabulary",)
-    if not isinstance(raw, dict):
-        r.fail(path, "'vocabulary' maps attributes to their values' words, e.g. {category: {mug: [cup]}}")
-        return {}
-    out: dict[str, dict[str, tuple[str, ...]]] = {}
-    for attribute, values in raw.items():
-        where = (*path, str(attribute))
-        try:
-            name = check_name(attribute, "vocabulary")
-        except ItrError as exc:
-            r.fail(where, str(exc), key=True)
-            continue
-        if not isinstance(values, dict) or not all(
-                isinstance(v, str) and isinstance(ws, list) and all(isinstance(w, str) and w.strip() for w in ws)
-                for v, ws in values.items()):
-            r.fail(where, f"the words for {name} map each value to a list of words (e.g. mug: [cup, beaker])")
-            continue
-        out[name] = {" ".join(v.lower().split()): tuple(" ".join(w.lower().split()) for w in ws)
-                     for v, ws in values.items()}
-    return out
 
 
 def _exits(r: Reader, top: dict[str, Any]) -> dict[str, str]:

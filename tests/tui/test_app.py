@@ -351,3 +351,21 @@ async def test_the_newest_line_stays_in_view_after_resizes() -> None:
             await pilot.resize_terminal(*size)
             await pilot.pause(0.2)
             assert log.scroll_y == log.max_scroll_y, size
+
+
+async def test_a_kitchen_with_the_kitchen_flow_names_things_by_what_they_are() -> None:
+    app = ItrApp(str(SCENES / "kitchen_01.json"), dialog="kitchen", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        assert "What kind of thing is it?" in _log(app) and _rows(app) == 12
+        table = app.query_one("#candidates", DataTable)
+        rows = [str(table.get_row_at(i)) for i in range(table.row_count)]
+        assert sum("plate" in r for r in rows) == 6 and not any("object" in r for r in rows)
+        await _say(pilot, "a cup")  # this flow's vocabulary: a cup is a mug
+        assert _marked(app) == (3, 9) and "What colour is it?" in _log(app)
+        assert "red mug" in str(table.get_row_at(0)) and "black mug" in str(table.get_row_at(1))
+        await _say(pilot, "red")
+        await _say(pilot, "yes")
+        assert app.session is not None and app.session.result is not None
+        assert app.session.result.object is not None and app.session.result.object.id == 3
+        assert "Found it: the red mug at centre" in _log(app)

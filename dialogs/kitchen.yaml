@@ -12,6 +12,7 @@ locale: en
 max_questions: 20
 on_flow_change: restart
 policy: information_gain
+descriptions: true   # "the red square on the left" answers several questions at once
 start: what
 
 vocabulary:

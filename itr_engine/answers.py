@@ -10,13 +10,14 @@ is ambiguous and is not guessed at.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from rapidfuzz import fuzz, process
 
 from .vocabulary import Lexicon, Vocabulary, vocabulary
 
-__all__ = ["MAX_ANSWER", "Hearing", "clean", "hear", "hear_command", "words"]
+__all__ = ["MAX_ANSWER", "Hearing", "clean", "hear", "hear_command", "nearest", "words"]
 
 _NON_WORD = re.compile(r"[^a-z0-9*#]+")
 _ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
@@ -71,6 +72,17 @@ def _phrase_hits(tokens: list[str], lexicon: Lexicon) -> tuple[set[str], set[int
     return hits, used
 
 
+def nearest(token: str, known: Iterable[str], vocab: Vocabulary | None = None) -> str | None:
+    """The known word ``token`` is a misspelling of, if any: within the fuzzy cutoff (rapidfuzz
+    ratio) and of nearly its length, so "bring" is not "big" and "how" is not "brown"."""
+    vocab = vocab or vocabulary()
+    if len(token) < vocab.fuzzy_min_length:
+        return None
+    near = [w for w in known if abs(len(w) - len(token)) <= max(1, len(w) // 4)]
+    best = process.extractOne(token, near, scorer=fuzz.ratio, score_cutoff=vocab.fuzzy_cutoff)
+    return str(best[0]) if best is not None else None
+
+
 def hear(text: str, lexicon: Lexicon, *, vocab: Vocabulary | None = None, fuzzy: bool = True) -> Hearing:
     """Find which meaning of ``lexicon`` the answer ``text`` names, if exactly one."""
     vocab = vocab or vocabulary()
@@ -86,10 +98,10 @@ def hear(text: str, lexicon: Lexicon, *, vocab: Vocabulary | None = None, fuzzy:
             continue
         if not fuzzy or token in vocab.filler or len(token) < vocab.fuzzy_min_length:
             continue
-        best = process.extractOne(token, list(single), scorer=fuzz.ratio, score_cutoff=vocab.fuzzy_cutoff)
+        best = nearest(token, single, vocab)
         if best is not None:
-            corrected[token] = best[0]
-            hits.add(single[best[0]])
+            corrected[token] = best
+            hits.add(single[best])
     if len(hits) == 1:
         return Hearing(text, value=next(iter(hits)), corrected=corrected)
     return Hearing(text, ambiguous=tuple(sorted(hits)), corrected=corrected)

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Mapping
+from typing import Any
 
 from .scene import UNKNOWN, Scene, SceneObject
 from .vocabulary import vocabulary
 
-__all__ = ["describe", "distinct_count", "inventory", "position", "what_it_is"]
+__all__ = ["describe", "distinct_count", "inventory", "position", "prompt_values", "what_it_is"]
 
 
 def position(obj: SceneObject, scene: Scene) -> str:
@@ -67,3 +69,21 @@ def distinct_count(scene: Scene) -> int:
     """How many objects are the only one of their colour and shape."""
     counts = Counter((o.color, o.shape) for o in scene.objects)
     return sum(1 for o in scene.objects if counts[(o.color, o.shape)] == 1)
+
+
+def prompt_values(scene: Scene, candidates: list[int], slots: Mapping[str, str], numbers: Mapping[str, Any],
+                  questions: int, locale: str) -> dict[str, str]:
+    """The placeholders every prompt may use: the numbers, the slots (``{shape}``, ``{color}``),
+    ``{asked}`` ("3 questions"), ``{candidates}``, ``{inventory}``, ``{distinct}``, ``{object}``."""
+    from .phrases import count_of
+
+    first = candidates[0] if candidates else None
+    values = {k: str(v) for k, v in numbers.items()}
+    values.update({
+        "asked": count_of(questions, "question", locale),
+        "shape": slots.get("shape", ""), "color": slots.get("color", ""),
+        "candidates": inventory(scene, candidates), "inventory": inventory(scene),
+        "distinct": str(distinct_count(scene)),
+        "object": describe(scene.by_id(first), scene) if first is not None else "",
+    })
+    return values

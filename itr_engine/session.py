@@ -7,18 +7,21 @@ from contextlib import AbstractContextManager
 from typing import Any, Protocol
 
 from .answers import clean, hear_command
-from .descriptions import describe, distinct_count, inventory
+from .descriptions import prompt_values
 from .errors import AnswerError, FlowRuntimeError, ItrError, SessionError
 from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS, CompiledFlow
 from .flow.spec import StateSpec, Text
+from .flow.words import synonyms
 from .inquiry.base import InquiryKind, KindName, Question
 from .inquiry.narrowing import Guards, Narrowing
 from .inquiry.registry import find, kind_of
+from .inquiry.understand import understand
 from .options import check_locale, check_prior, render
-from .phrases import count_of, phrase
+from .phrases import phrase
 from .plugins import guarded
 from .policies.base import LOCATION, Inquiry, Policy, asked_attributes
 from .prompts import Prompt, Result
+from .reference.parse import Reference
 from .scene import Scene
 from .snapshots import MAX_TRANSCRIPT, SNAPSHOT_FORMAT, Snapshot, read_snapshot
 
@@ -148,17 +151,17 @@ class Session:
         if not isinstance(text, str):
             raise AnswerError(f"an answer is text, got {type(text).__name__}")
         text = clean(text)
-        self.messages = []
-        self._moves_since_answer = 0
+        self.messages, self._moves_since_answer = [], 0
         self._log("person", text)
-        state = self._spec
-        kind = self._kind
+        state, kind = self._spec, self._kind
         stripped = text.strip()
         command = hear_command(text) if stripped else None
         if not stripped:
             self._retry("noinput", text)
         elif command == "quit":
             self._fire(EXIT_TRIGGERS["quit"])
+        elif command == "start_over":
+            self._start_over()
         elif command == "repeat" or (kind.repeat_key is not None and stripped == kind.repeat_key):
             self._reprompt = None
             self._present()
@@ -210,9 +213,10 @@ class Session:
         return text.get(self.locale, self._flow.spec.locale)
 
     def synonyms(self, attribute: str) -> Mapping[str, Sequence[str]]:
-        words = self._flow.spec.vocabulary
-        every, here = words.get("", {}).get(attribute, {}), words.get(self.locale, {}).get(attribute, {})
-        return {v: (*every.get(v, ()), *here.get(v, ())) for v in {**every, **here}}
+        return synonyms(self._flow.spec.vocabulary, self.locale, attribute)
+
+    def understand(self, text: str) -> Reference | None:
+        return understand(self, text) if self._flow.spec.descriptions else None
 
     def numbers(self) -> dict[str, Any]:
         """The numbers guard expressions read, ``always`` included."""
@@ -263,21 +267,26 @@ class Session:
         if value is None:
             self._retry("nomatch", text)
             return
-        self.retries = 0
-        self._reprompt = None
+        self.retries, self._reprompt = 0, None
         if state.counted:
             self.questions += 1
             self.narrowing.history.append(list(self.candidates))
         self.guard_env = self._guards(kind, kind.apply(self, state, q, value))
         self._fire(ADVANCE)
 
+    def _start_over(self) -> None:
+        """"start over", at any question: every object a candidate again, from the flow's start."""
+        self.narrowing, self.retries, self._reprompt = Narrowing.of(self.scene), 0, None
+        self._flow.remove(self)
+        self._flow.add(self, self._flow.spec.start)
+        self._arrive()
+
     def _retry(self, why: str, text: str) -> None:
         self.retries += 1
         retries = self._spec.retries
         assert retries is not None
         if self.retries > retries.max:
-            self.retries = 0
-            self._reprompt = None
+            self.retries, self._reprompt = 0, None
             self._fire(EXIT_TRIGGERS["nomatch"])
             return
         texts = retries.nomatch if why == "nomatch" else retries.noinput
@@ -291,17 +300,8 @@ class Session:
 
     def _values(self, q: Question) -> dict[str, str]:
         """Placeholder values: the numbers, the slots, descriptions of the scene, the question's own."""
-        first = self.candidates[0] if self.candidates else None
-        values = {k: str(v) for k, v in self.numbers().items()}
-        values.update({
-            "asked": count_of(self.questions, "question", self.locale),
-            "shape": self.narrowing.slots.get("shape", ""), "color": self.narrowing.slots.get("color", ""),
-            "candidates": inventory(self.scene, self.candidates), "inventory": inventory(self.scene),
-            "distinct": str(distinct_count(self.scene)),
-            "object": describe(self.scene.by_id(first), self.scene) if first is not None else "",
-        })
-        values.update(q.placeholders)
-        return values
+        return {**prompt_values(self.scene, self.candidates, self.narrowing.slots, self.numbers(), self.questions,
+                                self.locale), **q.placeholders}
 
     def _arrive(self) -> None:
         state = self._spec

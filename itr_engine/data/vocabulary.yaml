@@ -43,6 +43,8 @@ commands:
   repeat: [repeat, again, "say again", "what", "pardon", "come again"]
   back: [back, "go back", previous]
   quit: [quit, exit, stop, cancel, "give up", bye, goodbye]
+  start_over: ["start over", "start again", "begin again", "from the start", "from the beginning", restart,
+               "start from scratch", "lets start over", "can we start over"]
 
 # Number words, for menus and numbered choices ("two", "the second").
 numbers:
@@ -128,6 +130,35 @@ values:
     wood: [wood, wooden]
     paper: [paper, cardboard]
     cloth: [cloth, fabric, cotton, linen]
+
+# How people refer to an object in one breath ("the red mug next to the plate", "the
+# second fork from the left"): itr_engine.reference reads these. A relation's words put
+# what follows them on the landmark; a negation's the value after it on what is not
+# meant; a table seen from the robot has its back at the top of the image.
+references:
+  relations:
+    next_to: [next to, beside, by the, alongside, near, close to, nearest to, nearest the, closest to]
+    left_of: [left of, to the left of]
+    right_of: [right of, to the right of]
+    above: [above, behind, over]
+    below: [below, under, underneath, beneath, in front of]
+    between: [between, in between]
+  negations: [not, except, other than, apart from, anything but, any but, none of]
+  sides:
+    left: [left, left hand, left side]
+    right: [right, right hand, right side]
+    top: [top, back, far side, at the back, upper]
+    bottom: [bottom, front, near side, at the front, lower]
+    middle: [middle, centre, center, central]
+  extremes:
+    left: [leftmost, far left, furthest left, most left]
+    right: [rightmost, far right, furthest right, most right]
+    top: [topmost, furthest back, farthest]
+    bottom: [bottommost, furthest forward, closest to me, nearest to me]
+  ordinal_sides: {left: [from the left, from left], right: [from the right, from right]}
+  last: [last]
+  superlatives: {large: [biggest, largest, bigger, larger], small: [smallest, tiniest, smaller, littlest]}
+  others: [other, another, different]
 
 # Fuzzy matching: a word within this similarity (0-100, rapidfuzz ratio) of a
 # known word is taken for it; shorter words need to be nearer.

@@ -20,7 +20,7 @@ from .words import read_vocabulary
 __all__ = ["load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
 
 FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "policy", "on_flow_change", "start",
-             "retries", "exits", "subflows", "states", "vocabulary")
+             "retries", "exits", "subflows", "states", "vocabulary", "descriptions")
 EXIT_KEYS = ("nomatch", "quit", "max_questions", "empty")
 OPTIONAL_EXIT_KEYS = ("empty",)  # a scene with no objects: default, the max_questions exit
 FORMAT_VERSION = 1
@@ -102,6 +102,10 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
         r.fail((), "missing 'retries' (max, nomatch and noinput reprompts)")
     exits = _exits(r, top)
     words = read_vocabulary(r, top.get("vocabulary", {}), base)
+    descriptions = top.get("descriptions", False)
+    if not isinstance(descriptions, bool):
+        r.fail(("descriptions",), "'descriptions' is true (a question takes a whole description: \"the red mug on "
+               "the left\") or false (one attribute at a time, as the thesis)")
     subflows = _subflows(r, top, stack, base)
     raw_states = r.mapping(top.get("states"), ("states",), "'states'", tuple(top.get("states") or ()))
     if "states" not in top:
@@ -113,7 +117,8 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
             states[state_name] = spec
     flow = FlowSpec(name=name, file=r.src.file, digest=_digest(text), version=version, description=description,
                     locale=locale, max_questions=max_questions, policy=policy, start=start, states=states,
-                    sources={r.src.file: r.src}, on_flow_change=on_change, vocabulary=words)
+                    sources={r.src.file: r.src}, on_flow_change=on_change, vocabulary=words,
+                    descriptions=descriptions is True)
     for sub in subflows.values():
         flow.sources.update(sub.sources)
     for state in list(states.values()):

@@ -100,6 +100,7 @@ class FlowSpec:
     sources: dict[str, Source] = field(default_factory=dict)
     on_flow_change: str = "refuse"  # a snapshot of an older version of this flow: refuse it, or restart
     vocabulary: dict[str, dict[str, dict[str, tuple[str, ...]]]] = field(default_factory=dict)  # flow/words.py
+    descriptions: bool = False  # an attribute or best question takes a whole description (mixed initiative)
 
     def problem(self, file: str, path: Path, message: str, *, key: bool = False) -> Problem:
         source = self.sources.get(file) or Source(file, None)

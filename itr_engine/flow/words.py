@@ -25,7 +25,7 @@ from ..files import read_capped
 from .reader import Reader
 from .source import MAX_BYTES, Path, load_source
 
-__all__ = ["ALL_LOCALES", "FlowWords", "read_vocabulary"]
+__all__ = ["ALL_LOCALES", "FlowWords", "read_vocabulary", "synonyms"]
 
 #: locale ("" for every locale) -> attribute -> value -> words
 FlowWords = dict[str, dict[str, dict[str, tuple[str, ...]]]]
@@ -100,3 +100,9 @@ def read_vocabulary(r: Reader, raw: Any, base: FsPath) -> FlowWords:
         if _is_locale(locale, section):
             out[locale] = _attributes(r, section, (*path, locale))
     return out
+
+
+def synonyms(words: FlowWords, locale: str, attribute: str) -> dict[str, tuple[str, ...]]:
+    """The flow's words for ``attribute``'s values in ``locale`` (its words for every locale too)."""
+    every, here = words.get(ALL_LOCALES, {}).get(attribute, {}), words.get(locale, {}).get(attribute, {})
+    return {v: (*every.get(v, ()), *here.get(v, ())) for v in {**every, **here}}

@@ -94,10 +94,18 @@ class AttributeKind(InquiryKind):
         return Question(placeholders={"question": ask(ctx.locale, self.attribute)},
                         known=", ".join(words), words=words)
 
+    def moves_on(self, ctx: Context, state: StateSpec) -> Guards | None:
+        """Skip the question when a description has already said this attribute."""
+        if self.attribute not in ctx.narrowing.asked:
+            return None
+        left = len(ctx.narrowing.candidates)
+        return {"found": True, "unique": left == 1, "ambiguous": left > 1}
+
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
         from ..answers import hear
+        from .description import read_description
 
-        return hear(text, self.values(ctx)).value
+        return read_description(ctx, text, self.attribute, hear(text, self.values(ctx)).value)
 
     def keep(self, ctx: Context, pool: list[int], value: str) -> Guards:
         """Narrow to the objects of ``pool`` whose attribute is ``value``; remember the value."""
@@ -105,6 +113,10 @@ class AttributeKind(InquiryKind):
         return ctx.narrowing.filter_to([i for i in pool if ctx.scene.by_id(i).attribute(self.attribute) == value])
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        from .description import apply_description, is_description
+
+        if is_description(value):
+            return apply_description(ctx, self._pool(ctx, state), value)
         return self.keep(ctx, self._pool(ctx, state), value)
 
     def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:

@@ -19,6 +19,7 @@ from ..scene import Scene, SceneObject
 if TYPE_CHECKING:
     from ..flow.spec import StateSpec, Text
     from ..policies.base import Inquiry
+    from ..reference.parse import Reference
     from .narrowing import Guards, Narrowing
 
 __all__ = ["Case", "Context", "InquiryKind", "KindName", "Question", "cases"]
@@ -70,6 +71,11 @@ class Context(Protocol):
 
     def synonyms(self, attribute: str) -> Mapping[str, Sequence[str]]:
         """The flow's own words for ``attribute``'s values (its ``vocabulary:``)."""
+        ...
+
+    def understand(self, text: str) -> Reference | None:
+        """The reference a whole description makes, or ``None`` when the flow takes one
+        attribute at a time (``descriptions: false``)."""
         ...
 
     def text(self, text: Text) -> str:

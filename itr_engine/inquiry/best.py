@@ -70,13 +70,24 @@ class BestKind(InquiryKind):
         return q
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+        from .description import read_description
+
         asked = self.asked(ctx, state)
-        return self._ask(asked).read(ctx, state, q, text) if asked != "say" else None
+        if asked == "say":
+            return None
+        kind = self._ask(asked)
+        if isinstance(kind, AttributeKind):
+            return kind.read(ctx, state, q, text)
+        return read_description(ctx, text, "", kind.read(ctx, state, q, text))
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        from .description import apply_description, is_description
+
         inquiry = ctx.pending_inquiry()
         assert inquiry is not None
         n = ctx.narrowing
+        if is_description(value):
+            return apply_description(ctx, n.candidates, value)
         n.asked.append(inquiry.key)
         kind = self._ask(inquiry.kind)
         if isinstance(kind, AttributeKind):

@@ -1,0 +1,51 @@
+"""A whole description given at a question ("the red mug on the left" when asked the colour):
+mixed initiative, in flows that accept descriptions (``descriptions: true``).
+
+When the answer says only what was asked ("red"), or says nothing the reference parser
+knows, the question's own reading stands, exactly as in a one-attribute flow. When it says
+more (another attribute, a side, a landmark, an ordinal, a negation), the whole reference
+is applied to the candidates at once, and every attribute it named counts as asked.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import TYPE_CHECKING
+
+from ..reference.parse import Reference
+from ..reference.resolve import resolve
+
+if TYPE_CHECKING:
+    from .base import Context
+    from .narrowing import Guards
+
+__all__ = ["MARK", "apply_description", "is_description", "read_description"]
+
+#: How an understood description travels as an answer's value (the kinds' values are text).
+MARK = "description:"
+
+
+def read_description(ctx: Context, text: str, asked: str, plain: str | None) -> str | None:
+    """The answer's value: ``plain`` (the question's own reading) unless the answer is a
+    description that says more than the question asked (then the encoded reference)."""
+    ref = ctx.understand(text)
+    if ref is None or ref.empty:
+        return plain
+    says_more = set(ref.attributes) - {asked} or ref.negated or ref.landmark or ref.ordinal or ref.extreme \
+        or ref.size or ref.other or (ref.side and asked)  # a side answers a location question itself
+    if plain is not None and not says_more:
+        return plain
+    return MARK + json.dumps(ref.to_dict(), sort_keys=True)
+
+
+def is_description(value: str) -> bool:
+    return value.startswith(MARK)
+
+
+def apply_description(ctx: Context, pool: list[int], value: str) -> Guards:
+    """Narrow ``pool`` to what the encoded reference ``value`` fits; remember its values."""
+    ref = Reference.from_dict(json.loads(value[len(MARK):]))
+    n = ctx.narrowing
+    n.slots.update(ref.attributes)
+    n.asked.extend(a for a in ref.attributes if a not in n.asked)
+    return n.filter_to(resolve(ref, ctx.scene, pool, shown=n.candidates if ref.other else ()))

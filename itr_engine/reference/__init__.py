@@ -1,0 +1,21 @@
+"""Understanding a whole description: a rule-based reference parser and its resolution.
+
+``parse_reference(text, lexicons)`` reads "the red mug next to the plate" into a
+:class:`Reference`; ``resolve(ref, scene, candidates)`` finds the objects it fits.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from ..lazy import exports
+
+if TYPE_CHECKING:
+    from .parse import Reference, parse_reference
+    from .resolve import resolve
+
+_HOMES = {"Reference": "parse", "parse_reference": "parse", "resolve": "resolve"}
+
+__all__ = ["Reference", "parse_reference", "resolve"]
+
+__getattr__, __dir__ = exports(__name__, globals(), _HOMES)

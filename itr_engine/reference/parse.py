@@ -1,0 +1,184 @@
+"""The rule-based reference parser: a whole description in one answer, read deterministically.
+
+"could you bring me the red mug next to the plate, please" is read as target {color: red,
+category: mug}, relation ``next_to``, landmark {category: plate}. The words come from the
+lexicons of the question (every attribute the scene holds, with the flow's words) and from
+the vocabulary's ``references`` section (relations, negations, sides, extremes, ordinals,
+superlatives); nothing is downloaded and nothing is guessed beyond fuzzy spelling.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import lru_cache
+from importlib import resources
+from typing import Any, cast
+
+from ..answers import nearest, words
+from ..vocabulary import Lexicon, vocabulary
+from ..yaml12 import load_yaml12
+
+__all__ = ["Reference", "parse_reference"]
+
+
+@dataclass(frozen=True)
+class Reference:
+    """What a description says about the object meant (and about a landmark it is near).
+
+    ``attributes``: values the object has; ``negated``: values it has not; ``side``: left,
+    right, top, bottom or middle, or two of them ("top left"), among the objects that fit; ``extreme``: the leftmost
+    (``left``), ...; ``ordinal``: (n, side), e.g. (2, "left") for "the second from the left",
+    (-1, "") for "the last one"; ``size``: ``large``/``small`` for "the biggest"/"the
+    smallest"; ``other``: "the other one"; ``relation`` and ``landmark``: "next to the plate"
+    (``second``: the other landmark of "between A and B").
+    """
+
+    attributes: dict[str, str] = field(default_factory=dict)
+    negated: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    side: str = ""
+    extreme: str = ""
+    ordinal: tuple[int, str] | None = None
+    size: str = ""
+    other: bool = False
+    relation: str = ""
+    landmark: Reference | None = None
+    second: Reference | None = None  # "between the blue mug and the black mug": the other landmark
+
+    @property
+    def empty(self) -> bool:
+        return self == Reference()
+
+    def parts(self) -> int:
+        """How many things the description says (an attribute, a side, a landmark, ...)."""
+        return (len(self.attributes) + len(self.negated) + bool(self.side) + bool(self.extreme)
+                + (self.ordinal is not None) + bool(self.size) + self.other + bool(self.relation))
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {k: v for k, v in (
+            ("attributes", dict(self.attributes)), ("negated", {k: list(v) for k, v in self.negated.items()}),
+            ("side", self.side), ("extreme", self.extreme), ("size", self.size), ("relation", self.relation)) if v}
+        if self.ordinal is not None:
+            out["ordinal"] = list(self.ordinal)
+        if self.other:
+            out["other"] = True
+        for name in ("landmark", "second"):
+            if getattr(self, name) is not None:
+                out[name] = getattr(self, name).to_dict()
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Reference:
+        ordinal = data.get("ordinal")
+        return cls({str(k): str(v) for k, v in data.get("attributes", {}).items()},
+                   {str(k): tuple(map(str, v)) for k, v in data.get("negated", {}).items()},
+                   str(data.get("side", "")), str(data.get("extreme", "")),
+                   (int(ordinal[0]), str(ordinal[1])) if ordinal else None, str(data.get("size", "")),
+                   bool(data.get("other", False)), str(data.get("relation", "")),
+                   cls.from_dict(data["landmark"]) if data.get("landmark") else None,
+                   cls.from_dict(data["second"]) if data.get("second") else None)
+
+
+@lru_cache(maxsize=1)
+def _words() -> dict[str, Any]:
+    text = resources.files("itr_engine").joinpath("data/vocabulary.yaml").read_text("utf-8")
+    data: dict[str, Any] = cast(dict[str, Any], load_yaml12(text))["references"]
+    return data
+
+
+def _find(tokens: list[str], used: set[int], table: Mapping[str, Any]) -> list[tuple[int, int, str]]:
+    """(start, end, meaning) of every phrase of ``table`` (meaning -> phrases) in ``tokens``,
+    longest first, not overlapping ``used`` (which it extends)."""
+    phrases = sorted(((p.split(), m) for m, ps in table.items() for p in ps), key=lambda x: -len(x[0]))
+    out = []
+    for parts, meaning in phrases:
+        n = len(parts)
+        for i in range(len(tokens) - n + 1):
+            span = set(range(i, i + n))
+            if tokens[i:i + n] == parts and not span & used:
+                used |= span
+                out.append((i, i + n, meaning))
+    return sorted(out)
+
+
+def _values(tokens: list[str], used: set[int], lexicons: Mapping[str, Lexicon]) -> list[tuple[int, str, str]]:
+    """(position, attribute, value) of each value named in ``tokens``: phrases, then words,
+    then near misspellings; a word two attributes share goes to the one not yet named."""
+    vocab = vocabulary()
+    found: list[tuple[int, str, str]] = []
+    for attribute, lexicon in lexicons.items():
+        for start, _, value in _find(tokens, set(used), {m: [p for p in ps if " " in p] for m, ps in lexicon.items()}):
+            found.append((start, attribute, value))
+    taken = {p for p, _, _ in found}
+    by_word: dict[str, list[tuple[str, str]]] = {}
+    for a, lex in lexicons.items():
+        for m, ws in lex.items():
+            for w in ws:
+                if " " not in w:
+                    by_word.setdefault(w, []).append((a, m))
+    for i, token in enumerate(tokens):
+        if i in used or i in taken or token in vocab.filler:
+            continue
+        word = token if token in by_word else nearest(token, by_word, vocab)
+        if word is not None:
+            named = {a for _, a, _ in found}
+            options = by_word[word]
+            a, m = next(((a, m) for a, m in options if a not in named), options[0])
+            found.append((i, a, m))
+    return sorted(found)
+
+
+def _part(tokens: list[str], lexicons: Mapping[str, Lexicon]) -> Reference:
+    """What one stretch of words (the target's, or the landmark's) says."""
+    data = _words()
+    used: set[int] = set()
+    negations = [end for _, end, _ in _find(tokens, used, {"not": data["negations"]})]
+    size = _find(tokens, used, data["superlatives"])
+    extreme = _find(tokens, used, data["extremes"])
+    ordinal_side = _find(tokens, used, data["ordinal_sides"])
+    last = _find(tokens, used, {"last": data["last"]})
+    other = _find(tokens, used, {"other": data["others"]})
+    side = _find(tokens, used, data["sides"])
+    ordinal: tuple[int, str] | None = None
+    numbers = {w: int(n) for n, ws in vocabulary().numbers.items() for w in ws}
+    for i, token in enumerate(tokens):
+        if i not in used and token in numbers and (ordinal_side or token.endswith(("st", "nd", "rd", "th"))):
+            ordinal = (numbers[token], ordinal_side[0][2] if ordinal_side else "left")
+            used.add(i)
+    if last:
+        ordinal = (-1, ordinal_side[0][2] if ordinal_side else "left")
+    attributes: dict[str, str] = {}
+    negated: dict[str, tuple[str, ...]] = {}
+    filler = vocabulary().filler
+    denied: set[int] = set()  # positions of negated values
+    for pos, attribute, value in _values(tokens, used, lexicons):
+        before = [i for i in range(pos) if tokens[i] not in filler or i + 1 in negations]
+        prev = before[-1] if before else -1
+        if prev + 1 in negations or (tokens[prev] in ("or", "nor") and prev - 1 in denied if prev >= 0 else False):
+            negated[attribute] = (*negated.get(attribute, ()), value)
+            denied.add(pos)
+        elif attribute not in attributes:
+            attributes[attribute] = value
+    sides = " ".join(dict.fromkeys(m for _, _, m in side)) if not ordinal_side else ""
+    return Reference(attributes, negated, sides,
+                     extreme[0][2] if extreme else "", ordinal, size[0][2] if size else "", bool(other))
+
+
+def parse_reference(text: str, lexicons: Mapping[str, Lexicon]) -> Reference:
+    """The reference ``text`` makes, over the values of ``lexicons`` (attribute -> its lexicon)."""
+    tokens = words(text)
+    relation = _find(tokens, set(), _words()["relations"])
+    if not relation:
+        return _part(tokens, lexicons)
+    start, end, kind = relation[0]
+    target = _part(tokens[:start], lexicons)
+    rest = tokens[end:]
+    second = None
+    if kind == "between" and "and" in rest:
+        cut = rest.index("and")
+        rest, second = rest[:cut], _part(rest[cut + 1:], lexicons)
+    landmark = _part(rest, lexicons)
+    if landmark.empty:  # "the one next to it": no landmark named, the relation says nothing
+        return target
+    return Reference(target.attributes, target.negated, target.side, target.extreme, target.ordinal, target.size,
+                     target.other, kind, landmark, second if second is not None and not second.empty else None)

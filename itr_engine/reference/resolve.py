@@ -1,0 +1,113 @@
+"""Which objects a :class:`Reference` fits, among the candidates of a dialogue.
+
+Attributes and negations filter; a landmark is found among all the scene's objects and
+the relation keeps the objects that stand so to one of them (``next_to``: the nearest to a
+landmark, within 1.25 times the nearest's distance; ``left_of``/``right_of``/``above``/
+``below``: on that side of it; ``between``: between two landmarks, the segment joining
+their centres); then, among what is
+left: ``side`` keeps those on that side of their middle (a table's back is the top of the
+image), ``extreme`` the one furthest that way, ``ordinal`` the n-th counted from a side,
+``size`` the largest or smallest, ``other`` the ones not shown last. Each step that would
+leave nothing is a contradiction: the result is then empty, and the dialogue says so.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from ..scene import Scene, SceneObject
+from .parse import Reference
+
+__all__ = ["resolve"]
+
+NEAR = 1.25
+_AXIS = {"left": (0, 1), "right": (0, -1), "top": (1, 1), "bottom": (1, -1)}
+
+
+def _fits(obj: SceneObject, ref: Reference) -> bool:
+    return all(obj.attribute(a) == v for a, v in ref.attributes.items()) and \
+        not any(obj.attribute(a) in vs for a, vs in ref.negated.items())
+
+
+def _gap(a: SceneObject, b: SceneObject) -> float:
+    """The distance between two boxes (0 when they touch or overlap)."""
+    ax, ay, aw, ah = a.bbox
+    bx, by, bw, bh = b.bbox
+    dx = max(bx - (ax + aw), ax - (bx + bw), 0)
+    dy = max(by - (ay + ah), ay - (by + bh), 0)
+    return math.hypot(dx, dy)
+
+
+def _between(o: SceneObject, m: SceneObject, n: SceneObject) -> bool:
+    """Whether ``o``'s centre lies between ``m``'s and ``n``'s: past neither end of the segment
+    joining them, and off it by at most a fifth of its length (or the landmarks' size)."""
+    (ox, oy), (mx, my), (nx, ny) = o.center, m.center, n.center
+    dx, dy = nx - mx, ny - my
+    length = math.hypot(dx, dy)
+    if length == 0:
+        return False
+    t = ((ox - mx) * dx + (oy - my) * dy) / length**2
+    off = abs((ox - mx) * dy - (oy - my) * dx) / length
+    return 0 < t < 1 and off <= max(0.2 * length, *(max(b.bbox[2:]) / 2 for b in (m, n)))
+
+
+def _related(objs: list[SceneObject], marks: list[SceneObject], relation: str) -> list[SceneObject]:
+    if relation == "next_to":
+        gaps = {o.id: min(_gap(o, m) for m in marks) for o in objs}
+        nearest = min(gaps.values())
+        return [o for o in objs if gaps[o.id] <= nearest * NEAR + 1.0]
+    if relation == "between":
+        return [o for o in objs if any(_between(o, m, n) for i, m in enumerate(marks) for n in marks[i + 1:])]
+    coord, sign = {"left_of": (0, 1), "right_of": (0, -1), "above": (1, 1), "below": (1, -1)}[relation]
+    return [o for o in objs if any(sign * (m.center[coord] - o.center[coord]) > 0 for m in marks)]
+
+
+def _ordered(objs: list[SceneObject], side: str) -> list[SceneObject]:
+    coord, sign = _AXIS.get(side, (0, 1))
+    return sorted(objs, key=lambda o: (sign * o.center[coord], o.id))
+
+
+def _on_side(objs: list[SceneObject], side: str) -> list[SceneObject]:
+    """The objects on ``side`` of the middle of their spread (all of them when they line up)."""
+    if len(objs) < 2:
+        return objs
+    if side == "middle":
+        cx = sum(o.center[0] for o in objs) / len(objs)
+        cy = sum(o.center[1] for o in objs) / len(objs)
+        best = min(math.hypot(o.center[0] - cx, o.center[1] - cy) for o in objs)
+        return [o for o in objs if math.hypot(o.center[0] - cx, o.center[1] - cy) <= best + 1.0]
+    coord, sign = _AXIS[side]
+    values = [o.center[coord] for o in objs]
+    mid = (min(values) + max(values)) / 2
+    return [o for o in objs if sign * (o.center[coord] - mid) < 0] or objs
+
+
+def _where(objs: list[SceneObject], ref: Reference, shown: Sequence[int]) -> list[SceneObject]:
+    if ref.other and shown:
+        objs = [o for o in objs if o.id not in shown]
+    for side in ref.side.split():
+        objs = _on_side(objs, side)
+    if ref.extreme and objs:
+        objs = _ordered(objs, ref.extreme)[:1]
+    if ref.ordinal is not None and objs:
+        n, side = ref.ordinal
+        ordered = _ordered(objs, side)
+        index = n - 1 if n > 0 else len(ordered) + n
+        objs = [ordered[index]] if 0 <= index < len(ordered) else []
+    if ref.size and objs:
+        area = (max if ref.size == "large" else min)(o.area or 0.0 for o in objs)
+        objs = [o for o in objs if (o.area or 0.0) == area]
+    return objs
+
+
+def resolve(ref: Reference, scene: Scene, candidates: Sequence[int], *, shown: Sequence[int] = ()) -> list[int]:
+    """The ids among ``candidates`` that ``ref`` fits, in the candidates' order (``shown``:
+    the objects last shown to the person, for "the other one")."""
+    objs = [o for o in (scene.by_id(i) for i in candidates) if _fits(o, ref)]
+    if ref.landmark is not None and ref.relation and objs:
+        marks = [o for o in scene.objects
+                 if _fits(o, ref.landmark) or (ref.second is not None and _fits(o, ref.second))]
+        marks = [m for m in marks if m.id not in {o.id for o in objs}] or marks
+        objs = _related(objs, marks, ref.relation) if marks else []
+    return [o.id for o in _where(objs, ref, shown)]

@@ -1,0 +1,135 @@
+"""Natural answers, first step (issue 15): a whole description in one answer, read by the
+rule-based reference parser, applied at once (mixed initiative); "start over" anywhere."""
+
+from __future__ import annotations
+
+import pytest
+
+from itr_engine import Engine, Scene
+from itr_engine.answers import hear, nearest
+from itr_engine.inquiry.attribute import attribute_kind
+from itr_engine.reference import Reference, parse_reference, resolve
+from itr_engine.simulate import play
+
+from .conftest import SCENES
+
+KITCHEN = Scene.load(SCENES / "kitchen_02.json")
+
+
+def _lexicons(scene: Scene) -> dict[str, dict[str, tuple[str, ...]]]:
+    session = Engine.from_yaml("kitchen").start(scene)
+    return {a: attribute_kind(a).values(session) for a in ("category", "color", "material", "size")}
+
+
+@pytest.mark.parametrize(("text", "meant"), [
+    ("the red mug", {"attributes": {"color": "red", "category": "mug"}}),
+    ("could you bring me the red mug, please?", {"attributes": {"color": "red", "category": "mug"}}),
+    ("I'd like a small blue plate", {"attributes": {"size": "small", "color": "blue", "category": "plate"}}),
+    ("it's a spoon", {"attributes": {"category": "spoon"}}),
+    ("the green one", {"attributes": {"color": "green"}}),
+    ("the plate on the left", {"attributes": {"category": "plate"}, "side": "left"}),
+    ("the mug at the back on the right", {"attributes": {"category": "mug"}, "side": "top right"}),
+    ("the leftmost spoon", {"attributes": {"category": "spoon"}, "extreme": "left"}),
+    ("the second plate from the left", {"attributes": {"category": "plate"}, "ordinal": [2, "left"]}),
+    ("the third from the right", {"ordinal": [3, "right"]}),
+    ("the last one", {"ordinal": [-1, "left"]}),
+    ("the biggest plate", {"attributes": {"category": "plate"}, "size": "large"}),
+    ("the plate between the blue mug and the black mug", {
+        "attributes": {"category": "plate"}, "relation": "between",
+        "landmark": {"attributes": {"color": "blue", "category": "mug"}},
+        "second": {"attributes": {"color": "black", "category": "mug"}}}),
+    ("the mug next to the grey pan", {"attributes": {"category": "mug"}, "relation": "next_to",
+                                      "landmark": {"attributes": {"color": "grey", "category": "pan"}}}),
+    ("the spoon to the left of the red mug", {"attributes": {"category": "spoon"}, "relation": "left_of",
+                                              "landmark": {"attributes": {"color": "red", "category": "mug"}}}),
+    ("not the red one", {"negated": {"color": ["red"]}}),
+    ("not red or blue", {"negated": {"color": ["red", "blue"]}}),
+    ("not red, blue", {"attributes": {"color": "blue"}, "negated": {"color": ["red"]}}),
+    ("any but the spoon", {"negated": {"category": ["spoon"]}}),
+    ("the other mug", {"attributes": {"category": "mug"}, "other": True}),
+])
+def test_the_parser_reads_a_whole_description(text: str, meant: dict[str, object]) -> None:
+    ref = parse_reference(text, _lexicons(KITCHEN))
+    assert ref.to_dict() == meant
+    assert Reference.from_dict(ref.to_dict()) == ref
+
+
+@pytest.mark.parametrize(("text", "ids"), [
+    ("the red mug", [5]),
+    ("the plate on the left", [1, 7, 15]),
+    ("the white plate in the middle", [3]),
+    ("the leftmost mug", [10]),
+    ("the second plate from the left", [7]),
+    ("the biggest plate", [1]),
+    ("the smallest mug", [10]),
+    ("the mug next to the grey pan", [5]),
+    ("the spoon to the right of the red mug", [9]),
+    ("the plate between the blue mug and the black mug", [0, 3, 7, 11, 12]),
+    ("a mug, not the red one", [2, 10, 13]),
+    ("the purple plate", []),
+])
+def test_a_reference_resolves_to_the_objects_it_fits(text: str, ids: list[int]) -> None:
+    found = resolve(parse_reference(text, _lexicons(KITCHEN)), KITCHEN, KITCHEN.ids)
+    assert sorted(found) == sorted(ids)
+
+
+def test_between_two_landmarks_of_one_kind() -> None:
+    scene = Scene.from_dict({"width": 640, "height": 480, "objects": [
+        {"id": 0, "category": "bowl", "bbox": [60, 60, 80, 80]},
+        {"id": 1, "category": "bowl", "bbox": [460, 60, 80, 80]},
+        {"id": 2, "category": "spoon", "bbox": [290, 80, 20, 60]},
+        {"id": 3, "category": "spoon", "bbox": [290, 350, 20, 60]},
+        {"id": 4, "category": "spoon", "bbox": [600, 80, 20, 60]}]})
+    ref = parse_reference("the spoon between the two bowls", _lexicons(scene))
+    assert ref.relation == "between" and resolve(ref, scene, scene.ids) == [2]
+
+
+def test_a_unique_description_takes_two_answers_the_description_and_yes() -> None:
+    session = Engine.from_yaml("kitchen").start(KITCHEN)
+    prompt = session.answer("could you bring me the red mug please")
+    assert prompt.kind == "confirm" and prompt.highlight == 5
+    session.answer("yes")
+    assert session.result is not None and session.result.object is not None and session.result.object.id == 5
+    assert session.result.questions == 1
+
+
+def test_what_a_description_said_is_not_asked_again() -> None:
+    session = Engine.from_yaml("kitchen").start(KITCHEN)
+    prompt = session.answer("the green one")  # asked what kind of thing; said the colour instead
+    assert prompt.kind == "choose" and prompt.candidates == [13, 15]  # "What colour?" is skipped
+
+
+def test_over_answering_at_a_blocks_question_in_adaptive() -> None:
+    scene = Scene.load(SCENES / "figure6.json")
+    session = Engine.from_yaml("adaptive").start(scene)
+    assert session.prompt.kind == "color"
+    prompt = session.answer("the purple square at the top")
+    assert prompt.kind == "confirm" and prompt.highlight == 0
+
+
+def test_the_thesis_flow_stays_one_attribute_at_a_time() -> None:
+    session = Engine.from_yaml("thesis").start(Scene.load(SCENES / "figure6.json"))
+    prompt = session.answer("the purple square at the top")
+    assert prompt.kind == "color" and len(prompt.candidates) == 4  # the thesis asks the colour anyway
+
+
+def test_start_over_works_at_every_question() -> None:
+    for flow, answers in (("kitchen", ["plates", "white"]), ("thesis", ["square"]), ("adaptive", ["purple"])):
+        scene = KITCHEN if flow == "kitchen" else Scene.load(SCENES / "figure6.json")
+        session = Engine.from_yaml(flow).start(scene)
+        first = session.prompt
+        for a in answers:
+            session.answer(a)
+        assert session.prompt.candidates != first.candidates
+        again = session.answer("let's start over")
+        assert (again.kind, again.candidates, again.state) == (first.kind, first.candidates, first.state), flow
+        result = play(session, scene.by_id(3 if flow == "kitchen" else 0))
+        assert result.outcome == "identified"
+
+
+def test_near_misspellings_only_of_nearly_the_same_length() -> None:
+    colors = {"brown": ("brown",), "green": ("green",)}
+    assert hear("how big", colors).value is None  # "how" is not "brown"
+    assert hear("gren", colors).value == "green"
+    assert nearest("bring", ["big", "bring me"]) is None
+    assert nearest("sqaure", ["square", "circle"]) == "square"

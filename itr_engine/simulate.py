@@ -16,7 +16,7 @@ from .scene import Scene, SceneObject
 if TYPE_CHECKING:
     from .session import Session
 
-__all__ = ["noisy_answer", "play", "truthful_answer"]
+__all__ = ["describing_answer", "noisy_answer", "play", "truthful_answer"]
 
 
 def truthful_answer(prompt: Prompt, target: SceneObject, scene: Scene) -> str:
@@ -40,15 +40,37 @@ def noisy_answer(prompt: Prompt, target: SceneObject, scene: Scene, rng: random.
 MAX_ANSWERS = 200
 
 
+def _about_objects(prompt: Prompt) -> bool:
+    """Whether ``prompt`` asks about the objects' attributes (where a description fits)."""
+    from .inquiry.attribute import AttributeKind
+
+    return isinstance(find(prompt.kind), AttributeKind)
+
+
+def describing_answer(target: SceneObject, scene: Scene) -> str:
+    """A whole description of ``target`` in one breath ("the red mug on the left"), as few
+    words as tell it apart (:mod:`itr_engine.reference.describe`)."""
+    from .reference.describe import describe_target, words_for
+
+    return words_for(describe_target(target, scene))
+
+
 def play(session: Session, target: SceneObject, *, rng: random.Random | None = None, noise: float = 0.0,
-         max_answers: int = MAX_ANSWERS) -> Result:
+         max_answers: int = MAX_ANSWERS, describes: bool = False) -> Result:
     """Answer as a person who wants ``target`` until the dialogue ends (each answer wrong with
-    probability ``noise``), or say "quit" after ``max_answers``; the session's result."""
+    probability ``noise``), or say "quit" after ``max_answers``; the session's result. A
+    person who ``describes`` answers the first question about the objects with a whole
+    description of the target, then truthfully."""
     chance = rng or random.Random(0)
     answers = 0
     while not session.finished:
         answers += 1
-        text = "quit" if answers > max_answers else noisy_answer(session.prompt, target, session.scene, chance, noise)
+        prompt = session.prompt
+        if describes and _about_objects(prompt):
+            describes = False
+            text = describing_answer(target, session.scene)
+        else:
+            text = "quit" if answers > max_answers else noisy_answer(prompt, target, session.scene, chance, noise)
         session.answer(text)
     assert session.result is not None
     return session.result

@@ -92,3 +92,17 @@ def test_no_module_is_over_400_lines() -> None:
     long = {str(p.relative_to(ROOT)): n for p in [*PACKAGE.rglob("*.py"), *(ROOT / "tui").rglob("*.py")]
             if (n := len(p.read_text("utf-8").splitlines())) > MAX_LINES}
     assert long == {}
+
+
+def test_no_lazy_name_is_hidden_by_a_submodule_of_the_same_name() -> None:
+    """A package that exports names on first use (``_HOMES``) must not export a name that is
+    also one of its submodules: importing the submodule would replace the name with it."""
+    clashes = []
+    for init in PACKAGE.rglob("__init__.py"):
+        tree = ast.parse(init.read_text("utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "_HOMES" for t in node.targets):
+                homes = ast.literal_eval(node.value)
+                clashes += [f"{init.parent.name}.{name}" for name, home in homes.items()
+                            if name != home and (init.parent / f"{name}.py").exists()]
+    assert clashes == []

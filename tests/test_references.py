@@ -133,3 +133,25 @@ def test_near_misspellings_only_of_nearly_the_same_length() -> None:
     assert hear("gren", colors).value == "green"
     assert nearest("bring", ["big", "bring me"]) is None
     assert nearest("sqaure", ["square", "circle"]) == "square"
+
+
+def test_a_person_who_describes_first_needs_about_two_answers() -> None:
+    from itr_engine.bench.dialogue import bench_dialogue
+
+    for world in ("kitchen", "blocks"):
+        report = bench_dialogue(scenes=30, seed=950, world=world)  # test seeds; the benchmark starts at 20000
+        said = report["answers_per_dialogue"]
+        assert all(v == 1.0 for v in report["success_describing"].values()), report["success_describing"]
+        assert said["describes"]["adaptive"] <= 2.1 < said["one_attribute"]["adaptive"], said
+        if world == "blocks":  # the thesis' flow reads one attribute at a time: describing gains nothing
+            assert said["describes"]["fixed"] == said["one_attribute"]["fixed"]
+
+
+def test_the_described_words_denote_the_object_they_were_made_for() -> None:
+    from itr_engine.inquiry.understand import understand
+    from itr_engine.simulate import describing_answer
+
+    session = Engine.from_yaml("kitchen").start(KITCHEN)
+    for obj in KITCHEN.objects:
+        words = describing_answer(obj, KITCHEN)
+        assert resolve(understand(session, words), KITCHEN, KITCHEN.ids) == [obj.id], words

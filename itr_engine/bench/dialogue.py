@@ -30,9 +30,12 @@ from ..scene import Scene
 from ..simulate import play
 from ..testing import kitchen_scene, random_scene
 
-__all__ = ["FLOWS", "WORLDS", "adaptive_without_choice", "bench_dialogue", "plot"]
+__all__ = ["FLOWS", "PERSONS", "WORLDS", "adaptive_without_choice", "bench_dialogue", "plot"]
 
 FLOWS = ("fixed", "adaptive", "adaptive_no_choice")
+#: The simulated people: one who answers each question with one attribute, and one who
+#: first describes the object in one breath ("the red mug on the left"), then answers.
+PERSONS = ("one_attribute", "describes")
 #: Each world: how its scenes are made, and its fixed-order flow.
 WORLDS: dict[str, tuple[Callable[[int, int], Scene], str]] = {
     "blocks": (random_scene, "thesis"), "kitchen": (kitchen_scene, "kitchen")}
@@ -48,10 +51,13 @@ def adaptive_without_choice() -> Engine:
     return Engine(CompiledFlow(replace(spec, name="adaptive_no_choice", states=states)))
 
 
-def _run(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: float) -> tuple[bool, int]:
-    result = play(engine.start(scene), scene.by_id(target), rng=rng, noise=noise)
+def _run(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: float, *,
+         describes: bool = False) -> tuple[bool, int, int]:
+    """(found, questions, the person's answers) of one dialogue."""
+    session = engine.start(scene)
+    result = play(session, scene.by_id(target), rng=rng, noise=noise, describes=describes)
     found = result.outcome == "identified" and result.object is not None and result.object.id == target
-    return found, result.questions
+    return found, result.questions, sum(1 for t in session.transcript if t["role"] == "person")
 
 
 def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0, world: str = "blocks"
@@ -62,6 +68,8 @@ def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0,
     rng = random.Random(seed)
     by_size: dict[int, dict[str, list[float]]] = {}
     success: dict[str, list[bool]] = {f: [] for f in FLOWS}
+    answers: dict[str, dict[str, list[float]]] = {p: {f: [] for f in FLOWS} for p in PERSONS}
+    found_by: dict[str, list[bool]] = {f: [] for f in FLOWS}
     for i in progress(range(scenes), scenes, "dialogue"):
         n = 3 + i % 10
         scene = make(seed + i, n)
@@ -69,9 +77,13 @@ def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0,
         best = optimal_questions(scene.objects)
         for target in scene.ids:
             for name, engine in engines.items():
-                ok, questions = _run(engine, scene, target, rng, noise)
+                ok, questions, said = _run(engine, scene, target, rng, noise)
                 success[name].append(ok)
                 row[name].append(questions)
+                answers["one_attribute"][name].append(said)
+                ok, _, said = _run(engine, scene, target, rng, noise, describes=True)
+                found_by[name].append(ok)
+                answers["describes"][name].append(said)
             row["optimum"].append(best[target])
             row["log2"].append(math.log2(n))
     sizes = {n: {k: round(statistics.mean(v), 4) for k, v in row.items()} for n, row in sorted(by_size.items())}
@@ -85,6 +97,9 @@ def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0,
         "information_gain_over_optimum": round(overall["adaptive_no_choice"] / overall["optimum"] - 1, 4),
         "fewer_than_fixed": round(1 - overall["adaptive_no_choice"] / overall["fixed"], 4),
         "fewer_than_fixed_with_choice": round(1 - overall["adaptive"] / overall["fixed"], 4),
+        "answers_per_dialogue": {p: {f: round(statistics.mean(v), 4) for f, v in by.items()}
+                                 for p, by in answers.items()},
+        "success_describing": {k: round(sum(v) / len(v), 4) for k, v in found_by.items()},
         "by_objects": sizes,
     }
 

@@ -250,6 +250,13 @@ def _show_dialogue(report: dict[str, Any], args: argparse.Namespace, out: TextIO
     print(f"information gain vs optimum: {100 * report['information_gain_over_optimum']:+.2f} %; "
           f"{100 * report['fewer_than_fixed']:.1f} % fewer questions than {fixed}.yaml's fixed order "
           f"({100 * report['fewer_than_fixed_with_choice']:.1f} % with the numbered choice)", file=out)
+    said, desc_ok = report["answers_per_dialogue"], report["success_describing"]
+    print("answers per dialogue (the final yes included), one attribute at a time -> describing the object "
+          "first:", file=out)
+    for flow, label in (("fixed", f"{fixed}.yaml"), ("adaptive", "adaptive.yaml"),
+                        ("adaptive_no_choice", "adaptive, no choice")):
+        print(f"  {label:<20} {said['one_attribute'][flow]:.3f} -> {said['describes'][flow]:.3f}  "
+              f"(success {100 * desc_ok[flow]:.1f} %)", file=out)
     if args.plot:
         print(f"plot: {args.plot}", file=out)
     return 0

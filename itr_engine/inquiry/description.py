@@ -13,7 +13,7 @@ import json
 from typing import TYPE_CHECKING
 
 from ..reference.parse import Reference
-from ..reference.resolve import resolve
+from ..reference.resolution import resolve
 
 if TYPE_CHECKING:
     from .base import Context

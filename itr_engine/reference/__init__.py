@@ -12,9 +12,9 @@ from ..lazy import exports
 
 if TYPE_CHECKING:
     from .parse import Reference, parse_reference
-    from .resolve import resolve
+    from .resolution import resolve
 
-_HOMES = {"Reference": "parse", "parse_reference": "parse", "resolve": "resolve"}
+_HOMES = {"Reference": "parse", "parse_reference": "parse", "resolve": "resolution"}
 
 __all__ = ["Reference", "parse_reference", "resolve"]
 

@@ -113,9 +113,11 @@ def hear_command(text: str, *, vocab: Vocabulary | None = None) -> str | None:
     stripped = text.strip().lower()
     if stripped in vocab.menu_keys:
         return None  # menu keys mean something only in menus
-    tokens = [t for t in words(text) if t not in vocab.filler]
-    joined = " ".join(tokens)
+    def bare(phrase: str) -> str:  # filler words are dropped from both sides alike
+        return " ".join(t for t in words(phrase) if t not in vocab.filler)
+
+    joined = bare(text)
     for meaning, phrases in vocab.commands.items():
-        if joined in phrases:
+        if joined and any(joined == bare(p) for p in phrases):
             return meaning
     return None

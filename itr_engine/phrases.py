@@ -12,7 +12,7 @@ from typing import Any
 
 from .yaml12 import load_yaml12
 
-__all__ = ["ask", "count_of", "phrase"]
+__all__ = ["ask", "count_of", "help_text", "phrase"]
 
 FALLBACK = "en"
 
@@ -39,6 +39,15 @@ def ask(locale: str, attribute: str) -> str:
     """The question for ``attribute`` in ``locale`` ("What kind of thing is it?" for category)."""
     table = _entry(locale, "ask")
     return str(table.get(attribute) or table["other"].replace("{attribute}", attribute.replace("_", " ")))
+
+
+def help_text(locale: str, known: str, *, descriptions: bool) -> str:
+    """What can be said now: the answers the question takes, a whole description if the flow
+    takes one, and the commands that work at any question."""
+    parts = [phrase(locale, "help").replace("{known}", known)] if known else []
+    if descriptions:
+        parts.append(phrase(locale, "help_describe"))
+    return " ".join([*parts, phrase(locale, "help_commands")])
 
 
 def count_of(n: int, noun: str, locale: str = FALLBACK) -> str:

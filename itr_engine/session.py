@@ -17,13 +17,13 @@ from .inquiry.narrowing import Guards, Narrowing
 from .inquiry.registry import find, kind_of
 from .inquiry.understand import understand
 from .options import check_locale, check_prior, render
-from .phrases import phrase
+from .phrases import help_text, phrase
 from .plugins import guarded
 from .policies.base import LOCATION, Inquiry, Policy, asked_attributes
 from .prompts import Prompt, Result
 from .reference.parse import Reference
 from .scene import Scene
-from .snapshots import MAX_TRANSCRIPT, SNAPSHOT_FORMAT, Snapshot, read_snapshot
+from .snapshots import MAX_TRANSCRIPT, Snapshot, read_snapshot
 
 __all__ = ["Host", "Session"]
 
@@ -162,6 +162,10 @@ class Session:
             self._fire(EXIT_TRIGGERS["quit"])
         elif command == "start_over":
             self._start_over()
+        elif command == "help":
+            self.messages.append(help_text(self.locale, kind.question(self, state).known,
+                                           descriptions=self._flow.spec.descriptions and kind.takes_descriptions))
+            self._present()
         elif command == "repeat" or (kind.repeat_key is not None and stripped == kind.repeat_key):
             self._reprompt = None
             self._present()
@@ -181,15 +185,8 @@ class Session:
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-able snapshot; ``Session.from_dict(engine, data)`` continues it."""
-        spec = self._flow.spec
-        data: dict[str, Any] = {"format": SNAPSHOT_FORMAT, "flow": spec.name, "digest": spec.digest,
-                                "state": self.state, "locale": self.locale, "scene": self.scene.to_dict(),
-                                "reprompt": self._reprompt, "result": self._result.to_dict() if self._result else None,
-                                "questions": self.questions, "retries": self.retries,
-                                "messages": list(self.messages), "transcript": [dict(t) for t in self.transcript],
-                                **self.narrowing.to_dict()}  # a snapshot shares nothing
-        data["prior"] = [[i, w] for i, w in self.prior.items()] if self.prior is not None else None
-        return data
+        return Snapshot(self.state, self.locale, self.scene, self.prior, self.narrowing, self.questions, self.retries,
+                        self.messages, self.transcript, self._reprompt, self._result).to_dict(self._flow.spec)
 
     @classmethod
     def from_dict(cls, host: Host, data: dict[str, Any]) -> Session:

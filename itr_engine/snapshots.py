@@ -44,6 +44,15 @@ class Snapshot:
     reprompt: str | None
     result: Result | None
 
+    def to_dict(self, spec: FlowSpec) -> dict[str, Any]:
+        """The snapshot as JSON-able data, sharing nothing with the session it was taken of."""
+        return {"format": SNAPSHOT_FORMAT, "flow": spec.name, "digest": spec.digest, "state": self.state,
+                "locale": self.locale, "scene": self.scene.to_dict(), "reprompt": self.reprompt,
+                "result": self.result.to_dict() if self.result else None, "questions": self.questions,
+                "retries": self.retries, "messages": list(self.messages),
+                "transcript": [dict(t) for t in self.transcript], **self.narrowing.to_dict(),
+                "prior": [[i, w] for i, w in self.prior.items()] if self.prior is not None else None}
+
 
 def _bad(field: str, why: str) -> SessionError:
     return SessionError(f"malformed session snapshot: {field} {why}")

@@ -155,3 +155,17 @@ def test_the_described_words_denote_the_object_they_were_made_for() -> None:
     for obj in KITCHEN.objects:
         words = describing_answer(obj, KITCHEN)
         assert resolve(understand(session, words), KITCHEN, KITCHEN.ids) == [obj.id], words
+
+
+def test_help_says_what_can_be_said_now_and_changes_nothing() -> None:
+    session = Engine.from_yaml("kitchen").start(KITCHEN)
+    before = session.prompt
+    prompt = session.answer("what can I say?")
+    said = " ".join(prompt.messages)
+    assert "You can answer: mug, pan, plate, spoon." in said and "describe it in one go" in said
+    assert "start over" in said and prompt.candidates == before.candidates and session.questions == 0
+    session.answer("the red mug")
+    assert "describe it" not in " ".join(session.answer("help").messages)  # "is this it?" takes yes or no
+    thesis = Engine.from_yaml("thesis").start(Scene.load(SCENES / "figure6.json"))
+    said = " ".join(thesis.answer("help").messages)
+    assert "circle, square, rectangle" in said and "describe" not in said

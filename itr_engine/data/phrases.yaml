@@ -5,6 +5,9 @@
 # is used for an attribute not listed, with its name for {attribute}.
 en:
   question: [question, questions]
+  help: "You can answer: {known}."
+  help_describe: "Or describe it in one go, as you would to a person: \"the red mug on the left\", \"the second plate from the left\"."
+  help_commands: "At any question: repeat, back, start over, quit."
   no_objects: I see no objects here, so there is nothing to find.
   ask:
     category: What kind of thing is it?
@@ -16,6 +19,9 @@ en:
     other: "What {attribute} is it?"
 fr:
   question: [question, questions]
+  help: "Vous pouvez répondre : {known}."
+  help_describe: "Ou le décrire d'un coup, comme à une personne : « la tasse rouge à gauche »."
+  help_commands: "À chaque question : repeat, back, start over, quit."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
   ask:
     category: "Qu'est-ce que c'est ?"
@@ -27,6 +33,9 @@ fr:
     other: "Quel est son attribut « {attribute} » ?"
 es:
   question: [pregunta, preguntas]
+  help: "Puede responder: {known}."
+  help_describe: "O describirlo de una vez, como a una persona: «la taza roja a la izquierda»."
+  help_commands: "En cualquier pregunta: repeat, back, start over, quit."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
   ask:
     category: "¿Qué es?"

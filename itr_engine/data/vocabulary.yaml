@@ -43,6 +43,7 @@ commands:
   repeat: [repeat, again, "say again", "what", "pardon", "come again"]
   back: [back, "go back", previous]
   quit: [quit, exit, stop, cancel, "give up", bye, goodbye]
+  help: [help, "what can i say", "what can i say now", "what do i say", "what are my options", options]
   start_over: ["start over", "start again", "begin again", "from the start", "from the beginning", restart,
                "start from scratch", "lets start over", "can we start over"]
 

@@ -67,6 +67,7 @@ class AttributeKind(InquiryKind):
 
     guards: frozenset[str] = FILTER_GUARDS
     cases: tuple[tuple[str, frozenset[str]], ...] = FILTER_CASES
+    takes_descriptions: bool = True
     keys: frozenset[str] = frozenset({"scope"})
     placeholders: frozenset[str] = frozenset({"question"})
 

@@ -103,7 +103,9 @@ class InquiryKind:
     scene's objects (a scene with none then takes the flow's ``empty`` exit);
     ``repeat_key``/``back_key`` single keys that mean "repeat"/"back" at it (a menu's
     0 and *); ``shows_options`` whether a front end shows its options as buttons, and
-    ``more_options`` (key, label) buttons beyond the prompt's options ("none of these").
+    ``more_options`` (key, label) buttons beyond the prompt's options ("none of these");
+    ``takes_descriptions`` whether, in a flow with ``descriptions: true``, an answer may be a
+    whole description ("the red mug on the left").
     """
 
     name: KindName
@@ -118,6 +120,7 @@ class InquiryKind:
     back_key: str | None = None
     shows_options: bool = False
     more_options: tuple[tuple[str, str], ...] = ()
+    takes_descriptions: bool = False
 
     # -- asking ----------------------------------------------------------------------------------
     def asked(self, ctx: Context, state: StateSpec) -> KindName:

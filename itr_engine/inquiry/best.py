@@ -40,6 +40,7 @@ class BestKind(InquiryKind):
     cases: tuple[tuple[str, frozenset[str]], ...] = (
         *FILTER_CASES, *cases(("a numbered choice is due, or nothing is left to ask", "choose")))
     keys: frozenset[str] = frozenset({"prompts", "choose_when", "order"})
+    takes_descriptions: bool = True
     placeholders: frozenset[str] = frozenset({"side", "n", "question"})
 
     def _ask(self, name: str) -> InquiryKind:

@@ -19,7 +19,7 @@ from .vocabulary import Lexicon, Vocabulary, vocabulary
 
 __all__ = ["MAX_ANSWER", "Hearing", "clean", "hear", "hear_command", "nearest", "words"]
 
-_NON_WORD = re.compile(r"[^a-z0-9*#]+")
+_NON_WORD = re.compile(r"[^\w*#]+|_")  # letters of any script (accents kept: "sí", "rojo", "à gauche")
 _ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
 #: Characters of an answer that are read; the rest is cut off.
 MAX_ANSWER = 500
@@ -33,7 +33,7 @@ def clean(text: str) -> str:
 
 
 def words(text: str) -> list[str]:
-    """Lower-case words of an answer, apostrophes dropped ("it's" -> "its")."""
+    """Lower-case words of an answer, apostrophes dropped ("it's" -> "its"), accents kept ("sí")."""
     return _NON_WORD.sub(" ", text.lower().replace("'", "").replace("\u2019", "")).split()
 
 

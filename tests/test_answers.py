@@ -59,3 +59,10 @@ def test_commands() -> None:
     assert hear_command("go back") == "back"
     assert hear_command("red") is None
     assert hear_command("0") is None
+
+
+def test_words_keep_accented_letters() -> None:
+    from itr_engine.answers import words
+
+    assert words("Sí, la taza ROJA à gauche!") == ["sí", "la", "taza", "roja", "à", "gauche"]
+    assert words("it's the red_one") == ["its", "the", "red", "one"]

@@ -43,9 +43,18 @@ class TcpServer:
         self._close()
 
     def stop(self) -> None:
+        """A clean stop (SIGTERM). A request still in flight (a huge image being decoded on a
+        loaded machine) may hold it up for a while; a server that has not stopped after a
+        minute is killed, so no test leaves a process behind, and the test fails."""
         if self.proc is not None and self.proc.poll() is None:
             self.proc.terminate()
-            self.proc.wait(timeout=10)
+            try:
+                self.proc.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=10)
+                self._close()
+                raise AssertionError("the server did not stop within 60 s of SIGTERM") from None
         self._close()
 
     def _close(self) -> None:

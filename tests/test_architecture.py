@@ -106,3 +106,13 @@ def test_no_lazy_name_is_hidden_by_a_submodule_of_the_same_name() -> None:
                 clashes += [f"{init.parent.name}.{name}" for name, home in homes.items()
                             if name != home and (init.parent / f"{name}.py").exists()]
     assert clashes == []
+
+
+def test_every_package_is_listed_for_the_wheel() -> None:
+    """A package missing from pyproject's list works in an editable install and is absent
+    from a real one."""
+    import tomllib
+
+    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text("utf-8"))["tool"]["setuptools"]["packages"])
+    found = {".".join(p.parent.relative_to(ROOT).parts) for p in PACKAGE.rglob("__init__.py")}
+    assert found - listed == set()

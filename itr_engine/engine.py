@@ -12,6 +12,8 @@ from .flow.compile import CompiledFlow
 from .flow.load import load_flow, load_flow_text, packaged_flow, packaged_flows
 from .plugins import guarded, load_plugin
 from .policies.base import Policy
+from .reference.parse import GROUP as PARSERS
+from .reference.parse import ReferenceParser
 from .scene import Scene
 from .session import Session
 
@@ -31,6 +33,7 @@ class Engine:
     def __init__(self, flow: CompiledFlow) -> None:
         self.flow = flow
         self._policy: Policy | None = None
+        self._parser: ReferenceParser | None = None
         # sessions of one engine share one transitions machine: one thread moves it at a time
         self.lock = threading.RLock()
 
@@ -74,6 +77,15 @@ class Engine:
             made = guarded(factory, group=POLICIES, plugin=name, doing="could not be created:")
             self._policy = cast(Policy, made)
         return self._policy
+
+    def parser(self) -> ReferenceParser:
+        """The flow's reference parser (a plug-in, made once per engine)."""
+        if self._parser is None:
+            name = self.flow.spec.parser
+            factory = load_plugin(PARSERS, name)
+            self._parser = cast(ReferenceParser, guarded(factory, group=PARSERS, plugin=name,
+                                                         doing="could not be created:"))
+        return self._parser
 
     def resume(self, data: dict[str, Any]) -> Session:
         """Continue a session from its ``to_dict()`` snapshot."""

@@ -1,6 +1,6 @@
 """Plug-ins found through Python entry points, loaded once and by name where one is asked for.
 
-Groups: ``itr_engine.perception``, ``itr_engine.metrics``, ``itr_engine.policies``.
+Groups: ``itr_engine.perception``, ``itr_engine.metrics``, ``itr_engine.policies``, ``itr_engine.parsers``.
 Built-ins are registered through the same entry points as third-party plug-ins.
 A plug-in that fails to import is reported by name (``PluginError``) and the
 others keep working; nothing is imported until one is asked for. What a plug-in
@@ -19,7 +19,7 @@ from .errors import ItrError, PluginError
 
 __all__ = ["GROUPS", "Plugins", "forget", "guarded", "load_plugin", "load_plugins", "plugin_names"]
 
-GROUPS = ("itr_engine.perception", "itr_engine.metrics", "itr_engine.policies")
+GROUPS = ("itr_engine.perception", "itr_engine.metrics", "itr_engine.policies", "itr_engine.parsers")
 T = TypeVar("T")
 
 

@@ -21,7 +21,7 @@ from .phrases import help_text, phrase
 from .plugins import guarded
 from .policies.base import LOCATION, Inquiry, Policy, asked_attributes
 from .prompts import Prompt, Result
-from .reference.parse import Reference
+from .reference.parse import Reference, ReferenceParser
 from .scene import Scene
 from .snapshots import MAX_TRANSCRIPT, Snapshot, read_snapshot
 
@@ -29,7 +29,8 @@ __all__ = ["Host", "Session"]
 
 
 class Host(Protocol):
-    """What a session needs of who starts it (an Engine): the flow, its policy, the machine's lock."""
+    """What a session needs of who starts it (an Engine): the flow, its policy and reference
+    parser, the machine's lock."""
 
     @property
     def flow(self) -> CompiledFlow: ...
@@ -38,6 +39,8 @@ class Host(Protocol):
     def lock(self) -> AbstractContextManager[Any]: ...
 
     def policy(self) -> Policy: ...
+
+    def parser(self) -> ReferenceParser: ...
 
 
 EVENTS = ("prompt", "candidates", "result", "error")
@@ -213,7 +216,7 @@ class Session:
         return synonyms(self._flow.spec.vocabulary, self.locale, attribute)
 
     def understand(self, text: str) -> Reference | None:
-        return understand(self, text) if self._flow.spec.descriptions else None
+        return understand(self, text, self._host.parser()) if self._flow.spec.descriptions else None
 
     def numbers(self) -> dict[str, Any]:
         """The numbers guard expressions read, ``always`` included."""

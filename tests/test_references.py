@@ -3,6 +3,9 @@ rule-based reference parser, applied at once (mixed initiative); "start over" an
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from pathlib import Path
+
 import pytest
 
 from itr_engine import Engine, Scene
@@ -149,12 +152,13 @@ def test_a_person_who_describes_first_needs_about_two_answers() -> None:
 
 def test_the_described_words_denote_the_object_they_were_made_for() -> None:
     from itr_engine.inquiry.understand import understand
+    from itr_engine.reference.parse import RulesParser
     from itr_engine.simulate import describing_answer
 
     session = Engine.from_yaml("kitchen").start(KITCHEN)
     for obj in KITCHEN.objects:
         words = describing_answer(obj, KITCHEN)
-        assert resolve(understand(session, words), KITCHEN, KITCHEN.ids) == [obj.id], words
+        assert resolve(understand(session, words, RulesParser()), KITCHEN, KITCHEN.ids) == [obj.id], words
 
 
 def test_help_says_what_can_be_said_now_and_changes_nothing() -> None:
@@ -169,3 +173,62 @@ def test_help_says_what_can_be_said_now_and_changes_nothing() -> None:
     thesis = Engine.from_yaml("thesis").start(Scene.load(SCENES / "figure6.json"))
     said = " ".join(thesis.answer("help").messages)
     assert "circle, square, rectangle" in said and "describe" not in said
+
+
+HOST_PARSER = '''
+from itr_engine.reference import Reference
+
+
+class ColourWords:
+    """A host's own parser: reads only "colour <word>" (as an NLU service might answer)."""
+
+    name = "colour_words"
+
+    def parse(self, text, lexicons, locale):
+        words = text.lower().split()
+        if "colour" in words and words.index("colour") + 1 < len(words):
+            return Reference({"color": words[words.index("colour") + 1]})
+        return Reference()
+
+
+class Broken:
+    name = "broken"
+
+    def parse(self, text, lexicons, locale):
+        raise RuntimeError("the NLU service is down")
+'''
+
+
+@pytest.fixture
+def host_parsers(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
+    """A distribution with two reference parsers, installed for this test only."""
+    from itr_engine.plugins import forget
+
+    (tmp_path / "itr_parser_fixture.py").write_text(HOST_PARSER)
+    info = tmp_path / "itr_parser_fixture-0.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: itr-parser-fixture\nVersion: 0.0\n")
+    (info / "entry_points.txt").write_text("[itr_engine.parsers]\ncolour_words = itr_parser_fixture:ColourWords\n"
+                                           "broken = itr_parser_fixture:Broken\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    forget()
+    yield
+    monkeypatch.undo()
+    forget()
+
+
+def test_a_host_brings_its_own_reference_parser(host_parsers: None) -> None:
+    from itr_engine import FlowError, PluginError
+
+    text = (SCENES.parent.parent / "dialogs" / "kitchen.yaml").read_text("utf-8")
+    engine = Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: colour_words"))
+    session = engine.start(KITCHEN)
+    assert session.answer("colour green").candidates == [13, 15]  # read by the host's parser
+    broken = Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: broken"))
+    session = broken.start(KITCHEN)
+    with pytest.raises(PluginError, match=r"broken.*the NLU service is down"):
+        session.answer("the red mug")
+    assert session.prompt.kind == "category" and not session.finished  # the session goes on
+    assert session.answer("repeat").kind == "category"
+    with pytest.raises(FlowError, match=r"unknown parser 'colour_word'.*did you mean 'colour_words'"):
+        Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: colour_word"))

@@ -20,7 +20,7 @@ from .words import read_vocabulary
 __all__ = ["load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
 
 FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "policy", "on_flow_change", "start",
-             "retries", "exits", "subflows", "states", "vocabulary", "descriptions")
+             "retries", "exits", "subflows", "states", "vocabulary", "descriptions", "parser")
 EXIT_KEYS = ("nomatch", "quit", "max_questions", "empty")
 OPTIONAL_EXIT_KEYS = ("empty",)  # a scene with no objects: default, the max_questions exit
 FORMAT_VERSION = 1
@@ -92,6 +92,7 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
         r.fail((), f"missing 'version' (this engine reads version {FORMAT_VERSION})")
     locale = r.string(top, "locale", (), default="en") or "en"
     policy = r.string(top, "policy", (), default="fixed") or "fixed"
+    parser = r.string(top, "parser", (), default="rules") or "rules"
     max_questions = r.integer(top, "max_questions", (), 50, 1, 1000)
     on_change = r.string(top, "on_flow_change", (), default="refuse", choices=("refuse", "restart")) or "refuse"
     start = r.string(top, "start", (), required=True) or ""
@@ -118,7 +119,7 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
     flow = FlowSpec(name=name, file=r.src.file, digest=_digest(text), version=version, description=description,
                     locale=locale, max_questions=max_questions, policy=policy, start=start, states=states,
                     sources={r.src.file: r.src}, on_flow_change=on_change, vocabulary=words,
-                    descriptions=descriptions is True)
+                    descriptions=descriptions is True, parser=parser)
     for sub in subflows.values():
         flow.sources.update(sub.sources)
     for state in list(states.values()):

@@ -101,6 +101,7 @@ class FlowSpec:
     on_flow_change: str = "refuse"  # a snapshot of an older version of this flow: refuse it, or restart
     vocabulary: dict[str, dict[str, dict[str, tuple[str, ...]]]] = field(default_factory=dict)  # flow/words.py
     descriptions: bool = False  # an attribute or best question takes a whole description (mixed initiative)
+    parser: str = "rules"  # the reference parser (an itr_engine.parsers entry point) that reads one
 
     def problem(self, file: str, path: Path, message: str, *, key: bool = False) -> Problem:
         source = self.sources.get(file) or Source(file, None)

@@ -25,6 +25,13 @@ def known_policies() -> list[str]:
     return plugin_names("itr_engine.policies") or list(POLICIES)  # names only: no plug-in is imported
 
 
+def known_parsers() -> list[str]:
+    """The installed reference parsers (``itr_engine.parsers`` entry points)."""
+    from ..plugins import plugin_names
+
+    return plugin_names("itr_engine.parsers") or ["rules"]
+
+
 def _edges(state: StateSpec) -> list[str]:
     out = state.targets()
     if state.waits:
@@ -39,10 +46,9 @@ def validate(flow: FlowSpec) -> list[Problem]:
         problems.append(flow.problem(state.flow_file if state else flow.file, path, message, key=key))
 
     names = list(flow.states)
-    policies = known_policies()
-    if flow.policy not in policies:
-        fail(None, ("policy",), f"unknown policy {flow.policy!r} (known: {', '.join(policies)})"
-                                f"{suggest(flow.policy, policies)}")
+    for key, chosen, known in (("policy", flow.policy, known_policies()), ("parser", flow.parser, known_parsers())):
+        if chosen not in known:
+            fail(None, (key,), f"unknown {key} {chosen!r} (known: {', '.join(known)}){suggest(chosen, known)}")
     if flow.start and flow.start not in flow.states:
         fail(None, ("start",), f"start state {flow.start!r} does not exist{suggest(flow.start, names)}")
     for state in flow.states.values():

@@ -1,17 +1,26 @@
 """What a session's ``understand`` does: a whole description read over every attribute the
-scene's objects carry (their values' words, the flow's too), by the reference parser."""
+scene's objects carry (their values' words, the flow's too), by the flow's reference parser
+(a plug-in of the ``itr_engine.parsers`` group; ``rules`` by default)."""
 
 from __future__ import annotations
 
+from ..errors import PluginError
+from ..plugins import guarded
 from ..policies.base import ANY_ATTRIBUTE, asked_attributes
-from ..reference.parse import Reference, parse_reference
+from ..reference.parse import GROUP, Reference, ReferenceParser
 from .attribute import attribute_kind
 from .base import Context
 
 __all__ = ["understand"]
 
 
-def understand(ctx: Context, text: str) -> Reference:
-    """The reference ``text`` makes in ``ctx``'s scene."""
+def understand(ctx: Context, text: str, parser: ReferenceParser) -> Reference:
+    """The reference ``text`` makes in ``ctx``'s scene, as ``parser`` reads it (a parser that
+    raises or returns something else is a PluginError naming it)."""
     names = asked_attributes(ctx.scene.objects, (ANY_ATTRIBUTE,))
-    return parse_reference(text, {a: attribute_kind(a).values(ctx) for a in names})
+    lexicons = {a: attribute_kind(a).values(ctx) for a in names}
+    name = getattr(parser, "name", type(parser).__name__)
+    ref = guarded(lambda: parser.parse(text, lexicons, ctx.locale), group=GROUP, plugin=name)
+    if not isinstance(ref, Reference):
+        raise PluginError(f"returned {type(ref).__name__}, not a Reference", group=GROUP, plugin=name)
+    return ref

@@ -13,13 +13,16 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
-from typing import Any, cast
+from typing import Any, Protocol, cast, runtime_checkable
 
 from ..answers import nearest, words
 from ..vocabulary import Lexicon, vocabulary
 from ..yaml12 import load_yaml12
 
-__all__ = ["Reference", "parse_reference"]
+__all__ = ["GROUP", "Reference", "ReferenceParser", "RulesParser", "parse_reference"]
+
+#: The entry-point group of reference parsers (a flow names one with ``parser:``).
+GROUP = "itr_engine.parsers"
 
 
 @dataclass(frozen=True)
@@ -182,3 +185,27 @@ def parse_reference(text: str, lexicons: Mapping[str, Lexicon]) -> Reference:
         return target
     return Reference(target.attributes, target.negated, target.side, target.extreme, target.ordinal, target.size,
                      target.other, kind, landmark, second if second is not None and not second.empty else None)
+
+
+@runtime_checkable
+class ReferenceParser(Protocol):
+    """A reference parser, registered in the ``itr_engine.parsers`` entry-point group.
+
+    ``parse`` reads a whole description in ``locale`` into a :class:`Reference` over the
+    values of ``lexicons`` (attribute -> value -> the words for it: the scene's values with
+    the vocabulary's and the flow's words). A host may bring its own (an LLM, a cloud NLU)
+    behind this interface; the engine resolves what it returns against the scene.
+    """
+
+    name: str
+
+    def parse(self, text: str, lexicons: Mapping[str, Lexicon], locale: str) -> Reference: ...
+
+
+class RulesParser:
+    """The built-in parser: deterministic rules over the vocabulary (:func:`parse_reference`)."""
+
+    name = "rules"
+
+    def parse(self, text: str, lexicons: Mapping[str, Lexicon], locale: str) -> Reference:
+        return parse_reference(text, lexicons)

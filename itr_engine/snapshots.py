@@ -105,6 +105,7 @@ def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
         raise _bad("asked", "must be a list of text")
     n.asked = list(asked)
     n.menu_choice = _text(data.get("menu_choice"), "menu_choice", optional=True)
+    n.corrected = _ids(data["corrected"], "corrected", scene) if data.get("corrected") is not None else None
     return n
 
 

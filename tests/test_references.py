@@ -232,3 +232,30 @@ def test_a_host_brings_its_own_reference_parser(host_parsers: None) -> None:
     assert session.answer("repeat").kind == "category"
     with pytest.raises(FlowError, match=r"unknown parser 'colour_word'.*did you mean 'colour_words'"):
         Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: colour_word"))
+
+
+@pytest.mark.parametrize(("first", "correction", "then"), [
+    ("the red mug", "no, I meant the blue one", ("confirm", [10])),  # the colour replaced, the mug kept
+    ("the red mug", "not red, blue", ("confirm", [10])),
+    ("the red mug", "the other mug", ("choose", [2, 10, 13])),  # any other mug
+    ("the red mug", "no", ("color", [0, 1, 2, 3, 4, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15])),  # a plain no
+    ("the red mug", "no, the purple one", ("color", [0, 1, 2, 3, 4, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15])),  # fits none
+])
+def test_a_correction_at_is_this_it_replaces_what_it_corrects(first: str, correction: str,
+                                                              then: tuple[str, list[int]]) -> None:
+    session = Engine.from_yaml("kitchen").start(KITCHEN)
+    assert session.answer(first).kind == "confirm"
+    prompt = session.answer(correction)
+    assert (prompt.kind, prompt.candidates) == then
+    again = Engine.from_yaml("kitchen").resume(session.to_dict())  # a snapshot carries it all
+    assert again.prompt.candidates == prompt.candidates
+
+
+def test_yes_with_words_after_it_is_yes_and_the_other_one_is_another_of_those_said() -> None:
+    session = Engine.from_yaml("kitchen").start(KITCHEN)
+    session.answer("the red mug")
+    assert session.answer("yes, the red one").kind == "say" and session.result is not None
+    blocks = Engine.from_yaml("adaptive").start(Scene.load(SCENES / "figure6.json"))
+    assert blocks.answer("the purple square at the top").highlight == 0
+    prompt = blocks.answer("no, the other one")
+    assert prompt.kind == "confirm" and prompt.highlight == 1  # the other purple square

@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from .base import Context
     from .narrowing import Guards
 
-__all__ = ["MARK", "apply_description", "is_description", "read_description"]
+__all__ = ["MARK", "apply_description", "correct", "is_description", "read_description"]
 
 #: How an understood description travels as an answer's value (the kinds' values are text).
 MARK = "description:"
@@ -49,3 +49,21 @@ def apply_description(ctx: Context, pool: list[int], value: str) -> Guards:
     n.slots.update(ref.attributes)
     n.asked.extend(a for a in ref.attributes if a not in n.asked)
     return n.filter_to(resolve(ref, ctx.scene, pool, shown=n.candidates if ref.other else ()))
+
+
+def correct(ctx: Context, value: str) -> None:
+    """A correction at "is this it?": what was said before, with the corrected values replaced
+    (the others kept; "the other mug" keeps only what it says, "the other one" all that was
+    said before), over every object not
+    rejected; the next reset starts from what fits. A correction that fits nothing is a plain
+    "no"."""
+    ref = Reference.from_dict(json.loads(value[len(MARK):]))
+    n = ctx.narrowing
+    # "the other mug": any other mug; "the other one": another of what was said
+    said = ref.attributes if ref.other and ref.attributes else {**n.slots, **ref.attributes}
+    merged = Reference(said, ref.negated, ref.side, ref.extreme, ref.ordinal, ref.size,
+                       ref.other, ref.relation, ref.landmark, ref.second)
+    pool = [i for i in ctx.scene.ids if i not in n.rejected]
+    found = resolve(merged, ctx.scene, pool)
+    if found:
+        n.corrected, n.slots = found, dict(merged.attributes)

@@ -26,7 +26,8 @@ class Narrowing:
     halvings were asked, ``slots`` the attribute values heard (``{"shape": "square"}``),
     ``asked`` the keys of a policy's questions so far, ``history`` the candidates before
     each counted answer (for ``reset: last``), ``rejected`` objects the person said "no"
-    to, ``menu_choice`` the key last chosen at a menu.
+    to, ``menu_choice`` the key last chosen at a menu, ``corrected`` the candidates a correction
+    at "is this it?" left ("no, I meant the blue one"): the next reset starts from them.
     """
 
     candidates: list[int]
@@ -37,6 +38,7 @@ class Narrowing:
     history: list[list[int]] = field(default_factory=list)
     rejected: list[int] = field(default_factory=list)
     menu_choice: str | None = None
+    corrected: list[int] | None = None
 
     @classmethod
     def of(cls, scene: Scene, rejected: list[int] | None = None) -> Narrowing:
@@ -46,14 +48,18 @@ class Narrowing:
         return out
 
     def reset(self, scene: Scene) -> None:
-        """Start the inquiry again; the rejections stay."""
+        """Start the inquiry again; the rejections stay. After a correction, from what it left,
+        with what was said kept (the corrected value replacing the old one)."""
         rejected = set(self.rejected)
-        self.candidates = [i for i in scene.ids if i not in rejected]
+        corrected = [i for i in self.corrected or () if i not in rejected]
+        self.candidates = corrected or [i for i in scene.ids if i not in rejected]
         self.region = (0.0, 0.0, float(scene.width), float(scene.height))
         self.split_step = 0
-        self.slots = {}
-        self.asked = []
+        if not corrected:
+            self.slots = {}
+        self.asked = list(self.slots)
         self.history = []
+        self.corrected = None
 
     def undo(self, scene: Scene) -> None:
         """Back to the candidates as they were before the last answer (a ``reset: last`` state)."""
@@ -76,4 +82,5 @@ class Narrowing:
         """Plain JSON-able fields, shared with nothing (copied field by field: they are flat)."""
         return {"candidates": list(self.candidates), "region": list(self.region), "split_step": self.split_step,
                 "slots": dict(self.slots), "asked": list(self.asked), "history": [list(h) for h in self.history],
-                "rejected": list(self.rejected), "menu_choice": self.menu_choice}
+                "rejected": list(self.rejected), "menu_choice": self.menu_choice,
+                "corrected": list(self.corrected) if self.corrected is not None else None}

@@ -19,7 +19,9 @@ __all__ = ["CONFIRM", "SAY", "SUBFLOW", "ConfirmKind"]
 
 @dataclass(frozen=True)
 class ConfirmKind(InquiryKind):
-    """Highlights the first candidate and asks "is this it?"; a "no" rejects it."""
+    """Highlights the first candidate and asks "is this it?"; a "no" rejects it. In a flow that
+    takes descriptions, a correction ("no, I meant the blue one", "the other mug") is a "no"
+    too, and says where to look next (:func:`~.description.correct`)."""
 
     guards: frozenset[str] = frozenset({"always", "yes", "no"})
     cases: tuple[tuple[str, frozenset[str]], ...] = cases(("yes", "yes"), ("no", "no"))
@@ -32,12 +34,18 @@ class ConfirmKind(InquiryKind):
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
         from ..answers import hear
         from ..vocabulary import vocabulary
+        from .description import read_description
 
-        return hear(text, vocabulary().yes_no).value
+        plain = hear(text, vocabulary().yes_no).value
+        return plain if plain == "yes" else read_description(ctx, text, "", plain)
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        from .description import correct, is_description
+
         if value != "yes" and q.highlight is not None:
             ctx.narrowing.rejected.append(q.highlight)
+        if is_description(value):
+            correct(ctx, value)
         return {"yes": value == "yes", "no": value != "yes"}
 
     def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:

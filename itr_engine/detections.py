@@ -179,43 +179,72 @@ def read_labels(source: str | Path | Any) -> dict[str, str]:
                "in class order (a list, or one per line)")
 
 
-def _iou(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
-    ix = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
-    iy = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
-    inter = ix * iy
-    union = a[2] * a[3] + b[2] * b[3] - inter
-    return inter / union if union > 0 else 0.0
+def _overlaps(boxes: Any, rows: slice) -> tuple[Any, Any]:
+    """Overlap widths and heights (negative: the gap) of the boxes ``rows`` with every box, (n, 4) x, y, w, h."""
+    import numpy as np
+
+    a = boxes[rows]
+    ix = np.minimum(a[:, None, 0] + a[:, None, 2], boxes[None, :, 0] + boxes[None, :, 2]) - \
+        np.maximum(a[:, None, 0], boxes[None, :, 0])
+    iy = np.minimum(a[:, None, 1] + a[:, None, 3], boxes[None, :, 1] + boxes[None, :, 3]) - \
+        np.maximum(a[:, None, 1], boxes[None, :, 1])
+    return ix, iy
+
+
+_ROWS = 256  # boxes compared with all the others at once (bounds the memory: 256 x 5000 floats)
 
 
 def select(found: list[Detection], *, min_score: float = MIN_SCORE, nms_iou: float = NMS_IOU) -> list[Detection]:
     """The detections scored at least ``min_score``, with duplicates of one category (boxes
-    overlapping by more than ``nms_iou``) reduced to the best scored: non-maximum suppression."""
-    kept: list[Detection] = []
-    for det in sorted((d for d in found if d.score >= min_score and d.bbox[2] > 0 and d.bbox[3] > 0),
-                      key=lambda d: -d.score):
-        if all(k.label != det.label or _iou(k.bbox, det.bbox) <= nms_iou for k in kept):
-            kept.append(det)
-    return kept
+    overlapping by more than ``nms_iou``) reduced to the best scored: non-maximum suppression
+    (greedy, best first; vectorised, so 5000 boxes take a fraction of a second)."""
+    import numpy as np
+
+    ranked = sorted((d for d in found if d.score >= min_score and d.bbox[2] > 0 and d.bbox[3] > 0),
+                    key=lambda d: -d.score)
+    keep = np.ones(len(ranked), bool)
+    by_label: dict[str, list[int]] = {}
+    for i, d in enumerate(ranked):
+        by_label.setdefault(d.label, []).append(i)
+    for members in by_label.values():
+        idx = np.array(members)
+        boxes = np.array([ranked[i].bbox for i in members], np.float64)
+        area = boxes[:, 2] * boxes[:, 3]
+        alive = np.ones(len(members), bool)
+        for k in range(len(members)):
+            if not alive[k]:
+                continue
+            ix, iy = _overlaps(boxes, slice(k, k + 1))
+            inter = np.clip(ix[0], 0, None) * np.clip(iy[0], 0, None)
+            iou = inter / np.maximum(area[k] + area - inter, 1e-12)
+            later = np.arange(len(members)) > k
+            alive &= ~(later & (iou > nms_iou))
+        keep[idx] = alive
+    return [d for d, k in zip(ranked, keep, strict=True) if k]
 
 
 def _alphas(boxes: list[list[int]], width: int, height: int) -> list[int]:
     """The thesis' α from the boxes: contacts with other boxes (touching within CONTACT_PX)
     and with the image border; a box more than half covered by another is inseparable."""
-    out = []
-    for i, (x, y, w, h) in enumerate(boxes):
-        contacts = int(x <= 0 or y <= 0 or x + w >= width or y + h >= height)
-        separable = True
-        for j, (u, v, s, t) in enumerate(boxes):
-            if i == j:
-                continue
-            ix = min(x + w, u + s) - max(x, u)
-            iy = min(y + h, v + t) - max(y, v)
-            if ix >= -CONTACT_PX and iy >= -CONTACT_PX:
-                contacts += 1
-                if ix > 0 and iy > 0 and ix * iy > 0.5 * w * h:
-                    separable = False
-        out.append(alpha_for(contacts, separable=separable))
-    return out
+    import numpy as np
+
+    if not boxes:
+        return []
+    b = np.array(boxes, np.float64)
+    n = len(b)
+    border = (b[:, 0] <= 0) | (b[:, 1] <= 0) | (b[:, 0] + b[:, 2] >= width) | (b[:, 1] + b[:, 3] >= height)
+    contacts = border.astype(np.int64)
+    covered = np.zeros(n, bool)
+    for start in range(0, n, _ROWS):
+        rows = slice(start, min(start + _ROWS, n))
+        ix, iy = _overlaps(b, rows)
+        touch = (ix >= -CONTACT_PX) & (iy >= -CONTACT_PX)
+        own = np.arange(rows.start, rows.stop)
+        touch[np.arange(len(own)), own] = False
+        contacts[rows] += touch.sum(axis=1)
+        half = 0.5 * b[rows, 2] * b[rows, 3]
+        covered[rows] = (touch & (ix > 0) & (iy > 0) & (ix * iy > half[:, None])).any(axis=1)
+    return [alpha_for(int(c), separable=not bool(v)) for c, v in zip(contacts, covered, strict=True)]
 
 
 def scene_data(found: list[Detection], width: int, height: int, image: Any = None) -> dict[str, Any]:

@@ -172,3 +172,42 @@ def test_the_protocol_takes_detections_inline_and_nothing_else(photo: Path) -> N
                       (dict(detections=[]), "bad_scene"),
                       (dict(detections=[], width="wide", height=9), "bad_request")):
         assert ask(op="perceive", **bad)["error"]["code"] == code, bad
+
+
+def test_alpha_and_suppression_agree_with_the_plain_definitions_on_many_boxes() -> None:
+    """The vectorised versions against the definitions written out, box by box (and a hostile
+    client's 5000 boxes are read at all: the plain loops took half a minute)."""
+    import random
+
+    from itr_engine.detections import Detection, _alphas
+    from itr_engine.geometry import CONTACT_PX, alpha_for
+
+    rng = random.Random(3)
+    boxes = [[rng.randint(-5, 600), rng.randint(-5, 440), rng.randint(5, 60), rng.randint(5, 60)] for _ in range(150)]
+
+    def plain(i: int) -> int:
+        x, y, w, h = boxes[i]
+        contacts, separable = int(x <= 0 or y <= 0 or x + w >= 640 or y + h >= 480), True
+        for j, (u, v, s, t) in enumerate(boxes):
+            ix, iy = min(x + w, u + s) - max(x, u), min(y + h, v + t) - max(y, v)
+            if i != j and ix >= -CONTACT_PX and iy >= -CONTACT_PX:
+                contacts += 1
+                separable = separable and not (ix > 0 and iy > 0 and ix * iy > 0.5 * w * h)
+        return alpha_for(contacts, separable=separable)
+
+    assert _alphas(boxes, 640, 480) == [plain(i) for i in range(len(boxes))]
+    found = [Detection(rng.choice("ab"), rng.random(), (b[0], b[1], b[2], b[3])) for b in boxes]
+    kept: list[Detection] = []
+    for d in sorted((d for d in found if d.score >= 0.3), key=lambda d: -d.score):
+        if all(k.label != d.label or _iou(k.bbox, d.bbox) <= 0.5 for k in kept):
+            kept.append(d)
+    assert select(found) == kept
+    many = [{"category_id": "mug", "bbox": [rng.uniform(0, 600), rng.uniform(0, 440), 40, 40], "score": 0.9}
+            for _ in range(MAX_DETECTIONS)]
+    assert len(Scene.from_detections(many, width=640, height=480, nms_iou=1.0).objects) == MAX_DETECTIONS
+
+
+def _iou(a: tuple[float, ...], b: tuple[float, ...]) -> float:
+    ix = max(0.0, min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]))
+    iy = max(0.0, min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]))
+    return ix * iy / (a[2] * a[3] + b[2] * b[3] - ix * iy)

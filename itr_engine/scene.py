@@ -193,6 +193,26 @@ class SceneObject:
             raise SceneError(f"malformed object: {exc}", source=source) from exc
 
 
+def _parse_json(text: str, source: str | None) -> Any:
+    """JSON text, parsed; a SceneError says where it is not JSON (or not acceptable JSON)."""
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise SceneError(f"not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}", source=source) from exc
+    except (ValueError, RecursionError) as exc:  # a 5000-digit number, nesting beyond Python's stack
+        raise SceneError(f"not acceptable JSON: {str(exc)[:120]}", source=source) from exc
+
+
+def _read_json(path: str | Path, limit: int, what: str) -> Any:
+    """A JSON file of at most ``limit`` bytes (a regular file only), parsed."""
+    where = str(path)
+    data = read_capped(path, limit, lambda why: SceneError(why, source=where))
+    try:
+        return _parse_json(data.decode("utf-8"), where)
+    except UnicodeDecodeError as exc:
+        raise SceneError(f"{what} is UTF-8 JSON text", source=where) from exc
+
+
 def _sized(objects: list[SceneObject]) -> list[SceneObject]:
     """``objects``, each of a category given its ``size`` from the areas if it has none
     (:mod:`itr_engine.sizes`: "the big plate", "the small one")."""
@@ -264,14 +284,7 @@ class Scene:
 
     @classmethod
     def from_json(cls, text: str, *, source: str | None = None) -> Scene:
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise SceneError(f"not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}",
-                             source=source) from exc
-        except (ValueError, RecursionError) as exc:  # a 5000-digit number, nesting beyond Python's stack
-            raise SceneError(f"not acceptable JSON: {str(exc)[:120]}", source=source) from exc
-        return cls.from_dict(data, source=source)
+        return cls.from_dict(_parse_json(text, source), source=source)
 
     @classmethod
     def from_detections(cls, data: Any, labels: Any = None, image: Any = None, *, width: int | None = None,
@@ -289,13 +302,8 @@ class Scene:
             if value is not None:
                 _number(value, name, source or "detections", low=0.0, high=1.0)
         if isinstance(data, (str, Path)):
-            where = str(data)
-            raw = read_capped(data, d.MAX_FILE, lambda why: SceneError(why, source=where))
-            try:
-                data = json.loads(raw.decode("utf-8"))
-            except (ValueError, RecursionError) as exc:
-                raise SceneError(f"detections are not valid JSON: {str(exc)[:100]}", source=where) from exc
-            source = source or where
+            source = source or str(data)
+            data = _read_json(data, d.MAX_FILE, "detections")
         names = d.read_labels(labels) if labels is not None else None
         found = d.select(d.read_detections(data, names), min_score=d.MIN_SCORE if min_score is None else min_score,
                          nms_iou=d.NMS_IOU if nms_iou is None else nms_iou)
@@ -312,10 +320,4 @@ class Scene:
     @classmethod
     def load(cls, path: str | Path) -> Scene:
         """Read a scene JSON file (the format ``itr perceive --json`` prints)."""
-        where = str(path)
-        data = read_capped(path, MAX_SCENE_FILE, lambda why: SceneError(why, source=where))
-        try:
-            text = data.decode("utf-8")
-        except UnicodeDecodeError as exc:
-            raise SceneError("a scene file is UTF-8 JSON text", source=where) from exc
-        return cls.from_json(text, source=where)
+        return cls.from_dict(_read_json(path, MAX_SCENE_FILE, "a scene file"), source=str(path))

@@ -41,6 +41,7 @@ class Vocabulary:
     fuzzy_min_length: int
     attributes: tuple[str, ...] = ()
     values: dict[str, Lexicon] = field(default_factory=dict)
+    references: dict[str, Any] = field(default_factory=dict)  # how people refer in one breath (reference/parse.py)
 
     @property
     def yes_no(self) -> Lexicon:
@@ -84,4 +85,5 @@ def vocabulary() -> Vocabulary:
         fuzzy_min_length=int(raw["fuzzy"]["min_length"]),
         attributes=tuple(str(a) for a in raw["attributes"]),
         values={str(a): _lexicon(words) for a, words in raw["values"].items()},
+        references=dict(raw["references"]),
     )

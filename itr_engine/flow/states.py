@@ -7,7 +7,7 @@ from typing import Any
 from ..errors import ItrError
 from ..inquiry.attribute import attribute_kind
 from ..inquiry.base import InquiryKind
-from ..inquiry.registry import ATTRIBUTE, KINDS, find
+from ..inquiry.registry import ATTRIBUTE, KINDS, find, is_attribute
 from ..inquiry.simple import SAY, SUBFLOW
 from ..policies.base import ANY_ATTRIBUTE, DEFAULT_ORDER, LOCATION
 from ..prompts import KindName
@@ -104,7 +104,7 @@ def _attribute(r: Reader, data: dict[str, Any], path: Path) -> InquiryKind | Non
             r.fail(path, "an attribute question names its attribute ('attribute: category', 'attribute: color', ...)",
                    key=True)
         return None
-    if name in KINDS and name not in ("shape", "color"):
+    if name in KINDS and not is_attribute(name):
         r.fail((*path, "attribute"), f"{name!r} is a kind of question, not an attribute")
         return None
     try:
@@ -128,13 +128,12 @@ def _best_prompts(r: Reader, raw: Any, path: Path, allowed: frozenset[str], loca
         r.fail(path, f"'prompts' has no {LOCATION!r} (the policy may cut the candidates in two)", key=True)
     out = {}
     for ask, value in raw.items():
-        if ask not in (LOCATION, ATTRIBUTE) and (not isinstance(ask, str) or find(ask) is None
-                                                 or (ask in KINDS and ask not in ("shape", "color"))):
+        if ask not in (LOCATION, ATTRIBUTE) and not is_attribute(ask):
             r.fail((*path, str(ask)), f"{str(ask)!r} is not an attribute (a prompt here is for 'location', "
                    "'attribute', or an attribute such as category or color)", key=True)
             continue
-        own = allowed - {"side", "n"} if ask != LOCATION else allowed  # side, n: a location cut's
-        own = own | {"question"} if ask != LOCATION else own - {"question"}
+        # side, n: a location cut's; question: an attribute question's
+        own = allowed - {"question"} if ask == LOCATION else (allowed - {"side", "n"}) | {"question"}
         text = r.text(value, (*path, ask), own, locales)
         if text is not None:
             out[ask] = text
@@ -152,8 +151,7 @@ def _kind_keys(r: Reader, data: dict[str, Any], path: Path, state: StateSpec, ta
     if "order" in data and "order" in takes:
         raw = data["order"]
         fine = isinstance(raw, list) and raw and len(set(map(str, raw))) == len(raw) and all(
-            a in (ANY_ATTRIBUTE, LOCATION) or (isinstance(a, str) and find(a) is not None and a not in KINDS)
-            or a in ("shape", "color") for a in raw)
+            a in (ANY_ATTRIBUTE, LOCATION) or is_attribute(a) for a in raw)
         if not fine:
             r.fail((*path, "order"), f"'order' must list attributes (category, color, ...), {ANY_ATTRIBUTE!r} for "
                    f"every one the scene carries, and {LOCATION!r}, each once (default: {', '.join(DEFAULT_ORDER)})")

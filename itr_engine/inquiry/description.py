@@ -42,9 +42,13 @@ def is_description(value: str) -> bool:
     return value.startswith(MARK)
 
 
+def _decode(value: str) -> Reference:
+    return Reference.from_dict(json.loads(value[len(MARK):]))
+
+
 def apply_description(ctx: Context, pool: list[int], value: str) -> Guards:
     """Narrow ``pool`` to what the encoded reference ``value`` fits; remember its values."""
-    ref = Reference.from_dict(json.loads(value[len(MARK):]))
+    ref = _decode(value)
     n = ctx.narrowing
     n.slots.update(ref.attributes)
     n.asked.extend(a for a in ref.attributes if a not in n.asked)
@@ -57,7 +61,7 @@ def correct(ctx: Context, value: str) -> None:
     said before), over every object not
     rejected; the next reset starts from what fits. A correction that fits nothing is a plain
     "no"."""
-    ref = Reference.from_dict(json.loads(value[len(MARK):]))
+    ref = _decode(value)
     n = ctx.narrowing
     # "the other mug": any other mug; "the other one": another of what was said
     said = ref.attributes if ref.other and ref.attributes else {**n.slots, **ref.attributes}

@@ -4,14 +4,14 @@
 from __future__ import annotations
 
 from ..errors import ItrError, PluginError
-from .attribute import COLOR, SHAPE, attribute_kind
+from .attribute import COLOR, SHAPE, AttributeKind, attribute_kind
 from .base import InquiryKind, KindName
 from .best import BestKind
 from .choices import CHOOSE, MENU
 from .location import LOCATION
 from .simple import CONFIRM, SAY, SUBFLOW
 
-__all__ = ["ATTRIBUTE", "BEST_ASKS", "GROUP", "KINDS", "find", "kind_of", "register"]
+__all__ = ["ATTRIBUTE", "BEST_ASKS", "GROUP", "KINDS", "find", "is_attribute", "kind_of", "register"]
 
 GROUP = "inquiry kinds"
 
@@ -53,3 +53,9 @@ def find(name: str) -> InquiryKind | None:
         return attribute_kind(name)
     except ItrError:
         return None
+
+
+def is_attribute(name: object) -> bool:
+    """Whether ``name`` names an attribute question (``shape``, ``category``, ...), not another
+    kind of question nor a part of a flow."""
+    return isinstance(name, str) and isinstance(find(name), AttributeKind)

@@ -11,11 +11,9 @@ goes on from there, as with a person.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 from ..attributes import UNKNOWN
 from ..scene import Scene, SceneObject
-from ..vocabulary import Lexicon, vocabulary
+from ..vocabulary import vocabulary
 from .parse import Reference
 from .resolution import resolve
 
@@ -25,7 +23,7 @@ _SIDE_WORDS = {"left": "on the left", "right": "on the right", "top": "at the ba
 _ORDINALS = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth", 6: "sixth"}
 
 
-def _fits(target: SceneObject, scene: Scene, ref: Reference) -> list[int]:
+def _fits(scene: Scene, ref: Reference) -> list[int]:
     return resolve(ref, scene, scene.ids)
 
 
@@ -40,28 +38,28 @@ def describe_target(target: SceneObject, scene: Scene, *, order: tuple[str, ...]
     for name in order or tuple(names):
         if name in chosen or target.attribute(name) == UNKNOWN:
             continue
-        before = _fits(target, scene, Reference(dict(chosen)))
+        before = _fits(scene, Reference(dict(chosen)))
         if len(before) <= 1:
             break
-        after = _fits(target, scene, Reference({**chosen, name: target.attribute(name)}))
+        after = _fits(scene, Reference({**chosen, name: target.attribute(name)}))
         if len(after) < len(before):
             chosen[name] = target.attribute(name)
     ref = Reference(chosen)
-    if len(_fits(target, scene, ref)) <= 1:
+    if len(_fits(scene, ref)) <= 1:
         return ref
     for side in ("left", "right", "top", "bottom", "top left", "top right", "bottom left", "bottom right"):
         trial = Reference(chosen, side=side)
-        if _fits(target, scene, trial) == [target.id]:
+        if _fits(scene, trial) == [target.id]:
             return trial
     for side in ("left", "right"):
         for n in _ORDINALS:
             trial = Reference(chosen, ordinal=(n, side))
-            if _fits(target, scene, trial) == [target.id]:
+            if _fits(scene, trial) == [target.id]:
                 return trial
     return ref
 
 
-def words_for(ref: Reference, lexicons: Mapping[str, Lexicon] | None = None) -> str:
+def words_for(ref: Reference) -> str:
     """``ref`` in English words: "the red mug on the left", "the second plate from the left"."""
     head = ref.attributes.get("category") or ref.attributes.get("shape") or "one"
     adjectives = [v for a, v in ref.attributes.items() if a not in ("category", "shape")]

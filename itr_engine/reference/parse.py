@@ -11,13 +11,10 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import lru_cache
-from importlib import resources
-from typing import Any, Protocol, cast, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 from ..answers import nearest, words
 from ..vocabulary import Lexicon, vocabulary
-from ..yaml12 import load_yaml12
 
 __all__ = ["GROUP", "Reference", "ReferenceParser", "RulesParser", "parse_reference"]
 
@@ -82,11 +79,8 @@ class Reference:
                    cls.from_dict(data["second"]) if data.get("second") else None)
 
 
-@lru_cache(maxsize=1)
 def _words() -> dict[str, Any]:
-    text = resources.files("itr_engine").joinpath("data/vocabulary.yaml").read_text("utf-8")
-    data: dict[str, Any] = cast(dict[str, Any], load_yaml12(text))["references"]
-    return data
+    return vocabulary().references
 
 
 def _find(tokens: list[str], used: set[int], table: Mapping[str, Any]) -> list[tuple[int, int, str]]:

@@ -11,7 +11,7 @@
 flow: adaptive
 version: 1
 description: The information-gain policy, a numbered choice when few are left, recovery from wrong answers.
-locale: en
+locale: en           # prompts in en, fr and es; answers understood in each (data/locales/)
 max_questions: 20
 on_flow_change: restart
 policy: information_gain
@@ -21,11 +21,19 @@ start: ask
 retries:
   max: 2
   nomatch:
-    - "Sorry, I did not understand \"{heard}\". I know: {known}."
-    - "Please answer with one of: {known}. {prompt}"
+    - en: "Sorry, I did not understand \"{heard}\". I know: {known}."
+      fr: "Pardon, je n'ai pas compris « {heard} ». Je connais : {known}."
+      es: "Perdón, no he entendido «{heard}». Conozco: {known}."
+    - en: "Please answer with one of: {known}. {prompt}"
+      fr: "Répondez par l'un de : {known}. {prompt}"
+      es: "Responda con uno de: {known}. {prompt}"
   noinput:
-    - "I did not get an answer. {prompt}"
-    - "Please type an answer ({known}). {prompt}"
+    - en: "I did not get an answer. {prompt}"
+      fr: "Je n'ai pas eu de réponse. {prompt}"
+      es: "No he recibido respuesta. {prompt}"
+    - en: "Please type an answer ({known}). {prompt}"
+      fr: "Tapez une réponse ({known}). {prompt}"
+      es: "Escriba una respuesta ({known}). {prompt}"
 
 exits:
   nomatch: not_understood
@@ -38,10 +46,22 @@ states:
     inquiry: best
     choose_when: count <= 4
     prompts:
-      shape: "{count} objects could be it. What shape is it?"
-      color: "{count} objects could be it. What colour is it?"
-      attribute: "{count} objects could be it. {question}"
-      location: "Is it one of the {n} on the {side}?"
+      shape:
+        en: "{count} objects could be it. What shape is it?"
+        fr: "{count} objets pourraient l'être. De quelle forme est-il ?"
+        es: "Podría ser cualquiera de {count} objetos. ¿De qué forma es?"
+      color:
+        en: "{count} objects could be it. What colour is it?"
+        fr: "{count} objets pourraient l'être. De quelle couleur est-il ?"
+        es: "Podría ser cualquiera de {count} objetos. ¿De qué color es?"
+      attribute:
+        en: "{count} objects could be it. {question}"
+        fr: "{count} objets pourraient l'être. {question}"
+        es: "Podría ser cualquiera de {count} objetos. {question}"
+      location:
+        en: "Is it one of the {n} on the {side}?"
+        fr: "Est-ce l'un des {n} {where} ?"
+        es: "¿Es uno de los {n} {where}?"
     next:
       choose: pick
       unique: confirm
@@ -50,19 +70,28 @@ states:
 
   contradicted:
     inquiry: say
-    prompt: "That fits none of the {count} objects I still have in mind, so let me ask another way."
+    prompt:
+      en: "That fits none of the {count} objects I still have in mind, so let me ask another way."
+      fr: "Cela ne correspond à aucun des {count} objets que j'ai en tête ; je vais demander autrement."
+      es: "Eso no encaja con ninguno de los {count} objetos que tengo en mente; preguntaré de otra forma."
     next: ask
 
   pick:
     inquiry: choose
-    prompt: "Which one is it? {options} (or none)"
+    prompt:
+      en: "Which one is it? {options} (or none)"
+      fr: "Lequel est-ce ? {options} (ou aucun)"
+      es: "¿Cuál es? {options} (o ninguno)"
     next:
       chosen: confirm
       no: start_over
 
   confirm:
     inquiry: confirm
-    prompt: "Is this it: {object}?"
+    prompt:
+      en: "Is this it: {object}?"
+      fr: "Est-ce celui-ci : {object} ?"
+      es: "¿Es este: {object}?"
     next:
       yes: identified
       no: start_over
@@ -70,7 +99,10 @@ states:
   start_over:
     inquiry: say
     reset: all
-    prompt: "Sorry. Let me look again, leaving out what you said no to."
+    prompt:
+      en: "Sorry. Let me look again, leaving out what you said no to."
+      fr: "Pardon. Je cherche à nouveau, sans ce que vous avez refusé."
+      es: "Perdón. Vuelvo a buscar, sin lo que ha rechazado."
     next:
       - {when: "count == 0", goto: look_again}
       - {goto: ask}
@@ -78,25 +110,43 @@ states:
   look_again:
     inquiry: say
     reset: everything
-    prompt: "I have ruled out every object. One of my answers must have been wrong, so I start afresh."
+    prompt:
+      en: "I have ruled out every object. One of my answers must have been wrong, so I start afresh."
+      fr: "J'ai écarté tous les objets. Une réponse devait être fausse : je recommence de zéro."
+      es: "He descartado todos los objetos. Alguna respuesta debió de ser errónea, así que empiezo de cero."
     next: ask
 
   identified:
     final: identified
-    prompt: "Found it: {object}, after {asked}."
+    prompt:
+      en: "Found it: {object}, after {asked}."
+      fr: "Trouvé : {object}, en {asked}."
+      es: "Encontrado: {object}, tras {asked}."
 
   not_found:
     final: not_identified
-    prompt: I am unable to find it; it may be hidden.
+    prompt:
+      en: I am unable to find it; it may be hidden.
+      fr: Je n'arrive pas à le trouver ; il est peut-être caché.
+      es: No consigo encontrarlo; puede que esté oculto.
 
   no_objects:
     final: not_identified
-    prompt: I see no objects here, so there is nothing to find.
+    prompt:
+      en: I see no objects here, so there is nothing to find.
+      fr: "Je ne vois aucun objet ici : il n'y a rien à trouver."
+      es: "No veo ningún objeto aquí: no hay nada que buscar."
 
   not_understood:
     final: abandoned
-    prompt: I could not understand the answers, so I stop here.
+    prompt:
+      en: I could not understand the answers, so I stop here.
+      fr: Je n'ai pas compris les réponses ; je m'arrête ici.
+      es: No he entendido las respuestas, así que lo dejo aquí.
 
   abandoned:
     final: abandoned
-    prompt: Stopped. Ask me again any time.
+    prompt:
+      en: Stopped. Ask me again any time.
+      fr: Arrêté. Redemandez-moi quand vous voulez.
+      es: Detenido. Pregúnteme de nuevo cuando quiera.

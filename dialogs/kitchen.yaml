@@ -26,11 +26,19 @@ vocabulary:
 retries:
   max: 2
   nomatch:
-    - "Sorry, I did not understand \"{heard}\". I can take: {known}."
-    - "Please say one of: {known}. {prompt}"
+    - en: "Sorry, I did not understand \"{heard}\". I can take: {known}."
+      fr: "Pardon, je n'ai pas compris « {heard} ». Je peux prendre : {known}."
+      es: "Perdón, no he entendido «{heard}». Puedo entender: {known}."
+    - en: "Please say one of: {known}. {prompt}"
+      fr: "Dites l'un de : {known}. {prompt}"
+      es: "Diga uno de: {known}. {prompt}"
   noinput:
-    - "I did not get an answer. {prompt}"
-    - "Please type an answer ({known}). {prompt}"
+    - en: "I did not get an answer. {prompt}"
+      fr: "Je n'ai pas eu de réponse. {prompt}"
+      es: "No he recibido respuesta. {prompt}"
+    - en: "Please type an answer ({known}). {prompt}"
+      fr: "Tapez une réponse ({known}). {prompt}"
+      es: "Escriba una respuesta ({known}). {prompt}"
 
 exits:
   nomatch: not_understood
@@ -42,7 +50,10 @@ states:
   what:
     inquiry: attribute
     attribute: category
-    prompt: "I see {inventory}. What kind of thing is it?"
+    prompt:
+      en: "I see {inventory}. What kind of thing is it?"
+      fr: "Je vois {inventory}. Qu'est-ce que c'est ?"
+      es: "Veo {inventory}. ¿Qué es?"
     next:
       unique: confirm
       ambiguous: which_color
@@ -50,13 +61,19 @@ states:
 
   not_here:
     inquiry: say
-    prompt: "I see no such thing here; let me ask another way."
+    prompt:
+      en: "I see no such thing here; let me ask another way."
+      fr: "Je ne vois rien de tel ici ; je vais demander autrement."
+      es: "No veo nada así aquí; preguntaré de otra forma."
     next: ask
 
   which_color:
     inquiry: attribute
     attribute: color
-    prompt: "I see {candidates}. What colour is it?"
+    prompt:
+      en: "I see {candidates}. What colour is it?"
+      fr: "Je vois {candidates}. De quelle couleur est-il ?"
+      es: "Veo {candidates}. ¿De qué color es?"
     next:
       unique: confirm
       ambiguous: ask
@@ -66,8 +83,14 @@ states:
     inquiry: best
     choose_when: count <= 3
     prompts:
-      attribute: "{count} could be it. {question}"
-      location: "Is it one of the {n} on the {side}?"
+      attribute:
+        en: "{count} could be it. {question}"
+        fr: "{count} pourraient l'être. {question}"
+        es: "Podría ser cualquiera de {count}. {question}"
+      location:
+        en: "Is it one of the {n} on the {side}?"
+        fr: "Est-ce l'un des {n} {where} ?"
+        es: "¿Es uno de los {n} {where}?"
     next:
       choose: pick
       unique: confirm
@@ -76,19 +99,28 @@ states:
 
   contradicted:
     inquiry: say
-    prompt: "That fits none of the {count} I still have in mind, so let me ask another way."
+    prompt:
+      en: "That fits none of the {count} I still have in mind, so let me ask another way."
+      fr: "Cela ne correspond à aucun des {count} que j'ai en tête ; je vais demander autrement."
+      es: "Eso no encaja con ninguno de los {count} que tengo en mente; preguntaré de otra forma."
     next: ask
 
   pick:
     inquiry: choose
-    prompt: "Which one is it? {options} (or none)"
+    prompt:
+      en: "Which one is it? {options} (or none)"
+      fr: "Lequel est-ce ? {options} (ou aucun)"
+      es: "¿Cuál es? {options} (o ninguno)"
     next:
       chosen: confirm
       no: start_over
 
   confirm:
     inquiry: confirm
-    prompt: "Is this it: {object}?"
+    prompt:
+      en: "Is this it: {object}?"
+      fr: "Est-ce celui-ci : {object} ?"
+      es: "¿Es este: {object}?"
     next:
       yes: identified
       no: start_over
@@ -96,7 +128,10 @@ states:
   start_over:
     inquiry: say
     reset: all
-    prompt: "Sorry. Let me look again, leaving out what you said no to."
+    prompt:
+      en: "Sorry. Let me look again, leaving out what you said no to."
+      fr: "Pardon. Je cherche à nouveau, sans ce que vous avez refusé."
+      es: "Perdón. Vuelvo a buscar, sin lo que ha rechazado."
     next:
       - {when: "count == 0", goto: look_again}
       - {goto: ask}
@@ -104,25 +139,43 @@ states:
   look_again:
     inquiry: say
     reset: everything
-    prompt: "I have ruled out every object. One of my answers must have been wrong, so I start afresh."
+    prompt:
+      en: "I have ruled out every object. One of my answers must have been wrong, so I start afresh."
+      fr: "J'ai écarté tous les objets. Une réponse devait être fausse : je recommence de zéro."
+      es: "He descartado todos los objetos. Alguna respuesta debió de ser errónea, así que empiezo de cero."
     next: ask
 
   identified:
     final: identified
-    prompt: "Found it: {object}, after {asked}."
+    prompt:
+      en: "Found it: {object}, after {asked}."
+      fr: "Trouvé : {object}, en {asked}."
+      es: "Encontrado: {object}, tras {asked}."
 
   not_found:
     final: not_identified
-    prompt: I am unable to find it; it may be hidden.
+    prompt:
+      en: I am unable to find it; it may be hidden.
+      fr: Je n'arrive pas à le trouver ; il est peut-être caché.
+      es: No consigo encontrarlo; puede que esté oculto.
 
   no_objects:
     final: not_identified
-    prompt: I see no objects here, so there is nothing to find.
+    prompt:
+      en: I see no objects here, so there is nothing to find.
+      fr: "Je ne vois aucun objet ici : il n'y a rien à trouver."
+      es: "No veo ningún objeto aquí: no hay nada que buscar."
 
   not_understood:
     final: abandoned
-    prompt: I could not understand the answers, so I stop here.
+    prompt:
+      en: I could not understand the answers, so I stop here.
+      fr: Je n'ai pas compris les réponses ; je m'arrête ici.
+      es: No he entendido las respuestas, así que lo dejo aquí.
 
   abandoned:
     final: abandoned
-    prompt: Stopped. Ask me again any time.
+    prompt:
+      en: Stopped. Ask me again any time.
+      fr: Arrêté. Redemandez-moi quand vous voulez.
+      es: Detenido. Pregúnteme de nuevo cuando quiera.

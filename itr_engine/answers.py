@@ -20,6 +20,10 @@ from .vocabulary import Lexicon, Vocabulary, vocabulary
 __all__ = ["MAX_ANSWER", "Hearing", "clean", "hear", "hear_command", "nearest", "words"]
 
 _NON_WORD = re.compile(r"[^\w*#]+|_")  # letters of any script (accents kept: "sí", "rojo", "à gauche")
+#: An apostrophe before a vowel or h elides a French word ("l'assiette", "c'est"): two words;
+#: before anything else it joins an English contraction ("it's", "isn't"): one word.
+_ELISION = re.compile(r"['\u2019](?=[aeiouyhàâäéèêëîïôöùûü])")
+_APOSTROPHE = re.compile(r"['\u2019]")
 _ESCAPES = re.compile(r"\x1b\[[0-9;?]*[A-Za-z]|\x1b.")
 #: Characters of an answer that are read; the rest is cut off.
 MAX_ANSWER = 500
@@ -33,8 +37,9 @@ def clean(text: str) -> str:
 
 
 def words(text: str) -> list[str]:
-    """Lower-case words of an answer, apostrophes dropped ("it's" -> "its"), accents kept ("sí")."""
-    return _NON_WORD.sub(" ", text.lower().replace("'", "").replace("\u2019", "")).split()
+    """Lower-case words of an answer, accents kept ("sí"); "it's" -> "its", "l'assiette" ->
+    "l assiette"."""
+    return _NON_WORD.sub(" ", _APOSTROPHE.sub("", _ELISION.sub(" ", text.lower()))).split()
 
 
 @dataclass(frozen=True)
@@ -107,17 +112,19 @@ def hear(text: str, lexicon: Lexicon, *, vocab: Vocabulary | None = None, fuzzy:
     return Hearing(text, ambiguous=tuple(sorted(hits)), corrected=corrected)
 
 
-def hear_command(text: str, *, vocab: Vocabulary | None = None) -> str | None:
-    """A command that works at any question ("repeat", "quit", ...), exact words only."""
-    vocab = vocab or vocabulary()
+def hear_command(text: str, locale: str = "en", *, vocab: Vocabulary | None = None) -> str | None:
+    """A command that works at any question ("repeat", "quit", "ayuda", ...), exact words only."""
+    vocab = vocab or vocabulary(locale)
     stripped = text.strip().lower()
     if stripped in vocab.menu_keys:
         return None  # menu keys mean something only in menus
     def bare(phrase: str) -> str:  # filler words are dropped from both sides alike
         return " ".join(t for t in words(phrase) if t not in vocab.filler)
 
-    joined = bare(text)
-    for meaning, phrases in vocab.commands.items():
-        if joined and any(joined == bare(p) for p in phrases):
-            return meaning
+    said = " ".join(words(text))
+    for strip in (lambda phrase: " ".join(words(phrase)), bare):  # the words as said first ("what can i say")
+        joined = strip(said)
+        for meaning, phrases in vocab.commands.items():
+            if joined and any(joined == strip(p) for p in phrases):
+                return meaning
     return None

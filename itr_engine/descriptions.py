@@ -1,68 +1,187 @@
-"""Words for a scene: where an object is, what it is, what the scene holds."""
+"""Words for a scene, in the session's locale: where an object is, what it is, what the
+scene holds ("la taza roja arriba a la derecha", "2 tasses rouges, 1 assiette blanche").
+
+The words and the grammar (articles, gender and number, word order) come from the `say`
+section of ``data/locales/<locale>.yaml``; nothing here knows a language.
+"""
 
 from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Mapping
+from functools import lru_cache
 from typing import Any
 
 from .scene import UNKNOWN, Scene, SceneObject
-from .vocabulary import vocabulary
+from .vocabulary import BASE, LOCALES, locale_data, vocabulary
 
-__all__ = ["describe", "distinct_count", "inventory", "position", "prompt_values", "what_it_is"]
+__all__ = ["color_word", "describe", "distinct_count", "grid_cell", "inventory", "kinds_of", "labels", "name_of",
+           "noun_phrase", "position", "prompt_values", "side_word", "what_it_is", "where", "word"]
+
+_VOWELS = tuple("aeiouhàâäéèêëîïôöùûüœ")
 
 
-def position(obj: SceneObject, scene: Scene) -> str:
-    """Where ``obj`` is in the image, on a 3 x 3 grid: "top left", "middle", "bottom right"."""
+@lru_cache(maxsize=len(LOCALES))
+def _say(locale: str) -> dict[str, Any]:
+    return dict(locale_data(locale if locale in LOCALES else BASE)["say"])
+
+
+def grid_cell(obj: SceneObject, scene: Scene) -> str:
+    """The obj's cell of a 3 x 3 grid of the image, by its English key: "top left", "centre"."""
     vocab = vocabulary()
     cx, cy = obj.center
     col = min(2, max(0, int(3 * cx / scene.width)))
     row = min(2, max(0, int(3 * cy / scene.height)))
     if row == 1 and col == 1:
         return vocab.centre
-    if row == 1:
-        return f"{vocab.rows[1]} {vocab.columns[col]}"
     if col == 1:
         return vocab.rows[row]
     return f"{vocab.rows[row]} {vocab.columns[col]}"
 
 
-def _what(obj: SceneObject) -> str:
-    """What the object is called: its category ("mug"), else its shape ("square"), else "object"."""
-    for name in ("category", "shape"):
-        if obj.attribute(name) != UNKNOWN:
-            return obj.attribute(name)
-    return "object"
+def position(obj: SceneObject, scene: Scene, locale: str = BASE) -> str:
+    """Where ``obj`` is in the image: "top left", "middle", "arriba a la derecha"."""
+    return str(_say(locale)["positions"][grid_cell(obj, scene)])
 
 
-def _noun(word: str, n: int = 1) -> str:
-    """``word``, or its plural for ``n`` != 1 (the vocabulary's, else English's regular one)."""
-    if n == 1:
-        return word
+def side_word(side: str, locale: str = BASE) -> str:
+    """"left" in ``locale`` ("izquierda")."""
+    return str(_say(locale)["sides"][side])
+
+
+def where(side: str, locale: str = BASE) -> str:
+    """"on the left" in ``locale`` ("a la izquierda", "en haut")."""
+    return str(_say(locale)["where"][side])
+
+
+def word(key: str, locale: str = BASE) -> str:
+    """One of the engine's own words in ``locale``: yes, no, none, and ("sí", "aucun")."""
+    return str(_say(locale)["words"][key])
+
+
+def labels(objects: list[SceneObject], scene: Scene, locale: str = BASE) -> list[str]:
+    """:func:`describe` of each object, those that would read the same told apart along the way
+    they spread ("the grey fork at centre, further left" / "..., further right")."""
+    out = [describe(o, scene, locale) for o in objects]
+    apart = _say(locale)["apart"]
+    for text in {t for t in out if out.count(t) > 1}:
+        group = [i for i, t in enumerate(out) if t == text]
+        xs, ys = ([objects[i].center[k] for i in group] for k in (0, 1))
+        k, low, high = (0, "left", "right") if max(xs) - min(xs) >= max(ys) - min(ys) else (1, "top", "bottom")
+        ordered = sorted(group, key=lambda i: objects[i].center[k])
+        for rank, i in enumerate(ordered):
+            side = low if rank == 0 else high if rank == len(ordered) - 1 else "between"
+            out[i] = f"{text}, {apart[side]}"
+    return out
+
+
+def _plural(word: str) -> str:
     words = vocabulary().values["category"].get(word, ())
     if len(words) > 1:
         return words[1]
     return f"{word}es" if word.endswith(("s", "x", "ch", "sh")) else f"{word}s"
 
 
-def what_it_is(obj: SceneObject) -> str:
-    """"red mug", "red square", "mug" (no colour known), "object"."""
-    return f"{obj.color} {_what(obj)}" if obj.color != UNKNOWN else _what(obj)
+def _noun(obj: SceneObject, locale: str, n: int) -> tuple[str, str]:
+    """What the object is called (its category, else its shape, else "object") and its gender."""
+    say = _say(locale)
+    for attribute in ("category", "shape"):
+        value = obj.attribute(attribute)
+        if value == UNKNOWN:
+            continue
+        entry = say["nouns"].get(attribute, {}).get(value)
+        if entry is not None:
+            return str(entry[0 if n == 1 else 1]), str(entry[2])
+        return (value if n == 1 else _plural(value)), "m"
+    singular, plural, gender = say["object"]
+    return str(singular if n == 1 else plural), str(gender)
 
 
-def describe(obj: SceneObject, scene: Scene) -> str:
-    """"the red square at top left", "the red mug at top left" for an object of a category."""
-    return f"the {what_it_is(obj)} at {position(obj, scene)}"
+def _adjective(obj: SceneObject, locale: str, gender: str, n: int) -> str:
+    return color_word(obj.color, locale, gender, n) if obj.color != UNKNOWN else ""
 
 
-def inventory(scene: Scene, ids: list[int] | None = None) -> str:
-    """"2 red squares, 1 blue circle" (or "2 red mugs") for the objects ``ids`` (all by default)."""
+def color_word(color: str, locale: str = BASE, gender: str = "m", n: int = 1) -> str:
+    """``color`` as an adjective in ``locale``, agreeing with a noun of ``gender`` ("roja")."""
+    forms = _say(locale)["adjectives"].get("color", {}).get(color)
+    return str(forms[(gender == "f") + 2 * (n != 1)]) if forms is not None else color
+
+
+def noun_phrase(obj: SceneObject, locale: str = BASE) -> dict[str, str]:
+    """The parts a sentence about ``obj`` is made of in ``locale``: ``the`` (its article, ""
+    when elided into ``noun``), ``noun``, ``bare`` (the noun alone), ``article`` (never
+    elided: "la" of "la première assiette"), ``adj`` (its colour, agreeing), ``gender``."""
+    say = _say(locale)
+    noun, gender = _noun(obj, locale, 1)
+    article, noun_ = _with_article(say, gender, noun)
+    return {"the": article, "noun": noun_, "bare": noun, "article": str(say["article"][gender]),
+            "adj": _adjective(obj, locale, gender, 1), "gender": gender}
+
+
+def _words(template: str, **parts: str) -> str:
+    return " ".join(template.format(**parts).split())
+
+
+def _with_article(say: dict[str, Any], gender: str, noun: str) -> tuple[str, str]:
+    """(article, noun): "la", "taza"; French elides before a vowel: "", "l'assiette"."""
+    elided = say["article"].get("elided")
+    if elided and noun.startswith(_VOWELS):
+        return "", f"{elided}{noun}"
+    return str(say["article"][gender]), noun
+
+
+def what_it_is(obj: SceneObject, locale: str = BASE) -> str:
+    """"red mug", "red square", "mug" (no colour known), "object"; "taza roja"."""
+    noun, gender = _noun(obj, locale, 1)
+    return _words(_say(locale)["what"], noun=noun, adjective=_adjective(obj, locale, gender, 1))
+
+
+def describe(obj: SceneObject, scene: Scene, locale: str = BASE) -> str:
+    """"the red square at top left", "la taza roja arriba a la derecha", "l'assiette blanche au centre"."""
+    parts = noun_phrase(obj, locale)
+    return _words(_say(locale)["describe"], article=parts["the"], noun=parts["noun"], adjective=parts["adj"],
+                  position=position(obj, scene, locale))
+
+
+def name_of(attribute: str, value: str, locale: str = BASE) -> str:
+    """A value's word in ``locale`` ("mug" -> "taza", "red" -> "rojo"); the value itself if none."""
+    say = _say(locale)
+    entry = say["nouns"].get(attribute, {}).get(value) or say["adjectives"].get(attribute, {}).get(value)
+    if entry is None:
+        understood = locale_data(locale).get("understand", {}).get("values", {}).get(attribute, {}).get(value)
+        return str(understood[0]) if understood and locale != BASE else value
+    return str(entry[0])
+
+
+def _kind_key(o: SceneObject, *, with_color: bool = False) -> tuple[str, str]:
+    """What an object is counted as: its colour (when asked for) and its category, else shape."""
+    return (o.color if with_color else "", o.category if o.category != UNKNOWN else o.shape)
+
+
+def inventory(scene: Scene, ids: list[int] | None = None, locale: str = BASE) -> str:
+    """"2 red squares, 1 blue circle" (or "2 red mugs", "2 tazas rojas") for the objects ``ids``."""
     wanted = set(scene.ids if ids is None else ids)
-    counts = Counter((o.color, _what(o)) for o in scene.objects if o.id in wanted)
-    if not counts:
+    objects = [o for o in scene.objects if o.id in wanted]
+    if not objects:
         return "nothing"
-    return ", ".join(f"{n} {color + ' ' if color != UNKNOWN else ''}{_noun(word, n)}"
-                     for (color, word), n in counts.most_common())
+    first: dict[tuple[str, str], SceneObject] = {}
+    for o in objects:
+        first.setdefault(_kind_key(o, with_color=True), o)
+    counts = Counter(_kind_key(o, with_color=True) for o in objects)
+    template = _say(locale)["counted"]
+    out = []
+    for group, n in counts.most_common():
+        noun, gender = _noun(first[group], locale, n)
+        out.append(_words(template, n=str(n), noun=noun, adjective=_adjective(first[group], locale, gender, n)))
+    return ", ".join(out)
+
+
+def kinds_of(scene: Scene, locale: str = BASE) -> str:
+    """What kinds of thing the scene holds, most common first: "plates, mugs and forks"."""
+    counts = Counter(_kind_key(o) for o in scene.objects)
+    first = {_kind_key(o): o for o in reversed(scene.objects)}
+    names = [_noun(first[k], locale, 2)[0] for k, _ in counts.most_common()]
+    return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} {word('and', locale)} {names[-1]}"
 
 
 def distinct_count(scene: Scene) -> int:
@@ -81,9 +200,10 @@ def prompt_values(scene: Scene, candidates: list[int], slots: Mapping[str, str],
     values = {k: str(v) for k, v in numbers.items()}
     values.update({
         "asked": count_of(questions, "question", locale),
-        "shape": slots.get("shape", ""), "color": slots.get("color", ""),
-        "candidates": inventory(scene, candidates), "inventory": inventory(scene),
+        "shape": name_of("shape", slots.get("shape", ""), locale) if "shape" in slots else "",
+        "color": name_of("color", slots.get("color", ""), locale) if "color" in slots else "",
+        "candidates": inventory(scene, candidates, locale), "inventory": inventory(scene, locale=locale),
         "distinct": str(distinct_count(scene)),
-        "object": describe(scene.by_id(first), scene) if first is not None else "",
+        "object": describe(scene.by_id(first), scene, locale) if first is not None else "",
     })
     return values

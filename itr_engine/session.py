@@ -158,7 +158,7 @@ class Session:
         self._log("person", text)
         state, kind = self._spec, self._kind
         stripped = text.strip()
-        command = hear_command(text) if stripped else None
+        command = hear_command(text, self.locale) if stripped else None
         if not stripped:
             self._retry("noinput", text)
         elif command == "quit":
@@ -296,6 +296,7 @@ class Session:
         original = render(self.text(prompt), base) if prompt else ""
         template = self.text(texts[min(self.retries, len(texts)) - 1])
         self._reprompt = render(template, {**base, "known": q.known, "prompt": original, "heard": text.strip()})
+        self.messages.extend(note for note in [self._kind.not_understood(self, text)] if note and why == "nomatch")
         self._present()
 
     def _values(self, q: Question) -> dict[str, str]:
@@ -382,8 +383,7 @@ class Session:
 
     def _log(self, role: str, text: str) -> None:
         self.transcript.append({"role": role, "state": self.state, "text": text})
-        if len(self.transcript) > MAX_TRANSCRIPT:
-            del self.transcript[: len(self.transcript) - MAX_TRANSCRIPT]
+        del self.transcript[:-MAX_TRANSCRIPT]
 
     def _restore(self, snap: Snapshot) -> None:
         self.narrowing = snap.narrowing

@@ -1,7 +1,10 @@
 """The word lists itr_engine understands, loaded from ``data/vocabulary.yaml``.
 
 Loaded on first use (never at import time) and cached; nothing here is an if-chain
-of words: add a synonym to the data file and every inquiry understands it.
+of words: add a synonym to the data file and every inquiry understands it. Another
+locale's words (``data/locales/<locale>.yaml``, its ``understand`` section, laid out as
+``vocabulary.yaml``) come first and the English ones stay understood after them (people
+mix: "la taza red"); a locale without a file is understood in English.
 """
 
 from __future__ import annotations
@@ -13,7 +16,12 @@ from typing import Any
 
 from .yaml12 import load_yaml12
 
-__all__ = ["Vocabulary", "vocabulary"]
+__all__ = ["LOCALES", "Vocabulary", "locale_data", "vocabulary"]
+
+#: The locale whose words are ``vocabulary.yaml``'s own.
+BASE = "en"
+#: Locales with packaged words (``data/locales/<locale>.yaml``).
+LOCALES = ("en", "es", "fr")
 
 Lexicon = dict[str, tuple[str, ...]]
 
@@ -62,11 +70,52 @@ class Vocabulary:
         return (order.index(attribute) if attribute in order else len(order), attribute)
 
 
-@lru_cache(maxsize=1)
-def vocabulary() -> Vocabulary:
-    """The packaged vocabulary (parsed once)."""
-    text = resources.files("itr_engine").joinpath("data/vocabulary.yaml").read_text("utf-8")
-    raw: Any = load_yaml12(text)
+def _read(name: str) -> Any:
+    return load_yaml12(resources.files("itr_engine").joinpath(f"data/{name}").read_text("utf-8"))
+
+
+@lru_cache(maxsize=len(LOCALES))
+def locale_data(locale: str) -> dict[str, Any]:
+    """``data/locales/<locale>.yaml`` (``{}`` for a locale without one)."""
+    return dict(_read(f"locales/{locale}.yaml")) if locale in LOCALES else {}
+
+
+def _merge(first: Any, then: Any) -> Any:
+    """``first``'s words before ``then``'s, section by section (a list is both, once each)."""
+    if isinstance(first, dict) and isinstance(then, dict):
+        return {**then, **{k: _merge(v, then[k]) if k in then else v for k, v in first.items()}}
+    if isinstance(first, list) and isinstance(then, list):
+        return list(dict.fromkeys([*first, *then]))
+    return first
+
+
+def _said(say: dict[str, Any]) -> dict[str, Any]:
+    """The words a locale names values with (``say``'s nouns and adjectives, every form), as
+    ``understand`` lays them out: a person may answer with them."""
+    nouns, adjectives = say.get("nouns", {}), say.get("adjectives", {})
+    forms = {a: {v: list(dict.fromkeys(f[:2])) for v, f in vs.items()} for a, vs in nouns.items()}
+    forms.update({a: {v: list(dict.fromkeys(f)) for v, f in vs.items()} for a, vs in adjectives.items()})
+    closed = {"shape": "shapes", "color": "colors"}
+    out: dict[str, Any] = {"values": {}}
+    for attribute, words in forms.items():
+        if attribute in closed:
+            out[closed[attribute]] = words
+        else:
+            out["values"][attribute] = words
+    return out
+
+
+def vocabulary(locale: str = BASE) -> Vocabulary:
+    """The vocabulary answers in ``locale`` are understood with (parsed once per locale)."""
+    return _vocabulary(locale if locale in LOCALES else BASE)
+
+
+@lru_cache(maxsize=len(LOCALES))
+def _vocabulary(locale: str) -> Vocabulary:
+    raw: Any = _read("vocabulary.yaml")
+    if locale != BASE:
+        data = locale_data(locale)
+        raw = _merge(_merge(data.get("understand", {}), _said(data.get("say", {}))), raw)
     return Vocabulary(
         shapes=_lexicon(raw["shapes"]),
         colors=_lexicon(raw["colors"]),

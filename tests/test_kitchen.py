@@ -3,6 +3,7 @@ a flow's own vocabulary, the policies and the optimum over whatever the objects 
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -107,10 +108,10 @@ def test_a_misused_attribute_state_is_reported_with_its_position(state: str, mes
 @pytest.mark.parametrize(("old", "new", "message"), [
     ("    mug: [cup, cups, coffee cup, teacup]\n", "    mug: cup\n", "map each value to a list of words"),
     ("  category:\n    mug:", "  2d:\n    mug:", "an attribute name is a word"),
-    ("      attribute: \"{count} could be it. {question}\"\n",
-     "      confirm: \"{count} could be it.\"\n", "'confirm' is not an attribute"),
-    ("      attribute: \"{count} could be it. {question}\"\n",
-     "      attribute: \"{count} could be it, {side}?\"\n", "side"),
+    ("      attribute:\n        en: \"{count} could be it. {question}\"\n",
+     "      confirm:\n        en: \"{count} could be it. {question}\"\n", "'confirm' is not an attribute"),
+    ("        en: \"{count} could be it. {question}\"\n",
+     "        en: \"{count} could be it, {side}?\"\n", "side"),
 ])
 def test_misused_vocabulary_and_prompts_are_reported(old: str, new: str, message: str) -> None:
     assert old in KITCHEN
@@ -121,14 +122,12 @@ def test_misused_vocabulary_and_prompts_are_reported(old: str, new: str, message
 
 def test_a_best_state_without_an_attribute_prompt_asks_the_engines_own_question() -> None:
     text = (DIALOGS / "adaptive.yaml").read_text("utf-8")
-    generic = "      attribute: \"{count} objects could be it. {question}\"\n"
-    assert generic in text
-    text = text.replace(generic, "")
+    generic = re.compile(r"      attribute:\n(?:        .*\n)+")
+    assert generic.search(text)
+    text = generic.sub("", text, count=1)
     white = _table(*[("mug", "white"), ("plate", "white")] * 4)
     assert Engine.from_text(text).start(white).prompt.text == "What kind of thing is it?"
-    spanish = Engine.from_text(text.replace('prompt: "Is this it: {object}?"',
-                                            'prompt: {en: "Is this it: {object}?", es: "¿Es este: {object}?"}'))
-    assert spanish.start(white, locale="es").prompt.text == "¿Qué es?"
+    assert Engine.from_text(text).start(white, locale="es").prompt.text == "¿Qué es?"
 
 
 def test_a_flows_words_per_locale_and_from_a_file_beside_it(tmp_path: Path) -> None:

@@ -169,7 +169,7 @@ def test_help_says_what_can_be_said_now_and_changes_nothing() -> None:
     assert "You can answer: mug, pan, plate, spoon." in said and "describe it in one go" in said
     assert "start over" in said and prompt.candidates == before.candidates and session.questions == 0
     session.answer("the red mug")
-    assert "describe it" not in " ".join(session.answer("help").messages)  # "is this it?" takes yes or no
+    assert "describe it" in " ".join(session.answer("help").messages)  # "is this it?" takes a correction too
     thesis = Engine.from_yaml("thesis").start(Scene.load(SCENES / "figure6.json"))
     said = " ".join(thesis.answer("help").messages)
     assert "circle, square, rectangle" in said and "describe" not in said

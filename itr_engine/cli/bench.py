@@ -58,6 +58,16 @@ def add_commands(sub: Any) -> None:
     d.add_argument("--noise", type=float, default=0.0, help="chance that each simulated answer is wrong (default 0)")
     d.add_argument("--plot", metavar="OUT.png", help="draw mean questions against objects")
 
+    r = add("references", "the corpus of referring expressions (hand-written and generated, en/es/fr) through "
+            "whole dialogues: success and answers per locale and construction")
+    r.add_argument("--scenes", type=int, default=30, help="generated kitchen tables per locale (default 30)")
+    r.add_argument("--seed", type=int, default=40_000, help=f"first seed (default 40000; {SEED_NOTE})")
+    r.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"the flow (default {DEFAULT_DIALOG})")
+    r.add_argument("--locale", action="append", choices=("en", "es", "fr"),
+                   help="only this locale (repeatable; default all three)")
+    r.add_argument("--show", type=int, default=0, metavar="N",
+                   help="print N expressions that took more answers than they should, with their dialogues")
+
     u = add("startup", "the wall time of whole commands, each against a bare Python start-up in the same run")
     u.add_argument("--runs", type=int, default=10, help="launches of each command (default 10)")
 
@@ -259,6 +269,35 @@ def _show_dialogue(report: dict[str, Any], args: argparse.Namespace, out: TextIO
               f"(success {100 * desc_ok[flow]:.1f} %)", file=out)
     if args.plot:
         print(f"plot: {args.plot}", file=out)
+    return 0
+
+
+def _run_references(args: argparse.Namespace) -> dict[str, Any]:
+    from ..bench.references import LOCALES, bench_references
+
+    return bench_references(scenes=args.scenes, seed=args.seed, flow=args.dialog,
+                            locales=tuple(args.locale or LOCALES), show=args.show)
+
+
+def _show_references(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
+    print(f"{report['cases']} referring expressions through {report['flow']}.yaml: the person says the expression, "
+          "then answers truthfully in its locale; answers to identification, the final yes included "
+          f"(generated tables: {report['scenes']} per locale, seeds from {report['seed']})", file=out)
+    print(f"{'':<13}{'cases':>7}{'success':>9}{'answers':>9}{'at best':>9}", file=out)
+    for locale, data in report["by_locale"].items():
+        print(f"[{locale}]", file=out)
+        for label, row in [("all", data["all"]), ("hand-written", data["hand"]), ("generated", data["template"]),
+                           *data["constructions"].items()]:
+            if row["n"]:
+                print(f"  {label:<11}{row['n']:>7}{100 * row['success']:>8.1f}%{row['answers']:>9.2f}"
+                      f"{100 * row['at_best']:>8.1f}%", file=out)
+    print("at best: identified in as few answers as can be (the expression and yes: 2; with a correction: 3)",
+          file=out)
+    for case in report["slow"]:
+        print(f"\n{case['locale']} {case['source']} {case['construction']} ({case['scene']}, object {case['target']}): "
+              f"{case['text']!r}, {case['answers']} answers", file=out)
+        for line in case["transcript"]:
+            print(f"    {line}", file=out)
     return 0
 
 

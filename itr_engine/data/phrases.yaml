@@ -8,6 +8,7 @@ en:
   help: "You can answer: {known}."
   help_describe: "Or describe it in one go, as you would to a person: \"the red mug on the left\", \"the second plate from the left\"."
   help_commands: "At any question: repeat, back, start over, quit."
+  not_known: "I know no '{word}' here; I see {kinds}."
   no_objects: I see no objects here, so there is nothing to find.
   ask:
     category: What kind of thing is it?
@@ -21,7 +22,8 @@ fr:
   question: [question, questions]
   help: "Vous pouvez répondre : {known}."
   help_describe: "Ou le décrire d'un coup, comme à une personne : « la tasse rouge à gauche »."
-  help_commands: "À chaque question : repeat, back, start over, quit."
+  help_commands: "À chaque question : répète, retour, recommencer, quitter."
+  not_known: "Je ne connais pas de « {word} » ici ; je vois des {kinds}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
   ask:
     category: "Qu'est-ce que c'est ?"
@@ -35,7 +37,8 @@ es:
   question: [pregunta, preguntas]
   help: "Puede responder: {known}."
   help_describe: "O describirlo de una vez, como a una persona: «la taza roja a la izquierda»."
-  help_commands: "En cualquier pregunta: repeat, back, start over, quit."
+  help_commands: "En cualquier pregunta: repite, atrás, empezar de nuevo, salir."
+  not_known: "No conozco ningún «{word}» aquí; veo {kinds}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
   ask:
     category: "¿Qué es?"

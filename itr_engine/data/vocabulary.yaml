@@ -18,7 +18,7 @@ colors:
   blue: [blue, navy, azure, cyan, turquoise, teal]
   purple: [purple, violet, lilac, lavender, magenta, mauve, indigo]
   pink: [pink, rose, salmon]
-  brown: [brown, tan, beige, wooden, chocolate]
+  brown: [brown, tan, beige, chocolate]
   white: [white, cream, ivory]
   grey: [grey, gray, silver]
   black: [black, ebony, jet]
@@ -68,7 +68,12 @@ menu_keys:
 filler: [the, a, an, one, ones, it, its, is, was, i, think, thing, object, item,
          please, colour, color, shape, of, on, in, at, hmm, um, uh, well, maybe,
          probably, mmm, looks, like, kind, sort, to, me, my, which, with, just,
-         so, im, guess, believe, say, would, id]
+         so, im, guess, believe, say, would, id,
+         # requests and small words a person wraps a description in ("can you pass me the
+         # knife"); listed, so that no near spelling makes them a value ("can" is not "cyan")
+         can, could, you, get, have, pass, give, bring, want, need, will, hand, fetch, grab,
+         find, take, that, this, there, here, also, now, sorry, meant, mean, actually, corner,
+         thats, theres, lets, us, we, please, want, wanted, looking, for, from, oh, ah, yeah]
 
 # Position words for describing where an object is (3 x 3 grid of the image).
 positions:
@@ -144,7 +149,7 @@ references:
     above: [above, behind, over]
     below: [below, under, underneath, beneath, in front of]
     between: [between, in between]
-  negations: [not, except, other than, apart from, anything but, any but, none of]
+  negations: [not, isnt, arent, neither, except, other than, apart from, anything but, any but, none of]
   sides:
     left: [left, left hand, left side]
     right: [right, right hand, right side]
@@ -160,6 +165,18 @@ references:
   last: [last]
   superlatives: {large: [biggest, largest, bigger, larger], small: [smallest, tiniest, smaller, littlest]}
   others: [other, another, different]
+  # "the second mug": an ordinal counts from the left unless a side is named
+  ordinals:
+    "1": [first, 1st]
+    "2": [second, 2nd]
+    "3": [third, 3rd]
+    "4": [fourth, 4th]
+    "5": [fifth, 5th]
+    "6": [sixth, 6th]
+    "7": [seventh, 7th]
+    "8": [eighth, 8th]
+    "9": [ninth, 9th]
+  conjunctions: {and: [and], or: [or, nor]}
 
 # Fuzzy matching: a word within this similarity (0-100, rapidfuzz ratio) of a
 # known word is taken for it; shorter words need to be nearer.

@@ -133,7 +133,7 @@ def _best_prompts(r: Reader, raw: Any, path: Path, allowed: frozenset[str], loca
                    "'attribute', or an attribute such as category or color)", key=True)
             continue
         # side, n: a location cut's; question: an attribute question's
-        own = allowed - {"question"} if ask == LOCATION else (allowed - {"side", "n"}) | {"question"}
+        own = allowed - {"question"} if ask == LOCATION else (allowed - {"side", "where", "n"}) | {"question"}
         text = r.text(value, (*path, ask), own, locales)
         if text is not None:
             out[ask] = text

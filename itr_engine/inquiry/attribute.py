@@ -25,7 +25,7 @@ if TYPE_CHECKING:
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["FILTER_CASES", "FILTER_GUARDS", "AttributeKind", "attribute_kind", "lexicon", "plurals"]
+__all__ = ["FILTER_CASES", "FILTER_GUARDS", "AttributeKind", "attribute_kind", "lexicon", "plurals", "scene_lexicons"]
 
 FILTER_GUARDS = frozenset({"always", "found", "none_found", "unique", "ambiguous"})
 FILTER_CASES = cases(("found, one left", "found unique"), ("found, several left", "found ambiguous"),
@@ -37,12 +37,12 @@ def plurals(word: str) -> tuple[str, ...]:
     return (f"{word}s", f"{word}es")
 
 
-def lexicon(attribute: str, present: Sequence[str], extra: Mapping[str, Sequence[str]]) -> Lexicon:
+def lexicon(attribute: str, present: Sequence[str], extra: Mapping[str, Sequence[str]], locale: str = "en") -> Lexicon:
     """The words for ``attribute``'s values: closed attributes' from the vocabulary, open ones'
     for every value ``present`` in the scene, the packaged vocabulary's and the flow's
     (``extra``). A word means one value: a value present in the scene by its own name, then
-    what the flow says, then the packaged vocabulary."""
-    vocab = vocabulary()
+    what the flow says, then the packaged vocabulary (``locale``'s words before English's)."""
+    vocab = vocabulary(locale)
     closed = vocab.closed(attribute)
     if closed is not None:
         return {v: (*ws, *(w.lower() for w in extra.get(v, ()))) for v, ws in closed.items()}
@@ -84,14 +84,17 @@ class AttributeKind(InquiryKind):
 
     def values(self, ctx: Context) -> Lexicon:
         """Every value an answer may name, with its words."""
-        return lexicon(self.attribute, self.present(ctx.scene, ctx.scene.ids), ctx.synonyms(self.attribute))
+        return lexicon(self.attribute, self.present(ctx.scene, ctx.scene.ids), ctx.synonyms(self.attribute),
+                       ctx.locale)
 
     def _pool(self, ctx: Context, state: StateSpec) -> list[int]:
         return ctx.scene.ids if state.scope == "scene" else ctx.narrowing.candidates
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
-        words = tuple(self.present(ctx.scene, self._pool(ctx, state))) or tuple(
-            vocabulary().closed(self.attribute) or ())
+        from ..descriptions import name_of
+
+        values = self.present(ctx.scene, self._pool(ctx, state)) or list(vocabulary().closed(self.attribute) or ())
+        words = tuple(name_of(self.attribute, v, ctx.locale) for v in values)
         return Question(placeholders={"question": ask(ctx.locale, self.attribute)},
                         known=", ".join(words), words=words)
 
@@ -104,9 +107,20 @@ class AttributeKind(InquiryKind):
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
         from ..answers import hear
-        from .description import read_description
+        from .description import is_description, read_description
+        from .unknown import unknown_words
 
-        return read_description(ctx, text, self.attribute, hear(text, self.values(ctx)).value)
+        plain = hear(text, self.values(ctx), vocab=vocabulary(ctx.locale)).value
+        value = read_description(ctx, text, self.attribute, plain)
+        if self.attribute == "category" and plain is None and value is not None and is_description(value) \
+                and unknown_words(ctx, text, scene_lexicons(ctx)):
+            return plain  # "the red teapot": not some red thing; a thing not known here
+        return value
+
+    def not_understood(self, ctx: Context, text: str) -> str | None:
+        from .unknown import not_known
+
+        return not_known(ctx, text, scene_lexicons(ctx))
 
     def keep(self, ctx: Context, pool: list[int], value: str) -> Guards:
         """Narrow to the objects of ``pool`` whose attribute is ``value``; remember the value."""
@@ -136,6 +150,13 @@ COLOR = AttributeKind(KindName("color"))
 RESERVED = frozenset({"final", "attribute", "attributes", "location", "say", "best"})
 MAX_MADE = 1024  # attribute kinds kept (names come from flows and scenes; a new one is cheap)
 _MADE: dict[str, AttributeKind] = {k.attribute: k for k in (SHAPE, COLOR)}
+
+
+def scene_lexicons(ctx: Context) -> dict[str, Lexicon]:
+    """The lexicon of every attribute ``ctx``'s scene holds (what a description may name)."""
+    from ..policies.base import ANY_ATTRIBUTE, asked_attributes
+
+    return {a: attribute_kind(a).values(ctx) for a in asked_attributes(ctx.scene.objects, (ANY_ATTRIBUTE,))}
 
 
 def attribute_kind(name: str) -> AttributeKind:

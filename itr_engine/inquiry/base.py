@@ -45,6 +45,7 @@ class Question:
     highlight: int | None = None
     known: str = ""
     words: tuple[str, ...] | None = None  # Prompt.known, when not the words of ``known``
+    side: str = ""  # the side a location question asks about ("left"), whatever the locale's word
 
     @property
     def known_words(self) -> tuple[str, ...]:
@@ -142,6 +143,11 @@ class InquiryKind:
     # -- answering -------------------------------------------------------------------------------
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
         """The canonical meaning of ``text`` for this question, or ``None``."""
+        return None
+
+    def not_understood(self, ctx: Context, text: str) -> str | None:
+        """What the engine says about an answer ``read`` did not understand, before the
+        reprompt (the kinds that ask about the scene: "I know no 'teapot' here; ...")."""
         return None
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 from ..flow.spec import Text
 from ..policies.base import LOCATION
 from ..vocabulary import vocabulary
-from .attribute import FILTER_CASES, FILTER_GUARDS, AttributeKind, attribute_kind
+from .attribute import FILTER_CASES, FILTER_GUARDS, AttributeKind, attribute_kind, scene_lexicons
 from .base import Context, InquiryKind, KindName, Question, cases
 from .location import side_question
 
@@ -23,9 +23,9 @@ __all__ = ["BestKind"]
 _JUST_THE_QUESTION = Text({"": "{question}"}, ())
 
 
-def _count_word(n: int) -> str:
-    """"two" for 2 (the vocabulary's number words, 1-9), digits beyond."""
-    names = vocabulary().numbers.get(str(n))
+def _count_word(n: int, locale: str) -> str:
+    """"two" for 2 (the vocabulary's number words, 1-9, "dos" in es), digits beyond."""
+    names = vocabulary(locale).numbers.get(str(n))
     return names[0] if names else str(n)
 
 
@@ -41,7 +41,7 @@ class BestKind(InquiryKind):
         *FILTER_CASES, *cases(("a numbered choice is due, or nothing is left to ask", "choose")))
     keys: frozenset[str] = frozenset({"prompts", "choose_when", "order"})
     takes_descriptions: bool = True
-    placeholders: frozenset[str] = frozenset({"side", "n", "question"})
+    placeholders: frozenset[str] = frozenset({"side", "where", "n", "question"})
 
     def _ask(self, name: str) -> InquiryKind:
         return self.asks.get(name) or attribute_kind(name)
@@ -67,7 +67,7 @@ class BestKind(InquiryKind):
         t = inquiry.threshold
         asked, other = ((0.0, 0.0, t, h), (t, 0.0, w, h)) if inquiry.axis == "x" else \
             ((0.0, 0.0, w, t), (0.0, t, w, h))
-        q = side_question(inquiry.side, asked, other, n=_count_word(len(inquiry.members)))
+        q = side_question(inquiry.side, asked, other, ctx.locale, n=_count_word(len(inquiry.members), ctx.locale))
         return q
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
@@ -80,6 +80,11 @@ class BestKind(InquiryKind):
         if isinstance(kind, AttributeKind):
             return kind.read(ctx, state, q, text)
         return read_description(ctx, text, "", kind.read(ctx, state, q, text))
+
+    def not_understood(self, ctx: Context, text: str) -> str | None:
+        from .unknown import not_known
+
+        return not_known(ctx, text, scene_lexicons(ctx))
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
         from .description import apply_description, is_description

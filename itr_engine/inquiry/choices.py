@@ -6,7 +6,7 @@ import random
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from ..descriptions import describe
+from ..descriptions import labels
 from ..prompts import Option, Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import vocabulary
@@ -22,9 +22,9 @@ __all__ = ["CHOOSE", "MENU", "NONE", "ChooseKind", "MenuKind", "read_key"]
 NONE = "none"
 
 
-def read_key(text: str, options: list[Option], *, fuzzy_labels: bool) -> str | None:
-    """The key of the option ``text`` names: the key itself, a number word, or (with
-    ``fuzzy_labels``) the label it resembles most."""
+def read_key(text: str, options: list[Option], *, fuzzy_labels: bool, locale: str = "en") -> str | None:
+    """The key of the option ``text`` names: the key itself, a number word (in ``locale``), or
+    (with ``fuzzy_labels``) the label it resembles most."""
     from rapidfuzz import fuzz, process
 
     from ..answers import hear
@@ -33,7 +33,7 @@ def read_key(text: str, options: list[Option], *, fuzzy_labels: bool) -> str | N
     stripped = text.strip().rstrip(".#")
     if stripped in keys:
         return stripped
-    number = hear(text, vocabulary().numbers, fuzzy=False).value
+    number = hear(text, vocabulary(locale).numbers, vocab=vocabulary(locale), fuzzy=False).value
     if number in keys:
         return number
     if fuzzy_labels and text.strip():
@@ -48,13 +48,29 @@ def _listing(options: list[Option]) -> str:
     return "; ".join(f"{o.key}: {o.label}" for o in options)
 
 
+def _described(ctx: Context, text: str, options: list[Option]) -> str | bool | None:
+    """The choice a description names ("the red one", "the one at the back", "the other
+    one"): its key; ``None`` if it fits none or several; ``False`` if the flow reads no
+    descriptions or the answer describes nothing (a bare number word is a number)."""
+    from ..reference.resolution import resolve
+
+    ref = ctx.understand(text)
+    if ref is None or ref.empty or (ref.ordinal is not None and ref.parts() == 1 and ref.ordinal[0] > 0):
+        return False  # "the second": option 2, not the second from the left
+    ids = [o.object_id for o in options if o.object_id is not None]
+    found = resolve(ref, ctx.scene, ids, shown=ids if ref.other else ())
+    keys = [o.key for o in options if o.object_id in found]
+    return keys[0] if len(keys) == 1 and len(found) < len(ids) else None
+
+
 def _read_description(ctx: Context, text: str, options: list[Option]) -> str | None:
-    """A choice named by what it is or where ("the red one", "top left")."""
+    """A choice named by what it is or where ("the red one", "top left"), in a flow that
+    reads no descriptions."""
     from ..answers import hear, words
 
-    vocab = vocabulary()
-    color = hear(text, vocab.colors).value
-    shape = hear(text, vocab.shapes).value
+    vocab = vocabulary(ctx.locale)
+    color = hear(text, vocab.colors, vocab=vocab).value
+    shape = hear(text, vocab.shapes, vocab=vocab).value
     tokens = set(words(text))
     place = tokens & set(vocab.rows + vocab.columns + (vocab.centre,))
     if not (color or shape or place):
@@ -81,28 +97,49 @@ class ChooseKind(InquiryKind):
     placeholders: frozenset[str] = frozenset({"options"})
     shows_options: bool = True
     more_options: tuple[tuple[str, str], ...] = ((NONE, "none of these"),)
+    takes_descriptions: bool = True  # "the red one", "the one at the back", "no, I meant a plate"
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         scene = ctx.scene
-        options = [Option(str(i + 1), describe(scene.by_id(c), scene), c)
-                   for i, c in enumerate(ctx.narrowing.candidates)]
+        objects = [scene.by_id(c) for c in ctx.narrowing.candidates]
+        options = [Option(str(i + 1), label, o.id)
+                   for i, (o, label) in enumerate(zip(objects, labels(objects, scene, ctx.locale), strict=True))]
+        from ..descriptions import word
+
         return Question({"options": _listing(options)}, options=options,
-                        known=", ".join(o.key for o in options) + f", {NONE}")
+                        known=", ".join(o.key for o in options) + f", {word('none', ctx.locale)}")
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
         from ..answers import hear
+        from ..descriptions import word
+        from .description import corrects_to, read_description
 
-        key = read_key(text, q.options, fuzzy_labels=False)
+        if text.strip() in {o.key for o in q.options}:
+            return text.strip()
+        described = _described(ctx, text, q.options)
+        if isinstance(described, str):
+            return described
+        if described is None:  # fits none of these: a correction ("no, I meant a plate") if it fits others
+            value = read_description(ctx, text, "", None)
+            shown = {o.object_id for o in q.options}
+            return value if value is not None and corrects_to(ctx, value) and not shown & set(
+                corrects_to(ctx, value)) else None
+        key = read_key(text, q.options, fuzzy_labels=False, locale=ctx.locale)
         if key is not None:
             return key
-        if hear(text, {NONE: (NONE, "neither", "nothing", *vocabulary().no)}).value == NONE:
+        nothing = (NONE, word("none", ctx.locale), "neither", "nothing", *vocabulary(ctx.locale).no)
+        if hear(text, {NONE: nothing}, vocab=vocabulary(ctx.locale)).value == NONE:
             return NONE
         return _read_description(ctx, text, q.options)
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        from .description import correct, is_description
+
         n = ctx.narrowing
-        if value == NONE:
+        if value == NONE or is_description(value):
             n.rejected.extend(o.object_id for o in q.options if o.object_id is not None)
+            if is_description(value):
+                correct(ctx, value)  # the next reset starts from what the correction names
             return {"chosen": False, "no": True}
         chosen = next(o.object_id for o in q.options if o.key == value)
         assert chosen is not None

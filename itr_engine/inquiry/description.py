@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from .base import Context
     from .narrowing import Guards
 
-__all__ = ["MARK", "apply_description", "correct", "is_description", "read_description"]
+__all__ = ["MARK", "apply_description", "correct", "corrects_to", "is_description", "read_description"]
 
 #: How an understood description travels as an answer's value (the kinds' values are text).
 MARK = "description:"
@@ -47,12 +47,43 @@ def _decode(value: str) -> Reference:
 
 
 def apply_description(ctx: Context, pool: list[int], value: str) -> Guards:
-    """Narrow ``pool`` to what the encoded reference ``value`` fits; remember its values."""
+    """Narrow ``pool`` to what the encoded reference ``value`` fits; remember its values.
+
+    An answer that changes what was said before ("no, I meant a plate" after "a mug", "not
+    red, blue") corrects it: what was said, with the corrected values replaced and the rest
+    kept, over every object not rejected (a location halving answered before is asked again)."""
     ref = _decode(value)
     n = ctx.narrowing
+    changed = {a for a, v in ref.attributes.items() if n.slots.get(a, v) != v} | \
+        {a for a, vs in ref.negated.items() if n.slots.get(a) in vs}
+    if changed:
+        before, n.slots = n.slots, {a: v for a, v in n.slots.items() if a not in changed}
+        merged, found = _corrected(ctx, value)
+        if found:
+            n.slots, n.asked = dict(merged.attributes), list(merged.attributes)
+            n.region, n.split_step = (0.0, 0.0, float(ctx.scene.width), float(ctx.scene.height)), 0
+        else:
+            n.slots = before
+        return n.filter_to(found)
     n.slots.update(ref.attributes)
     n.asked.extend(a for a in ref.attributes if a not in n.asked)
     return n.filter_to(resolve(ref, ctx.scene, pool, shown=n.candidates if ref.other else ()))
+
+
+def _corrected(ctx: Context, value: str) -> tuple[Reference, list[int]]:
+    ref = _decode(value)
+    n = ctx.narrowing
+    # "the other mug": any other mug; "the other one": another of what was said
+    said = ref.attributes if ref.other and ref.attributes else {**n.slots, **ref.attributes}
+    merged = Reference(said, ref.negated, ref.side, ref.extreme, ref.ordinal, ref.size,
+                       ref.other, ref.relation, ref.landmark, ref.second)
+    pool = [i for i in ctx.scene.ids if i not in n.rejected]
+    return merged, resolve(merged, ctx.scene, pool)
+
+
+def corrects_to(ctx: Context, value: str) -> list[int]:
+    """The objects a correction at "is this it?" would leave (before the shown one is rejected)."""
+    return _corrected(ctx, value)[1]
 
 
 def correct(ctx: Context, value: str) -> None:
@@ -61,13 +92,7 @@ def correct(ctx: Context, value: str) -> None:
     said before), over every object not
     rejected; the next reset starts from what fits. A correction that fits nothing is a plain
     "no"."""
-    ref = _decode(value)
+    merged, found = _corrected(ctx, value)
     n = ctx.narrowing
-    # "the other mug": any other mug; "the other one": another of what was said
-    said = ref.attributes if ref.other and ref.attributes else {**n.slots, **ref.attributes}
-    merged = Reference(said, ref.negated, ref.side, ref.extreme, ref.ordinal, ref.size,
-                       ref.other, ref.relation, ref.landmark, ref.second)
-    pool = [i for i in ctx.scene.ids if i not in n.rejected]
-    found = resolve(merged, ctx.scene, pool)
     if found:
         n.corrected, n.slots = found, dict(merged.attributes)

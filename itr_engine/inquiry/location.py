@@ -19,11 +19,16 @@ if TYPE_CHECKING:
 __all__ = ["LOCATION", "LocationKind", "side_question"]
 
 
-def side_question(side: str, asked: Region, other: Region, **placeholders: str) -> Question:
-    """A yes/no question about the region ``asked`` (on ``side``); ``other`` is the rest."""
-    vocab = vocabulary()
-    return Question({"side": side, **placeholders}, region=asked, other=other,
-                    known=f"yes, no, {side}, {vocab.opposite[side]}")
+def side_question(side: str, asked: Region, other: Region, locale: str, **placeholders: str) -> Question:
+    """A yes/no question about the region ``asked`` (on ``side``); ``other`` is the rest.
+    ``{side}`` is the side's word in ``locale`` ("izquierda"), ``{where}`` the phrase ("a la
+    izquierda", "on the left")."""
+    from ..descriptions import side_word, where, word
+
+    opposite = vocabulary().opposite[side]
+    known = (word("yes", locale), word("no", locale), side_word(side, locale), side_word(opposite, locale))
+    return Question({"side": side_word(side, locale), "where": where(side, locale), **placeholders},
+                    region=asked, other=other, known=", ".join(known), side=side)
 
 
 @dataclass(frozen=True)
@@ -37,18 +42,19 @@ class LocationKind(InquiryKind):
         ("yes, none there", "yes none_found"), ("no, one left", "no found unique"),
         ("no, several left", "no found ambiguous"), ("no, none there", "no none_found"))
     keys: frozenset[str] = frozenset({"split"})
-    placeholders: frozenset[str] = frozenset({"side"})
+    placeholders: frozenset[str] = frozenset({"side", "where"})
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         n = ctx.narrowing
         axis = state.split[n.split_step % len(state.split)]
         asked, other = halves(n.region, axis)
-        return side_question("left" if axis == "x" else "top", asked, other)
+        return side_question("left" if axis == "x" else "top", asked, other, ctx.locale)
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
         from ..answers import hear
 
-        return hear(text, vocabulary().side_lexicon(q.placeholders["side"])).value
+        vocab = vocabulary(ctx.locale)
+        return hear(text, vocab.side_lexicon(q.side), vocab=vocab).value
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
         assert q.region is not None and q.other is not None

@@ -26,18 +26,30 @@ class ConfirmKind(InquiryKind):
     guards: frozenset[str] = frozenset({"always", "yes", "no"})
     cases: tuple[tuple[str, frozenset[str]], ...] = cases(("yes", "yes"), ("no", "no"))
     counted: bool = False
+    takes_descriptions: bool = True  # a correction: "no, I meant the blue one"
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         candidates = ctx.narrowing.candidates
-        return Question(highlight=candidates[0] if candidates else None, known="yes, no")
+        from ..descriptions import word
+
+        return Question(highlight=candidates[0] if candidates else None,
+                        known=f"{word('yes', ctx.locale)}, {word('no', ctx.locale)}")
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
-        from ..answers import hear
+        from ..answers import hear, words
         from ..vocabulary import vocabulary
-        from .description import read_description
+        from .description import corrects_to, read_description
 
-        plain = hear(text, vocabulary().yes_no).value
-        return plain if plain == "yes" else read_description(ctx, text, "", plain)
+        yes_no = vocabulary(ctx.locale).yes_no
+        plain = hear(text, yes_no, vocab=vocabulary(ctx.locale)).value
+        if plain == "yes":
+            return plain
+        said = words(text)  # "no, la azul": the "no" answers the question, the rest corrects
+        rest = said[1:] if said and said[0] in yes_no["no"] else said
+        value = read_description(ctx, " ".join(rest), "", plain)
+        if plain is None and value is not None and q.highlight is not None and corrects_to(ctx, value) == [q.highlight]:
+            return "yes"  # "the black one" about the black fork shown: that one
+        return value
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
         from .description import correct, is_description

@@ -6,9 +6,8 @@ from __future__ import annotations
 
 from ..errors import PluginError
 from ..plugins import guarded
-from ..policies.base import ANY_ATTRIBUTE, asked_attributes
 from ..reference.parse import GROUP, Reference, ReferenceParser
-from .attribute import attribute_kind
+from .attribute import scene_lexicons
 from .base import Context
 
 __all__ = ["understand"]
@@ -17,8 +16,7 @@ __all__ = ["understand"]
 def understand(ctx: Context, text: str, parser: ReferenceParser) -> Reference:
     """The reference ``text`` makes in ``ctx``'s scene, as ``parser`` reads it (a parser that
     raises or returns something else is a PluginError naming it)."""
-    names = asked_attributes(ctx.scene.objects, (ANY_ATTRIBUTE,))
-    lexicons = {a: attribute_kind(a).values(ctx) for a in names}
+    lexicons = scene_lexicons(ctx)
     name = getattr(parser, "name", type(parser).__name__)
     ref = guarded(lambda: parser.parse(text, lexicons, ctx.locale), group=GROUP, plugin=name)
     if not isinstance(ref, Reference):

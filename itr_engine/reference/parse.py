@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 from ..answers import nearest, words
-from ..vocabulary import Lexicon, vocabulary
+from ..vocabulary import Lexicon, Vocabulary, vocabulary
 
 __all__ = ["GROUP", "Reference", "ReferenceParser", "RulesParser", "parse_reference"]
 
@@ -79,8 +79,6 @@ class Reference:
                    cls.from_dict(data["second"]) if data.get("second") else None)
 
 
-def _words() -> dict[str, Any]:
-    return vocabulary().references
 
 
 def _find(tokens: list[str], used: set[int], table: Mapping[str, Any]) -> list[tuple[int, int, str]]:
@@ -98,10 +96,10 @@ def _find(tokens: list[str], used: set[int], table: Mapping[str, Any]) -> list[t
     return sorted(out)
 
 
-def _values(tokens: list[str], used: set[int], lexicons: Mapping[str, Lexicon]) -> list[tuple[int, str, str]]:
+def _values(tokens: list[str], used: set[int], lexicons: Mapping[str, Lexicon],
+            vocab: Vocabulary) -> list[tuple[int, str, str]]:
     """(position, attribute, value) of each value named in ``tokens``: phrases, then words,
     then near misspellings; a word two attributes share goes to the one not yet named."""
-    vocab = vocabulary()
     found: list[tuple[int, str, str]] = []
     for attribute, lexicon in lexicons.items():
         for start, _, value in _find(tokens, set(used), {m: [p for p in ps if " " in p] for m, ps in lexicon.items()}):
@@ -125,9 +123,9 @@ def _values(tokens: list[str], used: set[int], lexicons: Mapping[str, Lexicon]) 
     return sorted(found)
 
 
-def _part(tokens: list[str], lexicons: Mapping[str, Lexicon]) -> Reference:
+def _part(tokens: list[str], lexicons: Mapping[str, Lexicon], vocab: Vocabulary) -> Reference:
     """What one stretch of words (the target's, or the landmark's) says."""
-    data = _words()
+    data = vocab.references
     used: set[int] = set()
     negations = [end for _, end, _ in _find(tokens, used, {"not": data["negations"]})]
     size = _find(tokens, used, data["superlatives"])
@@ -137,21 +135,22 @@ def _part(tokens: list[str], lexicons: Mapping[str, Lexicon]) -> Reference:
     other = _find(tokens, used, {"other": data["others"]})
     side = _find(tokens, used, data["sides"])
     ordinal: tuple[int, str] | None = None
-    numbers = {w: int(n) for n, ws in vocabulary().numbers.items() for w in ws}
+    ordinals = {w: int(n) for n, ws in data["ordinals"].items() for w in ws}
+    numbers = {w: int(n) for n, ws in vocab.numbers.items() for w in ws}  # "number two from the left"
     for i, token in enumerate(tokens):
-        if i not in used and token in numbers and (ordinal_side or token.endswith(("st", "nd", "rd", "th"))):
-            ordinal = (numbers[token], ordinal_side[0][2] if ordinal_side else "left")
+        if i not in used and (token in ordinals or (ordinal_side and token in numbers)):
+            ordinal = (ordinals.get(token) or numbers[token], ordinal_side[0][2] if ordinal_side else "left")
             used.add(i)
     if last:
         ordinal = (-1, ordinal_side[0][2] if ordinal_side else "left")
     attributes: dict[str, str] = {}
     negated: dict[str, tuple[str, ...]] = {}
-    filler = vocabulary().filler
+    filler, either = vocab.filler, set(data["conjunctions"]["or"])
     denied: set[int] = set()  # positions of negated values
-    for pos, attribute, value in _values(tokens, used, lexicons):
+    for pos, attribute, value in _values(tokens, used, lexicons, vocab):
         before = [i for i in range(pos) if tokens[i] not in filler or i + 1 in negations]
         prev = before[-1] if before else -1
-        if prev + 1 in negations or (tokens[prev] in ("or", "nor") and prev - 1 in denied if prev >= 0 else False):
+        if prev + 1 in negations or (tokens[prev] in either and prev - 1 in denied if prev >= 0 else False):
             negated[attribute] = (*negated.get(attribute, ()), value)
             denied.add(pos)
         elif attribute not in attributes:
@@ -161,22 +160,25 @@ def _part(tokens: list[str], lexicons: Mapping[str, Lexicon]) -> Reference:
                      extreme[0][2] if extreme else "", ordinal, size[0][2] if size else "", bool(other))
 
 
-def parse_reference(text: str, lexicons: Mapping[str, Lexicon]) -> Reference:
-    """The reference ``text`` makes, over the values of ``lexicons`` (attribute -> its lexicon)."""
+def parse_reference(text: str, lexicons: Mapping[str, Lexicon], locale: str = "en") -> Reference:
+    """The reference ``text`` makes in ``locale``, over the values of ``lexicons`` (attribute
+    -> its lexicon)."""
+    vocab = vocabulary(locale)
     tokens = words(text)
-    relation = _find(tokens, set(), _words()["relations"])
+    relation = _find(tokens, set(), vocab.references["relations"])
     if not relation:
-        return _part(tokens, lexicons)
+        return _part(tokens, lexicons, vocab)
     start, end, kind = relation[0]
-    target = _part(tokens[:start], lexicons)
+    target = _part(tokens[:start], lexicons, vocab)
     rest = tokens[end:]
     second = None
-    if kind == "between" and "and" in rest:
-        cut = rest.index("and")
-        rest, second = rest[:cut], _part(rest[cut + 1:], lexicons)
-    landmark = _part(rest, lexicons)
-    if landmark.empty:  # "the one next to it": no landmark named, the relation says nothing
-        return target
+    both = [i for i, t in enumerate(rest) if t in vocab.references["conjunctions"]["and"]]
+    if kind == "between" and both:
+        rest, second = rest[:both[0]], _part(rest[both[0] + 1:], lexicons, vocab)
+    landmark = _part(rest, lexicons, vocab)
+    if not landmark.attributes and not landmark.other:
+        # "the one next to it", "la tasse devant": no landmark named; the words are the target's
+        return _part(tokens, lexicons, vocab)
     return Reference(target.attributes, target.negated, target.side, target.extreme, target.ordinal, target.size,
                      target.other, kind, landmark, second if second is not None and not second.empty else None)
 
@@ -202,4 +204,4 @@ class RulesParser:
     name = "rules"
 
     def parse(self, text: str, lexicons: Mapping[str, Lexicon], locale: str) -> Reference:
-        return parse_reference(text, lexicons)
+        return parse_reference(text, lexicons, locale)

@@ -4,10 +4,10 @@ Attributes and negations filter; a landmark is found among all the scene's objec
 the relation keeps the objects that stand so to one of them (``next_to``: the nearest to a
 landmark, within 1.25 times the nearest's distance; ``left_of``/``right_of``/``above``/
 ``below``: on that side of it; ``between``: between two landmarks, the segment joining
-their centres); then, among what is
-left: ``side`` keeps those on that side of their middle (a table's back is the top of the
-image), ``extreme`` the one furthest that way, ``ordinal`` the n-th counted from a side,
-``size`` the largest or smallest, ``other`` the ones not shown last. Each step that would
+their centres); then, among what is left: ``side`` keeps those on that side of their
+middle (with two sides, of the image's middle along a way they lie close together; a
+table's back is the top of the image), ``extreme`` the one furthest that way, ``ordinal``
+the n-th counted from a side, ``size`` the largest or smallest, ``other`` the ones not shown last. Each step that would
 leave nothing is a contradiction: the result is then empty, and the dialogue says so.
 """
 
@@ -22,6 +22,7 @@ from .parse import Reference
 __all__ = ["resolve"]
 
 NEAR = 1.25
+SPREAD = 6  # objects spread over less than 1/SPREAD of the image are all on one side of it
 _AXIS = {"left": (0, 1), "right": (0, -1), "top": (1, 1), "bottom": (1, -1)}
 
 
@@ -68,8 +69,11 @@ def _ordered(objs: list[SceneObject], side: str) -> list[SceneObject]:
     return sorted(objs, key=lambda o: (sign * o.center[coord], o.id))
 
 
-def _on_side(objs: list[SceneObject], side: str) -> list[SceneObject]:
-    """The objects on ``side`` of the middle of their spread (all of them when they line up)."""
+def _on_side(objs: list[SceneObject], side: str, size: tuple[float, float] | None) -> list[SceneObject]:
+    """The objects on ``side`` of the middle of their spread ("the left one" of two); with the
+    image's ``size``, of the image's middle when they spread over less than a sixth of it that
+    way ("at the back on the right" of two mugs both at the back); all of them when none is
+    on that side."""
     if len(objs) < 2:
         return objs
     if side == "middle":
@@ -79,15 +83,17 @@ def _on_side(objs: list[SceneObject], side: str) -> list[SceneObject]:
         return [o for o in objs if math.hypot(o.center[0] - cx, o.center[1] - cy) <= best + 1.0]
     coord, sign = _AXIS[side]
     values = [o.center[coord] for o in objs]
-    mid = (min(values) + max(values)) / 2
+    spread = max(values) - min(values)
+    mid = size[coord] / 2 if size is not None and spread < size[coord] / SPREAD else (min(values) + max(values)) / 2
     return [o for o in objs if sign * (o.center[coord] - mid) < 0] or objs
 
 
-def _where(objs: list[SceneObject], ref: Reference, shown: Sequence[int]) -> list[SceneObject]:
-    if ref.other and shown:
-        objs = [o for o in objs if o.id not in shown]
-    for side in ref.side.split():
-        objs = _on_side(objs, side)
+def _where(objs: list[SceneObject], ref: Reference, shown: Sequence[int], scene: Scene) -> list[SceneObject]:
+    if ref.other and shown:  # "the other one" when nothing else is left: the words say nothing
+        objs = [o for o in objs if o.id not in shown] or objs
+    sides = ref.side.split()
+    for side in sides:  # two sides at once: each may be the table's, not the group's
+        objs = _on_side(objs, side, (float(scene.width), float(scene.height)) if len(sides) > 1 else None)
     if ref.extreme and objs:
         objs = _ordered(objs, ref.extreme)[:1]
     if ref.ordinal is not None and objs:
@@ -108,6 +114,7 @@ def resolve(ref: Reference, scene: Scene, candidates: Sequence[int], *, shown: S
     if ref.landmark is not None and ref.relation and objs:
         marks = [o for o in scene.objects
                  if _fits(o, ref.landmark) or (ref.second is not None and _fits(o, ref.second))]
-        marks = [m for m in marks if m.id not in {o.id for o in objs}] or marks
+        # the object meant is not its own landmark ("the mug next to the blue mug")
+        objs = [o for o in objs if o not in marks] or objs
         objs = _related(objs, marks, ref.relation) if marks else []
-    return [o.id for o in _where(objs, ref, shown)]
+    return [o.id for o in _where(objs, ref, shown, scene)]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -17,9 +18,13 @@ ADAPTIVE = (DIALOGS / "adaptive.yaml").read_text("utf-8")
 @pytest.mark.parametrize(("old", "new", "message"), [
     ("    choose_when: count <= 4\n", "    choose_when: count <= \n", "choose_when"),
     ("    choose_when: count <= 4\n", "    choose_when: colour > 2\n", "colour"),
-    ("      location: \"Is it one of the {n} on the {side}?\"\n", "", "'prompts' has no 'location'"),
-    ("      shape: \"{count} objects could be it. What shape is it?\"\n",
-     "      shape: \"What shape, {side}?\"\n", "side"),
+    ("      location:\n        en: \"Is it one of the {n} on the {side}?\"\n"
+     "        fr: \"Est-ce l'un des {n} {where} ?\"\n        es: \"¿Es uno de los {n} {where}?\"\n", "",
+     "'prompts' has no 'location'"),
+    ("        en: \"{count} objects could be it. What shape is it?\"\n",
+     "        en: \"What shape, {side}?\"\n", "side"),
+    ("        es: \"Podría ser cualquiera de {count} objetos. ¿De qué forma es?\"\n",
+     "        es: \"¿De qué forma es, {where}?\"\n", "where"),
     ("      choose: pick\n", "", "no transition for the case 'a numbered choice is due"),
     ("    reset: everything\n", "    reset: sometimes\n", "'reset' must be one of all, last, everything"),
     ("  pick:\n    inquiry: choose\n", "  pick:\n    inquiry: choose\n    reset: all\n",
@@ -37,24 +42,18 @@ def test_misuse_is_reported_with_a_position(old: str, new: str, message: str) ->
 
 
 def test_a_best_state_without_prompts() -> None:
-    broken = ADAPTIVE.replace('''    prompts:
-      shape: "{count} objects could be it. What shape is it?"
-      color: "{count} objects could be it. What colour is it?"
-      attribute: "{count} objects could be it. {question}"
-      location: "Is it one of the {n} on the {side}?"
-''', "")
+    broken = re.sub(r"    prompts:\n(?:      .*\n)+", "", ADAPTIVE, count=1)
     assert broken != ADAPTIVE
     with pytest.raises(FlowError, match="a best state needs 'prompts'"):
         Engine.from_text(broken, "adaptive.yaml")
 
 
 def test_reset_last_undoes_the_last_answer(tmp_path: Path) -> None:
-    flow = ADAPTIVE.replace(
-        "  confirm:\n    inquiry: confirm\n    prompt: \"Is this it: {object}?\"\n    next:\n      yes: identified\n"
-        "      no: start_over\n",
-        "  confirm:\n    inquiry: confirm\n    prompt: \"Is this it: {object}?\"\n    next:\n      yes: identified\n"
-        "      no: undo\n  undo:\n    inquiry: say\n    reset: last\n"
-        "    prompt: \"Then my last question went wrong.\"\n    next: ask\n")
+    flow = re.sub(r"(  confirm:\n    inquiry: confirm\n    prompt:\n(?:      .*\n)+    next:\n      yes: identified\n)"
+                  r"      no: start_over\n",
+                  r"\1      no: undo\n  undo:\n    inquiry: say\n    reset: last\n"
+                  r"    prompt: \"Then my last question went wrong.\"\n    next: ask\n", ADAPTIVE)
+    assert "  undo:" in flow
     engine = Engine.from_text(flow.replace("    choose_when: count <= 4\n", "    choose_when: count < 0\n"))
     from itr_engine import Scene
 

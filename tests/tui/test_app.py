@@ -237,7 +237,7 @@ async def test_options_shown_again_do_not_crash_the_app() -> None:
         await _ready(pilot)
         await _say(pilot, "purple")
         assert app.session is not None and app.session.prompt.kind == "choose"
-        for text in ("banana", "repeat", "green"):
+        for text in ("banana", "repeat", "7"):
             await _say(pilot, text)
             assert app.failure is None and app.session.prompt.kind == "choose"
         await pilot.click(app.option_button("2"))

@@ -1,0 +1,26 @@
+# English: vocabulary.yaml holds the words answers are read with; `say` is how the
+# engine names things (descriptions, lists, sides), laid out as in the other locales.
+# A noun not listed is the value itself, its plural vocabulary.yaml's (else +s / +es).
+say:
+  article: {m: the, f: the, mp: the, fp: the}
+  describe: "{article} {adjective} {noun} at {position}"
+  what: "{adjective} {noun}"
+  counted: "{n} {adjective} {noun}"
+  object: [object, objects, m]
+  nouns: {}
+  adjectives: {}
+  positions:
+    top left: top left
+    top: top
+    top right: top right
+    middle left: middle left
+    centre: centre
+    middle right: middle right
+    bottom left: bottom left
+    bottom: bottom
+    bottom right: bottom right
+  sides: {left: left, right: right, top: top, bottom: bottom}
+  where: {left: on the left, right: on the right, top: at the top, bottom: at the bottom}
+  # told apart, when two options would read the same ("the grey fork at centre, further left")
+  apart: {left: further left, right: further right, top: further back, bottom: further forward, between: in between}
+  words: {yes: "yes", no: "no", none: none, and: and}

@@ -1,0 +1,113 @@
+"""Answers understood in every locale of a flow (issue 15), and everything the engine fills in
+said in the session's locale: descriptions with gender and number, sides, known words."""
+
+from __future__ import annotations
+
+import pytest
+
+from itr_engine import Engine, Scene
+from itr_engine.answers import hear, hear_command, words
+from itr_engine.descriptions import describe, inventory, kinds_of
+from itr_engine.vocabulary import LOCALES, locale_data, vocabulary
+
+from .conftest import DIALOGS, SCENES
+
+TABLE = SCENES / "kitchen_table.json"
+
+
+@pytest.fixture(scope="module")
+def table() -> Scene:
+    return Scene.load(TABLE)
+
+
+def test_french_elision_splits_and_english_contractions_join() -> None:
+    assert words("l'assiette, c'est ça") == ["l", "assiette", "c", "est", "ça"]
+    assert words("it's the one, isn't it? I'd like") == ["its", "the", "one", "isnt", "it", "id", "like"]
+
+
+@pytest.mark.parametrize(("locale", "text", "meaning"), [
+    ("es", "la roja", "red"), ("es", "rojo", "red"), ("es", "AZULES", "blue"), ("fr", "bleue", "blue"),
+    ("fr", "blanches", "white"), ("es", "red", "red"),  # English stays understood
+])
+def test_colours_in_every_form(locale: str, text: str, meaning: str) -> None:
+    assert hear(text, vocabulary(locale).colors).value == meaning
+
+
+@pytest.mark.parametrize(("locale", "text", "meaning"), [
+    ("es", "sí", "yes"), ("es", "claro que sí", "yes"), ("es", "no", "no"), ("fr", "oui", "yes"),
+    ("fr", "d'accord", "yes"), ("fr", "non", "no"),
+])
+def test_yes_and_no(locale: str, text: str, meaning: str) -> None:
+    assert hear(text, vocabulary(locale).yes_no).value == meaning
+
+
+@pytest.mark.parametrize(("locale", "text", "command"), [
+    ("es", "ayuda", "help"), ("es", "empezar de nuevo", "start_over"), ("es", "salir", "quit"),
+    ("fr", "recommencer", "start_over"), ("fr", "répète", "repeat"), ("fr", "quit", "quit"),
+])
+def test_commands(locale: str, text: str, command: str) -> None:
+    assert hear_command(text, locale) == command
+
+
+def test_a_locale_without_words_is_understood_in_english() -> None:
+    assert vocabulary("de") is vocabulary("en")
+    assert locale_data("../../etc/passwd") == {}  # a locale is a name, never a path
+
+
+def test_no_word_of_a_locale_means_two_things_in_one_lexicon() -> None:
+    for locale in LOCALES:
+        vocab = vocabulary(locale)
+        for name, lexicon in (("colors", vocab.colors), ("shapes", vocab.shapes), ("numbers", vocab.numbers),
+                              ("commands", vocab.commands), ("sides", vocab.sides),
+                              *((f"values.{a}", lex) for a, lex in vocab.values.items())):
+            owners: dict[str, set[str]] = {}
+            for meaning, ws in lexicon.items():
+                for w in ws:
+                    owners.setdefault(w, set()).add(meaning)
+            clashes = {w: m for w, m in owners.items() if len(m) > 1}
+            assert not clashes, f"{locale} {name}: {clashes}"
+
+
+def test_every_locale_names_every_packaged_colour_shape_and_position() -> None:
+    en = locale_data("en")["say"]
+    for locale in LOCALES:
+        say = locale_data(locale)["say"]
+        assert set(say) == set(en), locale
+        assert set(say["positions"]) == set(en["positions"])
+        if locale != "en":
+            assert set(say["adjectives"]["color"]) == set(vocabulary().colors)
+            assert set(say["nouns"]["shape"]) == set(vocabulary().shapes)
+
+
+def test_descriptions_agree_in_gender_and_number(table: Scene) -> None:
+    mug, plate = table.by_id(3), table.by_id(0)
+    assert describe(mug, table, "es") == "la taza roja arriba a la izquierda"
+    assert describe(plate, table, "es") == "el plato blanco abajo a la izquierda"
+    assert describe(plate, table, "fr") == "l'assiette blanche en bas à gauche"
+    assert describe(mug, table) == "the red mug at top left"
+    assert inventory(table, [0, 1, 3, 5], "es") == "2 platos blancos, 2 tazas rojas"
+    assert inventory(table, [0, 1, 3, 5], "fr") == "2 assiettes blanches, 2 tasses rouges"
+    assert kinds_of(table, "es") == "platos, tazas, tenedores y servilletas"
+
+
+def test_a_location_question_in_spanish_says_its_side_in_spanish(fig6: Scene) -> None:
+    text = (DIALOGS / "adaptive.yaml").read_text("utf-8")
+    session = Engine.from_text(text.replace("choose_when: count <= 4", "choose_when: count < 0")).start(
+        fig6, locale="es")
+    while session.prompt.kind != "location" and not session.finished:
+        session.answer("morado" if session.prompt.kind == "color" else "cuadrado")
+    assert session.prompt.kind == "location"
+    assert "left" not in session.prompt.text and "top" not in session.prompt.text
+    assert session.prompt.text.startswith("¿Es uno de los") and session.prompt.text.endswith(("izquierda?", "arriba?"))
+    assert set(session.prompt.known) >= {"sí", "no"}
+    before = list(session.prompt.candidates)
+    session.answer("sí")
+    assert session.prompt.candidates != before
+
+
+def test_known_words_are_the_locales(table: Scene) -> None:
+    session = Engine.from_yaml("kitchen").start(table, locale="fr")
+    assert "assiette" in session.prompt.known and "plate" not in session.prompt.known
+    session.answer("une théière")
+    assert session.prompt.reprompt and "Je connais" not in session.prompt.text
+    assert "théière" in " ".join(session.prompt.messages) and "assiettes" in " ".join(session.prompt.messages)

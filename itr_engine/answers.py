@@ -101,7 +101,7 @@ def hear(text: str, lexicon: Lexicon, *, vocab: Vocabulary | None = None, fuzzy:
         if token in single:
             hits.add(single[token])
             continue
-        if not fuzzy or token in vocab.filler or len(token) < vocab.fuzzy_min_length:
+        if not fuzzy or token in vocab.filler or token in vocab.known or len(token) < vocab.fuzzy_min_length:
             continue
         best = nearest(token, single, vocab)
         if best is not None:

@@ -10,7 +10,7 @@ mix: "la taza red"); a locale without a file is understood in English.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from importlib import resources
 from typing import Any
 
@@ -50,6 +50,14 @@ class Vocabulary:
     attributes: tuple[str, ...] = ()
     values: dict[str, Lexicon] = field(default_factory=dict)
     references: dict[str, Any] = field(default_factory=dict)  # how people refer in one breath (reference/parse.py)
+
+    @cached_property
+    def known(self) -> frozenset[str]:
+        """Every single word of the vocabulary's word lists: a word listed for one meaning is
+        never taken for a misspelling of another ("verte" is green, not "verre")."""
+        lists = [self.shapes, self.colors, self.sides, self.commands, self.numbers, *self.values.values(),
+                 {"": self.yes}, {"": self.no}]
+        return frozenset(w for lexicon in lists for ws in lexicon.values() for p in ws for w in p.split())
 
     @property
     def yes_no(self) -> Lexicon:

@@ -17,6 +17,7 @@ from textual.widgets import Button, DataTable, Footer, Header, Input, RichLog, S
 from itr_engine import Engine, ItrError, Prompt, Session
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from itr_engine.inquiry.registry import find
+from itr_engine.options import check_locale
 
 from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
 from .screens import HelpScreen, OpenScreen
@@ -28,6 +29,10 @@ __all__ = ["ItrApp", "OptionButton"]
 COMMANDS = ("repeat", "back", "quit", "none")
 QUIT_AGAIN = 3.0  # seconds within which a second q quits
 ANSWER_PLACEHOLDER = "your answer"
+#: What the answer box says once the dialogue has ended, and what it then takes.
+ENDED_HINT = "type r to start again, o to open another image, q to quit"
+AFTER_THE_END = {"r": "restart", "restart": "restart", "again": "restart", "o": "open", "open": "open",
+                 "q": "quit", "quit": "quit", "exit": "quit"}
 
 
 class ItrApp(App[None]):
@@ -56,7 +61,7 @@ class ItrApp(App[None]):
 
     def __init__(self, source: str | int | None = None, *, dialog: str = DEFAULT_DIALOG,
                  camera: str | int | None = None, backend: str = DEFAULT_PERCEPTION, mode: str = "auto",
-                 measure: bool = True, debug: bool = False) -> None:
+                 measure: bool = True, debug: bool = False, locale: str | None = None) -> None:
         super().__init__()
         self.show_tracebacks = debug
         self.failure: BaseException | None = None
@@ -67,6 +72,7 @@ class ItrApp(App[None]):
         self.mode = mode
         self.measure = measure
         self.engine = Engine.from_yaml(dialog)
+        self.locale = check_locale(locale, self.engine.flow.spec)  # a locale the flow lacks: an error now
         self.loaded: Loaded | None = None
         self.session: Session | None = None
         self.transcript = Transcript()
@@ -170,7 +176,7 @@ class ItrApp(App[None]):
         assert self.loaded is not None
         if self.session is not None:
             self.session.close()
-        self.session = self.engine.start(self.loaded.scene)
+        self.session = self.engine.start(self.loaded.scene, locale=self.locale)
         answer = self.query_one("#answer", Input)
         answer.disabled = False
         answer.value = ""
@@ -208,9 +214,8 @@ class ItrApp(App[None]):
             result = self.session.result
             assert result is not None
             self.transcript.add("result", result.outcome, questions=result.questions)
-            answer.disabled = True
-            answer.placeholder = "r: start again · o: open another image · q q: quit"
-            self.query_one("#candidates", DataTable).focus()
+            answer.placeholder = ENDED_HINT  # the box stays a text box: what is typed now is read as below
+            answer.focus()
 
     def _show_options(self, prompt: Prompt) -> None:
         """The options as buttons in fixed slots, relabelled for each prompt. Slots are never
@@ -237,7 +242,10 @@ class ItrApp(App[None]):
         return next(b for b in self.query(OptionButton).results(OptionButton) if b.display and b.key == key)
 
     def answer(self, text: str) -> None:
-        if self.session is None or self.session.finished:
+        if self.session is None:
+            return
+        if self.session.finished:
+            self._after_the_end(text)
             return
         self._say(text or "(nothing)", robot=False)
         self.transcript.add("person", text)
@@ -247,6 +255,24 @@ class ItrApp(App[None]):
             self.notify(str(exc), severity="error")
             return
         self._show(prompt)
+
+    def _after_the_end(self, text: str) -> None:
+        """What is typed once the dialogue has ended: r (or "start over") starts again, o opens
+        another image, q (or "quit") quits; anything else is answered with what can be done."""
+        from itr_engine.answers import hear_command
+
+        said = text.strip().lower()
+        command = AFTER_THE_END.get(said) or {"start_over": "restart", "quit": "quit"}.get(
+            hear_command(text, self.locale or "en") or "")
+        if command == "restart":
+            self.action_restart()
+        elif command == "open":
+            self.action_open()
+        elif command == "quit":
+            self.exit()
+        elif said:
+            self._say(text, robot=False)
+            self._say(f"This dialogue has ended. {ENDED_HINT[0].upper()}{ENDED_HINT[1:]}.")
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         if event.input.id == "answer":
@@ -268,7 +294,7 @@ class ItrApp(App[None]):
         ids = list(prompt.candidates)
         if self.session is not None and self.session.finished and self.session.result and self.session.result.object:
             ids = [self.session.result.object.id]
-        for row in rows_for(self.loaded, ids):
+        for row in rows_for(self.loaded, ids, self.locale):
             w = f"{row.w:.2f}" if row.w < 100 else f"{row.w:.0f}"
             badge = Text(f" {row.level} {row.words} ", style=f"bold black on {row.color}")
             table.add_row(str(row.number), f"{row.what}, {row.where}", w, str(row.asks), badge, key=str(row.object_id))

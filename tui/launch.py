@@ -23,6 +23,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("source", nargs="?", metavar="IMAGE|SCENE.json", help="default: the bundled scene (Figure 26)")
     p.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"flow file or packaged name (default "
                    f"{DEFAULT_DIALOG}: information gain; --dialog thesis gives the thesis method)")
+    p.add_argument("--locale", metavar="LOCALE", help="the language of the dialogue, one the flow has (adaptive "
+                   "and kitchen: en, fr, es; answers are understood in it); default the flow's own")
     p.add_argument("--camera", metavar="N|VIDEO", help="camera index or video file; c takes a frame")
     p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception backend (default {DEFAULT_PERCEPTION})")
     p.add_argument("--ascii", action="store_true", help="draw the scene in plain ASCII")
@@ -32,7 +34,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     source: str | int | None = args.source if args.source else camera
     try:
         app = ItrApp(source, dialog=args.dialog, camera=camera, backend=args.backend,
-                     mode="ascii" if args.ascii else "auto", debug=args.debug)
+                     mode="ascii" if args.ascii else "auto", debug=args.debug, locale=args.locale)
     except ItrError as exc:
         print(f"itr tui: {exc}", file=sys.stderr)
         return 1

@@ -68,16 +68,16 @@ class Row:
     color: str
 
 
-def rows_for(loaded: Loaded, candidates: list[int]) -> list[Row]:
-    """The candidate list: numbered in the order the dialogue holds them."""
+def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[Row]:
+    """The candidate list: numbered in the order the dialogue holds them, in ``locale``'s words."""
     by_id = {o["id"]: o for o in loaded.workload["objects"]}
     rows = []
     for n, cid in enumerate(candidates, start=1):
         obj = loaded.scene.by_id(cid)
         info = by_id[cid]
         cat = info["category"]
-        what = what_it_is(obj)
-        rows.append(Row(n, cid, what, position(obj, loaded.scene), info["W"], loaded.predicted.get(cid, 0),
+        what = what_it_is(obj, locale)
+        rows.append(Row(n, cid, what, position(obj, loaded.scene, locale), info["W"], loaded.predicted.get(cid, 0),
                         cat["level"], cat["words"], cat["color"]))
     return rows
 

@@ -66,7 +66,8 @@ async def test_figure6_with_the_thesis_flow_to_the_end() -> None:
         assert app.session is not None and app.session.result is not None
         assert app.session.result.outcome == "identified" and app.session.result.questions == 3
         assert thumb.marks.found == 0 and "done" in _indicator(app)
-        assert app.query_one("#answer", Input).disabled
+        answer = app.query_one("#answer", Input)
+        assert not answer.disabled and answer.has_focus and "start again" in answer.placeholder
 
 
 async def test_cluttered_bundled_scene_with_the_adaptive_flow() -> None:
@@ -281,7 +282,7 @@ async def test_the_picker_starts_where_the_person_is(tmp_path: Path, monkeypatch
             await _say(pilot, "circle")
             await _say(pilot, "yes")
             assert app.session is not None and app.session.finished, _log(app)
-            assert answer.disabled and "start again" in answer.placeholder
+            assert not answer.disabled and "start again" in answer.placeholder
         await pilot.press("ctrl+o")
         await pilot.pause()
         assert app.screen.query_one("#tree").path == SCENES  # the folder of the image opened
@@ -304,7 +305,7 @@ async def test_an_empty_scene_says_so() -> None:
         await _ready(pilot)
         assert app.failure is None and app.session is not None and app.session.finished
         assert "I see no objects" in _log(app)
-        assert app.query_one("#answer", Input).disabled
+        assert "start again" in app.query_one("#answer", Input).placeholder
 
 
 async def test_an_unexpected_error_ends_the_app_with_status_1(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -323,17 +324,32 @@ async def test_an_unexpected_error_ends_the_app_with_status_1(monkeypatch: pytes
 
 
 async def test_a_word_typed_after_the_end_does_not_close_the_app() -> None:
-    """After the dialogue ends the box is disabled and letters are keys: "square" used to reach q
-    (quit). One q now only asks; a second q within 3 s quits, Ctrl+Q at once."""
-    app = ItrApp(str(EMPTY), dialog="adaptive", measure=False)
+    """After the dialogue ends the box stays a text box: "square" used to reach q (quit), and
+    "the other one" o (the file picker). Now what is typed is read: anything but r, o or q (or
+    "start over", "quit") is answered with what can be done; q quits."""
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="adaptive", measure=False)
     async with app.run_test(size=(120, 36)) as pilot:
         await _ready(pilot)
-        assert app.session is not None and app.session.finished
-        await pilot.press(*"sq")
+        for text in ("square", "purple", "yes"):
+            await _say(pilot, text)
+        while app.session is not None and not app.session.finished:
+            await _say(pilot, "yes")
+        for text in ("the other one", "square"):
+            await _say(pilot, text)
+            assert app.is_running and app.failure is None
+            assert "This dialogue has ended" in _log(app).split("you:   ")[-1]
+            assert len(app.screen_stack) == 1  # no file picker
+        await _say(pilot, "start over")
+        assert app.session is not None and not app.session.finished
+        while not app.session.finished:
+            await _say(pilot, "yes" if app.session.prompt.kind in ("confirm", "location") else "1")
+        await pilot.press(*"sq")  # typed into the box: nothing happens until Enter
         await pilot.pause()
-        assert app.is_running and app.failure is None
-        await pilot.press("q")
+        assert app.is_running
+        await pilot.press("enter")
         await pilot.pause()
+        assert app.is_running and "This dialogue has ended" in _log(app)
+        await _say(pilot, "q")
         assert not app.is_running
 
 

@@ -2,7 +2,8 @@
 misspellings, junk, digits, commands, empty lines, restart and open keys, resizes.
 
 The app must never raise, and after every step the dialogue either goes on (a prompt is
-shown and the answer box takes text) or has ended cleanly (a result, the box disabled).
+shown and the answer box takes text) or has ended cleanly (a result, the box saying what it
+takes now).
 Sequences are seeded: a failure names the flow, the scene and the seed.
 """
 
@@ -63,7 +64,7 @@ def _check(app: ItrApp, where: str) -> None:
     if app.session is None:  # nothing loaded yet (or the file could not be read)
         return
     if app.session.finished:
-        assert app.session.result is not None and answer.disabled, where
+        assert app.session.result is not None and "start again" in answer.placeholder, where
     else:
         assert not answer.disabled, where
         text = app.session.prompt.text

@@ -7,14 +7,18 @@
 # of the construction (itr_engine.bench.corpus) makes the target the only object meant.
 en:
   attributes: ["{the} {adj} {noun}", "could you bring me {the} {adj} {noun} please", "I'd like {the} {adj} {noun}",
-               "{adj} {noun}", "can I have {the} {adj} {noun}", "it's {the} {adj} {noun}"]
+               "{adj} {noun}", "can I have {the} {adj} {noun}", "it's {the} {adj} {noun}",
+               "{noun}, the {adj} one", "uh, the {adj} {noun} I think", "the {adj} one, a {noun}",
+               "hmm the {adj} {noun}, please", "a {adj} {noun}"]
   category: ["{the} {noun}", "the {noun} please", "could you get me the {noun}"]
-  location: ["{the} {noun} {where}", "the {noun} {where} please", "I want the {noun} {where}"]
+  location: ["{the} {noun} {where}", "the {noun} {where} please", "I want the {noun} {where}",
+             "the {noun}, the one {where}", "{where}, the {noun}"]
   ordinal: ["{the} {nth} {noun} from the {from}", "the {nth} {noun} from the {from} please"]
   size: ["{the} {big} {noun}", "{the} {small} {noun}"]
   relation: ["{the} {noun} next to {lof} {ladj} {lnoun}", "{the} {noun} near {lof} {ladj} {lnoun}",
              "the {noun} beside {lof} {ladj} {lnoun}"]
-  negation: ["{the} {noun} that is not {other}", "the {noun} that isn't {other}", "not the {other} {noun}"]
+  negation: ["{the} {noun} that is not {other}", "the {noun} that isn't {other}", "not the {other} {noun}",
+             "the {noun}, not the {other} one", "a {noun} that's not {other}"]
   correction: "no, I meant the {adj} one"
   words:
     where: {left: [on the left, on the left hand side], right: [on the right, to the right],
@@ -26,13 +30,13 @@ en:
     of: {m: the, f: the}
 es:
   attributes: ["{the} {noun} {adj}", "¿me traes {the} {noun} {adj}, por favor?", "quiero {the} {noun} {adj}",
-               "{noun} {adj}"]
+               "{noun} {adj}", "{the} {noun}, {the} {adj}", "pues {the} {noun} {adj}, creo"]
   category: ["{the} {noun}", "{the} {noun}, por favor", "dame {the} {noun}"]
   location: ["{the} {noun} {where}", "quiero {the} {noun} {where}"]
   ordinal: ["{the} {nth} {noun} desde la {from}", "{the} {nth} {noun} empezando por la {from}"]
   size: ["{the} {noun} más grande", "{the} {noun} más {small}"]
   relation: ["{the} {noun} al lado {lof} {lnoun} {ladj}", "{the} {noun} cerca {lof} {lnoun} {ladj}"]
-  negation: ["{the} {noun} que no es {other}", "{the} {noun} que no sea {other}"]
+  negation: ["{the} {noun} que no es {other}", "{the} {noun} que no sea {other}", "{the} {noun}, pero no {the} {other}"]
   correction: "no, {the} {adj}"
   words:
     where: {left: [a la izquierda, de la izquierda], right: [a la derecha, de la derecha],
@@ -49,7 +53,7 @@ fr:
   ordinal: ["{art} {nth} {bare} en partant de la {from}", "{art} {nth} {bare} à partir de la {from}"]
   size: ["{big} {bare}", "{small} {bare}"]
   relation: ["{the} {noun} à côté {lof} {lnoun} {ladj}", "{the} {noun} près {lof} {lnoun} {ladj}"]
-  negation: ["{the} {noun} qui n'est pas {other}", "{the} {noun} pas {other}"]
+  negation: ["{the} {noun} qui n'est pas {other}", "{the} {noun} pas {other}", "{the} {noun}, mais pas {art} {other}"]
   correction: "non, {the} {adj}"
   words:
     where: {left: [à gauche, sur la gauche], right: [à droite, sur la droite],

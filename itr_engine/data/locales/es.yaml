@@ -43,7 +43,7 @@ understand:
   filler: [el, la, los, las, lo, un, una, unos, unas, de, del, al, a, es, esta, está, este, eso, ese, esa,
            que, por, favor, me, mi, puedes, podrías, puede, podría, traer, tráeme, traerme, trae, dame, darme,
            pasa, pásame, quiero, quisiera, busco, necesito, creo, yo, pues, bueno, cosa, objeto, color, forma,
-           en, hmm, eh, perdona, perdón, quería, decir, quise, digo, mejor, hay, esquina, traes, pasas, tú]
+           en, hmm, eh, perdona, perdón, quería, decir, quise, digo, mejor, hay, esquina, traes, pasas, tú, pero]
   values:
     size:
       small: [pequeño, pequeña, pequeños, pequeñas, chico, chica, chiquito, chiquita, diminuto]

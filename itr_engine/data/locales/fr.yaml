@@ -44,7 +44,7 @@ understand:
            plait, sil, te, vous, voudrais, veux, peux, pourrais, pouvez, pourriez, apporter, apporte, apportez,
            donne, donner, donnez, passe, passer, cherche, besoin, ai, jai, pense, crois, euh, hum, bon, ben, alors,
            chose, objet, truc, couleur, forme, en, celui, celle, ci, là, qui, voulais, dire, plutôt, y, a,
-           s, n, qu, t, tu, peux, coin, désolé]
+           s, n, qu, t, tu, peux, coin, désolé, mais]
   values:
     size:
       small: [petit, petite, petits, petites, minuscule]

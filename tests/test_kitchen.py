@@ -45,7 +45,8 @@ def test_a_flows_vocabulary_merges_words_only_where_it_says_so() -> None:
         assert session.answer(word).kind == "confirm" and session.prompt.highlight == found, word
     plain = Engine.from_yaml("adaptive").start(_table(*[("mug", "white"), ("glass", "white")] * 3))
     assert plain.prompt.kind == "category"
-    assert "fits none" in " ".join(plain.answer("a cup").messages)  # no vocabulary says a cup is a mug here
+    prompt = plain.answer("a cup")  # no vocabulary says a cup is a mug here: said so, and asked again
+    assert prompt.reprompt and prompt.messages == ["I know no 'cup' here; I see mugs and glasses."]
 
 
 def test_an_objects_own_name_wins_over_a_synonym() -> None:

@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from .base import Context
     from .narrowing import Guards
 
-__all__ = ["MARK", "apply_description", "correct", "corrects_to", "is_description", "read_description"]
+__all__ = ["MARK", "absent_kind", "apply_description", "correct", "corrects_to", "is_description", "read_description"]
 
 #: How an understood description travels as an answer's value (the kinds' values are text).
 MARK = "description:"
@@ -31,11 +31,19 @@ def read_description(ctx: Context, text: str, asked: str, plain: str | None) -> 
     ref = ctx.understand(text)
     if ref is None or ref.empty:
         return plain
+    if absent_kind(ctx, ref):
+        return None  # "the black cup" where there is no cup: said so, and asked again
     says_more = set(ref.attributes) - {asked} or ref.negated or ref.landmark or ref.ordinal or ref.extreme \
         or ref.size or ref.other or (ref.side and asked)  # a side answers a location question itself
     if plain is not None and not says_more:
         return plain
     return MARK + json.dumps(ref.to_dict(), sort_keys=True)
+
+
+def absent_kind(ctx: Context, ref: Reference) -> str | None:
+    """The kind of thing ``ref`` names that no object of the scene is ("cup"), if any."""
+    kind = ref.attributes.get("category")
+    return kind if kind is not None and not any(o.category == kind for o in ctx.scene.objects) else None
 
 
 def is_description(value: str) -> bool:

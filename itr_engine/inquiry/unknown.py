@@ -31,21 +31,26 @@ def _strings(data: Any) -> Iterable[str]:
 
 def unknown_words(ctx: Context, text: str, lexicons: Mapping[str, Lexicon]) -> list[str]:
     """The words of ``text`` neither ``lexicons`` (the scene's attributes) nor the vocabulary
-    hold (nor spell nearly), in order."""
+    hold, nor spell nearly a value of ``lexicons`` ("tetera" is not "tercera"), in order."""
     vocab = vocabulary(ctx.locale)
-    known = {w for phrase in _strings([vocab.shapes, vocab.colors, vocab.yes, vocab.no, vocab.sides, vocab.commands,
-                                       vocab.numbers, vocab.filler, vocab.references, vocab.values, lexicons])
-             for w in words(phrase)}
+    values = {w for phrase in _strings(list(lexicons.values())) for w in words(phrase)}
+    known = values | {w for phrase in _strings([vocab.yes, vocab.no, vocab.sides, vocab.commands, vocab.numbers,
+                                                vocab.filler, vocab.references]) for w in words(phrase)} | vocab.known
     return [t for t in dict.fromkeys(words(text))
-            if t not in known and not t.isdigit() and nearest(t, known, vocab) is None]
+            if t not in known and not t.isdigit() and nearest(t, values, vocab) is None]
 
 
 def not_known(ctx: Context, text: str, lexicons: Mapping[str, Lexicon]) -> str | None:
     """The sentence for an answer with a word the engine does not know, else ``None``."""
-    from ..descriptions import kinds_of
+    from ..descriptions import kinds_of, name_of
     from ..phrases import phrase
+    from .description import absent_kind
 
     unknown = unknown_words(ctx, text, lexicons)
+    if not unknown:
+        ref = ctx.understand(text)
+        kind = absent_kind(ctx, ref) if ref is not None else None
+        unknown = [name_of("category", kind, ctx.locale)] if kind is not None else []
     if not unknown or not ctx.scene.objects:
         return None
     kinds = kinds_of(ctx.scene, ctx.locale)

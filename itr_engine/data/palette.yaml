@@ -7,22 +7,27 @@
 #
 # The prototypes are typical colour-name centroids (the xkcd colour survey and the
 # CSS/X11 names), not the generator's colours, so the benchmark is not tuned on itself.
+# LEGO's light colours and dark ones on real photos called for more (each an xkcd name's
+# colour): azure and light blue (blue), maroon (red), reddish brown (brown), pink purple
+# (pink), bluish purple (purple). A dark colour shows less chroma: below L* 50 the
+# neutral bar falls with lightness, to half of it at L* 25 (a reddish-brown brick at
+# L* 28, chroma 11, is brown, not grey).
 
 lightness_weight: 0.45
-neutral_chroma: 14
+neutral_chroma: 16
 neutral:
   white: 78      # L* at or above: white
   black: 26      # L* below: black; between: grey
 
 prototypes:
-  red:    [[229, 0, 0], [200, 30, 40], [160, 20, 30], [255, 60, 60]]
+  red:    [[229, 0, 0], [200, 30, 40], [160, 20, 30], [255, 60, 60], [110, 25, 35]]
   orange: [[249, 115, 6], [255, 140, 0], [230, 100, 30], [255, 165, 60]]
   yellow: [[255, 255, 20], [255, 215, 0], [240, 200, 40], [250, 235, 110]]
   green:  [[21, 176, 26], [34, 139, 34], [60, 180, 75], [0, 120, 70], [120, 200, 60]]
-  blue:   [[3, 67, 223], [30, 100, 200], [0, 0, 180], [70, 130, 230], [20, 50, 130]]
-  purple: [[126, 30, 156], [128, 0, 128], [150, 80, 190], [90, 30, 120]]
-  pink:   [[255, 129, 192], [255, 105, 180], [240, 130, 170], [255, 170, 200]]
-  brown:  [[101, 55, 0], [139, 69, 19], [120, 75, 40], [90, 50, 25]]
+  blue:   [[3, 67, 223], [30, 100, 200], [0, 0, 180], [70, 130, 230], [20, 50, 130], [40, 200, 250], [140, 195, 235]]
+  purple: [[126, 30, 156], [128, 0, 128], [150, 80, 190], [90, 30, 120], [90, 60, 200]]
+  pink:   [[255, 129, 192], [255, 105, 180], [240, 130, 170], [255, 170, 200], [215, 120, 215]]
+  brown:  [[101, 55, 0], [139, 69, 19], [120, 75, 40], [90, 50, 25], [85, 55, 60]]
   white:  [[255, 255, 255]]
   grey:   [[146, 149, 145]]
   black:  [[0, 0, 0]]

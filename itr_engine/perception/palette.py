@@ -43,8 +43,9 @@ class Palette:
         d = (((lab[:, None, :] - self.labs[None, keep, :]) * w) ** 2).sum(axis=2)
         out = self.owner[keep][np.argmin(d, axis=1)]
         chroma = np.hypot(lab[:, 1], lab[:, 2])
-        neutral = chroma < self.neutral_chroma
         light = lab[:, 0]
+        # dark colours have less chroma to show: the bar falls with lightness below L* 50, to half
+        neutral = chroma < self.neutral_chroma * np.clip(light / 50.0, 0.5, 1.0)
         grey = np.where(light >= self.white_l, self.names.index("white"),
                         np.where(light < self.black_l, self.names.index("black"), self.names.index("grey")))
         return np.where(neutral, grey, out)

@@ -101,12 +101,38 @@ def test_real_lego_photos_are_reported_not_hidden() -> None:
     """Four real photos, labelled by hand (tests/data/fc_reference/lego_labels.yaml).
 
     The numbers are what `itr bench perception --photos` reports; this guards them against
-    regressions: 12 of 15 bricks found, 8 shapes and 6 colours right, 4 false detections.
+    regressions: 12 of 15 bricks found, 8 shapes and 11 colours right (6 before the palette
+    learnt LEGO's light and dark colours), 4 false detections.
     """
     r = bench_photos(FC / "lego_labels.yaml", backends=["blocks"])["blocks"]
     assert r["bricks"] == 15
-    assert r["found"] >= 12 and r["shape_ok"] >= 8 and r["color_ok"] >= 6
+    assert r["found"] >= 12 and r["shape_ok"] >= 8 and r["color_ok"] >= 11
     assert r["false_positives"] <= 4
+
+
+def test_the_palette_names_the_bricks_of_real_photos() -> None:
+    """The colour at the middle of each hand-labelled brick (a 13 x 13 median, no
+    segmentation involved) takes its label's name for 14 of the 15 bricks; the one left is a
+    blue-violet round brick called purple by its labeller and blue here (hue 296 in L*a*b*,
+    bluer than a pure blue's)."""
+    import cv2
+    import numpy as np
+
+    from itr_engine.perception.palette import palette, to_lab
+    from itr_engine.yaml12 import load_yaml12
+
+    pal, right, wrong = palette(), 0, []
+    for name, spec in load_yaml12((FC / "lego_labels.yaml").read_text("utf-8")).items():
+        bgr = cv2.imread(str(FC / name)).astype(np.float32)
+        for brick in spec["bricks"]:
+            x, y = brick["at"]
+            rgb = np.median(bgr[y - 6:y + 7, x - 6:x + 7].reshape(-1, 3), axis=0)[::-1] / 255.0
+            said = pal.name(to_lab(rgb.reshape(1, 3).astype(np.float32)))
+            if said == brick["color"] or said in brick.get("also", []):
+                right += 1
+            else:
+                wrong.append((name, brick["note"], said))
+    assert right >= 14, wrong
 
 
 def test_the_shipped_colour_name_table_is_the_palettes_own() -> None:

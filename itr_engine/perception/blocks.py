@@ -1,14 +1,21 @@
 """The ``blocks`` backend (the default): coloured blocks on a table, found robustly.
 
-1. The table is modelled as a smooth surface (a quadratic in x and y per colour channel,
-   fitted with outlier rejection on a 1/8 image), which absorbs uneven light.
-2. Foreground is what differs from the table by more than ``threshold`` in CIE L*a*b*;
-   a pixel only darker than the table, with the same chroma, is a shadow and is not counted.
-3. Each blob's pixels are named against the palette after the local light is divided out;
-   blobs of two colours are split along the colours; a blob of one colour that no shape
-   fits is split at the necks of its distance transform (watershed).
-4. Shape from contour geometry (:mod:`.shapes`), colour from the median of the blob
-   (:mod:`.palette`), α from contacts (:mod:`.regions`).
+1. The surface under each pixel is a median over a window much wider than an object (on a
+   160 px copy), taken twice: the second time with what the first look found painted over
+   with the first look's surface, so a cluster of objects does not pull it their way. A
+   median follows several surfaces (a board on a floor, a pot on a table) and keeps the
+   edge between two of them sharp, where one smooth model of "the table" made the second
+   surface and its edge objects and, on a textured pot, raised the bar over white and
+   dark-green bricks.
+2. Foreground is what differs from that surface by more than ``threshold`` in CIE L*a*b*
+   (or the surface's own spread, on a textured table); a pixel only darker than the
+   surface, with the same chroma, is a shadow and is not counted.
+3. Each blob's pixels are named against the palette as seen (dividing by a surface's
+   colour would tint them); blobs of two colours are split along the colours; a blob of
+   one colour that no shape fits is split at the necks of its distance transform
+   (watershed). A shapeless sliver at the frame is a surface's edge and is dropped.
+4. Shape from contour geometry (:mod:`.shapes`; a ragged brick by its hull's rectangle),
+   colour from the median of the blob (:mod:`.palette`), α from contacts (:mod:`.regions`).
 """
 
 from __future__ import annotations
@@ -34,32 +41,61 @@ _CLOSE = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
 _RIM = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9))
 
 
-def _design(xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
-    return np.stack([np.ones_like(xs), xs, ys, xs * xs, xs * ys, ys * ys], axis=-1)
+BORDER_ASPECT = 2.5  # a shapeless blob at the frame this many times longer than wide is a surface's edge
+LOCAL_SIDE = 160  # the local background is a median over this-wide copy of the image ...
+LOCAL_WINDOW = 61  # ... in a window this wide (px of that copy): wider than any object
+EDGE_STEP = 24  # a step this large (0-255, any channel) in that median is an edge between two surfaces
+EDGE_SHARE = 0.6  # a blob lying this much on such an edge is the blend of the two surfaces there
 
 
-def fit_background(image: np.ndarray) -> np.ndarray:
-    """A smooth model of the table under its light: float32, same size and channels as ``image`` (8-bit)."""
+def local_background(image: np.ndarray, exclude: np.ndarray | None = None,
+                     first: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The surface under each pixel, whatever it is made of: a median over a window much wider
+    than an object, on a small copy. Several surfaces (a board on a floor, a pot on a
+    table) each keep their own colour, and a median keeps the boundary between two of them
+    sharp, so neither a second surface nor its edge stands out as an object. Returns the
+    surface (float32, as ``image``) and the mask of the edges between surfaces."""
     h, w = image.shape[:2]
-    sh, sw = max(h // 8, 4), max(w // 8, 4)
-    small = cv2.resize(image, (sw, sh), interpolation=cv2.INTER_AREA).reshape(-1, 3).astype(np.float32)
-    yy, xx = np.mgrid[0:sh, 0:sw].astype(np.float32)
-    a = _design(xx.ravel() / sw - 0.5, yy.ravel() / sh - 0.5)
-    med = np.median(small, axis=0)
-    dist = np.linalg.norm(small - med, axis=1)
-    inliers = dist <= np.quantile(dist, 0.5)
-    coef = np.zeros((6, 3), np.float32)
-    for _ in range(6):
-        coef, *_ = np.linalg.lstsq(a[inliers], small[inliers], rcond=None)
-        resid = np.linalg.norm(small - a @ coef, axis=1)
-        sigma = 1.4826 * float(np.median(resid[inliers]))
-        new = resid <= max(3.0 * sigma, 5.0)
-        if new.sum() < 12 or np.array_equal(new, inliers):
-            break
-        inliers = new
-    model = (a @ coef).reshape(sh, sw, 3).astype(np.float32)
-    out: np.ndarray = np.clip(cv2.resize(model, (w, h), interpolation=cv2.INTER_LINEAR), 1.0, 255.0)
-    return out
+    s = LOCAL_SIDE / max(h, w)
+    size = (max(round(w * s), 8), max(round(h * s), 8))
+    small = cv2.resize(image, size, interpolation=cv2.INTER_AREA)
+    if exclude is not None and first is not None:  # objects a first look found: painted over with
+        # the first look's surface there, so a cluster of objects does not pull the median to them
+        holes = cv2.dilate(cv2.resize(exclude.view(np.uint8), size, interpolation=cv2.INTER_NEAREST),
+                           np.ones((5, 5), np.uint8)).astype(bool)
+        small[holes] = cv2.resize(first, size, interpolation=cv2.INTER_AREA).astype(np.uint8)[holes]
+    k = min(LOCAL_WINDOW, (min(small.shape[:2]) // 2) * 2 - 1)
+    med = cv2.medianBlur(small, max(k, 3))
+    out = cv2.resize(med, (w, h), interpolation=cv2.INTER_LINEAR)
+    edge = _sharpen_edges(out, med, image)
+    result: np.ndarray = np.clip(out.astype(np.float32), 1.0, 255.0)
+    return result, edge
+
+
+def _sharpen_edges(out: np.ndarray, med: np.ndarray, image: np.ndarray) -> np.ndarray:
+    """Where two surfaces meet, a smooth enlargement of the small median blends them over a
+    few pixels, and the blend differs from both. There each pixel takes, of the small
+    median's 3 x 3 values around it, the one nearest its own colour (in place); the mask of
+    where that was done (the edges between surfaces) is returned."""
+    spread = cv2.morphologyEx(med, cv2.MORPH_GRADIENT, np.ones((3, 3), np.uint8)).max(axis=2)
+    h, w = out.shape[:2]
+    sh, sw = med.shape[:2]
+    edge: np.ndarray = cv2.resize((spread > EDGE_STEP).view(np.uint8), (w, h), interpolation=cv2.INTER_NEAREST)
+    ys, xs = np.nonzero(edge)
+    if not len(ys):
+        return edge
+    sy, sx = (ys * sh) // h, (xs * sw) // w
+    seen = image[ys, xs].astype(np.int32)
+    best = np.full(len(ys), np.iinfo(np.int32).max)
+    pick = out[ys, xs].copy()
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            cand = med[np.clip(sy + dy, 0, sh - 1), np.clip(sx + dx, 0, sw - 1)]
+            d = np.abs(cand.astype(np.int32) - seen).sum(axis=1)
+            better = d < best
+            best[better], pick[better] = d[better], cand[better]
+    out[ys, xs] = pick
+    return edge
 
 
 def _split_by_color(names: np.ndarray, comp: np.ndarray, min_piece: int) -> list[np.ndarray]:
@@ -124,6 +160,18 @@ def _solid(comp: np.ndarray, *, thickness: float = 8.0, solidity: float = 0.5) -
     return 2.0 * float(dist.max()) >= thickness
 
 
+def _at_border(part: np.ndarray, x: int, y: int, w: int, h: int, margin: int = 2) -> bool:
+    """Whether the crop mask ``part`` (at ``x``, ``y`` in a ``w`` x ``h`` image) reaches the frame."""
+    ys, xs = np.nonzero(part)
+    return bool(xs.min() + x <= margin or ys.min() + y <= margin or xs.max() + x >= w - 1 - margin
+                or ys.max() + y >= h - 1 - margin)
+
+
+def _elongated(part: np.ndarray) -> bool:
+    (_, _), (rw, rh), _ = cv2.minAreaRect(_largest_contour(part))
+    return bool(max(rw, rh) >= BORDER_ASPECT * max(min(rw, rh), 1.0))
+
+
 def _largest_contour(mask: np.ndarray) -> np.ndarray:
     contours, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
     return max(contours, key=cv2.contourArea)
@@ -170,11 +218,12 @@ class BlocksPerceiver:
             scale = 1.0
         pal = self.colors or palette()
         smooth = cv2.GaussianBlur(bgr, (0, 0), 1.2)
-        bg = fit_background(smooth)
+        # the surface under each pixel, then again with the objects a first look found left out
+        first, _ = local_background(smooth)
+        bg, edges = local_background(smooth, exclude=self._foreground(smooth, first), first=first)
         mask = self._foreground(smooth, bg)
         h, w = mask.shape
         min_px = max(int(self.min_area * h * w), 12)
-        ref = np.median(bg[::8, ::8].reshape(-1, 3), axis=0).astype(np.float32)
         labels = np.zeros((h, w), np.int32)
         found: list[tuple[np.ndarray, int, int, str, np.ndarray]] = []  # (crop mask, x, y, shape, crop colours)
         inseparable: set[int] = set()
@@ -185,13 +234,15 @@ class BlocksPerceiver:
                 continue
             sl = (slice(y, y + bh), slice(x, x + bw))
             comp = cc[sl] == k
-            if not _solid(comp):
-                continue
+            if not _solid(comp) or float(edges[sl][comp].mean()) > EDGE_SHARE:
+                continue  # a streak of texture, or a blend of two surfaces along their edge
             # the blob's colours with the table's uneven light divided out
-            norm = np.clip(smooth[sl].astype(np.float32) / bg[sl] * ref, 0, 255).astype(np.uint8)
+            norm = smooth[sl]  # named as seen: dividing by a surface's colour would tint it
             names = np.zeros((bh, bw), np.int32)
             names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
             for part, shape, cores in self._objects(comp, names, norm, min_px):
+                if shape == "unknown" and _at_border(part, x, y, w, h) and _elongated(part):
+                    continue  # a shapeless sliver at the frame: a surface's edge, not an object
                 found.append((part, x, y, shape, norm))
                 labels[sl][part] = len(found)
                 if shape == "unknown" and cores > 1:

@@ -20,6 +20,8 @@ __all__ = ["HULL_MARGIN", "MIN_FILL", "SQUARE_RATIO", "ShapeFit", "fit_shape"]
 MIN_FILL = 0.84
 HULL_MARGIN = 0.06
 SQUARE_RATIO = 1.3  # long/short side at or below: a square
+HULL_RECT_FILL = 0.78  # a hull filling its minimum-area rectangle this well is a (ragged) rectangle ...
+HULL_RECT_LEAD = 0.04  # ... if it fills the rectangle this much better than a circle or triangle
 
 
 @dataclass(frozen=True)
@@ -39,10 +41,17 @@ def fit_shape(contour: np.ndarray) -> ShapeFit:
     if fit.shape != "unknown":
         return fit
     hull = _fit(cv2.convexHull(contour), MIN_FILL + HULL_MARGIN)
-    return hull if hull.shape != "unknown" else fit
+    if hull.shape != "unknown":
+        return hull
+    # a brick seen from above, its outline ragged with studs and its sides: the minimum-area
+    # rectangle of its hull, if the hull fills it nearly as a rectangle does and clearly more
+    # than a circle or a triangle would
+    # (its fill stays the outline's own: how well a shape fits the blob as it is)
+    boxy = _fit(cv2.convexHull(contour), HULL_RECT_FILL, only=("rectangle",))
+    return ShapeFit(boxy.shape, fit.fill, boxy.aspect) if boxy.shape != "unknown" else fit
 
 
-def _fit(contour: np.ndarray, least: float) -> ShapeFit:
+def _fit(contour: np.ndarray, least: float, only: tuple[str, ...] = ()) -> ShapeFit:
     area = float(cv2.contourArea(contour))
     if area <= 4 or len(contour) < 3:
         return ShapeFit("unknown", 0.0, 1.0)
@@ -56,6 +65,8 @@ def _fit(contour: np.ndarray, least: float) -> ShapeFit:
         "triangle": area / max(float(tri_area), 1e-6),
     }
     best = max(fills, key=lambda k: fills[k])
+    if only and (best not in only or fills[best] - max(v for k, v in fills.items() if k != best) < HULL_RECT_LEAD):
+        return ShapeFit("unknown", min(fills[best], 1.0), aspect)
     fill = min(fills[best], 1.0)
     if fill < least:
         return ShapeFit("unknown", fill, aspect)

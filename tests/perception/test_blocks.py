@@ -101,13 +101,35 @@ def test_real_lego_photos_are_reported_not_hidden() -> None:
     """Four real photos, labelled by hand (tests/data/fc_reference/lego_labels.yaml).
 
     The numbers are what `itr bench perception --photos` reports; this guards them against
-    regressions: 12 of 15 bricks found, 8 shapes and 11 colours right (6 before the palette
-    learnt LEGO's light and dark colours), 4 false detections.
+    regressions: 15 of 15 bricks found, 14 shapes and 13 colours right, 1 false detection
+    (a sliver of the chair at the top left of lego_image_605). Before the local surface model,
+    the hull rectangles and the palette's LEGO colours: 12 found, 8 shapes, 6 colours, 4 false.
     """
     r = bench_photos(FC / "lego_labels.yaml", backends=["blocks"])["blocks"]
     assert r["bricks"] == 15
-    assert r["found"] >= 12 and r["shape_ok"] >= 8 and r["color_ok"] >= 11
-    assert r["false_positives"] <= 4
+    assert r["found"] >= 14 and r["shape_ok"] >= 12 and r["color_ok"] >= 13
+    assert r["false_positives"] <= 1
+
+
+def test_two_surfaces_and_their_edge_are_not_objects() -> None:
+    """A board on a floor: two surfaces, each textured; the blocks on both are found, and
+    neither the second surface nor the edge between them is an object."""
+    import cv2
+    import numpy as np
+
+    rng = np.random.default_rng(3)
+    img = np.empty((480, 640, 3), np.uint8)
+    img[:, :400] = (70, 130, 200)  # a warm wooden board (BGR)
+    img[:, 400:] = (190, 190, 185)  # a light grey floor
+    grain = rng.normal(0, 6, (480, 640, 1)).repeat(3, axis=2)
+    img = np.clip(img + cv2.GaussianBlur(grain, (0, 0), 2).astype(np.float32) * 1.5, 0, 255).astype(np.uint8)
+    blocks = [((80, 100), (60, 60), (40, 40, 200)), ((250, 300), (90, 45), (200, 80, 20)),
+              ((480, 120), (50, 50), (30, 160, 30)), ((520, 330), (70, 40), (40, 200, 230))]
+    for (x, y), (w, h), color in blocks:
+        cv2.rectangle(img, (x, y), (x + w, y + h), color, thickness=-1)
+    found = PERCEIVER.perceive(img)
+    assert len(found.objects) == len(blocks), [(o.bbox, o.shape, o.color) for o in found.objects]
+    assert sorted(o.color for o in found.objects) == ["blue", "green", "red", "yellow"]
 
 
 def test_the_palette_names_the_bricks_of_real_photos() -> None:

@@ -22,6 +22,9 @@ BENCH_SEED = 10_000  # tests use seeds below this, so the benchmark never scores
 SCENE_SETS: dict[str, dict[str, float]] = {
     "apart": {"touching": 0.0, "border": 0.1},  # blocks stand apart; some are cut by the image border
     "touching": {"touching": 0.3, "border": 0.1},  # some blocks lie against or partly over others
+    # what photos do: warm or cool light, a second surface, studs, low-contrast blocks
+    "photo_apart": {"touching": 0.0, "border": 0.1, "photo": 1.0},
+    "photo_touching": {"touching": 0.3, "border": 0.1, "photo": 1.0},
 }
 
 
@@ -44,7 +47,8 @@ def bench_perception(*, scenes: int = 100, seed: int = BENCH_SEED, backends: lis
         scores = {n: Score() for n in names}
         times: dict[str, list[float]] = {n: [] for n in names}
         for i in progress(range(scenes), scenes, f"perception/{set_name}"):
-            g = generate_scene(seed + i, width=width, height=height, touching=opts["touching"], border=opts["border"])
+            g = generate_scene(seed + i, width=width, height=height, touching=opts["touching"], border=opts["border"],
+                               photo=bool(opts.get("photo", 0.0)))
             for n, p in perceivers.items():
                 t0 = time.perf_counter()
                 found = p.perceive(g.image)

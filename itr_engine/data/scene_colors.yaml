@@ -23,6 +23,18 @@ tables:
   grey:     {color: [164, 164, 158], grain: 0.0}
   linen:    {color: [178, 170, 156], grain: 0.015}
   concrete: {color: [150, 150, 146], grain: 0.02}
+  # second surfaces of photo-like scenes only (the other scenes keep their tables, seed by seed)
+  walnut:   {color: [96, 66, 48], grain: 0.06, photo: true}     # dark: dark blocks on it are low contrast
+  board:    {color: [222, 220, 212], grain: 0.01, photo: true}  # white: white blocks on it are low contrast
+
+# Light as a photo gets it (photo-like scenes): linear-RGB gains of the illuminant as a
+# camera leaves it after its own white balance (a tungsten bulb's cast is only partly
+# taken out), daylight neutral.
+illuminants:
+  tungsten_2700k: [1.0, 0.67, 0.40]
+  halogen_3500k: [1.0, 0.77, 0.62]
+  daylight: [1.0, 1.0, 1.0]
+  shade_7500k: [0.79, 0.84, 1.0]
 
 # Sizes in pixels at 640 x 480 (scaled with the image): the side of a square, the
 # short side of a rectangle (its long side is `aspect` times longer), the diameter

@@ -11,7 +11,7 @@ centroid of each block's visible part, and α from its contacts (see :func:`alph
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from importlib import resources
 from typing import Any, cast
@@ -89,6 +89,10 @@ class Style:
     blur: float = 0.6  # Gaussian blur sigma in pixels
     jpeg: int | None = 90  # JPEG quality, None for none
     grain_seed: int = 0
+    illuminant: tuple[float, float, float] = (1.0, 1.0, 1.0)  # linear-RGB gains of the light's colour
+    second_table: str | None = None  # a second surface (a board on the floor) ...
+    second_edge: tuple[float, float] = (0.0, 0.5)  # ... beyond a line: its normal's angle (deg), offset (0-1)
+    studs: bool = False  # square and rectangular blocks get studs and a darker side, as LEGO bricks do
 
 
 @dataclass
@@ -148,6 +152,27 @@ def _light(style: Style, shape: tuple[int, int]) -> np.ndarray:
     return out
 
 
+def _studs(block: Block, mask: np.ndarray, origin: tuple[int, int]) -> np.ndarray:
+    """Brightness over a brick seen from above (supersampled crop): a darker side along its
+    edge (its 3-D side and bevel) and a grid of studs, each lit on one side and shadowed on
+    the other, so its outline is ragged and its colour uneven, as in a photo."""
+    side = cv2.erode(mask, np.ones((3, 3), np.uint8), iterations=max(2, round(0.06 * min(block.size) * SS)))
+    out = np.where(side > 127, 1.0, 0.72).astype(np.float32)
+    w, h = block.size[0] * SS, block.size[1] * SS
+    pitch = min(w, h) / 2
+    nx, ny = max(1, round(w / pitch)), max(1, round(h / pitch))
+    a = math.radians(block.angle)
+    cx, cy = block.center[0] * SS - origin[0], block.center[1] * SS - origin[1]
+    r = 0.3 * pitch
+    for i in range(nx):
+        for j in range(ny):
+            u, v = (i + 0.5) * w / nx - w / 2, (j + 0.5) * h / ny - h / 2
+            x, y = cx + u * math.cos(a) - v * math.sin(a), cy + u * math.sin(a) + v * math.cos(a)
+            cv2.circle(out, (round(x + 0.25 * r), round(y + 0.25 * r)), round(r), 0.8, -1, cv2.LINE_AA)
+            cv2.circle(out, (round(x), round(y)), round(r), 1.12, -1, cv2.LINE_AA)
+    return out
+
+
 def _srgb_to_linear(c: np.ndarray) -> np.ndarray:
     return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
 
@@ -162,6 +187,12 @@ def render(blocks: list[Block], style: Style, *, seed: int = 0) -> GeneratedScen
     rng = np.random.default_rng(seed)
     h, w = style.height * SS, style.width * SS
     lin = _srgb_to_linear(_table(style, rng))
+    if style.second_table is not None:
+        other = _srgb_to_linear(_table(replace(style, table=style.second_table), rng))
+        yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
+        a = math.radians(style.second_edge[0])
+        side = (xx / w - 0.5) * math.cos(a) + (yy / h - 0.5) * math.sin(a) > style.second_edge[1] - 0.5
+        lin = np.where(side[:, :, None], other, lin)
     masks: list[np.ndarray] = []
     for block in blocks:
         m = np.zeros((h, w), np.uint8)
@@ -188,8 +219,10 @@ def render(blocks: list[Block], style: Style, *, seed: int = 0) -> GeneratedScen
         ramp = ((xx / max(bw, 1) - 0.5) * math.cos(a) + (yy / max(bh, 1) - 0.5) * math.sin(a)) * 2
         shade = (1.0 + style.shading * ramp)[:, :, None]
         alpha = (m[sl].astype(np.float32) / 255.0)[:, :, None]
+        if style.studs and block.shape in ("square", "rectangle"):
+            shade = shade * _studs(block, m[sl], (x0, y0))[:, :, None]
         lin[sl] = lin[sl] * (1 - alpha) + col * shade * alpha
-    lin *= _light(style, (h, w))[:, :, None]
+    lin *= _light(style, (h, w))[:, :, None] * np.array(style.illuminant, np.float32)
     srgb = _linear_to_srgb(lin)
     img = cv2.resize(srgb, (style.width, style.height), interpolation=cv2.INTER_AREA)
     if style.blur > 0:
@@ -239,25 +272,38 @@ def _random_block(rng: np.random.Generator, scale: float, colors: list[str]) -> 
 
 
 def generate_scene(seed: int, *, n: int | None = None, width: int = 640, height: int = 480,
-                   touching: float = 0.0, border: float = 0.0, style: Style | None = None) -> GeneratedScene:
+                   touching: float = 0.0, border: float = 0.0, style: Style | None = None,
+                   photo: bool = False) -> GeneratedScene:
     """A random scene of ``n`` blocks (3-10 when not given), deterministic in ``seed``.
 
     ``touching`` is the chance that a block is placed against (or partly over) another one;
     ``border`` the chance that it is placed across the image border. Otherwise blocks stand
-    apart, as on a tidy table.
+    apart, as on a tidy table. ``photo``: what real photos do besides, each drawn at random:
+    a warm or cool illuminant, a second surface beyond a line (half the scenes), bricks with
+    studs and darker sides, and low-contrast blocks (a fifth of them take the block colour
+    nearest the surface under them: white on a white board, black or brown on walnut).
     """
     rng = np.random.default_rng(seed)
     info = scene_colors()
     count = int(rng.integers(3, 11)) if n is None else n
     scale = min(width / 640, height / 480)
     if style is None:
-        style = Style(width=width, height=height, table=str(rng.choice(sorted(info["tables"]))),
+        tables = sorted(t for t, spec in info["tables"].items() if not spec.get("photo"))
+        style = Style(width=width, height=height, table=str(rng.choice(tables)),
                       light=(float(rng.uniform(0.85, 1.1)), float(rng.uniform(0.0, 0.45)), float(rng.uniform(0, 360))),
                       vignette=float(rng.uniform(0, 0.3)), shadow=float(rng.uniform(0.08, 0.2)),
                       shadow_offset=(float(rng.uniform(-8, 8)) * scale, float(rng.uniform(3, 10)) * scale),
                       shading=float(rng.uniform(0.0, 0.07)), noise=float(rng.uniform(1.0, 4.0)),
                       blur=float(rng.uniform(0.3, 1.1)), jpeg=int(rng.integers(70, 96)), grain_seed=seed)
     colors = sorted(info["blocks"])
+    low_contrast = 0.0
+    if photo:
+        names = sorted(info["illuminants"])
+        second = str(rng.choice(sorted(info["tables"]))) if rng.random() < 0.5 else None
+        style = replace(style, illuminant=tuple(info["illuminants"][names[int(rng.integers(len(names)))]]),
+                        second_table=second if second != style.table else None,
+                        second_edge=(float(rng.uniform(0, 360)), float(rng.uniform(0.3, 0.7))), studs=True)
+        low_contrast = 0.2
     placed: list[Block] = []
     margin = 14 * scale
     for _ in range(count):
@@ -275,9 +321,27 @@ def generate_scene(seed: int, *, n: int | None = None, width: int = 640, height:
                 c = (float(rng.uniform(pad, width - pad)), float(rng.uniform(pad, height - pad)))
                 ok = all(math.dist(c, o.center) >= r + o.radius + margin for o in placed)
             if ok:
-                placed.append(Block(b.shape, b.color, c, b.size, b.angle))
+                # no draw at all in other scenes, so that every seed keeps its scene
+                low = low_contrast > 0 and rng.random() < low_contrast
+                color = _nearest_block_color(style, c, width, height) if low else b.color
+                placed.append(Block(b.shape, color, c, b.size, b.angle))
                 break
     return render(placed, style, seed=seed)
+
+
+def _nearest_block_color(style: Style, at: tuple[float, float], width: int, height: int) -> str:
+    """The block colour most like the surface at ``at`` (a low-contrast block)."""
+    info = scene_colors()
+    table = style.table
+    if style.second_table is not None:
+        a = math.radians(style.second_edge[0])
+        if (at[0] / width - 0.5) * math.cos(a) + (at[1] / height - 0.5) * math.sin(a) > style.second_edge[1] - 0.5:
+            table = style.second_table
+    base = np.array(info["tables"][table]["color"], np.float32)
+    def unlike(name: str) -> float:
+        return float(np.abs(np.array(info["blocks"][name][0], np.float32) - base).sum())
+
+    return str(min(info["blocks"], key=unlike))
 
 
 @lru_cache(maxsize=1)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import replace
 
 import numpy as np
 
@@ -51,3 +52,23 @@ def test_sizes_scale_with_the_image() -> None:
     g = generate_scene(4, width=1280, height=720)
     assert g.image.shape == (720, 1280, 3)
     assert all(o.bbox[0] + o.bbox[2] <= 1280 for o in g.truth.objects)
+
+
+def test_photo_like_scenes_have_what_photos_have() -> None:
+    """``photo=True``: a warm or cool illuminant, a second surface in some scenes, bricks with
+    studs, low-contrast blocks; the other scenes are drawn exactly as before seed by seed
+    (their tables are never the photo-only ones)."""
+    from itr_engine.perception.generate import scene_colors
+
+    styles = [generate_scene(10_000 + i, photo=True).style for i in range(12)]
+    assert all(s.studs for s in styles)
+    assert {s.illuminant for s in styles} > {(1.0, 1.0, 1.0)}
+    assert any(s.second_table is not None for s in styles) and any(s.second_table is None for s in styles)
+    photo_only = {t for t, spec in scene_colors()["tables"].items() if spec.get("photo")}
+    assert photo_only and not {generate_scene(10_000 + i).style.table for i in range(30)} & photo_only
+    plain = generate_scene(10_003, n=4)
+    again = generate_scene(10_003, n=4)
+    assert np.array_equal(plain.image, again.image) and not plain.style.studs
+    warm = generate_scene(10_003, n=4, style=replace(plain.style, illuminant=(1.0, 0.67, 0.40)))
+    b, g, r = (float(warm.image[..., c].mean() / max(plain.image[..., c].mean(), 1)) for c in range(3))
+    assert r > g > b  # the tungsten cast reaches the pixels

@@ -330,18 +330,21 @@ def generate_scene(seed: int, *, n: int | None = None, width: int = 640, height:
 
 
 def _nearest_block_color(style: Style, at: tuple[float, float], width: int, height: int) -> str:
-    """The block colour most like the surface at ``at`` (a low-contrast block)."""
+    """The block colour most like the surface at ``at`` in L*a*b* (a low-contrast block)."""
     info = scene_colors()
     table = style.table
     if style.second_table is not None:
         a = math.radians(style.second_edge[0])
         if (at[0] / width - 0.5) * math.cos(a) + (at[1] / height - 0.5) * math.sin(a) > style.second_edge[1] - 0.5:
             table = style.second_table
-    base = np.array(info["tables"][table]["color"], np.float32)
-    def unlike(name: str) -> float:
-        return float(np.abs(np.array(info["blocks"][name][0], np.float32) - base).sum())
 
-    return str(min(info["blocks"], key=unlike))
+    def lab(rgb: list[int]) -> np.ndarray:
+        bgr = np.array([[rgb[::-1]]], np.float32) / 255.0  # float input: L* 0-100, a* b* signed
+        out: np.ndarray = cv2.cvtColor(bgr, cv2.COLOR_BGR2LAB)[0, 0]
+        return out
+
+    base = lab(info["tables"][table]["color"])
+    return str(min(info["blocks"], key=lambda name: float(np.linalg.norm(lab(info["blocks"][name][0]) - base))))
 
 
 @lru_cache(maxsize=1)

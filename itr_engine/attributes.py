@@ -68,3 +68,36 @@ def check_attributes(raw: object, where: str) -> dict[str, str]:
         key = check_name(name, where)
         out[key] = check_value(key, value, where)
     return out
+
+
+#: At most this many alternative values per attribute (perception's top names).
+MAX_ALTERNATIVES = 8
+
+
+def check_alternatives(raw: object, where: str) -> dict[str, dict[str, float]]:
+    """Perception's alternatives: attribute -> value -> probability (0-1, summing to at most 1),
+    each name and value checked as an attribute's ("orange 0.55 / brown 0.40")."""
+    import math
+
+    if not isinstance(raw, Mapping):
+        raise SceneError(f"alternatives must be a mapping of attribute to {{value: probability}}, got "
+                         f"{type(raw).__name__}", source=where)
+    if len(raw) > MAX_ATTRIBUTES:
+        raise SceneError(f"alternatives for at most {MAX_ATTRIBUTES} attributes, got {len(raw)}", source=where)
+    out: dict[str, dict[str, float]] = {}
+    for name, values in raw.items():
+        key = check_name(name, where)
+        if not isinstance(values, Mapping) or not values or len(values) > MAX_ALTERNATIVES:
+            raise SceneError(f"alternatives.{key} must map 1 to {MAX_ALTERNATIVES} values to probabilities",
+                             source=where)
+        probs: dict[str, float] = {}
+        for value, p in values.items():
+            if isinstance(p, bool) or not isinstance(p, (int, float)) or not math.isfinite(p) or not 0 <= p <= 1:
+                raise SceneError(f"alternatives.{key}.{str(value)[:40]} must be a probability from 0 to 1, "
+                                 f"got {str(p)[:40]}", source=where)
+            probs[check_value(key, value, where)] = float(p)
+        if sum(probs.values()) > 1.0 + 1e-6:
+            raise SceneError(f"alternatives.{key}: probabilities sum to {sum(probs.values()):.3f}, more than 1",
+                             source=where)
+        out[key] = probs
+    return out

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from .attributes import CLOSED, UNKNOWN, check_attributes, check_value
+from .attributes import CLOSED, UNKNOWN, check_alternatives, check_attributes, check_value
 from .errors import SceneError
 from .files import read_capped
 from .suggest import suggest
@@ -26,7 +26,8 @@ _ALPHAS = (0, 1, 4)
 _NO_BOX = (0, 0, 0, 0)
 #: Keys an object may have in JSON; ``shape``, ``color``/``colour`` and ``category`` are
 #: shorthand for the same attributes.
-OBJECT_KEYS = ("id", "bbox", "centroid", "area", "alpha", "contour", "score", "visible", "attributes", "shape",
+OBJECT_KEYS = ("id", "bbox", "centroid", "area", "alpha", "contour", "score", "visible", "attributes", "alternatives",
+               "shape",
                "color", "colour", "category")
 #: Coordinates and sizes are pixels: finite, and at most this far from the origin.
 MAX_COORD = 1_000_000
@@ -34,6 +35,8 @@ MAX_COORD = 1_000_000
 MAX_SCENE_FILE = 64 * 2**20
 #: Objects in one scene at most (a detector's few hundred fit many times over).
 MAX_OBJECTS = 10_000
+#: An alternative at least this likely keeps an object a candidate for an answer naming it.
+MAY_BE = 0.1
 _MAX_ID = 2**53  # ids stay exact in every JSON reader (JavaScript's numbers included)
 
 
@@ -77,6 +80,8 @@ class SceneObject:
     attributes: Mapping[str, str] = field(default_factory=dict, hash=False)
     score: float | None = None  # a detector's confidence, 0-1
     visible: float | None = field(default=None, compare=False)  # ground truth: the fraction not occluded
+    #: where perception is unsure: attribute -> value -> probability ({"color": {"orange": 0.55, "brown": 0.4}})
+    alternatives: Mapping[str, Mapping[str, float]] = field(default_factory=dict, compare=False, hash=False)
 
     def __post_init__(self) -> None:
         where = f"object {self.id!r}"
@@ -90,6 +95,8 @@ class SceneObject:
             attrs[name] = given if given != UNKNOWN else attrs.get(name, UNKNOWN)
             object.__setattr__(self, name, attrs[name])
         object.__setattr__(self, "attributes", attrs)
+        if self.alternatives:
+            object.__setattr__(self, "alternatives", check_alternatives(self.alternatives, where))
         for name in ("score", "visible"):
             if getattr(self, name) is not None:
                 object.__setattr__(self, name, _number(getattr(self, name), name, where, low=0.0, high=1.0))
@@ -119,6 +126,19 @@ class SceneObject:
         """The value of attribute ``name`` (``unknown`` when the object does not carry it)."""
         return self.attributes.get(name, UNKNOWN)
 
+    def chance(self, name: str, value: str) -> float:
+        """How likely the object's ``name`` is ``value``: its alternatives' probability when
+        perception gave some for ``name``, else 1 for its value and 0 for any other."""
+        alternatives = self.alternatives.get(name)
+        if alternatives is None:
+            return 1.0 if self.attribute(name) == value else 0.0
+        return alternatives.get(value, 0.0)
+
+    def may_be(self, name: str, value: str) -> bool:
+        """Whether the object's ``name`` may be ``value``: its value, or one of perception's
+        alternatives at least :data:`MAY_BE` likely (an answer keeps it as a candidate)."""
+        return self.attribute(name) == value or self.chance(name, value) >= MAY_BE
+
     @property
     def category(self) -> str:
         """What the object is ("mug"), or ``unknown``."""
@@ -144,6 +164,8 @@ class SceneObject:
         for name in ("score", "visible"):
             if getattr(self, name) is not None:
                 data[name] = getattr(self, name)
+        if self.alternatives:
+            data["alternatives"] = {a: dict(v) for a, v in self.alternatives.items()}
         if self.contour is not None:
             data["contour"] = [list(p) for p in self.contour]
         return data
@@ -186,6 +208,7 @@ class SceneObject:
                 attributes=attributes,
                 score=data.get("score"),
                 visible=data.get("visible"),
+                alternatives=data.get("alternatives") or {},
             )
         except SceneError as exc:
             raise SceneError(str(exc), source=source) from exc

@@ -58,6 +58,14 @@ def add_commands(sub: Any) -> None:
     d.add_argument("--noise", type=float, default=0.0, help="chance that each simulated answer is wrong (default 0)")
     d.add_argument("--plot", metavar="OUT.png", help="draw mean questions against objects")
 
+    lo = add("loop", "dialogues with perception in the loop: the robot has the perceived scene, the simulated "
+             "person answers from the truth (thesis, adaptive without and with perception's alternatives)")
+    lo.add_argument("--scenes", type=int, default=100, help="photo-like scenes per set (default 100)")
+    lo.add_argument("--seed", type=int, default=10_000, help=f"first seed (default 10000; {SEED_NOTE})")
+    lo.add_argument("--photos", metavar="LABELS.yaml", help="also the hand-labelled photos "
+                    "(e.g. tests/data/fc_reference/lego_labels.yaml)")
+    lo.add_argument("--backend", default="blocks", help="the perception backend (default blocks)")
+
     r = add("references", "the corpus of referring expressions (hand-written and generated, en/es/fr) through "
             "whole dialogues: success and answers per locale and construction")
     r.add_argument("--scenes", type=int, default=30, help="generated kitchen tables per locale (default 30)")
@@ -269,6 +277,26 @@ def _show_dialogue(report: dict[str, Any], args: argparse.Namespace, out: TextIO
               f"(success {100 * desc_ok[flow]:.1f} %)", file=out)
     if args.plot:
         print(f"plot: {args.plot}", file=out)
+    return 0
+
+
+def _run_loop(args: argparse.Namespace) -> dict[str, Any]:
+    from ..bench.loop import bench_loop
+
+    return bench_loop(scenes=args.scenes, seed=args.seed, photos=args.photos, backend=args.backend)
+
+
+def _show_loop(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
+    print(f"perception ({report['backend']}) in the loop: {report['scenes']} photo-like scenes per set (seeds from "
+          f"{report['seed']}); the person answers from the truth, the robot asks about what it perceived", file=out)
+    print(f"{'set':<16}{'way of asking':<28}{'dialogues':>10}{'success':>9}{'questions':>11}", file=out)
+    for name, rows in report["sets"].items():
+        for way, row in rows.items():
+            print(f"{name:<16}{way:<28}{row['dialogues']:>10}{100 * row['success']:>8.1f}%"
+                  f"{row['mean_questions']:>11.3f}", file=out)
+        gone = report["missed"][name]
+        print(f"{'':<16}(objects perception missed, no dialogue can find: {gone['missed']} of {gone['objects']})",
+              file=out)
     return 0
 
 

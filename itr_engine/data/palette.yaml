@@ -31,3 +31,16 @@ prototypes:
   white:  [[255, 255, 255]]
   grey:   [[146, 149, 145]]
   black:  [[0, 0, 0]]
+
+# Lights a photo may have been taken under, as linear-RGB gains a camera leaves after its
+# own white balance (perception's assumption, kept apart from the generator's own list).
+# A colour is also named as it would look under daylight if each of these lit it; the
+# names it takes, weighted by how well each light explains the image's brightest pixels,
+# are its alternatives ("white 0.55 / brown 0.45" for a white brick under a bulb).
+illuminants:
+  daylight: [1.0, 1.0, 1.0]
+  tungsten: [1.0, 0.67, 0.40]
+  halogen: [1.0, 0.77, 0.62]
+  shade: [0.79, 0.84, 1.0]
+illuminant_spread: 0.35   # how far (natural-log gains) the image's cast may be from a light's
+least_alternative: 0.1    # names less likely than this are left out

@@ -123,9 +123,14 @@ class AttributeKind(InquiryKind):
         return not_known(ctx, text, scene_lexicons(ctx))
 
     def keep(self, ctx: Context, pool: list[int], value: str) -> Guards:
-        """Narrow to the objects of ``pool`` whose attribute is ``value``; remember the value."""
+        """Narrow to the objects of ``pool`` whose attribute is ``value``, or may be (perception's
+        alternatives: an object seen as brown that may be white stays a candidate for "white"),
+        the likeliest first; remember the value."""
         ctx.narrowing.slots[self.attribute] = value
-        return ctx.narrowing.filter_to([i for i in pool if ctx.scene.by_id(i).attribute(self.attribute) == value])
+        objects = [ctx.scene.by_id(i) for i in pool]
+        kept = sorted((o for o in objects if o.may_be(self.attribute, value)),
+                      key=lambda o: -o.chance(self.attribute, value))  # stable: the scene's order otherwise
+        return ctx.narrowing.filter_to([o.id for o in kept])
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
         from .description import apply_description, is_description

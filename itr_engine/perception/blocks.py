@@ -20,7 +20,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import cv2
@@ -251,13 +251,16 @@ class BlocksPerceiver:
         alphas = alpha_from_labels(labels, range(1, len(found) + 1), boxes=boxes,
                                    inseparable=frozenset(inseparable))
         objects = []
+        # the image's brightest colour says which lights could have cast it (the alternatives)
+        weights = pal.cast_weights(np.percentile(smooth[::4, ::4].reshape(-1, 3), 99, axis=0)[::-1] / 255.0)
         for idx, ((part, x, y, shape, crop), alpha) in enumerate(zip(found, alphas, strict=True), start=1):
             core = cv2.erode(part.astype(np.uint8), _CORE).astype(bool)
             sample = crop[core if core.sum() >= 20 else part]
             rgb = np.median(sample, axis=0)[::-1].astype(np.float32) / 255.0
             color = pal.name(to_lab(rgb.reshape(1, 3)))
-            objects.append(object_from_mask(part, id=idx, shape=shape, color=color, alpha=alpha, scale=scale,
-                                            offset=(x, y)))
+            maybe = pal.alternatives(rgb, weights)  # the name seen is among them (daylight's)
+            obj = object_from_mask(part, id=idx, shape=shape, color=color, alpha=alpha, scale=scale, offset=(x, y))
+            objects.append(replace(obj, alternatives={"color": maybe}) if len(maybe) > 1 else obj)
         return _reading_order(objects, full_w, full_h)
 
     def _objects(self, comp: np.ndarray, names: np.ndarray, norm: np.ndarray,
@@ -317,5 +320,6 @@ def _reading_order(objects: list[SceneObject], width: int, height: int) -> Scene
     band = height / 4
     ordered = sorted(objects, key=lambda o: (int(o.center[1] // band), o.center[0]))
     renumbered = [SceneObject(id=i, shape=o.shape, color=o.color, bbox=o.bbox, centroid=o.centroid, area=o.area,
-                              alpha=o.alpha, contour=o.contour) for i, o in enumerate(ordered)]
+                              alpha=o.alpha, contour=o.contour, alternatives=o.alternatives)
+                  for i, o in enumerate(ordered)]
     return Scene(width=width, height=height, objects=renumbered)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import math
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from importlib import resources
@@ -15,6 +16,14 @@ import numpy as np
 from ..yaml12 import load_yaml12
 
 __all__ = ["LUT_FILE", "Palette", "palette", "to_lab", "write_lut"]
+
+
+def _linear(c: np.ndarray) -> np.ndarray:
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def _srgb(c: np.ndarray) -> np.ndarray:
+    return np.where(c <= 0.0031308, c * 12.92, 1.055 * np.power(c, 1 / 2.4) - 0.055)
 
 
 def to_lab(rgb01: np.ndarray) -> np.ndarray:
@@ -51,6 +60,38 @@ class Palette:
         return np.where(neutral, grey, out)
 
     digest: str = ""  # of the palette file this palette was read from
+    illuminants: tuple[tuple[float, float, float], ...] = ((1.0, 1.0, 1.0),)
+    illuminant_spread: float = 0.35
+    least_alternative: float = 0.1
+
+    def cast_weights(self, brightest_rgb01: np.ndarray) -> np.ndarray:
+        """How well each of :attr:`illuminants` explains the image's brightest colour (sRGB 0-1,
+        e.g. a high percentile per channel): weights summing to 1, daylight's at least a half (what
+        is seen stays the likeliest reading; the others are alternatives)."""
+        lin = np.maximum(_linear(np.asarray(brightest_rgb01, np.float64)), 1e-4)
+        cast = np.log(lin / lin.max())
+        gains = np.log(np.array(self.illuminants, np.float64))
+        w = np.exp(-(np.linalg.norm(gains - cast, axis=1) / self.illuminant_spread) ** 2)
+        w = w / w.sum()
+        rest = w[1:].sum()
+        if w[0] < 0.5:  # the first light is daylight
+            w[1:] *= 0.5 / max(rest, 1e-12)
+            w[0] = 0.5
+        out: np.ndarray = w / w.sum()
+        return out
+
+    def alternatives(self, rgb01: np.ndarray, weights: np.ndarray) -> dict[str, float]:
+        """The names one sRGB colour (0-1) takes under each light, weighted; the first is what
+        it looks like as seen. Names below :attr:`least_alternative` are left out."""
+        lin = _linear(np.asarray(rgb01, np.float64))
+        out: dict[str, float] = {}
+        for gain, w in zip(self.illuminants, weights, strict=True):
+            seen = _srgb(np.clip(lin / np.array(gain), 0, 1))
+            name = self.name(to_lab(seen.reshape(1, 3).astype(np.float32)))
+            out[name] = out.get(name, 0.0) + float(w)
+        # rounded down, so that they never sum to more than 1
+        return {n: math.floor(p * 1000) / 1000 for n, p in sorted(out.items(), key=lambda kv: -kv[1])
+                if p >= self.least_alternative}
 
     @cached_property
     def lut(self) -> np.ndarray:
@@ -100,9 +141,11 @@ def palette() -> Palette:
             rgb.append(proto)
             owner.append(i)
     labs = to_lab(np.array(rgb, np.float32) / 255.0)
+    lights = tuple(tuple(float(g) for g in gains) for gains in raw["illuminants"].values())
     return Palette(names, labs.astype(np.float32), np.array(owner), float(raw["lightness_weight"]),
                    float(raw["neutral_chroma"]), float(raw["neutral"]["white"]), float(raw["neutral"]["black"]),
-                   hashlib.sha256(raw_bytes).hexdigest())
+                   hashlib.sha256(raw_bytes).hexdigest(), lights,  # type: ignore[arg-type]
+                   float(raw["illuminant_spread"]), float(raw["least_alternative"]))
 
 
 def write_lut(path: str | Path) -> None:

@@ -27,7 +27,7 @@ _AXIS = {"left": (0, 1), "right": (0, -1), "top": (1, 1), "bottom": (1, -1)}
 
 
 def _fits(obj: SceneObject, ref: Reference) -> bool:
-    return all(obj.attribute(a) == v for a, v in ref.attributes.items()) and \
+    return all(obj.may_be(a, v) for a, v in ref.attributes.items()) and \
         not any(obj.attribute(a) in vs for a, vs in ref.negated.items())
 
 

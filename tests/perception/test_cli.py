@@ -18,9 +18,12 @@ def test_perceive_json_is_the_design_format(tmp_path: Path) -> None:
     data = json.loads(out)
     assert set(data) == {"width", "height", "objects"}
     assert len(data["objects"]) == 6
-    for obj in data["objects"]:
-        assert set(obj) == {"id", "shape", "color", "bbox", "centroid", "area", "alpha", "attributes"}
+    for obj in data["objects"]:  # alternatives only where perception is unsure (issue 16)
+        keys = {"id", "shape", "color", "bbox", "centroid", "area", "alpha", "attributes"}
+        assert set(obj) - {"alternatives"} == keys
         assert obj["attributes"] == {"shape": obj["shape"], "color": obj["color"]}
+        if "alternatives" in obj:
+            assert obj["color"] in obj["alternatives"]["color"] and sum(obj["alternatives"]["color"].values()) <= 1
     picture = cv2.imread(str(drawn))
     assert picture is not None and picture.shape == (480, 640, 3)
     _, out, _ = run("perceive", str(SCENES / "figure23.jpg"), "--json", "--contours")

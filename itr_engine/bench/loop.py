@@ -1,0 +1,111 @@
+"""``itr bench loop``: dialogues with perception in the loop.
+
+The robot has the *perceived* scene (the ``blocks`` backend on the image); the simulated
+person answers from the *ground truth*, what a person sees: for each object perception
+found (matched to a true object by bbox IoU, or holding a hand-labelled photo's point),
+the person wants it and answers every question with its true shape and colour (location
+questions by where it is). Three ways of asking: the thesis' fixed order, ``adaptive.yaml``
+on the perceived scene with its alternatives removed, and ``adaptive.yaml`` with them (an
+object seen as brown that may be white stays a candidate for "white"). Success is the
+object meant identified; objects perception missed are counted apart (no dialogue can
+find them).
+"""
+
+from __future__ import annotations
+
+import statistics
+from dataclasses import replace
+from pathlib import Path
+from typing import Any, cast
+
+from ..engine import Engine
+from ..perception.evaluate import match
+from ..perception.generate import generate_scene
+from ..plugins import load_plugins
+from ..progress import progress
+from ..scene import Scene, SceneObject
+from ..simulate import play
+
+__all__ = ["WAYS", "bench_loop"]
+
+#: The ways of asking compared: (flow, keep perception's alternatives).
+WAYS: dict[str, tuple[str, bool]] = {"thesis": ("thesis", False), "adaptive_no_alternatives": ("adaptive", False),
+                                     "adaptive_alternatives": ("adaptive", True)}
+
+
+def _as_seen_by_a_person(found: SceneObject, shape: str, color: str) -> SceneObject:
+    """The object perception found, with what a person sees it as (its true shape and colour)."""
+    return replace(found, shape=shape, color=color, alternatives={},
+                   attributes={**found.attributes, "shape": shape, "color": color})
+
+
+def _dialogues(engines: dict[str, Engine], perceived: Scene,
+               wanted: list[SceneObject]) -> dict[str, list[tuple[bool, int]]]:
+    plain = Scene(perceived.width, perceived.height,
+                  [replace(o, alternatives={}) for o in perceived.objects])
+    out: dict[str, list[tuple[bool, int]]] = {w: [] for w in WAYS}
+    for person in wanted:
+        for way, (_, keep) in WAYS.items():
+            session = engines[way].start(perceived if keep else plain)
+            result = play(session, person)
+            ok = result.outcome == "identified" and result.object is not None and result.object.id == person.id
+            out[way].append((ok, result.questions))
+    return out
+
+
+def _summary(rows: list[tuple[bool, int]]) -> dict[str, Any]:
+    return {"dialogues": len(rows), "success": sum(ok for ok, _ in rows) / len(rows) if rows else 0.0,
+            "mean_questions": statistics.fmean(q for _, q in rows) if rows else 0.0}
+
+
+def bench_loop(*, scenes: int = 100, seed: int = 10_000, photos: str | Path | None = None,
+               backend: str = "blocks") -> dict[str, Any]:
+    """The three ways of asking over ``scenes`` photo-like generated scenes (and the
+    hand-labelled ``photos``), perception in the loop."""
+    perceiver = load_plugins("itr_engine.perception").get(backend)()
+    engines = {way: Engine.from_yaml(flow) for way, (flow, _) in WAYS.items()}
+    sets: dict[str, dict[str, list[tuple[bool, int]]]] = {}
+    missed: dict[str, list[int]] = {}
+    for name, touching in (("photo_apart", 0.0), ("photo_touching", 0.3)):
+        rows: dict[str, list[tuple[bool, int]]] = {w: [] for w in WAYS}
+        missed[name] = [0, 0]
+        for i in progress(range(scenes), scenes, f"loop/{name}"):
+            g = generate_scene(seed + i, touching=touching, border=0.1, photo=True)
+            perceived = perceiver.perceive(g.image)
+            pairs = match(g.truth, perceived)
+            missed[name][0] += len(g.truth.objects) - len(pairs)
+            missed[name][1] += len(g.truth.objects)
+            got = _dialogues(engines, perceived, [_as_seen_by_a_person(f, t.shape, t.color) for t, f in pairs])
+            for w in WAYS:
+                rows[w].extend(got[w])
+        sets[name] = rows
+    if photos is not None:
+        sets["photos"], missed["photos"] = _photos(Path(photos), perceiver, engines)
+    return {"backend": backend, "scenes": scenes, "seed": seed,
+            "sets": {name: {w: _summary(r) for w, r in rows.items()} for name, rows in sets.items()},
+            "missed": {name: {"objects": m[1], "missed": m[0]} for name, m in missed.items()}}
+
+
+def _photos(labels: Path, perceiver: Any, engines: dict[str, Engine]) -> tuple[dict[str, list[tuple[bool, int]]],
+                                                                             list[int]]:
+    from ..perception.evaluate import score_labels
+    from ..perception.image import load_image
+    from ..yaml12 import load_yaml12
+
+    table = cast(dict[str, Any], load_yaml12(labels.read_text("utf-8")))
+    rows: dict[str, list[tuple[bool, int]]] = {w: [] for w in WAYS}
+    missed = [0, 0]
+    for image_name, spec in table.items():
+        perceived = perceiver.perceive(load_image(labels.parent / image_name))
+        scored = score_labels(perceived, spec["bricks"], spec.get("ignore", []))
+        wanted = []
+        for brick in scored["bricks"]:
+            missed[1] += 1
+            if brick["found"] is None:
+                missed[0] += 1
+                continue
+            wanted.append(_as_seen_by_a_person(perceived.by_id(brick["found"]["id"]), brick["shape"], brick["color"]))
+        got = _dialogues(engines, perceived, wanted)
+        for w in WAYS:
+            rows[w].extend(got[w])
+    return rows, missed

@@ -1,0 +1,90 @@
+"""Perception's uncertainty carried into the dialogue (issue 16): an object's alternatives
+(``{"color": {"brown": 0.6, "white": 0.4}}``) are checked like any attribute, kept in the
+scene and its JSON, keep an object a candidate for an answer naming one, and are measured
+with perception in the loop (``itr bench loop``)."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from itr_engine import Engine, Scene, SceneError
+from itr_engine.bench.loop import WAYS, bench_loop
+from itr_engine.perception.blocks import BlocksPerceiver
+from itr_engine.perception.evaluate import match
+from itr_engine.perception.generate import generate_scene
+from itr_engine.scene import SceneObject
+
+from .conftest import run
+
+
+def _table(alternatives: dict[str, dict[str, float]] | None) -> Scene:
+    objects = [{"id": 0, "shape": "square", "color": "brown", "bbox": [40, 40, 80, 80]},
+               {"id": 1, "shape": "square", "color": "white", "bbox": [300, 40, 80, 80]},
+               {"id": 2, "shape": "circle", "color": "blue", "bbox": [40, 300, 80, 80]},
+               {"id": 3, "shape": "circle", "color": "red", "bbox": [300, 300, 80, 80]}]
+    if alternatives is not None:
+        objects[0]["alternatives"] = alternatives
+    return Scene.from_dict({"width": 640, "height": 480, "objects": objects})
+
+
+def test_alternatives_are_checked_kept_and_read_back() -> None:
+    scene = _table({"color": {"brown": 0.6, "white": 0.4}})
+    obj = scene.by_id(0)
+    assert obj.chance("color", "white") == 0.4 and obj.may_be("color", "white") and not obj.may_be("color", "red")
+    assert scene.by_id(1).chance("color", "white") == 1.0 and scene.by_id(1).chance("color", "brown") == 0.0
+    again = Scene.from_dict(json.loads(scene.to_json()))
+    assert again.by_id(0).alternatives == {"color": {"brown": 0.6, "white": 0.4}}
+    for bad, says in (({"color": {"brown": 0.7, "white": 0.4}}, "sum to 1.100"),
+                      ({"color": {"brown": math.nan}}, "probability"), ({"color": {"teal": 0.5}}, "teal"),
+                      ({"color": {}}, "1 to 8 values"), ({"color": "brown"}, "1 to 8 values"),
+                      ({"color": {"brown": True}}, "probability"), ({"2d": {"x": 0.5}}, "2d")):
+        with pytest.raises(SceneError, match=says):
+            _table(bad)  # type: ignore[arg-type]
+
+
+def test_an_answer_an_alternative_names_keeps_the_object() -> None:
+    for alternatives, kept in ((None, [1]), ({"color": {"brown": 0.6, "white": 0.4}}, [1, 0])):
+        session = Engine.from_yaml("thesis").start(_table(alternatives))
+        assert session.prompt.kind == "shape"
+        session.answer("square")
+        assert session.prompt.kind == "color"
+        session.answer("white")
+        assert sorted(session.candidates) == sorted(kept)
+        assert session.candidates[0] == 1  # the one seen as white first
+
+
+def test_perception_gives_alternatives_where_the_light_misleads_it() -> None:
+    """On photo-like scenes (warm and cool light), a colour named wrong has the true one among
+    its alternatives; in plain daylight scenes few objects have any (a warm wooden table
+    leaves some doubt: 28 of 200 objects of seeds 500-529; seeds below the bench's)."""
+    perceiver = BlocksPerceiver()
+    wrong = covered = unsure = total = 0
+    for seed in range(500, 520):
+        g = generate_scene(seed, photo=True)
+        for truth, found in match(g.truth, perceiver.perceive(g.image)):
+            total += 1
+            unsure += bool(found.alternatives)
+            if found.color != truth.color:
+                wrong += 1
+                covered += found.may_be("color", truth.color)
+    assert wrong and covered >= 0.8 * wrong and unsure <= 0.5 * total
+    found = [o for seed in range(500, 510) for o in perceiver.perceive(generate_scene(seed).image).objects]
+    assert sum(bool(o.alternatives) for o in found) <= 0.25 * len(found)
+
+
+def test_dialogues_with_perception_in_the_loop() -> None:
+    report = bench_loop(scenes=3, seed=600)
+    for name in ("photo_apart", "photo_touching"):
+        rows = report["sets"][name]
+        assert set(rows) == set(WAYS)
+        assert rows["adaptive_alternatives"]["dialogues"] > 0 and rows["adaptive_alternatives"]["success"] >= 0.95
+    code, out, _ = run("bench", "loop", "--scenes", "1", "--seed", "600")
+    assert code == 0 and "adaptive_alternatives" in out and "missed" in out
+
+
+def test_a_scene_object_made_in_code_takes_alternatives_too() -> None:
+    obj = SceneObject(id=7, color="grey", bbox=(0, 0, 10, 10), alternatives={"color": {"grey": 0.5, "brown": 0.5}})
+    assert obj.to_dict()["alternatives"] == {"color": {"grey": 0.5, "brown": 0.5}}

@@ -219,10 +219,14 @@ class BlocksPerceiver:
         pal = self.colors or palette()
         smooth = cv2.GaussianBlur(bgr, (0, 0), 1.2)
         # the surface under each pixel, then again with the objects a first look found left out
-        first, _ = local_background(smooth)
-        bg, edges = local_background(smooth, exclude=self._foreground(smooth, first), first=first)
-        mask = self._foreground(smooth, bg)
-        h, w = mask.shape
+        # (at half size: the difference is smooth after the blur, and is interpolated back)
+        h, w = smooth.shape[:2]
+        half = cv2.resize(smooth, (max(w // 2, 1), max(h // 2, 1)), interpolation=cv2.INTER_AREA)
+        lab = cv2.cvtColor(half, cv2.COLOR_BGR2LAB)
+        first, _ = local_background(half)
+        bg, edges_half = local_background(half, exclude=self._foreground(lab, first, (w, h)), first=first)
+        mask = self._foreground(lab, bg, (w, h))
+        edges = cv2.resize(edges_half, (w, h), interpolation=cv2.INTER_NEAREST)
         min_px = max(int(self.min_area * h * w), 12)
         labels = np.zeros((h, w), np.int32)
         found: list[tuple[np.ndarray, int, int, str, np.ndarray]] = []  # (crop mask, x, y, shape, crop colours)
@@ -283,13 +287,11 @@ class BlocksPerceiver:
                     out.append((part, shape, cores))
         return out
 
-    def _foreground(self, smooth: np.ndarray, bg: np.ndarray) -> np.ndarray:
-        """Pixels that differ from the table. The difference is computed at half size (it is
-        smooth after the blur) and interpolated back, which halves the cost twice over."""
-        h, w = smooth.shape[:2]
-        half = (max(w // 2, 1), max(h // 2, 1))
-        lab = cv2.cvtColor(cv2.resize(smooth, half, interpolation=cv2.INTER_AREA), cv2.COLOR_BGR2LAB)
-        lab_bg = cv2.cvtColor(cv2.resize(bg, half, interpolation=cv2.INTER_AREA).astype(np.uint8), cv2.COLOR_BGR2LAB)
+    def _foreground(self, lab: np.ndarray, bg: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+        """Pixels (of an image of ``size``) that differ from the surface ``bg``; ``lab`` is the
+        image in L*a*b* at ``bg``'s (half) size, the difference interpolated back."""
+        w, h = size
+        lab_bg = cv2.cvtColor(bg.astype(np.uint8), cv2.COLOR_BGR2LAB)
         d = cv2.subtract(lab, lab_bg, dtype=cv2.CV_32F)
         dl, da, db = cv2.split(d)
         dl *= 100.0 / 255.0

@@ -88,3 +88,18 @@ def test_dialogues_with_perception_in_the_loop() -> None:
 def test_a_scene_object_made_in_code_takes_alternatives_too() -> None:
     obj = SceneObject(id=7, color="grey", bbox=(0, 0, 10, 10), alternatives={"color": {"grey": 0.5, "brown": 0.5}})
     assert obj.to_dict()["alternatives"] == {"color": {"grey": 0.5, "brown": 0.5}}
+
+
+def test_information_gain_counts_alternatives() -> None:
+    """Without alternatives the information of a question is the entropy of its split (as
+    before); an object that may be white tells less when "What colour?" is asked, and the
+    policy weighs that."""
+    from itr_engine.policies.base import Inquiry, entropy, information, partition
+
+    certain, unsure = _table(None).objects, _table({"color": {"brown": 0.6, "white": 0.4}}).objects
+    weight = {o.id: 1.0 for o in certain}
+    color = Inquiry("color")
+    assert information(color, certain, weight) == pytest.approx(entropy(partition(color, certain), weight))
+    assert information(color, unsure, weight) < information(color, certain, weight) - 0.1
+    shape = Inquiry("shape")
+    assert information(shape, unsure, weight) == pytest.approx(information(shape, certain, weight))

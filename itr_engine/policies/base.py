@@ -11,8 +11,20 @@ from ..attributes import UNKNOWN
 from ..scene import SceneObject
 from ..vocabulary import vocabulary
 
-__all__ = ["ANY_ATTRIBUTE", "ATTRIBUTES", "DEFAULT_ORDER", "LOCATION", "Inquiry", "Policy", "asked_attributes",
-           "cuts", "entropy", "median_cut", "partition"]
+__all__ = [
+    "ANY_ATTRIBUTE",
+    "ATTRIBUTES",
+    "DEFAULT_ORDER",
+    "LOCATION",
+    "Inquiry",
+    "Policy",
+    "asked_attributes",
+    "cuts",
+    "entropy",
+    "information",
+    "median_cut",
+    "partition",
+]
 
 #: The thesis' attributes (its flow asks these, in this order).
 ATTRIBUTES = ("shape", "color")
@@ -81,6 +93,33 @@ def entropy(groups: Mapping[str, Sequence[int]], weight: Mapping[int, float]) ->
         if p > 0:
             h -= p * math.log2(p)
     return h
+
+
+def information(inquiry: Inquiry, candidates: Sequence[SceneObject], weight: Mapping[int, float]) -> float:
+    """Expected information (bits) of ``inquiry``'s answer about which candidate is meant: the
+    entropy over the candidates less what is expected to remain after the answer. Perception's
+    alternatives count: an object seen as brown that may be white (0.4) would stay, less
+    likely, after "white" too. With no alternatives this is :func:`entropy` of the partition."""
+    if inquiry.kind == LOCATION or not any(inquiry.kind in o.alternatives for o in candidates):
+        return entropy(partition(inquiry, candidates), weight)
+    total = sum(weight[o.id] for o in candidates)
+    if total <= 0:
+        return 0.0
+    values = {v for o in candidates for v in (o.attribute(inquiry.kind), *o.alternatives.get(inquiry.kind, {}))}
+    before = _spread([weight[o.id] for o in candidates])
+    after = 0.0
+    for v in values:
+        joint = [weight[o.id] * o.chance(inquiry.kind, v) for o in candidates]
+        p = sum(joint) / total
+        if p > 0:
+            after += p * _spread(joint)
+    return before - after
+
+
+def _spread(weights: Sequence[float]) -> float:
+    """Entropy (bits) of weights taken as a distribution."""
+    total = sum(weights)
+    return -sum(w / total * math.log2(w / total) for w in weights if w > 0) if total > 0 else 0.0
 
 
 def _cut(axis: str, ordered: Sequence[SceneObject], k: int) -> Inquiry:

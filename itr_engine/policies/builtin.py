@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from ..scene import SceneObject
-from .base import DEFAULT_ORDER, LOCATION, Inquiry, asked_attributes, entropy, median_cut, partition
+from .base import DEFAULT_ORDER, LOCATION, Inquiry, asked_attributes, information, median_cut, partition
 
 __all__ = ["FixedPolicy", "InformationGainPolicy"]
 
@@ -41,7 +41,8 @@ class FixedPolicy:
 
 
 class InformationGainPolicy:
-    """The inquiry whose answer is expected to tell the most (entropy of the split it makes),
+    """The inquiry whose answer is expected to tell the most (entropy of the split it makes;
+    with perception's alternatives, the information expected, :func:`~.base.information`),
     over the attributes of ``order`` (every one the candidates carry, by default) and a median
     cut on each axis. A question whose every answer would
     leave the candidates as they are carries no information and is never asked."""
@@ -63,7 +64,7 @@ class InformationGainPolicy:
             groups = partition(q, candidates)
             if len(groups) < 2:
                 continue
-            h = entropy(groups, weight) - rank * 1e-9  # ties go to the earlier (simpler) question
+            h = information(q, candidates, weight) - rank * 1e-9  # ties go to the earlier (simpler) question
             if h > best_h:
                 best, best_h = q, h
         return best

@@ -103,3 +103,14 @@ def test_information_gain_counts_alternatives() -> None:
     assert information(color, unsure, weight) < information(color, certain, weight) - 0.1
     shape = Inquiry("shape")
     assert information(shape, unsure, weight) == pytest.approx(information(shape, certain, weight))
+
+
+def test_a_side_ratio_near_the_line_gives_square_and_rectangle() -> None:
+    from itr_engine.perception.shapes import SQUARE_RATIO, ShapeFit, shape_alternatives
+
+    assert shape_alternatives(ShapeFit("square", 0.95, 1.05)) == {}
+    assert shape_alternatives(ShapeFit("rectangle", 0.95, 2.2)) == {}
+    near = shape_alternatives(ShapeFit("square", 0.95, SQUARE_RATIO - 0.03))
+    assert list(near) == ["square", "rectangle"] and 0.5 < near["square"] < 0.9 and sum(near.values()) <= 1
+    assert shape_alternatives(ShapeFit("circle", 0.95, 1.0)) == {}
+    assert shape_alternatives(ShapeFit("rectangle", 0.95, 1e6)) == {}  # no overflow (found by the frame fuzzer)

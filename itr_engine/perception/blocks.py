@@ -30,7 +30,7 @@ from ..scene import Scene, SceneObject
 from .image import load_frame
 from .palette import Palette, palette, to_lab
 from .regions import MIN_OBJECT_FRACTION, alpha_from_labels, object_from_mask
-from .shapes import MIN_FILL, fit_shape
+from .shapes import MIN_FILL, ShapeFit, fit_shape, shape_alternatives
 
 __all__ = ["BlocksPerceiver"]
 
@@ -229,7 +229,7 @@ class BlocksPerceiver:
         edges = cv2.resize(edges_half, (w, h), interpolation=cv2.INTER_NEAREST)
         min_px = max(int(self.min_area * h * w), 12)
         labels = np.zeros((h, w), np.int32)
-        found: list[tuple[np.ndarray, int, int, str, np.ndarray]] = []  # (crop mask, x, y, shape, crop colours)
+        found: list[tuple[np.ndarray, int, int, ShapeFit, np.ndarray]] = []  # (crop mask, x, y, shape, colours)
         inseparable: set[int] = set()
         n, cc, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
         for k in range(1, n):
@@ -244,10 +244,11 @@ class BlocksPerceiver:
             norm = smooth[sl]  # named as seen: dividing by a surface's colour would tint it
             names = np.zeros((bh, bw), np.int32)
             names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
-            for part, shape, cores in self._objects(comp, names, norm, min_px):
+            for part, shaped, cores in self._objects(comp, names, norm, min_px):
+                shape = shaped.shape
                 if shape == "unknown" and _at_border(part, x, y, w, h) and _elongated(part):
                     continue  # a shapeless sliver at the frame: a surface's edge, not an object
-                found.append((part, x, y, shape, norm))
+                found.append((part, x, y, shaped, norm))
                 labels[sl][part] = len(found)
                 if shape == "unknown" and cores > 1:
                     inseparable.add(len(found))
@@ -257,19 +258,21 @@ class BlocksPerceiver:
         objects = []
         # the image's brightest colour says which lights could have cast it (the alternatives)
         weights = pal.cast_weights(np.percentile(smooth[::4, ::4].reshape(-1, 3), 99, axis=0)[::-1] / 255.0)
-        for idx, ((part, x, y, shape, crop), alpha) in enumerate(zip(found, alphas, strict=True), start=1):
+        for idx, ((part, x, y, shaped, crop), alpha) in enumerate(zip(found, alphas, strict=True), start=1):
             core = cv2.erode(part.astype(np.uint8), _CORE).astype(bool)
             sample = crop[core if core.sum() >= 20 else part]
             rgb = np.median(sample, axis=0)[::-1].astype(np.float32) / 255.0
             color = pal.name(to_lab(rgb.reshape(1, 3)))
             maybe = pal.alternatives(rgb, weights)  # the name seen is among them (daylight's)
-            obj = object_from_mask(part, id=idx, shape=shape, color=color, alpha=alpha, scale=scale, offset=(x, y))
-            objects.append(replace(obj, alternatives={"color": maybe}) if len(maybe) > 1 else obj)
+            obj = object_from_mask(part, id=idx, shape=shaped.shape, color=color, alpha=alpha, scale=scale,
+                                   offset=(x, y))
+            unsure = {k: v for k, v in (("color", maybe), ("shape", shape_alternatives(shaped))) if len(v) > 1}
+            objects.append(replace(obj, alternatives=unsure) if unsure else obj)
         return _reading_order(objects, full_w, full_h)
 
     def _objects(self, comp: np.ndarray, names: np.ndarray, norm: np.ndarray,
-                 min_px: int) -> list[tuple[np.ndarray, str, int]]:
-        """The objects in one blob: (mask, shape, distance-transform cores found)."""
+                 min_px: int) -> list[tuple[np.ndarray, ShapeFit, int]]:
+        """The objects in one blob: (mask, its shape fit, distance-transform cores found)."""
         out = []
         weight = (self.colors or palette()).lightness_weight
         for piece in _merge_alike(_split_by_color(names, comp, min_px), norm, self.split_distance, weight):
@@ -283,8 +286,7 @@ class BlocksPerceiver:
                     parts = [piece]
             for part in parts:
                 if part.sum() >= min_px and (len(parts) == 1 or _solid(part)):
-                    shape = fit.shape if len(parts) == 1 else fit_shape(_largest_contour(part)).shape
-                    out.append((part, shape, cores))
+                    out.append((part, fit if len(parts) == 1 else fit_shape(_largest_contour(part)), cores))
         return out
 
     def _foreground(self, lab: np.ndarray, bg: np.ndarray, size: tuple[int, int]) -> np.ndarray:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-__all__ = ["HULL_MARGIN", "MIN_FILL", "SQUARE_RATIO", "ShapeFit", "fit_shape"]
+__all__ = ["HULL_MARGIN", "MIN_FILL", "SQUARE_RATIO", "ShapeFit", "fit_shape", "shape_alternatives"]
 
 MIN_FILL = 0.84
 HULL_MARGIN = 0.06
@@ -29,6 +29,22 @@ class ShapeFit:
     shape: str
     fill: float  # how well the named shape fits (0-1)
     aspect: float  # long/short side of the minimum-area rectangle
+
+
+ASPECT_DOUBT = 0.06  # how sharply a side ratio near SQUARE_RATIO goes from square to rectangle
+
+
+def shape_alternatives(fit: ShapeFit) -> dict[str, float]:
+    """Square or rectangle, when the side ratio is near the line between them (a brick seen a
+    little from the side): both with their chances, else nothing (``{}``: sure)."""
+    if fit.shape not in ("square", "rectangle"):
+        return {}
+    # (clamped: a degenerate blob's side ratio may be any size, a fuzzed frame's found one 1e6)
+    square = 1.0 / (1.0 + math.exp(min(max((fit.aspect - SQUARE_RATIO) / ASPECT_DOUBT, -50.0), 50.0)))
+    if min(square, 1.0 - square) < 0.1:
+        return {}
+    chances = {"square": math.floor(square * 1000) / 1000, "rectangle": math.floor((1 - square) * 1000) / 1000}
+    return dict(sorted(chances.items(), key=lambda kv: -kv[1]))
 
 
 def fit_shape(contour: np.ndarray) -> ShapeFit:

@@ -114,3 +114,33 @@ def test_a_side_ratio_near_the_line_gives_square_and_rectangle() -> None:
     assert list(near) == ["square", "rectangle"] and 0.5 < near["square"] < 0.9 and sum(near.values()) <= 1
     assert shape_alternatives(ShapeFit("circle", 0.95, 1.0)) == {}
     assert shape_alternatives(ShapeFit("rectangle", 0.95, 1e6)) == {}  # no overflow (found by the frame fuzzer)
+
+
+def test_a_white_reference_takes_the_lights_colour_out(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """Under a tungsten cast a white, a grey and a pink block read brown, brown and red; with
+    the white block named as the reference (``white=`` / ``itr perceive --white X,Y``) all four
+    colours are right. A point outside the image, or a black one, is one clear error."""
+    import cv2
+
+    from itr_engine import ImageError
+    from itr_engine.perception.backends import perceive
+    from itr_engine.perception.generate import Block, Style, render
+
+    blocks = [Block("square", "white", (100, 100), (70, 70)), Block("circle", "grey", (300, 120), (80, 80)),
+              Block("rectangle", "pink", (480, 300), (120, 60)), Block("square", "blue", (200, 350), (70, 70))]
+    g = render(blocks, Style(table="oak", illuminant=(1.0, 0.67, 0.40)), seed=3)
+    seen = {t.color: f.color for t, f in match(g.truth, perceive(g.image))}
+    assert sum(t != f for t, f in seen.items()) >= 2
+    balanced = {t.color: f.color for t, f in match(g.truth, perceive(g.image, white=(100, 100)))}
+    assert all(t == f for t, f in balanced.items()) and len(balanced) == 4
+    path = tmp_path / "warm.png"
+    cv2.imwrite(str(path), g.image)
+    code, out, _ = run("perceive", str(path), "--white", "100,100", "--json")
+    assert code == 0 and sorted(o["color"] for o in json.loads(out)["objects"]) == ["blue", "grey", "pink", "white"]
+    for bad, says in (("9999,1", "outside"), ("1,2,3", "X,Y"), ("x,y", "X,Y")):
+        code, _, err = run("perceive", str(path), "--white", bad)
+        assert code == 1 and says in err and len(err.strip().splitlines()) == 1
+    dark = g.image.copy()
+    dark[90:110, 90:110] = 0
+    with pytest.raises(ImageError, match="too dark"):
+        perceive(dark, white=(100, 100))

@@ -28,6 +28,8 @@ def add_commands(sub: Any) -> None:
     p.add_argument("--contours", action="store_true", help="with --json: include each object's outline")
     p.add_argument("--draw", metavar="OUT.png", help="write the image with the detections drawn over it")
     p.add_argument("--list", action="store_true", help="list the installed perception backends and exit")
+    p.add_argument("--white", metavar="X,Y", help="a pixel of something white in the picture (a white card): the "
+                   "light's colour is taken from it and divided out before the objects are named")
     p.add_argument("--detections", metavar="FILE", help="a detector's output for the image: a vision_msgs/"
                    "Detection2DArray as JSON, or COCO results ([{category_id, bbox: [x, y, w, h], score}])")
     p.add_argument("--labels", metavar="FILE", help="names of numeric classes: a COCO dataset (its categories), a "
@@ -50,6 +52,16 @@ def add_commands(sub: Any) -> None:
     s.add_argument("--size", default="640x480", help="WIDTHxHEIGHT (default 640x480)")
     s.add_argument("--figure", choices=["figure23", "figure26"], help="render a thesis figure's layout instead")
     s.set_defaults(func=lambda args, io: cmd_scenes(args, io.out))
+
+
+def _point(text: str) -> tuple[int, int]:
+    """"X,Y" as two integers (an ItrError naming the option otherwise)."""
+    from ..errors import ImageError
+
+    parts = text.replace(" ", "").split(",")
+    if len(parts) != 2 or not all(p.lstrip("-").isdigit() and len(p) < 8 for p in parts):
+        raise ImageError(f"--white takes a pixel as X,Y (two integers), got {text[:40]!r}")
+    return int(parts[0]), int(parts[1])
 
 
 def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
@@ -78,7 +90,7 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
         scene = Scene.from_detections(args.detections, args.labels, load_frame(source), min_score=args.min_score,
                                       nms_iou=args.nms, source=str(args.image))
     else:
-        scene = perceive(source, backend=args.backend)
+        scene = perceive(source, backend=args.backend, white=_point(args.white) if args.white else None)
     if args.draw:
         import cv2
 

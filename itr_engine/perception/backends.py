@@ -34,12 +34,15 @@ def perceiver(backend: str = DEFAULT_PERCEPTION) -> Perceiver:
 
 
 def perceive(image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None,
-             metadata: Mapping[str, Any] | None = None, detections: Any = None) -> Scene:
+             metadata: Mapping[str, Any] | None = None, detections: Any = None,
+             white: tuple[int, int] | None = None) -> Scene:
     """Find the objects in an image with a perception plug-in.
 
     ``image`` is a path, a BGR numpy array, a camera index or a video file (its first
     frame); see :func:`itr_engine.perception.load_frame`. A backend with ``perceive_frame``
-    gets a :class:`Frame`: the pixels with the source, ``metadata`` and ``detections``. A bad
+    gets a :class:`Frame`: the pixels with the source, ``metadata`` and ``detections``.
+    ``white``: a pixel (x, y) of something white (a white card): the light's colour is taken
+    from it and divided out first (:mod:`.balance`). A bad
     image raises :class:`ImageError`; a plug-in that is missing, fails to load or raises
     gives a :class:`PluginError` naming it.
     """
@@ -47,6 +50,10 @@ def perceive(image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None
 
     chosen = perceiver(backend)
     picture = load_frame(image, frame=frame)
+    if white is not None:
+        from .balance import balance_to_white
+
+        picture = balance_to_white(picture, white)
     source = str(image) if isinstance(image, (str, Path)) else f"camera {image}" if isinstance(image, int) else None
     whole = Frame(picture, source, dict(metadata or {}), detections)
     by_frame = getattr(chosen, "perceive_frame", None)

@@ -1,0 +1,46 @@
+"""An explicit white reference: a white card (or any white thing) in the picture, at a point
+the user names, makes the light's colour known; the image is corrected so that it is white
+(a von Kries gain per channel in linear RGB) before a backend looks at it.
+
+Automatic estimates (max-RGB, shades-of-grey, grey-edge) were measured and not adopted: on
+a wooden table in daylight each takes the wood's warmth for the light's (README, Perception).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import ImageError
+
+__all__ = ["RADIUS", "balance_to_white"]
+
+RADIUS = 4  # the reference is the median of a (2 RADIUS + 1)-pixel square around the point
+DARKEST = 0.05  # a reference darker than this (linear, its brightest channel) cannot be a white
+
+
+def _linear(c: np.ndarray) -> np.ndarray:
+    out: np.ndarray = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
+    return out
+
+
+def _srgb(c: np.ndarray) -> np.ndarray:
+    out: np.ndarray = np.where(c <= 0.0031308, c * 12.92, 1.055 * np.power(c, 1 / 2.4) - 0.055).astype(np.float32)
+    return out
+
+
+def balance_to_white(bgr: np.ndarray, at: tuple[int, int]) -> np.ndarray:
+    """``bgr`` (8-bit) with the colour at pixel ``at`` (x, y) made neutral, its brightest
+    channel kept; an :class:`ImageError` if the point is outside the image or too dark."""
+    h, w = bgr.shape[:2]
+    x, y = at
+    if not (0 <= x < w and 0 <= y < h):
+        raise ImageError(f"the white reference ({x}, {y}) is outside the {w}x{h} image")
+    patch = bgr[max(0, y - RADIUS):y + RADIUS + 1, max(0, x - RADIUS):x + RADIUS + 1].reshape(-1, 3)
+    ref = _linear(np.median(patch, axis=0).astype(np.float32) / 255.0)
+    if float(ref.max()) < DARKEST or float(ref.min()) <= 0.0:
+        raise ImageError(f"the white reference ({x}, {y}) is too dark to be white (linear RGB {ref.round(3).tolist()})")
+    gains = float(ref.max()) / ref
+    table = _linear(np.arange(256, dtype=np.float32) / 255.0)
+    lin = table[bgr] * gains
+    out: np.ndarray = np.clip(_srgb(np.clip(lin, 0.0, 1.0)) * 255.0 + 0.5, 0, 255).astype(np.uint8)
+    return out

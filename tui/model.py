@@ -9,9 +9,9 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from itr_engine import Engine, Scene, Session, position
+from itr_engine import Engine, Scene, SceneObject, Session, position
 from itr_engine.defaults import DEFAULT_PERCEPTION
-from itr_engine.descriptions import what_it_is
+from itr_engine.descriptions import name_of, what_it_is, word
 from itr_engine.metrics import (
     category,
     flow_attributes,
@@ -68,6 +68,12 @@ class Row:
     color: str
 
 
+def _unsure(obj: SceneObject, locale: str) -> str:
+    """" (or white?)" when perception was unsure of the object's colour or shape."""
+    others = [name_of(a, v, locale) for a, values in obj.alternatives.items() for v in values if v != obj.attribute(a)]
+    return f" ({word('or', locale)} {', '.join(others)}?)" if others else ""
+
+
 def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[Row]:
     """The candidate list: numbered in the order the dialogue holds them, in ``locale``'s words."""
     by_id = {o["id"]: o for o in loaded.workload["objects"]}
@@ -76,7 +82,7 @@ def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[
         obj = loaded.scene.by_id(cid)
         info = by_id[cid]
         cat = info["category"]
-        what = what_it_is(obj, locale)
+        what = what_it_is(obj, locale) + _unsure(obj, locale)
         rows.append(Row(n, cid, what, position(obj, loaded.scene, locale), info["W"], loaded.predicted.get(cid, 0),
                         cat["level"], cat["words"], cat["color"]))
     return rows

@@ -385,3 +385,19 @@ async def test_a_kitchen_with_the_kitchen_flow_names_things_by_what_they_are() -
         assert app.session is not None and app.session.result is not None
         assert app.session.result.object is not None and app.session.result.object.id == 3
         assert "Found it: the red mug at centre" in _log(app)
+
+
+async def test_the_candidates_say_where_perception_is_unsure() -> None:
+    """A real photo: the light grey tile may be white (perception's alternatives), and the
+    candidate list says so; "the white one" keeps it, and the dialogue finds it."""
+    app = ItrApp(str(ROOT / "tests" / "data" / "fc_reference" / "lego_image_605.jpg"), dialog="adaptive",
+                 measure=False)
+    async with app.run_test(size=(140, 40)) as pilot:
+        await _ready(pilot)
+        table = app.query_one("#candidates", DataTable)
+        cells = [str(table.get_row_at(i)[1]) for i in range(table.row_count)]
+        assert any("(or white" in c for c in cells), cells
+        await _say(pilot, "the white one")
+        assert app.session is not None and app.session.prompt.kind == "choose"
+        labels = [o.label for o in app.session.prompt.options]
+        assert any("grey" in label for label in labels) and any("white" in label for label in labels)

@@ -23,4 +23,4 @@ say:
   where: {left: on the left, right: on the right, top: at the top, bottom: at the bottom}
   # told apart, when two options would read the same ("the grey fork at centre, further left")
   apart: {left: further left, right: further right, top: further back, bottom: further forward, between: in between}
-  words: {yes: "yes", no: "no", none: none, and: and}
+  words: {yes: "yes", no: "no", none: none, and: and, or: "or"}

@@ -154,4 +154,4 @@ say:
   sides: {left: izquierda, right: derecha, top: arriba, bottom: abajo}
   where: {left: a la izquierda, right: a la derecha, top: arriba, bottom: abajo}
   apart: {left: más a la izquierda, right: más a la derecha, top: más al fondo, bottom: más adelante, between: en medio}
-  words: {yes: sí, no: "no", none: ninguno, and: "y"}
+  words: {yes: sí, no: "no", none: ninguno, and: "y", or: "o"}

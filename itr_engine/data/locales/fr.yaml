@@ -155,4 +155,4 @@ say:
   sides: {left: gauche, right: droite, top: haut, bottom: bas}
   where: {left: à gauche, right: à droite, top: en haut, bottom: en bas}
   apart: {left: plus à gauche, right: plus à droite, top: plus au fond, bottom: plus devant, between: au milieu}
-  words: {yes: oui, no: non, none: aucun, and: et}
+  words: {yes: oui, no: non, none: aucun, and: et, or: "ou"}

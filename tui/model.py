@@ -68,10 +68,22 @@ class Row:
     color: str
 
 
-def _unsure(obj: SceneObject, locale: str) -> str:
-    """" (or white?)" when perception was unsure of the object's colour or shape."""
-    others = [name_of(a, v, locale) for a, values in obj.alternatives.items() for v in values if v != obj.attribute(a)]
-    return f" ({word('or', locale)} {', '.join(others)}?)" if others else ""
+def _what(obj: SceneObject, locale: str) -> str:
+    """What the object is, with what perception was unsure of: "grey/white rectangle" (short:
+    the list is narrow); " (or white?)" after it where the word cannot be found to widen."""
+    what = what_it_is(obj, locale)
+    for attribute, values in obj.alternatives.items():
+        seen = name_of(attribute, obj.attribute(attribute), locale)
+        others = [name_of(attribute, v, locale) for v in values if v != obj.attribute(attribute)]
+        if not others:
+            continue
+        words = what.split(" ")
+        if seen in words:
+            words[words.index(seen)] = "/".join([seen, *others])
+            what = " ".join(words)
+        else:
+            what += f" ({word('or', locale)} {', '.join(others)}?)"
+    return what
 
 
 def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[Row]:
@@ -82,7 +94,7 @@ def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[
         obj = loaded.scene.by_id(cid)
         info = by_id[cid]
         cat = info["category"]
-        what = what_it_is(obj, locale) + _unsure(obj, locale)
+        what = _what(obj, locale)
         rows.append(Row(n, cid, what, position(obj, loaded.scene, locale), info["W"], loaded.predicted.get(cid, 0),
                         cat["level"], cat["words"], cat["color"]))
     return rows

@@ -396,7 +396,7 @@ async def test_the_candidates_say_where_perception_is_unsure() -> None:
         await _ready(pilot)
         table = app.query_one("#candidates", DataTable)
         cells = [str(table.get_row_at(i)[1]) for i in range(table.row_count)]
-        assert any("(or white" in c for c in cells), cells
+        assert any("grey/white" in c for c in cells), cells
         await _say(pilot, "the white one")
         assert app.session is not None and app.session.prompt.kind == "choose"
         labels = [o.label for o in app.session.prompt.options]

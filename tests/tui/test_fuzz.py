@@ -120,6 +120,9 @@ async def test_random_sequences_never_crash_the_app(flow: str, scene: object, tm
                 elif app.session is not None:  # submitted as the box does, without the key presses (faster)
                     app.answer(_answer(rng, app))
                 await pilot.pause(0)
+                if not app.is_running:  # "quit" typed after a dialogue ended closes the app, cleanly
+                    assert app.failure is None and app.return_code in (None, 0), where
+                    return
                 _check(app, where)
                 if app.session is not None and app.session.finished:
                     break

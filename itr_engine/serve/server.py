@@ -48,6 +48,17 @@ MAX_INLINE_IMAGE = 768 * 1024
 IMAGE_KEYS = ("scene", "image", "image_data", "camera", "video")
 
 
+def _white(request: dict[str, Any]) -> tuple[int, int] | None:
+    """A request's ``white``: a pixel [x, y] of something white in its image, or none."""
+    value = request.get("white")
+    if value is None:
+        return None
+    if not (isinstance(value, list) and len(value) == 2
+            and all(isinstance(v, int) and not isinstance(v, bool) and abs(v) < 10**7 for v in value)):
+        raise RequestError("bad_request", "'white' is a pixel [x, y] of something white in the image")
+    return int(value[0]), int(value[1])
+
+
 def _inline_image(text: str) -> Any:
     """An image sent inline: base64 of a PNG, JPEG, ... file, decoded and checked like a file."""
     import base64
@@ -219,7 +230,8 @@ class Server:
             return Scene.from_dict(request[key], source="request")
         ref = self._picture(request, key)
         return perceive(ref, backend=str(request.get("backend", DEFAULT_PERCEPTION)),
-                        frame=-1 if key == "video" else None)  # a video gives its latest frame
+                        frame=-1 if key == "video" else None,  # a video gives its latest frame
+                        white=_white(request))
 
     def _picture(self, request: dict[str, Any], key: str) -> Any:
         """What ``perceive`` reads for the image key ``key``: an array, an allowed path, a camera."""

@@ -315,3 +315,25 @@ def test_a_fifo_is_refused_not_read(tmp_path: Path) -> None:
     os.mkfifo(fifo)
     with pytest.raises(ImageError, match="not a regular file"):
         load_frame(fifo)  # used to block for ever, waiting for a writer
+
+
+def test_a_white_reference_over_the_protocol(tmp_path: Path) -> None:
+    """``white: [x, y]`` with an image: the light's colour taken from something white there;
+    outside the image is bad_image, anything but two integers bad_request; the server goes on."""
+    import base64
+
+    from itr_engine.perception.generate import Block, Style, render
+
+    blocks = [Block("square", "white", (100, 100), (70, 70)), Block("circle", "grey", (300, 120), (80, 80)),
+              Block("rectangle", "pink", (480, 300), (120, 60)), Block("square", "blue", (200, 350), (70, 70))]
+    g = render(blocks, Style(table="oak", illuminant=(1.0, 0.67, 0.40)), seed=3)
+    _, png = cv2.imencode(".png", g.image)
+    data = base64.b64encode(png.tobytes()).decode()
+    with Client.spawn([*SERVE, "--stdio", "--store", "memory"]) as client:
+        seen = client.request("perceive", image_data=data, white=[100, 100])["scene"]["objects"]
+        assert sorted(o["color"] for o in seen) == ["blue", "grey", "pink", "white"]
+        for white, code in (([5000, 1], "bad_image"), (["a", 1], "bad_request"), ([1, 2, 3], "bad_request"),
+                            ([True, 1], "bad_request"), ("100,100", "bad_request")):
+            reply = client.send_raw(json.dumps({"op": "perceive", "id": 3, "image_data": data, "white": white}))
+            assert reply["error"]["code"] == code, (white, reply)
+        assert client.request("ping") is not None

@@ -11,21 +11,12 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ImageError
+from .palette import linear_to_srgb, srgb_to_linear
 
 __all__ = ["RADIUS", "balance_to_white"]
 
 RADIUS = 4  # the reference is the median of a (2 RADIUS + 1)-pixel square around the point
 DARKEST = 0.05  # a reference darker than this (linear, its brightest channel) cannot be a white
-
-
-def _linear(c: np.ndarray) -> np.ndarray:
-    out: np.ndarray = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
-    return out
-
-
-def _srgb(c: np.ndarray) -> np.ndarray:
-    out: np.ndarray = np.where(c <= 0.0031308, c * 12.92, 1.055 * np.power(c, 1 / 2.4) - 0.055).astype(np.float32)
-    return out
 
 
 def balance_to_white(bgr: np.ndarray, at: tuple[int, int]) -> np.ndarray:
@@ -36,11 +27,11 @@ def balance_to_white(bgr: np.ndarray, at: tuple[int, int]) -> np.ndarray:
     if not (0 <= x < w and 0 <= y < h):
         raise ImageError(f"the white reference ({x}, {y}) is outside the {w}x{h} image")
     patch = bgr[max(0, y - RADIUS):y + RADIUS + 1, max(0, x - RADIUS):x + RADIUS + 1].reshape(-1, 3)
-    ref = _linear(np.median(patch, axis=0).astype(np.float32) / 255.0)
+    ref = srgb_to_linear(np.median(patch, axis=0).astype(np.float32) / 255.0)
     if float(ref.max()) < DARKEST or float(ref.min()) <= 0.0:
         raise ImageError(f"the white reference ({x}, {y}) is too dark to be white (linear RGB {ref.round(3).tolist()})")
     gains = float(ref.max()) / ref
-    table = _linear(np.arange(256, dtype=np.float32) / 255.0)
+    table = srgb_to_linear(np.arange(256, dtype=np.float32) / 255.0)
     lin = table[bgr] * gains
-    out: np.ndarray = np.clip(_srgb(np.clip(lin, 0.0, 1.0)) * 255.0 + 0.5, 0, 255).astype(np.uint8)
+    out: np.ndarray = np.clip(linear_to_srgb(lin) * 255.0 + 0.5, 0, 255).astype(np.uint8)
     return out

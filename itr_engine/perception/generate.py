@@ -21,6 +21,7 @@ import numpy as np
 
 from ..scene import Scene, SceneObject
 from ..yaml12 import load_yaml12
+from .palette import linear_to_srgb, srgb_to_linear
 from .regions import MIN_OBJECT_FRACTION, alpha_from_masks
 
 __all__ = ["Block", "GeneratedScene", "Style", "figure_scene", "generate_scene", "render", "render_scene",
@@ -173,22 +174,13 @@ def _studs(block: Block, mask: np.ndarray, origin: tuple[int, int]) -> np.ndarra
     return out
 
 
-def _srgb_to_linear(c: np.ndarray) -> np.ndarray:
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
-
-
-def _linear_to_srgb(c: np.ndarray) -> np.ndarray:
-    c = np.clip(c, 0, 1)
-    return np.where(c <= 0.0031308, c * 12.92, 1.055 * np.power(c, 1 / 2.4) - 0.055).astype(np.float32)
-
-
 def render(blocks: list[Block], style: Style, *, seed: int = 0) -> GeneratedScene:
     """Render ``blocks`` (drawn in order, later ones on top) with ``style``; deterministic in ``seed``."""
     rng = np.random.default_rng(seed)
     h, w = style.height * SS, style.width * SS
-    lin = _srgb_to_linear(_table(style, rng))
+    lin = srgb_to_linear(_table(style, rng))
     if style.second_table is not None:
-        other = _srgb_to_linear(_table(replace(style, table=style.second_table), rng))
+        other = srgb_to_linear(_table(replace(style, table=style.second_table), rng))
         yy, xx = np.mgrid[0:h, 0:w].astype(np.float32)
         a = math.radians(style.second_edge[0])
         side = (xx / w - 0.5) * math.cos(a) + (yy / h - 0.5) * math.sin(a) > style.second_edge[1] - 0.5
@@ -209,7 +201,7 @@ def render(blocks: list[Block], style: Style, *, seed: int = 0) -> GeneratedScen
     colors = scene_colors()["blocks"]
     for block, m in zip(blocks, masks, strict=True):
         rgb = block.rgb or tuple(colors[block.color][int(rng.integers(len(colors[block.color])))])
-        col = _srgb_to_linear(np.array(rgb, np.float32) / 255.0)
+        col = srgb_to_linear(np.array(rgb, np.float32) / 255.0)
         x0, y0, bw, bh = cv2.boundingRect(m)
         if bw == 0 or bh == 0:
             continue
@@ -223,7 +215,7 @@ def render(blocks: list[Block], style: Style, *, seed: int = 0) -> GeneratedScen
             shade = shade * _studs(block, m[sl], (x0, y0))[:, :, None]
         lin[sl] = lin[sl] * (1 - alpha) + col * shade * alpha
     lin *= _light(style, (h, w))[:, :, None] * np.array(style.illuminant, np.float32)
-    srgb = _linear_to_srgb(lin)
+    srgb = linear_to_srgb(lin)
     img = cv2.resize(srgb, (style.width, style.height), interpolation=cv2.INTER_AREA)
     if style.blur > 0:
         img = cv2.GaussianBlur(img, (0, 0), style.blur)

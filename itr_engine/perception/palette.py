@@ -18,12 +18,15 @@ from ..yaml12 import load_yaml12
 __all__ = ["LUT_FILE", "Palette", "palette", "to_lab", "write_lut"]
 
 
-def _linear(c: np.ndarray) -> np.ndarray:
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+def srgb_to_linear(c: np.ndarray) -> np.ndarray:
+    """sRGB (0-1) to linear light (float32)."""
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
 
 
-def _srgb(c: np.ndarray) -> np.ndarray:
-    return np.where(c <= 0.0031308, c * 12.92, 1.055 * np.power(c, 1 / 2.4) - 0.055)
+def linear_to_srgb(c: np.ndarray) -> np.ndarray:
+    """Linear light to sRGB (0-1, clipped; float32)."""
+    c = np.clip(c, 0, 1)
+    return np.where(c <= 0.0031308, c * 12.92, 1.055 * np.power(c, 1 / 2.4) - 0.055).astype(np.float32)
 
 
 def to_lab(rgb01: np.ndarray) -> np.ndarray:
@@ -68,7 +71,7 @@ class Palette:
         """How well each of :attr:`illuminants` explains the image's brightest colour (sRGB 0-1,
         e.g. a high percentile per channel): weights summing to 1, daylight's at least a half (what
         is seen stays the likeliest reading; the others are alternatives)."""
-        lin = np.maximum(_linear(np.asarray(brightest_rgb01, np.float64)), 1e-4)
+        lin = np.maximum(srgb_to_linear(np.asarray(brightest_rgb01, np.float64)), 1e-4)
         cast = np.log(lin / lin.max())
         gains = np.log(np.array(self.illuminants, np.float64))
         w = np.exp(-(np.linalg.norm(gains - cast, axis=1) / self.illuminant_spread) ** 2)
@@ -83,12 +86,10 @@ class Palette:
     def alternatives(self, rgb01: np.ndarray, weights: np.ndarray) -> dict[str, float]:
         """The names one sRGB colour (0-1) takes under each light, weighted; the first is what
         it looks like as seen. Names below :attr:`least_alternative` are left out."""
-        lin = _linear(np.asarray(rgb01, np.float64))
+        seen = linear_to_srgb(srgb_to_linear(np.asarray(rgb01, np.float32)) / np.array(self.illuminants, np.float32))
         out: dict[str, float] = {}
-        for gain, w in zip(self.illuminants, weights, strict=True):
-            seen = _srgb(np.clip(lin / np.array(gain), 0, 1))
-            name = self.name(to_lab(seen.reshape(1, 3).astype(np.float32)))
-            out[name] = out.get(name, 0.0) + float(w)
+        for index, w in zip(self.name_lab(to_lab(seen)), weights, strict=True):  # one name per light
+            out[self.names[int(index)]] = out.get(self.names[int(index)], 0.0) + float(w)
         # rounded down, so that they never sum to more than 1
         return {n: math.floor(p * 1000) / 1000 for n, p in sorted(out.items(), key=lambda kv: -kv[1])
                 if p >= self.least_alternative}

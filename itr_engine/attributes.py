@@ -95,7 +95,10 @@ def check_alternatives(raw: object, where: str) -> dict[str, dict[str, float]]:
             if isinstance(p, bool) or not isinstance(p, (int, float)) or not math.isfinite(p) or not 0 <= p <= 1:
                 raise SceneError(f"alternatives.{key}.{str(value)[:40]} must be a probability from 0 to 1, "
                                  f"got {str(p)[:40]}", source=where)
-            probs[check_value(key, value, where)] = float(p)
+            name = check_value(key, value, where)
+            if name in probs:
+                raise SceneError(f"alternatives.{key} names {name!r} twice", source=where)
+            probs[name] = float(p)
         if sum(probs.values()) > 1.0 + 1e-6:
             raise SceneError(f"alternatives.{key}: probabilities sum to {sum(probs.values()):.3f}, more than 1",
                              source=where)

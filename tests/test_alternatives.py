@@ -40,7 +40,8 @@ def test_alternatives_are_checked_kept_and_read_back() -> None:
     for bad, says in (({"color": {"brown": 0.7, "white": 0.4}}, "sum to 1.100"),
                       ({"color": {"brown": math.nan}}, "probability"), ({"color": {"teal": 0.5}}, "teal"),
                       ({"color": {}}, "1 to 8 values"), ({"color": "brown"}, "1 to 8 values"),
-                      ({"color": {"brown": True}}, "probability"), ({"2d": {"x": 0.5}}, "2d")):
+                      ({"color": {"brown": True}}, "probability"), ({"2d": {"x": 0.5}}, "2d"),
+                      ({"color": {"red": 0.5, "RED": 0.5}}, "names 'red' twice")):
         with pytest.raises(SceneError, match=says):
             _table(bad)  # type: ignore[arg-type]
 

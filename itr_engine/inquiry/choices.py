@@ -122,8 +122,10 @@ class ChooseKind(InquiryKind):
         if described is None:  # fits none of these: a correction ("no, I meant a plate") if it fits others
             value = read_description(ctx, text, "", None)
             shown = {o.object_id for o in q.options}
-            return value if value is not None and corrects_to(ctx, value) and not shown & set(
-                corrects_to(ctx, value)) else None
+            if value is None:
+                return None
+            named = set(corrects_to(ctx, value))
+            return value if named and not shown & named else None
         key = read_key(text, q.options, fuzzy_labels=False, locale=ctx.locale)
         if key is not None:
             return key

@@ -4,18 +4,26 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 SCENE  ?=
 
-.PHONY: setup run test lint bench clean services
+.PHONY: setup run test lint bench clean services bytecode
 
 $(BIN)/itr: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	$(BIN)/python -m pip install --quiet -e plugins/itr-plugin-example
+	$(COMPILE)
 	touch $(BIN)/itr
+
+# An editable install compiles nothing, and where PYTHONDONTWRITEBYTECODE is set nothing is ever
+# written: every command would compile the modules it imports again (50-80 ms a start). A wheel
+# install compiles them; so does this (Python recompiles in memory any module edited since).
+COMPILE = $(BIN)/python -m compileall -q itr_engine tui plugins >/dev/null
+bytecode: setup
+	@$(COMPILE)
 
 setup: $(BIN)/itr
 
-run: setup
+run: setup bytecode
 	$(BIN)/itr tui $(SCENE)
 
 lint: setup
@@ -26,7 +34,7 @@ services:
 	@command -v redis-server >/dev/null || (apt-get update -qq && apt-get install -y -qq redis-server >/dev/null) \
 	  || echo "note: redis-server could not be installed; the Redis store tests will be skipped"
 
-test: lint services
+test: lint services bytecode
 	$(BIN)/pytest
 
 bench: setup

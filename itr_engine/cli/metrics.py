@@ -132,15 +132,9 @@ def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
 def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     src = Path(args.image)
     if not src.is_dir():
-        import threading
-        from importlib import import_module
+        from ..metrics.scale import clutter_scale
 
-        # the scale's tables (YAML) are read while Feature Congestion runs in OpenCV, which releases the GIL
-        tables = threading.Thread(target=import_module, args=("itr_engine.metrics.tables",), daemon=True)
-        tables.start()
         result = _measure(str(src), args.unit_gain)
-        tables.join()
-        from ..metrics.tables import clutter_scale
 
         result["scale"] = clutter_scale(result["feature_congestion"])
         if args.json:

@@ -63,19 +63,40 @@ _LINEAR = _linear_lut()
 _LINEAR_LUT = _LINEAR.reshape(1, 256)
 
 
-def reference_lab(rgb: np.ndarray) -> list[np.ndarray]:
-    """The reference's sRGB -> 'Lab' (with its XYZ scaling): the L, a, b planes in float64.
-
-    8-bit input, so linearising is a table look-up; the XYZ matrix, with the reference's
-    white scaling folded in, is one ``cv2.transform``."""
-    lin = cv2.LUT(rgb, _LINEAR_LUT)  # (H, W, 3) float64; OpenCV's look-up, several times numpy's indexing
+def _exact_lab(rgb: np.ndarray) -> list[np.ndarray]:
+    """The reference's sRGB -> 'Lab' step by step (both branches of the cube root)."""
+    lin = cv2.LUT(rgb, _LINEAR_LUT)
     xyz = cv2.transform(lin, _RGB_TO_XYZ / _WHITE[:, None])
     f = 7.787 * xyz + 16 / 116
     high = xyz >= 0.008856
-    if high.any():  # rare with the reference's scaling: only very bright pixels
-        f[high] = np.cbrt(xyz[high])
+    f[high] = np.cbrt(xyz[high])
     fx, fy, fz = cv2.split(f)
     return [116 * fy - 16, 500 * (fx - fy), 200 * (fy - fz)]
+
+
+#: The brightest 8-bit value whose grey, and so (each of X, Y, Z growing with R, G and B) every
+#: colour no channel of which is above it, stays on the cube root's linear branch.
+LINEAR_UP_TO = 241
+#: On the linear branch, L = 116 (7.787 Y + 16/116) - 16, a = 500 * 7.787 (X - Y), b = 200 * 7.787
+#: (Y - Z): the constants cancel, and 'Lab' is one matrix times linear RGB.
+_LINEAR_LAB = np.array([[0, 116 * 7.787, 0], [500 * 7.787, -500 * 7.787, 0], [0, 200 * 7.787, -200 * 7.787]]) \
+    @ (_RGB_TO_XYZ / _WHITE[:, None])
+
+
+def reference_lab(bgr: np.ndarray) -> list[np.ndarray]:
+    """The reference's sRGB -> 'Lab' (with its XYZ scaling) of an 8-bit BGR image: the L, a, b
+    planes in float64.
+
+    8-bit input, so linearising is a table look-up; with the reference's white scaling nearly
+    every pixel is on the cube root's linear branch, where the whole conversion is one
+    ``cv2.transform``; the few brighter pixels are converted step by step."""
+    planes = list(cv2.split(cv2.transform(cv2.LUT(bgr, _LINEAR_LUT), _LINEAR_LAB[:, ::-1])))
+    dim = cv2.inRange(bgr, (0, 0, 0), (LINEAR_UP_TO,) * 3)
+    if cv2.countNonZero(dim) < dim.size:
+        bright = np.nonzero(dim == 0)
+        for plane, exact in zip(planes, _exact_lab(bgr[bright][None, :, ::-1].copy()), strict=True):
+            plane[bright] = exact[0]
+    return planes
 
 
 def _sep(img: np.ndarray, kx: np.ndarray, ky: np.ndarray, border: int) -> np.ndarray:
@@ -90,15 +111,24 @@ class _Pooler:
 
     def __init__(self, kernel: np.ndarray) -> None:
         self.k = kernel
-        self._norm: dict[tuple[Any, ...], np.ndarray] = {}
+        self._norm: dict[tuple[Any, ...], tuple[np.ndarray, ...]] = {}
 
     def __call__(self, img: np.ndarray) -> np.ndarray:
         key = (*img.shape[:2], img.dtype.str)
-        if key not in self._norm:  # kept as the reciprocal: a multiplication per call, not a division
-            h, w = img.shape[:2]  # the overlap is separable: a column of row sums times a row of column sums
-            self._norm[key] = (1.0 / np.outer(_overlap_1d(h, self.k), _overlap_1d(w, self.k))).astype(img.dtype)
-        out: np.ndarray = cv2.multiply(_sep(img, self.k, self.k, _ZERO), self._norm[key])
+        if key not in self._norm:  # the overlap is separable: rows scaled by row sums, columns by column sums
+            h, w = img.shape[:2]  # (a kernel of sum 1 overlaps fully inside: only the edges change)
+            self._norm[key] = (_edges(h, len(self.k) // 2), (1.0 / _overlap_1d(h, self.k)).astype(img.dtype),
+                               _edges(w, len(self.k) // 2), (1.0 / _overlap_1d(w, self.k)).astype(img.dtype))
+        rows, row_scale, cols, col_scale = self._norm[key]
+        out = _sep(img, self.k, self.k, _ZERO)
+        out[rows] *= row_scale[rows, None]
+        out[:, cols] *= col_scale[cols]
         return out
+
+
+def _edges(n: int, half: int) -> np.ndarray:
+    """The indices of ``n`` samples within ``half`` of either end, each once."""
+    return np.array(sorted({*range(min(half, n)), *range(max(n - half, 0), n)}), np.intp)
 
 
 def pyramid(channel: np.ndarray, levels: int, *, unit_gain: bool = False) -> list[np.ndarray]:
@@ -131,38 +161,35 @@ def collapse(levels: list[np.ndarray]) -> np.ndarray:
     return out
 
 
-def _color(lab_pyr: list[list[np.ndarray]], pool: _Pooler) -> list[np.ndarray]:
+def _color(ch: list[np.ndarray], pool: _Pooler) -> np.ndarray:
+    """One level's colour clutter: the volume of the local L*a*b* covariance ellipsoid."""
     deltas = (0.0007**2, 0.1**2, 0.05**2)
-    out = []
-    for lv in range(len(lab_pyr[0])):
-        ch = [lab_pyr[c][lv] for c in range(3)]
-        mean = [pool(x) for x in ch]
-        cov = {}
-        for i in range(3):
-            for j in range(i, 3):
-                c = pool(cv2.multiply(ch[i], ch[j]))
-                c -= cv2.multiply(mean[i], mean[j])
-                if i == j:
-                    c += deltas[i]
-                cov[i, j] = c
-        a, b, c, d, e, f = cov[0, 0], cov[1, 1], cov[2, 2], cov[0, 1], cov[0, 2], cov[1, 2]
-        # det of [[a d e] [d b f] [e f c]] = a(bc - f^2) - d(dc - fe) + e(df - be), in place
-        det = cv2.multiply(a, cv2.subtract(cv2.multiply(b, c), cv2.multiply(f, f)))
-        det -= cv2.multiply(d, cv2.subtract(cv2.multiply(d, c), cv2.multiply(f, e)))
-        det += cv2.multiply(e, cv2.subtract(cv2.multiply(d, f), cv2.multiply(b, e)))
-        np.maximum(det, 0.0, out=det)
-        out.append(cv2.pow(det, 1 / 6))  # sqrt(det) ** (1/3)
+    mean = [pool(x) for x in ch]
+    cov = {}
+    for i in range(3):
+        for j in range(i, 3):
+            c = pool(cv2.multiply(ch[i], ch[j]))
+            c -= cv2.multiply(mean[i], mean[j])
+            if i == j:
+                c += deltas[i]
+            cov[i, j] = c
+    a, b, c, d, e, f = cov[0, 0], cov[1, 1], cov[2, 2], cov[0, 1], cov[0, 2], cov[1, 2]
+    # det of [[a d e] [d b f] [e f c]] = a(bc - f^2) - d(dc - fe) + e(df - be), in place
+    det = cv2.multiply(a, cv2.subtract(cv2.multiply(b, c), cv2.multiply(f, f)))
+    det -= cv2.multiply(d, cv2.subtract(cv2.multiply(d, c), cv2.multiply(f, e)))
+    det += cv2.multiply(e, cv2.subtract(cv2.multiply(d, f), cv2.multiply(b, e)))
+    np.maximum(det, 0.0, out=det)
+    out: np.ndarray = cv2.pow(det, 1 / 6).astype(np.float32)  # sqrt(det) ** (1/3); collapsed in float32
     return out
 
 
-def _contrast(l_pyr: list[np.ndarray], pool: _Pooler, sigma: float) -> list[np.ndarray]:
+def _contrast(level: np.ndarray, pool: _Pooler, sigma: float) -> np.ndarray:
+    """One level's luminance contrast clutter: the local spread of a difference of Gaussians."""
     half = round(3 * sigma)
     inner, outer = gauss1d(half, 0.71 * sigma), gauss1d(half, 1.14 * sigma)
-    out = []
-    for level in l_pyr:
-        c = np.abs(_sep(level, inner, inner, _REFLECT) - _sep(level, outer, outer, _REFLECT))
-        m = pool(c)
-        out.append(np.sqrt(np.abs(pool(c * c) - m * m)))
+    c = np.abs(_sep(level, inner, inner, _REFLECT) - _sep(level, outer, outer, _REFLECT))
+    m = pool(c)
+    out: np.ndarray = np.sqrt(np.abs(pool(c * c) - m * m)).astype(np.float32)  # collapsed in float32
     return out
 
 
@@ -212,40 +239,63 @@ def _overlap_1d(n: int, k: np.ndarray) -> np.ndarray:
     return out
 
 
-def _expand_pool_reduce(img: np.ndarray, k: np.ndarray) -> np.ndarray:
-    """The reference's ``reduce(RRoverlapconvexpand(x, k), k)``: double by zero-insertion with a
-    normalised filter of gain 2 (x, then y), then filter with reflection and take every other
-    sample (x, then y). The overlap normalisation is separable, so it is a per-row/column scale."""
+def _expand_pool_reduce_x(img: np.ndarray, k: np.ndarray) -> np.ndarray:
+    """The x half of the reference's ``reduce(RRoverlapconvexpand(x, k), k)``, as it computes it:
+    double by zero-insertion with a normalised filter of gain 2, then filter with reflection and
+    take every other sample (used as it stands only near the left and right edges)."""
     h, w = img.shape
     k2 = k * 2
-    s = float(k2.sum())
     tmp = np.zeros((h, 2 * w), img.dtype)
     tmp[:, ::2] = img
-    tmp = _sep(tmp, k2, _ONE, _ZERO) * (s / _overlap_1d(2 * w, k2))[None, :].astype(img.dtype)
-    small = _sep(tmp, k, _ONE, _REFLECT)[:, ::2]  # x is done: reduce x before expanding y
-    big = np.zeros((2 * h, w), img.dtype)
-    big[::2, :] = small
-    big = _sep(big, _ONE, k2, _ZERO) * (s / _overlap_1d(2 * h, k2))[:, None].astype(img.dtype)
-    return _sep(big, _ONE, k, _REFLECT)[::2, :]
+    tmp = _sep(tmp, k2, _ONE, _ZERO) * (float(k2.sum()) / _overlap_1d(2 * w, k2))[None, :].astype(img.dtype)
+    out: np.ndarray = _sep(tmp, k, _ONE, _REFLECT)[:, ::2]
+    return out
 
 
-def _orientation(l_pyr: list[np.ndarray]) -> list[np.ndarray]:
+def _polyphase(k: np.ndarray) -> np.ndarray:
+    """Zero-insertion, the gain-2 filter, the filter and every other sample, away from the edges:
+    one filter on the original samples, the even taps of ``k * 2k``."""
+    out: np.ndarray = np.convolve(k, 2 * k)[::2].copy()
+    return out
+
+
+#: Samples at each edge where the overlap normalisation and the reflection reach (the rest is
+#: the polyphase filter), and the strip the reference's own steps are run on to get them.
+_EDGE, _STRIP = 6, 16
+
+
+def _expand_pool_reduce(img: np.ndarray, k: np.ndarray) -> np.ndarray:
+    """The reference's ``reduce(RRoverlapconvexpand(x, k), k)`` (x, then y), to float rounding.
+
+    Inside the image it is one polyphase filter at the original size; within ``_EDGE`` samples of
+    an edge, where the normalisation and the reflection change it, the reference's own steps
+    (doubling the size) are run on a strip of ``_STRIP`` samples and copied in."""
+    g = _polyphase(k)
+    rows = _sep(img, g, _ONE, _REFLECT)
+    rows[:, :_EDGE] = _expand_pool_reduce_x(img[:, :_STRIP], k)[:, :_EDGE]
+    rows[:, -_EDGE:] = _expand_pool_reduce_x(img[:, -_STRIP:], k)[:, -_EDGE:]
+    out = _sep(rows, _ONE, g, _REFLECT)
+    out[:_EDGE] = _expand_pool_reduce_x(np.ascontiguousarray(rows[:_STRIP].T), k).T[:_EDGE]
+    out[-_EDGE:] = _expand_pool_reduce_x(np.ascontiguousarray(rows[-_STRIP:].T), k).T[-_EDGE:]
+    return out
+
+
+def _orientation(level: np.ndarray) -> np.ndarray:
+    """One level's orientation clutter: the local covariance of (cos 2θ, sin 2θ) of oriented energy."""
     filters = orientation_filters(16 / 14 * 1.75)
     pool_k = gauss1d(round(2 * 1.75), 1.75)
     big = _Pooler(gauss1d(round(8 * 3.5), 4 * 3.5))
     noise = 0.001
-    out = []
-    for level in l_pyr:
-        level32 = level.astype(np.float32)
-        energy = [_expand_pool_reduce(_oriented(level32, f) ** 2, pool_k) for f in filters]
-        total = energy[0] + energy[1] + energy[2] + energy[3] + 1.0
-        c = (energy[0] - energy[1]) / total
-        s = (energy[3] - energy[2]) / total
-        mc, ms = big(c), big(s)
-        c00 = big(c * c) - mc * mc + noise
-        c11 = big(s * s) - ms * ms + noise
-        c01 = big(c * s) - mc * ms
-        out.append(np.maximum(c00 * c11 - c01 * c01, 0.0) ** 0.25)
+    level32 = level.astype(np.float32)
+    energy = [_expand_pool_reduce(_oriented(level32, f) ** 2, pool_k) for f in filters]
+    total = energy[0] + energy[1] + energy[2] + energy[3] + 1.0
+    c = (energy[0] - energy[1]) / total
+    s = (energy[3] - energy[2]) / total
+    mc, ms = big(c), big(s)
+    c00 = big(c * c) - mc * mc + noise
+    c11 = big(s * s) - ms * ms + noise
+    c01 = big(c * s) - mc * ms
+    out: np.ndarray = np.maximum(c00 * c11 - c01 * c01, 0.0) ** 0.25
     return out
 
 
@@ -253,11 +303,11 @@ _POOL: list[ThreadPoolExecutor] = []
 
 
 def _workers() -> ThreadPoolExecutor | None:
-    """A thread for the orientation feature, unless OpenCV runs on one thread (then none)."""
+    """Two threads for the features' levels, unless OpenCV runs on one thread (then none)."""
     if cv2.getNumThreads() <= 1:
         return None
     if not _POOL:
-        _POOL.append(ThreadPoolExecutor(1, thread_name_prefix="itr-congestion"))
+        _POOL.append(ThreadPoolExecutor(2, thread_name_prefix="itr-congestion"))
     return _POOL[0]
 
 
@@ -278,16 +328,25 @@ class FeatureCongestion:
         from ..perception.image import as_bgr
 
         bgr = as_bgr(image_bgr)
-        lab = reference_lab(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+        lab = reference_lab(bgr)
         lab_pyr = [pyramid(plane, self.levels, unit_gain=self.unit_gain) for plane in lab]
         pool = _Pooler(gauss1d(round(2 * self.pool_sigma), self.pool_sigma))
-        # orientation on one core, colour and contrast on another: OpenCV's filters release the GIL,
-        # and they are most of the time (one thread when OpenCV is told to use one: itr clutter DIR)
+        # each feature's levels are independent until the maximum over scales: nine pieces of work,
+        # the largest first, on two threads (OpenCV's filters and numpy's loops release the GIL and
+        # are most of the time); in order on this thread when OpenCV is told to use one (itr clutter DIR)
+        work: list[tuple[str, Any, tuple[Any, ...]]] = []
+        for lv in range(self.levels):
+            work += [("orientation", _orientation, (lab_pyr[0][lv],)),
+                     ("color", _color, ([lab_pyr[c][lv] for c in range(3)], pool)),
+                     ("contrast", _contrast, (lab_pyr[0][lv], pool, self.contrast_sigma))]
         workers = _workers()
-        later = workers.submit(_orientation, lab_pyr[0]) if workers else None
-        color = collapse(_color(lab_pyr, pool))
-        contrast = collapse(_contrast(lab_pyr[0], pool, self.contrast_sigma))
-        orientation = collapse(later.result() if later else _orientation(lab_pyr[0])).astype(np.float64)
+        if workers:
+            futures = [(name, workers.submit(fn, *args)) for name, fn, args in work]
+            done = [(name, f.result()) for name, f in futures]
+        else:
+            done = [(name, fn(*args)) for name, fn, args in work]
+        color, contrast, orientation = (collapse([m for name, m in done if name == feature]).astype(np.float64)
+                                        for feature in ("color", "contrast", "orientation"))
         combined = color / WEIGHTS["color"] + contrast / WEIGHTS["contrast"] + orientation / WEIGHTS["orientation"]
         return {"color": color, "contrast": contrast, "orientation": orientation, "combined": combined}
 

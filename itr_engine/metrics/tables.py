@@ -12,7 +12,7 @@ from typing import Any, cast
 
 from ..yaml12 import load_yaml12
 
-__all__ = ["Category", "appendix_b", "category", "clutter_scale", "noq_category", "tables", "upper_category",
+__all__ = ["Category", "appendix_b", "category", "noq_category", "tables", "upper_category",
            "workload_category"]
 
 
@@ -47,23 +47,6 @@ class Category:
 
     def to_dict(self) -> dict[str, Any]:
         return {"level": self.level, "words": self.words, "color": self.color, "sentence": self.sentence}
-
-
-def clutter_scale(value: float) -> dict[str, Any]:
-    """Where a Feature Congestion value stands among the reference images
-    (``data/clutter_scale.yaml``): the nearest below and above it, and a sentence saying so."""
-    scale = cast(list[dict[str, Any]], load_yaml12(_text("clutter_scale.yaml")))
-    below = [s for s in scale if s["value"] <= value]
-    above = [s for s in scale if s["value"] > value]
-    low, high = (below[-1] if below else None), (above[0] if above else None)
-    if low and high:
-        where = f"between {low['what']} ({low['value']:.2f}) and {high['what']} ({high['value']:.2f})"
-    elif high:
-        where = f"below {high['what']} ({high['value']:.2f}), the least cluttered reference image"
-    else:
-        assert low is not None
-        where = f"above {low['what']} ({low['value']:.2f}), the most cluttered reference image"
-    return {"below": low, "above": high, "sentence": where}
 
 
 def category(level: int) -> Category:

@@ -17,10 +17,49 @@ VALUES = json.loads((FC / "values.json").read_text())["images"]
 
 
 @pytest.mark.parametrize("name", sorted(VALUES))
-def test_within_one_percent_of_the_reference(name: str) -> None:
+def test_within_half_a_percent_of_the_reference(name: str) -> None:
     ref = VALUES[name]["feature_congestion"]
     ours = feature_congestion(FC / name)
-    assert abs(ours - ref) <= 0.01 * ref, (ours, ref)
+    assert abs(ours - ref) <= 0.005 * ref, (ours, ref)
+
+
+def test_lab_in_one_matrix_is_the_step_by_step_conversion() -> None:
+    """The linear-branch shortcut, and the bright pixels done the long way, equal the reference's steps."""
+    from itr_engine.metrics.congestion import LINEAR_UP_TO, _exact_lab, reference_lab
+
+    rng = np.random.default_rng(3)
+    bgr = rng.integers(0, 256, (64, 80, 3)).astype(np.uint8)
+    bgr[:8] = 255
+    for ours, steps in zip(reference_lab(bgr), _exact_lab(bgr[:, :, ::-1].copy()), strict=True):
+        np.testing.assert_allclose(ours, steps, rtol=0, atol=1e-12)
+    # the bound holds and is tight: its grey is on the linear branch in X, Y and Z, the next grey is not
+    from itr_engine.metrics.congestion import _LINEAR, _RGB_TO_XYZ, _WHITE
+
+    def xyz(value: int) -> np.ndarray:
+        return np.asarray(_RGB_TO_XYZ @ np.full(3, _LINEAR[value]) / _WHITE)
+
+    assert (xyz(LINEAR_UP_TO) < 0.008856).all()
+    assert (xyz(LINEAR_UP_TO + 1) >= 0.008856).any()
+
+
+@pytest.mark.parametrize("shape", [(480, 640), (7, 9), (1, 1), (17, 33), (100, 5)])
+def test_polyphase_expand_pool_reduce_is_the_reference_steps(shape: tuple[int, int]) -> None:
+    from itr_engine.metrics.congestion import _expand_pool_reduce, _expand_pool_reduce_x, gauss1d
+
+    k = gauss1d(4, 1.75)
+    img = (np.random.default_rng(4).random(shape) ** 3).astype(np.float32)
+    steps = _expand_pool_reduce_x(np.ascontiguousarray(_expand_pool_reduce_x(img, k).T), k).T
+    np.testing.assert_allclose(_expand_pool_reduce(img, k), steps, rtol=0, atol=1e-6)
+
+
+@pytest.mark.parametrize("shape", [(480, 640), (7, 9), (1, 1), (30, 13)])
+def test_pooling_rescales_only_where_the_window_leaves_the_image(shape: tuple[int, int]) -> None:
+    from itr_engine.metrics.congestion import _overlap_1d, _Pooler, _sep, gauss1d
+
+    k = gauss1d(6, 3.0)
+    img = np.random.default_rng(5).random(shape)
+    whole = _sep(img, k, k, cv2.BORDER_CONSTANT) / np.outer(_overlap_1d(shape[0], k), _overlap_1d(shape[1], k))
+    np.testing.assert_allclose(_Pooler(k)(img), whole, rtol=1e-13, atol=0)
 
 
 def test_unit_gain_pyramid_is_an_option_and_differs() -> None:

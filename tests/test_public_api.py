@@ -151,3 +151,19 @@ def test_the_engine_works_without_textual() -> None:
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines() == ["identified 1", "[]"]
     assert "pip install 'itr_engine[tui]'" in done.stderr
+
+
+def test_each_command_is_built_by_the_group_the_table_names() -> None:
+    """``itr COMMAND`` builds only its group's parsers: the table must name every command's group."""
+    import argparse
+
+    from itr_engine.cli.main import GROUPS, _parser
+
+    def commands(parser: argparse.ArgumentParser) -> set[str]:
+        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+        return set(sub.choices) - {"tui"}
+
+    assert commands(_parser()) == set(GROUPS)
+    for command, group in GROUPS.items():
+        assert command in commands(_parser(command)), command
+        assert commands(_parser(command)) == {c for c, g in GROUPS.items() if g is group}, command

@@ -37,7 +37,14 @@ EPILOG = """examples:
 """
 
 
-def _parser() -> argparse.ArgumentParser:
+#: Which group's module makes each command's parser: a command line naming one builds only that
+#: group's parsers (all of them take about 10 ms at every start); anything else builds them all.
+GROUPS = {"chat": dialogue, "test": dialogue, "validate": flows, "graph": flows, "serve": serve, "store": store,
+          "perceive": perception, "scenes": perception, "workload": metrics, "clutter": metrics,
+          "reproduce": metrics, "bench": bench}
+
+
+def _parser(command: str | None = None) -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="itr", description="Interactive Text Response: the robot asks short questions "
                                 "(shape? colour? is it on the left?) until it finds the object you mean.",
                                 epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -50,7 +57,7 @@ def _parser() -> argparse.ArgumentParser:
                          add_help=False)
     tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
                      "[--backend NAME] [--ascii] [--debug]")
-    for group in (dialogue, flows, serve, store, perception, metrics, bench):
+    for group in [GROUPS[command]] if command in GROUPS else dict.fromkeys(GROUPS.values()):
         group.add_commands(sub)
     _own_errors(sub)
     return p
@@ -94,7 +101,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
             return 1
         status: int = tui_main(args_list[debug + 1:] + (["--debug"] if debug else []))
         return status
-    args, extra = _parser().parse_known_args(args_list)
+    args, extra = _parser(args_list[debug] if len(args_list) > debug else None).parse_known_args(args_list)
     if extra:
         args.usage(f"unrecognized arguments: {' '.join(extra)}")
     try:

@@ -20,7 +20,8 @@ energy, window sigma 14). Maximum over scales, weighted sum over features (1/0.2
 from __future__ import annotations
 
 import math
-from concurrent.futures import ThreadPoolExecutor
+import threading
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -90,7 +91,11 @@ def reference_lab(bgr: np.ndarray) -> list[np.ndarray]:
     8-bit input, so linearising is a table look-up; with the reference's white scaling nearly
     every pixel is on the cube root's linear branch, where the whole conversion is one
     ``cv2.transform``; the few brighter pixels are converted step by step."""
-    planes = list(cv2.split(cv2.transform(cv2.LUT(bgr, _LINEAR_LUT), _LINEAR_LAB[:, ::-1])))
+    lin = [cv2.LUT(channel, _LINEAR_LUT) for channel in cv2.split(bgr)]  # B, G, R planes, float64
+    planes = []
+    for row in _LINEAR_LAB[:, ::-1]:  # plane by plane: three planes of fresh memory instead of nine
+        plane = cv2.addWeighted(lin[0], row[0], lin[1], row[1], 0.0)
+        planes.append(cv2.scaleAdd(lin[2], row[2], plane, dst=plane))
     dim = cv2.inRange(bgr, (0, 0, 0), (LINEAR_UP_TO,) * 3)
     if cv2.countNonZero(dim) < dim.size:
         bright = np.nonzero(dim == 0)
@@ -166,18 +171,21 @@ def _color(ch: list[np.ndarray], pool: _Pooler) -> np.ndarray:
     deltas = (0.0007**2, 0.1**2, 0.05**2)
     mean = [pool(x) for x in ch]
     cov = {}
+    t = np.empty_like(ch[0])
     for i in range(3):
         for j in range(i, 3):
-            c = pool(cv2.multiply(ch[i], ch[j]))
-            c -= cv2.multiply(mean[i], mean[j])
+            c = pool(cv2.multiply(ch[i], ch[j], dst=t))
+            c -= cv2.multiply(mean[i], mean[j], dst=t)
             if i == j:
                 c += deltas[i]
             cov[i, j] = c
+    del mean  # in place from here on: a process's first image pays for every fresh page it touches
     a, b, c, d, e, f = cov[0, 0], cov[1, 1], cov[2, 2], cov[0, 1], cov[0, 2], cov[1, 2]
-    # det of [[a d e] [d b f] [e f c]] = a(bc - f^2) - d(dc - fe) + e(df - be), in place
-    det = cv2.multiply(a, cv2.subtract(cv2.multiply(b, c), cv2.multiply(f, f)))
-    det -= cv2.multiply(d, cv2.subtract(cv2.multiply(d, c), cv2.multiply(f, e)))
-    det += cv2.multiply(e, cv2.subtract(cv2.multiply(d, f), cv2.multiply(b, e)))
+    # det of [[a d e] [d b f] [e f c]] = a(bc - f^2) - d(dc - fe) + e(df - be)
+    u = np.empty_like(t)
+    det = cv2.multiply(a, cv2.subtract(cv2.multiply(b, c, dst=t), cv2.multiply(f, f, dst=u), dst=t))
+    det -= cv2.multiply(d, cv2.subtract(cv2.multiply(d, c, dst=t), cv2.multiply(f, e, dst=u), dst=t), dst=t)
+    det += cv2.multiply(e, cv2.subtract(cv2.multiply(d, f, dst=t), cv2.multiply(b, e, dst=u), dst=t), dst=t)
     np.maximum(det, 0.0, out=det)
     out: np.ndarray = cv2.pow(det, 1 / 6).astype(np.float32)  # sqrt(det) ** (1/3); collapsed in float32
     return out
@@ -299,16 +307,36 @@ def _orientation(level: np.ndarray) -> np.ndarray:
     return out
 
 
-_POOL: list[ThreadPoolExecutor] = []
-
-
-def _workers() -> ThreadPoolExecutor | None:
-    """Two threads for the features' levels, unless OpenCV runs on one thread (then none)."""
+def _shared(work: list[tuple[Callable[..., np.ndarray], tuple[Any, ...]]]) -> list[np.ndarray]:
+    """Each ``fn(*args)`` of ``work``, taken in order by this thread and one more (OpenCV's filters
+    and numpy's loops release the GIL, and are most of the time); on this thread alone when OpenCV
+    is told to use one (``itr clutter DIR``'s processes). An error is raised here, the first one."""
+    results: list[Any] = [None] * len(work)
     if cv2.getNumThreads() <= 1:
-        return None
-    if not _POOL:
-        _POOL.append(ThreadPoolExecutor(2, thread_name_prefix="itr-congestion"))
-    return _POOL[0]
+        return [fn(*args) for fn, args in work]
+    queue = iter(enumerate(work))
+    lock = threading.Lock()
+    failed: list[BaseException] = []
+
+    def run() -> None:
+        while not failed:
+            with lock:
+                item = next(queue, None)
+            if item is None:
+                return
+            i, (fn, args) = item
+            try:
+                results[i] = fn(*args)
+            except BaseException as exc:  # raised again on the calling thread, below
+                failed.append(exc)
+
+    helper = threading.Thread(target=run, name="itr-congestion", daemon=True)
+    helper.start()
+    run()
+    helper.join()
+    if failed:
+        raise failed[0]
+    return results
 
 
 @dataclass
@@ -332,21 +360,13 @@ class FeatureCongestion:
         lab_pyr = [pyramid(plane, self.levels, unit_gain=self.unit_gain) for plane in lab]
         pool = _Pooler(gauss1d(round(2 * self.pool_sigma), self.pool_sigma))
         # each feature's levels are independent until the maximum over scales: nine pieces of work,
-        # the largest first, on two threads (OpenCV's filters and numpy's loops release the GIL and
-        # are most of the time); in order on this thread when OpenCV is told to use one (itr clutter DIR)
-        work: list[tuple[str, Any, tuple[Any, ...]]] = []
+        # the largest first, shared by two threads
+        work: list[tuple[Callable[..., np.ndarray], tuple[Any, ...]]] = []
         for lv in range(self.levels):
-            work += [("orientation", _orientation, (lab_pyr[0][lv],)),
-                     ("color", _color, ([lab_pyr[c][lv] for c in range(3)], pool)),
-                     ("contrast", _contrast, (lab_pyr[0][lv], pool, self.contrast_sigma))]
-        workers = _workers()
-        if workers:
-            futures = [(name, workers.submit(fn, *args)) for name, fn, args in work]
-            done = [(name, f.result()) for name, f in futures]
-        else:
-            done = [(name, fn(*args)) for name, fn, args in work]
-        color, contrast, orientation = (collapse([m for name, m in done if name == feature]).astype(np.float64)
-                                        for feature in ("color", "contrast", "orientation"))
+            work += [(_orientation, (lab_pyr[0][lv],)), (_color, ([lab_pyr[c][lv] for c in range(3)], pool)),
+                     (_contrast, (lab_pyr[0][lv], pool, self.contrast_sigma))]
+        done = _shared(work)
+        orientation, color, contrast = (collapse(done[f::3]).astype(np.float64) for f in range(3))
         combined = color / WEIGHTS["color"] + contrast / WEIGHTS["contrast"] + orientation / WEIGHTS["orientation"]
         return {"color": color, "contrast": contrast, "orientation": orientation, "combined": combined}
 

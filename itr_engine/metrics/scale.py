@@ -1,12 +1,13 @@
 """Where a Feature Congestion value stands among the reference images (``data/clutter_scale.json``).
 
-JSON, not YAML: ``itr clutter IMAGE`` reads it at the end of a command whose whole time a
-person waits for, and the json module is already loaded where PyYAML would take 30 ms."""
+JSON beside the module, not YAML through importlib.resources: ``itr clutter IMAGE`` reads it at
+the end of a command whose whole time a person waits for, and the json module is already loaded
+where PyYAML and importlib.resources would take 35 ms."""
 
 from __future__ import annotations
 
 import json
-from importlib import resources
+from pathlib import Path
 from typing import Any
 
 __all__ = ["clutter_scale"]
@@ -14,7 +15,7 @@ __all__ = ["clutter_scale"]
 
 def clutter_scale(value: float) -> dict[str, Any]:
     """The reference images nearest below and above ``value``, and a sentence saying so."""
-    text = resources.files("itr_engine").joinpath("data/clutter_scale.json").read_text("utf-8")
+    text = (Path(__file__).resolve().parent.parent / "data" / "clutter_scale.json").read_text("utf-8")
     scale: list[dict[str, Any]] = json.loads(text)["scale"]
     below = [s for s in scale if s["value"] <= value]
     above = [s for s in scale if s["value"] > value]

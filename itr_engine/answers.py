@@ -13,8 +13,6 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from rapidfuzz import fuzz, process
-
 from .vocabulary import Lexicon, Vocabulary, vocabulary
 
 __all__ = ["MAX_ANSWER", "Hearing", "clean", "hear", "hear_command", "nearest", "words"]
@@ -84,6 +82,8 @@ def nearest(token: str, known: Iterable[str], vocab: Vocabulary | None = None) -
     if len(token) < vocab.fuzzy_min_length:
         return None
     near = [w for w in known if abs(len(w) - len(token)) <= max(1, len(w) // 4)]
+    from rapidfuzz import fuzz, process  # here, not at import: the first prompt needs no misspelling
+
     best = process.extractOne(token, near, scorer=fuzz.ratio, score_cutoff=vocab.fuzzy_cutoff)
     return str(best[0]) if best is not None else None
 

@@ -12,10 +12,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cache
-from importlib.metadata import EntryPoint, entry_points
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from .errors import ItrError, PluginError
+
+if TYPE_CHECKING:
+    from importlib.metadata import EntryPoint
 
 __all__ = ["GROUPS", "Plugins", "forget", "guarded", "load_plugin", "load_plugins", "plugin_names"]
 
@@ -51,6 +53,8 @@ def _check(group: str) -> None:
 
 @cache
 def _entry_points(group: str) -> dict[str, EntryPoint]:
+    from importlib.metadata import entry_points  # 10 ms: only when a plug-in is looked for
+
     return {ep.name: ep for ep in entry_points(group=group)}
 
 

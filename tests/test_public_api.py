@@ -166,4 +166,4 @@ def test_each_command_is_built_by_the_group_the_table_names() -> None:
     assert commands(_parser()) == set(GROUPS)
     for command, group in GROUPS.items():
         assert command in commands(_parser(command)), command
-        assert commands(_parser(command)) == {c for c, g in GROUPS.items() if g is group}, command
+        assert commands(_parser(command)) == {c for c, g in GROUPS.items() if g == group}, command

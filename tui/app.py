@@ -28,6 +28,7 @@ __all__ = ["ItrApp", "OptionButton"]
 
 COMMANDS = ("repeat", "back", "quit", "none")
 QUIT_AGAIN = 3.0  # seconds within which a second q quits
+FIRST_FRAME_WAIT = 0.4  # seconds the first frame waits for a scene being read, to show it at once
 ANSWER_PLACEHOLDER = "your answer"
 #: What the answer box says once the dialogue has ended, and what it then takes.
 ENDED_HINT = "type r to start again, o to open another image, q to quit"
@@ -110,7 +111,30 @@ class ItrApp(App[None]):
         table.add_columns("#", "object, where", "W", "asks", "category (W)")
         self.query_one("#thumb").loading = True
         self.sub_title = self.dialog
-        self.load(self.source)
+        if not self._load_now(self.source):
+            self.load(self.source)
+
+    def _load_now(self, source: str | int) -> bool:
+        """Show the scene in the first frame when its reading, started before Textual was imported
+        (prefetch), is done or nearly (one paint, not two, before the first question); False if not."""
+        from concurrent.futures import TimeoutError as NotYet
+
+        from . import prefetch
+
+        started = prefetch.peek(source, self.backend)
+        if started is None:
+            return False
+        try:
+            started.exception(timeout=FIRST_FRAME_WAIT)
+        except NotYet:
+            return False
+        try:
+            loaded = load_source(source, self.engine, backend=self.backend)
+        except ItrError as exc:
+            self._load_failed(source, exc)
+            return True
+        self._scene_ready(loaded)
+        return True
 
     @property
     def compact(self) -> bool:
@@ -163,8 +187,8 @@ class ItrApp(App[None]):
         self.query_one("#dialogue", RichLog).clear()
         self.transcript.add("app", f"opened {loaded.source}", objects=len(loaded.scene.objects))
         self._start()
-        if self.measure:
-            self.measure_scene(loaded)
+        if self.measure:  # after the first question is painted, as the look-ahead
+            self.call_after_refresh(self.measure_scene, loaded)
 
     def _clutter_ready(self, loaded: Loaded, value: float) -> None:
         if loaded is self.loaded:
@@ -208,7 +232,8 @@ class ItrApp(App[None]):
         # prompt shows at once; the indicator says "working it out" until it is back
         self._turn += 1
         self._outlook_pending = True
-        self.look_ahead(self.loaded, self.session.to_dict(), self._turn)
+        # started once the prompt is painted: the worker's Python would share the GIL with the paint
+        self.call_after_refresh(self.look_ahead, self.loaded, self.session.to_dict(), self._turn)
         self._refresh_indicator()
         if self.session is not None and self.session.finished:
             result = self.session.result

@@ -14,7 +14,7 @@ import threading
 from concurrent.futures import Future
 from typing import Any
 
-__all__ = ["read", "start", "start_from_argv", "take"]
+__all__ = ["peek", "read", "start", "start_from_argv", "take"]
 
 _lock = threading.Lock()
 _pending: dict[tuple[str, str], Future[tuple[Any, Any]]] = {}
@@ -47,6 +47,12 @@ def start(source: str, backend: str) -> None:
     with _lock:
         _pending[source, backend] = future
     threading.Thread(target=run, name="itr-prefetch", daemon=True).start()
+
+
+def peek(source: str | int, backend: str) -> Future[tuple[Any, Any]] | None:
+    """The reading started for ``source`` with ``backend``, if any, left for :func:`take`."""
+    with _lock:
+        return _pending.get((str(source), backend))
 
 
 def take(source: str | int, backend: str) -> Future[tuple[Any, Any]] | None:

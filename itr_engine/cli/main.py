@@ -6,10 +6,10 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Sequence
+from importlib import import_module
 from typing import Any, NamedTuple, TextIO
 
 from ..errors import FlowError, ItrError
-from . import bench, dialogue, flows, metrics, perception, serve, store
 
 __all__ = ["main"]
 
@@ -37,11 +37,12 @@ EPILOG = """examples:
 """
 
 
-#: Which group's module makes each command's parser: a command line naming one builds only that
-#: group's parsers (all of them take about 10 ms at every start); anything else builds them all.
-GROUPS = {"chat": dialogue, "test": dialogue, "validate": flows, "graph": flows, "serve": serve, "store": store,
-          "perceive": perception, "scenes": perception, "workload": metrics, "clutter": metrics,
-          "reproduce": metrics, "bench": bench}
+#: Which group's module (in this package) makes each command's parser: a command line naming one
+#: imports and builds only that group (all of them take 15-25 ms at every start, and ``itr tui``
+#: needs none); anything else builds them all.
+GROUPS = {"chat": "dialogue", "test": "dialogue", "validate": "flows", "graph": "flows", "serve": "serve",
+          "store": "store", "perceive": "perception", "scenes": "perception", "workload": "metrics",
+          "clutter": "metrics", "reproduce": "metrics", "bench": "bench"}
 
 
 def _parser(command: str | None = None) -> argparse.ArgumentParser:
@@ -58,7 +59,7 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
     tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
                      "[--backend NAME] [--ascii] [--debug]")
     for group in [GROUPS[command]] if command in GROUPS else dict.fromkeys(GROUPS.values()):
-        group.add_commands(sub)
+        import_module(f"{__package__}.{group}").add_commands(sub)
     _own_errors(sub)
     return p
 

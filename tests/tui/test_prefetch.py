@@ -42,3 +42,21 @@ def test_an_error_read_ahead_reaches_the_app_as_its_own(tmp_path: Path) -> None:
     scene_file = str(SCENES / "figure6.json")
     prefetch.start_from_argv([scene_file])
     assert len(load_source(scene_file, Engine.from_yaml("thesis")).scene.objects) == 6
+
+
+async def test_a_scene_read_ahead_is_in_the_first_frame() -> None:
+    """When the reading started before Textual is done, the app shows it as it mounts: the first
+    question is in the first frame, and no loading worker runs."""
+    from itr_tui import ItrApp
+    from textual.widgets import RichLog
+
+    prefetch.start_from_argv([])
+    started = prefetch.peek(str(bundled_scene()), DEFAULT_PERCEPTION)
+    assert started is not None
+    started.result(timeout=30)
+    app = ItrApp(None, measure=False)
+    async with app.run_test(size=(120, 36)):
+        lines = [str(line.text) for line in app.query_one("#dialogue", RichLog).lines]
+        assert any(line.startswith("robot: ") and line.endswith("?") for line in lines), lines
+        assert not [w for w in app.workers if w.group == "load"]
+    assert prefetch.take(str(bundled_scene()), DEFAULT_PERCEPTION) is None  # the app took it

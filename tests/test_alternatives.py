@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
 
 from itr_engine import Engine, Scene, SceneError
@@ -57,10 +58,11 @@ def test_an_answer_an_alternative_names_keeps_the_object() -> None:
         assert session.candidates[0] == 1  # the one seen as white first
 
 
-def test_perception_gives_alternatives_where_the_light_misleads_it() -> None:
-    """On photo-like scenes (warm and cool light), a colour named wrong has the true one among
-    its alternatives; in plain daylight scenes few objects have any (a warm wooden table
-    leaves some doubt: 28 of 200 objects of seeds 500-529; seeds below the bench's)."""
+def test_perception_names_colours_under_the_scenes_light() -> None:
+    """On photo-like scenes (warm and cool light), each object is named as it is under the light
+    the scene fits best (none of 142 objects of seeds 500-519 wrong; seeds below the bench's),
+    and a wrong one would have the true colour among its alternatives; few objects are left in
+    doubt, in photo-like scenes or in plain daylight ones."""
     perceiver = BlocksPerceiver()
     wrong = covered = unsure = total = 0
     for seed in range(500, 520):
@@ -71,9 +73,39 @@ def test_perception_gives_alternatives_where_the_light_misleads_it() -> None:
             if found.color != truth.color:
                 wrong += 1
                 covered += found.may_be("color", truth.color)
-    assert wrong and covered >= 0.8 * wrong and unsure <= 0.5 * total
+    assert wrong <= 0.03 * total and covered == wrong and unsure <= 0.1 * total
     found = [o for seed in range(500, 510) for o in perceiver.perceive(generate_scene(seed).image).objects]
-    assert sum(bool(o.alternatives) for o in found) <= 0.25 * len(found)
+    assert sum(bool(o.alternatives) for o in found) <= 0.1 * len(found)
+
+
+def test_the_light_is_the_one_the_objects_fit() -> None:
+    """A tungsten-lit table peaks near 4000 K (the generator's bulb, partly white-balanced by
+    the camera); daylight tables peak at daylight even when their brightest pixels are a yellow
+    and a pink block (max-RGB alone would call that light warm)."""
+    from itr_engine.perception.colorspace import srgb_to_linear
+    from itr_engine.perception.generate import Block, Style, render
+    from itr_engine.perception.lights import DAYLIGHT_K, planckian_gains
+    from itr_engine.perception.palette import palette
+
+    pal = palette()
+    assert pal.lights is not None
+    np.testing.assert_allclose(planckian_gains(DAYLIGHT_K)[0], [1, 1, 1], atol=1e-9)
+    warm = planckian_gains([2700, 4000])
+    assert warm[0, 0] == 1 and warm[0, 2] < warm[1, 2] < warm[1, 1] < 1  # warmer: less blue, then less green
+    colors = {"white": (245, 245, 240), "blue": (30, 90, 200), "yellow": (250, 215, 20), "pink": (250, 120, 180)}
+
+    def peak(gains: tuple[float, float, float]) -> float:
+        lin = srgb_to_linear(np.array(list(colors.values()), np.float32) / 255) * np.array(gains, np.float32)
+        seen = np.clip(lin, 0, 1) ** (1 / 2.2)  # near enough sRGB for a test
+        weights = pal.light_weights(seen.max(axis=0), seen)
+        return float(pal.lights.kelvin[int(np.argmax(weights))])
+
+    assert 3500 <= peak((1.0, 0.67, 0.40)) <= 4600
+    assert peak((1.0, 1.0, 1.0)) == DAYLIGHT_K
+    blocks = [Block("square", "yellow", (120, 120), (90, 90)), Block("circle", "pink", (420, 150), (100, 100)),
+              Block("rectangle", "blue", (300, 350), (120, 60))]
+    g = render(blocks, Style(table="grey"), seed=5)
+    assert sorted(o.color for o in BlocksPerceiver().perceive(g.image).objects) == ["blue", "pink", "yellow"]
 
 
 def test_dialogues_with_perception_in_the_loop() -> None:
@@ -118,9 +150,10 @@ def test_a_side_ratio_near_the_line_gives_square_and_rectangle() -> None:
 
 
 def test_a_white_reference_takes_the_lights_colour_out(tmp_path) -> None:  # type: ignore[no-untyped-def]
-    """Under a tungsten cast a white, a grey and a pink block read brown, brown and red; with
-    the white block named as the reference (``white=`` / ``itr perceive --white X,Y``) all four
-    colours are right. A point outside the image, or a black one, is one clear error."""
+    """Under a fluorescent tube's green cast (off the blackbody locus, so no light perception
+    weighs explains it) a white block reads green; with the white block named as the reference
+    (``white=`` / ``itr perceive --white X,Y``) all four colours are right. A point outside the
+    image, or a black one, is one clear error."""
     import cv2
 
     from itr_engine import ImageError
@@ -129,9 +162,9 @@ def test_a_white_reference_takes_the_lights_colour_out(tmp_path) -> None:  # typ
 
     blocks = [Block("square", "white", (100, 100), (70, 70)), Block("circle", "grey", (300, 120), (80, 80)),
               Block("rectangle", "pink", (480, 300), (120, 60)), Block("square", "blue", (200, 350), (70, 70))]
-    g = render(blocks, Style(table="oak", illuminant=(1.0, 0.67, 0.40)), seed=3)
+    g = render(blocks, Style(table="oak", illuminant=(0.75, 1.0, 0.65)), seed=3)
     seen = {t.color: f.color for t, f in match(g.truth, perceive(g.image))}
-    assert sum(t != f for t, f in seen.items()) >= 2
+    assert seen["white"] == "green"
     balanced = {t.color: f.color for t, f in match(g.truth, perceive(g.image, white=(100, 100)))}
     assert all(t == f for t, f in balanced.items()) and len(balanced) == 4
     path = tmp_path / "warm.png"

@@ -19,6 +19,7 @@ from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from itr_engine.inquiry.registry import find
 from itr_engine.options import check_locale
 
+from . import prefetch
 from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
 from .screens import HelpScreen, OpenScreen
 from .thumbnail import Marks, Thumbnail
@@ -111,30 +112,18 @@ class ItrApp(App[None]):
         table.add_columns("#", "object, where", "W", "asks", "category (W)")
         self.query_one("#thumb").loading = True
         self.sub_title = self.dialog
-        if not self._load_now(self.source):
+        if prefetch.done_within(self.source, self.backend, FIRST_FRAME_WAIT):
+            self._load_here(self.source)  # the first frame shows the scene (one paint, not two)
+        else:
             self.load(self.source)
 
-    def _load_now(self, source: str | int) -> bool:
-        """Show the scene in the first frame when its reading, started before Textual was imported
-        (prefetch), is done or nearly (one paint, not two, before the first question); False if not."""
-        from concurrent.futures import TimeoutError as NotYet
-
-        from . import prefetch
-
-        started = prefetch.peek(source, self.backend)
-        if started is None:
-            return False
-        try:
-            started.exception(timeout=FIRST_FRAME_WAIT)
-        except NotYet:
-            return False
+    def _load_here(self, source: str | int) -> None:
         try:
             loaded = load_source(source, self.engine, backend=self.backend)
         except ItrError as exc:
             self._load_failed(source, exc)
-            return True
+            return
         self._scene_ready(loaded)
-        return True
 
     @property
     def compact(self) -> bool:

@@ -14,7 +14,7 @@ import threading
 from concurrent.futures import Future
 from typing import Any
 
-__all__ = ["peek", "read", "start", "start_from_argv", "take"]
+__all__ = ["done_within", "peek", "read", "start", "start_from_argv", "take"]
 
 _lock = threading.Lock()
 _pending: dict[tuple[str, str], Future[tuple[Any, Any]]] = {}
@@ -53,6 +53,21 @@ def peek(source: str | int, backend: str) -> Future[tuple[Any, Any]] | None:
     """The reading started for ``source`` with ``backend``, if any, left for :func:`take`."""
     with _lock:
         return _pending.get((str(source), backend))
+
+
+def done_within(source: str | int, backend: str, seconds: float) -> bool:
+    """Whether a reading started for ``source`` is done, or is within ``seconds`` (the app then
+    shows it in its first frame rather than paint the screen twice)."""
+    from concurrent.futures import TimeoutError as NotYet
+
+    started = peek(source, backend)
+    if started is None:
+        return False
+    try:
+        started.exception(timeout=seconds)
+    except NotYet:
+        return False
+    return True
 
 
 def take(source: str | int, backend: str) -> Future[tuple[Any, Any]] | None:

@@ -32,15 +32,19 @@ prototypes:
   grey:   [[146, 149, 145]]
   black:  [[0, 0, 0]]
 
-# Lights a photo may have been taken under, as linear-RGB gains a camera leaves after its
-# own white balance (perception's assumption, kept apart from the generator's own list).
-# A colour is also named as it would look under daylight if each of these lit it; the
-# names it takes, weighted by how well each light explains the image's brightest pixels,
-# are its alternatives ("white 0.55 / brown 0.45" for a white brick under a bulb).
-illuminants:
-  daylight: [1.0, 1.0, 1.0]
-  tungsten: [1.0, 0.67, 0.40]
-  halogen: [1.0, 0.77, 0.62]
-  shade: [0.79, 0.84, 1.0]
-illuminant_spread: 0.35   # how far (natural-log gains) the image's cast may be from a light's
+# Lights a photo may have been taken under: blackbodies along the Planckian locus, from a
+# candle-warm bulb to open shade, as linear-RGB gains relative to daylight (6504 K); a camera's
+# own white balance leaves part of a cast, which reads as a temperature nearer daylight. Each
+# light is weighed by how far it is from daylight, how well it explains the image's brightest
+# pixels and how well it makes the objects look like named colours (perception/lights.py);
+# a colour's name is the likeliest over them, and the names it takes under the likely lights
+# are its alternatives ("white 0.55 / brown 0.45" for a white brick when the light is unsure).
+lights:
+  kelvin: [2500, 12000]   # the range, sampled evenly in mired
+  steps: 41
+  daylight_share: 0.5     # prior: daylight itself (most photos are white-balanced for their light)
+  spread_mired: 100       # prior: how the rest is spread, by distance from daylight (one sigma)
+  fit_sigma: 5            # CIE delta E: how closely a colour under the right light looks like its name
+  fit_cap: 10             # delta E: an object no light explains (an odd colour) counts at most this much
+illuminant_spread: 1.0    # how far (natural-log gains) the brightest pixels' cast may be from a light's
 least_alternative: 0.1    # names less likely than this are left out

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ImageError
-from .palette import linear_to_srgb, srgb_to_linear
+from .colorspace import linear_to_srgb, srgb_to_linear
 
 __all__ = ["RADIUS", "balance_to_white"]
 

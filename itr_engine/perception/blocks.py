@@ -27,8 +27,9 @@ import cv2
 import numpy as np
 
 from ..scene import Scene, SceneObject
+from .colorspace import to_lab
 from .image import load_frame
-from .palette import Palette, palette, to_lab
+from .palette import Palette, palette
 from .regions import MIN_OBJECT_FRACTION, alpha_from_labels, object_from_mask
 from .shapes import MIN_FILL, ShapeFit, fit_shape, shape_alternatives
 
@@ -194,6 +195,13 @@ def _split_by_necks(piece: np.ndarray, min_piece: int) -> tuple[list[np.ndarray]
     return (parts if len(parts) >= 2 else [piece]), n - 1
 
 
+def _sample(part: np.ndarray, crop: np.ndarray) -> np.ndarray:
+    """An object's colour (sRGB 0-1): the median of its core, away from its outline."""
+    core = cv2.erode(part.astype(np.uint8), _CORE).astype(bool)
+    out: np.ndarray = np.median(crop[core if core.sum() >= 20 else part], axis=0)[::-1].astype(np.float32) / 255.0
+    return out
+
+
 @dataclass
 class BlocksPerceiver:
     """Find blocks on a table; see the module docstring for the method."""
@@ -256,14 +264,13 @@ class BlocksPerceiver:
         alphas = alpha_from_labels(labels, range(1, len(found) + 1), boxes=boxes,
                                    inseparable=frozenset(inseparable))
         objects = []
-        # the image's brightest colour says which lights could have cast it (the alternatives)
-        weights = pal.cast_weights(np.percentile(smooth[::4, ::4].reshape(-1, 3), 99, axis=0)[::-1] / 255.0)
-        for idx, ((part, x, y, shaped, crop), alpha) in enumerate(zip(found, alphas, strict=True), start=1):
-            core = cv2.erode(part.astype(np.uint8), _CORE).astype(bool)
-            sample = crop[core if core.sum() >= 20 else part]
-            rgb = np.median(sample, axis=0)[::-1].astype(np.float32) / 255.0
-            color = pal.name(to_lab(rgb.reshape(1, 3)))
-            maybe = pal.alternatives(rgb, weights)  # the name seen is among them (daylight's)
+        samples = [_sample(part, crop) for part, _, _, _, crop in found]
+        # which light the scene is under: the brightest pixels and the objects' colours say (lights.py)
+        weights = pal.light_weights(np.percentile(smooth[::4, ::4].reshape(-1, 3), 99, axis=0)[::-1] / 255.0,
+                                    np.array(samples, np.float32).reshape(-1, 3))
+        for idx, ((part, x, y, shaped, _), alpha, rgb) in enumerate(zip(found, alphas, samples, strict=True),
+                                                                     start=1):
+            color, maybe = pal.reading(rgb, weights)
             obj = object_from_mask(part, id=idx, shape=shaped.shape, color=color, alpha=alpha, scale=scale,
                                    offset=(x, y))
             unsure = {k: v for k, v in (("color", maybe), ("shape", shape_alternatives(shaped))) if len(v) > 1}

@@ -21,7 +21,7 @@ import numpy as np
 
 from ..scene import Scene, SceneObject
 from ..yaml12 import load_yaml12
-from .palette import linear_to_srgb, srgb_to_linear
+from .colorspace import linear_to_srgb, srgb_to_linear
 from .regions import MIN_OBJECT_FRACTION, alpha_from_masks
 
 __all__ = ["Block", "GeneratedScene", "Style", "figure_scene", "generate_scene", "render", "render_scene",

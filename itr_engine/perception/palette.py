@@ -10,30 +10,13 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, cast
 
-import cv2
 import numpy as np
 
 from ..yaml12 import load_yaml12
+from .colorspace import linear_to_srgb, srgb_to_linear, to_lab
+from .lights import Lights
 
-__all__ = ["LUT_FILE", "Palette", "palette", "to_lab", "write_lut"]
-
-
-def srgb_to_linear(c: np.ndarray) -> np.ndarray:
-    """sRGB (0-1) to linear light (float32)."""
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).astype(np.float32)
-
-
-def linear_to_srgb(c: np.ndarray) -> np.ndarray:
-    """Linear light to sRGB (0-1, clipped; float32)."""
-    c = np.clip(c, 0, 1)
-    return np.where(c <= 0.0031308, c * 12.92, 1.055 * np.power(c, 1 / 2.4) - 0.055).astype(np.float32)
-
-
-def to_lab(rgb01: np.ndarray) -> np.ndarray:
-    """float RGB in [0, 1] (any shape ending in 3) to CIE L*a*b* (L in 0-100)."""
-    flat = np.ascontiguousarray(rgb01.reshape(-1, 1, 3).astype(np.float32))
-    out: np.ndarray = cv2.cvtColor(flat, cv2.COLOR_RGB2LAB).reshape(rgb01.shape)
-    return out
+__all__ = ["LUT_FILE", "Palette", "palette", "write_lut"]
 
 
 @dataclass(frozen=True)
@@ -63,36 +46,36 @@ class Palette:
         return np.where(neutral, grey, out)
 
     digest: str = ""  # of the palette file this palette was read from
-    illuminants: tuple[tuple[float, float, float], ...] = ((1.0, 1.0, 1.0),)
-    illuminant_spread: float = 0.35
+    lights: Lights | None = None  # the lights a scene may be under (None: daylight only)
     least_alternative: float = 0.1
 
-    def cast_weights(self, brightest_rgb01: np.ndarray) -> np.ndarray:
-        """How well each of :attr:`illuminants` explains the image's brightest colour (sRGB 0-1,
-        e.g. a high percentile per channel): weights summing to 1, daylight's at least a half (what
-        is seen stays the likeliest reading; the others are alternatives)."""
-        lin = np.maximum(srgb_to_linear(np.asarray(brightest_rgb01, np.float64)), 1e-4)
-        cast = np.log(lin / lin.max())
-        gains = np.log(np.array(self.illuminants, np.float64))
-        w = np.exp(-(np.linalg.norm(gains - cast, axis=1) / self.illuminant_spread) ** 2)
-        w = w / w.sum()
-        rest = w[1:].sum()
-        if w[0] < 0.5:  # the first light is daylight
-            w[1:] *= 0.5 / max(rest, 1e-12)
-            w[0] = 0.5
-        out: np.ndarray = w / w.sum()
+    def misfit(self, lab: np.ndarray) -> np.ndarray:
+        """How far each L*a*b* row of ``lab`` is from having a name: the distance to the nearest
+        chromatic prototype (lightness weighed as in naming) or to the neutral axis (its chroma)."""
+        lab = lab.reshape(-1, 3)
+        w = np.array([self.lightness_weight, 1.0, 1.0], np.float32)
+        keep = np.isin(self.owner, [i for i, n in enumerate(self.names) if n not in ("white", "grey", "black")])
+        d = np.sqrt((((lab[:, None, :] - self.labs[None, keep, :]) * w) ** 2).sum(axis=2)).min(axis=1)
+        out: np.ndarray = np.minimum(d, np.hypot(lab[:, 1], lab[:, 2]))
         return out
 
-    def alternatives(self, rgb01: np.ndarray, weights: np.ndarray) -> dict[str, float]:
-        """The names one sRGB colour (0-1) takes under each light, weighted; the first is what
-        it looks like as seen. Names below :attr:`least_alternative` are left out."""
-        seen = linear_to_srgb(srgb_to_linear(np.asarray(rgb01, np.float32)) / np.array(self.illuminants, np.float32))
+    def light_weights(self, brightest_rgb01: np.ndarray, samples_rgb01: np.ndarray) -> np.ndarray:
+        """How likely each of :attr:`lights` lit the scene (see :mod:`.lights`); daylight alone: [1]."""
+        return self.lights.weights(self.misfit, brightest_rgb01, samples_rgb01) if self.lights else np.ones(1)
+
+    def reading(self, rgb01: np.ndarray, weights: np.ndarray) -> tuple[str, dict[str, float]]:
+        """The likeliest name of one sRGB colour (0-1) over the lights, weighted by ``weights``
+        (from :meth:`light_weights`), and the names it may have (those below
+        :attr:`least_alternative` left out; one name: no doubt)."""
+        gains = self.lights.gains if self.lights else np.ones((1, 3))
+        seen = linear_to_srgb(srgb_to_linear(np.asarray(rgb01, np.float32)) / gains.astype(np.float32))
         out: dict[str, float] = {}
         for index, w in zip(self.name_lab(to_lab(seen)), weights, strict=True):  # one name per light
             out[self.names[int(index)]] = out.get(self.names[int(index)], 0.0) + float(w)
+        ranked = sorted(out.items(), key=lambda kv: -kv[1])
         # rounded down, so that they never sum to more than 1
-        return {n: math.floor(p * 1000) / 1000 for n, p in sorted(out.items(), key=lambda kv: -kv[1])
-                if p >= self.least_alternative}
+        maybe = {n: math.floor(p * 1000) / 1000 for n, p in ranked if p >= self.least_alternative}
+        return ranked[0][0], maybe
 
     @cached_property
     def lut(self) -> np.ndarray:
@@ -142,11 +125,10 @@ def palette() -> Palette:
             rgb.append(proto)
             owner.append(i)
     labs = to_lab(np.array(rgb, np.float32) / 255.0)
-    lights = tuple(tuple(float(g) for g in gains) for gains in raw["illuminants"].values())
+    lights = Lights.from_config(raw["lights"], float(raw["illuminant_spread"]))
     return Palette(names, labs.astype(np.float32), np.array(owner), float(raw["lightness_weight"]),
                    float(raw["neutral_chroma"]), float(raw["neutral"]["white"]), float(raw["neutral"]["black"]),
-                   hashlib.sha256(raw_bytes).hexdigest(), lights,  # type: ignore[arg-type]
-                   float(raw["illuminant_spread"]), float(raw["least_alternative"]))
+                   hashlib.sha256(raw_bytes).hexdigest(), lights, float(raw["least_alternative"]))
 
 
 def write_lut(path: str | Path) -> None:

@@ -140,7 +140,8 @@ def test_the_palette_names_the_bricks_of_real_photos() -> None:
     import cv2
     import numpy as np
 
-    from itr_engine.perception.palette import palette, to_lab
+    from itr_engine.perception.colorspace import to_lab
+    from itr_engine.perception.palette import palette
     from itr_engine.yaml12 import load_yaml12
 
     pal, right, wrong = palette(), 0, []

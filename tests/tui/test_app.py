@@ -18,6 +18,8 @@ EMPTY = ROOT / "tests" / "data" / "empty_table.json"
 
 
 async def _ready(pilot) -> None:  # type: ignore[no-untyped-def]
+    """Until the app is idle: the workers a paint starts (look-ahead, clutter) are done too."""
+    await pilot.pause()
     await pilot.app.workers.wait_for_complete()
     await pilot.pause()
 
@@ -27,8 +29,7 @@ async def _say(pilot, text: str) -> None:  # type: ignore[no-untyped-def]
     answer.focus()
     answer.value = text
     await pilot.press("enter")
-    await pilot.app.workers.wait_for_complete()
-    await pilot.pause()
+    await _ready(pilot)
 
 
 def _rows(app: ItrApp) -> int:
@@ -396,7 +397,7 @@ async def test_the_candidates_say_where_perception_is_unsure() -> None:
         await _ready(pilot)
         table = app.query_one("#candidates", DataTable)
         cells = [str(table.get_row_at(i)[1]) for i in range(table.row_count)]
-        assert any("grey/white" in c for c in cells), cells
+        assert any("grey/" in c and "/white rectangle" in c for c in cells), cells  # grey/blue/white
         await _say(pilot, "the white one")
         assert app.session is not None and app.session.prompt.kind == "choose"
         labels = [o.label for o in app.session.prompt.options]

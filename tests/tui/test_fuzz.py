@@ -76,7 +76,9 @@ def _check(app: ItrApp, where: str) -> None:
 
 
 async def _settle(app: ItrApp, pilot) -> None:  # type: ignore[no-untyped-def]
-    # the app's own workers (a DirectoryTree's loader in an open picker never completes)
+    # the app's own workers (a DirectoryTree's loader in an open picker never completes), started
+    # by a paint
+    await pilot.pause()
     await app.workers.wait_for_complete([w for w in app.workers if w.group in ("load", "clutter")])
     await pilot.pause()
 

@@ -9,6 +9,7 @@ from ..conftest import SCENES
 
 
 async def _settle(pilot) -> None:  # type: ignore[no-untyped-def]
+    await pilot.pause()  # the look-ahead and the clutter worker start once the prompt is painted
     await pilot.app.workers.wait_for_complete()
     await pilot.pause()
 

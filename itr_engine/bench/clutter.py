@@ -47,6 +47,9 @@ print(float(Vlc(sys.argv[1]).getClutter_FC(p=1, pix=0)[0]))
 """
 #: Images per size timed as whole processes (each launch costs the reference 5-15 s).
 WHOLE = 3
+#: Times each image is measured in-process (the median counts; the reference, at seconds an
+#: image, is timed once).
+REPEATS = 3
 
 
 def _whole(argv: list[str]) -> float:
@@ -85,7 +88,8 @@ def bench_clutter(*, scenes: int = 100, seed: int = 10_000, reference: str | Non
 
     metric = FeatureCongestion()
     metric.measure(None, generate_scene(seed - 1).image)  # warm-up, not timed
-    report: dict[str, Any] = {"images_per_size": scenes, "timing": "read the PNG and compute, per image",
+    report: dict[str, Any] = {"images_per_size": scenes,
+                              "timing": f"read the PNG and compute, per image (ours: the median of {REPEATS} runs)",
                               "sizes": {}}
     with tempfile.TemporaryDirectory() as tmp:
         for w, h in ((640, 480), (1280, 720)):
@@ -96,9 +100,12 @@ def bench_clutter(*, scenes: int = 100, seed: int = 10_000, reference: str | Non
                 paths.append(path)
             times, values = [], {}
             for path in progress(paths, len(paths), f"clutter {w}x{h}"):
-                t0 = time.perf_counter()
-                values[path] = metric.measure(None, path)["feature_congestion"]
-                times.append(time.perf_counter() - t0)
+                runs = []
+                for _ in range(REPEATS):  # a 60 ms figure on a shared machine: the median of a few
+                    t0 = time.perf_counter()
+                    values[path] = metric.measure(None, path)["feature_congestion"]
+                    runs.append(time.perf_counter() - t0)
+                times.append(statistics.median(runs))
             row: dict[str, Any] = {"median_s": round(statistics.median(times), 4), "min_s": round(min(times), 4),
                                    "max_s": round(max(times), 4)}
             if reference:

@@ -223,7 +223,7 @@ def _run_clutter(args: argparse.Namespace) -> dict[str, Any]:
 def _show_clutter(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     recorded = report["recorded_reference_640x480_median_s"]
     print(f"Feature Congestion, {args.scenes} generated scenes per size (seeds from {args.seed}); "
-          "time to read a PNG and compute", file=out)
+          f"{report['timing']}", file=out)
     for size, row in report["sizes"].items():
         line = (f"  {size:>9}: median {row['median_s'] * 1000:.0f} ms (min {row['min_s'] * 1000:.0f}, "
                 f"max {row['max_s'] * 1000:.0f})")

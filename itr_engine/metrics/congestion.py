@@ -351,8 +351,8 @@ class FeatureCongestion:
     name = "feature_congestion"
     needs_image = True
 
-    def maps(self, image_bgr: np.ndarray) -> dict[str, np.ndarray]:
-        """The collapsed colour, contrast and orientation maps, and their weighted sum (``combined``)."""
+    def _maps(self, image_bgr: np.ndarray) -> dict[str, np.ndarray]:
+        """The collapsed colour, contrast and orientation maps (float32)."""
         from ..perception.image import as_bgr
 
         bgr = as_bgr(image_bgr)
@@ -366,9 +366,15 @@ class FeatureCongestion:
             work += [(_orientation, (lab_pyr[0][lv],)), (_color, ([lab_pyr[c][lv] for c in range(3)], pool)),
                      (_contrast, (lab_pyr[0][lv], pool, self.contrast_sigma))]
         done = _shared(work)
-        orientation, color, contrast = (collapse(done[f::3]).astype(np.float64) for f in range(3))
-        combined = color / WEIGHTS["color"] + contrast / WEIGHTS["contrast"] + orientation / WEIGHTS["orientation"]
-        return {"color": color, "contrast": contrast, "orientation": orientation, "combined": combined}
+        orientation, color, contrast = (collapse(done[f::3]) for f in range(3))
+        return {"color": color, "contrast": contrast, "orientation": orientation}
+
+    def maps(self, image_bgr: np.ndarray) -> dict[str, np.ndarray]:
+        """The collapsed colour, contrast and orientation maps, and their weighted sum (``combined``),
+        in float64."""
+        m = {name: plane.astype(np.float64) for name, plane in self._maps(image_bgr).items()}
+        m["combined"] = sum((m[name] / WEIGHTS[name] for name in WEIGHTS), np.zeros_like(m["color"]))
+        return m
 
     def measure(self, scene: Any, image: Any) -> dict[str, Any]:
         from ..perception.image import load_frame
@@ -381,11 +387,10 @@ class FeatureCongestion:
             size = (max(8, int(w * k)), max(8, int(h * k)))
             picture = cv2.resize(picture, size, interpolation=cv2.INTER_AREA)
             note = {"downsampled": {"from": [w, h], "to": list(size)}}
-        m = self.maps(picture)
-        return {**note, "feature_congestion": float(m["combined"].mean()),
-                "color": float(m["color"].mean() / WEIGHTS["color"]),
-                "contrast": float(m["contrast"].mean() / WEIGHTS["contrast"]),
-                "orientation": float(m["orientation"].mean() / WEIGHTS["orientation"]),
+        # the mean of the weighted sum is the weighted sum of the means (no combined map needed)
+        means = {name: float(m.mean(dtype=np.float64)) / WEIGHTS[name] for name, m in self._maps(picture).items()}
+        return {**note, "feature_congestion": means["color"] + means["contrast"] + means["orientation"],
+                "color": means["color"], "contrast": means["contrast"], "orientation": means["orientation"],
                 "pyramid": "unit gain (MATLAB)" if self.unit_gain else "gain 2 per level (visual-clutter 1.0.7)"}
 
 

@@ -98,3 +98,13 @@ def test_unreadable_file_is_a_clear_error(tmp_path: Path) -> None:
     bad.write_bytes(b"\xff\xd8\xff garbage")
     with pytest.raises(ImageError, match=r"x\.jpg"):
         feature_congestion(bad)
+
+
+def test_the_maps_add_up_to_the_value() -> None:
+    """``maps()`` (float64, with the weighted sum) and ``measure()`` (the sum of the means) agree."""
+    image = cv2.imread(str(FC / "640x480_shapes40.png"))
+    metric = FeatureCongestion()
+    maps = metric.maps(image)
+    assert set(maps) == {"color", "contrast", "orientation", "combined"}
+    value = metric.measure(None, image)["feature_congestion"]
+    assert float(maps["combined"].mean()) == pytest.approx(value, rel=1e-9)

@@ -50,6 +50,8 @@ def add_commands(sub: Any) -> None:
     s.add_argument("--touching", type=float, default=0.0, help="chance a block is placed against another (0-1)")
     s.add_argument("--border", type=float, default=0.0, help="chance a block is cut by the image border (0-1)")
     s.add_argument("--size", default="640x480", help="WIDTHxHEIGHT (default 640x480)")
+    s.add_argument("--photo", action="store_true", help="what real photos do besides: a warm or cool light, a "
+                   "second surface, studs, low-contrast blocks (the bench's photo_* sets)")
     s.add_argument("--figure", choices=["figure23", "figure26"], help="render a thesis figure's layout instead")
     s.set_defaults(func=lambda args, io: cmd_scenes(args, io.out))
 
@@ -123,7 +125,7 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_scenes(args: argparse.Namespace, out: TextIO) -> int:
     import cv2
 
-    from ..perception.generate import figure_scene, generate_scene
+    from ..perception.generate import figure_scene, generate_scene, scene_colors
 
     try:
         width, height = (int(v) for v in args.size.lower().split("x"))
@@ -135,10 +137,13 @@ def cmd_scenes(args: argparse.Namespace, out: TextIO) -> int:
                                                     for i in range(args.count)]
     for name, seed in jobs:
         g = figure_scene(name) if args.figure else generate_scene(
-            seed, n=args.objects, width=width, height=height, touching=args.touching, border=args.border)
+            seed, n=args.objects, width=width, height=height, touching=args.touching, border=args.border,
+            photo=args.photo)
         cv2.imwrite(str(folder / f"{name}.jpg"), g.image, [cv2.IMWRITE_JPEG_QUALITY, 95])
         truth = g.truth_dict()
         truth["image"] = f"{name}.jpg"
         (folder / f"{name}.json").write_text(json.dumps(truth, indent=1) + "\n", "utf-8")
-        print(f"{folder / name}.jpg  {len(g.truth.objects)} objects", file=out)
+        light = next((f", lit by {name.replace('_', ' ')}" for name, gains in scene_colors()["illuminants"].items()
+                      if args.photo and tuple(gains) == g.style.illuminant), "")
+        print(f"{folder / name}.jpg  {len(g.truth.objects)} objects{light}", file=out)
     return 0

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import cv2
 
+from itr_engine import Scene
+
 from ..conftest import SCENES, run
 from .conftest import FC
 
@@ -53,6 +55,19 @@ def test_scenes_writes_images_and_truth(tmp_path: Path) -> None:
     assert (tmp_path / "scene_00004.jpg").exists()
     code, _, err = run("scenes", str(tmp_path), "--size", "big")
     assert code == 1 and "WIDTHxHEIGHT" in err
+
+
+def test_scenes_can_be_photo_like_and_say_their_light(tmp_path: Path) -> None:
+    """``--photo`` draws what the bench's photo sets do, and says which light each scene has;
+    perception names the tungsten scene's colours as its truth has them."""
+    from itr_engine.perception.backends import perceive
+    from itr_engine.perception.evaluate import match
+
+    code, out, _ = run("scenes", str(tmp_path), "--count", "2", "--seed", "22", "--photo")
+    assert code == 0 and "lit by tungsten 2700k" in out and "lit by daylight" in out
+    truth = Scene.from_dict(json.loads((tmp_path / "scene_00022.json").read_text()))
+    pairs = match(truth, perceive(tmp_path / "scene_00022.jpg"))
+    assert len(pairs) == len(truth.objects) and all(t.color == f.color for t, f in pairs)
 
 
 def test_bench_perception_small(tmp_path: Path) -> None:

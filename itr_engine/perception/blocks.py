@@ -47,6 +47,8 @@ LOCAL_SIDE = 160  # the local background is a median over this-wide copy of the 
 LOCAL_WINDOW = 61  # ... in a window this wide (px of that copy): wider than any object
 EDGE_STEP = 24  # a step this large (0-255, any channel) in that median is an edge between two surfaces
 EDGE_SHARE = 0.6  # a blob lying this much on such an edge is the blend of the two surfaces there
+SURFACE_APART = 15.0  # delta E: a blob at the frame this far from the surface under it ...
+SURFACE_MATCH = 5.0  # ... and this near a surface found elsewhere is a piece of that surface
 
 
 def local_background(image: np.ndarray, exclude: np.ndarray | None = None,
@@ -168,6 +170,35 @@ def _at_border(part: np.ndarray, x: int, y: int, w: int, h: int, margin: int = 2
                 or ys.max() + y >= h - 1 - margin)
 
 
+def _surface_colors(bg: np.ndarray, edges_half: np.ndarray) -> np.ndarray | None:
+    """The surface model in L*a*b* (OpenCV's 8-bit scaling, as float32) when the image has more
+    than one surface (an edge between surfaces was found), else None."""
+    if not edges_half.any():
+        return None
+    lab: np.ndarray = cv2.cvtColor(bg.astype(np.uint8), cv2.COLOR_BGR2LAB).astype(np.float32)
+    return lab
+
+
+def _another_surface(lab: np.ndarray, comp: np.ndarray, at: tuple[int, int], size: tuple[int, int],
+                     surfaces: np.ndarray) -> bool:
+    """Whether a blob is the colour of a surface found elsewhere, not of the one under it: a
+    piece of a second surface the window of the surface model was too wide to see."""
+    (x, y), (w, h) = at, size
+    sh, sw = lab.shape[:2]
+    ys, xs = np.nonzero(comp)
+    hy, hx = np.clip((ys + y) * sh // h, 0, sh - 1), np.clip((xs + x) * sw // w, 0, sw - 1)
+    seen = np.median(lab[hy, hx].astype(np.float32), axis=0)
+    under = np.median(surfaces[hy, hx], axis=0)
+    scale = np.array([100 / 255, 1, 1], np.float32)
+    if float(np.linalg.norm((seen - under) * scale)) < SURFACE_APART:
+        return False
+    # elsewhere: away from the blob (whose colour the surface model may have taken in part near it)
+    far = np.ones((sh, sw), bool)
+    pad = max(sh, sw) // 8
+    far[max(hy.min() - pad, 0):hy.max() + pad + 1, max(hx.min() - pad, 0):hx.max() + pad + 1] = False
+    return float(np.min(np.linalg.norm((surfaces[far][::16] - seen) * scale, axis=1), initial=1e9)) < SURFACE_MATCH
+
+
 def _elongated(part: np.ndarray) -> bool:
     (_, _), (rw, rh), _ = cv2.minAreaRect(_largest_contour(part))
     return bool(max(rw, rh) >= BORDER_ASPECT * max(min(rw, rh), 1.0))
@@ -235,6 +266,7 @@ class BlocksPerceiver:
         bg, edges_half = local_background(half, exclude=self._foreground(lab, first, (w, h)), first=first)
         mask = self._foreground(lab, bg, (w, h))
         edges = cv2.resize(edges_half, (w, h), interpolation=cv2.INTER_NEAREST)
+        surfaces = _surface_colors(bg, edges_half)
         min_px = max(int(self.min_area * h * w), 12)
         labels = np.zeros((h, w), np.int32)
         found: list[tuple[np.ndarray, int, int, ShapeFit, np.ndarray]] = []  # (crop mask, x, y, shape, colours)
@@ -252,6 +284,9 @@ class BlocksPerceiver:
             norm = smooth[sl]  # named as seen: dividing by a surface's colour would tint it
             names = np.zeros((bh, bw), np.int32)
             names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
+            if surfaces is not None and _at_border(comp, x, y, w, h) and \
+                    _another_surface(lab, comp, (x, y), (w, h), surfaces):
+                continue  # a wedge of a second surface between its edge and the frame
             for part, shaped, cores in self._objects(comp, names, norm, min_px):
                 shape = shaped.shape
                 if shape == "unknown" and _at_border(part, x, y, w, h) and _elongated(part):

@@ -169,3 +169,19 @@ def test_the_shipped_colour_name_table_is_the_palettes_own() -> None:
     assert np.array_equal(p.lut, p.compute_lut())
     stale = type(p)(p.names, p.labs, p.owner, p.lightness_weight, p.neutral_chroma, p.white_l, p.black_l, "other")
     assert np.array_equal(stale.lut, p.compute_lut())  # a table of another palette is not used
+
+
+@pytest.mark.parametrize(("second", "edge"), [("walnut", (45.0, 0.85)), ("board", (45.0, 0.85)),
+                                              ("walnut", (-45.0, 0.85)), ("walnut", (20.0, 0.9))])
+def test_a_wedge_of_a_second_surface_at_the_frame_is_no_object(second: str, edge: tuple[float, float]) -> None:
+    """A corner of the picture that is another surface (a dark or a white board beyond a line) is
+    narrower than the surface model's window, which takes the first surface there; the wedge
+    is the colour of the second surface seen elsewhere, so it is not an object (it was two
+    "triangles" in each of these scenes)."""
+    from itr_engine.perception.generate import Block, Style, render
+
+    blocks = [Block("square", "red", (150, 150), (70, 70)), Block("circle", "blue", (330, 200), (80, 80)),
+              Block("rectangle", "yellow", (200, 360), (110, 55))]
+    g = render(blocks, Style(table="oak", second_table=second, second_edge=edge, studs=True), seed=7)
+    found = BlocksPerceiver().perceive(g.image)
+    assert len(found.objects) == 3 and len(match(g.truth, found)) == 3

@@ -42,6 +42,7 @@ def add_commands(sub: Any) -> None:
     p.add_argument("--draw", metavar="DIR", help="write pictures of the failures to DIR")
     p.add_argument("--photos", metavar="LABELS.yaml", help="also score hand-labelled photos "
                    "(e.g. tests/data/fc_reference/lego_labels.yaml)")
+    p.add_argument("--size", default="640x480", help="WIDTHxHEIGHT of the generated scenes (default 640x480)")
 
     c = add("clutter", "Feature Congestion time per image, against visual-clutter with --reference")
     c.add_argument("--scenes", type=int, default=100, help="images per size (default 100)")
@@ -344,9 +345,12 @@ def _print_confusion(title: str, table: dict[str, dict[str, int]], out: TextIO) 
 
 def _run_perception(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.perception import bench_perception
+    from .perception import parse_size
 
     backends = args.backend.split(",") if args.backend else None
-    report = bench_perception(scenes=args.scenes, seed=args.seed, draw=args.draw, backends=backends)
+    width, height = parse_size(args.size)
+    report = bench_perception(scenes=args.scenes, seed=args.seed, draw=args.draw, backends=backends,
+                              width=width, height=height)
     if args.photos:
         from ..bench.perception import bench_photos
 

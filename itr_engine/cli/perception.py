@@ -10,7 +10,7 @@ from typing import Any, TextIO
 from ..defaults import DEFAULT_PERCEPTION
 from ..errors import ImageError
 
-__all__ = ["add_commands", "cmd_perceive", "cmd_scenes"]
+__all__ = ["add_commands", "cmd_perceive", "cmd_scenes", "parse_size"]
 
 
 def add_commands(sub: Any) -> None:
@@ -122,15 +122,23 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
+def parse_size(text: str) -> tuple[int, int]:
+    """``WIDTHxHEIGHT`` (``--size``) as two positive integers, or one clear error."""
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError as exc:
+        raise ImageError(f"--size must be WIDTHxHEIGHT, got {text!r}") from exc
+    if width < 8 or height < 8:
+        raise ImageError(f"--size must be at least 8x8, got {text!r}")
+    return width, height
+
+
 def cmd_scenes(args: argparse.Namespace, out: TextIO) -> int:
     import cv2
 
     from ..perception.generate import figure_scene, generate_scene, scene_colors
 
-    try:
-        width, height = (int(v) for v in args.size.lower().split("x"))
-    except ValueError as exc:
-        raise ImageError(f"--size must be WIDTHxHEIGHT, got {args.size!r}") from exc
+    width, height = parse_size(args.size)
     folder = Path(args.out)
     folder.mkdir(parents=True, exist_ok=True)
     jobs = [(args.figure, 0)] if args.figure else [(f"scene_{args.seed + i:05d}", args.seed + i)

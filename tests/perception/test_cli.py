@@ -81,3 +81,11 @@ def test_bench_perception_small(tmp_path: Path) -> None:
     code, out, _ = run("bench", "perception", "--scenes", "1", "--backend", "blocks",
                        "--photos", str(FC / "lego_labels.yaml"))
     assert code == 0 and "[apart]" in out and "[photos:" in out
+
+
+def test_bench_perception_at_another_size() -> None:
+    code, out, _ = run("bench", "perception", "--scenes", "1", "--backend", "blocks", "--size", "1280x720", "--json")
+    assert code == 0 and json.loads(out)["size"] == [1280, 720]
+    for bad in ("big", "4x4"):
+        code, _, err = run("bench", "perception", "--scenes", "1", "--size", bad)
+        assert code == 1 and "--size" in err and len(err.strip().splitlines()) == 1

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -113,17 +115,9 @@ class ItrApp(App[None]):
         self.query_one("#thumb").loading = True
         self.sub_title = self.dialog
         if prefetch.done_within(self.source, self.backend, FIRST_FRAME_WAIT):
-            self._load_here(self.source)  # the first frame shows the scene (one paint, not two)
+            self._read(self.source)()  # the first frame shows the scene (one paint, not two)
         else:
             self.load(self.source)
-
-    def _load_here(self, source: str | int) -> None:
-        try:
-            loaded = load_source(source, self.engine, backend=self.backend)
-        except ItrError as exc:
-            self._load_failed(source, exc)
-            return
-        self._scene_ready(loaded)
 
     @property
     def compact(self) -> bool:
@@ -133,12 +127,15 @@ class ItrApp(App[None]):
     # -- loading (in a worker: perception and clutter never freeze the screen) ----------------------
     @work(thread=True, exclusive=True, group="load")
     def load(self, source: str | int) -> None:
+        self.call_from_thread(self._read(source))
+
+    def _read(self, source: str | int) -> Callable[[], None]:
+        """Read ``source``; what the app does next (show the scene, or say it cannot be read)."""
         try:
             loaded = load_source(source, self.engine, backend=self.backend)
         except ItrError as exc:
-            self.call_from_thread(self._load_failed, source, exc)
-            return
-        self.call_from_thread(self._scene_ready, loaded)
+            return partial(self._load_failed, source, exc)
+        return partial(self._scene_ready, loaded)
 
     @work(thread=True, exclusive=True, group="outlook")
     def look_ahead(self, loaded: Loaded, snapshot: dict[str, Any], turn: int) -> None:

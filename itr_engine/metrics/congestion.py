@@ -28,6 +28,8 @@ from typing import Any
 import cv2
 import numpy as np
 
+from ..perception.colorspace import linear_table
+
 __all__ = ["FeatureCongestion", "feature_congestion"]
 
 #: Pixels Feature Congestion is computed on at most (4 megapixels, about 2300x1700): a larger
@@ -53,14 +55,8 @@ _RGB_TO_XYZ = np.array([[0.412453, 0.357580, 0.180423], [0.212671, 0.715160, 0.0
 _WHITE = np.array([95.047, 100.0, 108.833])  # the reference's scaling (a hundred times the usual)
 
 
-def _linear_lut() -> np.ndarray:
-    """sRGB 0-255 -> linear light, as the reference computes it (in float32), one entry per value."""
-    im = np.arange(256, dtype=np.float32) / np.float32(255)
-    lut: np.ndarray = np.where(im >= 0.04045, ((im + 0.055) / 1.055) ** 2.4, im / 12.92).astype(np.float32)
-    return lut.astype(np.float64)
-
-
-_LINEAR = _linear_lut()
+#: sRGB 0-255 -> linear light as the reference computes it (in float32, the usual formula), in float64
+_LINEAR = linear_table().astype(np.float64)
 _LINEAR_LUT = _LINEAR.reshape(1, 256)
 
 
@@ -89,8 +85,8 @@ def reference_lab(bgr: np.ndarray) -> list[np.ndarray]:
     planes in float64.
 
     8-bit input, so linearising is a table look-up; with the reference's white scaling nearly
-    every pixel is on the cube root's linear branch, where the whole conversion is one
-    ``cv2.transform``; the few brighter pixels are converted step by step."""
+    every pixel is on the cube root's linear branch, where the whole conversion is one matrix
+    (applied plane by plane); the few brighter pixels are converted step by step."""
     lin = [cv2.LUT(channel, _LINEAR_LUT) for channel in cv2.split(bgr)]  # B, G, R planes, float64
     planes = []
     for row in _LINEAR_LAB[:, ::-1]:  # plane by plane: three planes of fresh memory instead of nine

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ImageError
-from .colorspace import linear_to_srgb, srgb_to_linear
+from .colorspace import linear_table, linear_to_srgb, srgb_to_linear
 
 __all__ = ["RADIUS", "balance_to_white"]
 
@@ -31,7 +31,6 @@ def balance_to_white(bgr: np.ndarray, at: tuple[int, int]) -> np.ndarray:
     if float(ref.max()) < DARKEST or float(ref.min()) <= 0.0:
         raise ImageError(f"the white reference ({x}, {y}) is too dark to be white (linear RGB {ref.round(3).tolist()})")
     gains = float(ref.max()) / ref
-    table = srgb_to_linear(np.arange(256, dtype=np.float32) / 255.0)
-    lin = table[bgr] * gains
+    lin = linear_table()[bgr] * gains
     out: np.ndarray = np.clip(linear_to_srgb(lin) * 255.0 + 0.5, 0, 255).astype(np.uint8)
     return out

@@ -170,13 +170,10 @@ def _at_border(part: np.ndarray, x: int, y: int, w: int, h: int, margin: int = 2
                 or ys.max() + y >= h - 1 - margin)
 
 
-def _surface_colors(bg: np.ndarray, edges_half: np.ndarray) -> np.ndarray | None:
-    """The surface model in L*a*b* (OpenCV's 8-bit scaling, as float32) when the image has more
-    than one surface (an edge between surfaces was found), else None."""
-    if not edges_half.any():
-        return None
-    lab: np.ndarray = cv2.cvtColor(bg.astype(np.uint8), cv2.COLOR_BGR2LAB).astype(np.float32)
-    return lab
+def _lab(bgr: np.ndarray) -> np.ndarray:
+    """A surface model (float, BGR) in L*a*b*, OpenCV's 8-bit scaling."""
+    out: np.ndarray = cv2.cvtColor(bgr.astype(np.uint8), cv2.COLOR_BGR2LAB)
+    return out
 
 
 def _another_surface(lab: np.ndarray, comp: np.ndarray, at: tuple[int, int], size: tuple[int, int],
@@ -263,10 +260,12 @@ class BlocksPerceiver:
         half = cv2.resize(smooth, (max(w // 2, 1), max(h // 2, 1)), interpolation=cv2.INTER_AREA)
         lab = cv2.cvtColor(half, cv2.COLOR_BGR2LAB)
         first, _ = local_background(half)
-        bg, edges_half = local_background(half, exclude=self._foreground(lab, first, (w, h)), first=first)
-        mask = self._foreground(lab, bg, (w, h))
+        bg, edges_half = local_background(half, exclude=self._foreground(lab, _lab(first), (w, h)), first=first)
+        bg_lab = _lab(bg)
+        mask = self._foreground(lab, bg_lab, (w, h))
         edges = cv2.resize(edges_half, (w, h), interpolation=cv2.INTER_NEAREST)
-        surfaces = _surface_colors(bg, edges_half)
+        # with more than one surface (an edge between two was found), a blob may be a piece of one
+        surfaces = bg_lab.astype(np.float32) if edges_half.any() else None
         min_px = max(int(self.min_area * h * w), 12)
         labels = np.zeros((h, w), np.int32)
         found: list[tuple[np.ndarray, int, int, ShapeFit, np.ndarray]] = []  # (crop mask, x, y, shape, colours)
@@ -280,13 +279,12 @@ class BlocksPerceiver:
             comp = cc[sl] == k
             if not _solid(comp) or float(edges[sl][comp].mean()) > EDGE_SHARE:
                 continue  # a streak of texture, or a blend of two surfaces along their edge
-            # the blob's colours with the table's uneven light divided out
-            norm = smooth[sl]  # named as seen: dividing by a surface's colour would tint it
-            names = np.zeros((bh, bw), np.int32)
-            names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
             if surfaces is not None and _at_border(comp, x, y, w, h) and \
                     _another_surface(lab, comp, (x, y), (w, h), surfaces):
                 continue  # a wedge of a second surface between its edge and the frame
+            norm = smooth[sl]  # named as seen: dividing by a surface's colour would tint it
+            names = np.zeros((bh, bw), np.int32)
+            names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
             for part, shaped, cores in self._objects(comp, names, norm, min_px):
                 shape = shaped.shape
                 if shape == "unknown" and _at_border(part, x, y, w, h) and _elongated(part):
@@ -331,11 +329,11 @@ class BlocksPerceiver:
                     out.append((part, fit if len(parts) == 1 else fit_shape(_largest_contour(part)), cores))
         return out
 
-    def _foreground(self, lab: np.ndarray, bg: np.ndarray, size: tuple[int, int]) -> np.ndarray:
-        """Pixels (of an image of ``size``) that differ from the surface ``bg``; ``lab`` is the
-        image in L*a*b* at ``bg``'s (half) size, the difference interpolated back."""
+    def _foreground(self, lab: np.ndarray, lab_bg: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+        """Pixels (of an image of ``size``) that differ from the surface ``lab_bg``; ``lab`` and
+        ``lab_bg`` are the image and the surface in L*a*b* at half size, the difference
+        interpolated back."""
         w, h = size
-        lab_bg = cv2.cvtColor(bg.astype(np.uint8), cv2.COLOR_BGR2LAB)
         d = cv2.subtract(lab, lab_bg, dtype=cv2.CV_32F)
         dl, da, db = cv2.split(d)
         dl *= 100.0 / 255.0

@@ -3,10 +3,12 @@ the generator share."""
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import cv2
 import numpy as np
 
-__all__ = ["linear_to_srgb", "srgb_to_linear", "to_lab"]
+__all__ = ["linear_table", "linear_to_srgb", "srgb_to_linear", "to_lab"]
 
 
 def srgb_to_linear(c: np.ndarray) -> np.ndarray:
@@ -25,3 +27,9 @@ def to_lab(rgb01: np.ndarray) -> np.ndarray:
     flat = np.ascontiguousarray(rgb01.reshape(-1, 1, 3).astype(np.float32))
     out: np.ndarray = cv2.cvtColor(flat, cv2.COLOR_RGB2LAB).reshape(rgb01.shape)
     return out
+
+
+@lru_cache(maxsize=1)
+def linear_table() -> np.ndarray:
+    """Linear light (float32) of each 8-bit sRGB value, ``table[v]``: a look-up for 8-bit images."""
+    return srgb_to_linear(np.arange(256, dtype=np.float32) / np.float32(255))

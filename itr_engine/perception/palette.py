@@ -29,14 +29,18 @@ class Palette:
     white_l: float
     black_l: float
 
+    def _chromatic(self, lab: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Squared distances (lightness weighed by :attr:`lightness_weight`) of each L*a*b* row to
+        each chromatic prototype, shape (n, k), and those prototypes' indices into ``names``."""
+        w = np.array([self.lightness_weight, 1.0, 1.0], np.float32)
+        keep = np.isin(self.owner, [i for i, n in enumerate(self.names) if n not in ("white", "grey", "black")])
+        return (((lab[:, None, :] - self.labs[None, keep, :]) * w) ** 2).sum(axis=2), self.owner[keep]
+
     def name_lab(self, lab: np.ndarray) -> np.ndarray:
         """Index into ``names`` for each L*a*b* row of ``lab`` (shape (n, 3))."""
         lab = lab.reshape(-1, 3)
-        w = np.array([self.lightness_weight, 1.0, 1.0], np.float32)
-        chromatic = [i for i, n in enumerate(self.names) if n not in ("white", "grey", "black")]
-        keep = np.isin(self.owner, chromatic)
-        d = (((lab[:, None, :] - self.labs[None, keep, :]) * w) ** 2).sum(axis=2)
-        out = self.owner[keep][np.argmin(d, axis=1)]
+        d, owners = self._chromatic(lab)
+        out = owners[np.argmin(d, axis=1)]
         chroma = np.hypot(lab[:, 1], lab[:, 2])
         light = lab[:, 0]
         # dark colours have less chroma to show: the bar falls with lightness below L* 50, to half
@@ -53,10 +57,7 @@ class Palette:
         """How far each L*a*b* row of ``lab`` is from having a name: the distance to the nearest
         chromatic prototype (lightness weighed as in naming) or to the neutral axis (its chroma)."""
         lab = lab.reshape(-1, 3)
-        w = np.array([self.lightness_weight, 1.0, 1.0], np.float32)
-        keep = np.isin(self.owner, [i for i, n in enumerate(self.names) if n not in ("white", "grey", "black")])
-        d = np.sqrt((((lab[:, None, :] - self.labs[None, keep, :]) * w) ** 2).sum(axis=2)).min(axis=1)
-        out: np.ndarray = np.minimum(d, np.hypot(lab[:, 1], lab[:, 2]))
+        out: np.ndarray = np.minimum(np.sqrt(self._chromatic(lab)[0].min(axis=1)), np.hypot(lab[:, 1], lab[:, 2]))
         return out
 
     def light_weights(self, brightest_rgb01: np.ndarray, samples_rgb01: np.ndarray) -> np.ndarray:

@@ -34,6 +34,9 @@ def add_commands(sub: Any) -> None:
                        "environment variable, if set; else no token)")
     serve.add_argument("--timeout", type=float, default=30.0, metavar="SECONDS", help="time limit of one request "
                        "(default 30); a slower one gets a 'timeout' reply and the server goes on")
+    serve.add_argument("--grace", type=float, default=10.0, metavar="SECONDS", help="on SIGTERM or Ctrl+C, "
+                       "the requests in progress get this long to finish and be answered (default 10); requests "
+                       "sent meanwhile get 'stopping'; a second signal stops at once")
     serve.set_defaults(func=lambda args, io: cmd_serve(args, io.err))
 
 
@@ -62,6 +65,8 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
 
     if not 0 < args.timeout <= 3600:
         args.usage("--timeout is a number of seconds above 0 and at most 3600")
+    if not 0 <= args.grace <= 3600:
+        args.usage("--grace is a number of seconds from 0 to 3600")
     if args.store is None:
         default_store().parent.mkdir(parents=True, exist_ok=True)
         args.store = str(default_store())
@@ -80,14 +85,15 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
             serve_stdio(server, timeout=args.timeout)
         elif args.unix:
             _listen(lambda: serve_unix(server, args.unix, ready=lambda p: _ready(err, p, args, token),
-                                       timeout=args.timeout, token=token, log=err), args.unix)
+                                       timeout=args.timeout, token=token, log=err, grace=args.grace), args.unix)
         else:
             host, port = _address(args.tcp)
             if host not in ("127.0.0.1", "localhost", "::1") and token is None:
                 print(f"itr serve: listening on {host}, not only this machine, without a token: any host that "
                       "reaches the port can use it (give --token-file)", file=err)
             _listen(lambda: serve_tcp(server, host, port, ready=lambda p: _ready(err, f"{host}:{p}", args, token),
-                                      timeout=args.timeout, token=token, log=err), f"{host}:{port}")
+                                      timeout=args.timeout, token=token, log=err, grace=args.grace),
+                    f"{host}:{port}")
     finally:
         close = getattr(store, "close", None)
         if close is not None:
@@ -108,16 +114,26 @@ def _ready(err: TextIO, where: str, args: argparse.Namespace, token: str | None)
 
 
 def _listen(serve: Any, where: str) -> None:
+    """Run ``serve()`` until SIGTERM or Ctrl+C, which cancel it: a clean stop (the requests in
+    progress get their grace, then the store is closed and checkpointed); a second one stops at
+    once. The signals go through the event loop (its wakeup fd), never as an exception raised
+    wherever the main thread happens to be: that could break off a task half-way, and the
+    loop then waited for that task for ever, and a signal the kernel handed to another thread
+    was not seen until the loop next woke."""
     import asyncio
     import signal
 
-    def stop(*_: object) -> None:
-        raise KeyboardInterrupt
+    async def until_stopped() -> None:
+        loop, task = asyncio.get_running_loop(), asyncio.current_task()
+        assert task is not None
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            loop.add_signal_handler(sig, task.cancel)
+        try:
+            await serve()
+        except asyncio.CancelledError:
+            return  # stopped by SIGTERM or Ctrl+C: only our handlers cancel this task
 
-    signal.signal(signal.SIGTERM, stop)  # a clean stop: the store is closed (and checkpointed)
     try:
-        asyncio.run(serve())
-    except KeyboardInterrupt:
-        return
+        asyncio.run(until_stopped())
     except OSError as exc:
         raise ItrError(f"cannot listen on {where}: {exc.strerror or exc}") from exc

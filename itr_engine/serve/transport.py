@@ -2,7 +2,10 @@
 
 Every request runs in a worker thread with a time limit (``timeout``): a slow image, a
 locked store or a stuck plug-in costs its own client an error reply (``timeout``), while
-every other client is served meanwhile. A connection over TCP or a Unix socket may have to
+every other client is served meanwhile. Cancelling ``serve_tcp``/``serve_unix`` (``itr serve``
+does on SIGTERM or Ctrl+C) is a clean stop: no new connection or request is taken (a request
+on an open connection gets ``stopping``), the requests in progress get ``grace`` seconds to
+finish and be answered, then the server ends. A connection over TCP or a Unix socket may have to
 begin with ``{"op": "auth", "token": "..."}`` (``--token-file``); the token is compared in
 constant time, and a refused connection is logged and closed.
 """
@@ -15,45 +18,73 @@ import json
 import os
 import sys
 from collections.abc import Callable
-from concurrent.futures import Future, ThreadPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
 from pathlib import Path
 from typing import Any, BinaryIO, TextIO
 
 from .server import Connection, Server, error_line, request_id
+from .workers import Workers
 
-__all__ = ["REQUEST_TIMEOUT", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
+__all__ = ["REQUEST_TIMEOUT", "STOP_GRACE", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
 
 REQUEST_TIMEOUT = 30.0  # seconds one request may take before its client gets a 'timeout' reply
+STOP_GRACE = 10.0  # seconds the requests in progress get to finish when the server is stopped
 WORKERS = 16  # requests in progress at once (each in a worker thread)
 
 
 class _Runner:
-    """Runs ``server.handle`` in worker threads, each request within the time limit."""
+    """Runs ``server.handle`` in worker threads, each request within the time limit, and
+    counts the requests in progress (received, not yet answered) for a clean stop."""
 
     def __init__(self, server: Server, timeout: float) -> None:
         self.server = server
         self.timeout = timeout
-        self.pool = ThreadPoolExecutor(WORKERS, thread_name_prefix="itr-request")
+        self.pool = Workers(WORKERS)
+        self.busy = 0
+        self.stopping = False
+        self._idle = asyncio.Event()
 
     def _late(self, line: bytes) -> str:
         return error_line(request_id(line), "timeout", f"the request took more than {self.timeout:g} s; "
                           "the server goes on (an answer still running is applied or not as a whole)")
 
     def run(self, line: bytes, connection: Connection) -> str:
-        future: Future[str] = self.pool.submit(self.server.handle, line, connection)
+        future = self.pool.submit(self.server.handle, line, connection)
         try:
             return future.result(timeout=self.timeout)
         except FutureTimeout:
             return self._late(line)
 
     async def arun(self, line: bytes, connection: Connection) -> str:
-        future = asyncio.get_running_loop().run_in_executor(self.pool, self.server.handle, line, connection)
+        if self.stopping:
+            return error_line(request_id(line), "stopping", "the server is stopping; nothing was applied: "
+                              "send it again to another server, or to this one once it is back")
+        self.busy += 1
+        self._idle.clear()
         try:
+            future = asyncio.wrap_future(self.pool.submit(self.server.handle, line, connection))
             async with asyncio.timeout(self.timeout):  # no task per request (wait_for would make one)
                 return await asyncio.shield(future)
         except TimeoutError:
             return self._late(line)
+        finally:
+            self.busy -= 1
+            if not self.busy:
+                self._idle.set()
+
+    async def stop(self, grace: float, log: TextIO) -> None:
+        """Take no more requests; give those in progress ``grace`` seconds to be answered."""
+        self.stopping = True
+        print(f"itr serve: stopping; {self.busy} request(s) in progress get {grace:g} s to finish", file=log,
+              flush=True)
+        if not self.busy:
+            return
+        try:
+            async with asyncio.timeout(grace):
+                await self._idle.wait()
+        except TimeoutError:
+            print(f"itr serve: stopped with {self.busy} request(s) still in progress after {grace:g} s; "
+                  "their clients get no reply", file=log, flush=True)
 
 
 def _too_large(server: Server) -> str:
@@ -146,27 +177,38 @@ async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio
         writer.close()
 
 
+async def _serve(srv: asyncio.AbstractServer, runner: _Runner, grace: float, log: TextIO) -> None:
+    """Serve until cancelled; then stop listening and give the requests in progress ``grace``
+    seconds (cancelled again meanwhile, it stops at once)."""
+    async with srv:
+        try:
+            await srv.serve_forever()
+        finally:
+            srv.close()
+            await runner.stop(grace, log)
+
+
 async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,
                     ready: Callable[[int], None] | None = None, *, timeout: float = REQUEST_TIMEOUT,
-                    token: str | None = None, log: TextIO | None = None) -> None:
+                    token: str | None = None, log: TextIO | None = None, grace: float = STOP_GRACE) -> None:
     """Serve clients on ``host:port`` (loopback by default) until cancelled."""
-    runner = _Runner(server, timeout)
-    srv = await asyncio.start_server(lambda r, w: _client(runner, r, w, token, log or sys.stderr), host, port,
+    runner, out = _Runner(server, timeout), log or sys.stderr
+    srv = await asyncio.start_server(lambda r, w: _client(runner, r, w, token, out), host, port,
                                      limit=server.max_line + 2)
     bound = srv.sockets[0].getsockname()[1]
     if ready is not None:
         ready(bound)
-    async with srv:
-        await srv.serve_forever()
+    await _serve(srv, runner, grace, out)
 
 
 async def serve_unix(server: Server, path: str, ready: Callable[[str], None] | None = None, *,
-                     timeout: float = REQUEST_TIMEOUT, token: str | None = None, log: TextIO | None = None) -> None:
+                     timeout: float = REQUEST_TIMEOUT, token: str | None = None, log: TextIO | None = None,
+                     grace: float = STOP_GRACE) -> None:
     """Serve clients on a Unix-domain socket at ``path``, readable and writable by its owner only."""
-    runner = _Runner(server, timeout)
+    runner, out = _Runner(server, timeout), log or sys.stderr
     old = os.umask(0o177)  # the socket is made 0600, with no moment at which others may connect
     try:
-        srv = await asyncio.start_unix_server(lambda r, w: _client(runner, r, w, token, log or sys.stderr), path,
+        srv = await asyncio.start_unix_server(lambda r, w: _client(runner, r, w, token, out), path,
                                               limit=server.max_line + 2)
     finally:
         os.umask(old)
@@ -174,7 +216,6 @@ async def serve_unix(server: Server, path: str, ready: Callable[[str], None] | N
     if ready is not None:
         ready(path)
     try:
-        async with srv:
-            await srv.serve_forever()
+        await _serve(srv, runner, grace, out)
     finally:
         Path(path).unlink(missing_ok=True)

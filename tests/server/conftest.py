@@ -62,6 +62,18 @@ class TcpServer:
             self.proc.stderr.close()
 
 
+def stop_all(*servers: TcpServer) -> None:
+    """Stop every one of ``servers``, even when one of them does not stop (then fail)."""
+    failed: AssertionError | None = None
+    for server in servers:
+        try:
+            server.stop()
+        except AssertionError as exc:
+            failed = failed or exc
+    if failed is not None:
+        raise failed
+
+
 @pytest.fixture
 def tcp_server(tmp_path: Path) -> Iterator[TcpServer]:
     server = TcpServer(str(tmp_path / "sessions.db"), "--images", str(tmp_path)).start()

@@ -18,7 +18,7 @@ from itr_engine.serve.client import Client, ProtocolError
 from itr_engine.simulate import truthful_answer
 
 from ..conftest import ROOT, SCENES
-from .conftest import SERVE, TcpServer
+from .conftest import SERVE, TcpServer, stop_all
 
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
@@ -161,8 +161,7 @@ def test_two_servers_share_a_redis_store(redis_url: str) -> None:
                 reply = cb.request("answer", session=reply["session"], text=text)
             assert reply["result"]["outcome"] == "identified"
     finally:
-        a.stop()
-        b.stop()
+        stop_all(a, b)
 
 
 def test_start_on_a_video_takes_its_latest_frame(tcp_server: TcpServer, tmp_path: Path) -> None:

@@ -17,7 +17,7 @@ from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore, RedisStore, SessionStore, SQLiteStore, StoreConflict, open_store
 
 from ..conftest import SCENES
-from .conftest import TcpServer
+from .conftest import TcpServer, stop_all
 
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
@@ -86,8 +86,7 @@ def test_two_servers_on_one_redis_lose_no_answer(redis_url: str) -> None:
             assert cb.send_raw(json.dumps({"op": "answer", "id": 2, "session": sid, "text": "yes"}))[
                 "error"]["code"] == "unknown_session"  # closed on A is closed on B
     finally:
-        a.stop()
-        b.stop()
+        stop_all(a, b)
 
 
 def test_a_turn_number_makes_an_answer_idempotent() -> None:

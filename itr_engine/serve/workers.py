@@ -1,0 +1,58 @@
+"""The threads requests run in, and how many are in progress (for a clean stop).
+
+Not a ``ThreadPoolExecutor``: its threads are joined when the interpreter exits, so one
+request stuck for good (a plug-in in an endless loop, an image decoder that never returns)
+would keep a stopped server alive for ever. These threads are daemon threads: a stop waits
+for the requests in progress for its grace period (the transport counts them), and then the
+process ends whatever a stuck thread is doing. An error in a request is set on its future,
+never lost.
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+from collections.abc import Callable
+from concurrent.futures import Future
+from typing import Any, TypeVar
+
+__all__ = ["Workers"]
+
+T = TypeVar("T")
+
+
+class Workers:
+    """Up to ``size`` daemon threads, started as requests need them, named ``itr-request-N``."""
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self._jobs: queue.SimpleQueue[tuple[Future[Any], Callable[..., Any], tuple[Any, ...]]] = queue.SimpleQueue()
+        self._lock = threading.Lock()
+        self._threads: list[threading.Thread] = []
+        self._waiting = 0  # threads waiting for a job
+
+    def submit(self, fn: Callable[..., T], *args: Any) -> Future[T]:
+        future: Future[T] = Future()
+        with self._lock:
+            if self._waiting == 0 and len(self._threads) < self.size:
+                thread = threading.Thread(target=self._work, name=f"itr-request-{len(self._threads)}", daemon=True)
+                self._threads.append(thread)
+                thread.start()
+            else:
+                self._waiting = max(0, self._waiting - 1)
+        self._jobs.put((future, fn, args))
+        return future
+
+    def _work(self) -> None:
+        while True:
+            future, fn, args = self._jobs.get()
+            if future.set_running_or_notify_cancel():
+                try:
+                    result = fn(*args)
+                except BaseException as exc:  # handed to whoever waits on the future
+                    future.set_exception(exc)
+                else:
+                    future.set_result(result)
+            del future, fn, args
+            with self._lock:
+                self._waiting += 1

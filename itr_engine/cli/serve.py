@@ -82,7 +82,9 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
     server.engine(args.flow)  # the default flow must load before any client comes
     try:
         if args.stdio:
-            serve_stdio(server, timeout=args.timeout)
+            import signal
+
+            serve_stdio(server, timeout=args.timeout, stop_signals=(signal.SIGTERM, signal.SIGINT))
         elif args.unix:
             _listen(lambda: serve_unix(server, args.unix, ready=lambda p: _ready(err, p, args, token),
                                        timeout=args.timeout, token=token, log=err, grace=args.grace), args.unix)

@@ -17,7 +17,7 @@ import hmac
 import json
 import os
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from concurrent.futures import TimeoutError as FutureTimeout
 from pathlib import Path
 from typing import Any, BinaryIO, TextIO
@@ -91,27 +91,52 @@ def _too_large(server: Server) -> str:
     return error_line(None, "too_large", f"a request line is at most {server.max_line} bytes")
 
 
+class _Stop(Exception):
+    """A stop signal that came while ``serve_stdio`` waited for a line."""
+
+
 def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = None, *,
-                timeout: float = REQUEST_TIMEOUT) -> None:
-    """Answer request lines from ``stdin`` until it closes (one reply line each, in order)."""
+                timeout: float = REQUEST_TIMEOUT, stop_signals: Sequence[int] = ()) -> None:
+    """Answer request lines from ``stdin`` until it closes (one reply line each, in order), or
+    until one of ``stop_signals`` comes (``itr serve --stdio``: SIGTERM, SIGINT): at once while
+    it waits for a line, after answering the request in progress otherwise."""
+    import signal
+
     src = stdin or sys.stdin.buffer
     out = stdout or sys.stdout
     runner = _Runner(server, timeout)
     connection = Connection()
-    while True:
-        line = src.readline(server.max_line + 2)
-        if not line:
-            return
-        if len(line) > server.max_line and not line.endswith(b"\n"):
-            while line and not line.endswith(b"\n"):  # drop the rest of an oversized line
-                line = src.readline(server.max_line)
-            out.write(_too_large(server) + "\n")
+    busy = stop = False
+
+    def on_signal(*_: object) -> None:
+        nonlocal stop
+        if not busy:
+            raise _Stop
+        stop = True
+
+    previous = [(sig, signal.signal(sig, on_signal)) for sig in stop_signals]
+    try:
+        while not stop:
+            line = src.readline(server.max_line + 2)
+            if not line:
+                return
+            if len(line) > server.max_line and not line.endswith(b"\n"):
+                while line and not line.endswith(b"\n"):  # drop the rest of an oversized line
+                    line = src.readline(server.max_line)
+                out.write(_too_large(server) + "\n")
+                out.flush()
+                continue
+            if not line.strip():
+                continue
+            busy = True
+            out.write(runner.run(line.rstrip(b"\r\n"), connection) + "\n")
             out.flush()
-            continue
-        if not line.strip():
-            continue
-        out.write(runner.run(line.rstrip(b"\r\n"), connection) + "\n")
-        out.flush()
+            busy = False
+    except _Stop:
+        return
+    finally:
+        for sig, handler in previous:
+            signal.signal(sig, handler)
 
 
 def read_token(path: str | None) -> str | None:

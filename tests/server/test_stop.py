@@ -9,15 +9,21 @@ import json
 import select
 import signal
 import socket
+import sqlite3
 import subprocess
 import sys
 import threading
 import time
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 
 from itr_engine.serve.client import Client
+
+from ..conftest import SCENES
+
+FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
 #: ``itr serve`` in a process whose requests with id "slow" take a second and with id "stuck"
 #: never end; each says on stderr when it begins. With "--signal-from-a-thread", the process
@@ -44,17 +50,19 @@ if argv[0] == "--signal-from-a-thread":
         signal.pthread_kill(threading.get_ident(), signal.SIGTERM)
     threading.Thread(target=kill, daemon=True).start()
 from itr_engine.cli.main import main
-sys.exit(main(["serve", "--tcp", "127.0.0.1:0", "--store", "memory", *argv]))
+sys.exit(main(["serve", *argv]))
 """
 
 
 class Hooked:
     started: list[Hooked] = []  # noqa: RUF012 (every one started, for the clean-up)
 
-    def __init__(self, *args: str) -> None:
-        self.proc = subprocess.Popen([sys.executable, "-c", HOOKED, *args], stderr=subprocess.PIPE, text=True)
+    def __init__(self, *args: str, serve: tuple[str, ...] = ("--tcp", "127.0.0.1:0", "--store", "memory")) -> None:
+        self.proc = subprocess.Popen([sys.executable, "-c", HOOKED, *args, *serve], stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         Hooked.started.append(self)
-        self.port = int(self.wait_for("listening on").rsplit(":", 1)[1].split()[0])
+        if "--tcp" in serve:
+            self.port = int(self.wait_for("listening on").rsplit(":", 1)[1].split()[0])
 
     def wait_for(self, text: str, timeout: float = 30.0) -> str:
         """The next stderr line holding ``text`` (failing after ``timeout`` seconds)."""
@@ -76,8 +84,9 @@ class Hooked:
             self.proc.wait(timeout=10)
             raise AssertionError(f"the server did not stop within {timeout:g} s of SIGTERM") from None
         finally:
-            assert self.proc.stderr is not None
-            self.proc.stderr.close()
+            for pipe in (self.proc.stdin, self.proc.stdout, self.proc.stderr):
+                if pipe is not None:
+                    pipe.close()
 
 
 @pytest.fixture(autouse=True)
@@ -89,8 +98,9 @@ def _no_server_left() -> Iterator[None]:
         if proc.poll() is None:
             proc.kill()
             proc.wait(timeout=10)
-        if proc.stderr is not None:
-            proc.stderr.close()
+        for pipe in (proc.stdin, proc.stdout, proc.stderr):
+            if pipe is not None:
+                pipe.close()
 
 
 def test_a_signal_delivered_to_another_thread_stops_the_server() -> None:
@@ -121,6 +131,23 @@ def test_a_request_stuck_for_good_does_not_keep_a_stopped_server_alive() -> None
         server.proc.send_signal(signal.SIGTERM)
         assert "1 request(s) still in progress after 0.5 s" in server.wait_for("stopped with")
         assert server.ended() == 0
+
+
+def test_on_stdio_the_request_in_progress_is_answered_and_the_store_closed(tmp_path: Path) -> None:
+    db = tmp_path / "s.db"
+    server = Hooked(serve=("--stdio", "--store", str(db)))
+    assert server.proc.stdin is not None and server.proc.stdout is not None
+    server.proc.stdin.write('{"op": "start", "id": 1, "scene": ' + json.dumps(FIG6) + ', "flow": "thesis"}\n')
+    server.proc.stdin.flush()
+    sid = json.loads(server.proc.stdout.readline())["session"]
+    server.proc.stdin.write('{"op": "ping", "id": "slow"}\n')
+    server.proc.stdin.flush()
+    server.wait_for("begun")
+    server.proc.send_signal(signal.SIGTERM)
+    assert json.loads(server.proc.stdout.readline())["pong"] is True  # answered before it stopped
+    assert server.ended() == 0
+    assert not (tmp_path / "s.db-wal").exists()  # the store closed: its log folded into the .db
+    assert sqlite3.connect(db).execute("SELECT id FROM sessions").fetchall() == [(sid,)]
 
 
 def test_the_request_threads_hand_back_results_and_errors_and_never_hold_up_an_exit() -> None:

@@ -23,9 +23,10 @@ from itr_engine.options import check_locale
 
 from . import prefetch
 from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
+from .picture import Marks
 from .screens import HelpScreen, OpenScreen
-from .thumbnail import Marks, Thumbnail
-from .widgets import DialogueLog, OptionButton
+from .thumbnail import Thumbnail
+from .widgets import CandidateList, DialogueLog, OptionButton
 
 __all__ = ["ItrApp", "OptionButton"]
 
@@ -103,17 +104,16 @@ class ItrApp(App[None]):
                 yield Static("Reading the scene...", id="indicator")
             with Vertical(id="right"):
                 yield Static("", id="mini")
-                yield DataTable(id="candidates", zebra_stripes=True, cursor_type="row")
+                yield CandidateList(id="candidates", zebra_stripes=True, cursor_type="row")
                 yield DialogueLog(id="dialogue", wrap=True, markup=False, min_width=20)
                 yield Horizontal(id="options")
                 yield Input(placeholder=ANSWER_PLACEHOLDER, id="answer")
         yield Footer()
 
     def on_mount(self) -> None:
-        table = self.query_one("#candidates", DataTable)
-        table.add_columns("#", "object, where", "W", "asks", "category (W)")
         self.query_one("#thumb").loading = True
         self.sub_title = self.dialog
+        self.call_after_refresh(prefetch.first_frame_shown)  # the garbage collector runs again
         if prefetch.done_within(self.source, self.backend, FIRST_FRAME_WAIT):
             self._read(self.source)()  # the first frame shows the scene (one paint, not two)
         else:
@@ -139,6 +139,7 @@ class ItrApp(App[None]):
 
     @work(thread=True, exclusive=True, group="outlook")
     def look_ahead(self, loaded: Loaded, snapshot: dict[str, Any], turn: int) -> None:
+        loaded.predict(self.engine)  # the first time: the candidate list's "asks"
         copy = self.engine.resume(snapshot)  # a copy: the session itself stays with the main thread
         try:
             value = outlook(loaded, self.engine, copy)
@@ -150,12 +151,14 @@ class ItrApp(App[None]):
         if turn == self._turn:
             self._outlook, self._outlook_pending = value, False
             self._refresh_indicator()
+            if self.loaded is not None and self.loaded.predicted is not None:
+                self.query_one("#candidates", CandidateList).fill_asks(self.loaded.predicted)
 
     @work(thread=True, exclusive=True, group="clutter")
     def measure_scene(self, loaded: Loaded) -> None:
         from itr_engine.metrics import feature_congestion
 
-        value = feature_congestion(loaded.image)
+        value = feature_congestion(loaded.picture.array)
         self.call_from_thread(self._clutter_ready, loaded, value)
 
     def _load_failed(self, source: str | int, exc: ItrError) -> None:
@@ -166,6 +169,8 @@ class ItrApp(App[None]):
             self._say(f"I could not read {source}: {exc}. Press o to open another image.")
 
     def _scene_ready(self, loaded: Loaded) -> None:
+        if self.loaded is not None:
+            self.loaded.picture.release()  # its helper process, if it has one, ends
         self.loaded = loaded
         self.clutter = None
         self.query_one("#thumb").loading = False
@@ -300,15 +305,10 @@ class ItrApp(App[None]):
     # -- panes ---------------------------------------------------------------------------------
     def _refresh_candidates(self, prompt: Prompt) -> None:
         assert self.loaded is not None
-        table = self.query_one("#candidates", DataTable)
-        table.clear()
         ids = list(prompt.candidates)
         if self.session is not None and self.session.finished and self.session.result and self.session.result.object:
             ids = [self.session.result.object.id]
-        for row in rows_for(self.loaded, ids, self.locale):
-            w = f"{row.w:.2f}" if row.w < 100 else f"{row.w:.0f}"
-            badge = Text(f" {row.level} {row.words} ", style=f"bold black on {row.color}")
-            table.add_row(str(row.number), f"{row.what}, {row.where}", w, str(row.asks), badge, key=str(row.object_id))
+        self.query_one("#candidates", CandidateList).show(rows_for(self.loaded, ids, self.locale))
 
     def _refresh_thumb(self, prompt: Prompt) -> None:
         assert self.loaded is not None and self.session is not None
@@ -317,7 +317,7 @@ class ItrApp(App[None]):
         if result is not None and result.outcome == "identified" and result.object is not None:
             found = result.object.id
         candidates = () if found is not None else tuple(prompt.candidates)
-        self.query_one("#thumb", Thumbnail).show(self.loaded.image, self.loaded.scene,
+        self.query_one("#thumb", Thumbnail).show(self.loaded.picture, self.loaded.scene,
                                                  Marks(candidates, prompt.highlight, found))
 
     def _refresh_indicator(self) -> None:

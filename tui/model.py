@@ -22,7 +22,7 @@ from itr_engine.metrics import (
 )
 
 if TYPE_CHECKING:
-    import numpy as np
+    from .picture import Picture
 
 __all__ = ["Loaded", "Row", "bundled_scene", "load_source", "rows_for"]
 
@@ -37,10 +37,17 @@ class Loaded:
     """A scene ready for a dialogue: its picture, its objects and their workload."""
 
     source: str
-    image: np.ndarray  # BGR
+    picture: Picture
     scene: Scene
     workload: dict[str, Any]
-    predicted: dict[int, int]
+    #: Questions the dialogue would ask for each object as the target: worked out with the
+    #: look-ahead, after the first question is on screen (a dialogue played per object)
+    predicted: dict[int, int] | None = None
+
+    def predict(self, engine: Engine) -> dict[int, int]:
+        if self.predicted is None:
+            self.predicted = predict_questions(engine, self.scene)
+        return self.predicted
 
 
 def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PERCEPTION) -> Loaded:
@@ -49,10 +56,9 @@ def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PER
     from . import prefetch
 
     started = prefetch.take(source, backend)
-    image, scene = started.result() if started is not None else prefetch.read(source, backend)
+    picture, scene = started.result() if started is not None else prefetch.read(source, backend)
     workload = scene_workload(scene, flow_attributes(engine.flow.spec, scene))
-    predicted = predict_questions(engine, scene)
-    return Loaded(str(source), image, scene, workload, predicted)
+    return Loaded(str(source), picture, scene, workload)
 
 
 @dataclass(frozen=True)
@@ -62,7 +68,7 @@ class Row:
     what: str
     where: str
     w: float
-    asks: int
+    asks: int | None  # None until it is worked out
     level: int
     words: str
     color: str
@@ -95,8 +101,9 @@ def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[
         info = by_id[cid]
         cat = info["category"]
         what = _what(obj, locale)
-        rows.append(Row(n, cid, what, position(obj, loaded.scene, locale), info["W"], loaded.predicted.get(cid, 0),
-                        cat["level"], cat["words"], cat["color"]))
+        asks = loaded.predicted.get(cid, 0) if loaded.predicted is not None else None
+        rows.append(Row(n, cid, what, position(obj, loaded.scene, locale), info["W"], asks, cat["level"],
+                        cat["words"], cat["color"]))
     return rows
 
 

@@ -9,9 +9,6 @@ dimmed, the identified object is outlined in green.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
-
 from rich.segment import Segment
 from rich.style import Style
 from textual.strip import Strip
@@ -19,72 +16,11 @@ from textual.widget import Widget
 
 from itr_engine import Scene
 
-if TYPE_CHECKING:  # OpenCV and numpy are imported where a picture is drawn (by then the scene's
-    import numpy as np  # worker has loaded them), so the app's first paint does not wait for them
+from .picture import Marks, Picture
 
-__all__ = ["Marks", "Thumbnail", "cells"]
+__all__ = ["RAMP", "Thumbnail"]
 
 RAMP = " .:-=+*#%@"
-_CANDIDATE = (40, 220, 255)  # BGR: amber
-_FOUND = (60, 230, 60)
-_HIGHLIGHT = (255, 255, 255)
-
-
-@dataclass(frozen=True)
-class Marks:
-    """What to mark on the picture: candidates in list order, one highlighted, one found."""
-
-    candidates: tuple[int, ...] = ()
-    highlight: int | None = None
-    found: int | None = None
-
-
-def _outline(obj_contour: tuple[tuple[int, int], ...] | None, bbox: tuple[int, int, int, int],
-             sx: float, sy: float) -> np.ndarray:
-    import numpy as np
-
-    if obj_contour:
-        pts = np.array(obj_contour, np.float64)
-    else:
-        x, y, w, h = bbox
-        pts = np.array([[x, y], [x + w, y], [x + w, y + h], [x, y + h]], np.float64)
-    return np.round(pts * [sx, sy]).astype(np.int32).reshape(-1, 1, 2)
-
-
-def cells(image: np.ndarray, scene: Scene, marks: Marks, cols: int, rows: int
-          ) -> tuple[np.ndarray, dict[tuple[int, int], str]]:
-    """The picture at ``cols`` x ``2 rows`` pixels (RGB) with the marks drawn, and the labels
-    to print over it (cell -> text)."""
-    import cv2
-    import numpy as np
-
-    cols, rows = max(cols, 2), max(rows, 1)
-    h, w = image.shape[:2]
-    scale = min(cols / w, 2 * rows / h)
-    pw, ph = max(int(w * scale), 1), max(int(h * scale), 2)
-    small = cv2.resize(image, (pw, ph), interpolation=cv2.INTER_AREA)
-    keep = set(marks.candidates) | ({marks.found} if marks.found is not None else set())
-    dim = np.zeros((ph, pw), np.uint8)
-    for o in scene.objects:
-        if o.id not in keep:
-            cv2.fillPoly(dim, [_outline(o.contour, o.bbox, pw / w, ph / h)], 1)
-    if dim.any():
-        grey = cv2.cvtColor(cv2.cvtColor(small, cv2.COLOR_BGR2GRAY), cv2.COLOR_GRAY2BGR)
-        faded = (0.35 * grey + 0.65 * 200).astype(np.uint8)
-        small[dim > 0] = faded[dim > 0]
-    labels: dict[tuple[int, int], str] = {}
-
-    def mark(object_id: int, color: tuple[int, int, int], label: str) -> None:
-        o = scene.by_id(object_id)
-        cv2.polylines(small, [_outline(o.contour, o.bbox, pw / w, ph / h)], True, color, 1)
-        cx, cy = o.center
-        labels[(min(int(cx * pw / w), pw - 1), min(int(cy * ph / h) // 2, (ph - 1) // 2))] = label
-
-    for n, cid in enumerate(marks.candidates, start=1):
-        mark(cid, _HIGHLIGHT if cid == marks.highlight else _CANDIDATE, str(n))
-    if marks.found is not None:
-        mark(marks.found, _FOUND, "✓")
-    return cv2.cvtColor(small, cv2.COLOR_BGR2RGB), labels
 
 
 class Thumbnail(Widget):
@@ -95,14 +31,14 @@ class Thumbnail(Widget):
     def __init__(self, *, mode: str = "auto", id: str | None = None) -> None:
         super().__init__(id=id)
         self.mode = mode
-        self.image: np.ndarray | None = None
+        self.picture: Picture | None = None
         self.scene: Scene | None = None
         self.marks = Marks()
         self._lines: list[Strip] = []
         self._built_for: tuple[int, int] = (0, 0)
 
-    def show(self, image: np.ndarray, scene: Scene, marks: Marks) -> None:
-        self.image, self.scene, self.marks = image, scene, marks
+    def show(self, picture: Picture, scene: Scene, marks: Marks) -> None:
+        self.picture, self.scene, self.marks = picture, scene, marks
         self._built_for = (0, 0)
         self.refresh()
 
@@ -114,10 +50,10 @@ class Thumbnail(Widget):
     def _build(self, width: int, height: int) -> None:
         self._built_for = (width, height)
         self._lines = []
-        if self.image is None or self.scene is None or width < 2 or height < 1:
+        if self.picture is None or self.scene is None or width < 2 or height < 1:
             return
-        rgb, labels = cells(self.image, self.scene, self.marks, width, height)
-        ph, pw = rgb.shape[:2]
+        rgb, labels = self.picture.cells(self.scene, self.marks, width, height)
+        ph, pw = len(rgb), len(rgb[0])
         pad = max((width - pw) // 2, 0)
         label_style = Style(color="black", bgcolor="rgb(255,220,40)", bold=True)
         found_style = Style(color="black", bgcolor="rgb(60,230,60)", bold=True)

@@ -1,11 +1,46 @@
-"""The app's own small widgets: the dialogue log and the option buttons."""
+"""The app's own small widgets: the candidate list, the dialogue log and the option buttons."""
 
 from __future__ import annotations
 
+from rich.text import Text
 from textual import events
-from textual.widgets import Button, RichLog
+from textual.widgets import Button, DataTable, RichLog
 
-__all__ = ["DialogueLog", "OptionButton"]
+from .model import Row
+
+__all__ = ["CandidateList", "DialogueLog", "OptionButton"]
+
+PENDING = "…"  # an "asks" not worked out yet
+
+
+class CandidateList(DataTable[str | Text]):
+    """The candidates: number, what and where, workload W, the questions the dialogue would
+    ask for it, and the workload's category; one row per object, keyed by its id."""
+
+    COLUMNS = ("#", "object, where", "W", "asks", "category (W)")
+
+    def on_mount(self) -> None:
+        self._headed()
+
+    def _headed(self) -> None:
+        if not self.columns:
+            self.add_columns(*self.COLUMNS)
+
+    def show(self, rows: list[Row]) -> None:
+        self._headed()  # (the app may show rows as it mounts, before this list's own mount)
+        self.clear()
+        for row in rows:
+            w = f"{row.w:.2f}" if row.w < 100 else f"{row.w:.0f}"
+            badge = Text(f" {row.level} {row.words} ", style=f"bold black on {row.color}")
+            asks = PENDING if row.asks is None else str(row.asks)
+            self.add_row(str(row.number), f"{row.what}, {row.where}", w, asks, badge, key=str(row.object_id))
+
+    def fill_asks(self, predicted: dict[int, int]) -> None:
+        """The "asks" still pending, now that they are worked out."""
+        asks = list(self.columns)[self.COLUMNS.index("asks")]
+        for key in list(self.rows):
+            if key.value is not None and self.get_cell(key, asks) == PENDING:
+                self.update_cell(key, asks, str(predicted.get(int(key.value), 0)))
 
 
 class DialogueLog(RichLog):

@@ -187,13 +187,14 @@ async def test_camera_is_a_video_file(tmp_path: Path) -> None:
 
 
 def test_ascii_thumbnail_has_no_colour() -> None:
-    from itr_tui.thumbnail import RAMP, Marks, cells
+    from itr_tui.picture import Marks, cells
+    from itr_tui.thumbnail import RAMP
 
     from itr_engine.perception import render_scene
 
     scene = Scene.load(SCENES / "figure6.json")
     rgb, labels = cells(render_scene(scene), scene, Marks(tuple(scene.ids)), 40, 12)
-    assert rgb.shape[1] <= 40 and rgb.shape[0] <= 24
+    assert len(rgb[0]) <= 40 and len(rgb) <= 24
     assert set(labels.values()) == {str(i) for i in range(1, 7)}
     assert RAMP[0] == " "
 
@@ -402,3 +403,24 @@ async def test_the_candidates_say_where_perception_is_unsure() -> None:
         assert app.session is not None and app.session.prompt.kind == "choose"
         labels = [o.label for o in app.session.prompt.options]
         assert any("grey" in label for label in labels) and any("white" in label for label in labels)
+
+
+async def test_the_questions_each_candidate_asks_are_filled_in_by_the_look_ahead() -> None:
+    """The first frame does not wait for a dialogue played per object: "asks" is pending (…)
+    until the look-ahead, started after the paint, has worked them out."""
+    from itr_tui.widgets import PENDING
+
+    from itr_engine import Engine
+    from itr_engine.metrics import predict_questions
+
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        table = app.query_one("#candidates", DataTable)
+        await pilot.pause()
+        await _ready(pilot)
+        assert app.loaded is not None
+        expected = predict_questions(Engine.from_yaml("thesis"), app.loaded.scene)
+        shown = {int(str(k.value)): table.get_row(k)[3] for k in table.rows}
+        assert shown == {i: str(expected[i]) for i in shown} and PENDING not in shown.values()
+        await _say(pilot, "square")  # a new list: its asks are known at once
+        assert PENDING not in [table.get_row(k)[3] for k in table.rows]

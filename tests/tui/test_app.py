@@ -424,3 +424,17 @@ async def test_the_questions_each_candidate_asks_are_filled_in_by_the_look_ahead
         assert shown == {i: str(expected[i]) for i in shown} and PENDING not in shown.values()
         await _say(pilot, "square")  # a new list: its asks are known at once
         assert PENDING not in [table.get_row(k)[3] for k in table.rows]
+
+
+async def test_a_file_that_cannot_be_read_at_start_is_said_once_and_the_app_goes_on(tmp_path: Path) -> None:
+    bad = tmp_path / "broken.jpg"
+    bad.write_bytes(b"\xff\xd8 not really a JPEG")
+    app = ItrApp(str(bad), measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        said = [str(line.text) for line in app.query_one("#dialogue", RichLog).lines]
+        text = "".join(said)  # (the log wraps long lines)
+        assert "I could not read" in text and text.count("broken.jpg") == 1, said
+        assert "No scene" in str(app.query_one("#indicator", Static).render())
+        await _say(pilot, "red")  # no dialogue to answer: nothing breaks
+        assert app.failure is None

@@ -1,5 +1,6 @@
 """``itr bench fleet``: several ``itr serve --tcp`` processes on one Redis, robots that reconnect to
-another server whenever theirs dies, and a chaos loop that SIGKILLs and restarts servers.
+another server whenever theirs dies, and a chaos loop that stops and restarts servers: a crash
+(SIGKILL) and a clean stop (SIGTERM, as a rolling restart does) in turn.
 
 Each robot runs one dialogue to the end, numbering its answers (``turn``); a load balancer
 moves it to a random server now and then; when a request
@@ -12,6 +13,7 @@ twice*; both must be 0.
 
 from __future__ import annotations
 
+import itertools
 import random
 import shutil
 import signal
@@ -26,7 +28,7 @@ from typing import Any
 
 from ..errors import ItrError, ProtocolError
 from ..prompts import Prompt
-from ..serve.client import Client
+from ..serve.client import RESEND, Client
 from ..simulate import truthful_answer
 from ..testing import random_scene
 from .processes import start_server, stop_server
@@ -80,6 +82,7 @@ class Fleet:
         self.procs: list[subprocess.Popen[bytes] | None] = [None] * n
         self.port_of: list[int] = [0] * n
         self.kills = 0
+        self.clean_stops = 0
         for i in range(n):
             self.start(i)
 
@@ -88,13 +91,18 @@ class Fleet:
         with self.lock:
             self.procs[i], self.port_of[i] = proc, port
 
-    def kill(self, i: int) -> None:
+    def kill(self, i: int, sig: int = signal.SIGKILL) -> None:
+        """Stop server ``i`` with ``sig``: SIGKILL (a crash), or SIGTERM (a clean stop: what is in
+        progress is answered, a new request gets ``stopping``)."""
         with self.lock:
             proc, self.procs[i], self.port_of[i] = self.procs[i], None, 0
         if proc is not None:
-            proc.send_signal(signal.SIGKILL)
-            proc.wait(timeout=10)
-            self.kills += 1
+            proc.send_signal(sig)
+            proc.wait(timeout=60)
+            if sig == signal.SIGKILL:
+                self.kills += 1
+            else:
+                self.clean_stops += 1
 
     def ports(self) -> list[int]:
         with self.lock:
@@ -157,7 +165,7 @@ def _robot(fleet: Fleet, robot: Robot, flow: str, think: float) -> None:
                 reply = client.request("answer", session=robot.session, text=text, turn=turn)
                 break
             except (OSError, ProtocolError) as exc:  # the server died (or the reply was lost): another one
-                if isinstance(exc, ProtocolError) and exc.code not in ("closed", "store", "conflict", "timeout"):
+                if isinstance(exc, ProtocolError) and exc.code not in RESEND:
                     raise
                 client.close()
                 client = _connect(fleet, rng, robot)
@@ -171,9 +179,11 @@ def _robot(fleet: Fleet, robot: Robot, flow: str, think: float) -> None:
 
 def _chaos(fleet: Fleet, every: float, stop: threading.Event, seed: int) -> None:
     rng = random.Random(seed)
-    while not stop.wait(every):
+    for n in itertools.count():
+        if stop.wait(every):
+            return
         i = rng.randrange(len(fleet.procs))
-        fleet.kill(i)
+        fleet.kill(i, signal.SIGKILL if n % 2 == 0 else signal.SIGTERM)
         fleet.start(i)
 
 
@@ -235,6 +245,7 @@ def bench_fleet(*, servers: int = 3, robots: int = 300, chaos: float = 2.0, redi
     latencies = sorted(x for r in team for x in r.latencies)
     n = len(latencies)
     return {"servers": servers, "robots": robots, "chaos_every_s": chaos, "kills": fleet.kills,
+            "clean_stops": fleet.clean_stops,
             "seconds": round(wall, 2), "dialogues_finished": sum(1 for r in team if r.outcome),
             "identified": sum(1 for r in team if r.outcome == "identified"), "answers": n,
             "acknowledged_lost": lost, "applied_twice": twice,

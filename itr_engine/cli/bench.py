@@ -80,11 +80,11 @@ def add_commands(sub: Any) -> None:
     u = add("startup", "the wall time of whole commands, each against a bare Python start-up in the same run")
     u.add_argument("--runs", type=int, default=10, help="launches of each command (default 10)")
 
-    f = add("fleet", "servers on one Redis, robots that reconnect, a chaos loop that kills servers")
+    f = add("fleet", "servers on one Redis, robots that reconnect, a chaos loop that stops servers")
     f.add_argument("--servers", type=int, default=3, help="itr serve --tcp processes (default 3)")
     f.add_argument("--robots", type=int, default=300, help="simulated robots, one dialogue each (default 300)")
-    f.add_argument("--chaos", type=float, default=2.0, metavar="SECONDS", help="SIGKILL and restart a random "
-                   "server every SECONDS (default 2; 0: never)")
+    f.add_argument("--chaos", type=float, default=2.0, metavar="SECONDS", help="stop and restart a random "
+                   "server every SECONDS, SIGKILL and SIGTERM in turn (default 2; 0: never)")
     f.add_argument("--think", type=float, default=1.0, metavar="SECONDS", help="a person's mean time per answer "
                    "(default 1)")
     f.add_argument("--redis", metavar="URL", help="a Redis to use (default: a redis-server of its own on loopback)")
@@ -121,9 +121,9 @@ def _run_fleet(args: argparse.Namespace) -> dict[str, Any]:
 
 def _show_fleet(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     lat = report["turn_latency_ms"]
-    print(f"{report['robots']} robots on {report['servers']} servers sharing one Redis, a server SIGKILLed and "
-          f"restarted every {report['chaos_every_s']:g} s ({report['kills']} kills) over {report['seconds']} s:",
-          file=out)
+    print(f"{report['robots']} robots on {report['servers']} servers sharing one Redis, a server stopped and "
+          f"restarted every {report['chaos_every_s']:g} s ({report['kills']} SIGKILL, {report['clean_stops']} "
+          f"SIGTERM) over {report['seconds']} s:", file=out)
     print(f"  dialogues finished {report['dialogues_finished']}/{report['robots']} ({report['identified']} "
           f"identified), {report['answers']} answers; acknowledged answers lost {report['acknowledged_lost']}, "
           f"applied twice {report['applied_twice']}", file=out)

@@ -11,7 +11,12 @@ from typing import IO, Any
 
 from ..errors import ProtocolError
 
-__all__ = ["Client", "ProtocolError"]
+__all__ = ["RESEND", "Client", "ProtocolError"]
+
+#: Error codes after which a request may be sent again as it was, to this server or another:
+#: nothing was applied (``closed``: the connection went; ``stopping``: the server is stopping),
+#: or a ``turn`` makes the resent answer apply once (``store``, ``conflict``, ``timeout``).
+RESEND = frozenset({"closed", "store", "conflict", "timeout", "stopping"})
 
 
 class Client:

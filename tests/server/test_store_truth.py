@@ -161,12 +161,13 @@ def test_open_store_kinds(tmp_path: Path) -> None:
 
 
 def test_a_fleet_survives_servers_killed_mid_dialogue(redis_url: str) -> None:
-    """3 real servers on one real Redis, 60 robots, a server SIGKILLed and restarted every 0.5 s:
-    every dialogue ends, no acknowledged answer is lost, none is applied twice."""
+    """3 real servers on one real Redis, 60 robots, a server stopped and restarted every 0.5 s
+    (SIGKILL and SIGTERM in turn): every dialogue ends, no acknowledged answer is lost, none is
+    applied twice."""
     from itr_engine.bench.fleet import bench_fleet
 
     report = bench_fleet(servers=3, robots=60, chaos=0.5, redis=redis_url, think=0.3)
-    assert report["kills"] >= 2, report
+    assert report["kills"] >= 1 and report["clean_stops"] >= 1, report
     assert report["dialogues_finished"] == 60 and report["identified"] == 60
     assert report["acknowledged_lost"] == 0 and report["applied_twice"] == 0
 

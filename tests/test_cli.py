@@ -122,3 +122,21 @@ def test_a_reader_that_goes_away_ends_the_command_quietly() -> None:
     err = io.StringIO()
     code = main(["workload", str(SCENES / "kitchen_01.json")], stdout=Closed(), stderr=err)
     assert code == 141 and err.getvalue() == ""
+
+
+def test_ctrl_c_while_the_tui_starts_is_one_line(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Before the app runs (Textual still being imported), Ctrl+C is a signal, not a key: one
+    line and status 130, as for every other command, not a traceback."""
+    import io
+
+    from itr_tui import prefetch
+
+    from itr_engine.cli.main import main
+
+    def interrupted(argv: list[str]) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(prefetch, "start_from_argv", interrupted)
+    err = io.StringIO()
+    assert main(["tui"], stderr=err) == 130
+    assert err.getvalue() == "interrupted\n"

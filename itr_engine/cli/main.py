@@ -87,21 +87,10 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
     args_list = list(sys.argv[1:] if argv is None else argv)
     debug = args_list[:1] == ["--debug"]
     if args_list[debug:debug + 1] == ["tui"]:
-        # the Textual app (tui/, installed as itr_tui), imported only for this command; mypy checks
-        # tui/ on its own, but cannot map the package name onto that folder (pyproject: overrides)
         try:
-            from itr_tui.prefetch import start_from_argv
-
-            start_from_argv(args_list[debug + 1:])  # read the scene while Textual is imported
-            from itr_tui import main as tui_main
-        except ModuleNotFoundError as exc:
-            if exc.name not in ("textual", "rich", "itr_tui"):
-                raise
-            print("itr tui: the terminal app needs Textual, which is not installed here: "
-                  "pip install 'itr_engine[tui]' (make setup installs everything)", file=io.err)
-            return 1
-        status: int = tui_main(args_list[debug + 1:] + (["--debug"] if debug else []))
-        return status
+            return _tui(args_list[debug + 1:] + (["--debug"] if debug else []), io)
+        except KeyboardInterrupt:  # Ctrl+C while the app is still starting (once it runs, Ctrl+C is a key)
+            return _interrupted(io)
     args, extra = _parser(args_list[debug] if len(args_list) > debug else None).parse_known_args(args_list)
     if extra:
         args.usage(f"unrecognized arguments: {' '.join(extra)}")
@@ -115,11 +104,33 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
         print(text if isinstance(exc, FlowError) else f"itr {_command(args)}: {text}", file=io.err)
         return 1
     except KeyboardInterrupt:
-        print("interrupted", file=io.err)
-        return 130
+        return _interrupted(io)
     except BrokenPipeError:  # the reader went away (itr workload ... | head): stop quietly, as cat does
         _silence(io.out)
         return 141
+
+
+def _tui(argv: list[str], io: Streams) -> int:
+    """``itr tui``: the Textual app (tui/, installed as itr_tui), imported only for this command.
+    (mypy checks tui/ on its own, but cannot map the package name onto that folder: pyproject.)"""
+    try:
+        from itr_tui.prefetch import start_from_argv
+
+        start_from_argv(argv)  # read the scene while Textual is imported
+        from itr_tui import main as tui_main
+    except ModuleNotFoundError as exc:
+        if exc.name not in ("textual", "rich", "itr_tui"):
+            raise
+        print("itr tui: the terminal app needs Textual, which is not installed here: "
+              "pip install 'itr_engine[tui]' (make setup installs everything)", file=io.err)
+        return 1
+    status: int = tui_main(argv)
+    return status
+
+
+def _interrupted(io: Streams) -> int:
+    print("interrupted", file=io.err)
+    return 130
 
 
 def _silence(stream: Any) -> None:

@@ -201,8 +201,8 @@ class ItrApp(App[None]):
         answer.focus()
 
     def _say(self, text: str, *, robot: bool = True) -> None:
-        log = self.query_one("#dialogue", RichLog)
-        log.write(Text(("robot: " if robot else "you:   ") + text, style="bold" if robot else "cyan"))
+        log = self.query_one("#dialogue", DialogueLog)
+        log.say(Text(("robot: " if robot else "you:   ") + text, style="bold" if robot else "cyan"))
 
     def _show(self, prompt: Prompt) -> None:
         for message in prompt.messages:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any, Self
+
 from rich.text import Text
 from textual import events
 from textual.widgets import Button, DataTable, RichLog
@@ -44,11 +46,33 @@ class CandidateList(DataTable[str | Text]):
 
 
 class DialogueLog(RichLog):
-    """The dialogue: its newest line stays in view when the terminal is resized (a new size
-    used to leave it scrolled up, or at the top)."""
+    """The dialogue: what is said is wrapped to the log's width, and wrapped again when that
+    width changes (a log renders each line once, at the width it had: a narrower terminal used
+    to cut the question off mid-sentence, a wider one kept it narrow); its newest line stays in
+    view when the terminal is resized (a new size used to leave it scrolled up, or at the top)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self._said: list[Text] = []
+        self._wrapped_for = 0  # the width the lines were wrapped to (0: not yet known)
+
+    def say(self, line: Text) -> None:
+        self._said.append(line)
+        self.write(line)
+
+    def clear(self) -> Self:
+        self._said = []
+        return super().clear()
 
     def on_resize(self, event: events.Resize) -> None:
-        super().on_resize(event)
+        super().on_resize(event)  # (the first size known: what was said meanwhile is written now)
+        width = event.size.width
+        if self._wrapped_for and width != self._wrapped_for and self._said:
+            said = self._said
+            super().clear()
+            for line in said:
+                self.write(line)
+        self._wrapped_for = width
         self.call_after_refresh(self.scroll_end, animate=False, immediate=True)
 
 

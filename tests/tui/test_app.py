@@ -438,3 +438,22 @@ async def test_a_file_that_cannot_be_read_at_start_is_said_once_and_the_app_goes
         assert "No scene" in str(app.query_one("#indicator", Static).render())
         await _say(pilot, "red")  # no dialogue to answer: nothing breaks
         assert app.failure is None
+
+
+async def test_what_was_said_is_wrapped_again_when_the_terminal_changes_width() -> None:
+    """A log renders a line once, at the width it has: narrowed, the numbered choice was cut off
+    mid-sentence ("1: the green rectangle at" and the rest out of view); now it is wrapped again."""
+    app = ItrApp(dialog="adaptive", measure=False)  # the bundled Figure 26
+    async with app.run_test(size=(160, 40)) as pilot:
+        await _ready(pilot)
+        await _say(pilot, "gren")
+        log = app.query_one("#dialogue", RichLog)
+        for size in ((90, 30), (46, 12), (200, 50), (120, 36)):
+            await pilot.resize_terminal(*size)
+            await _ready(pilot)
+            width = log.scrollable_content_region.width
+            lines = [str(line.text).rstrip() for line in log.lines]
+            assert max(len(line) for line in lines) <= width, (size, lines)
+            said = " ".join(" ".join(lines).split())
+            assert "1: the green rectangle at top left; 2: the green rectangle at top right" in said, (size, said)
+            assert said.count("robot: ") == 2 and said.count("you: gren") == 1  # once each, in order

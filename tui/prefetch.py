@@ -141,19 +141,20 @@ class _Child:
             os._exit(0)
 
     def receive(self) -> Reading | None:
-        """What the helper read; None if it could not (then it has ended)."""
+        """What the helper read; None if it could not, or ended before it had sent it all (it
+        is let go then, and the scene read here)."""
         import pickle
 
-        head = _recv(self.replies)
-        if head is None:
-            self.close()
-            return None
-        scene, shape = pickle.loads(head)
-        raw = _recv(self.replies)
-        if raw is None:
-            self.close()
-            return None
-        return Reading(Picture(raw=raw, shape=shape, helper=self), scene)
+        try:
+            head = _recv(self.replies)
+            raw = _recv(self.replies) if head is not None else None
+            if head is not None and raw is not None:
+                scene, shape = pickle.loads(head)
+                return Reading(Picture(raw=raw, shape=shape, helper=self), scene)
+        except (OSError, EOFError, ValueError, pickle.UnpicklingError):  # cut off, or not what it sends
+            pass
+        self.close()
+        return None
 
     def cells(self, marks: Marks, cols: int, rows: int) -> Grid:
         import pickle
@@ -165,7 +166,10 @@ class _Child:
             reply = _recv(self.replies, self.REPLY_WITHIN)
         if reply is None:
             raise EOFError("the helper process ended")
-        grid: Grid = pickle.loads(reply)
+        try:
+            grid: Grid = pickle.loads(reply)
+        except pickle.UnpicklingError as exc:
+            raise EOFError("the helper process sent something else than cells") from exc
         return grid
 
     def close(self) -> None:

@@ -188,3 +188,23 @@ def test_the_collector_paused_as_itr_tui_starts_runs_again_after_the_first_frame
         started = prefetch.take(str(bundled_scene()), DEFAULT_PERCEPTION)
         if started is not None:
             started.result(timeout=30).picture.release()
+
+
+def test_a_helper_cut_off_while_it_sends_is_let_go_and_the_scene_read_here() -> None:
+    import os
+    import struct
+    import subprocess
+
+    from itr_tui.prefetch import _Child
+
+    for sent in (b"", struct.pack("<Q", 100) + b"only part of it", struct.pack("<Q", 5) + b"junk!"):
+        stand_in = subprocess.Popen(["sleep", "30"])  # a process for the helper's pid
+        req_r, req_w = os.pipe()
+        rep_r, rep_w = os.pipe()
+        os.write(rep_w, sent)
+        os.close(rep_w)
+        child = _Child(stand_in.pid, req_w, rep_r)
+        assert child.receive() is None
+        assert child._closed  # let go: its pipes closed, the process ended and reaped
+        stand_in.wait(timeout=10)
+        os.close(req_r)

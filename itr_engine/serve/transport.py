@@ -43,6 +43,7 @@ class _Runner:
         self.busy = 0
         self.stopping = False
         self._idle = asyncio.Event()
+        self.connections: dict[asyncio.Task[None], asyncio.StreamWriter] = {}  # (TCP and Unix sockets)
 
     def _late(self, line: bytes) -> str:
         return error_line(request_id(line), "timeout", f"the request took more than {self.timeout:g} s; "
@@ -85,6 +86,15 @@ class _Runner:
         except TimeoutError:
             print(f"itr serve: stopped with {self.busy} request(s) still in progress after {grace:g} s; "
                   "their clients get no reply", file=log, flush=True)
+
+    async def hang_up(self) -> None:
+        """Close every connection, and let each one's task end as when its client goes: a task
+        cancelled instead (as ``asyncio.run`` does to what is left) made Python 3.11's streams
+        log a traceback per open connection."""
+        for writer in self.connections.values():
+            writer.close()
+        if self.connections:
+            await asyncio.wait(list(self.connections), timeout=1.0)
 
 
 def _too_large(server: Server) -> str:
@@ -159,7 +169,7 @@ async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter
     rid = data.get("id") if isinstance(data, dict) else None
     if ok:
         writer.write((json.dumps({"id": rid, "ok": True, "auth": True}) + "\n").encode())
-    else:
+    elif not writer.is_closing():  # (closing: the server hung up on it as it stopped; nothing was refused)
         print(f"itr serve: refused a connection from {peer}: no valid token", file=log, flush=True)
         writer.write((error_line(None, "unauthorized", "the first request must be "
                                  '{"op": "auth", "token": "..."} with the server\'s token') + "\n").encode())
@@ -171,6 +181,9 @@ async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio
                   token: str | None, log: TextIO) -> None:
     server = runner.server
     connection = Connection()
+    task = asyncio.current_task()
+    assert task is not None
+    runner.connections[task] = writer
     try:
         if token is not None and not await _authorised(reader, writer, token, log):
             return
@@ -199,6 +212,7 @@ async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio
     except (ConnectionResetError, BrokenPipeError):
         return
     finally:
+        del runner.connections[task]
         writer.close()
 
 
@@ -211,6 +225,7 @@ async def _serve(srv: asyncio.AbstractServer, runner: _Runner, grace: float, log
         finally:
             srv.close()
             await runner.stop(grace, log)
+            await runner.hang_up()
 
 
 async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,

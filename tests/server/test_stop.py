@@ -162,3 +162,25 @@ def test_the_request_threads_hand_back_results_and_errors_and_never_hold_up_an_e
     names = {t.name for t in threading.enumerate() if t.name.startswith("itr-request-")}
     assert 1 <= len(names) <= 2
     assert all(t.daemon for t in threading.enumerate() if t.name in names)
+
+
+@pytest.mark.parametrize("token", [None, "s3cret"])
+def test_a_stop_with_connections_open_closes_them_quietly(tmp_path: Path, token: str | None) -> None:
+    """Idle connections, one with half a line sent (on a server with a token: not yet the
+    token): the stop closes them; the log holds no traceback (Python 3.11's streams logged one
+    per connection whose task was cancelled) and no refusal (the server hung up, it refused
+    nobody)."""
+    (tmp_path / "token").write_text(f"{token}\n")
+    server = Hooked(*(["--token-file", str(tmp_path / "token")] if token else []))
+    with socket.create_connection(("127.0.0.1", server.port)) as idle, \
+            socket.create_connection(("127.0.0.1", server.port)) as half, \
+            Client.connect(server.port, token=token) as client:
+        half.sendall(b'{"op": "pi')
+        assert client.request("ping")["pong"] is True  # the server is up
+        server.proc.send_signal(signal.SIGTERM)
+        assert server.proc.wait(timeout=20) == 0
+        assert idle.recv(1) == b""  # closed by the server
+        assert server.proc.stderr is not None
+        logged = server.proc.stderr.read()
+    assert "stopping" in logged and "Traceback" not in logged and "Exception" not in logged, logged
+    assert "refused" not in logged, logged

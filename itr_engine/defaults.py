@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["DEFAULT_DIALOG", "DEFAULT_PERCEPTION", "default_store", "state_dir"]
+__all__ = ["DEFAULT_DIALOG", "DEFAULT_PERCEPTION", "REQUEST_TIMEOUT", "STOP_GRACE", "default_store", "state_dir"]
 
 #: The flow a front end runs when none is named: fewest questions (``--dialog thesis`` gives
 #: the thesis method).
@@ -19,6 +19,11 @@ DEFAULT_DIALOG = "adaptive"
 
 #: The perception backend used when none is named.
 DEFAULT_PERCEPTION = "blocks"
+
+#: ``itr serve``: seconds one request may take before its client gets a 'timeout' reply, and
+#: seconds the requests in progress get to finish when the server is stopped.
+REQUEST_TIMEOUT = 30.0
+STOP_GRACE = 10.0
 
 
 def state_dir() -> Path:

@@ -166,7 +166,7 @@ class ItrApp(App[None]):
         self.notify(str(exc), title="Cannot open that", severity="error", timeout=8)
         if self.loaded is None:
             self.query_one("#indicator", Static).update(Text(f"No scene: {exc}", style="bold red"))
-            said = str(exc) if str(source) in str(exc) else f"{source}: {exc}"  # (most errors name the file)
+            said = str(exc) if getattr(exc, "source", None) else f"{source}: {exc}"  # an ImageError names its file
             self._say(f"I could not read {said}. Press o to open another image.")
 
     def _scene_ready(self, loaded: Loaded) -> None:

@@ -25,8 +25,8 @@ _CANDIDATE = (40, 220, 255)  # BGR: amber
 _FOUND = (60, 230, 60)
 _HIGHLIGHT = (255, 255, 255)
 
-#: Rows of (r, g, b) pixels, and the labels to print over them (cell -> text).
-Grid = tuple[list[list[tuple[int, int, int]]], dict[tuple[int, int], str]]
+#: Rows of [r, g, b] pixels, and the labels to print over them (cell -> text).
+Grid = tuple[list[list[list[int]]], dict[tuple[int, int], str]]
 
 
 @dataclass(frozen=True)
@@ -82,8 +82,8 @@ def cells(image: np.ndarray, scene: Scene, marks: Marks, cols: int, rows: int) -
         mark(cid, _HIGHLIGHT if cid == marks.highlight else _CANDIDATE, str(n))
     if marks.found is not None:
         mark(marks.found, _FOUND, "✓")
-    rgb = cv2.cvtColor(small, cv2.COLOR_BGR2RGB)
-    return [[(int(p[0]), int(p[1]), int(p[2])) for p in row] for row in rgb.tolist()], labels
+    pixels: list[list[list[int]]] = cv2.cvtColor(small, cv2.COLOR_BGR2RGB).tolist()
+    return pixels, labels
 
 
 class Helper(Protocol):

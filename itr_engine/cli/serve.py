@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 from typing import Any, TextIO
 
-from ..defaults import DEFAULT_DIALOG, default_store
+from ..defaults import DEFAULT_DIALOG, REQUEST_TIMEOUT, STOP_GRACE, default_store
 from ..errors import ItrError
 
 __all__ = ["add_commands"]
@@ -32,11 +32,12 @@ def add_commands(sub: Any) -> None:
     serve.add_argument("--token-file", metavar="FILE", help="require every TCP or Unix-socket connection to begin "
                        "with {\"op\": \"auth\", \"token\": ...} holding FILE's first line (default: the ITR_TOKEN "
                        "environment variable, if set; else no token)")
-    serve.add_argument("--timeout", type=float, default=30.0, metavar="SECONDS", help="time limit of one request "
-                       "(default 30); a slower one gets a 'timeout' reply and the server goes on")
-    serve.add_argument("--grace", type=float, default=10.0, metavar="SECONDS", help="on SIGTERM or Ctrl+C, "
-                       "the requests in progress get this long to finish and be answered (default 10); requests "
-                       "sent meanwhile get 'stopping'; a second signal stops at once")
+    serve.add_argument("--timeout", type=float, default=REQUEST_TIMEOUT, metavar="SECONDS", help="time limit of "
+                       f"one request (default {REQUEST_TIMEOUT:g}); a slower one gets a 'timeout' reply and the "
+                       "server goes on")
+    serve.add_argument("--grace", type=float, default=STOP_GRACE, metavar="SECONDS", help="on SIGTERM or Ctrl+C, "
+                       "the requests in progress get this long to finish and be answered (default "
+                       f"{STOP_GRACE:g}); requests sent meanwhile get 'stopping'; a second signal stops at once")
     serve.set_defaults(func=lambda args, io: cmd_serve(args, io.err))
 
 

@@ -22,13 +22,12 @@ from concurrent.futures import TimeoutError as FutureTimeout
 from pathlib import Path
 from typing import Any, BinaryIO, TextIO
 
+from ..defaults import REQUEST_TIMEOUT, STOP_GRACE
 from .server import Connection, Server, error_line, request_id
 from .workers import Workers
 
 __all__ = ["REQUEST_TIMEOUT", "STOP_GRACE", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
 
-REQUEST_TIMEOUT = 30.0  # seconds one request may take before its client gets a 'timeout' reply
-STOP_GRACE = 10.0  # seconds the requests in progress get to finish when the server is stopped
 WORKERS = 16  # requests in progress at once (each in a worker thread)
 
 

@@ -4,6 +4,28 @@ Every error carries the context a person needs to act on it: the file, line and
 column of a flow problem, the state a session was in, the plug-in that failed.
 Each class names its JSON-lines protocol error ``code`` (data on the class, read by the
 server: no isinstance chain); a few errors carry their own code per instance.
+
+The tree (protocol code in brackets; ``refused`` where a class names none)::
+
+    ItrError [refused]
+    ├── FlowError                  a flow file cannot be loaded; .problems, each file:line:col
+    │   ├── FlowSyntaxError        not acceptable YAML
+    │   └── FlowValidationError    parsed, but the flow it declares is not valid
+    ├── ExprError                  a guard expression is not valid; .offset (flow/expr.py)
+    ├── FlowRuntimeError           a valid flow reached a state with no way out; .flow, .state
+    ├── SceneError [bad_scene]     a malformed scene; .source
+    │   └── ImageError [bad_image] an image that cannot be read
+    ├── SessionError [session]     finished, bad snapshot, changed flow; .state, .flow_changed
+    ├── AnswerError                an answer the session cannot take
+    ├── PluginError [plugin]       a plug-in failed to load or raised; .group, .plugin
+    ├── ScriptError                a scripted conversation went otherwise; .file, .line
+    ├── StoreError [store]         a session store cannot be opened, read or written
+    │   └── StoreConflict [conflict]  a versioned write lost the race
+    └── (coded per instance)
+        ├── RequestError           a request the server refuses; .code, .message
+        └── ProtocolError          a refusal as a client sees it; .code, .message
+
+``tests/test_public_api.py`` checks that every exception class the package defines is in it.
 """
 
 from __future__ import annotations
@@ -25,6 +47,7 @@ __all__ = [
     "SceneError",
     "ScriptError",
     "SessionError",
+    "StoreConflict",
     "StoreError",
 ]
 
@@ -148,6 +171,13 @@ class StoreError(ItrError):
     """A session store cannot be opened, read or written (protocol code ``store``)."""
 
     code = "store"
+
+
+class StoreConflict(StoreError):
+    """A write named a version that is no longer the stored one (another server wrote since),
+    or created an id that is taken."""
+
+    code = "conflict"
 
 
 class _Coded(ItrError):

@@ -6,6 +6,7 @@ import re
 import runpy
 import subprocess
 import sys
+from pathlib import Path
 
 import itr_engine
 from itr_engine import Engine, Option, Prompt, Result
@@ -44,6 +45,25 @@ def test_errors_share_one_root() -> None:
         obj = getattr(itr_engine, name)
         if isinstance(obj, type) and issubclass(obj, Exception):
             assert issubclass(obj, itr_engine.ItrError), name
+
+
+def test_every_exception_class_in_the_package_is_in_the_one_tree() -> None:
+    """No module defines an exception outside ItrError (ExprError and StoreConflict once did).
+
+    A private class (``_Stop``, ``_Budget``) is a signal caught inside its own module, never
+    seen by a caller, and may stand outside."""
+    import ast
+
+    root = Path(itr_engine.__file__).parent
+    outside = []
+    for path in sorted(root.rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ClassDef):
+                bases = {b.id if isinstance(b, ast.Name) else getattr(b, "attr", "") for b in node.bases}
+                builtin = bases & {"Exception", "ValueError", "RuntimeError", "TypeError", "KeyError", "OSError"}
+                if builtin and node.name != "ItrError" and not node.name.startswith("_"):
+                    outside.append(f"{path.relative_to(root)}:{node.lineno} {node.name}")
+    assert outside == []
 
 
 def test_prompt_option_result_fields() -> None:

@@ -15,6 +15,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from ..errors import ItrError
 from ..suggest import suggest
 
 __all__ = ["Expr", "ExprError", "parse"]
@@ -27,7 +28,7 @@ _KEYWORDS = {"and", "or", "not"}
 MAX_LENGTH = 200
 
 
-class ExprError(Exception):
+class ExprError(ItrError):
     """A guard expression is not valid; ``offset`` is the 0-based column in it."""
 
     def __init__(self, message: str, offset: int) -> None:

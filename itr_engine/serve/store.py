@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 from typing import Any, NamedTuple, Protocol
 
-from ..errors import StoreError
+from ..errors import StoreConflict, StoreError
 
 __all__ = ["MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreConflict", "StoreError", "Stored",
            "open_store"]
@@ -29,13 +29,6 @@ __all__ = ["MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreCon
 STORE_TIMEOUT = 2.0
 #: Bytes of one stored record at most (a snapshot is a few KiB; the transcript is capped).
 MAX_RECORD = 2 * 1024 * 1024
-
-
-class StoreConflict(StoreError):
-    """A write named a version that is no longer the stored one (another server wrote since),
-    or created an id that is taken."""
-
-    code = "conflict"
 
 
 class Stored(NamedTuple):

@@ -159,10 +159,116 @@ def _mutations() -> list[tuple[str, str]]:
 
 
 MUTATIONS = _mutations()
+#: What each mutation must be told (a fragment of one of its problems), so a case that is
+#: rejected for another reason than the one it was written for fails.
+EXPECTED = {
+    "empty": "file is empty",
+    "only comment": "file is empty",
+    "a list": "the flow must be a mapping, got a list",
+    "a scalar": "the flow must be a mapping, got text",
+    "two documents": "expected a single document",
+    "tab indent": "a tab character",
+    "unclosed quote": "indentation does not match",
+    "unclosed bracket": "while parsing a flow sequence",
+    "duplicate state": "duplicate key 'confirm'",
+    "duplicate key": "duplicate key 'inquiry'",
+    "no states": "missing 'states'",
+    "no start": "missing 'start'",
+    "bad start": "start state 'ask_shap' does not exist; did you mean 'ask_shape'?",
+    "no version": "missing 'version'",
+    "version 2": "'version' must be an integer from 1 to 1, got 2",
+    "no retries": "missing 'retries'",
+    "no exits": "missing 'exits'",
+    "bad exit": "exit 'quit' goes to 'nowhere', which does not exist",
+    "max_questions text": "'max_questions' must be an integer from 1 to 1000, got 'lots'",
+    "max_questions zero": "'max_questions' must be an integer from 1 to 1000, got 0",
+    "unknown policy": "unknown policy 'os.system'",
+    "unknown inquiry": "'inquiry' must be one of",
+    "two kinds": "needs exactly one of 'inquiry', 'final' or 'subflow' (has inquiry, final)",
+    "no kind": "goes to 'confirm', which does not exist",
+    "bad outcome": "'final' must be one of identified, not_identified, abandoned, got 'victory'",
+    "bad scope": "'scope' must be one of candidates, scene, got 'world'",
+    "bad split": "'split' must be x, y, or a list of them",
+    "split on shape": "'split' has no meaning for a color state",
+    "unknown target": "goes to 'os.system', which does not exist",
+    "dotted target": "goes to 'builtins.exec', which does not exist",
+    "guard import": "unexpected character \"'\" in guard",
+    "guard call": "unknown guard 'exec'",
+    "guard attribute": "unexpected character '.' in guard",
+    "guard lambda": "unknown guard 'lambda'",
+    "guard dunder": "unknown guard '__builtins__'",
+    "guard number": "guard 'count' is a number, not a condition",
+    "guard compare bool": "'>' compares numbers",
+    "guard unbalanced": "missing ')'",
+    "guard empty": "empty guard",
+    "guard long": "guard longer than 200 characters",
+    "guard string literal": "unexpected character '\"' in guard",
+    "guard wrong kind": "unknown guard 'unique'",
+    "uncovered case": "has no transition for the case 'no'",
+    "always first": "transition never taken: an earlier 'always'",
+    "placeholder unknown": "unknown placeholder {target}",
+    "placeholder attr": "must be a plain name like {count}",
+    "placeholder index": "placeholder {object[0]} must be a plain name",
+    "placeholder format": "placeholder {object:>99999999} must be a plain name",
+    "placeholder conversion": "placeholder {object!r} must be a plain name",
+    "placeholder unbalanced": "bad braces in prompt",
+    "placeholder stray brace": "bad braces in prompt",
+    "placeholder side on confirm": "unknown placeholder {side}",
+    "empty prompt": "prompt text is empty",
+    "prompt list": "a prompt must be text, or a mapping of locale to text; got a list",
+    "prompt number": "a prompt must be text, or a mapping of locale to text; got int",
+    "no prompt": "state 'ask_shape' has no 'prompt'",
+    "unknown state key": "unknown key 'python' in state 'ask_shape'",
+    "unknown top key": "unknown key 'import' in the flow",
+    "state is list": "indentation does not match",
+    "states is list": "'states' must be a mapping, got a list",
+    "bad state name": "state name 'aban doned!' must be letters, digits",
+    "unreachable": "state 'island' cannot be reached",
+    "trap": "state 'limbo' can never lead to a final state",
+    "dead end": "state 'confirm' is a dead end",
+    "next on final": "a final state has no 'next'",
+    "next number": "'next' must be a state name, a mapping of guard to state",
+    "next list without goto": "transition has no 'goto'",
+    "retries negative": "'max' must be an integer from 0 to 20, got -1",
+    "retries huge": "'max' must be an integer from 0 to 20, got 100000",
+    "retries empty list": "'nomatch' must be a list of reprompts",
+    "retries placeholder": "unknown placeholder {secret}",
+    "counted text": "'counted' must be true or false",
+    "locale missing default": "prompt has no 'en' text",
+    "locale not text": "a prompt must be text, or a mapping of locale to text; got a mapping",
+    "menu no options": "menu state 'confirm' has no 'options'",
+    "subflow unknown": "'nowhere'",
+    "subflow bad file": "subflow '/etc/passwd' is outside this flow's folder",
+    "subflow missing": "no flow file 'missing.yaml' here",
+    "subflow not text": "a subflow is a flow file path",
+    "merge key": "keys must be plain words",
+    "complex key": "keys must be plain words",
+    "recursive alias": "recursive alias",
+    "undefined alias": "alias with no '&name' anchor",
+    "alias bomb": "alias bomb",
+    "deep nesting": "nesting too deep",
+    "deep mapping": "nesting deeper than 40 levels",
+    "too big": "the limit is 262144",
+    "binary junk": "character 0 is not allowed",
+    "control chars": "character 7 is not allowed",
+    "null byte": "character 0 is not allowed",
+    "bom only": "file is empty",
+    "flow null": "'flow' must be a non-empty string, got nothing",
+    "flow bool": "'flow' must be a non-empty string, got true/false",
+    "description dict": "'description' must be a non-empty string, got a mapping",
+    "option bad key": "menu key must be one digit",
+    "option no goto": "missing 'goto'",
+    "option back unknown": "goes to 'q', which does not exist",
+    "no finals": "the flow has no final state",
+}
 
 
 def test_there_are_at_least_100_cases() -> None:
     assert len(MUTATIONS) + len(_canary_payloads(Path("c"))) >= 100
+
+
+def test_every_case_says_what_it_must_be_told() -> None:
+    assert sorted(EXPECTED) == sorted(name for name, _ in MUTATIONS)
 
 
 @pytest.mark.parametrize(("name", "text"), MUTATIONS, ids=[m[0] for m in MUTATIONS])
@@ -171,6 +277,7 @@ def test_broken_flow_is_rejected_with_position(name: str, text: str) -> None:
         load_flow_text(text, "hostile.yaml")
     lines = str(info.value).splitlines()
     assert lines and all(LOC.match(line) for line in lines), str(info.value)
+    assert any(EXPECTED[name] in p.message for p in info.value.problems), str(info.value)
     assert all(p.file in ("hostile.yaml",) or p.file.endswith(".yaml") or p.file.startswith("/")
                for p in info.value.problems)
 

@@ -71,6 +71,17 @@ def test_on_a_wood_table_it_fails_as_a_mean_threshold_must() -> None:
 
 
 def test_never_crashes_on_generated_scenes() -> None:
+    """What it finds is a well-formed scene (it finds little here: the thesis' mean threshold)."""
     p = ThesisPerceiver()
+    total = 0
     for seed in range(5):
-        p.perceive(generate_scene(seed, touching=0.3, border=0.3).image)
+        generated = generate_scene(seed, touching=0.3, border=0.3)
+        found = p.perceive(generated.image)
+        h, w = generated.image.shape[:2]
+        assert (found.width, found.height) == (w, h)
+        total += len(found.objects)
+        for o in found.objects:
+            x, y, bw, bh = o.bbox
+            assert x >= 0 and y >= 0 and x + bw <= w and y + bh <= h and bw > 0 and bh > 0
+            assert o.shape in {"square", "rectangle", "circle", "triangle", "unknown"}
+    assert total >= 3

@@ -9,6 +9,10 @@ from ..conftest import SCENES
 
 
 async def _settle(pilot) -> None:  # type: ignore[no-untyped-def]
+    from textual.widgets import Input
+
+    for box in pilot.app.query(Input):  # a blinking cursor is drawn or not by the clock: hold it on
+        box.cursor_blink = False
     await pilot.pause()  # the look-ahead and the clutter worker start once the prompt is painted
     await pilot.app.workers.wait_for_complete()
     await pilot.pause()

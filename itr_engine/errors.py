@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 __all__ = [
     "AnswerError",
+    "CategoriesError",
     "FlowError",
     "FlowRuntimeError",
     "FlowSyntaxError",
@@ -120,6 +121,18 @@ class SessionError(ItrError):
 
 class AnswerError(ItrError):
     """An answer was given that the session cannot take (for example after the end)."""
+
+
+class CategoriesError(ItrError):
+    """A categories file (``itr calibrate``'s output, ``--categories FILE``) cannot be used, or a
+    calibration cannot be made; ``file`` and ``line`` (0: unknown) say where."""
+
+    code = "bad_categories"
+
+    def __init__(self, message: str, *, file: str, line: int = 0) -> None:
+        self.file = file
+        self.line = line
+        super().__init__(f"{file}:{line}: {message}" if line else f"{file}: {message}")
 
 
 class PluginError(ItrError):

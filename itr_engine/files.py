@@ -13,7 +13,26 @@ import stat
 from collections.abc import Callable
 from pathlib import Path
 
-__all__ = ["read_capped"]
+__all__ = ["IMAGE_SUFFIXES", "TEXT_LIMIT", "image_files", "read_capped", "read_text_capped"]
+
+#: The image files a folder is read for (itr clutter DIR, itr calibrate --images, itr survey DIR).
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".webp", ".ppm", ".pgm", ".pnm")
+#: A text file a person names (a categories file, a survey's CSV) is read up to this.
+TEXT_LIMIT = 16 * 1024 * 1024
+
+
+def image_files(folder: Path) -> list[Path]:
+    """The images directly in ``folder``, by name."""
+    return sorted(p for p in folder.iterdir() if p.suffix.lower() in IMAGE_SUFFIXES and p.is_file())
+
+
+def read_text_capped(path: str | Path, fail: Callable[[str], Exception], limit: int = TEXT_LIMIT) -> str:
+    """:func:`read_capped` for UTF-8 text; text that is not UTF-8 is ``fail``'s too."""
+    data = read_capped(path, limit, fail)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise fail(f"is not UTF-8 text (byte {exc.start})") from None
 
 
 def read_capped(path: str | Path, limit: int, fail: Callable[[str], Exception]) -> bytes:

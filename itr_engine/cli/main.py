@@ -30,6 +30,8 @@ EPILOG = """examples:
   itr clutter photo.jpg                          Feature Congestion clutter
   itr clutter photos/ --csv fc.csv --jobs 2      a folder, in parallel
   itr reproduce                                  the thesis' tables recomputed
+  itr survey examples/scenes --rater ann --out ratings.csv   rate scenes 1-5 for clutter
+  itr calibrate ratings.csv --images examples/scenes   clutter categories from the ratings
   itr bench dialogue --scenes 200 --plot q.png   thesis order vs information gain vs optimum
   itr serve --tcp 8765 --store sessions.db       the JSON-lines protocol on 127.0.0.1:8765
   itr bench serve --sessions 200                 concurrent sessions over TCP
@@ -42,7 +44,8 @@ EPILOG = """examples:
 #: needs none); anything else builds them all.
 GROUPS = {"chat": "dialogue", "test": "dialogue", "validate": "flows", "graph": "flows", "serve": "serve",
           "store": "store", "perceive": "perception", "scenes": "perception", "workload": "metrics",
-          "clutter": "metrics", "reproduce": "metrics", "bench": "bench"}
+          "clutter": "metrics", "reproduce": "metrics", "bench": "bench", "calibrate": "calibration",
+          "survey": "calibration"}
 
 
 def _parser(command: str | None = None) -> argparse.ArgumentParser:

@@ -12,11 +12,11 @@ from typing import Any, TextIO
 
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..errors import ImageError, ItrError
+from ..files import IMAGE_SUFFIXES
 from ..progress import progress
 
 __all__ = ["IMAGE_SUFFIXES", "add_commands", "cmd_clutter", "cmd_reproduce", "cmd_workload"]
 
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".webp", ".ppm", ".pgm", ".pnm")
 
 
 def add_commands(sub: Any) -> None:
@@ -31,6 +31,8 @@ def add_commands(sub: Any) -> None:
     w.add_argument("--attributes", metavar="A,B", help="the attributes V is computed over, e.g. category,color "
                    "(default: those the --dialog flow asks about in this scene; shape,color for the thesis' blocks, "
                    "the thesis' V = 1/(s h)); V = 1 / the product of how many objects share each value")
+    w.add_argument("--categories", metavar="FILE", help="a categories file (itr calibrate writes one) for the "
+                   "levels, instead of the thesis' Tables 10 and 13")
     w.set_defaults(func=lambda args, io: cmd_workload(args, io.out))
 
     c = sub.add_parser("clutter", help="Feature Congestion clutter of an image or a folder",
@@ -41,11 +43,14 @@ def add_commands(sub: Any) -> None:
     c.add_argument("--unit-gain", action="store_true", help="MATLAB-faithful pyramid (no gain of 2 per level)")
     c.add_argument("--csv", metavar="OUT.csv", help="with a folder: write one row per image here")
     c.add_argument("--jobs", type=int, help="with a folder: processes to use (default: one per core)")
+    c.add_argument("--categories", metavar="FILE", help="a categories file (itr calibrate writes one) for the "
+                   "level of the value, instead of the thesis' Tables 8-9")
     c.set_defaults(func=lambda args, io: cmd_clutter(args, io.out, io.err))
 
     r = sub.add_parser("reproduce", help="the thesis' tables recomputed from Appendix B",
-                       description="Recompute Appendix B's E, C and W columns, Table 12 and the 16.92 % figure, "
-                       "the worked examples and Table 14, and say which reproduce and which do not.")
+                       description="Recompute Table 7's means and deviations, Tables 8 and 9 from its ratings "
+                       "and Feature Congestion values, Appendix B's E, C and W columns, Table 12 and the 16.92 % "
+                       "figure, the worked examples and Table 14, and say which reproduce and which do not.")
     r.add_argument("--json", action="store_true", help="one JSON document")
     r.set_defaults(func=lambda args, io: cmd_reproduce(args, io.out))
 
@@ -63,16 +68,19 @@ def _attributes(args: argparse.Namespace) -> tuple[str, ...] | None:
 def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
     from ..descriptions import describe
     from ..engine import Engine
-    from ..metrics import measure, scene_workload
+    from ..metrics import load_categories, scene_workload
     from ..metrics.predict import flow_attributes, predict_questions
     from ..metrics.workload import THESIS_ATTRIBUTES
     from ..sources import read_scene, source_of
 
+    categories = load_categories(args.categories)
     scene = read_scene(source_of(args.scene), backend=args.backend)
     engine = Engine.from_yaml(args.dialog)
     asked = _attributes(args) or flow_attributes(engine.flow.spec, scene)
     attributes = None if asked == THESIS_ATTRIBUTES else asked  # None: the thesis' own table
-    report = measure("workload", scene) if attributes is None else scene_workload(scene, attributes)
+    report = scene_workload(scene, attributes or THESIS_ATTRIBUTES, categories=categories)
+    if args.categories:
+        report["categories"] = categories.source
     predicted = predict_questions(engine, scene)
     report["predicted_with"] = args.dialog
     for o in report["objects"]:
@@ -129,14 +137,24 @@ def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
         return {"image": path, "error": str(exc)}
 
 
+def _categories(args: argparse.Namespace) -> Any:
+    """The categories ``--categories`` names (read before any measuring: a bad file costs nothing)."""
+    from ..metrics.categories import load_categories
+
+    return load_categories(args.categories)
+
+
 def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     src = Path(args.image)
+    categories = _categories(args)
     if not src.is_dir():
         from ..metrics.scale import clutter_scale
 
         result = _measure(str(src), args.unit_gain)
 
         result["scale"] = clutter_scale(result["feature_congestion"])
+        level = categories.category(categories.fc_category(result["feature_congestion"]))
+        result["category"] = {**level.to_dict(), "by": categories.source}
         if args.json:
             print(json.dumps(result), file=out)
         else:
@@ -144,6 +162,7 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
                   f"contrast {result['contrast']:.3f}, orientation {result['orientation']:.3f}; "
                   f"{result['seconds']} s)", file=out)
             print(f"  higher is more cluttered: {result['scale']['sentence']}", file=out)
+            print(f"  level {level.level} {level.words} (by {categories.source})", file=out)
             if "downsampled" in result:
                 (w, h), (w2, h2) = result["downsampled"]["from"], result["downsampled"]["to"]
                 print(f"  the {w}x{h} image was downsampled to {w2}x{h2} first (Feature Congestion is "
@@ -172,7 +191,10 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
         with ProcessPoolExecutor(jobs, mp_context=context, initializer=_one_thread) as pool:
             results = pool.map(_measure_file, files, [args.unit_gain] * len(files))
             rows = list(progress(results, len(files), "clutter", stream=err))
-    fields = ["image", "feature_congestion", "color", "contrast", "orientation", "seconds", "error"]
+    for r in rows:
+        if "feature_congestion" in r:
+            r["level"] = categories.fc_category(r["feature_congestion"])
+    fields = ["image", "feature_congestion", "level", "color", "contrast", "orientation", "seconds", "error"]
     with Path(args.csv).open("w", newline="", encoding="utf-8") as fh:
         writer = csv.DictWriter(fh, fieldnames=fields, extrasaction="ignore")
         writer.writeheader()
@@ -211,6 +233,9 @@ def cmd_reproduce(args: argparse.Namespace, out: TextIO) -> int:
         got = ex["recomputed"]
         print(f"  {ex['name']}: V {got['V']:.5f} E {got['E']:.6f} C {got['C']:.4f} W {got['W']:.4f} "
               f"(printed W {ex['printed']['W']}) {'REPRODUCED' if ex['reproduced'] else 'NOT reproduced'}", file=out)
+    from .calibration import print_survey_tables
+
+    print_survey_tables(r, out)
     t14 = r["table14"]
     n = len(t14["images"])
     print(f"Table 14: averaged object clutter category matches {t14['averaged_categories_matching']}/{n}, "

@@ -13,20 +13,24 @@ from ..lazy import exports
 
 if TYPE_CHECKING:
     from .base import Metric, measure
+    from .categories import Categories, load_categories, read_categories, thesis_categories
     from .congestion import feature_congestion
     from .predict import expected_questions, flow_attributes, mean_expected, predict_questions
     from .reproduction import reproduce
-    from .tables import Category, category, noq_category, workload_category
+    from .tables import Category, category, fc_category, noq_category, workload_category
     from .workload import scene_workload
 
-_HOMES = {"Metric": "base", "measure": "base", "feature_congestion": "congestion", "expected_questions": "predict",
+_HOMES = {"Metric": "base", "measure": "base", "Categories": "categories", "load_categories": "categories",
+          "read_categories": "categories", "thesis_categories": "categories", "fc_category": "tables",
+          "feature_congestion": "congestion", "expected_questions": "predict",
           "flow_attributes": "predict", "mean_expected": "predict", "predict_questions": "predict",
           "reproduce": "reproduction",
           "Category": "tables", "category": "tables", "noq_category": "tables", "workload_category": "tables",
           "scene_workload": "workload"}
 
-__all__ = ["Category", "Metric", "category", "expected_questions", "feature_congestion", "flow_attributes",
-           "mean_expected", "measure",
-           "noq_category", "predict_questions", "reproduce", "scene_workload", "workload_category"]
+__all__ = ["Categories", "Category", "Metric", "category", "expected_questions", "fc_category",
+           "feature_congestion", "flow_attributes", "load_categories", "mean_expected", "measure", "noq_category",
+           "predict_questions", "read_categories", "reproduce", "scene_workload", "thesis_categories",
+           "workload_category"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

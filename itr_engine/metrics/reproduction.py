@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections import defaultdict
 from typing import Any
 
+from .categories import thesis_categories
 from .tables import appendix_b, noq_category, tables, upper_category, workload_category
 from .workload import clutter_of, ease, variability, workload
 
@@ -87,7 +88,7 @@ def _table14() -> dict[str, Any]:
     by_image: dict[int, list[dict[str, Any]]] = defaultdict(list)
     for r in appendix_b():
         by_image[r["image"]].append(r)
-    rows = []
+    rows: list[dict[str, Any]] = []
     for image, objs in sorted(by_image.items()):
         es = [_recomputed(r)["E"] for r in objs]
         averaged = sum(clutter_of(e) for e in es) / len(es)
@@ -98,7 +99,7 @@ def _table14() -> dict[str, Any]:
         rows.append({"image": image, "objects": len(objs), "averaged_object_clutter": round(averaged, 4),
                      "scene_clutter": round(scene, 5), "category": {"averaged": ours_avg, "scene": ours_scene},
                      "printed": {"averaged": avg_cat, "scene": scene_cat, "fc": fc_cat},
-                     "above_table13_maximum": averaged > tables()["averaged_object_clutter_upper"][-1]})
+                     "above_table13_maximum": averaged > thesis_categories().averaged_object_clutter_upper[-1]})
     avg_ok = sum(r["category"]["averaged"] == r["printed"]["averaged"] for r in rows)
     scene_ok = sum(r["category"]["scene"] == r["printed"]["scene"] for r in rows)
     return {"images": rows, "averaged_categories_matching": avg_ok, "scene_categories_matching": scene_ok,
@@ -111,5 +112,7 @@ def _table14() -> dict[str, Any]:
 
 def reproduce() -> dict[str, Any]:
     """Every reproducible number, recomputed, with the printed value beside it."""
-    return {"appendix_b_columns": _columns(), "table12": _table12(), "worked_examples": _worked_examples(),
-            "table14": _table14()}
+    from .survey_tables import thesis_survey
+
+    return {**thesis_survey(), "appendix_b_columns": _columns(), "table12": _table12(),
+            "worked_examples": _worked_examples(), "table14": _table14()}

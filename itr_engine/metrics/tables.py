@@ -1,18 +1,18 @@
-"""The thesis' tables as data (``data/thesis_tables.yaml``, ``data/categories.yaml``) and lookups."""
+"""The thesis' tables as data (``data/thesis_tables.yaml``), and the category lookups by the categories
+in use (:mod:`.categories`: the thesis' ``data/categories.yaml`` unless a calibrated file is given)."""
 
 from __future__ import annotations
 
-import bisect
 import csv
 import io
-from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 from typing import Any, cast
 
 from ..yaml12 import load_yaml12
+from .categories import Categories, Category, thesis_categories
 
-__all__ = ["Category", "appendix_b", "category", "noq_category", "tables", "upper_category",
+__all__ = ["Category", "appendix_b", "category", "fc_category", "noq_category", "tables", "upper_category",
            "workload_category"]
 
 
@@ -22,62 +22,34 @@ def _text(name: str) -> str:
 
 @lru_cache(maxsize=1)
 def tables() -> dict[str, Any]:
-    """Tables 7 and 9-13, the worked examples and M (``data/thesis_tables.yaml``)."""
+    """Tables 7, 9, 12, the worked examples and M (``data/thesis_tables.yaml``)."""
     return cast(dict[str, Any], load_yaml12(_text("thesis_tables.yaml")))
 
 
-@lru_cache(maxsize=1)
-def _meanings() -> dict[str, Any]:
-    return cast(dict[str, Any], load_yaml12(_text("categories.yaml")))
+def category(level: int, categories: Categories | None = None) -> Category:
+    """What level 1-5 means (Table 6's words, colour, questions to expect), by ``categories``
+    (default: the thesis')."""
+    return (categories or thesis_categories()).category(level)
 
 
-@dataclass(frozen=True)
-class Category:
-    """A clutter category 1-5 with what it means to a person."""
-
-    level: int
-    words: str  # Table 6
-    short: str
-    color: str  # hex, green (1) to red (5)
-    questions: str  # Table 11's range of questions to expect
-
-    @property
-    def sentence(self) -> str:
-        return str(_meanings()["sentence"]).format(short=self.short, questions=self.questions)
-
-    def to_dict(self) -> dict[str, Any]:
-        return {"level": self.level, "words": self.words, "color": self.color, "sentence": self.sentence}
+def workload_category(w: float, categories: Categories | None = None) -> int:
+    """Table 10 (or a calibrated file's workload ranges): see :meth:`Categories.workload_category`."""
+    return (categories or thesis_categories()).workload_category(w)
 
 
-def category(level: int) -> Category:
-    info = _meanings()["categories"][level]
-    return Category(level, str(info["words"]), str(info["short"]), str(info["color"]), str(info["questions"]))
-
-
-def _lowest_fitting(value: float, uppers: list[float]) -> int:
-    """1-based index of the first upper bound not exceeded; above all of them: the last."""
-    return min(bisect.bisect_left(uppers, value) + 1, len(uppers))
-
-
-def workload_category(w: float) -> int:
-    """Table 10: the lowest category whose upper bound ``w`` does not exceed (the table has gaps).
-
-    The bounds are workloads of Appendix B objects printed to 4 decimals, so ``w`` is rounded to
-    4 decimals first: W = 5.81244 of image 94's knife *is* the 5.8124 that closes category 3.
-    """
-    ranges = tables()["workload_categories"]
-    return _lowest_fitting(round(w, 4), [float(ranges[k][1]) for k in sorted(ranges)])
-
-
-def noq_category(noq: int) -> int:
+def noq_category(noq: int, categories: Categories | None = None) -> int:
     """Table 11: 1-2 questions -> 1, 3-4 -> 2, 5-6 -> 3, 7-8 -> 4, 9 or more (50: not found) -> 5."""
-    ranges = tables()["noq_categories"]
-    return _lowest_fitting(noq, [float(ranges[k][1]) for k in sorted(ranges) if k != max(ranges)] + [float("inf")])
+    return (categories or thesis_categories()).noq_category(noq)
 
 
-def upper_category(value: float, key: str) -> int:
+def upper_category(value: float, key: str, categories: Categories | None = None) -> int:
     """Table 13: ``key`` is ``averaged_object_clutter_upper`` or ``scene_clutter_upper``."""
-    return _lowest_fitting(value, [float(v) for v in tables()[key]])
+    return (categories or thesis_categories()).upper_category(value, key)
+
+
+def fc_category(value: float, categories: Categories | None = None) -> int:
+    """Tables 8-9: the level of a Feature Congestion value (see :meth:`Categories.fc_category`)."""
+    return (categories or thesis_categories()).fc_category(value)
 
 
 @lru_cache(maxsize=1)

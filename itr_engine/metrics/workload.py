@@ -17,7 +17,8 @@ from collections import Counter
 from typing import Any
 
 from ..scene import UNKNOWN, Scene, SceneObject
-from .tables import category, tables, upper_category, workload_category
+from .categories import Categories, thesis_categories
+from .tables import tables
 
 __all__ = ["THESIS_ATTRIBUTES", "WorkloadMetric", "clutter_of", "ease", "object_workload", "scene_workload",
            "variability", "workload"]
@@ -58,13 +59,16 @@ def _shared(scene: Scene, attributes: tuple[str, ...]) -> dict[int, dict[str, in
             for o in scene.objects}
 
 
-def object_workload(obj: SceneObject, s: int, h: int, shared: dict[str, int] | None = None) -> dict[str, Any]:
-    """One object's V, E, C, W: the thesis' s and h, or ``shared`` (attribute -> objects sharing it)."""
+def object_workload(obj: SceneObject, s: int, h: int, shared: dict[str, int] | None = None,
+                    categories: Categories | None = None) -> dict[str, Any]:
+    """One object's V, E, C, W: the thesis' s and h, or ``shared`` (attribute -> objects sharing it);
+    its W's level by ``categories`` (default: the thesis' Table 10)."""
+    cats = categories or thesis_categories()
     v = 1.0 / math.prod(shared.values()) if shared else variability(s, h)
     e = ease(v, obj.alpha)
     c = clutter_of(e)
     w = workload(c)
-    cat = category(workload_category(w))
+    cat = cats.category(cats.workload_category(w))
     out = {"id": obj.id, "shape": obj.shape, "color": obj.color, "alpha": obj.alpha, "s": s, "h": h,
            "V": v, "E": e, "C": c, "W": w, "category": cat.to_dict()}
     if shared is not None:
@@ -72,22 +76,25 @@ def object_workload(obj: SceneObject, s: int, h: int, shared: dict[str, int] | N
     return out
 
 
-def scene_workload(scene: Scene, attributes: tuple[str, ...] = THESIS_ATTRIBUTES) -> dict[str, Any]:
+def scene_workload(scene: Scene, attributes: tuple[str, ...] = THESIS_ATTRIBUTES, *,
+                   categories: Categories | None = None) -> dict[str, Any]:
     """Per object V, E, C, W and category over ``attributes`` (the thesis' shape and colour by
-    default); the scene's clutter and averaged object clutter."""
+    default); the scene's clutter and averaged object clutter. The levels are ``categories``'
+    (a calibrated file's, :func:`~itr_engine.metrics.load_categories`; default the thesis')."""
+    cats = categories or thesis_categories()
     shared = _shared(scene, attributes)
     objects = [object_workload(o, shared[o.id].get("shape", 1), shared[o.id].get("color", 1),
-                               shared[o.id] if attributes != THESIS_ATTRIBUTES else None)
+                               shared[o.id] if attributes != THESIS_ATTRIBUTES else None, cats)
                for o in scene.objects]
     out: dict[str, Any] = {"objects": objects}
     if objects:
         c_scene = clutter_of(sum(o["E"] for o in objects))
         averaged = sum(o["C"] for o in objects) / len(objects)
-        out["scene_clutter"] = {"value": c_scene,
-                                "category": category(upper_category(c_scene, "scene_clutter_upper")).to_dict()}
+        scene_level = cats.upper_category(c_scene, "scene_clutter_upper")
+        out["scene_clutter"] = {"value": c_scene, "category": cats.category(scene_level).to_dict()}
         out["averaged_object_clutter"] = {
             "value": averaged,
-            "category": category(upper_category(averaged, "averaged_object_clutter_upper")).to_dict()}
+            "category": cats.category(cats.upper_category(averaged, "averaged_object_clutter_upper")).to_dict()}
     return out
 
 

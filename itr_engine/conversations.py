@@ -15,7 +15,9 @@ what the person answers) and the expected result::
 
 A file may hold several conversations: a list of them, or YAML documents separated by
 ``---``. What a ``say`` state says before the first question (a greeting) comes with that
-question: match it with the turn's ``messages``.
+question: match it with the turn's ``messages`` (so does the sentence of a flow with
+``announce: workload``). ``categories: FILE`` (beside the script) gives the engine a
+categories file, as ``itr calibrate`` writes one.
 
 ``itr test SCRIPT...`` runs scripts; pytest runs the project's.
 """
@@ -33,7 +35,7 @@ from .scene import Scene
 
 __all__ = ["Conversation", "ScriptReport", "conversations", "run_script", "run_scripts"]
 
-SCRIPT_KEYS = ("conversation", "flow", "scene", "locale", "turns", "result")
+SCRIPT_KEYS = ("conversation", "flow", "scene", "locale", "categories", "turns", "result")
 TURN_KEYS = ("asks", "text", "candidates", "region", "messages", "answer", "reprompt")
 RESULT_KEYS = ("outcome", "object", "questions", "text")
 
@@ -133,6 +135,11 @@ def _run_one(src: Source, at: tuple[str | int, ...], raw: Any, p: Path, *, many:
         if key not in data:
             raise _fail(src, at, f"conversation is missing {key!r}")
     engine = _engine(src, at, data["flow"], p.parent)
+    if "categories" in data:  # a categories file (itr calibrate's), beside the script
+        try:
+            engine.categories = p.parent / str(data["categories"])
+        except ItrError as exc:
+            raise _fail(src, (*at, "categories"), str(exc)) from exc
     scene = _scene(src, at, data["scene"], p.parent)
     try:
         session = engine.start(scene, locale=data.get("locale"))

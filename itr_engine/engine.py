@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import threading
 from pathlib import Path
-from typing import Any, cast
+from typing import TYPE_CHECKING, Any, cast
 
 from .defaults import DEFAULT_PERCEPTION
 from .errors import FlowValidationError, Problem
@@ -16,6 +16,9 @@ from .reference.parse import GROUP as PARSERS
 from .reference.parse import ReferenceParser
 from .scene import Scene
 from .session import Session
+
+if TYPE_CHECKING:
+    from .metrics.categories import Categories
 
 __all__ = ["Engine"]
 
@@ -30,16 +33,36 @@ class Engine:
     compiled flow, the flow's policy and the lock they take turns on the machine with.
     """
 
-    def __init__(self, flow: CompiledFlow) -> None:
+    def __init__(self, flow: CompiledFlow, *, categories: Categories | str | Path | None = None) -> None:
         self.flow = flow
+        self._categories: Categories | None = None
+        if categories is not None:
+            self.categories = categories  # a path is read by the setter
         self._policy: Policy | None = None
         self._parser: ReferenceParser | None = None
         # sessions of one engine share one transitions machine: one thread moves it at a time
         self.lock = threading.RLock()
 
+    @property
+    def categories(self) -> Categories:
+        """The clutter categories the engine's sessions speak of ("how hard is it?", ``announce:
+        workload``): a categories file (``itr calibrate`` writes one) given as ``categories=`` or set
+        here (a :class:`~itr_engine.metrics.Categories` or a path); the thesis' by default."""
+        from .metrics.categories import thesis_categories
+
+        return self._categories or thesis_categories()
+
+    @categories.setter
+    def categories(self, value: Categories | str | Path | None) -> None:
+        from .metrics.categories import load_categories
+
+        self._categories = None if value is None else load_categories(value) if isinstance(value, (str, Path)) \
+            else value
+
     @classmethod
-    def from_yaml(cls, path: str | Path) -> Engine:
-        """Load a flow file; a packaged flow's name ("thesis", "menu") works too."""
+    def from_yaml(cls, path: str | Path, *, categories: Categories | str | Path | None = None) -> Engine:
+        """Load a flow file; a packaged flow's name ("thesis", "menu") works too. ``categories``: a
+        categories file or :class:`~itr_engine.metrics.Categories` (default: the thesis')."""
         p = Path(path)
         if not p.exists():
             if p.suffix in ("", ".yaml") and p.stem in packaged_flows():
@@ -47,11 +70,12 @@ class Engine:
             else:
                 raise FlowValidationError([Problem(str(path), 1, 1, f"no flow file {str(path)!r}, and no packaged "
                                                    f"flow of that name (packaged: {', '.join(packaged_flows())})")])
-        return cls(CompiledFlow(load_flow(p)))
+        return cls(CompiledFlow(load_flow(p)), categories=categories)
 
     @classmethod
-    def from_text(cls, text: str, name: str = "<flow>") -> Engine:
-        return cls(CompiledFlow(load_flow_text(text, name)))
+    def from_text(cls, text: str, name: str = "<flow>", *,
+                  categories: Categories | str | Path | None = None) -> Engine:
+        return cls(CompiledFlow(load_flow_text(text, name)), categories=categories)
 
     @classmethod
     def default(cls) -> Engine:
@@ -67,7 +91,18 @@ class Engine:
         fetched before) for policies that use one; uniform when not given. For asyncio, see
         :meth:`itr_engine.AsyncSession.start`."""
         with self.lock:
-            return Session(self, scene, locale=locale, prior=prior)
+            session = Session(self, scene, locale=locale, prior=prior)
+            if self.flow.spec.announce == "workload" and not session.finished:
+                session.notice(self.workload_words(session, first=True))
+            return session
+
+    def workload_words(self, session: Session, *, first: bool = False) -> str:
+        """How hard finding the object is, in one sentence in the session's locale, by the engine's
+        categories (:func:`itr_engine.metrics.outlook.workload_words`)."""
+        from .metrics.outlook import workload_words
+
+        with self.lock:
+            return workload_words(self, session, self.categories, first=first)
 
     def policy(self) -> Policy:
         """The flow's question policy (a plug-in, made once per engine)."""

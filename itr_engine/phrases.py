@@ -12,7 +12,7 @@ from typing import Any
 
 from .yaml12 import load_yaml12
 
-__all__ = ["ask", "count_of", "help_text", "phrase"]
+__all__ = ["ask", "count_of", "help_text", "phrase", "phrases"]
 
 FALLBACK = "en"
 
@@ -33,6 +33,11 @@ def _entry(locale: str, key: str) -> Any:
 def phrase(locale: str, key: str) -> str:
     """The sentence ``key`` in ``locale`` (English if the locale lacks it)."""
     return str(_entry(locale, key))
+
+
+def phrases(locale: str, key: str) -> list[str]:
+    """The list ``key`` in ``locale`` (English if the locale lacks it): [singular, plural], levels 1-5."""
+    return [str(x) for x in _entry(locale, key)]
 
 
 def ask(locale: str, attribute: str) -> str:

@@ -30,7 +30,7 @@ __all__ = ["Host", "Session"]
 
 class Host(Protocol):
     """What a session needs of who starts it (an Engine): the flow, its policy and reference
-    parser, the machine's lock."""
+    parser, the machine's lock, and how hard the task is in words ("how hard is it?")."""
 
     @property
     def flow(self) -> CompiledFlow: ...
@@ -41,6 +41,7 @@ class Host(Protocol):
     def policy(self) -> Policy: ...
 
     def parser(self) -> ReferenceParser: ...
+    def workload_words(self, session: Session, *, first: bool = False) -> str: ...
 
 
 EVENTS = ("prompt", "candidates", "result", "error")
@@ -48,12 +49,10 @@ MAX_AUTO_MOVES = 200
 
 
 class Session:
-    """A dialogue in progress. Create with ``Engine.start(scene)``.
-
-    The session holds the events, the input, the commands ("repeat", "back", "quit"),
-    the counters and snapshots; what each state asks and what an answer changes is its
-    inquiry kind's (:mod:`itr_engine.inquiry`), working on :attr:`narrowing`.
-    """
+    """A dialogue in progress. Create with ``Engine.start(scene)``. The session holds the events,
+    the input, the commands ("repeat", "back", "quit", "how hard is it?"), the counters and
+    snapshots; what each state asks and what an answer changes is its inquiry kind's
+    (:mod:`itr_engine.inquiry`), working on :attr:`narrowing`."""
 
     # set on the instance by the transitions machine
     state: str
@@ -165,9 +164,10 @@ class Session:
             self._fire(EXIT_TRIGGERS["quit"])
         elif command == "start_over":
             self._start_over()
-        elif command == "help":
-            self.messages.append(help_text(self.locale, kind.question(self, state).known,
-                                           descriptions=self._flow.spec.descriptions and kind.takes_descriptions))
+        elif command in ("help", "workload"):  # "workload": "how hard is it?", for the candidates now
+            self.messages.append(self._host.workload_words(self) if command == "workload" else help_text(
+                self.locale, kind.question(self, state).known,
+                descriptions=self._flow.spec.descriptions and kind.takes_descriptions))
             self._present()
         elif command == "repeat" or (kind.repeat_key is not None and stripped == kind.repeat_key):
             self._reprompt = None

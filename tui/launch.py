@@ -28,6 +28,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--camera", metavar="N|VIDEO", help="camera index or video file; c takes a frame")
     p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception backend (default {DEFAULT_PERCEPTION})")
     p.add_argument("--ascii", action="store_true", help="draw the scene in plain ASCII")
+    p.add_argument("--categories", metavar="FILE", help="a categories file (itr calibrate writes one) for the "
+                   "workload badges and the indicator, instead of the thesis' tables")
     p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     args = p.parse_args(argv)
     camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
@@ -35,6 +37,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         app = ItrApp(source, dialog=args.dialog, camera=camera, backend=args.backend,
                      mode="ascii" if args.ascii else "auto", debug=args.debug, locale=args.locale)
+        if args.categories:
+            app.engine.categories = args.categories  # read and checked here: a bad file stops before the app
     except ItrError as exc:
         print(f"itr tui: {exc}", file=sys.stderr)
         return 1

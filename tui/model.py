@@ -57,7 +57,7 @@ def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PER
 
     started = prefetch.take(source, backend)
     picture, scene = started.result() if started is not None else prefetch.read(source, backend)
-    workload = scene_workload(scene, flow_attributes(engine.flow.spec, scene))
+    workload = scene_workload(scene, flow_attributes(engine.flow.spec, scene), categories=engine.categories)
     return Loaded(str(source), picture, scene, workload)
 
 
@@ -123,14 +123,15 @@ class Outlook:
 
 def outlook(loaded: Loaded, engine: Engine, session: Session) -> Outlook:
     remaining = mean_expected(engine, session) if not session.finished else 0.0
-    level = noq_category(max(1, round(remaining))) if remaining > 0 else 1
-    cat = category(level)
+    cats = engine.categories  # the thesis' unless itr tui --categories FILE
+    level = noq_category(max(1, round(remaining)), cats) if remaining > 0 else 1
+    cat = category(level, cats)
     sentence = "done" if session.finished else (f"{remaining:.1f} more questions expected" if remaining else
                                                 "no more questions: just confirm")
     sc = loaded.workload.get("scene_clutter")  # absent for a scene with no objects
     if sc is None:
-        return Outlook(0.0, 1, remaining, level, sentence, cat.color, category(1).color, "no objects")
-    scat = category(sc["category"]["level"])
+        return Outlook(0.0, 1, remaining, level, sentence, cat.color, category(1, cats).color, "no objects")
+    scat = category(sc["category"]["level"], cats)
     return Outlook(sc["value"], scat.level, remaining, level, sentence, cat.color, scat.color, scat.words)
 
 

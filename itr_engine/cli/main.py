@@ -60,7 +60,7 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
                          "workload, a clutter indicator and the dialogue. 'itr tui --help' shows its options.",
                          add_help=False)
     tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
-                     "[--backend NAME] [--ascii] [--debug]")
+                     "[--backend NAME] [--ascii] [--categories FILE] [--debug]")
     for group in [GROUPS[command]] if command in GROUPS else dict.fromkeys(GROUPS.values()):
         import_module(f"{__package__}.{group}").add_commands(sub)
     _own_errors(sub)

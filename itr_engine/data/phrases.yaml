@@ -3,11 +3,18 @@
 # `ask` is the {question} placeholder of an attribute question (a flow's prompt for it,
 # or the whole prompt when a best state's flow gives none for that attribute); `other`
 # is used for an attribute not listed, with its name for {attribute}.
+# `clutter_levels`: Table 6's words for levels 1-5, as the workload sentences say them
+# (`workload_first` begins the first prompt of a flow with `announce: workload`;
+# `workload_now` answers "how hard is it?"; `workload_one` when one candidate is left).
 en:
   question: [question, questions]
   help: "You can answer: {known}."
   help_describe: "Or describe it in one go, as you would to a person: \"the red mug on the left\", \"the second plate from the left\"."
-  help_commands: "At any question: repeat, back, start over, quit."
+  help_commands: "At any question: repeat, back, start over, quit, how hard is it?"
+  clutter_levels: [not cluttered, moderately cluttered, very cluttered, "very, very cluttered", extremely cluttered]
+  workload_first: "The table is {clutter}; most things here take about {n} {questions}."
+  workload_now: "{count} things could still be it; among them it is {clutter}, and most take about {n} more {questions}."
+  workload_one: "Only one thing is left: no more questions, just tell me whether it is the one."
   not_known: "I know no '{word}' here; I see {kinds}."
   no_objects: I see no objects here, so there is nothing to find.
   ask:
@@ -22,7 +29,11 @@ fr:
   question: [question, questions]
   help: "Vous pouvez répondre : {known}."
   help_describe: "Ou le décrire d'un coup, comme à une personne : « la tasse rouge à gauche »."
-  help_commands: "À chaque question : répète, retour, recommencer, quitter."
+  help_commands: "À chaque question : répète, retour, recommencer, quitter, c'est difficile ?"
+  clutter_levels: [peu encombrée, moyennement encombrée, très encombrée, "très, très encombrée", extrêmement encombrée]
+  workload_first: "La table est {clutter} ; la plupart des objets ici demandent environ {n} {questions}."
+  workload_now: "{count} objets sont encore possibles, sur une table {clutter} ; la plupart demandent encore environ {n} {questions}."
+  workload_one: "Il ne reste qu'un objet : plus de questions, dites-moi seulement si c'est le bon."
   not_known: "Je ne connais pas de « {word} » ici ; je vois des {kinds}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
   ask:
@@ -37,7 +48,11 @@ es:
   question: [pregunta, preguntas]
   help: "Puede responder: {known}."
   help_describe: "O describirlo de una vez, como a una persona: «la taza roja a la izquierda»."
-  help_commands: "En cualquier pregunta: repite, atrás, empezar de nuevo, salir."
+  help_commands: "En cualquier pregunta: repite, atrás, empezar de nuevo, salir, ¿es difícil?"
+  clutter_levels: [poco desordenada, moderadamente desordenada, muy desordenada, "muy, muy desordenada", extremadamente desordenada]
+  workload_first: "La mesa está {clutter}; la mayoría de las cosas aquí llevan unas {n} {questions}."
+  workload_now: "Aún pueden ser {count} cosas, en una mesa {clutter}; la mayoría llevan unas {n} {questions} más."
+  workload_one: "Solo queda una cosa: no hay más preguntas, dígame solo si es esa."
   not_known: "No conozco ningún «{word}» aquí; veo {kinds}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
   ask:

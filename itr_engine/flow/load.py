@@ -20,7 +20,8 @@ from .words import read_vocabulary
 __all__ = ["load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
 
 FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "policy", "on_flow_change", "start",
-             "retries", "exits", "subflows", "states", "vocabulary", "descriptions", "parser")
+             "retries", "exits", "subflows", "states", "vocabulary", "descriptions", "parser", "announce")
+ANNOUNCEMENTS = ("workload",)  # what a flow's first prompt may begin with (``announce:``)
 EXIT_KEYS = ("nomatch", "quit", "max_questions", "empty")
 OPTIONAL_EXIT_KEYS = ("empty",)  # a scene with no objects: default, the max_questions exit
 FORMAT_VERSION = 1
@@ -97,6 +98,7 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
     on_change = r.string(top, "on_flow_change", (), default="refuse", choices=("refuse", "restart")) or "refuse"
     start = r.string(top, "start", (), required=True) or ""
     description = r.string(top, "description", (), default="") or ""
+    announce = r.string(top, "announce", (), default=None, choices=ANNOUNCEMENTS)
     locales: set[str] = set()
     retries = read_retries(r, top.get("retries"), ("retries",), None, locales, required="retries" in top)
     if "retries" not in top:
@@ -119,7 +121,7 @@ def _build(r: Reader, text: str, stack: tuple[str, ...], base: FsPath) -> FlowSp
     flow = FlowSpec(name=name, file=r.src.file, digest=_digest(text), version=version, description=description,
                     locale=locale, max_questions=max_questions, policy=policy, start=start, states=states,
                     sources={r.src.file: r.src}, on_flow_change=on_change, vocabulary=words,
-                    descriptions=descriptions is True, parser=parser)
+                    descriptions=descriptions is True, parser=parser, announce=announce)
     for sub in subflows.values():
         flow.sources.update(sub.sources)
     for state in list(states.values()):

@@ -102,6 +102,7 @@ class FlowSpec:
     vocabulary: dict[str, dict[str, dict[str, tuple[str, ...]]]] = field(default_factory=dict)  # flow/words.py
     descriptions: bool = False  # an attribute or best question takes a whole description (mixed initiative)
     parser: str = "rules"  # the reference parser (an itr_engine.parsers entry point) that reads one
+    announce: str | None = None  # "workload": the first prompt begins with how hard the task is
 
     def problem(self, file: str, path: Path, message: str, *, key: bool = False) -> Problem:
         source = self.sources.get(file) or Source(file, None)

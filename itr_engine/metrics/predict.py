@@ -5,29 +5,13 @@ from __future__ import annotations
 import statistics
 
 from ..engine import Engine
-from ..flow.spec import FlowSpec
-from ..inquiry.attribute import AttributeKind
-from ..inquiry.registry import find
-from ..policies.base import asked_attributes
 from ..scene import Scene
 from ..session import Session
 from ..simulate import play
-from .workload import THESIS_ATTRIBUTES
+from .asked import flow_attributes
+from .outlook import expected_for
 
 __all__ = ["expected_questions", "flow_attributes", "mean_expected", "predict_questions"]
-
-
-def flow_attributes(flow: FlowSpec, scene: Scene) -> tuple[str, ...]:
-    """The attributes ``flow`` may ask about in ``scene``: its attribute states', and what its
-    ``best`` states' policies may choose among (the attributes the objects carry). The thesis'
-    shape and colour when it asks none. The workload's V is computed over these."""
-    out: list[str] = []
-    for state in flow.states.values():
-        kind = find(state.kind)
-        names = [kind.attribute] if isinstance(kind, AttributeKind) else \
-            asked_attributes(scene.objects, state.order) if state.prompts else []
-        out += [a for a in names if a not in out]
-    return tuple(out) or THESIS_ATTRIBUTES
 
 
 def predict_questions(engine: Engine, scene: Scene, *, prior: dict[int, float] | None = None) -> dict[int, int]:
@@ -37,7 +21,8 @@ def predict_questions(engine: Engine, scene: Scene, *, prior: dict[int, float] |
     counts one (a simulated person gives up on a flow that would loop for ever)."""
     out = {}
     for target in scene.objects:
-        session = engine.start(scene, prior=prior)
+        with engine.lock:  # not engine.start: a flow's announcement would play every object's dialogue again
+            session = Session(engine, scene, prior=prior)
         try:
             result = play(session, target)
             out[target.id] = result.questions if result.outcome == "identified" else engine.flow.spec.max_questions
@@ -49,18 +34,8 @@ def predict_questions(engine: Engine, scene: Scene, *, prior: dict[int, float] |
 def expected_questions(engine: Engine, session: Session) -> dict[int, int]:
     """For each candidate still possible, the questions still to come if it is the one meant
     (the session is copied through its snapshot; the real one is left as it is)."""
-    if session.finished:
-        return {}
-    snapshot = session.to_dict()
-    out = {}
-    for cid in session.prompt.candidates:
-        copy = engine.resume(snapshot)
-        asked_before = copy.questions
-        try:
-            out[cid] = play(copy, copy.scene.by_id(cid)).questions - asked_before
-        finally:
-            copy.close()
-    return out
+    with engine.lock:
+        return expected_for(engine, session)
 
 
 def mean_expected(engine: Engine, session: Session) -> float:

@@ -29,6 +29,7 @@ understand:
     back: [atrás, volver, anterior]
     quit: [salir, terminar, parar, cancelar, adiós, déjalo]
     help: [ayuda, qué puedo decir, opciones]
+    workload: [es difícil, qué tan difícil es, cuántas preguntas]
     start_over: [empezar de nuevo, volver a empezar, desde el principio, empecemos de nuevo, reiniciar]
   numbers:
     "1": [uno, una, primero, primera, primer, 1º, 1ª]

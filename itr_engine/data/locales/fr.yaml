@@ -29,6 +29,7 @@ understand:
     back: [retour, revenir, précédent]
     quit: [quitter, arrêter, arrête, annuler, au revoir, stop]
     help: [aide, aidez moi, "que puis je dire", options]
+    workload: ["c est difficile", "est ce difficile", "c est dur", "combien de questions"]
     start_over: [recommencer, on recommence, recommençons, depuis le début, "reprendre du début"]
   numbers:
     "1": [un, une, premier, première, 1er, 1re]

@@ -35,6 +35,7 @@ __all__ = ["SurveyApp", "run_survey", "survey_images"]
 
 #: Figure 10's question, as the thesis' survey sheet put it.
 QUESTION = "Please rank the following image on how cluttered you think it is."
+PICK = "the number of an object to find, or Enter for the next scene"
 
 
 def survey_images(paths: Sequence[str]) -> list[Path]:
@@ -67,6 +68,7 @@ class SurveyApp(App[int]):
     #talk { height: 8; display: none; }
     #say { display: none; }
     .asking #talk, .asking #say { display: block; }
+    .asking #buttons { display: none; }
     """
     BINDINGS: ClassVar[list[Binding | tuple[str, str] | tuple[str, str, str]]] = [
         *(Binding(str(k), f"rate({k})", f"{k}", show=False) for k in range(1, 6)),
@@ -95,7 +97,7 @@ class SurveyApp(App[int]):
                 for level in range(1, 6):
                     yield Button(f"{level} {thesis_categories().category(level).words}", id=f"rate-{level}")
             yield RichLog(id="talk", wrap=True, markup=False)
-            yield Input(id="say", placeholder="the number of an object to find, or Enter for the next scene")
+            yield Input(id="say", placeholder=PICK)
         yield Footer()
 
     def on_mount(self) -> None:
@@ -232,16 +234,21 @@ class SurveyApp(App[int]):
         self.target = (ids[int(text) - 1], text)
         self.session = self.engine.start(self.scene)
         self._say(f"Finding object {text}; answer the robot as you would.", "bold")
+        self.query_one("#say", Input).placeholder = "your answer (quit stops this search)"
         for line in [*self.session.prompt.messages, self.session.prompt.text]:
             self._say(line)
 
     def _found(self) -> None:
         assert self.session is not None and self.session.result is not None and self.target is not None
         result = self.session.result
-        self.answers.record_questions(self.images[self.index].name, self.target[0], result.questions)
-        self._say(f"Recorded: {result.questions} questions for object {self.target[1]} ({result.outcome}).",
-                  "bold green")
+        if result.outcome == "abandoned":  # the person stopped: no number of questions to keep
+            self._say(f"Not recorded: the search for object {self.target[1]} was stopped.", "yellow")
+        else:  # not found counts the flow's max_questions, as the thesis counts 50
+            self.answers.record_questions(self.images[self.index].name, self.target[0], result.questions)
+            self._say(f"Recorded: {result.questions} questions for object {self.target[1]} ({result.outcome}).",
+                      "bold green")
         self.session, self.target = None, None
+        self.query_one("#say", Input).placeholder = PICK
         self._pick()
 
 

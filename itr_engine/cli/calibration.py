@@ -98,7 +98,7 @@ def cmd_calibrate(args: argparse.Namespace, out: TextIO) -> int:
     print("Table 8: Feature Congestion range of each level, from the images of that level people agree on most",
           file=out)
     for level, (lo, hi) in cal.ranges.items():
-        how = "no image: between its neighbours" if level in cal.filled else ", ".join(cal.chosen[level])
+        how = "no image of this level (docs/calibration.md)" if level in cal.filled else ", ".join(cal.chosen[level])
         print(f"  {level} {cal.categories.category(level).words:<22}{lo:.4f} - {hi:.4f}   ({how})", file=out)
     print("Table 9: each image's level (the mean of the levels whose range holds its value, rounded half up)",
           file=out)

@@ -104,8 +104,8 @@ def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
         print(f"{head}{o['alpha']:>3}{o['V']:>9.4f}{o['E']:>10.6f}{o['C']:>9.4f}{o['W']:>11.4f}"
               f"{o['predicted_questions']:>6}  {cat['level']} {cat['words']} ({cat['sentence']})", file=out)
     print(f"asks: the questions {args.dialog} asks for that object, found by running it with truthful answers; "
-          "category (W): Table 10's workload category, with the questions the thesis' own method (shape, colour, "
-          "halving) needed for such objects (Table 11)", file=out)
+          f"category (W): the workload level by {categories.source} (Table 10 unless --categories), with the "
+          "questions expected of such objects (Table 11: the thesis' own method, shape, colour, halving)", file=out)
     for key, label in (("scene_clutter", "scene clutter (Eq. 3)"), ("averaged_object_clutter",
                                                                      "averaged object clutter")):
         if key in report:

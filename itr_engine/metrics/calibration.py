@@ -73,22 +73,36 @@ def least_deviation(items: Mapping[str, Agreement], level_of: Mapping[str, int])
 
 
 def _ranges(chosen: Mapping[int, list[str]], value: Mapping[str, float]) -> dict[int, tuple[float, float]]:
-    return {level: (min(value[k] for k in keys), max(value[k] for k in keys)) for level, keys in chosen.items()}
+    """Each level's range: its items' lowest and highest value, to 4 decimals as the thesis prints
+    them, rounded outwards so that the items stay inside."""
+    def down(x: float) -> float:
+        return math.floor(x * 1e4 + 1e-6) / 1e4
+
+    def up(x: float) -> float:
+        return math.ceil(x * 1e4 - 1e-6) / 1e4
+    return {level: (down(min(value[k] for k in keys)), up(max(value[k] for k in keys)))
+            for level, keys in chosen.items()}
 
 
 def _fill(ranges: dict[int, tuple[float, float]]) -> tuple[dict[int, tuple[float, float]], list[int]]:
     """Every level with a range: one no item was given spans the gap between its neighbours'
-    ranges (or sits at the nearest one's bound at either end)."""
+    ranges; below the lowest level given, it is the lowest value of all; above the highest, the
+    highest of all."""
     if not ranges:
         raise CategoriesError("no item could be put in any level (no ratings with values)", file="<calibration>")
     out, filled = dict(ranges), []
+    bottom, top = min(lo for lo, _ in ranges.values()), max(hi for _, hi in ranges.values())
     for level in LEVELS:
         if level in out:
             continue
-        below = [out[k][1] for k in LEVELS if k < level and k in ranges]
+        below = [ranges[k][1] for k in LEVELS if k < level and k in ranges]
         above = [ranges[k][0] for k in LEVELS if k > level and k in ranges]
-        lo = below[-1] if below else above[0]
-        hi = above[0] if above else below[-1]
+        lo = below[-1] if below else bottom
+        hi = above[0] if above else top
+        if not below:
+            hi = bottom
+        if not above:
+            lo = top
         out[level] = (min(lo, hi), max(lo, hi))
         filled.append(level)
     return dict(sorted(out.items())), filled

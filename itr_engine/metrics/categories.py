@@ -121,7 +121,15 @@ class Categories:
         return out
 
     def to_yaml(self) -> str:
-        return yaml.safe_dump(self.to_data(), sort_keys=False, allow_unicode=True, width=100)
+        """The file's text: every range and list on one line, whole numbers without ".0"."""
+        def tidy(x: Any) -> Any:
+            if isinstance(x, dict):
+                return {k: tidy(v) for k, v in x.items()}
+            if isinstance(x, (list, tuple)):
+                return [tidy(v) for v in x]
+            return int(x) if isinstance(x, float) and x.is_integer() else x
+        data = tidy(self.to_data())
+        return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=110, default_flow_style=None)
 
 
 def _lowest_fitting(value: float, uppers: list[float]) -> int:
@@ -254,7 +262,7 @@ def read_categories(text: str, file: str = "<categories>", *, base: Categories |
 def thesis_categories() -> Categories:
     """The built-in categories: the thesis' numbers (``data/categories.yaml``)."""
     text = resources.files("itr_engine").joinpath("data/categories.yaml").read_text("utf-8")
-    return read_categories(text, "itr_engine/data/categories.yaml")
+    return read_categories(text, "the thesis (itr_engine/data/categories.yaml)")
 
 
 def load_categories(path: str | Path | None) -> Categories:

@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 from ..errors import CategoriesError
+from ..files import read_text_capped
 from .calibration import RATING_FIELDS, read_survey
 
 __all__ = ["SurveyFile"]
@@ -32,10 +33,11 @@ class SurveyFile:
 
     def _has_ratings(self) -> bool:
         """A file with a header only (or questions only) is a survey not yet answered."""
-        lines = self.path.read_text("utf-8").splitlines()
-        if not lines or [c.strip() for c in lines[0].split(",")][:2] != ["image", "rater"]:
-            raise CategoriesError(f"not a survey file (its first line is {lines[0][:60]!r} if any); give --out a "
-                                  "new file or one itr survey wrote", file=str(self.path), line=1)
+        lines = read_text_capped(self.path, lambda why: CategoriesError(why, file=str(self.path))).splitlines()
+        head = lines[0] if lines else ""
+        if [c.strip() for c in head.split(",")][:2] != ["image", "rater"]:
+            raise CategoriesError(f"not a survey file (its first line is {head[:50]!r}); give --out a new file or "
+                                  "one itr survey wrote", file=str(self.path), line=1)
         return any(row.get("rating") for row in csv.DictReader(lines))
 
     def _append(self, row: dict[str, object]) -> None:

@@ -108,13 +108,20 @@ async def test_questions_finds_objects_and_records_how_many_questions(images: Pa
             await pilot.press("enter")
             await pilot.pause()
         asked = session.result.questions if session.result else -1
+        box.value = "2"  # another object, given up on: not recorded
+        await pilot.press("enter")
+        await _settle(pilot)
+        box.value = "quit"
+        await pilot.press("enter")
+        await _settle(pilot)
+        assert app.session is None
         box.value = ""
         await pilot.press("enter")  # the next scene: there is none
         await _settle(pilot)
         assert _progress(app).startswith("Done: 1 of 1")
         await pilot.press("q")
     rows = _rows(out)
-    assert rows[0]["rating"] == "1"
+    assert len(rows) == 2 and rows[0]["rating"] == "1"
     assert (rows[1]["image"], rows[1]["object"], rows[1]["questions"]) == ("figure23.jpg", str(target.id), str(asked))
     assert asked >= 1
     # calibrated from it: the workload levels too (the scenes' objects' W from --images)

@@ -163,7 +163,11 @@ class SurveyApp(App[int]):
     def action_rate(self, level: int) -> None:
         if self.index >= len(self.images) or self.screen.has_class("asking"):
             return
-        self.answers.rate(self.images[self.index].name, level)
+        try:
+            self.answers.rate(self.images[self.index].name, level)
+        except ItrError as exc:  # the file cannot be written: the person sees it, and the scene stays
+            self.notify(str(exc), title="Not saved", severity="error")
+            return
         if self.questions and self.scene is not None and self.scene.objects:
             self._pick()
             return
@@ -244,9 +248,12 @@ class SurveyApp(App[int]):
         if result.outcome == "abandoned":  # the person stopped: no number of questions to keep
             self._say(f"Not recorded: the search for object {self.target[1]} was stopped.", "yellow")
         else:  # not found counts the flow's max_questions, as the thesis counts 50
-            self.answers.record_questions(self.images[self.index].name, self.target[0], result.questions)
-            self._say(f"Recorded: {result.questions} questions for object {self.target[1]} ({result.outcome}).",
-                      "bold green")
+            try:
+                self.answers.record_questions(self.images[self.index].name, self.target[0], result.questions)
+                self._say(f"Recorded: {result.questions} questions for object {self.target[1]} ({result.outcome}).",
+                          "bold green")
+            except ItrError as exc:
+                self._say(f"Not saved: {exc}", "red")
         self.session, self.target = None, None
         self.query_one("#say", Input).placeholder = PICK
         self._pick()

@@ -84,8 +84,11 @@ def cmd_calibrate(args: argparse.Namespace, out: TextIO) -> int:
                                   file=args.ratings)
         workloads = _workloads(survey, Path(args.images), args.dialog, args.backend)
     cal = calibrate(survey.images(), fc, objects=survey.objects(), workloads=workloads, source=args.out)
-    Path(args.out).write_text("# written by itr calibrate; docs/calibration.md describes it\n"
-                              + cal.categories.to_yaml(), encoding="utf-8")
+    try:
+        Path(args.out).write_text("# written by itr calibrate; docs/calibration.md describes it\n"
+                                  + cal.categories.to_yaml(), encoding="utf-8")
+    except OSError as exc:
+        raise CategoriesError(f"cannot write it: {exc.strerror or exc}", file=args.out) from exc
     if args.json:
         print(json.dumps({"categories": cal.categories.to_data(), "table8": cal.ranges, "table9": cal.final,
                           "unmatched": cal.unmatched, "workload": cal.workload}, default=list), file=out)

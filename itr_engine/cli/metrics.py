@@ -44,7 +44,7 @@ def add_commands(sub: Any) -> None:
     c.add_argument("--csv", metavar="OUT.csv", help="with a folder: write one row per image here")
     c.add_argument("--jobs", type=int, help="with a folder: processes to use (default: one per core)")
     c.add_argument("--categories", metavar="FILE", help="a categories file (itr calibrate writes one) for the "
-                   "level of the value, instead of the thesis' Tables 8-9")
+                   "level of the value (the thesis' own: --categories itr_engine/data/categories.yaml)")
     c.set_defaults(func=lambda args, io: cmd_clutter(args, io.out, io.err))
 
     r = sub.add_parser("reproduce", help="the thesis' tables recomputed from Appendix B",
@@ -138,7 +138,11 @@ def _measure_file(path: str, unit_gain: bool) -> dict[str, Any]:
 
 
 def _categories(args: argparse.Namespace) -> Any:
-    """The categories ``--categories`` names (read before any measuring: a bad file costs nothing)."""
+    """The categories ``--categories`` names, read before any measuring (a bad file costs nothing);
+    None without it: ``itr clutter IMAGE`` then says no level, and imports no PyYAML (60 ms of a
+    command a person waits for)."""
+    if args.categories is None:
+        return None
     from ..metrics.categories import load_categories
 
     return load_categories(args.categories)
@@ -153,8 +157,9 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
         result = _measure(str(src), args.unit_gain)
 
         result["scale"] = clutter_scale(result["feature_congestion"])
-        level = categories.category(categories.fc_category(result["feature_congestion"]))
-        result["category"] = {**level.to_dict(), "by": categories.source}
+        level = categories.category(categories.fc_category(result["feature_congestion"])) if categories else None
+        if level is not None:
+            result["category"] = {**level.to_dict(), "by": categories.source}
         if args.json:
             print(json.dumps(result), file=out)
         else:
@@ -162,7 +167,8 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
                   f"contrast {result['contrast']:.3f}, orientation {result['orientation']:.3f}; "
                   f"{result['seconds']} s)", file=out)
             print(f"  higher is more cluttered: {result['scale']['sentence']}", file=out)
-            print(f"  level {level.level} {level.words} (by {categories.source})", file=out)
+            if level is not None:
+                print(f"  level {level.level} {level.words} (by {categories.source}, Tables 8-9's rule)", file=out)
             if "downsampled" in result:
                 (w, h), (w2, h2) = result["downsampled"]["from"], result["downsampled"]["to"]
                 print(f"  the {w}x{h} image was downsampled to {w2}x{h2} first (Feature Congestion is "
@@ -192,9 +198,10 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
             results = pool.map(_measure_file, files, [args.unit_gain] * len(files))
             rows = list(progress(results, len(files), "clutter", stream=err))
     for r in rows:
-        if "feature_congestion" in r:
+        if "feature_congestion" in r and categories is not None:
             r["level"] = categories.fc_category(r["feature_congestion"])
-    fields = ["image", "feature_congestion", "level", "color", "contrast", "orientation", "seconds", "error"]
+    fields = ["image", "feature_congestion", *(["level"] if categories else []), "color", "contrast", "orientation",
+              "seconds", "error"]
     with Path(args.csv).open("w", newline="", encoding="utf-8") as fh:
         writer = csv.DictWriter(fh, fieldnames=fields, extrasaction="ignore")
         writer.writeheader()

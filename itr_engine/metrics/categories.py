@@ -18,7 +18,7 @@ import yaml
 
 from ..errors import CategoriesError
 from ..files import read_text_capped
-from ..yaml12 import Yaml12Loader
+from ..yaml12 import Yaml12Loader, _FastLoader
 
 __all__ = ["FORMAT", "LEVELS", "Categories", "Category", "load_categories", "read_categories", "thesis_categories"]
 
@@ -222,7 +222,7 @@ def read_categories(text: str, file: str = "<categories>", *, base: Categories |
     """A categories file's text, checked; a section it leaves out is ``base``'s (the thesis')."""
     r = _Reader(file)
     try:
-        root = yaml.compose(text, Loader=Yaml12Loader)
+        root = yaml.compose(text, Loader=_FastLoader)  # libyaml's parser: nodes with their lines, 10x faster
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         raise CategoriesError(f"not YAML: {getattr(exc, 'problem', exc)}", file=file,

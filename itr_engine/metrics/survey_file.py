@@ -23,6 +23,8 @@ class SurveyFile:
         if not rater.strip() or any(c in rater for c in ",\n\r\""):
             raise CategoriesError("a rater's name is a word or two, without commas or quotes", file=str(path))
         self.path, self.rater = Path(path), rater.strip()
+        if not self.path.parent.is_dir():
+            raise CategoriesError("its folder does not exist", file=str(path))
         self.ratings: dict[str, int] = {}  # image file name -> this rater's last rating
         self.questions: dict[tuple[str, int], int] = {}
         if self.path.exists() and self.path.stat().st_size > 0:
@@ -47,9 +49,11 @@ class SurveyFile:
         if new:
             writer.writeheader()
         writer.writerow({"rater": self.rater, "time": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), **row})
-        with self.path.open("a", encoding="utf-8", newline="") as fh:
-            fh.write(out.getvalue())
-            fh.flush()
+        try:
+            with self.path.open("a", encoding="utf-8", newline="") as fh:
+                fh.write(out.getvalue())
+        except OSError as exc:
+            raise CategoriesError(f"cannot write the answer: {exc.strerror or exc}", file=str(self.path)) from exc
 
     def rate(self, image: str, rating: int) -> None:
         if rating not in (1, 2, 3, 4, 5):

@@ -113,6 +113,8 @@ def cmd_calibrate(args: argparse.Namespace, out: TextIO) -> int:
         for level, (lo, hi) in w["final"].items():
             note = " (empty: the survey's workloads do not rise above the level below)" if level in w["empty"] else ""
             print(f"  {level}  W {lo:.4f} - {hi:.4f}{note}", file=out)
+        print("  objects whose W is of their questions' level (Table 12): " + ", ".join(
+            f"level {k} {v:.0f} %" for k, v in w["percent_match"].items()), file=out)
     print(f"categories written to {args.out} (use it with --categories {args.out})", file=out)
     return 0
 

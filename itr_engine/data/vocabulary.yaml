@@ -44,7 +44,7 @@ commands:
   back: [back, "go back", previous]
   quit: [quit, exit, stop, cancel, "give up", bye, goodbye]
   help: [help, "what can i say", "what can i say now", "what do i say", "what are my options", options]
-  workload: ["how hard is it", "how hard", "how difficult is it", "how many questions", "is it hard"]
+  workload: ["how hard is it", "how hard", "how difficult is it", "how many questions"]
   start_over: ["start over", "start again", "begin again", "from the start", "from the beginning", restart,
                "start from scratch", "lets start over", "can we start over"]
 

@@ -246,6 +246,11 @@ def _calibrate_workload(out: Calibration, objects: Mapping[tuple[str, int], Agre
         top = math.inf if level == LEVELS[-1] else max(top, raw[level][1])
         rising[level] = (lo if level > 1 else 0.0, top)
     empty = [k for k in LEVELS[1:] if rising[k][1] <= rising[k - 1][1]]
+    calibrated = replace(cats, workload=rising, questions_by="the survey's dialogues")
+    # Table 12's figure for the survey: per NOQ level, the objects whose W is of the same level
+    match = {level: [calibrated.workload_category(w[k]) == level for k in level_of if level_of[k] == level]
+             for level in LEVELS}
+    percent = {level: round(100 * sum(m) / len(m), 2) for level, m in match.items() if m}
     out.workload = {"objects": len(known), "chosen": chosen, "ranges": raw, "filled": filled, "final": rising,
-                    "empty": empty, "levels": level_of}
-    out.categories = replace(cats, workload=rising, questions_by="the survey's dialogues")
+                    "empty": empty, "levels": level_of, "percent_match": percent}
+    out.categories = calibrated

@@ -147,7 +147,10 @@ class _Reader:
         return CategoriesError(message, file=self.file, line=node.start_mark.line + 1 if node is not None else 0)
 
     def plain(self, node: yaml.Node) -> Any:
-        return self._loader.construct_object(node, deep=True)
+        try:
+            return self._loader.construct_object(node, deep=True)
+        except yaml.YAMLError as exc:  # a tag a safe loader refuses (!!python/...), bad !!binary, ...
+            raise self.fail(node, f"not a plain value: {getattr(exc, 'problem', None) or exc}") from None
 
     def mapping(self, node: yaml.Node, what: str) -> dict[Any, tuple[yaml.Node, yaml.Node]]:
         if not isinstance(node, yaml.MappingNode):

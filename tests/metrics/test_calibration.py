@@ -6,6 +6,8 @@ import io
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from itr_engine.cli.main import main
 from itr_engine.errors import CategoriesError
@@ -101,6 +103,7 @@ def test_calibrated_workload_levels_from_questions() -> None:
     cats = cal.categories
     assert [cats.workload_category(w) for w in (1.1, 2.2, 3.5, 11.0, 40.0)] == [1, 2, 3, 4, 5]
     assert cats.category(2).sentence == "moderate: 3-4 questions with the survey's dialogues"
+    assert cal.workload["percent_match"] == {1: 100.0, 2: 100.0, 3: 100.0, 4: 100.0, 5: 100.0}
     read_categories(cats.to_yaml(), "again.yaml")  # what it writes reads back
 
 
@@ -115,6 +118,7 @@ def test_calibrated_workload_levels_from_questions() -> None:
     ("format: itr-categories 1\nscene_clutter_upper: [1, 2, x, 4, 5]\n", ":2:", "must be a number"),
     ("format: itr-categories 1\nbogus: 1\n", ":2:", "unknown key 'bogus'"),
     ("format: [\n", ":2:", "not YAML"),
+    ("format: itr-categories 1\nabout: !!python/name:os.system x\n", ":2:", "not a plain value"),
 ])
 def test_a_bad_categories_file_says_file_and_line(tmp_path: Path, text: str, where: str, says: str) -> None:
     path = tmp_path / "bad.yaml"
@@ -145,3 +149,23 @@ def test_workload_takes_the_categories_given() -> None:
     w = scene_workload(scene)["objects"][0]["W"]  # e^(1/(100 * 1/4)) = 1.04: the thesis' level 1
     assert scene_workload(scene)["objects"][0]["category"]["level"] == 1
     assert scene_workload(scene, categories=mine)["objects"][0]["category"]["level"] == mine.workload_category(w) == 2
+
+
+_THESIS_TEXT = (Path(__file__).resolve().parents[2] / "itr_engine" / "data" / "categories.yaml").read_text("utf-8")
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.integers(0, len(_THESIS_TEXT) - 1), st.integers(0, 30), st.text(max_size=10))
+def test_a_corrupted_categories_file_is_refused_cleanly_or_read(at: int, cut: int, insert: str) -> None:
+    """Any corruption of the thesis' file: a CategoriesError with its file, or a file that reads
+    (and then every lookup works)."""
+    text = _THESIS_TEXT[:at] + insert + _THESIS_TEXT[at + cut:]
+    try:
+        cats = read_categories(text, "fuzz.yaml", base=thesis_categories())
+    except CategoriesError as exc:
+        assert str(exc).startswith("fuzz.yaml")
+        return
+    for value in (0.0, 1.6, 2.0, 50.0):
+        assert cats.fc_category(value) in (1, 2, 3, 4, 5)
+        assert cats.workload_category(value) in (1, 2, 3, 4, 5)
+        assert cats.noq_category(int(value)) in (1, 2, 3, 4, 5)

@@ -111,8 +111,9 @@ def cmd_calibrate(args: argparse.Namespace, out: TextIO) -> int:
         w = cal.workload
         print(f"Workload (Tables 10-11) from the questions of {w['objects']} objects:", file=out)
         for level, (lo, hi) in w["final"].items():
-            note = " (empty: the survey's workloads do not rise above the level below)" if level in w["empty"] else ""
-            print(f"  {level}  W {lo:.4f} - {hi:.4f}{note}", file=out)
+            note = " (empty: its median W is not above the level below's)" if level in w["empty"] else ""
+            print(f"  {level}  W {lo:.4f} - {hi:.4f}   (median W {w['medians'][level]:.4f} of "
+                  f"{len(w['chosen'].get(level, []))} objects){note}", file=out)
         print("  objects whose W is of their questions' level (Table 12): " + ", ".join(
             f"level {k} {v:.0f} %" for k, v in w["percent_match"].items()), file=out)
     print(f"categories written to {args.out} (use it with --categories {args.out})", file=out)
@@ -161,3 +162,10 @@ def print_survey_tables(r: dict[str, Any], out: TextIO) -> None:
     for row in t9["images"]:
         if row["from_table8"] != row["printed"]:
             print(f"  image {row['image']}: ours {row['from_table8']}, printed {row['printed']}", file=out)
+    t10 = r["table10_from_questions"]
+    bounds = ", ".join(f"{hi:.4g}" for _, hi in list(t10["ours"].values())[:-1])
+    print(f"Table 10 from Appendix B's questions (itr calibrate's workload levels): upper bounds {bounds} "
+          "(printed 1.6239, 2.8292, 5.8124, 17.81): not the thesis' method", file=out)
+    print(f"  {t10['why_not']}; objects whose W is of their questions' level: " + ", ".join(
+        f"{k} {v:.0f} % (Table 12: {t10['printed_percent_match'][k]:.0f} %)" for k, v in t10["percent_match"].items()),
+        file=out)

@@ -226,9 +226,11 @@ def calibrate(images: Mapping[str, Agreement], fc: Mapping[str, float], *, base:
 def _calibrate_workload(out: Calibration, objects: Mapping[tuple[str, int], Agreement],
                         workloads: Mapping[tuple[str, int], float]) -> None:
     """Tables 10-11 the same way: an object's level is its mean questions' NOQ level (Table 11), the
-    objects of a level that agree most give its workload range; the file's workload levels rise, so a
-    level's upper bound is the largest of its own and the lower levels' (a level the survey's
-    workloads do not reach above the one below is then empty)."""
+    objects of a level that agree most give its workload range. Those ranges overlap far more than
+    Feature Congestion's (W = e^C spans 1 to 10^7, and objects of one NOQ level span most of it), so the
+    file's levels are not resolved by averaging: the bound between two levels lies halfway, on W's
+    exponential scale, between the median workloads of their chosen objects, and the bounds rise (a
+    level whose median is not above the one below is then empty)."""
     known = {k: a for k, a in objects.items() if k in workloads}
     if not known:
         return
@@ -239,18 +241,22 @@ def _calibrate_workload(out: Calibration, objects: Mapping[tuple[str, int], Agre
     w = {names[k]: workloads[k] for k in known}
     chosen = least_deviation(items, level_of)
     raw, filled = _fill(_ranges(chosen, w))
+    medians = {level: statistics.median(w[k] for k in keys) for level, keys in chosen.items()}
+    for level in filled:  # no object of this level: its range's middle
+        medians[level] = math.sqrt(raw[level][0] * raw[level][1]) if raw[level][0] > 0 else raw[level][1]
     rising: dict[int, tuple[float, float]] = {}
     top = 0.0
     for level in LEVELS:
         lo = top
-        top = math.inf if level == LEVELS[-1] else max(top, raw[level][1])
-        rising[level] = (lo if level > 1 else 0.0, top)
-    empty = [k for k in LEVELS[1:] if rising[k][1] <= rising[k - 1][1]]
+        if level < LEVELS[-1]:
+            top = max(top, round(math.sqrt(medians[level] * medians[level + 1]), 4))
+        rising[level] = (lo, math.inf if level == LEVELS[-1] else top)
+    empty = [k for k in LEVELS[1:-1] if rising[k][1] <= rising[k - 1][1]]
     calibrated = replace(cats, workload=rising, questions_by="the survey's dialogues")
     # Table 12's figure for the survey: per NOQ level, the objects whose W is of the same level
     match = {level: [calibrated.workload_category(w[k]) == level for k in level_of if level_of[k] == level]
              for level in LEVELS}
     percent = {level: round(100 * sum(m) / len(m), 2) for level, m in match.items() if m}
-    out.workload = {"objects": len(known), "chosen": chosen, "ranges": raw, "filled": filled, "final": rising,
-                    "empty": empty, "levels": level_of, "percent_match": percent}
+    out.workload = {"objects": len(known), "chosen": chosen, "ranges": raw, "medians": medians, "filled": filled,
+                    "final": rising, "empty": empty, "levels": level_of, "percent_match": percent}
     out.categories = calibrated

@@ -7,7 +7,7 @@ from typing import Any
 
 from .calibration import Agreement, Calibration, calibrate
 from .categories import thesis_categories
-from .tables import tables
+from .tables import appendix_b, tables
 
 __all__ = ["RATERS", "thesis_calibration", "thesis_survey"]
 
@@ -97,7 +97,27 @@ def _table9(cal: Calibration) -> dict[str, Any]:
                     "(\"we averaged all the categories together\")"}
 
 
+def _table10() -> dict[str, Any]:
+    """The workload levels ``itr calibrate`` would make from Appendix B's 507 objects (one rater's
+    NOQ), beside Table 10, with Table 12's figure for both."""
+    from .reproduction import _recomputed  # E, C, W of a row, as itr reproduce recomputes them
+
+    rows = appendix_b()
+    objects = {(str(r["image"]), i): Agreement((float(r["noq"]),)) for i, r in enumerate(rows)}
+    w = {(str(r["image"]), i): _recomputed(r)["W"] for i, r in enumerate(rows)}
+    cal = calibrate(thesis_ratings(), thesis_fc(), objects=objects, workloads=w, source="Appendix B")
+    ours = cal.workload
+    printed = thesis_categories().workload
+    return {"ours": {k: list(v) for k, v in ours["final"].items()}, "printed": {k: list(v) for k, v in printed.items()},
+            "percent_match": ours["percent_match"], "printed_percent_match": tables()["table12_percent_match"],
+            "reproduced": False,
+            "why_not": "Table 10 was not made from the questions: the thesis cut the sorted distinct workloads at "
+                       "the knee of Figure 21's curve (6.82 to 17.81 as level 4, the part below in three); from "
+                       "the 507 objects' questions, the survey's method gives other bounds, with the matches shown"}
+
+
 def thesis_survey() -> dict[str, Any]:
-    """Tables 7, 8 and 9, recomputed, with the printed values beside ours."""
+    """Tables 7, 8 and 9, recomputed, with the printed values beside ours; and Table 10 as the
+    survey's method would make it from Appendix B's questions."""
     cal = thesis_calibration()
-    return {"table7": _table7(), "table8": _table8(cal), "table9": _table9(cal)}
+    return {"table7": _table7(), "table8": _table8(cal), "table9": _table9(cal), "table10_from_questions": _table10()}

@@ -51,6 +51,21 @@ def test_table9_follows_from_table8_by_averaging_the_overlapping_levels() -> Non
     assert t9["reproduced"] and t9["from_table8_matching"] == 27
 
 
+def test_workload_levels_from_appendix_b_questions_are_reported_beside_table10() -> None:
+    t10 = reproduce()["table10_from_questions"]
+    uppers = [hi for _, hi in t10["ours"].values()]
+    assert uppers == sorted(uppers) and uppers[-1] == float("inf")
+    assert uppers[:4] != [hi for _, hi in t10["printed"].values()][:4] and "knee" in t10["why_not"]
+    assert set(t10["percent_match"]) == {1, 2, 3, 4, 5}
+    out = io.StringIO()
+    assert main(["reproduce"], stdout=out) == 0
+    text = out.getvalue()
+    for words in ("Table 7 (means and deviations of the ratings, 108 cells): REPRODUCED",
+                  "Table 8 (Feature Congestion ranges by least deviation): 7/10 cells NOT reproduced",
+                  "Table 9 (each image one level): 27/27", "Table 10 from Appendix B's questions"):
+        assert words in text
+
+
 def test_table7_means_and_deviations_reproduce() -> None:
     t7 = reproduce()["table7"]
     assert t7["reproduced"] and t7["cells"] == 108

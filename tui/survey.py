@@ -112,7 +112,7 @@ class SurveyApp(App[int]):
     # -- what is on screen -----------------------------------------------------------------------
     def show(self) -> None:
         """The scene at ``index``, or the end."""
-        self.session, self.target = None, None
+        self.session, self.target, self.scene = None, None, None  # no rating until the scene is shown
         self.screen.remove_class("asking")
         progress = self.query_one("#progress", Static)
         if self.index >= len(self.images):
@@ -146,13 +146,16 @@ class SurveyApp(App[int]):
             return  # the person has moved on
         self.scene = scene
         thumb = self.query_one("#scene", Thumbnail)
-        thumb.loading = False
+        thumb.loading, thumb.display = False, True
         thumb.show(picture, scene, Marks())
 
     def _unreadable(self, index: int, exc: ItrError) -> None:
         if index == self.index:
-            self.query_one("#scene", Thumbnail).loading = False
-            self.notify(f"{exc}: s skips it", title="Cannot show this scene", severity="error")
+            thumb = self.query_one("#scene", Thumbnail)
+            thumb.loading, thumb.display = False, False  # not the scene before it
+            self.query_one("#progress", Static).update(f"{index + 1} of {len(self.images)}: "
+                                                       f"{self.images[index].name} cannot be shown: s skips it")
+            self.notify(str(exc), title="Cannot show this scene", severity="error")
 
     # -- answers ---------------------------------------------------------------------------------
     @on(Button.Pressed)
@@ -161,8 +164,8 @@ class SurveyApp(App[int]):
             self.action_rate(int(event.button.id.removeprefix("rate-")))
 
     def action_rate(self, level: int) -> None:
-        if self.index >= len(self.images) or self.screen.has_class("asking"):
-            return
+        if self.index >= len(self.images) or self.screen.has_class("asking") or self.scene is None:
+            return  # the end, a search going on, or a scene not (yet) shown: nothing to rate
         try:
             self.answers.rate(self.images[self.index].name, level)
         except ItrError as exc:  # the file cannot be written: the person sees it, and the scene stays

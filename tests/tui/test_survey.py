@@ -132,6 +132,24 @@ async def test_questions_finds_objects_and_records_how_many_questions(images: Pa
     assert load_categories(cats).questions_by == "the survey's dialogues"
 
 
+async def test_a_scene_that_cannot_be_read_cannot_be_rated_and_is_skipped(images: Path, tmp_path: Path) -> None:
+    (images / "a_broken.jpg").write_bytes(b"not a jpeg at all")
+    out = tmp_path / "ratings.csv"
+    app = SurveyApp(survey_images([str(images)]), SurveyFile(out, "ann"))  # broken.jpg comes first, by name
+    async with app.run_test(size=(100, 32)) as pilot:
+        await _settle(pilot)
+        assert "a_broken.jpg cannot be shown: s skips it" in _progress(app)
+        assert not app.query_one("#scene").display
+        await pilot.press("3")  # nothing to rate: not written
+        await _settle(pilot)
+        assert not out.exists() and "a_broken.jpg" in _progress(app)
+        await pilot.press("s")
+        await _settle(pilot)
+        assert _progress(app).startswith("2 of 4: blocks_01.jpg") and app.query_one("#scene").display
+        await pilot.press("3", "q")
+    assert [r["image"] for r in _rows(out)] == ["blocks_01.jpg"]
+
+
 def test_a_survey_needs_images_and_a_survey_file(tmp_path: Path) -> None:
     with pytest.raises(ItrError, match="no such image or folder"):
         survey_images([str(tmp_path / "nothing")])

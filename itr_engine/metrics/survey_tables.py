@@ -99,12 +99,10 @@ def _table9(cal: Calibration) -> dict[str, Any]:
 
 def _table10() -> dict[str, Any]:
     """The workload levels ``itr calibrate`` would make from Appendix B's 507 objects (one rater's
-    NOQ), beside Table 10, with Table 12's figure for both."""
-    from .reproduction import _recomputed  # E, C, W of a row, as itr reproduce recomputes them
-
+    NOQ and W as it prints them), beside Table 10, with Table 12's figure for both."""
     rows = appendix_b()
     objects = {(str(r["image"]), i): Agreement((float(r["noq"]),)) for i, r in enumerate(rows)}
-    w = {(str(r["image"]), i): _recomputed(r)["W"] for i, r in enumerate(rows)}
+    w = {(str(r["image"]), i): float(r["W"]) for i, r in enumerate(rows)}
     cal = calibrate(thesis_ratings(), thesis_fc(), objects=objects, workloads=w, source="Appendix B")
     ours = cal.workload
     printed = thesis_categories().workload

@@ -30,6 +30,8 @@ EPILOG = """examples:
   itr clutter photo.jpg                          Feature Congestion clutter
   itr clutter photos/ --csv fc.csv --jobs 2      a folder, in parallel
   itr reproduce                                  the thesis' tables recomputed
+  itr survey examples/scenes --rater ann --out ratings.csv   rate scenes 1-5 for clutter
+  itr calibrate ratings.csv --images examples/scenes   clutter categories from the ratings
   itr bench dialogue --scenes 200 --plot q.png   thesis order vs information gain vs optimum
   itr serve --tcp 8765 --store sessions.db       the JSON-lines protocol on 127.0.0.1:8765
   itr bench serve --sessions 200                 concurrent sessions over TCP
@@ -42,7 +44,8 @@ EPILOG = """examples:
 #: needs none); anything else builds them all.
 GROUPS = {"chat": "dialogue", "test": "dialogue", "validate": "flows", "graph": "flows", "serve": "serve",
           "store": "store", "perceive": "perception", "scenes": "perception", "workload": "metrics",
-          "clutter": "metrics", "reproduce": "metrics", "bench": "bench"}
+          "clutter": "metrics", "reproduce": "metrics", "bench": "bench", "calibrate": "calibration",
+          "survey": "calibration"}
 
 
 def _parser(command: str | None = None) -> argparse.ArgumentParser:
@@ -57,7 +60,7 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
                          "workload, a clutter indicator and the dialogue. 'itr tui --help' shows its options.",
                          add_help=False)
     tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
-                     "[--backend NAME] [--ascii] [--debug]")
+                     "[--backend NAME] [--ascii] [--categories FILE] [--debug]")
     for group in [GROUPS[command]] if command in GROUPS else dict.fromkeys(GROUPS.values()):
         import_module(f"{__package__}.{group}").add_commands(sub)
     _own_errors(sub)

@@ -12,6 +12,7 @@ from itr_engine import ItrError
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
 
 from .app import ItrApp
+from .remote_cli import remote_app, remote_options
 
 __all__ = ["main"]
 
@@ -29,12 +30,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception backend (default {DEFAULT_PERCEPTION})")
     p.add_argument("--ascii", action="store_true", help="draw the scene in plain ASCII")
     p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
+    remote_options(p)
     args = p.parse_args(argv)
     camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
     source: str | int | None = args.source if args.source else camera
+    options = {"dialog": args.dialog, "camera": camera, "backend": args.backend, "debug": args.debug,
+               "mode": "ascii" if args.ascii else "auto", "locale": args.locale}
     try:
-        app = ItrApp(source, dialog=args.dialog, camera=camera, backend=args.backend,
-                     mode="ascii" if args.ascii else "auto", debug=args.debug, locale=args.locale)
+        app = remote_app(p, args, options) if args.connect else ItrApp(source, **options)
     except ItrError as exc:
         print(f"itr tui: {exc}", file=sys.stderr)
         return 1

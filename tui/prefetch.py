@@ -268,11 +268,14 @@ def start_from_argv(argv: list[str]) -> None:
     p.add_argument("--backend", default=DEFAULT_PERCEPTION)
     p.add_argument("--dialog")  # (every option that takes a value, so that no value is taken for the source)
     p.add_argument("--locale")
+    p.add_argument("--connect")  # (the scene is the server's: nothing to read here)
+    for option in ("--session", "--token-file"):
+        p.add_argument(option)
     try:
         args, _ = p.parse_known_args(argv)
     except SystemExit:
         return
-    if args.camera is not None or any(a in ("-h", "--help") for a in argv):
+    if args.camera is not None or args.connect is not None or any(a in ("-h", "--help") for a in argv):
         return
     if args.source is None:
         from importlib import resources

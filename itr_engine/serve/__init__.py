@@ -14,14 +14,15 @@ if TYPE_CHECKING:
     from .client import Client
     from .server import Server
     from .store import MemoryStore, RedisStore, SessionStore, SQLiteStore, open_store
-    from .transport import serve_stdio, serve_tcp, serve_unix
+    from .transport import read_token, serve_stdio, serve_tcp, serve_unix
 
-_HOMES = {"Client": "client", "Server": "server", "serve_stdio": "transport", "serve_tcp": "transport",
+_HOMES = {"Client": "client", "Server": "server", "read_token": "transport", "serve_stdio": "transport",
+          "serve_tcp": "transport",
           "serve_unix": "transport",
           "MemoryStore": "store", "RedisStore": "store", "SQLiteStore": "store", "SessionStore": "store",
           "open_store": "store"}
 
 __all__ = ["Client", "MemoryStore", "RedisStore", "SQLiteStore", "Server", "SessionStore", "open_store",
-           "serve_stdio", "serve_tcp", "serve_unix"]
+           "read_token", "serve_stdio", "serve_tcp", "serve_unix"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

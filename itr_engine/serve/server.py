@@ -21,6 +21,7 @@ from ..errors import ItrError, RequestError
 from ..perception.backends import perceive
 from ..scene import Scene
 from ..session import Session
+from . import views
 from .sessions import Sessions
 from .store import MemoryStore, SessionStore
 
@@ -28,7 +29,8 @@ __all__ = ["MAX_DEPTH", "MAX_LINE", "MAX_PER_CONNECTION", "Connection", "Server"
 
 MAX_LINE = 1 << 20  # bytes in one request line (an inline scene of many objects fits)
 MAX_DEPTH = 32  # nesting of JSON arrays and objects
-OPS = ("ping", "flows", "start", "answer", "prompt", "snapshot", "resume", "close", "perceive", "workload")
+OPS = ("ping", "flows", "start", "answer", "prompt", "snapshot", "resume", "close", "perceive", "workload", "view",
+       "sessions")
 
 
 _FLOW_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
@@ -216,12 +218,13 @@ class Server:
         return {"session": sid, "prompt": session.prompt.to_dict(), "finished": session.finished,
                 "result": result.to_dict() if result else None}
 
-    def _scene(self, request: dict[str, Any]) -> Scene:
+    def _scene(self, request: dict[str, Any], frames: list[Any] | None = None) -> Scene:
         """The scene a request gives: inline, perceived from an image, or a detector's output
-        (``detections``, with the image to measure colours in, or ``width`` and ``height``)."""
+        (``detections``, with the image to measure colours in, or ``width`` and ``height``);
+        the image read is added to ``frames``, if given."""
         sources = [k for k in IMAGE_KEYS if k in request]
         if "detections" in request:
-            return self._detected(request, sources)
+            return self._detected(request, sources, frames)
         if len(sources) != 1:
             raise RequestError("bad_request", "give exactly one of 'scene', 'image', 'image_data', 'camera' or "
                                "'video' (or 'detections')")
@@ -229,6 +232,11 @@ class Server:
         if key == "scene":
             return Scene.from_dict(request[key], source="request")
         ref = self._picture(request, key)
+        if frames is not None:  # read once: perceived, and kept (a camera's next frame would differ)
+            from ..perception.image import load_frame
+
+            ref = load_frame(ref, frame=-1 if key == "video" else None)
+            frames.append(ref)
         return perceive(ref, backend=str(request.get("backend", DEFAULT_PERCEPTION)),
                         frame=-1 if key == "video" else None,  # a video gives its latest frame
                         white=_white(request))
@@ -244,7 +252,7 @@ class Server:
             raise RequestError("bad_request", f"{key!r} is a {'base64 string' if key == 'image_data' else 'file path'}")
         return _inline_image(value) if key == "image_data" else self._allowed(value)
 
-    def _detected(self, request: dict[str, Any], sources: list[str]) -> Scene:
+    def _detected(self, request: dict[str, Any], sources: list[str], frames: list[Any] | None = None) -> Scene:
         data, labels = request["detections"], request.get("labels")
         if not isinstance(data, (dict, list)) or not isinstance(labels, (dict, list, type(None))):
             raise RequestError("bad_request", "'detections' is a vision_msgs/Detection2DArray or a list of COCO "
@@ -257,6 +265,8 @@ class Server:
             from ..perception.image import load_frame
 
             picture = load_frame(self._picture(request, sources[0]), frame=-1 if sources[0] == "video" else None)
+            if frames is not None:
+                frames.append(picture)
         size = {k: self._field(request, k, int) for k in ("width", "height") if k in request}
         return Scene.from_detections(data, labels, picture, **size, min_score=request.get("min_score"),
                                      nms_iou=request.get("nms"), source="request")
@@ -286,12 +296,14 @@ class Server:
     def _op_start(self, request: dict[str, Any]) -> dict[str, Any]:
         flow = str(request.get("flow", self.default_flow))
         engine = self.engine(flow)
-        scene = self._scene(request)
+        frames: list[Any] = []
+        scene = self._scene(request, frames)
         prior = request.get("prior")
         if prior is not None and not isinstance(prior, dict):
             raise RequestError("bad_request", "'prior' maps object ids to weights")
         session = engine.start(scene, locale=request.get("locale"), prior=prior)
-        return self._state(self.sessions.create(flow, session), session)
+        kept = {"frame": views.frame_record(frames[0])} if frames else None  # for 'view'
+        return self._state(self.sessions.create(flow, session, extra=kept), session)
 
     def _op_answer(self, request: dict[str, Any]) -> dict[str, Any]:
         sid = self._sid(request)
@@ -327,6 +339,12 @@ class Server:
         with self.sessions.locked(sid):
             self.sessions.close(sid)
         return {"session": sid, "closed": True}
+
+    def _op_view(self, request: dict[str, Any]) -> dict[str, Any]:
+        return views.op_view(self, request)
+
+    def _op_sessions(self, request: dict[str, Any]) -> dict[str, Any]:
+        return views.op_sessions(self, request)
 
     def _op_perceive(self, request: dict[str, Any]) -> dict[str, Any]:
         self._flow_path(str(request.get("flow", self.default_flow)))  # a flow named must be one served

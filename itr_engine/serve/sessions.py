@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import re
 import threading
+import time
 import uuid
 import zlib
 from collections import OrderedDict
@@ -135,10 +136,11 @@ class Sessions:
         return Live(flow, session, version)
 
     # -- writing ----------------------------------------------------------------------------
-    def create(self, flow: str, session: Session, sid: str | None = None) -> str:
-        """Store a new session under a new server-made id (or ``sid``, which must be free)."""
+    def create(self, flow: str, session: Session, sid: str | None = None, extra: dict[str, Any] | None = None) -> str:
+        """Store a new session under a new server-made id (or ``sid``, which must be free);
+        ``extra`` is kept in its record for good (the frame it was started on: ``views``)."""
         sid = sid or new_id()
-        record = {"flow": flow, "snapshot": session.to_dict(), "turns": 0}
+        record = {**(extra or {}), "flow": flow, "snapshot": session.to_dict(), "turns": 0, "updated": time.time()}
         try:
             version = self.store.put(sid, record, version=None)
         except StoreConflict as exc:
@@ -167,8 +169,8 @@ class Sessions:
             try:
                 live.session.answer(text)
                 out = {**reply(sid, live.session), "turn": done + 1}
-                new = {"flow": live.flow, "snapshot": live.session.to_dict(), "turns": done + 1,
-                       "last": {"turn": done + 1, "reply": out}}
+                new = {**record, "flow": live.flow, "snapshot": live.session.to_dict(), "turns": done + 1,
+                       "last": {"turn": done + 1, "reply": out}, "updated": time.time()}
                 version = self.store.put(sid, new, version=live.version)
             except StoreConflict:
                 self._drop(sid)  # the changed copy is never published

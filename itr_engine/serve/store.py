@@ -162,6 +162,11 @@ class SQLiteStore:
     def ids(self) -> list[str]:
         return [r[0] for r in self._run("list sessions", "SELECT id FROM sessions ORDER BY id")]
 
+    def recent(self, limit: int) -> list[str]:
+        """The ids of the ``limit`` sessions written last, newest first (``sessions`` op)."""
+        return [r[0] for r in self._run("list sessions", "SELECT id FROM sessions ORDER BY updated DESC, id LIMIT ?",
+                                        (limit,))]
+
     def backup(self, dest: str | Path) -> int:
         """A consistent copy of the store in the SQLite file ``dest`` (sqlite3's online backup,
         safe while servers write); the number of sessions copied."""

@@ -1,0 +1,140 @@
+"""What a remote front end needs of a running session (``itr tui --connect``, ``itr web``).
+
+Two ops, documented in ``docs/protocol.md``: ``view`` gives one session as a screen shows it
+(the prompt, the scene's objects and their workload, the dialogue so far, the turn count and
+a small JPEG of the frame the session was started on), ``sessions`` lists the newest sessions
+in the store (for ``--session newest``). Nothing here writes a session; both read the store,
+which is the truth, so what another server or client answered shows at the next ``view``.
+
+The frame is kept in the session's record when ``start`` perceives an image (``frame_record``):
+shrunk to fit 320x240 and JPEG-encoded in at most :data:`MAX_FRAME` bytes, so a record stays
+small. A session started on a scene given as objects has no frame stored: ``view`` draws the
+objects instead (as ``itr tui`` does for a scene file).
+"""
+
+from __future__ import annotations
+
+import base64
+import time
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, Any
+
+from ..errors import RequestError
+from .store import Stored
+
+if TYPE_CHECKING:
+    import numpy as np
+
+#: The server (``server.Server``; not imported here: it imports this module).
+Server = Any
+
+__all__ = ["FRAME_SIZE", "MAX_FRAME", "MAX_LISTED", "MAX_SCAN", "frame_record", "op_sessions", "op_view"]
+
+#: The largest frame kept, in pixels (a terminal thumbnail is at most about 100x70 pixels; a
+#: browser draws the same cells).
+FRAME_SIZE = (320, 240)
+#: Bytes of a kept frame's JPEG at most (about 22 KB of base64 in the record).
+MAX_FRAME = 16 * 1024
+#: Sessions one ``sessions`` reply lists at most.
+MAX_LISTED = 100
+#: Records a ``sessions`` request reads at most, looking for open ones.
+MAX_SCAN = 2000
+_QUALITIES = (80, 65, 50, 35)
+
+
+def frame_record(image: np.ndarray) -> dict[str, Any]:
+    """A BGR frame as the record keeps it: ``{"jpeg": base64, "width", "height"}``, shrunk to
+    fit :data:`FRAME_SIZE` and encoded in at most :data:`MAX_FRAME` bytes (a lower quality,
+    then a smaller size, until it fits)."""
+    import cv2
+
+    h, w = image.shape[:2]
+    scale = min(1.0, FRAME_SIZE[0] / w, FRAME_SIZE[1] / h)
+    while True:
+        size = (max(int(w * scale), 1), max(int(h * scale), 1))
+        small = cv2.resize(image, size, interpolation=cv2.INTER_AREA) if scale < 1 else image
+        for quality in _QUALITIES:
+            ok, data = cv2.imencode(".jpg", small, [cv2.IMWRITE_JPEG_QUALITY, quality])
+            if ok and len(data) <= MAX_FRAME:
+                return {"jpeg": base64.b64encode(data.tobytes()).decode("ascii"), "width": size[0],
+                        "height": size[1]}
+        scale /= 2
+
+
+def _flag(request: dict[str, Any], name: str, default: bool) -> bool:
+    value = request.get(name, default)
+    if not isinstance(value, bool):
+        raise RequestError("bad_request", f"{name!r} is true or false")
+    return value
+
+
+def _count(request: dict[str, Any], name: str, low: int, high: int, default: int | None) -> int | None:
+    value = request.get(name, default)
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        raise RequestError("bad_request", f"{name!r} is a whole number from {low} to {high}")
+    return value
+
+
+def op_view(server: Server, request: dict[str, Any]) -> dict[str, Any]:
+    """The ``view`` op: one session as a screen shows it (see docs/protocol.md)."""
+    from ..metrics import flow_attributes, scene_workload
+
+    sid = server._sid(request)
+    since = _count(request, "since", 0, 10**9, None)
+    with_frame, with_snapshot = _flag(request, "frame", True), _flag(request, "snapshot", False)
+    with server.sessions.locked(sid):
+        live, record = server.sessions.current(sid)
+        turn = int(record.get("turns", 0))
+        if since is not None and since == turn:
+            return {"session": sid, "turn": turn, "unchanged": True}
+        session = live.session
+        scene = session.scene
+        snapshot = session.to_dict()
+        reply = {**server._state(sid, session), "turn": turn, "flow": live.flow, "locale": snapshot.get("locale"),
+                 "scene": scene.to_dict(),
+                 "workload": scene_workload(scene, flow_attributes(server.engine(live.flow).flow.spec, scene)),
+                 "history": [{"role": e["role"], "text": e["text"]} for e in session.transcript]}
+    if with_snapshot:
+        reply["snapshot"] = snapshot
+    if with_frame:
+        frame = record.get("frame")
+        if not isinstance(frame, dict):
+            from ..perception import render_scene
+
+            frame = frame_record(render_scene(scene))
+        reply["frame"] = {**frame, "format": "jpeg"}
+    return reply
+
+
+def op_sessions(server: Server, request: dict[str, Any]) -> dict[str, Any]:
+    """The ``sessions`` op: the newest sessions in the store, newest first (see docs/protocol.md)."""
+    limit = _count(request, "limit", 1, MAX_LISTED, 20)
+    assert limit is not None
+    only_open = _flag(request, "open", False)
+    store = server.store
+    recent = getattr(store, "recent", None)
+    if callable(recent):  # the SQLite store orders by its own column
+        ids = [str(i) for i in recent(MAX_SCAN)]
+        records: Iterator[tuple[str, Stored | None]] = ((sid, store.get(sid)) for sid in ids)
+    else:
+        ids = store.ids()
+        if len(ids) > MAX_SCAN:
+            raise RequestError("too_many", f"the store holds {len(ids)} sessions, more than the {MAX_SCAN} this "
+                               "server reads to order them; name the session")
+        found = [(sid, store.get(sid)) for sid in ids]
+        records = iter(sorted(found, key=lambda f: -float(f[1].record.get("updated", 0)) if f[1] else 0))
+    out = []
+    for sid, stored in records:
+        if stored is None:
+            continue  # closed meanwhile
+        snapshot = stored.record.get("snapshot")
+        finished = isinstance(snapshot, dict) and snapshot.get("result") is not None
+        if only_open and finished:
+            continue
+        out.append({"session": sid, "flow": stored.record.get("flow"), "turn": int(stored.record.get("turns", 0)),
+                    "finished": finished, "updated": stored.record.get("updated")})
+        if len(out) == limit:
+            break
+    return {"sessions": out, "time": round(time.time(), 3)}

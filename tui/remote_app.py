@@ -1,0 +1,154 @@
+"""The app as the screen of a running robot (``itr tui --connect``): ``ItrApp`` driving a
+:class:`~itr_tui.remote.RemoteSession` instead of a local session.
+
+Everything the server does is a request, so every one runs in a worker thread (the screen
+never waits for the network): attaching or starting a session, each answer, and the poll
+every :data:`~itr_tui.remote.POLL_EVERY` seconds that shows what other clients answered.
+The dialogue log is written from the server's history (``robot:``, ``you:`` for this
+screen's answers, ``other:`` for another client's); the panes are ItrApp's own. A server
+that goes away is said in one line above the dialogue, and the screen keeps what it showed
+until the server is back.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+from typing import Any, cast
+
+from rich.text import Text
+from textual import work
+from textual.widgets import Input, Static
+
+from itr_engine import ItrError, Session
+
+from .app import ItrApp
+from .model import Loaded
+from .remote import POLL_EVERY, Remote, RemoteSession, outlook_unknown
+from .widgets import DialogueLog
+
+__all__ = ["RemoteApp"]
+
+LABELS = {"robot": ("robot: ", "bold"), "you": ("you:   ", "cyan"), "other": ("other: ", "magenta"),
+          "note": ("note:  ", "italic yellow")}
+
+
+class RemoteApp(ItrApp):
+    """``ItrApp`` on a session of an ``itr serve`` (see the module's docstring)."""
+
+    def __init__(self, source: str | int | None, remote: Remote, **options: Any) -> None:
+        super().__init__(source, **options)
+        self.remote = remote
+        self._polling = False
+
+    @property
+    def remote_session(self) -> RemoteSession | None:
+        return self.remote.session
+
+    def on_mount(self) -> None:  # (after ItrApp.on_mount: Textual calls each class's handler)
+        self.query_one("#right").mount(Static("", id="link"), before=0)
+        self.query_one("#link").display = False
+        self.remote.link.on_change = lambda text: self.call_from_thread(self._link_said, text)
+        self.set_interval(POLL_EVERY, self._poll)
+
+    def on_unmount(self) -> None:
+        self.remote.link.close()  # a load waiting for the server gives up
+
+    def _link_said(self, text: str | None) -> None:
+        """The one line saying the server is lost (None: it is back)."""
+        link = self.query_one("#link", Static)
+        link.update(Text(text or "", style="bold white on dark_red"))
+        link.display = text is not None
+        if text is None:
+            self.notify("The robot's server is back.", timeout=3)
+
+    # -- loading and starting: the server's session instead of one made here ---------------------
+    def _read(self, source: str | int) -> Any:
+        try:
+            loaded = self.remote.load(source)
+        except ItrError as exc:
+            return partial(self._load_failed, source, exc)
+        return partial(self._scene_ready, loaded)
+
+    def _scene_ready(self, loaded: Loaded) -> None:
+        if self.remote.engine is not None:
+            self.engine = self.remote.engine  # the session's own flow, for the look-ahead
+        super()._scene_ready(loaded)
+
+    def _start(self) -> None:
+        # driven like a local Session: it has every member ItrApp uses (remote.py)
+        self.session = cast(Session, self.remote.session)
+        answer = self.query_one("#answer", Input)
+        answer.disabled = False
+        answer.value = ""
+        self._remote_moved()
+        answer.focus()
+
+    def look_ahead(self, loaded: Loaded, snapshot: dict[str, Any], turn: int) -> Any:
+        if self.remote.engine is None:  # the server's flow is not here (or not this version of it)
+            self._outlook_ready(turn, outlook_unknown(loaded))
+            return None
+        return super().look_ahead(loaded, snapshot, turn)  # (ItrApp's worker)
+
+    # -- answers and what others answer ------------------------------------------------------------
+    def answer(self, text: str) -> None:
+        session = self.remote_session
+        if session is None or session.finished:
+            super().answer(text)  # (after the end: r, o, q as in the local app)
+            return
+        self._line("you", text or "(nothing)")
+        self.send_answer(session, text)
+
+    @work(thread=True, group="remote")
+    def send_answer(self, session: RemoteSession, text: str) -> None:
+        try:
+            session.answer(text)
+        except ItrError as exc:
+            if exc.code != "closed":  # (closed: kept, and sent when the server is back; the link says so)
+                self.call_from_thread(self.notify, str(exc), severity="error")
+            return
+        self.call_from_thread(self._remote_moved)
+
+    def _poll(self) -> None:
+        session = self.remote_session
+        if session is not None and not self._polling and (not session.finished or session.pending):
+            self._polling = True
+            self.poll_remote(session)
+
+    @work(thread=True, group="remote")
+    def poll_remote(self, session: RemoteSession) -> None:
+        try:
+            moved = session.poll()
+        except ItrError as exc:
+            if exc.code != "closed":  # (closed: the link's line says so, and the next poll tries again)
+                self.call_from_thread(self.notify, str(exc), severity="error", timeout=8)
+            moved = False
+        finally:
+            self._polling = False
+        if moved:
+            self.call_from_thread(self._remote_moved)
+
+    def _remote_moved(self) -> None:
+        """Show what the session has become: the lines said since, then the prompt (its text and
+        messages written by ItrApp._show, as in the local app)."""
+        session = self.remote_session
+        if session is None or cast(object, session) is not self.session:
+            return  # another session is on screen by now
+        if session.shown_turn == session.turn:
+            return  # shown already (an answer's reply and a poll may both report one turn)
+        for who, text in session.new_lines():
+            self._line(who, text)
+        self._show(session.prompt)
+
+    def _line(self, who: str, text: str) -> None:
+        label, style = LABELS[who]
+        self.query_one("#dialogue", DialogueLog).say(Text(label + text, style=style))
+        self.transcript.add({"robot": "engine", "you": "person"}.get(who, "other"), text)
+
+    def action_restart(self) -> None:
+        try:
+            again = self.remote.again()
+        except ItrError as exc:
+            self.notify(str(exc), severity="warning", timeout=6)
+            return
+        self.query_one("#thumb").loading = True
+        self.load(again)

@@ -175,7 +175,7 @@ class RemoteSession:
         assert self.pending is not None
         turn, text = self.pending
         try:
-            self.link.request("answer", session=self.sid, text=text, turn=turn)
+            reply = self.link.request("answer", session=self.sid, text=text, turn=turn)
         except ProtocolError as exc:
             if exc.code == "closed":
                 raise  # kept in pending
@@ -183,9 +183,17 @@ class RemoteSession:
             self.mine.discard(turn)
             if exc.code != "turn_mismatch":
                 raise
-            self.note = f"Another screen answered first, so your {text!r} was not applied."
+            reply = {}
         self.pending = None
         self._refresh(None)
+        # the reply stored for this turn (``repeated``): this answer sent before, or another
+        # client's answer of the same turn, which the history tells
+        said = [e["text"] for e in self.view.get("history", []) if e["role"] == "person"]
+        back = self.turn - turn + 1  # (the history may have lost its oldest entries: counted from the end)
+        theirs = reply.get("repeated") and 0 < back <= len(said) and said[-back] != text
+        if not reply or theirs:
+            self.mine.discard(turn)
+            self.note = f"Another screen answered first, so your {text!r} was not applied."
 
     def poll(self) -> bool:
         """Send an answer kept while the server was lost, then look whether the session moved

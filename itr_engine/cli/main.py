@@ -16,6 +16,8 @@ __all__ = ["main"]
 EPILOG = """examples:
   itr tui                                        the terminal app on the bundled scene
   itr tui examples/scenes/figure23.jpg --dialog thesis
+  itr tui --connect tcp://robot:8765 --session newest   the screen of a running robot
+  itr web --connect tcp://robot:8765 --session newest   the same in a web browser
   itr chat examples/scenes/figure6.json          talk through the thesis dialogue
   itr chat examples/scenes/figure6.json --dialog menu --transcript talk.jsonl
   itr validate my_flow.yaml                      file:line:col: message for each problem
@@ -57,7 +59,10 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
                          "workload, a clutter indicator and the dialogue. 'itr tui --help' shows its options.",
                          add_help=False)
     tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
-                     "[--backend NAME] [--ascii] [--debug]")
+                     "[--backend NAME] [--ascii] [--debug] [--connect URL --session ID|newest]")
+    web = sub.add_parser("web", help="the terminal app in a web browser (textual-serve), e.g. beside a robot",
+                         description="'itr web --help' shows its options.", add_help=False)
+    web.add_argument("rest", nargs=argparse.REMAINDER, help="[--host H] [--port P] [TUI options]")
     for group in [GROUPS[command]] if command in GROUPS else dict.fromkeys(GROUPS.values()):
         import_module(f"{__package__}.{group}").add_commands(sub)
     _own_errors(sub)
@@ -91,6 +96,11 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
             return _tui(args_list[debug + 1:] + (["--debug"] if debug else []), io)
         except KeyboardInterrupt:  # Ctrl+C while the app is still starting (once it runs, Ctrl+C is a key)
             return _interrupted(io)
+    if args_list[debug:debug + 1] == ["web"]:  # the app in a browser (tui/web.py): options as itr tui's
+        from itr_tui.web import main as web_main
+
+        served: int = web_main(args_list[debug + 1:] + (["--debug"] if debug else []))
+        return served
     args, extra = _parser(args_list[debug] if len(args_list) > debug else None).parse_known_args(args_list)
     if extra:
         args.usage(f"unrecognized arguments: {' '.join(extra)}")

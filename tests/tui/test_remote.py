@@ -1,0 +1,199 @@
+"""``itr tui --connect``: the app as the screen of a running robot, on real ``itr serve --tcp``
+processes (tui/remote.py, tui/remote_app.py), driven with Pilot as a person would."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import pytest
+from itr_tui.launch import main as tui_main
+from itr_tui.remote import ATTACH, Link, Remote, parse_url
+from itr_tui.remote_app import RemoteApp
+from textual.widgets import Input, RichLog, Static
+
+from itr_engine import ItrError
+from itr_engine.serve import Client
+
+from ..conftest import ROOT
+
+BUNDLED = ROOT / "itr_engine" / "data" / "figure26.jpg"
+SERVE = [sys.executable, "-m", "itr_engine.cli", "serve"]
+
+
+class Robot:
+    """An ``itr serve --tcp`` process on a SQLite store, that can be killed and started again on
+    the same port."""
+
+    def __init__(self, store: Path) -> None:
+        self.store = store
+        self.port = 0
+        self.proc: subprocess.Popen[str] | None = None
+
+    def start(self) -> Robot:
+        self.proc = subprocess.Popen([*SERVE, "--tcp", f"127.0.0.1:{self.port}", "--store", str(self.store)],
+                                     stderr=subprocess.PIPE, text=True)
+        assert self.proc.stderr is not None
+        line = self.proc.stderr.readline()
+        found = re.search(r"listening on 127\.0\.0\.1:(\d+)", line)
+        assert found, line
+        self.port = int(found.group(1))
+        return self
+
+    @property
+    def url(self) -> str:
+        return f"tcp://127.0.0.1:{self.port}"
+
+    def client(self) -> Client:
+        return Client.connect(self.port)
+
+    def kill(self) -> None:
+        assert self.proc is not None and self.proc.stderr is not None
+        self.proc.kill()  # SIGKILL: the store is all that is left
+        self.proc.wait(timeout=10)
+        self.proc.stderr.close()
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()
+            self.proc.wait(timeout=60)
+        if self.proc is not None and self.proc.stderr is not None:
+            self.proc.stderr.close()
+
+
+@pytest.fixture
+def robot(tmp_path: Path) -> Iterator[Robot]:
+    server = Robot(tmp_path / "sessions.db").start()
+    yield server
+    server.stop()
+
+
+async def _until(pilot, what: Callable[[], bool], seconds: float = 30.0) -> None:  # type: ignore[no-untyped-def]
+    """Let the app run until ``what`` holds (the server answers in worker threads)."""
+    for _ in range(int(seconds / 0.05)):
+        if what():
+            return
+        await pilot.pause(0.05)
+    raise AssertionError(f"the app did not get there in time; its dialogue:\n{_log(pilot.app)}")
+
+
+def _log(app: RemoteApp) -> str:
+    return "\n".join(str(line.text) for line in app.query_one("#dialogue", RichLog).lines)
+
+
+async def _say(pilot, app: RemoteApp, text: str) -> None:  # type: ignore[no-untyped-def]
+    turn = app.remote.session.turn if app.remote.session else 0
+    box = app.query_one("#answer", Input)
+    box.focus()
+    box.value = text
+    await pilot.press("enter")
+    await _until(pilot, lambda: app.remote.session is not None and app.remote.session.turn > turn)
+    await pilot.pause()
+
+
+def _app(robot: Robot, source: str | None = None, attach: str | None = None) -> RemoteApp:
+    remote = Remote(Link(robot.url), attach=attach)
+    return RemoteApp(ATTACH if attach else source, remote, measure=False)
+
+
+def _stored(robot: Robot, sid: str) -> dict:  # type: ignore[type-arg]
+    with robot.client() as client:
+        return client.request("view", session=sid, frame=False)
+
+
+async def test_a_dialogue_started_from_here_plays_to_the_end_on_the_server(robot: Robot) -> None:
+    app = _app(robot, str(BUNDLED))
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _until(pilot, lambda: app.session is not None)
+        assert "What colour is it?" in _log(app)
+        assert app.loaded is not None and len(app.loaded.scene.objects) == 11
+        assert app.query_one("#candidates").row_count == 11  # type: ignore[attr-defined]
+        for text in ("gren", "2", "yes"):
+            await _say(pilot, app, text)
+        assert "Found it: the green rectangle at top right" in _log(app)
+        sid = app.remote.session.sid  # type: ignore[union-attr]
+        assert app.session is not None and app.session.finished
+    view = _stored(robot, sid)  # the server's record is the dialogue the screen showed
+    assert view["finished"] and view["result"]["outcome"] == "identified" and view["turn"] == 3
+
+
+async def test_attaching_shows_the_dialogue_so_far_and_what_another_client_answers(robot: Robot) -> None:
+    with robot.client() as other:
+        started = other.request("start", image_data=_b64(BUNDLED))
+        sid = started["session"]
+        other.request("answer", session=sid, text="green", turn=1)
+        app = _app(robot, attach="newest")
+        async with app.run_test(size=(120, 36)) as pilot:
+            await _until(pilot, lambda: app.session is not None)
+            log = _log(app)
+            assert "What colour is it?" in log and "other: green" in log and "Which one is it?" in log
+            assert app.remote.session is not None and app.remote.session.sid == sid
+            assert app.query_one("#candidates").row_count == 4  # type: ignore[attr-defined]
+            other.request("answer", session=sid, text="2", turn=2)  # the robot's own screen answers
+            await _until(pilot, lambda: "Is this it" in _log(app))  # seen by polling
+            assert "other: 2" in _log(app)
+            await _say(pilot, app, "yes")
+            assert "Found it" in _log(app)
+            assert _log(app).count("Is this it") == 1  # each line once
+        assert other.request("view", session=sid, frame=False)["result"]["outcome"] == "identified"
+
+
+async def test_an_answer_another_screen_gave_first_is_not_applied_twice(robot: Robot) -> None:
+    with robot.client() as other:
+        sid = other.request("start", image_data=_b64(BUNDLED))["session"]
+        app = _app(robot, attach=sid)
+        async with app.run_test(size=(120, 36)) as pilot:
+            await _until(pilot, lambda: app.session is not None)
+            app._polling = True  # (as if its next look were still to come)
+            other.request("answer", session=sid, text="green", turn=1)  # before this screen has seen it
+            session = app.remote.session
+            assert session is not None and session.turn == 0
+            await _say(pilot, app, "blue")  # sent as turn 1: refused, theirs stands
+            await _until(pilot, lambda: "answered first" in _log(app), 10)
+            assert "other: green" in _log(app)
+        assert other.request("view", session=sid, frame=False)["turn"] == 1
+
+
+async def test_the_server_killed_mid_dialogue_comes_back_and_the_dialogue_ends_identified(robot: Robot) -> None:
+    app = _app(robot, str(BUNDLED))
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _until(pilot, lambda: app.session is not None)
+        await _say(pilot, app, "gren")
+        robot.kill()
+        box = app.query_one("#answer", Input)
+        box.value = "2"
+        await pilot.press("enter")  # typed while the server is gone: kept, and sent when it is back
+        link = app.query_one("#link", Static)
+        await _until(pilot, lambda: bool(link.display))
+        assert "Lost the robot's server" in str(link.render())
+        assert "What colour is it?" in _log(app) and "you:   2" in _log(app)  # the screen is kept
+        robot.start()  # the same port, the same SQLite store
+        await _until(pilot, lambda: "Is this it" in _log(app))
+        assert not link.display
+        await _say(pilot, app, "yes")
+        assert "Found it: the green rectangle at top right" in _log(app)
+        sid = app.remote.session.sid  # type: ignore[union-attr]
+    view = _stored(robot, sid)
+    assert view["result"]["outcome"] == "identified" and view["turn"] == 3
+
+
+def test_urls_and_options_are_checked_before_anything_is_sent(capsys: pytest.CaptureFixture[str]) -> None:
+    assert parse_url("tcp://127.0.0.1:8765") == ("tcp", "127.0.0.1", 8765)
+    assert parse_url("unix:/run/itr.sock") == ("unix", "/run/itr.sock", 0)
+    for bad in ("127.0.0.1:8765", "tcp://host", "tcp://host:99999", "unix:", "http://x:1"):
+        with pytest.raises(ItrError, match=r"tcp://HOST:PORT|unix:PATH"):
+            parse_url(bad)
+    with pytest.raises(SystemExit):
+        tui_main(["--connect", "tcp://127.0.0.1:1", "--session", "newest", str(BUNDLED)])
+    assert "not both" in capsys.readouterr().err
+    assert tui_main(["--connect", "nowhere"]) == 1
+    assert "give tcp://HOST:PORT or unix:PATH" in capsys.readouterr().err
+
+
+def _b64(path: Path) -> str:
+    import base64
+
+    return base64.b64encode(path.read_bytes()).decode("ascii")

@@ -30,9 +30,11 @@ lint: setup
 	$(BIN)/ruff check itr_engine tui tests examples plugins
 	$(BIN)/mypy
 
+# redis-server for the Redis store's tests; Debian's chromium and its driver for the browser test of itr web
 services:
-	@command -v redis-server >/dev/null || (apt-get update -qq && apt-get install -y -qq redis-server >/dev/null) \
-	  || echo "note: redis-server could not be installed; the Redis store tests will be skipped"
+	@(command -v redis-server && command -v chromium && command -v chromedriver) >/dev/null \
+	  || (apt-get update -qq && apt-get install -y -qq redis-server chromium chromium-driver >/dev/null) \
+	  || echo "note: redis-server or chromium could not be installed; the tests that need them will say so"
 
 test: lint services bytecode
 	$(BIN)/pytest

@@ -161,7 +161,7 @@ def test_each_command_is_built_by_the_group_the_table_names() -> None:
 
     def commands(parser: argparse.ArgumentParser) -> set[str]:
         sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-        return set(sub.choices) - {"tui"}
+        return set(sub.choices) - {"tui", "web"}  # (each runs the app: tui/)
 
     assert commands(_parser()) == set(GROUPS)
     for command, group in GROUPS.items():

@@ -106,8 +106,7 @@ class Link:
             self._client = None
         if self.lost is None:
             self.lost = why
-            self.on_change(f"Lost the robot's server at {self.url} ({why}); trying again every "
-                           f"{POLL_EVERY:g} s, the screen keeps the dialogue")
+            self.on_change(f"Lost the robot's server {self.url}, trying again ({why})")
 
     def _back(self) -> None:
         if self.lost is not None:

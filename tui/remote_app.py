@@ -45,8 +45,10 @@ class RemoteApp(ItrApp):
         return self.remote.session
 
     def on_mount(self) -> None:  # (after ItrApp.on_mount: Textual calls each class's handler)
-        self.query_one("#right").mount(Static("", id="link"), before=0)
-        self.query_one("#link").display = False
+        link = Static("", id="link")
+        link.styles.height = 1  # one line, whatever the width (cut short with an ellipsis)
+        link.display = False
+        self.query_one("#right").mount(link, before=0)
         self.remote.link.on_change = lambda text: self.call_from_thread(self._link_said, text)
         self.set_interval(POLL_EVERY, self._poll)
 
@@ -56,7 +58,7 @@ class RemoteApp(ItrApp):
     def _link_said(self, text: str | None) -> None:
         """The one line saying the server is lost (None: it is back)."""
         link = self.query_one("#link", Static)
-        link.update(Text(text or "", style="bold white on dark_red"))
+        link.update(Text(text or "", style="bold white on dark_red", no_wrap=True, overflow="ellipsis"))
         link.display = text is not None
         if text is None:
             self.notify("The robot's server is back.", timeout=3)

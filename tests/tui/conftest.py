@@ -22,14 +22,15 @@ class Robot:
     """An ``itr serve --tcp`` process on a SQLite store, that can be killed and started again on
     the same port."""
 
-    def __init__(self, store: Path) -> None:
+    def __init__(self, store: Path, *extra: str) -> None:
         self.store = store
+        self.extra = extra
         self.port = 0
         self.proc: subprocess.Popen[str] | None = None
 
     def start(self) -> Robot:
-        self.proc = subprocess.Popen([*SERVE, "--tcp", f"127.0.0.1:{self.port}", "--store", str(self.store)],
-                                     stderr=subprocess.PIPE, text=True)
+        self.proc = subprocess.Popen([*SERVE, "--tcp", f"127.0.0.1:{self.port}", "--store", str(self.store),
+                                      *self.extra], stderr=subprocess.PIPE, text=True)
         assert self.proc.stderr is not None
         line = self.proc.stderr.readline()
         found = re.search(r"listening on 127\.0\.0\.1:(\d+)", line)

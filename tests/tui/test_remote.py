@@ -126,6 +126,24 @@ async def test_the_server_killed_mid_dialogue_comes_back_and_the_dialogue_ends_i
     assert view["result"]["outcome"] == "identified" and view["turn"] == 3
 
 
+async def test_the_servers_token_is_given_and_a_wrong_one_is_said_not_retried(tmp_path: Path) -> None:
+    token = tmp_path / "token"
+    token.write_text("robot-secret\n")
+    robot = Robot(tmp_path / "sessions.db", "--token-file", str(token)).start()
+    try:
+        for given, works in (("robot-secret", True), ("guess", False)):
+            app = RemoteApp(str(BUNDLED), Remote(Link(robot.url, given)), measure=False)
+            async with app.run_test(size=(120, 36)) as pilot:
+                indicator = app.query_one("#indicator", Static)
+                await _until(pilot, lambda a=app, i=indicator: a.session is not None  # type: ignore[misc]
+                             or "No scene" in str(i.render()))
+                assert (app.session is not None) == works
+                if not works:
+                    assert "unauthorized" in str(indicator.render()) and not app.query_one("#link").display
+    finally:
+        robot.stop()
+
+
 def test_urls_and_options_are_checked_before_anything_is_sent(capsys: pytest.CaptureFixture[str]) -> None:
     assert parse_url("tcp://127.0.0.1:8765") == ("tcp", "127.0.0.1", 8765)
     assert parse_url("unix:/run/itr.sock") == ("unix", "/run/itr.sock", 0)

@@ -14,23 +14,11 @@ from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
 from .app import ItrApp
 from .remote_cli import remote_app, remote_options
 
-__all__ = ["main"]
+__all__ = ["main", "parser"]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="itr tui", description="Find an object by answering the robot's questions: "
-                                "the scene drawn in the terminal, the candidates with their workload, a clutter "
-                                "indicator and the dialogue. Press ? in the app for its keys.")
-    p.add_argument("source", nargs="?", metavar="IMAGE|SCENE.json", help="default: the bundled scene (Figure 26)")
-    p.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"flow file or packaged name (default "
-                   f"{DEFAULT_DIALOG}: information gain; --dialog thesis gives the thesis method)")
-    p.add_argument("--locale", metavar="LOCALE", help="the language of the dialogue, one the flow has (adaptive "
-                   "and kitchen: en, fr, es; answers are understood in it); default the flow's own")
-    p.add_argument("--camera", metavar="N|VIDEO", help="camera index or video file; c takes a frame")
-    p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception backend (default {DEFAULT_PERCEPTION})")
-    p.add_argument("--ascii", action="store_true", help="draw the scene in plain ASCII")
-    p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
-    remote_options(p)
+    p = parser()
     args = p.parse_args(argv)
     camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
     source: str | int | None = args.source if args.source else camera
@@ -48,6 +36,24 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"itr tui: unexpected error: {type(app.failure).__name__}: {app.failure}{where} "
               "(itr tui --debug shows it)", file=sys.stderr)
     return app.return_code or (1 if app.failure is not None else 0)
+
+
+def parser() -> argparse.ArgumentParser:
+    """``itr tui``'s options (``itr web`` checks the ones it is given with it)."""
+    p = argparse.ArgumentParser(prog="itr tui", description="Find an object by answering the robot's questions: "
+                                "the scene drawn in the terminal, the candidates with their workload, a clutter "
+                                "indicator and the dialogue. Press ? in the app for its keys.")
+    p.add_argument("source", nargs="?", metavar="IMAGE|SCENE.json", help="default: the bundled scene (Figure 26)")
+    p.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"flow file or packaged name (default "
+                   f"{DEFAULT_DIALOG}: information gain; --dialog thesis gives the thesis method)")
+    p.add_argument("--locale", metavar="LOCALE", help="the language of the dialogue, one the flow has (adaptive "
+                   "and kitchen: en, fr, es; answers are understood in it); default the flow's own")
+    p.add_argument("--camera", metavar="N|VIDEO", help="camera index or video file; c takes a frame")
+    p.add_argument("--backend", default=DEFAULT_PERCEPTION, help=f"perception backend (default {DEFAULT_PERCEPTION})")
+    p.add_argument("--ascii", action="store_true", help="draw the scene in plain ASCII")
+    p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
+    remote_options(p)
+    return p
 
 
 def _crash_log(error: BaseException) -> Path | None:

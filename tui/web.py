@@ -57,6 +57,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ModuleNotFoundError:
         print("itr web: needs textual-serve: pip install 'itr_engine[web]' (make setup installs it)", file=sys.stderr)
         return 1
+    _check(tui_args)
     token = _token(args, p)
     if args.host not in LOOPBACK and token is None:
         print(f"itr web: listening on {args.host}, not only this machine, without a token: anyone who reaches the "
@@ -65,6 +66,23 @@ def main(argv: Sequence[str] | None = None) -> int:
     server = _server_class()(command, host=args.host, port=args.port, token=token, font_size=args.font_size)
     asyncio.run(server.run())
     return 0
+
+
+def _check(tui_args: list[str]) -> None:
+    """The TUI options, checked now (each page's app would only end with the error)."""
+    from itr_engine import ItrError
+
+    from .launch import parser
+    from .remote import parse_url
+
+    tui = parser()
+    tui.prog = "itr web"
+    checked = tui.parse_args(tui_args)
+    if checked.connect:
+        try:
+            parse_url(checked.connect)
+        except ItrError as exc:
+            tui.error(str(exc))
 
 
 def _token(args: argparse.Namespace, p: argparse.ArgumentParser) -> str | None:

@@ -161,3 +161,13 @@ def _b64(path: Path) -> str:
     import base64
 
     return base64.b64encode(path.read_bytes()).decode("ascii")
+
+
+def test_nothing_is_read_ahead_here_for_a_scene_that_is_the_servers() -> None:
+    from itr_tui import prefetch
+
+    try:
+        prefetch.start_from_argv(["--connect", "tcp://127.0.0.1:1", str(BUNDLED)])
+        assert prefetch.peek(str(BUNDLED), "blocks") is None
+    finally:
+        prefetch.first_frame_shown()  # (the collector, paused by start_from_argv, runs again)

@@ -174,3 +174,20 @@ def test_a_token_guards_the_page_and_its_websocket(robot: Robot, tmp_path: Path)
                 assert "https://" not in body and "http://" not in body.replace("http://www.w3.org", "")
     finally:
         served.stop()
+
+
+def test_the_tui_options_are_checked_before_anything_is_served() -> None:
+    for args, words in ((["--bogus"], "unrecognized arguments: --bogus"),
+                        (["--connect", "nowhere"], "give tcp://HOST:PORT or unix:PATH")):
+        done = subprocess.run([*WEB, "--port", "0", *args], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 2 and words in done.stderr and "serving" not in done.stderr
+
+
+def test_beyond_loopback_a_token_is_made_unless_refused() -> None:
+    from itr_tui.web import _parser, _token
+
+    p = _parser()
+    assert _token(p.parse_args([]), p) is None  # loopback: none needed
+    made = _token(p.parse_args(["--host", "0.0.0.0"]), p)
+    assert made is not None and len(made) >= 20 and made != _token(p.parse_args(["--host", "0.0.0.0"]), p)
+    assert _token(p.parse_args(["--host", "0.0.0.0", "--no-token"]), p) is None

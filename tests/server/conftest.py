@@ -24,8 +24,8 @@ class TcpServer:
         self.port = 0
 
     def start(self) -> TcpServer:
-        self.proc = subprocess.Popen([*SERVE, "--tcp", "127.0.0.1:0", "--store", self.store, *self.extra],
-                                     stderr=subprocess.PIPE, text=True)
+        self.proc = subprocess.Popen([*SERVE, "--tcp", f"127.0.0.1:{self.port}", "--store", self.store, *self.extra],
+                                     stderr=subprocess.PIPE, text=True)  # (started again: on the same port)
         assert self.proc.stderr is not None
         line = self.proc.stderr.readline()
         found = re.search(r"listening on 127\.0\.0\.1:(\d+)", line)

@@ -8,9 +8,10 @@ from pathlib import Path
 import pytest
 
 from ..conftest import ROOT
-from ..server.conftest import TcpServer
+from ..server.conftest import SERVE, TcpServer
 
 BUNDLED = ROOT / "itr_engine" / "data" / "figure26.jpg"
+__all__ = ["BUNDLED", "SERVE", "Robot", "robot"]
 
 
 class Robot(TcpServer):

@@ -171,3 +171,25 @@ def test_nothing_is_read_ahead_here_for_a_scene_that_is_the_servers() -> None:
         assert prefetch.peek(str(BUNDLED), "blocks") is None
     finally:
         prefetch.first_frame_shown()  # (the collector, paused by start_from_argv, runs again)
+
+
+async def test_over_a_unix_socket(tmp_path: Path) -> None:
+    import subprocess
+
+    from .conftest import SERVE
+
+    socket = tmp_path / "itr.sock"
+    proc = subprocess.Popen([*SERVE, "--unix", str(socket), "--store", str(tmp_path / "s.db")],
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        assert proc.stderr is not None and "listening on" in proc.stderr.readline()
+        app = RemoteApp(str(BUNDLED), Remote(Link(f"unix:{socket}")), measure=False)
+        async with app.run_test(size=(120, 36)) as pilot:
+            await _until(pilot, lambda: app.session is not None)
+            await _say(pilot, app, "gren")
+            assert "Which one is it?" in _log(app)
+    finally:
+        proc.terminate()
+        proc.wait(timeout=60)
+        assert proc.stderr is not None
+        proc.stderr.close()

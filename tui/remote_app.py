@@ -20,6 +20,7 @@ from textual import work
 from textual.widgets import Input, Static
 
 from itr_engine import ItrError, Session
+from itr_engine.serve.client import RESEND
 
 from .app import ItrApp
 from .model import Loaded
@@ -39,6 +40,7 @@ class RemoteApp(ItrApp):
         super().__init__(source, **options)
         self.remote = remote
         self._polling = False
+        self._gone: set[str] = set()  # sessions a poll found no longer answerable
 
     @property
     def remote_session(self) -> RemoteSession | None:
@@ -97,6 +99,10 @@ class RemoteApp(ItrApp):
         if session is None or session.finished:
             super().answer(text)  # (after the end: r, o, q as in the local app)
             return
+        if session.pending is not None:  # one answer at a time: the next one answers what the server says next
+            self.notify(f"Your answer {session.pending[1]!r} is waiting for the robot's server; it is sent when "
+                        "the server is back.", severity="warning")
+            return
         self._line("you", text or "(nothing)")
         self.send_answer(session, text)
 
@@ -112,7 +118,7 @@ class RemoteApp(ItrApp):
 
     def _poll(self) -> None:
         session = self.remote_session
-        if session is not None and not self._polling and (not session.finished or session.pending):
+        if session is not None and not self._polling and not session.finished and session.sid not in self._gone:
             self._polling = True
             self.poll_remote(session)
 
@@ -121,7 +127,9 @@ class RemoteApp(ItrApp):
         try:
             moved = session.poll()
         except ItrError as exc:
-            if exc.code != "closed":  # (closed: the link's line says so, and the next poll tries again)
+            # closed: the link's line says so; a store busy a moment: the next poll tries again
+            if exc.code not in RESEND:
+                self._gone.add(session.sid)  # (the robot closed it, say): said once, and no more polls
                 self.call_from_thread(self.notify, str(exc), severity="error", timeout=8)
             moved = False
         finally:

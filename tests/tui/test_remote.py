@@ -116,6 +116,10 @@ async def test_the_server_killed_mid_dialogue_comes_back_and_the_dialogue_ends_i
         await _until(pilot, lambda: bool(link.display))
         assert "Lost the robot's server" in str(link.render())
         assert "What colour is it?" in _log(app) and "you:   2" in _log(app)  # the screen is kept
+        box.value = "yes"
+        await pilot.press("enter")  # a second answer waits for the first: not taken for the same turn
+        assert "you:   yes" not in _log(app) and app.remote.session is not None
+        assert app.remote.session.pending == (2, "2")
         robot.start()  # the same port, the same SQLite store
         await _until(pilot, lambda: "Is this it" in _log(app))
         assert not link.display
@@ -142,6 +146,22 @@ async def test_the_servers_token_is_given_and_a_wrong_one_is_said_not_retried(tm
                     assert "unauthorized" in str(indicator.render()) and not app.query_one("#link").display
     finally:
         robot.stop()
+
+
+async def test_a_session_the_robot_closes_is_said_once_and_no_longer_polled(robot: Robot) -> None:
+    with robot.client() as other:
+        sid = other.request("start", image_data=_b64(BUNDLED))["session"]
+        app = _app(robot, attach=sid)
+        async with app.run_test(size=(120, 36)) as pilot:
+            await _until(pilot, lambda: app.session is not None)
+            other.request("close", session=sid)
+            await _until(pilot, lambda: sid in app._gone)
+            await _until(pilot, lambda: not app._polling)
+            app._poll()  # the timer's next tick: no request is made
+            assert not app._polling
+            said = [n.message for n in app._notifications]
+            assert sum("unknown_session" in m for m in said) == 1, said
+            assert "What colour is it?" in _log(app)  # the screen is kept
 
 
 def test_urls_and_options_are_checked_before_anything_is_sent(capsys: pytest.CaptureFixture[str]) -> None:

@@ -77,6 +77,8 @@ class Link:
     def request(self, op: str, **fields: Any) -> dict[str, Any]:
         """One request; ``ProtocolError("closed")`` if the server cannot be reached now."""
         with self._lock:
+            if self.closed:  # (a worker still running as the app ends opens nothing more)
+                raise ProtocolError("closed", "the app has ended")
             try:
                 if self._client is None:
                     self._client = self._connect()
@@ -90,6 +92,9 @@ class Link:
             except (OSError, ValueError) as exc:  # refused, reset, timed out, a reply cut off
                 self._gone(exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc) or "no reply")
                 raise ProtocolError("closed", f"the server at {self.url} cannot be reached") from exc
+            finally:
+                if self.closed:  # the app ended meanwhile
+                    self._drop()
             self._back()
             return reply
 
@@ -100,11 +105,8 @@ class Link:
         return Client.connect(port, address, timeout=CONNECT_TIMEOUT, token=self.token)
 
     def _gone(self, why: str) -> None:
-        if self._client is not None:
-            with contextlib.suppress(OSError):  # broken already: nothing to close cleanly
-                self._client.close()
-            self._client = None
-        if self.lost is None:
+        self._drop()
+        if self.lost is None and not self.closed:  # (after the end there is no screen to tell)
             self.lost = why
             self.on_change(f"Lost the robot's server {self.url}, trying again ({why})")
 
@@ -114,11 +116,20 @@ class Link:
             self.on_change(None)
 
     def close(self) -> None:
+        """The app has ended: the connection is closed now, or by the request in progress as it
+        ends (the app never waits for the network)."""
         self.closed = True
-        with self._lock:
-            if self._client is not None:
+        if self._lock.acquire(blocking=False):
+            try:
+                self._drop()
+            finally:
+                self._lock.release()
+
+    def _drop(self) -> None:
+        if self._client is not None:
+            with contextlib.suppress(OSError):  # broken already: nothing to close cleanly
                 self._client.close()
-                self._client = None
+            self._client = None
 
 
 def _result(data: dict[str, Any] | None) -> Result | None:
@@ -259,6 +270,8 @@ class Remote:
         self.session: RemoteSession | None = None
         self.engine: Engine | None = None  # the flow's engine here, for the look-ahead; None if not the same
         self.started_from: str | None = None  # the file the session on screen was started with
+        #: called with a sentence to show in the app's status line (None: nothing to say)
+        self.on_status: Callable[[str | None], None] = lambda _: None
 
     def load(self, source: str | int) -> Loaded:
         """Attach (the first time, with ``attach``) or start a session on the server with
@@ -288,12 +301,26 @@ class Remote:
                       view["workload"])
 
     def _resolve(self, wanted: str) -> str:
+        """The session to attach to: ``wanted``, or with ``newest`` the open session written
+        last, waited for (``on_status`` says so) while the robot has none going on."""
         if wanted != "newest":
             return wanted
+        waiting = False
+        while (sid := self.newest_open()) is None and not self.link.closed:
+            if not waiting:
+                waiting = True
+                self.on_status(f"No dialogue going on at {self.link.url}: waiting for the robot to start one")
+            time.sleep(POLL_EVERY)
+        if waiting:
+            self.on_status(None)
+        if sid is None:
+            raise ItrError("the app ended before the robot started a dialogue")
+        return sid
+
+    def newest_open(self) -> str | None:
+        """The id of the open session written last on the server, if it has one."""
         found = self.link.request("sessions", open=True, limit=1)["sessions"]
-        if not found:
-            raise ItrError(f"the server at {self.link.url} has no dialogue going on (start one, or give --session ID)")
-        return str(found[0]["session"])
+        return str(found[0]["session"]) if found else None
 
     def _start(self, source: str) -> dict[str, Any]:
         fields: dict[str, Any] = {k: v for k, v in (("flow", self.flow), ("locale", self.locale)) if v}

@@ -52,6 +52,7 @@ class RemoteApp(ItrApp):
         link.display = False
         self.query_one("#right").mount(link, before=0)
         self.remote.link.on_change = lambda text: self.call_from_thread(self._link_said, text)
+        self.remote.on_status = lambda text: self.call_from_thread(self._status, text)
         self.set_interval(POLL_EVERY, self._poll)
 
     def on_unmount(self) -> None:
@@ -59,11 +60,14 @@ class RemoteApp(ItrApp):
 
     def _link_said(self, text: str | None) -> None:
         """The one line saying the server is lost (None: it is back)."""
-        link = self.query_one("#link", Static)
-        link.update(Text(text or "", style="bold white on dark_red", no_wrap=True, overflow="ellipsis"))
-        link.display = text is not None
+        self._status(text, "bold white on dark_red")
         if text is None:
             self.notify("The robot's server is back.", timeout=3)
+
+    def _status(self, text: str | None, style: str = "bold black on yellow") -> None:
+        link = self.query_one("#link", Static)
+        link.update(Text(text or "", style=style, no_wrap=True, overflow="ellipsis"))
+        link.display = text is not None
 
     # -- loading and starting: the server's session instead of one made here ---------------------
     def _read(self, source: str | int) -> Any:
@@ -118,9 +122,34 @@ class RemoteApp(ItrApp):
 
     def _poll(self) -> None:
         session = self.remote_session
-        if session is not None and not self._polling and not session.finished and session.sid not in self._gone:
+        if session is None or self._polling:
+            return
+        if not session.finished and session.sid not in self._gone:
             self._polling = True
             self.poll_remote(session)
+        elif self.remote.attach == "newest" and self.remote.started_from is None:
+            self._polling = True
+            self.follow_newest(session)  # the robot's next dialogue, once it starts one
+
+    @work(thread=True, group="remote")
+    def follow_newest(self, session: RemoteSession) -> None:
+        from .remote import ATTACH
+
+        try:
+            newest = self.remote.newest_open()
+        except ItrError as exc:
+            if exc.code not in RESEND:
+                raise
+            newest = None
+        finally:
+            self._polling = False
+        if newest is not None and newest != session.sid:
+            self.call_from_thread(self._follow, ATTACH)
+
+    def _follow(self, source: str) -> None:
+        self.notify("The robot has started another dialogue.", timeout=5)
+        self.query_one("#thumb").loading = True
+        self.load(source)
 
     @work(thread=True, group="remote")
     def poll_remote(self, session: RemoteSession) -> None:

@@ -3,6 +3,7 @@ processes (tui/remote.py, tui/remote_app.py), driven with Pilot as a person woul
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from pathlib import Path
 
@@ -14,6 +15,7 @@ from textual.widgets import Input, RichLog, Static
 
 from itr_engine import ItrError
 
+from ..conftest import SCENES
 from .conftest import BUNDLED, Robot
 
 
@@ -162,6 +164,26 @@ async def test_a_session_the_robot_closes_is_said_once_and_no_longer_polled(robo
             said = [n.message for n in app._notifications]
             assert sum("unknown_session" in m for m in said) == 1, said
             assert "What colour is it?" in _log(app)  # the screen is kept
+
+
+async def test_newest_waits_for_the_robots_dialogue_and_follows_it_to_the_next(robot: Robot) -> None:
+    app = _app(robot, attach="newest")
+    async with app.run_test(size=(120, 36)) as pilot:
+        link = app.query_one("#link", Static)
+        await _until(pilot, lambda: bool(link.display))
+        assert "waiting for the robot to start one" in str(link.render()) and app.session is None
+        with robot.client() as other:
+            first = other.request("start", image_data=_b64(BUNDLED))["session"]
+            await _until(pilot, lambda: app.session is not None)
+            assert not link.display and app.remote.session is not None and app.remote.session.sid == first
+            for turn, text in enumerate(("green", "2", "yes"), start=1):  # the robot's own screen plays it
+                other.request("answer", session=first, text=text, turn=turn)
+            await _until(pilot, lambda: "Found it" in _log(app))
+            second = other.request("start", scene=json.loads((SCENES / "figure6.json").read_text()))["session"]
+            await _until(pilot, lambda: app.remote.session is not None and app.remote.session.sid == second)
+            await _until(pilot, lambda: app.session is not None and app.loaded is not None
+                         and len(app.loaded.scene.objects) == 6)
+            assert "Found it" not in _log(app)  # a new dialogue on a clean screen
 
 
 def test_urls_and_options_are_checked_before_anything_is_sent(capsys: pytest.CaptureFixture[str]) -> None:

@@ -131,13 +131,15 @@ def _server_class() -> Any:
             return app
 
         async def handle_index(self, request: web.Request) -> web.StreamResponse:
+            from urllib.parse import quote
+
             given = request.query.get("token")
             ask = not self._allowed(given)
             size = request.query.get("fontsize", "")
             context = {"title": self.title, "ask": ask, "wrong": ask and given is not None,
                        "font_size": int(size) if size.isdigit() and 6 <= int(size) <= 64 else self.font_size,
                        "columns": COLUMNS,
-                       "websocket_url": f"ws://{request.host}/ws/{given or '-'}"}
+                       "host": request.host, "websocket_path": "/ws/" + quote(given or "-", safe="")}
             response = aiohttp_jinja2.render_template("app_index.html", request, context, status=401 if ask else 200)
             response.headers["Cache-Control"] = "no-store"
             response.headers["Referrer-Policy"] = "no-referrer"

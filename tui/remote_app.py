@@ -80,6 +80,8 @@ class RemoteApp(ItrApp):
     def _scene_ready(self, loaded: Loaded) -> None:
         if self.remote.engine is not None:
             self.engine = self.remote.engine  # the session's own flow, for the look-ahead
+        if self.remote.session is not None:  # the candidates in the session's own language
+            self.locale = self.remote.session.view.get("locale") or self.locale
         super()._scene_ready(loaded)
 
     def _start(self) -> None:

@@ -11,7 +11,8 @@ import pytest
 from itr_tui.launch import main as tui_main
 from itr_tui.remote import ATTACH, Link, Remote, parse_url
 from itr_tui.remote_app import RemoteApp
-from textual.widgets import Input, RichLog, Static
+from textual.coordinate import Coordinate
+from textual.widgets import DataTable, Input, RichLog, Static
 
 from itr_engine import ItrError
 
@@ -184,6 +185,18 @@ async def test_newest_waits_for_the_robots_dialogue_and_follows_it_to_the_next(r
             await _until(pilot, lambda: app.session is not None and app.loaded is not None
                          and len(app.loaded.scene.objects) == 6)
             assert "Found it" not in _log(app)  # a new dialogue on a clean screen
+
+
+async def test_a_session_in_french_is_shown_in_french(robot: Robot) -> None:
+    with robot.client() as other:
+        sid = other.request("start", image_data=_b64(BUNDLED), locale="fr")["session"]
+        app = _app(robot, attach=sid)
+        async with app.run_test(size=(120, 36)) as pilot:
+            await _until(pilot, lambda: app.session is not None)
+            table = app.query_one("#candidates", DataTable)
+            cells = " ".join(str(table.get_cell_at(Coordinate(r, 1))) for r in range(table.row_count))
+            assert "vert" in cells and "green" not in cells
+            assert "De quelle couleur est-il" in _log(app)
 
 
 def test_urls_and_options_are_checked_before_anything_is_sent(capsys: pytest.CaptureFixture[str]) -> None:

@@ -199,6 +199,24 @@ async def test_a_session_in_french_is_shown_in_french(robot: Robot) -> None:
             assert "De quelle couleur est-il" in _log(app)
 
 
+async def test_another_file_starts_another_session_and_r_starts_it_again(robot: Robot) -> None:
+    app = _app(robot, attach="newest")
+    with robot.client() as other:
+        robots = other.request("start", image_data=_b64(BUNDLED))["session"]
+        async with app.run_test(size=(120, 36)) as pilot:
+            await _until(pilot, lambda: app.session is not None)
+            await pilot.press("ctrl+r")  # the robot's dialogue: not this screen's to start again
+            assert any("the robot's" in n.message for n in app._notifications)
+            app.load(str(SCENES / "figure6.json"))  # as the open screen does with a file chosen
+            await _until(pilot, lambda: app.remote.session is not None and app.remote.session.sid != robots)
+            mine = app.remote.session.sid
+            await _until(pilot, lambda: app.loaded is not None and len(app.loaded.scene.objects) == 6)
+            await pilot.press("ctrl+r")
+            await _until(pilot, lambda: app.remote.session is not None and app.remote.session.sid != mine)
+        listed = {s["session"] for s in other.request("sessions")["sessions"]}
+        assert {robots, mine, app.remote.session.sid} <= listed  # each on the server; none closed
+
+
 def test_urls_and_options_are_checked_before_anything_is_sent(capsys: pytest.CaptureFixture[str]) -> None:
     assert parse_url("tcp://127.0.0.1:8765") == ("tcp", "127.0.0.1", 8765)
     assert parse_url("unix:/run/itr.sock") == ("unix", "/run/itr.sock", 0)

@@ -24,7 +24,7 @@ import pytest
 from .conftest import Robot
 
 WEB = [sys.executable, "-m", "itr_engine.cli", "web"]
-PHONE, DESKTOP = (400, 640), (1280, 800)  # window sizes: about 50x23 cells, and 140x30
+PHONE, DESKTOP = (400, 640), (1280, 800)  # window sizes: 55x23 cells (the compact layout), and 142x31
 
 
 def _need_chromium() -> None:

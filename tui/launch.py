@@ -12,11 +12,36 @@ from itr_engine import ItrError
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
 
 from .app import ItrApp
+from .remote_cli import remote_app, remote_options
 
-__all__ = ["main"]
+__all__ = ["main", "parser"]
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    p = parser()
+    args = p.parse_args(argv)
+    camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
+    source: str | int | None = args.source if args.source else camera
+    options = {"dialog": args.dialog, "camera": camera, "backend": args.backend, "debug": args.debug,
+               "mode": "ascii" if args.ascii else "auto", "locale": args.locale}
+    try:
+        app = remote_app(p, args, options) if args.connect else ItrApp(source, **options)
+        if args.categories:
+            app.engine.categories = args.categories  # read and checked here: a bad file stops before the app
+    except ItrError as exc:
+        print(f"itr tui: {exc}", file=sys.stderr)
+        return 1
+    app.run()
+    if app.failure is not None:
+        log = _crash_log(app.failure)
+        where = f"; the traceback is in {log}" if log else ""
+        print(f"itr tui: unexpected error: {type(app.failure).__name__}: {app.failure}{where} "
+              "(itr tui --debug shows it)", file=sys.stderr)
+    return app.return_code or (1 if app.failure is not None else 0)
+
+
+def parser() -> argparse.ArgumentParser:
+    """``itr tui``'s options (``itr web`` checks the ones it is given with it)."""
     p = argparse.ArgumentParser(prog="itr tui", description="Find an object by answering the robot's questions: "
                                 "the scene drawn in the terminal, the candidates with their workload, a clutter "
                                 "indicator and the dialogue. Press ? in the app for its keys.")
@@ -31,24 +56,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--categories", metavar="FILE", help="a categories file (itr calibrate writes one) for the "
                    "workload badges and the indicator, instead of the thesis' tables")
     p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
-    args = p.parse_args(argv)
-    camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
-    source: str | int | None = args.source if args.source else camera
-    try:
-        app = ItrApp(source, dialog=args.dialog, camera=camera, backend=args.backend,
-                     mode="ascii" if args.ascii else "auto", debug=args.debug, locale=args.locale)
-        if args.categories:
-            app.engine.categories = args.categories  # read and checked here: a bad file stops before the app
-    except ItrError as exc:
-        print(f"itr tui: {exc}", file=sys.stderr)
-        return 1
-    app.run()
-    if app.failure is not None:
-        log = _crash_log(app.failure)
-        where = f"; the traceback is in {log}" if log else ""
-        print(f"itr tui: unexpected error: {type(app.failure).__name__}: {app.failure}{where} "
-              "(itr tui --debug shows it)", file=sys.stderr)
-    return app.return_code or (1 if app.failure is not None else 0)
+    remote_options(p)
+    return p
 
 
 def _crash_log(error: BaseException) -> Path | None:

@@ -9,11 +9,40 @@ flows, scenes) goes through :func:`read_capped`.
 
 from __future__ import annotations
 
+import os
 import stat
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
-__all__ = ["read_capped"]
+__all__ = ["read_capped", "regular_file"]
+
+
+def _regular(info: os.stat_result, limit: int | None, fail: Callable[[str], Exception]) -> None:
+    if stat.S_ISDIR(info.st_mode):
+        raise fail("is a directory, not a file")
+    if not stat.S_ISREG(info.st_mode):  # a FIFO, a device, a socket: reading could block or never end
+        raise fail("is not a regular file")
+    if limit is not None and info.st_size > limit:
+        raise fail(f"the file is {_size(info.st_size)}, more than {_size(limit)}")
+
+
+@contextmanager
+def regular_file(path: str | Path, fail: Callable[[str], Exception]) -> Iterator[str]:
+    """For a reader that opens a file itself (OpenCV's ``VideoCapture``): the regular file
+    ``path``, opened without blocking and checked on its open descriptor (so it cannot be
+    swapped for a FIFO after the check), as a path to that descriptor (``/proc/self/fd/N``)
+    while the block runs; anything else raises ``fail(reason)``."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    except OSError as exc:
+        raise fail(f"cannot read: {exc.strerror or exc}") from exc
+    try:
+        _regular(os.fstat(fd), None, fail)
+        by_fd = f"/proc/self/fd/{fd}"
+        yield by_fd if os.path.exists(by_fd) else str(path)
+    finally:
+        os.close(fd)
 
 
 def read_capped(path: str | Path, limit: int, fail: Callable[[str], Exception]) -> bytes:
@@ -22,12 +51,7 @@ def read_capped(path: str | Path, limit: int, fail: Callable[[str], Exception]) 
     p = Path(path)
     try:
         info = p.stat()
-        if stat.S_ISDIR(info.st_mode):
-            raise fail("is a directory, not a file")
-        if not stat.S_ISREG(info.st_mode):  # a FIFO, a device, a socket: reading could block or never end
-            raise fail("is not a regular file")
-        if info.st_size > limit:
-            raise fail(f"the file is {_size(info.st_size)}, more than {_size(limit)}")
+        _regular(info, limit, fail)
         if info.st_size == 0:  # empty, or a /proc or /sys file whose size is not known (one may block)
             return b""
         with p.open("rb") as fh:

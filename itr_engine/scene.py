@@ -301,8 +301,13 @@ class Scene:
                 raise SceneError(f"scene is missing {key!r}", source=source)
         if not isinstance(data["objects"], list):
             raise SceneError("'objects' must be a list", source=source)
-        objects = [SceneObject.from_dict(o, source=f"{source or 'scene'}: objects[{i}]")
-                   for i, o in enumerate(data["objects"])]
+        from .limits import check
+
+        objects = []
+        for i, o in enumerate(data["objects"]):
+            if not i % 256:
+                check("reading a scene")  # (a request past its time limit stops here)
+            objects.append(SceneObject.from_dict(o, source=f"{source or 'scene'}: objects[{i}]"))
         return cls(width=data["width"], height=data["height"], objects=objects, source=source)
 
     @classmethod

@@ -14,6 +14,7 @@ from .errors import SceneError, SessionError
 from .flow.names import OUTCOMES
 from .flow.spec import FlowSpec
 from .inquiry.narrowing import Narrowing
+from .limits import check
 from .prompts import Result
 from .scene import Scene
 
@@ -73,23 +74,30 @@ def _text(value: Any, field: str, *, optional: bool = False) -> Any:
     return value
 
 
-def _ids(value: Any, field: str, scene: Scene) -> list[int]:
+def _ids(value: Any, field: str, known: frozenset[int]) -> list[int]:
+    """A list of distinct ids of the scene's objects (``known``): linear in its length."""
     if not isinstance(value, list) or any(isinstance(v, bool) or not isinstance(v, int) for v in value):
         raise _bad(field, "must be a list of object ids")
     for v in value:
-        if v not in scene.ids:
+        if v not in known:
             raise _bad(field, f"names object {v}, which is not in the scene")
+    if len(set(value)) != len(value):
+        raise _bad(field, "names an object more than once")
     return list(value)
 
 
 def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
     n = Narrowing.of(scene)
-    n.candidates = _ids(data.get("candidates", n.candidates), "candidates", scene)
-    n.rejected = _ids(data.get("rejected", []), "rejected", scene)
+    known = frozenset(scene.ids)
+    n.candidates = _ids(data.get("candidates", n.candidates), "candidates", known)
+    n.rejected = _ids(data.get("rejected", []), "rejected", known)
     history = data.get("history", [])
     if not isinstance(history, list) or len(history) > _MAX_COUNT:
         raise _bad("history", "must be a list of lists of object ids")
-    n.history = [_ids(h, "history", scene) for h in history]
+    n.history = []
+    for h in history:
+        check("reading a session snapshot")
+        n.history.append(_ids(h, "history", known))
     region = data.get("region")
     if not isinstance(region, list) or len(region) != 4 or any(
             isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or abs(v) > 1e9 for v in region):
@@ -105,7 +113,7 @@ def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
         raise _bad("asked", "must be a list of text")
     n.asked = list(asked)
     n.menu_choice = _text(data.get("menu_choice"), "menu_choice", optional=True)
-    n.corrected = _ids(data["corrected"], "corrected", scene) if data.get("corrected") is not None else None
+    n.corrected = _ids(data["corrected"], "corrected", known) if data.get("corrected") is not None else None
     return n
 
 
@@ -130,7 +138,7 @@ def _result(value: Any, scene: Scene) -> Result | None:
     if obj is not None:
         if not isinstance(obj, dict):
             raise _bad("result", "object must be one of the scene's")
-        _ids([obj.get("id")], "result object", scene)
+        _ids([obj.get("id")], "result object", frozenset(scene.ids))
     return Result(value["outcome"], scene.by_id(obj["id"]) if obj else None, _count(value, "questions"))
 
 

@@ -69,3 +69,70 @@ def bench_serve(sessions: int = 200, flow: str = "adaptive", store: str | None =
             report = asyncio.run(_run(port, sessions, flow))
         report["store"] = "sqlite" if store is None or not store.startswith("redis") else "redis"
         return report
+
+
+def large_scene(seed: int, n: int) -> Any:
+    """A deterministic scene of ``n`` blocks (up to 10,000) on a square grid, each with a
+    shape, a colour and a category, none overlapping: a warehouse shelf seen from the front."""
+    import math
+    import random
+
+    from ..scene import Scene, SceneObject
+    from ..vocabulary import vocabulary
+
+    rng = random.Random(seed)
+    vocab = vocabulary()
+    side = max(1, math.ceil(math.sqrt(n)))
+    cell = 20
+    shapes, colors = list(vocab.shapes)[:3], list(vocab.colors)[:6]
+    objects = [SceneObject(id=i, shape=rng.choice(shapes), color=rng.choice(colors),
+                           attributes={"category": rng.choice(("box", "tin", "jar", "bag"))},
+                           bbox=((i % side) * cell + 2, (i // side) * cell + 2, cell - 4, cell - 4))
+               for i in range(n)]
+    return Scene(width=side * cell, height=side * cell, objects=objects)
+
+
+def _answers(client: Any, other: Any, scene: Any, target: Any, flow: str, turns: int) -> list[float]:
+    """One dialogue on ``scene`` to its end or ``turns`` answers; the seconds of each answer.
+    With ``other`` (a second server on the same store) the answers alternate between the two,
+    so neither has the session's latest version in its cache: each answer is uncached."""
+    compact = {"width": scene.width, "height": scene.height, "objects": [  # what a detector sends: under 1 MiB
+        {"id": o.id, "bbox": list(o.bbox), "shape": o.shape, "color": o.color, "category": o.category}
+        for o in scene.objects]}
+    reply = client.request("start", scene=compact, flow=flow)
+    sid, seconds = reply["session"], list[float]()
+    servers = [client] if other is None else [other, client]
+    while not reply["finished"] and len(seconds) < turns:
+        text = truthful_answer(Prompt.from_dict(reply["prompt"]), target, scene)
+        t0 = time.perf_counter()
+        reply = servers[len(seconds) % len(servers)].request("answer", session=sid, text=text)
+        seconds.append(time.perf_counter() - t0)
+    return seconds
+
+
+def _ms(values: list[float]) -> dict[str, float]:
+    ordered = sorted(values)
+    return {"answers": len(ordered), "p50": round(1000 * statistics.median(ordered), 1),
+            "max": round(1000 * ordered[-1], 1)}
+
+
+def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive", turns: int = 8) -> dict[str, Any]:
+    """Answer latency on an ``objects``-object scene: cached (the server has the session in
+    memory) and uncached (two servers on one SQLite store, answered in turn, so each answer
+    revives the session from its stored snapshot)."""
+    from ..serve.client import Client
+
+    cached: list[float] = []
+    uncached: list[float] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        db = str(Path(tmp) / "bench.db")
+        with running_server("--store", db, "--timeout", "600") as (_, port_a), \
+                running_server("--store", db, "--timeout", "600") as (_, port_b), \
+                Client.connect(port_a, timeout=600) as a, Client.connect(port_b, timeout=600) as b:
+            for seed in range(dialogues):
+                scene = large_scene(seed, objects)
+                target = scene.objects[(seed * 7919) % len(scene.objects)]
+                cached += _answers(a, None, scene, target, flow, turns)
+                uncached += _answers(a, b, scene, target, flow, turns)
+    return {"objects": objects, "flow": flow, "dialogues": dialogues, "cached_ms": _ms(cached),
+            "uncached_ms": _ms(uncached)}

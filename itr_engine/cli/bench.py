@@ -101,6 +101,8 @@ def add_commands(sub: Any) -> None:
     s.add_argument("--sessions", type=int, default=200, help="concurrent TCP sessions (default 200)")
     s.add_argument("--store", help="the server's store (default: a temporary SQLite file)")
     s.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"the flow (default {DEFAULT_DIALOG})")
+    s.add_argument("--objects", type=int, metavar="N", help="instead: answer latency on one N-object scene, cached "
+                   "and uncached (two servers on one store, answered in turn)")
 
 
 def _bench(args: argparse.Namespace, out: TextIO, run: Run, show: Show) -> int:
@@ -168,12 +170,22 @@ def _show_memory(report: dict[str, Any], args: argparse.Namespace, out: TextIO) 
 
 
 def _run_serve(args: argparse.Namespace) -> dict[str, Any]:
-    from ..bench.serve import bench_serve
+    from ..bench.serve import bench_serve, bench_serve_objects
 
+    if args.objects is not None:
+        return bench_serve_objects(args.objects, flow=args.dialog)
     return bench_serve(args.sessions, flow=args.dialog, store=args.store)
 
 
 def _show_serve(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
+    if "objects" in report:
+        print(f"answers on a {report['objects']}-object scene ({report['flow']}, SQLite store, "
+              f"{report['dialogues']} dialogues):", file=out)
+        for key, name in (("cached_ms", "cached (session in memory)"), ("uncached_ms", "uncached (revived)")):
+            row = report[key]
+            print(f"  {name:<28} p50 {row['p50']:8.1f} ms  max {row['max']:8.1f} ms  ({row['answers']} answers)",
+                  file=out)
+        return 0
     lat = report["latency_ms"]
     print(f"{report['sessions']} concurrent sessions over TCP ({report['flow']}, {report['store']} store): "
           f"{report['requests']} requests ({report['turns']} answers) in {report['seconds']} s = "

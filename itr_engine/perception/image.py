@@ -15,7 +15,7 @@ import cv2
 import numpy as np
 
 from ..errors import ImageError
-from ..files import read_capped
+from ..files import read_capped, regular_file
 
 __all__ = ["MAX_PIXELS", "MIN_SIDE", "VIDEO_SUFFIXES", "as_bgr", "decode_image", "image_size", "load_frame",
            "load_image"]
@@ -187,6 +187,9 @@ def decode_image(data: bytes, where: str = "image data") -> np.ndarray:
     if need > MAX_DECODED:
         raise ImageError(f"the {fmt} image ({w}x{h}) would take {need / 2**20:.0f} MiB decoded, more than "
                          f"{MAX_DECODED // 2**20} MiB; it was not decoded", source=where)
+    from ..limits import claim
+
+    claim(need + w * h * 3, f"decoding the {w}x{h} {fmt} image")  # what is decoded, and its 8-bit BGR copy
     img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED)
     if img is None:
         raise ImageError(f"the {fmt} data cannot be decoded (truncated or corrupt)", source=where)
@@ -197,8 +200,8 @@ def decode_image(data: bytes, where: str = "image data") -> np.ndarray:
 MAX_CAMERA = 64
 
 
-def _capture_frame(source: int | str, *, frame: int | None) -> np.ndarray:
-    where = f"camera {source}" if isinstance(source, int) else str(source)
+def _capture_frame(source: int | str, *, frame: int | None, where: str | None = None) -> np.ndarray:
+    where = where or (f"camera {source}" if isinstance(source, int) else str(source))
     cap = cv2.VideoCapture(source)
     try:
         if not cap.isOpened():
@@ -212,6 +215,9 @@ def _capture_frame(source: int | str, *, frame: int | None) -> np.ndarray:
             raise ImageError("no frame could be read", source=where)
     finally:
         cap.release()
+    from ..limits import claim
+
+    claim(2 * img.nbytes, f"the {img.shape[1]}x{img.shape[0]} frame")  # (known once read) the frame and its BGR copy
     return as_bgr(img, source=where)
 
 
@@ -234,6 +240,7 @@ def load_frame(source: Any, *, frame: int | None = None) -> np.ndarray:
         if p.suffix.lower() in VIDEO_SUFFIXES:
             if not p.exists():
                 raise ImageError("no such video file", source=str(p))
-            return _capture_frame(str(p), frame=frame)
+            with regular_file(p, lambda why: ImageError(why.replace("not a file", "not a video"), source=str(p))) as at:
+                return _capture_frame(at, frame=frame, where=str(p))
         return load_image(p)
     raise ImageError(f"an image source must be a path, an array or a camera index, got {type(source).__name__}")

@@ -18,6 +18,7 @@ from typing import Any
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..engine import Engine
 from ..errors import ItrError, RequestError
+from ..limits import big_call
 from ..perception.backends import perceive
 from ..scene import Scene
 from ..session import Session
@@ -29,6 +30,9 @@ __all__ = ["MAX_DEPTH", "MAX_LINE", "MAX_PER_CONNECTION", "Connection", "Server"
 MAX_LINE = 1 << 20  # bytes in one request line (an inline scene of many objects fits)
 MAX_DEPTH = 32  # nesting of JSON arrays and objects
 OPS = ("ping", "flows", "start", "answer", "prompt", "snapshot", "resume", "close", "perceive", "workload")
+#: Ops answered at once, never waiting for a worker thread (a liveness check), in lines of at most QUICK_LINE bytes.
+QUICK_OPS = ("ping",)
+QUICK_LINE = 512
 
 
 _FLOW_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
@@ -113,6 +117,9 @@ class Connection:
     def __init__(self, limit: int = MAX_PER_CONNECTION) -> None:
         self.limit = limit
         self.sessions = 0
+        #: the ``id`` of the request in progress, once it is read (a reply the transport makes
+        #: itself, at the time limit, names it without reading the line again on the event loop)
+        self.request_id: Any = None
         self._lock = threading.Lock()
 
     def new_session(self) -> None:
@@ -148,7 +155,8 @@ class Server:
             if len(raw) > self.max_line:
                 raise RequestError("too_large", f"a request line is at most {self.max_line} bytes, got {len(raw)}")
             try:
-                request = json.loads(raw, parse_constant=_refuse_constant)
+                with big_call(len(raw)):
+                    request = json.loads(raw, parse_constant=_refuse_constant)
             except (ValueError, UnicodeDecodeError) as exc:  # ValueError: also a 5000-digit number
                 raise RequestError("bad_json", f"not JSON: {str(exc)[:160]}") from exc
             except RecursionError as exc:
@@ -158,6 +166,8 @@ class Server:
             if not isinstance(request, dict):
                 raise RequestError("bad_request", f"a request is a JSON object, got {type(request).__name__}")
             request_id = request.get("id")
+            if connection is not None:
+                connection.request_id = request_id if _finite(request_id) else None
             op = request.get("op")
             if op not in OPS:
                 raise RequestError("unknown_op", f"unknown op {op!r} (known: {', '.join(OPS)})")
@@ -174,6 +184,19 @@ class Server:
         except ValueError:
             return json.dumps({"id": request_id if _finite(request_id) else None, "error": {
                 "code": "bad_request", "message": "the reply would hold a number that is not finite"}})
+
+    def quick(self, line: bytes, connection: Connection | None = None) -> str | None:
+        """The reply to a short ``ping`` line, made where it is called (the event loop), so a
+        server whose workers are all busy still answers it; ``None`` for any other line."""
+        if len(line) > QUICK_LINE or b"ping" not in line:
+            return None
+        try:
+            request = json.loads(line)
+        except ValueError:
+            return None
+        if not isinstance(request, dict) or request.get("op") not in QUICK_OPS:
+            return None
+        return self.handle(line, connection)
 
     # -- helpers ------------------------------------------------------------------------------
     def flow_names(self) -> list[str]:

@@ -23,12 +23,20 @@ from pathlib import Path
 from typing import Any, BinaryIO, TextIO
 
 from ..defaults import REQUEST_TIMEOUT, STOP_GRACE
+from ..limits import BIG, Budget, within
 from .server import Connection, Server, error_line, request_id
 from .workers import Workers
 
-__all__ = ["REQUEST_TIMEOUT", "STOP_GRACE", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
+__all__ = ["IMAGE_BUDGET", "REQUEST_TIMEOUT", "STOP_GRACE", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
 
 WORKERS = 16  # requests in progress at once (each in a worker thread)
+#: Seconds a thread runs before it must let another take Python's lock (the GIL): the event
+#: loop, which reads every client's lines, waits for it after each read, behind every busy
+#: worker; at Python's default (5 ms) 16 busy workers held a ping up for seconds.
+SWITCH_INTERVAL = 0.0005
+#: Bytes of images (decoded, and a backend's working memory) all requests in flight hold at
+#: most together; a request waits for its share (up to its time limit).
+IMAGE_BUDGET = 512 * 2**20
 
 
 class _Runner:
@@ -38,35 +46,48 @@ class _Runner:
     def __init__(self, server: Server, timeout: float) -> None:
         self.server = server
         self.timeout = timeout
+        self.budget = Budget(IMAGE_BUDGET)
+        sys.setswitchinterval(SWITCH_INTERVAL)
         self.pool = Workers(WORKERS)
         self.busy = 0
         self.stopping = False
         self._idle = asyncio.Event()
         self.connections: dict[asyncio.Task[None], asyncio.StreamWriter] = {}  # (TCP and Unix sockets)
 
-    def _late(self, line: bytes) -> str:
-        return error_line(request_id(line), "timeout", f"the request took more than {self.timeout:g} s; "
+    def _late(self, line: bytes, connection: Connection) -> str:
+        rid = connection.request_id if connection.request_id is not None or len(line) > BIG else request_id(line)
+        return error_line(rid, "timeout", f"the request took more than {self.timeout:g} s; "
                           "the server goes on (an answer still running is applied or not as a whole)")
 
+    def _handle(self, line: bytes, connection: Connection) -> str:
+        """One request in a worker thread, stopped at its time limit (:mod:`itr_engine.limits`)."""
+        with within(self.timeout, self.budget):
+            return self.server.handle(line, connection)
+
     def run(self, line: bytes, connection: Connection) -> str:
-        future = self.pool.submit(self.server.handle, line, connection)
+        connection.request_id = None
+        future = self.pool.submit(self._handle, line, connection)
         try:
             return future.result(timeout=self.timeout)
         except FutureTimeout:
-            return self._late(line)
+            return self._late(line, connection)
 
     async def arun(self, line: bytes, connection: Connection) -> str:
         if self.stopping:
             return error_line(request_id(line), "stopping", "the server is stopping; nothing was applied: "
                               "send it again to another server, or to this one once it is back")
+        connection.request_id = None
+        quick = self.server.quick(line, connection)
+        if quick is not None:  # a ping is answered at once, however busy the workers are
+            return quick
         self.busy += 1
         self._idle.clear()
         try:
-            future = asyncio.wrap_future(self.pool.submit(self.server.handle, line, connection))
+            future = asyncio.wrap_future(self.pool.submit(self._handle, line, connection))
             async with asyncio.timeout(self.timeout):  # no task per request (wait_for would make one)
                 return await asyncio.shield(future)
         except TimeoutError:
-            return self._late(line)
+            return self._late(line, connection)
         finally:
             self.busy -= 1
             if not self.busy:

@@ -22,24 +22,19 @@ T = TypeVar("T")
 
 
 class Workers:
-    """Up to ``size`` daemon threads, started as requests need them, named ``itr-request-N``."""
+    """``size`` daemon threads, named ``itr-request-N``, all started at once: a thread started
+    when a request comes waits for the GIL to begin, behind every busy one, and the event loop
+    that starts it waits too."""
 
     def __init__(self, size: int) -> None:
         self.size = size
         self._jobs: queue.SimpleQueue[tuple[Future[Any], Callable[..., Any], tuple[Any, ...]]] = queue.SimpleQueue()
-        self._lock = threading.Lock()
-        self._threads: list[threading.Thread] = []
-        self._waiting = 0  # threads waiting for a job
+        self._threads = [threading.Thread(target=self._work, name=f"itr-request-{n}", daemon=True) for n in range(size)]
+        for thread in self._threads:
+            thread.start()
 
     def submit(self, fn: Callable[..., T], *args: Any) -> Future[T]:
         future: Future[T] = Future()
-        with self._lock:
-            if self._waiting == 0 and len(self._threads) < self.size:
-                thread = threading.Thread(target=self._work, name=f"itr-request-{len(self._threads)}", daemon=True)
-                self._threads.append(thread)
-                thread.start()
-            else:
-                self._waiting = max(0, self._waiting - 1)
         self._jobs.put((future, fn, args))
         return future
 
@@ -54,5 +49,3 @@ class Workers:
                 else:
                     future.set_result(result)
             del future, fn, args
-            with self._lock:
-                self._waiting += 1

@@ -111,7 +111,7 @@ def test_a_signal_delivered_to_another_thread_stops_the_server() -> None:
 def test_a_request_in_progress_is_answered_and_new_ones_are_told_to_go_elsewhere() -> None:
     server = Hooked("--grace", "20")
     with socket.create_connection(("127.0.0.1", server.port)) as slow, Client.connect(server.port) as other:
-        slow.sendall(b'{"op": "ping", "id": "slow"}\n')
+        slow.sendall(b'{"op": "flows", "id": "slow"}\n')  # (a ping is answered on the event loop)
         server.wait_for("begun")
         server.proc.send_signal(signal.SIGTERM)
         assert "1 request(s) in progress" in server.wait_for("stopping")
@@ -119,14 +119,14 @@ def test_a_request_in_progress_is_answered_and_new_ones_are_told_to_go_elsewhere
         assert refused["id"] == 3 and refused["error"]["code"] == "stopping"
         with slow.makefile() as replies:
             reply = json.loads(replies.readline())
-        assert reply["id"] == "slow" and reply["pong"] is True  # answered, within the grace
+        assert reply["id"] == "slow" and "adaptive" in reply["flows"]  # answered, within the grace
     assert server.ended() == 0
 
 
 def test_a_request_stuck_for_good_does_not_keep_a_stopped_server_alive() -> None:
     server = Hooked("--grace", "0.5")
     with socket.create_connection(("127.0.0.1", server.port)) as stuck:
-        stuck.sendall(b'{"op": "ping", "id": "stuck"}\n')
+        stuck.sendall(b'{"op": "flows", "id": "stuck"}\n')
         server.wait_for("begun")
         server.proc.send_signal(signal.SIGTERM)
         assert "1 request(s) still in progress after 0.5 s" in server.wait_for("stopped with")

@@ -14,9 +14,11 @@ from ..errors import ProtocolError
 __all__ = ["RESEND", "Client", "ProtocolError"]
 
 #: Error codes after which a request may be sent again as it was, to this server or another:
-#: nothing was applied (``closed``: the connection went; ``stopping``: the server is stopping),
-#: or a ``turn`` makes the resent answer apply once (``store``, ``conflict``, ``timeout``).
-RESEND = frozenset({"closed", "store", "conflict", "timeout", "stopping"})
+#: nothing was applied (``closed``: the connection went; ``stopping``: the server is stopping;
+#: ``store``: the store refused or could not be reached), or a ``turn`` makes the resent answer
+#: apply once (``conflict``, ``timeout``, ``store_unknown``: it may have been applied; resend
+#: an answer only with its ``turn``).
+RESEND = frozenset({"closed", "store", "store_unknown", "conflict", "timeout", "stopping"})
 
 
 class Client:

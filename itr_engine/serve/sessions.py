@@ -29,7 +29,7 @@ from typing import Any
 from ..errors import RequestError, SessionError
 from ..scene import Scene
 from ..session import Session
-from .store import SessionStore, StoreConflict
+from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
 
 __all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
 
@@ -140,7 +140,7 @@ class Sessions:
         sid = sid or new_id()
         record = {"flow": flow, "snapshot": session.to_dict(), "turns": 0}
         try:
-            version = self.store.put(sid, record, version=None)
+            version = self._put(sid, record, None)
         except StoreConflict as exc:
             session.close()
             raise RequestError("session_exists", f"session {sid!r} exists already; resume under a new id "
@@ -169,7 +169,7 @@ class Sessions:
                 out = {**reply(sid, live.session), "turn": done + 1}
                 new = {"flow": live.flow, "snapshot": live.session.to_dict(), "turns": done + 1,
                        "last": {"turn": done + 1, "reply": out}}
-                version = self.store.put(sid, new, version=live.version)
+                version = self._put(sid, new, live.version)
             except StoreConflict:
                 self._drop(sid)  # the changed copy is never published
                 if turn is not None or attempt == RETRIES - 1:
@@ -182,6 +182,24 @@ class Sessions:
             self._cache(sid, live)
             return out
         raise AssertionError("unreachable")  # pragma: no cover
+
+    def _put(self, sid: str, record: dict[str, Any], version: int | None) -> int:
+        """Write ``record`` (a compare-and-set on ``version``). A write whose outcome is unknown
+        (no reply came) is found out before the reply, by its ``write`` mark read back: applied,
+        not applied (``store``), or still unknown (``store_unknown``: resend with ``turn``)."""
+        record["write"] = mark = new_id()
+        try:
+            return self.store.put(sid, record, version=version)
+        except StoreUnknown as unknown:
+            try:
+                now = self.store.get(sid)
+            except StoreError:
+                raise unknown from None
+            if now is not None and now.record.get("write") == mark:
+                return now.version  # it was applied
+            if (now is None and version is None) or (now is not None and now.version == version):
+                raise StoreError(f"session {sid}: not saved ({unknown}); nothing was applied") from unknown
+            raise
 
     def close(self, sid: str) -> None:
         if self.store.get(sid) is None:

@@ -21,8 +21,8 @@ from typing import Any, NamedTuple, Protocol
 
 from ..errors import StoreError
 
-__all__ = ["MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreConflict", "StoreError", "Stored",
-           "open_store"]
+__all__ = ["MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreConflict", "StoreError", "StoreUnknown",
+           "Stored", "open_store"]
 
 #: Seconds a store waits for a lock or a connection before it gives up (a locked SQLite file,
 #: a stopped Redis): the request fails with code ``store``, the server goes on.
@@ -36,6 +36,13 @@ class StoreConflict(StoreError):
     or created an id that is taken."""
 
     code = "conflict"
+
+
+class StoreUnknown(StoreError):
+    """A write whose outcome is not known: it was sent, and no answer came (a Redis reply
+    that timed out, a connection lost mid-command). It may have been applied."""
+
+    code = "store_unknown"
 
 
 class Stored(NamedTuple):
@@ -228,6 +235,7 @@ class RedisStore:
             raise StoreError("the Redis store needs the 'redis' package (pip install 'itr_engine[redis]')") from exc
         self.url = url
         self._errors = redis.RedisError
+        self._refused = (redis.ResponseError, redis.AuthenticationError)  # Redis answered: nothing was written
         self._r = redis.Redis.from_url(url, decode_responses=True, socket_timeout=timeout,
                                        socket_connect_timeout=timeout)
         try:
@@ -256,7 +264,13 @@ class RedisStore:
     def put(self, session_id: str, record: dict[str, Any], *, version: int | None) -> int:
         text = _encode(session_id, record)
         expected = "" if version is None else str(version)
-        new = int(self._call("save a session", self._cas, [self.PREFIX + session_id], [expected, text]))
+        try:
+            new = int(self._cas([self.PREFIX + session_id], [expected, text]))
+        except self._refused as exc:
+            raise StoreError(f"{self.url}: cannot save session {session_id}: {exc}") from exc
+        except self._errors as exc:  # sent, perhaps applied, and no reply came
+            raise StoreUnknown(f"{self.url}: session {session_id} was sent to be saved and no reply came "
+                               f"({exc}); it may have been saved") from exc
         if new == 0:
             raise _conflict(session_id, version)
         return new

@@ -11,7 +11,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["DEFAULT_DIALOG", "DEFAULT_PERCEPTION", "REQUEST_TIMEOUT", "STOP_GRACE", "default_store", "state_dir"]
+__all__ = ["DEFAULT_DIALOG", "DEFAULT_PERCEPTION", "IDLE", "MAX_CONNECTIONS", "REQUEST_TIMEOUT", "STOP_GRACE",
+           "default_store", "state_dir"]
 
 #: The flow a front end runs when none is named: fewest questions (``--dialog thesis`` gives
 #: the thesis method).
@@ -24,6 +25,12 @@ DEFAULT_PERCEPTION = "blocks"
 #: seconds the requests in progress get to finish when the server is stopped.
 REQUEST_TIMEOUT = 30.0
 STOP_GRACE = 10.0
+
+#: ``itr serve`` over TCP or a Unix socket: connections kept at once (the process' file limit
+#: is commonly 1024, and the store, images and flows need some too), and seconds a connection
+#: may go without sending a whole request before it is closed.
+MAX_CONNECTIONS = 512
+IDLE = 300.0
 
 
 def state_dir() -> Path:

@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 from typing import Any, TextIO
 
-from ..defaults import DEFAULT_DIALOG, REQUEST_TIMEOUT, STOP_GRACE, default_store
+from ..defaults import DEFAULT_DIALOG, IDLE, MAX_CONNECTIONS, REQUEST_TIMEOUT, STOP_GRACE, default_store
 from ..errors import ItrError
 
 __all__ = ["add_commands"]
@@ -38,6 +38,10 @@ def add_commands(sub: Any) -> None:
     serve.add_argument("--grace", type=float, default=STOP_GRACE, metavar="SECONDS", help="on SIGTERM or Ctrl+C, "
                        "the requests in progress get this long to finish and be answered (default "
                        f"{STOP_GRACE:g}); requests sent meanwhile get 'stopping'; a second signal stops at once")
+    serve.add_argument("--max-connections", type=int, default=MAX_CONNECTIONS, metavar="N", help="TCP or Unix-socket "
+                       f"connections kept at once (default {MAX_CONNECTIONS}); one more is told 'too_many' and closed")
+    serve.add_argument("--idle", type=float, default=IDLE, metavar="SECONDS", help="close a connection that sends "
+                       f"no whole request for this long (default {IDLE:g})")
     serve.set_defaults(func=lambda args, io: cmd_serve(args, io.err))
 
 
@@ -60,6 +64,7 @@ def _home(path: Path) -> str:
 
 def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
 
+    from ..serve.lines import Limits
     from ..serve.server import Server
     from ..serve.store import open_store
     from ..serve.transport import read_token, serve_stdio, serve_tcp, serve_unix
@@ -68,6 +73,10 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
         args.usage("--timeout is a number of seconds above 0 and at most 3600")
     if not 0 <= args.grace <= 3600:
         args.usage("--grace is a number of seconds from 0 to 3600")
+    if not 1 <= args.max_connections <= 100_000:
+        args.usage("--max-connections is a whole number from 1 to 100000")
+    if not 0 < args.idle <= 86_400:
+        args.usage("--idle is a number of seconds above 0 and at most 86400")
     if args.store is None:
         default_store().parent.mkdir(parents=True, exist_ok=True)
         args.store = str(default_store())
@@ -81,6 +90,7 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
     if args.flow not in server.flow_names():
         raise ItrError(f"--flow {args.flow!r} is not among the flows served (known: {', '.join(server.flow_names())})")
     server.engine(args.flow)  # the default flow must load before any client comes
+    limits = Limits(max_connections=args.max_connections, idle=args.idle)
     try:
         if args.stdio:
             import signal
@@ -88,14 +98,16 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
             serve_stdio(server, timeout=args.timeout, stop_signals=(signal.SIGTERM, signal.SIGINT))
         elif args.unix:
             _listen(lambda: serve_unix(server, args.unix, ready=lambda p: _ready(err, p, args, token),
-                                       timeout=args.timeout, token=token, log=err, grace=args.grace), args.unix)
+                                       timeout=args.timeout, token=token, log=err, grace=args.grace,
+                                       limits=limits), args.unix)
         else:
             host, port = _address(args.tcp)
             if host not in ("127.0.0.1", "localhost", "::1") and token is None:
                 print(f"itr serve: listening on {host}, not only this machine, without a token: any host that "
                       "reaches the port can use it (give --token-file)", file=err)
             _listen(lambda: serve_tcp(server, host, port, ready=lambda p: _ready(err, f"{host}:{p}", args, token),
-                                      timeout=args.timeout, token=token, log=err, grace=args.grace),
+                                      timeout=args.timeout, token=token, log=err, grace=args.grace,
+                                      limits=limits),
                     f"{host}:{port}")
     finally:
         close = getattr(store, "close", None)

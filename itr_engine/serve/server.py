@@ -285,19 +285,21 @@ class Server:
                                      nms_iou=request.get("nms"), source="request")
 
     def _allowed(self, value: str) -> str:
-        """A client's image or video path, if it lies in one of the server's ``--images`` folders.
-        Every other path gets the same answer, whether it exists or not, so a client learns
-        nothing about the server's files."""
+        """A client's image or video path, if it lies in one of the server's ``--images`` folders
+        (a relative path is taken from each folder in turn; ``..`` or a symbolic link that leads
+        out of them is refused). Every other path gets the same answer, whether it exists or
+        not, so a client learns nothing about the server's files."""
         try:
-            path = Path(value).resolve()
-            inside = any(path.is_relative_to(root) for root in self.image_dirs)
-        except (OSError, ValueError):
-            inside = False
+            given = Path(value)
+            tries = [given.resolve()] if given.is_absolute() else [(root / given).resolve() for root in self.image_dirs]
+            inside = [p for p in tries if any(p.is_relative_to(root) for root in self.image_dirs)]
+        except (OSError, ValueError, RuntimeError):  # (RuntimeError: a symbolic link loop)
+            inside = []
         if not inside:
             roots = ", ".join(str(r) for r in self.image_dirs) or "none were given"
             raise RequestError("bad_image", f"images are read only from the server's --images folders ({roots}), "
-                               "or sent inline as 'image_data' (base64)")
-        return str(path)
+                               "by a path inside one or relative to one, or sent inline as 'image_data' (base64)")
+        return str(next((p for p in inside if p.exists()), inside[0]))
 
     # -- ops ----------------------------------------------------------------------------------
     def _op_ping(self, request: dict[str, Any]) -> dict[str, Any]:

@@ -24,6 +24,7 @@ from typing import Any, BinaryIO, TextIO
 
 from ..defaults import REQUEST_TIMEOUT, STOP_GRACE
 from ..limits import BIG, Budget, within
+from .lines import SHORT_LINE, Limits, LineBudget, TooLong, quiet_accept_errors, read_line
 from .server import Connection, Server, error_line, request_id
 from .workers import Workers
 
@@ -43,9 +44,11 @@ class _Runner:
     """Runs ``server.handle`` in worker threads, each request within the time limit, and
     counts the requests in progress (received, not yet answered) for a clean stop."""
 
-    def __init__(self, server: Server, timeout: float) -> None:
+    def __init__(self, server: Server, timeout: float, limits: Limits | None = None) -> None:
         self.server = server
         self.timeout = timeout
+        self.limits = limits or Limits()
+        self.lines = LineBudget(self.limits.buffered)
         self.budget = Budget(IMAGE_BUDGET)
         sys.setswitchinterval(SWITCH_INTERVAL)
         self.pool = Workers(WORKERS)
@@ -199,34 +202,44 @@ async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter
 
 async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio.StreamWriter,
                   token: str | None, log: TextIO) -> None:
-    server = runner.server
+    server, limits = runner.server, runner.limits
     connection = Connection()
     task = asyncio.current_task()
     assert task is not None
+    if len(runner.connections) >= limits.max_connections:
+        writer.write((error_line(None, "too_many", f"the server has {len(runner.connections)} connections, the "
+                                 "most it keeps; try again later") + "\n").encode())
+        writer.close()
+        return
     runner.connections[task] = writer
+    if hasattr(writer.transport, "max_size"):  # asyncio reads 256 KiB at a time: more than a reader holds
+        writer.transport.max_size = SHORT_LINE
     try:
         if token is not None and not await _authorised(reader, writer, token, log):
             return
         while True:
+            held = 0
             try:
-                line = await reader.readuntil(b"\n")
-            except asyncio.IncompleteReadError as exc:
-                line = exc.partial
-                if not line.strip():
-                    return
-            except asyncio.LimitOverrunError:
-                while True:  # drop the oversized line, then carry on with the next
-                    try:
-                        await reader.readuntil(b"\n")
-                        break
-                    except asyncio.LimitOverrunError as more:
-                        await reader.readexactly(more.consumed)
-                writer.write((_too_large(server) + "\n").encode())
+                async with asyncio.timeout(limits.idle):
+                    line, held = await read_line(reader, runner.lines, server.max_line)
+            except TimeoutError:
+                writer.write((error_line(None, "idle", f"no request for {limits.idle:g} s; the connection is "
+                                         "closed") + "\n").encode())
+                await writer.drain()
+                return
+            except TooLong as dropped:
+                writer.write(((_too_large(server) if dropped.code == "too_large" else error_line(
+                    None, "busy", "the server holds too many long lines at once; send it again")) + "\n").encode())
                 await writer.drain()
                 continue
-            if line.strip():
-                writer.write((await runner.arun(line.rstrip(b"\r\n"), connection)).encode() + b"\n")
-                await writer.drain()
+            try:
+                if not line.strip() and not line.endswith(b"\n"):
+                    return  # the end of the stream
+                if line.strip():
+                    writer.write((await runner.arun(line.rstrip(b"\r\n"), connection)).encode() + b"\n")
+                    await writer.drain()
+            finally:
+                runner.lines.give(held)
             if reader.at_eof():
                 return
     except (ConnectionResetError, BrokenPipeError):
@@ -250,11 +263,12 @@ async def _serve(srv: asyncio.AbstractServer, runner: _Runner, grace: float, log
 
 async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,
                     ready: Callable[[int], None] | None = None, *, timeout: float = REQUEST_TIMEOUT,
-                    token: str | None = None, log: TextIO | None = None, grace: float = STOP_GRACE) -> None:
+                    token: str | None = None, log: TextIO | None = None, grace: float = STOP_GRACE,
+                    limits: Limits | None = None) -> None:
     """Serve clients on ``host:port`` (loopback by default) until cancelled."""
-    runner, out = _Runner(server, timeout), log or sys.stderr
-    srv = await asyncio.start_server(lambda r, w: _client(runner, r, w, token, out), host, port,
-                                     limit=server.max_line + 2)
+    runner, out = _Runner(server, timeout, limits), log or sys.stderr
+    quiet_accept_errors(asyncio.get_running_loop(), out)
+    srv = await asyncio.start_server(lambda r, w: _client(runner, r, w, token, out), host, port, limit=SHORT_LINE)
     bound = srv.sockets[0].getsockname()[1]
     if ready is not None:
         ready(bound)
@@ -263,13 +277,14 @@ async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,
 
 async def serve_unix(server: Server, path: str, ready: Callable[[str], None] | None = None, *,
                      timeout: float = REQUEST_TIMEOUT, token: str | None = None, log: TextIO | None = None,
-                     grace: float = STOP_GRACE) -> None:
+                     grace: float = STOP_GRACE, limits: Limits | None = None) -> None:
     """Serve clients on a Unix-domain socket at ``path``, readable and writable by its owner only."""
-    runner, out = _Runner(server, timeout), log or sys.stderr
+    runner, out = _Runner(server, timeout, limits), log or sys.stderr
+    quiet_accept_errors(asyncio.get_running_loop(), out)
     old = os.umask(0o177)  # the socket is made 0600, with no moment at which others may connect
     try:
         srv = await asyncio.start_unix_server(lambda r, w: _client(runner, r, w, token, out), path,
-                                              limit=server.max_line + 2)
+                                              limit=SHORT_LINE)
     finally:
         os.umask(old)
     os.chmod(path, 0o600)

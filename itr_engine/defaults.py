@@ -11,8 +11,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["DEFAULT_DIALOG", "DEFAULT_PERCEPTION", "IDLE", "MAX_CONNECTIONS", "REQUEST_TIMEOUT", "STOP_GRACE",
-           "default_store", "state_dir"]
+__all__ = ["DEFAULT_DIALOG", "DEFAULT_EXPIRE", "DEFAULT_PERCEPTION", "IDLE", "MAX_CONNECTIONS", "REQUEST_TIMEOUT",
+           "STOP_GRACE", "default_store", "state_dir"]
 
 #: The flow a front end runs when none is named: fewest questions (``--dialog thesis`` gives
 #: the thesis method).
@@ -31,6 +31,11 @@ STOP_GRACE = 10.0
 #: may go without sending a whole request before it is closed.
 MAX_CONNECTIONS = 512
 IDLE = 300.0
+
+#: Seconds a stored session may go without an answer before every store forgets it (``itr
+#: serve --expire``; 0: never): a dialogue takes minutes, a robot that comes back the next day
+#: starts a new one.
+DEFAULT_EXPIRE = 86_400.0
 
 
 def state_dir() -> Path:

@@ -168,9 +168,35 @@ def read_snapshot(data: Any, spec: FlowSpec) -> Snapshot:
     messages = data.get("messages", [])
     if not isinstance(messages, list) or len(messages) > MAX_TRANSCRIPT:
         raise _bad("messages", "must be a list of text")
-    return Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene),
+    snap = Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene),
                     questions=_count(data, "questions"), retries=_count(data, "retries"),
                     messages=[_text(m, "messages") for m in messages],
                     transcript=_transcript(data.get("transcript", [])),
                     reprompt=_text(data.get("reprompt"), "reprompt", optional=True),
                     result=_result(data.get("result"), scene))
+    _possible(snap, spec)
+    return snap
+
+
+def _possible(snap: Snapshot, spec: FlowSpec) -> None:
+    """Refuse a snapshot in a state no dialogue of the flow can be in (a forged one): a result
+    only in a final state of its outcome, "identified" with its object and only then; a state
+    that asks about the objects with some left; "is this it?" about exactly one (its "yes"
+    identifies it, and the engine identifies only a single candidate)."""
+    from .inquiry.registry import kind_of
+
+    state = spec.states[snap.state]
+    result, left = snap.result, len(snap.narrowing.candidates)
+    if result is not None:
+        if not state.final or (state.outcome or "abandoned") != result.outcome:
+            raise _bad("result", f"{result.outcome!r} is not the outcome of state {snap.state!r}")
+        if (result.object is not None) != (result.outcome == "identified"):
+            raise _bad("result", "names an object exactly when the outcome is 'identified'")
+        return
+    if state.final:
+        raise _bad("result", f"is missing, though state {snap.state!r} is final")
+    kind = kind_of(state.kind)
+    if state.waits and kind.needs_objects and left == 0:
+        raise _bad("candidates", f"are none, and state {snap.state!r} asks about them")
+    if kind.name == "confirm" and left != 1:
+        raise _bad("candidates", f"are {left}; 'is this it?' ({snap.state!r}) asks about exactly one")

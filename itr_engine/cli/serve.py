@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 from typing import Any, TextIO
 
-from ..defaults import DEFAULT_DIALOG, IDLE, MAX_CONNECTIONS, REQUEST_TIMEOUT, STOP_GRACE, default_store
+from ..defaults import DEFAULT_DIALOG, DEFAULT_EXPIRE, IDLE, MAX_CONNECTIONS, REQUEST_TIMEOUT, STOP_GRACE, default_store
 from ..errors import ItrError
 
 __all__ = ["add_commands"]
@@ -42,6 +42,8 @@ def add_commands(sub: Any) -> None:
                        f"connections kept at once (default {MAX_CONNECTIONS}); one more is told 'too_many' and closed")
     serve.add_argument("--idle", type=float, default=IDLE, metavar="SECONDS", help="close a connection that sends "
                        f"no whole request for this long (default {IDLE:g})")
+    serve.add_argument("--expire", type=float, default=DEFAULT_EXPIRE, metavar="SECONDS", help="forget a stored "
+                       f"session that has had no answer for this long (default {DEFAULT_EXPIRE:g}, a day; 0: never)")
     serve.set_defaults(func=lambda args, io: cmd_serve(args, io.err))
 
 
@@ -77,6 +79,8 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
         args.usage("--max-connections is a whole number from 1 to 100000")
     if not 0 < args.idle <= 86_400:
         args.usage("--idle is a number of seconds above 0 and at most 86400")
+    if not 0 <= args.expire <= 10**9:
+        args.usage("--expire is a number of seconds from 0 (never) to 10^9")
     if args.store is None:
         default_store().parent.mkdir(parents=True, exist_ok=True)
         args.store = str(default_store())
@@ -84,7 +88,7 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
         token = read_token(args.token_file)
     except (OSError, UnicodeDecodeError) as exc:
         raise ItrError(f"--token-file {args.token_file}: cannot read it ({exc})") from exc
-    store = open_store(args.store)
+    store = open_store(args.store, expire=args.expire)
     server = Server(store, default_flow=args.flow, flow_dirs=_folders("--flows", args.flows) or None,
                     image_dirs=_folders("--images", args.images))
     if args.flow not in server.flow_names():

@@ -6,14 +6,14 @@ import argparse
 import json
 from typing import Any, TextIO
 
-from ..defaults import default_store
+from ..defaults import DEFAULT_EXPIRE, default_store
 from ..errors import ItrError
 
 __all__ = ["add_commands"]
 
 
 def add_commands(sub: Any) -> None:
-    store = sub.add_parser("store", help="check or back up the session store of 'itr serve'",
+    store = sub.add_parser("store", help="check, back up or purge the session store of 'itr serve'",
                            description="Look after the SQLite session store of 'itr serve' (default: the one in "
                            "the XDG state directory). A server stopped cleanly folds its write-ahead log into the "
                            ".db file; 'backup' makes a consistent copy even while servers run.")
@@ -26,9 +26,15 @@ def add_commands(sub: Any) -> None:
     backup.add_argument("dest", metavar="DEST.db", help="the new file (it must not exist)")
     backup.add_argument("--store", help="the SQLite file (default: the state directory's)")
     backup.set_defaults(func=lambda args, io: cmd_backup(args, io.out))
+    purge = which.add_parser("purge", help="remove the sessions that have had no answer for --expire seconds")
+    purge.add_argument("--store", help="the SQLite file (default: the state directory's)")
+    purge.add_argument("--expire", type=float, default=DEFAULT_EXPIRE, metavar="SECONDS", help="idle time after "
+                       f"which a session is removed (default {DEFAULT_EXPIRE:g}, as 'itr serve'; Redis expires "
+                       "sessions itself)")
+    purge.set_defaults(func=lambda args, io: cmd_purge(args, io.out))
 
 
-def _open(spec: str | None) -> Any:
+def _open(spec: str | None, expire: float | None = None) -> Any:
     from pathlib import Path
 
     from ..serve.store import SQLiteStore
@@ -39,7 +45,7 @@ def _open(spec: str | None) -> Any:
     path = Path(spec) if spec else default_store()
     if not path.is_file():
         raise ItrError(f"{path}: no session store there (give --store FILE)")
-    return SQLiteStore(path)
+    return SQLiteStore(path, expire=expire)
 
 
 def cmd_check(args: argparse.Namespace, out: TextIO) -> int:
@@ -64,4 +70,16 @@ def cmd_backup(args: argparse.Namespace, out: TextIO) -> int:
         store.close()
     print(f"{args.dest}: {n} sessions backed up from {store.path} (restore: stop the servers, put the file in "
           "place of the store, start them)", file=out)
+    return 0
+
+
+def cmd_purge(args: argparse.Namespace, out: TextIO) -> int:
+    if not 0 < args.expire <= 10**9:
+        args.usage("--expire is a number of seconds above 0 and at most 10^9")
+    store = _open(args.store, args.expire)
+    try:
+        gone = store.purge()
+    finally:
+        store.close()
+    print(f"{store.path}: {gone} sessions with no answer for {args.expire:g} s removed", file=out)
     return 0

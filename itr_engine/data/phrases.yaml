@@ -10,6 +10,7 @@ en:
   help_commands: "At any question: repeat, back, start over, quit."
   not_known: "I know no '{word}' here; I see {kinds}."
   no_objects: I see no objects here, so there is nothing to find.
+  flow_changed: The dialogue has changed since we last spoke, so I start again.
   ask:
     category: What kind of thing is it?
     shape: What shape is it?
@@ -25,6 +26,7 @@ fr:
   help_commands: "À chaque question : répète, retour, recommencer, quitter."
   not_known: "Je ne connais pas de « {word} » ici ; je vois des {kinds}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
+  flow_changed: "Le dialogue a changé depuis notre dernier échange : je recommence."
   ask:
     category: "Qu'est-ce que c'est ?"
     shape: "De quelle forme est-il ?"
@@ -40,6 +42,7 @@ es:
   help_commands: "En cualquier pregunta: repite, atrás, empezar de nuevo, salir."
   not_known: "No conozco ningún «{word}» aquí; veo {kinds}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
+  flow_changed: "El diálogo ha cambiado desde la última vez, así que empiezo de nuevo."
   ask:
     category: "¿Qué es?"
     shape: "¿De qué forma es?"

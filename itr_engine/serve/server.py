@@ -22,6 +22,7 @@ from ..limits import big_call
 from ..perception.backends import perceive
 from ..scene import Scene
 from ..session import Session
+from .connection import MAX_PER_CONNECTION, Connection
 from .sessions import Sessions
 from .store import MemoryStore, SessionStore
 
@@ -107,29 +108,6 @@ def _depth(value: Any, limit: int) -> int:
     return deepest
 
 
-#: Sessions one connection may start or resume (a client that needs more opens another).
-MAX_PER_CONNECTION = 10_000
-
-
-class Connection:
-    """What one client connection has made, to bound it."""
-
-    def __init__(self, limit: int = MAX_PER_CONNECTION) -> None:
-        self.limit = limit
-        self.sessions = 0
-        #: the ``id`` of the request in progress, once it is read (a reply the transport makes
-        #: itself, at the time limit, names it without reading the line again on the event loop)
-        self.request_id: Any = None
-        self._lock = threading.Lock()
-
-    def new_session(self) -> None:
-        with self._lock:
-            if self.sessions >= self.limit:
-                raise RequestError("too_many", f"this connection has started {self.sessions} sessions, the most "
-                                   "one connection may; close it and open another")
-            self.sessions += 1
-
-
 class Server:
     """The protocol's state: loaded flows, live sessions and the store behind them."""
 
@@ -172,8 +150,10 @@ class Server:
             if op not in OPS:
                 raise RequestError("unknown_op", f"unknown op {op!r} (known: {', '.join(OPS)})")
             if op in ("start", "resume") and connection is not None:
-                connection.new_session()
+                connection.new_session(lambda sid: self.store.get(sid) is not None)
             reply = getattr(self, f"_op_{op}")(request)
+            if connection is not None and op in ("start", "resume", "close"):
+                (connection.closed if op == "close" else connection.opened)(reply["session"])
             reply = {"id": request_id, "ok": True, **reply}
         except ItrError as exc:  # each error class names its protocol code
             reply = {"id": request_id, "error": {"code": exc.code, "message": str(exc)}}
@@ -201,8 +181,8 @@ class Server:
     # -- helpers ------------------------------------------------------------------------------
     def flow_names(self) -> list[str]:
         """The flows a client may name: ``NAME.yaml`` in the server's flow folders."""
-        return sorted({p.stem for folder in self.flow_dirs for p in folder.glob("*.yaml") if _FLOW_NAME.match(p.stem)
-                       and p.is_file()})
+        return sorted({p.stem for folder in self.flow_dirs for p in folder.glob("*.yaml")
+                       if _FLOW_NAME.fullmatch(p.stem) and p.is_file()})
 
     def engine(self, flow: str) -> Engine:
         """The engine of the flow a client names. A client names a flow, never a path: only
@@ -216,7 +196,7 @@ class Server:
     def _flow_path(self, flow: str) -> Path:
         """The file of the flow a client names, if the server serves one of that name."""
         path = next((folder / f"{flow}.yaml" for folder in self.flow_dirs
-                     if _FLOW_NAME.match(flow) and (folder / f"{flow}.yaml").is_file()), None)
+                     if _FLOW_NAME.fullmatch(flow) and (folder / f"{flow}.yaml").is_file()), None)
         if path is None:
             known = ", ".join(self.flow_names())
             raise RequestError("unknown_flow", f"unknown flow {flow[:64]!r} (known: {known}; a flow is named, "

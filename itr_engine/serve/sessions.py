@@ -26,7 +26,9 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import RequestError, SessionError
+from ..engine import Engine
+from ..errors import ItrError, RequestError, SessionError
+from ..phrases import phrase
 from ..scene import Scene
 from ..session import Session
 from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
@@ -100,7 +102,7 @@ class Sessions:
 
     @staticmethod
     def check_id(sid: Any) -> str:
-        if not isinstance(sid, str) or not SESSION_ID.match(sid):
+        if not isinstance(sid, str) or not SESSION_ID.fullmatch(sid):
             raise RequestError("bad_request", "a session id is 1-64 letters, digits, '_' or '-'")
         return sid
 
@@ -129,10 +131,25 @@ class Sessions:
         except SessionError as exc:
             if not exc.flow_changed or engine.flow.spec.on_flow_change != "restart":
                 raise RequestError("flow_changed" if exc.flow_changed else "bad_snapshot", str(exc)) from exc
-            assert isinstance(snapshot, dict)
-            session = engine.start(Scene.from_dict(snapshot["scene"], source="snapshot"))
-            session.notice("The dialogue has changed since we last spoke, so I start again.")
+            session = self._restart(engine, snapshot)
         return Live(flow, session, version)
+
+    @staticmethod
+    def _restart(engine: Engine, snapshot: Any) -> Session:
+        """A session of a changed flow begun again on its snapshot's scene, in its locale and
+        with its prior (as far as the new flow has them); a snapshot without them is refused."""
+        assert isinstance(snapshot, dict)
+        try:
+            scene = Scene.from_dict(snapshot.get("scene"), source="snapshot")
+            raw = snapshot.get("prior")
+            prior = {int(i): float(w) for i, w in raw} if raw else None
+            locale = snapshot.get("locale")
+            session = engine.start(scene, locale=locale if locale in engine.flow.spec.locales else None, prior=prior)
+        except (ItrError, TypeError, ValueError) as exc:
+            raise RequestError("bad_snapshot", f"the flow has changed and the snapshot cannot begin it again: "
+                               f"{exc}") from exc
+        session.notice(phrase(session.locale, "flow_changed"))
+        return session
 
     # -- writing ----------------------------------------------------------------------------
     def create(self, flow: str, session: Session, sid: str | None = None) -> str:

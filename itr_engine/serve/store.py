@@ -12,23 +12,27 @@ server processes share sessions (a Lua script does the compare-and-set atomicall
 
 from __future__ import annotations
 
-import json
+import math
 import sqlite3
 import threading
 import time
 from pathlib import Path
 from typing import Any, NamedTuple, Protocol
 
+from ..defaults import DEFAULT_EXPIRE
 from ..errors import StoreError
+from .records import MAX_RECORD, cutoff, decode, encode, version
 
-__all__ = ["MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreConflict", "StoreError", "StoreUnknown",
-           "Stored", "open_store"]
+__all__ = ["EXPIRE", "MAX_RECORD", "MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreConflict",
+           "StoreError", "StoreUnknown", "Stored", "open_store"]
 
 #: Seconds a store waits for a lock or a connection before it gives up (a locked SQLite file,
 #: a stopped Redis): the request fails with code ``store``, the server goes on.
 STORE_TIMEOUT = 2.0
-#: Bytes of one stored record at most (a snapshot is a few KiB; the transcript is capped).
-MAX_RECORD = 2 * 1024 * 1024
+#: Seconds a session may go unwritten (no answer) before a store forgets it (``--expire``).
+EXPIRE = DEFAULT_EXPIRE
+#: Writes between two sweeps of the expired sessions (SQLite and memory; Redis expires keys itself).
+SWEEP_EVERY = 1000
 
 
 class StoreConflict(StoreError):
@@ -62,22 +66,9 @@ class SessionStore(Protocol):
 
     def ids(self) -> list[str]: ...
 
-
-def _encode(session_id: str, record: dict[str, Any]) -> str:
-    text = json.dumps(record, allow_nan=False)
-    if len(text) > MAX_RECORD:
-        raise StoreError(f"session {session_id}: the record would be {len(text)} bytes, over {MAX_RECORD}")
-    return text
-
-
-def _decode(session_id: str, text: str) -> dict[str, Any]:
-    try:
-        data = json.loads(text)
-    except ValueError as exc:
-        raise StoreError(f"session {session_id}: the stored record is not JSON ({exc})") from exc
-    if not isinstance(data, dict):
-        raise StoreError(f"session {session_id}: the stored record is not a JSON object")
-    return data
+    def purge(self) -> int:
+        """Forget the sessions idle past the store's expiry; how many."""
+        ...
 
 
 def _conflict(session_id: str, version: int | None) -> StoreConflict:
@@ -87,25 +78,37 @@ def _conflict(session_id: str, version: int | None) -> StoreConflict:
 
 
 class MemoryStore:
-    """Sessions in this process only."""
+    """Sessions in this process only (forgotten after ``expire`` seconds unwritten)."""
 
-    def __init__(self) -> None:
-        self._data: dict[str, tuple[int, str]] = {}
+    def __init__(self, *, expire: float | None = EXPIRE) -> None:
+        self.expire = expire
+        self._data: dict[str, tuple[int, str, float]] = {}
         self._lock = threading.Lock()
+        self._writes = 0
+
+    def _current(self, session_id: str) -> tuple[int, str, float] | None:
+        found = self._data.get(session_id)
+        if found is not None and found[2] < cutoff(self.expire):
+            del self._data[session_id]
+            return None
+        return found
 
     def get(self, session_id: str) -> Stored | None:
         with self._lock:
-            found = self._data.get(session_id)
-        return Stored(_decode(session_id, found[1]), found[0]) if found else None
+            found = self._current(session_id)
+        return Stored(decode(session_id, found[1]), found[0]) if found else None
 
     def put(self, session_id: str, record: dict[str, Any], *, version: int | None) -> int:
-        text = _encode(session_id, record)
+        text = encode(session_id, record)
         with self._lock:
-            current = self._data.get(session_id)
+            current = self._current(session_id)
             if (current[0] if current else None) != version:
                 raise _conflict(session_id, version)
             new = (version or 0) + 1
-            self._data[session_id] = (new, text)
+            self._data[session_id] = (new, text, time.time())
+            self._writes += 1
+        if self._writes % SWEEP_EVERY == 0:
+            self.purge()
         return new
 
     def delete(self, session_id: str) -> None:
@@ -114,14 +117,23 @@ class MemoryStore:
 
     def ids(self) -> list[str]:
         with self._lock:
-            return sorted(self._data)
+            return sorted(sid for sid in list(self._data) if self._current(sid) is not None)
+
+    def purge(self) -> int:
+        with self._lock:
+            gone = [sid for sid, (_, _, when) in self._data.items() if when < cutoff(self.expire)]
+            for sid in gone:
+                del self._data[sid]
+        return len(gone)
 
 
 class SQLiteStore:
     """Sessions in one SQLite file (WAL; a write is one transaction, durable when it returns)."""
 
-    def __init__(self, path: str | Path, *, timeout: float = STORE_TIMEOUT) -> None:
+    def __init__(self, path: str | Path, *, timeout: float = STORE_TIMEOUT, expire: float | None = EXPIRE) -> None:
         self.path = str(path)
+        self.expire = expire
+        self._writes = 0
         try:
             self._db = sqlite3.connect(self.path, check_same_thread=False, isolation_level=None, timeout=timeout)
             self._db.execute("PRAGMA journal_mode=WAL")
@@ -143,31 +155,45 @@ class SQLiteStore:
                 raise StoreError(f"{self.path}: cannot {what}: {exc}") from exc
 
     def get(self, session_id: str) -> Stored | None:
-        rows = self._run(f"read session {session_id}", "SELECT data, version FROM sessions WHERE id = ?",
-                         (session_id,))
-        return Stored(_decode(session_id, rows[0][0]), int(rows[0][1])) if rows else None
+        rows = self._run(f"read session {session_id}", "SELECT data, version FROM sessions WHERE id = ? AND "
+                         "updated >= ?", (session_id, cutoff(self.expire)))
+        return Stored(decode(session_id, rows[0][0]), version(session_id, rows[0][1])) if rows else None
 
     def put(self, session_id: str, record: dict[str, Any], *, version: int | None) -> int:
-        text = _encode(session_id, record)
+        text = encode(session_id, record)
         with self._lock:
             try:
-                if version is None:
+                if version is None:  # (an expired record of that id is gone)
+                    self._db.execute("DELETE FROM sessions WHERE id = ? AND updated < ?",
+                                     (session_id, cutoff(self.expire)))
                     cursor = self._db.execute("INSERT OR IGNORE INTO sessions (id, data, updated, version) "
                                               "VALUES (?, ?, ?, 1)", (session_id, text, time.time()))
                 else:
                     cursor = self._db.execute("UPDATE sessions SET data = ?, updated = ?, version = version + 1 "
-                                              "WHERE id = ? AND version = ?", (text, time.time(), session_id, version))
+                                              "WHERE id = ? AND version = ? AND updated >= ?",
+                                              (text, time.time(), session_id, version, cutoff(self.expire)))
+                self._writes += 1
             except sqlite3.Error as exc:
                 raise StoreError(f"{self.path}: cannot save session {session_id}: {exc}") from exc
         if cursor.rowcount != 1:
             raise _conflict(session_id, version)
+        if self._writes % SWEEP_EVERY == 0:
+            self.purge()
         return 1 if version is None else version + 1
 
     def delete(self, session_id: str) -> None:
         self._run(f"delete session {session_id}", "DELETE FROM sessions WHERE id = ?", (session_id,))
 
     def ids(self) -> list[str]:
-        return [r[0] for r in self._run("list sessions", "SELECT id FROM sessions ORDER BY id")]
+        return [r[0] for r in self._run("list sessions", "SELECT id FROM sessions WHERE updated >= ? ORDER BY id",
+                                        (cutoff(self.expire),))]
+
+    def purge(self) -> int:
+        with self._lock:
+            try:
+                return int(self._db.execute("DELETE FROM sessions WHERE updated < ?", (cutoff(self.expire),)).rowcount)
+            except sqlite3.Error as exc:
+                raise StoreError(f"{self.path}: cannot remove expired sessions: {exc}") from exc
 
     def backup(self, dest: str | Path) -> int:
         """A consistent copy of the store in the SQLite file ``dest`` (sqlite3's online backup,
@@ -187,11 +213,12 @@ class SQLiteStore:
     def check(self) -> dict[str, Any]:
         """SQLite's integrity check, the sessions and how many of their records read back."""
         verdict = self._run("check the file", "PRAGMA integrity_check")
-        rows = self._run("read sessions", "SELECT id, data FROM sessions")
+        rows = self._run("read sessions", "SELECT id, data, version FROM sessions")
         readable = 0
-        for sid, data in rows:
+        for sid, data, number in rows:
             try:
-                _decode(sid, data)
+                decode(sid, data)
+                version(sid, number)
                 readable += 1
             except StoreError:
                 pass
@@ -208,7 +235,8 @@ class SQLiteStore:
             self._db.close()
 
 
-# KEYS[1]: the session's hash; ARGV: expected version ("" = none), the record. A record stored
+# KEYS[1]: the session's hash; ARGV: expected version ("" = none), the record, its expiry in
+# seconds ("0": never). A record stored
 # before versions (a plain string) counts as version 1.
 _CAS = """
 local kind = redis.call('TYPE', KEYS[1]).ok
@@ -219,6 +247,7 @@ if current ~= ARGV[1] then return 0 end
 local new = tonumber(ARGV[1] == '' and '0' or ARGV[1]) + 1
 if kind == 'string' then redis.call('DEL', KEYS[1]) end
 redis.call('HSET', KEYS[1], 'v', new, 'd', ARGV[2])
+if ARGV[3] ~= '0' then redis.call('EXPIRE', KEYS[1], ARGV[3]) end
 return new
 """
 
@@ -228,7 +257,8 @@ class RedisStore:
 
     PREFIX = "itr:session:"
 
-    def __init__(self, url: str, *, timeout: float = STORE_TIMEOUT) -> None:
+    def __init__(self, url: str, *, timeout: float = STORE_TIMEOUT, expire: float | None = EXPIRE) -> None:
+        self.expire = expire
         try:
             import redis
         except ImportError as exc:
@@ -255,17 +285,17 @@ class RedisStore:
         kind = self._call("read a session", self._r.type, key)
         if kind == "string":
             raw = self._call("read a session", self._r.get, key)
-            return Stored(_decode(session_id, str(raw)), 1) if raw is not None else None
+            return Stored(decode(session_id, str(raw)), 1) if raw is not None else None
         found = self._call("read a session", self._r.hmget, key, ["v", "d"])
         if found[0] is None or found[1] is None:
             return None
-        return Stored(_decode(session_id, str(found[1])), int(found[0]))
+        return Stored(decode(session_id, str(found[1])), version(session_id, found[0]))
 
     def put(self, session_id: str, record: dict[str, Any], *, version: int | None) -> int:
-        text = _encode(session_id, record)
+        text = encode(session_id, record)
         expected = "" if version is None else str(version)
         try:
-            new = int(self._cas([self.PREFIX + session_id], [expected, text]))
+            new = int(self._cas([self.PREFIX + session_id], [expected, text, str(math.ceil(self.expire or 0))]))
         except self._refused as exc:
             raise StoreError(f"{self.url}: cannot save session {session_id}: {exc}") from exc
         except self._errors as exc:  # sent, perhaps applied, and no reply came
@@ -282,11 +312,17 @@ class RedisStore:
         keys = self._call("list sessions", lambda: list(self._r.scan_iter(self.PREFIX + "*")))
         return sorted(str(k)[len(self.PREFIX):] for k in keys)
 
+    def purge(self) -> int:
+        return 0  # Redis forgets each session itself (every write sets its key's expiry)
 
-def open_store(spec: str | None) -> SessionStore:
-    """``None`` or ``memory`` -> MemoryStore; ``redis://...`` -> RedisStore; anything else is a SQLite path."""
+
+def open_store(spec: str | None, *, expire: float | None = EXPIRE) -> SessionStore:
+    """``None`` or ``memory`` -> MemoryStore; ``redis://...`` -> RedisStore; anything else is a
+    SQLite path. Sessions unwritten for ``expire`` seconds are forgotten (none or 0: never)."""
     if spec is None or spec == "memory":
-        return MemoryStore()
+        return MemoryStore(expire=expire)
     if spec.startswith(("redis://", "rediss://", "unix://")):
-        return RedisStore(spec)
-    return SQLiteStore(spec)
+        return RedisStore(spec, expire=expire)
+    store = SQLiteStore(spec, expire=expire)
+    store.purge()
+    return store

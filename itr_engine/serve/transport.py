@@ -13,6 +13,7 @@ constant time, and a refused connection is logged and closed.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import hmac
 import json
 import os
@@ -23,6 +24,7 @@ from pathlib import Path
 from typing import Any, BinaryIO, TextIO
 
 from ..defaults import REQUEST_TIMEOUT, STOP_GRACE
+from ..errors import ItrError
 from ..limits import BIG, Budget, within
 from .lines import SHORT_LINE, Limits, LineBudget, TooLong, quiet_accept_errors, read_line
 from .server import Connection, Server, error_line, request_id
@@ -173,10 +175,21 @@ def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = Non
 
 
 def read_token(path: str | None) -> str | None:
-    """The shared token: the file's first line, or ``ITR_TOKEN`` from the environment."""
-    text = Path(path).read_text("utf-8") if path is not None else os.environ.get("ITR_TOKEN", "")
-    lines = text.strip().splitlines()
-    return lines[0].strip() if lines else None
+    """The shared token: the file's first line, or ``ITR_TOKEN`` from the environment (none
+    when neither is given). A file or variable that is given but holds no token is an error,
+    never a server without authentication; a UTF-8 byte-order mark is not part of the token."""
+    if path is not None:
+        text, where = Path(path).read_text("utf-8"), f"--token-file {path}"
+    elif "ITR_TOKEN" in os.environ:
+        text, where = os.environ["ITR_TOKEN"], "ITR_TOKEN"
+    else:
+        return None
+    lines = text.lstrip("\ufeff").strip().splitlines()
+    token = lines[0].strip() if lines else ""
+    if not token:
+        raise ItrError(f"{where} holds no token (it is empty or blank); give a token, or neither the file nor the "
+                       "variable to serve without one")
+    return token
 
 
 async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter, token: str,
@@ -188,7 +201,10 @@ async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter
         given = data.get("token") if isinstance(data, dict) and data.get("op") == "auth" else None
     except (TimeoutError, ValueError, asyncio.LimitOverrunError):
         given, data = None, None
-    ok = isinstance(given, str) and hmac.compare_digest(given.encode(), token.encode())
+    try:
+        ok = isinstance(given, str) and hmac.compare_digest(given.encode(), token.encode())
+    except UnicodeEncodeError:  # a lone surrogate ("\\ud800") is no token
+        ok = False
     rid = data.get("id") if isinstance(data, dict) else None
     if ok:
         writer.write((json.dumps({"id": rid, "ok": True, "auth": True}) + "\n").encode())
@@ -281,6 +297,7 @@ async def serve_unix(server: Server, path: str, ready: Callable[[str], None] | N
     """Serve clients on a Unix-domain socket at ``path``, readable and writable by its owner only."""
     runner, out = _Runner(server, timeout, limits), log or sys.stderr
     quiet_accept_errors(asyncio.get_running_loop(), out)
+    _not_taken(path)
     old = os.umask(0o177)  # the socket is made 0600, with no moment at which others may connect
     try:
         srv = await asyncio.start_unix_server(lambda r, w: _client(runner, r, w, token, out), path,
@@ -288,9 +305,38 @@ async def serve_unix(server: Server, path: str, ready: Callable[[str], None] | N
     finally:
         os.umask(old)
     os.chmod(path, 0o600)
+    ours = os.stat(path)
     if ready is not None:
         ready(path)
     try:
         await _serve(srv, runner, grace, out)
     finally:
-        Path(path).unlink(missing_ok=True)
+        with contextlib.suppress(FileNotFoundError):  # only our own socket: another server may have bound it since
+            now = os.stat(path)
+            if (now.st_dev, now.st_ino) == (ours.st_dev, ours.st_ino):
+                os.unlink(path)
+
+
+def _not_taken(path: str) -> None:
+    """Refuse a socket path where a server listens (asyncio would remove its socket and bind
+    anew); a socket nobody listens on (left by a server that was killed) is taken over."""
+    import socket
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        return
+    if not stat.S_ISSOCK(mode):
+        raise ItrError(f"--unix {path}: exists and is not a socket; give a new path")
+    probe = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        probe.settimeout(2.0)
+        probe.connect(path)
+    except (ConnectionRefusedError, FileNotFoundError):
+        return  # stale
+    except OSError as exc:
+        raise ItrError(f"--unix {path}: cannot tell whether a server listens there ({exc})") from exc
+    finally:
+        probe.close()
+    raise ItrError(f"--unix {path}: another server is listening there; stop it, or give another path")

@@ -22,6 +22,11 @@ from .conftest import TcpServer, stop_all
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
 
+def _rec(n: int) -> dict[str, object]:
+    """A record as the server writes one (its snapshot stands in for a session's)."""
+    return {"flow": "thesis", "snapshot": {"n": n}, "turns": 0}
+
+
 def _request(server: Server, **fields: object) -> dict:  # type: ignore[type-arg]
     reply: dict = json.loads(server.handle(json.dumps({"id": 1, **fields})))  # type: ignore[type-arg]
     return reply
@@ -41,24 +46,24 @@ def store(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[SessionSto
 
 def test_every_store_writes_by_compare_and_set(store: SessionStore) -> None:
     assert store.get("a") is None
-    v1 = store.put("a", {"n": 1}, version=None)
+    v1 = store.put("a", _rec(1), version=None)
     with pytest.raises(StoreConflict, match="exists already"):
-        store.put("a", {"n": 9}, version=None)  # an id is never taken over
-    v2 = store.put("a", {"n": 2}, version=v1)
+        store.put("a", _rec(9), version=None)  # an id is never taken over
+    v2 = store.put("a", _rec(2), version=v1)
     with pytest.raises(StoreConflict, match="changed by another server"):
-        store.put("a", {"n": 3}, version=v1)  # a write over a version read before the last write
-    assert store.get("a") == ({"n": 2}, v2) and v2 == v1 + 1
+        store.put("a", _rec(3), version=v1)  # a write over a version read before the last write
+    assert store.get("a") == (_rec(2), v2) and v2 == v1 + 1
     store.delete("a")
     assert store.get("a") is None and store.ids() == []
 
 
 def test_simultaneous_writes_keep_exactly_one(store: SessionStore) -> None:
-    version = store.put("s", {"n": 0}, version=None)
+    version = store.put("s", _rec(0), version=None)
     wins: list[int] = []
 
     def write(n: int) -> None:
         try:
-            store.put("s", {"n": n}, version=version)
+            store.put("s", _rec(n), version=version)
             wins.append(n)
         except StoreConflict:
             pass
@@ -68,7 +73,7 @@ def test_simultaneous_writes_keep_exactly_one(store: SessionStore) -> None:
         t.start()
     for t in threads:
         t.join()
-    assert len(wins) == 1 and store.get("s") == ({"n": wins[0]}, version + 1)
+    assert len(wins) == 1 and store.get("s") == (_rec(wins[0]), version + 1)
 
 
 def test_two_servers_on_one_redis_lose_no_answer(redis_url: str) -> None:

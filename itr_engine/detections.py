@@ -52,10 +52,13 @@ class Detection:
     ref: str = ""  # the detection's own id, if it had one
 
     def to_object(self, id: int, width: int, height: int) -> dict[str, Any]:
-        """The object in scene JSON (the box clipped to the image)."""
+        """The object in scene JSON (the box clipped to the image; one wholly outside it is an error)."""
         x, y, w, h = self.bbox
         x0, y0 = max(0, math.floor(x)), max(0, math.floor(y))
         x1, y1 = min(width, math.ceil(x + w)), min(height, math.ceil(y + h))
+        if x1 <= x0 or y1 <= y0:
+            raise _bad(f"detection {self.ref or id}", f"its box {[round(v, 2) for v in self.bbox]} ({self.label}) "
+                       f"lies outside the {width}x{height} image")
         return {"id": id, "category": self.label, "score": round(self.score, 4),
                 "bbox": [x0, y0, max(1, x1 - x0), max(1, y1 - y0)]}
 
@@ -169,7 +172,8 @@ def read_labels(source: str | Path | Any) -> dict[str, str]:
             raise _bad(where, f"labels are not valid JSON: {str(exc)[:80]}") from exc
     if isinstance(source, dict) and "categories" in source:
         source = source["categories"]
-    if isinstance(source, list) and all(isinstance(c, dict) and "id" in c and "name" in c for c in source):
+    if isinstance(source, list) and all(isinstance(c, dict) and "id" in c and isinstance(c.get("name"), str)
+                                        and c["name"].strip() for c in source):  # (a name null is no name)
         return {str(c["id"]): str(c["name"]) for c in source}
     if isinstance(source, dict) and all(isinstance(v, str) for v in source.values()):
         return {str(k): v for k, v in source.items()}

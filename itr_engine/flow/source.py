@@ -26,6 +26,8 @@ __all__ = ["MAX_BYTES", "MAX_DEPTH", "MAX_NODES", "Path", "Source", "load_source
 MAX_BYTES = 256 * 1024
 MAX_NODES = 20_000
 MAX_DEPTH = 40
+#: Characters of a number in a flow (a 5000-digit one cannot even be turned into text).
+MAX_NUMBER = 32
 
 Path = tuple[str | int, ...]
 
@@ -109,6 +111,9 @@ class _Walker:
             return None
         if node.tag == f"{_CORE}bool":
             return node.value.lower() == "true"
+        if node.tag in (f"{_CORE}int", f"{_CORE}float") and len(node.value) > MAX_NUMBER:
+            self.fail(node, f"a number of {len(node.value)} characters (at most {MAX_NUMBER})")
+            return None
         return self.constructor.construct_object(node)
 
     def mapping(self, node: MappingNode, path: Path, depth: int) -> dict[str, Any] | None:

@@ -76,7 +76,37 @@ def validate(flow: FlowSpec) -> list[Problem]:
             if state.name in reachable and state.name not in finishing and not state.final and "/" not in state.name \
                     and not set(_edges(state)) & set(unknown):
                 fail(state, state.path, f"state {state.name!r} can never lead to a final state (a trap)", key=True)
+        for loop in _silent_loops(flow):
+            first = flow.states[loop[0]]
+            fail(first, first.path, f"states {' -> '.join(loop + loop[:1])} never wait for an answer: a dialogue "
+                 "that goes round once goes round for ever (what their conditions read changes only with an "
+                 "answer); let one of them ask, or leave the loop", key=True)
     return problems
+
+
+def _silent_loops(flow: FlowSpec) -> list[list[str]]:
+    """Cycles of states that move on without an answer (``say``, ``subflow``...), each as its
+    states in the order a walk from the flow's states meets them (one per edge back)."""
+    silent = {n: [t for t in s.targets() if t in flow.states and not flow.states[t].waits and not flow.states[t].final]
+              for n, s in flow.states.items() if not s.waits and not s.final}
+    mark: dict[str, int] = {}  # 1: on the walk's path, 2: done
+    loops: list[list[str]] = []
+    for root in silent:
+        if root in mark:
+            continue
+        path, stack, mark[root] = [root], [iter(silent[root])], 1
+        while stack:
+            nxt = next(stack[-1], None)
+            if nxt is None:
+                stack.pop()
+                mark[path.pop()] = 2
+            elif mark.get(nxt) == 1:
+                loops.append(path[path.index(nxt):])
+            elif nxt not in mark:
+                mark[nxt] = 1
+                path.append(nxt)
+                stack.append(iter(silent[nxt]))
+    return loops
 
 
 def _check_targets(flow: FlowSpec, state: StateSpec, fail: Fail, names: list[str]) -> None:

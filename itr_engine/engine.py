@@ -87,10 +87,11 @@ class Engine:
                                                          doing="could not be created:"))
         return self._parser
 
-    def resume(self, data: dict[str, Any]) -> Session:
-        """Continue a session from its ``to_dict()`` snapshot."""
+    def resume(self, data: dict[str, Any], *, scene: Scene | None = None) -> Session:
+        """Continue a session from its ``to_dict()`` snapshot (``scene``: its scene, if the
+        host has it already from this snapshot: a 10,000-object scene takes a second to read)."""
         with self.lock:
-            return Session.from_dict(self, data)
+            return Session.from_dict(self, data, scene=scene)
 
     def perceive(self, image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None) -> Scene:
         """:func:`itr_engine.perception.perceive`: the objects in an image (no flow needed;

@@ -192,10 +192,11 @@ class Session:
                         self.messages, self.transcript, self._reprompt, self._result).to_dict(self._flow.spec)
 
     @classmethod
-    def from_dict(cls, host: Host, data: dict[str, Any]) -> Session:
+    def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None) -> Session:
         """Continue a session from ``to_dict()`` output, on an engine with the same flow; a
-        snapshot is checked in full first (:func:`itr_engine.snapshots.read_snapshot`)."""
-        snap = read_snapshot(data, host.flow.spec)
+        snapshot is checked in full first (:func:`itr_engine.snapshots.read_snapshot`; ``scene``:
+        its scene, read before from this snapshot, by a host that keeps them)."""
+        snap = read_snapshot(data, host.flow.spec, scene=scene)
         return cls(host, snap.scene, locale=snap.locale, prior=snap.prior, _snapshot=snap)
 
     # -- machine callbacks -----------------------------------------------------------------------

@@ -142,8 +142,10 @@ def _result(value: Any, scene: Scene) -> Result | None:
     return Result(value["outcome"], scene.by_id(obj["id"]) if obj else None, _count(value, "questions"))
 
 
-def read_snapshot(data: Any, spec: FlowSpec) -> Snapshot:
-    """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is wrong."""
+def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> Snapshot:
+    """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is
+    wrong. ``scene``: the snapshot's scene, read before from this very snapshot's ``scene`` (a
+    host's cache of it); it is taken as it is, the rest is checked against it."""
     if not isinstance(data, dict) or data.get("format") != SNAPSHOT_FORMAT:
         raise SessionError("not a session snapshot (missing or unknown 'format')")
     if data.get("flow") != spec.name or data.get("digest") != spec.digest:
@@ -153,10 +155,11 @@ def read_snapshot(data: Any, spec: FlowSpec) -> Snapshot:
     state = data.get("state")
     if not isinstance(state, str) or state not in spec.states:
         raise SessionError(f"snapshot state {state!r} is not in flow {spec.name!r}")
-    try:
-        scene = Scene.from_dict(data.get("scene"), source="snapshot")
-    except SceneError as exc:
-        raise SessionError(f"malformed session snapshot: {exc}") from exc
+    if scene is None:
+        try:
+            scene = Scene.from_dict(data.get("scene"), source="snapshot")
+        except SceneError as exc:
+            raise SessionError(f"malformed session snapshot: {exc}") from exc
     locale = data.get("locale")
     if locale is not None and not isinstance(locale, str):
         raise _bad("locale", "must be text")

@@ -36,6 +36,9 @@ from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
 __all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
 
 MAX_LIVE = 1_000  # sessions cached in memory (a cache only: the store is the truth; others are revived)
+#: Objects of the scenes kept read (by the record's ``scene_key``), so a session revived from
+#: its record (answered on another server, or evicted) does not read its scene again.
+MAX_SCENE_OBJECTS = 200_000
 SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
 STRIPES = 256
 LOCK_WAIT = 30.0  # seconds a request waits for another request on the same session
@@ -64,6 +67,7 @@ class Sessions:
         self._engines = engines
         self.max_live = max_live
         self._live: OrderedDict[str, Live] = OrderedDict()
+        self._scenes: OrderedDict[str, Scene] = OrderedDict()
         self._guard = threading.Lock()
         self._stripes = [threading.Lock() for _ in range(STRIPES)]
 
@@ -126,13 +130,31 @@ class Sessions:
         flow = str(record.get("flow", ""))
         engine = self._engines(flow)
         snapshot = record.get("snapshot")
+        key = record.get("scene_key")
         try:
-            session = engine.resume(snapshot)
+            session = engine.resume(snapshot, scene=self._scene(key) if isinstance(key, str) else None)
         except SessionError as exc:
             if not exc.flow_changed or engine.flow.spec.on_flow_change != "restart":
                 raise RequestError("flow_changed" if exc.flow_changed else "bad_snapshot", str(exc)) from exc
             session = self._restart(engine, snapshot)
+        if isinstance(key, str):
+            self._keep_scene(key, session.scene)
         return Live(flow, session, version)
+
+    def _scene(self, key: str) -> Scene | None:
+        with self._guard:
+            scene = self._scenes.get(key)
+            if scene is not None:
+                self._scenes.move_to_end(key)
+            return scene
+
+    def _keep_scene(self, key: str, scene: Scene) -> None:
+        with self._guard:
+            self._scenes[key] = scene
+            self._scenes.move_to_end(key)
+            total = sum(len(s.objects) for s in self._scenes.values())
+            while total > MAX_SCENE_OBJECTS and len(self._scenes) > 1:
+                total -= len(self._scenes.popitem(last=False)[1].objects)
 
     @staticmethod
     def _restart(engine: Engine, snapshot: Any) -> Session:
@@ -155,7 +177,8 @@ class Sessions:
     def create(self, flow: str, session: Session, sid: str | None = None) -> str:
         """Store a new session under a new server-made id (or ``sid``, which must be free)."""
         sid = sid or new_id()
-        record = {"flow": flow, "snapshot": session.to_dict(), "turns": 0}
+        key = new_id()  # the scene's, for this session's life: a record of a new session has a new one
+        record = {"flow": flow, "snapshot": session.to_dict(), "turns": 0, "scene_key": key}
         try:
             version = self._put(sid, record, None)
         except StoreConflict as exc:
@@ -165,6 +188,7 @@ class Sessions:
         except BaseException:
             session.close()
             raise
+        self._keep_scene(key, session.scene)
         self._cache(sid, Live(flow, session, version))
         return sid
 
@@ -185,7 +209,7 @@ class Sessions:
                 live.session.answer(text)
                 out = {**reply(sid, live.session), "turn": done + 1}
                 new = {"flow": live.flow, "snapshot": live.session.to_dict(), "turns": done + 1,
-                       "last": {"turn": done + 1, "reply": out}}
+                       "last": {"turn": done + 1, "reply": out}, "scene_key": record.get("scene_key")}
                 version = self._put(sid, new, live.version)
             except StoreConflict:
                 self._drop(sid)  # the changed copy is never published

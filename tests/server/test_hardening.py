@@ -271,3 +271,16 @@ def test_itr_serve_takes_an_expiry(tmp_path: Path) -> None:
             assert err.value.code == "unknown_session"
     finally:
         server.stop()
+
+
+# -- 1 (cost): a session revived from its record does not read its scene again --------------------
+def test_a_session_answered_on_two_servers_in_turn_reads_its_scene_once_per_server(tmp_path: Path) -> None:
+    a, b = Server(SQLiteStore(tmp_path / "s.db")), Server(SQLiteStore(tmp_path / "s.db"))
+    sid = _req(a, op="start", scene=FIG, flow="thesis")["session"]
+    scene = a.sessions.current(sid)[0].session.scene
+    _req(b, op="answer", session=sid, text="circle")  # b reads the scene from the record, once
+    seen_by_b = b.sessions.current(sid)[0].session.scene
+    reply = _req(a, op="answer", session=sid, text="red")  # a's copy is stale: revived, with its scene kept
+    assert reply["turn"] == 2 and a.sessions.current(sid)[0].session.scene is scene
+    _req(b, op="answer", session=sid, text="yes")
+    assert b.sessions.current(sid)[0].session.scene is seen_by_b

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import os
 import statistics
 import tempfile
 import time
@@ -124,15 +125,28 @@ def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive"
 
     cached: list[float] = []
     uncached: list[float] = []
+    cpu = {"cached": 0.0, "uncached": 0.0}
     with tempfile.TemporaryDirectory() as tmp:
         db = str(Path(tmp) / "bench.db")
-        with running_server("--store", db, "--timeout", "600") as (_, port_a), \
-                running_server("--store", db, "--timeout", "600") as (_, port_b), \
+        with running_server("--store", db, "--timeout", "600") as (proc_a, port_a), \
+                running_server("--store", db, "--timeout", "600") as (proc_b, port_b), \
                 Client.connect(port_a, timeout=600) as a, Client.connect(port_b, timeout=600) as b:
+            def spent() -> float:
+                return _cpu_seconds(proc_a.pid) + _cpu_seconds(proc_b.pid)
+
             for seed in range(dialogues):
                 scene = large_scene(seed, objects)
                 target = scene.objects[(seed * 7919) % len(scene.objects)]
-                cached += _answers(a, None, scene, target, flow, turns)
-                uncached += _answers(a, b, scene, target, flow, turns)
-    return {"objects": objects, "flow": flow, "dialogues": dialogues, "cached_ms": _ms(cached),
-            "uncached_ms": _ms(uncached)}
+                for mode, other, into in (("cached", None, cached), ("uncached", b, uncached)):
+                    before = spent()  # (the start request's CPU counts too: the same in both modes)
+                    into += _answers(a, other, scene, target, flow, turns)
+                    cpu[mode] += spent() - before
+    return {"objects": objects, "flow": flow, "dialogues": dialogues,
+            "cached_ms": {**_ms(cached), "server_cpu_per_answer": round(1000 * cpu["cached"] / len(cached), 1)},
+            "uncached_ms": {**_ms(uncached), "server_cpu_per_answer": round(1000 * cpu["uncached"] / len(uncached), 1)}}
+
+
+def _cpu_seconds(pid: int) -> float:
+    """A process' CPU time so far (user and system), from /proc: a shared machine's load does not change it."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")

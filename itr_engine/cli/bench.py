@@ -183,8 +183,8 @@ def _show_serve(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -
               f"{report['dialogues']} dialogues):", file=out)
         for key, name in (("cached_ms", "cached (session in memory)"), ("uncached_ms", "uncached (revived)")):
             row = report[key]
-            print(f"  {name:<28} p50 {row['p50']:8.1f} ms  max {row['max']:8.1f} ms  ({row['answers']} answers)",
-                  file=out)
+            print(f"  {name:<28} p50 {row['p50']:8.1f} ms  max {row['max']:8.1f} ms  ({row['answers']} answers; "
+                  f"server CPU {row['server_cpu_per_answer']:.1f} ms an answer, with the start)", file=out)
         return 0
     lat = report["latency_ms"]
     print(f"{report['sessions']} concurrent sessions over TCP ({report['flow']}, {report['store']} store): "

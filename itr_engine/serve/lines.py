@@ -61,9 +61,12 @@ class LineBudget:
 
 
 async def _drop_rest(reader: asyncio.StreamReader) -> None:
+    """Read to the end of the line (or of the stream: a client that goes meanwhile)."""
     while True:
         try:
             await reader.readuntil(b"\n")
+            return
+        except asyncio.IncompleteReadError:
             return
         except asyncio.LimitOverrunError as more:
             await reader.readexactly(more.consumed)

@@ -102,3 +102,27 @@ def test_accept_failing_for_want_of_file_descriptors_is_logged_once(tmp_path: Pa
         proc.kill()
         proc.wait(timeout=10)
         log.close()
+
+
+def test_a_client_that_goes_in_the_middle_of_an_oversized_line_leaves_no_traceback() -> None:
+    server = TcpServer("memory").start()
+    assert server.proc is not None and server.proc.stderr is not None
+    try:
+        holders = [socket.create_connection(("127.0.0.1", server.port), timeout=10) for _ in range(20)]
+        for sock in holders:  # 20 unfinished lines of 900 KB hold the whole budget of long lines
+            sock.sendall(b'{"op": "ping", "pad": "' + b"x" * 900_000)
+        time.sleep(0.5)
+        for size in ((1 << 20) + 5000, 200_000):  # over the line limit; long, while others hold the budget
+            for _ in range(5):
+                with socket.create_connection(("127.0.0.1", server.port), timeout=10) as sock:
+                    sock.sendall(b'{"op": "ping", "pad": "' + b"x" * size)
+        for sock in holders:
+            sock.close()
+        time.sleep(0.5)
+        with server.client() as c:
+            assert c.request("ping")["pong"] is True
+        server.proc.terminate()
+        text = server.proc.stderr.read()  # (to its end: the server has stopped)
+        assert "Traceback" not in text, text[-2000:]  # before: IncompleteReadError, a traceback per client
+    finally:
+        server.kill()

@@ -20,7 +20,8 @@ GROUP = "itr_engine.perception"
 #: Pixels a backend analyses at most: a larger image is shrunk to this many first (its aspect
 #: kept) and the objects found are scaled back to the image's own coordinates, so no image a
 #: client sends makes a backend work on more (the thesis backend needs about 30 bytes a pixel).
-MAX_ANALYSED = 2_000_000
+#: A 1920 x 1080 camera frame is analysed as it is.
+MAX_ANALYSED = 2_100_000
 #: Bytes a backend is counted to need per analysed pixel (against a server's image budget).
 WORK_PER_PIXEL = 40
 

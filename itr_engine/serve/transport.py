@@ -260,6 +260,8 @@ async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio
                 return
     except (ConnectionResetError, BrokenPipeError):
         return
+    except asyncio.CancelledError:  # only a stop cancels it (a request still running after the grace):
+        return  # it ends as when its client goes (cancelled, Python 3.11's streams logged a traceback)
     finally:
         del runner.connections[task]
         writer.close()

@@ -26,6 +26,10 @@ class Workers:
     when a request comes waits for the GIL to begin, behind every busy one, and the event loop
     that starts it waits too."""
 
+    #: jobs running in every pool of the process (a stop waits for them; see :meth:`wait`)
+    _running = 0
+    _done = threading.Condition()
+
     def __init__(self, size: int) -> None:
         self.size = size
         self._jobs: queue.SimpleQueue[tuple[Future[Any], Callable[..., Any], tuple[Any, ...]]] = queue.SimpleQueue()
@@ -42,10 +46,24 @@ class Workers:
         while True:
             future, fn, args = self._jobs.get()
             if future.set_running_or_notify_cancel():
+                with Workers._done:
+                    Workers._running += 1
                 try:
                     result = fn(*args)
                 except BaseException as exc:  # handed to whoever waits on the future
                     future.set_exception(exc)
                 else:
                     future.set_result(result)
+                finally:
+                    with Workers._done:
+                        Workers._running -= 1
+                        Workers._done.notify_all()
             del future, fn, args
+
+    @classmethod
+    def wait(cls, seconds: float) -> int:
+        """Wait up to ``seconds`` for every job of the process to end (a request whose client
+        was answered at its time limit may still be at work); how many are still running."""
+        with cls._done:
+            cls._done.wait_for(lambda: cls._running == 0, timeout=max(0.0, seconds))
+            return cls._running

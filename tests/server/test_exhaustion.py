@@ -79,6 +79,16 @@ def _hold_out(server: TcpServer, line: str) -> None:
             s.close()
 
 
+def _huge_png_line() -> str:
+    """A perceive request with a 7000 x 7000 one-colour PNG (about 160 KB) for the thesis backend."""
+    import cv2
+    import numpy as np
+
+    ok, png = cv2.imencode(".png", np.full((7000, 7000, 3), (40, 160, 60), np.uint8), [cv2.IMWRITE_PNG_COMPRESSION, 9])
+    assert ok and len(png) < 768 * 1024
+    return json.dumps({"op": "perceive", "backend": "thesis", "image_data": base64.b64encode(png.tobytes()).decode()})
+
+
 def test_huge_snapshots_neither_starve_others_nor_outlive_their_time_limit(server: TcpServer) -> None:
     with server.client() as c:
         tiny = {"width": 100, "height": 100, "objects": [{"id": 0, "shape": "square", "color": "red",
@@ -97,11 +107,29 @@ def test_huge_snapshots_neither_starve_others_nor_outlive_their_time_limit(serve
 
 
 def test_small_pngs_of_huge_images_neither_starve_others_nor_fill_the_memory(server: TcpServer) -> None:
-    import cv2
-    import numpy as np
+    _hold_out(server, _huge_png_line())
 
-    ok, png = cv2.imencode(".png", np.full((7000, 7000, 3), (40, 160, 60), np.uint8), [cv2.IMWRITE_PNG_COMPRESSION, 9])
-    assert ok and len(png) < 768 * 1024
-    line = json.dumps({"op": "perceive", "backend": "thesis", "image_data": base64.b64encode(png.tobytes()).decode()})
-    _hold_out(server, line)
 
+
+def test_a_stop_while_hostile_requests_are_at_work_ends_cleanly() -> None:
+    """Requests still at work after the grace (answered at their time limit, or in OpenCV)
+    neither log a traceback nor abort the process at exit ("terminate called without an
+    active exception", seen once with 16 PNGs)."""
+    line = _huge_png_line()
+    srv = TcpServer("memory", "--grace", "1").start()
+    assert srv.proc is not None and srv.proc.stderr is not None
+    socks = []
+    try:
+        for _ in range(4):
+            sock = socket.create_connection(("127.0.0.1", srv.port), timeout=60)
+            sock.sendall(line.encode() + b"\n")
+            socks.append(sock)
+        time.sleep(1.0)
+        srv.proc.terminate()
+        assert srv.proc.wait(timeout=60) == 0
+        text = srv.proc.stderr.read()
+        assert "Traceback" not in text and "terminate called" not in text, text[-2000:]
+    finally:
+        for sock in socks:
+            sock.close()
+        srv.kill()

@@ -14,6 +14,7 @@ from .errors import SceneError, SessionError
 from .flow.names import OUTCOMES
 from .flow.spec import FlowSpec
 from .inquiry.narrowing import Narrowing
+from .limits import check
 from .prompts import Result
 from .scene import Scene
 
@@ -73,23 +74,30 @@ def _text(value: Any, field: str, *, optional: bool = False) -> Any:
     return value
 
 
-def _ids(value: Any, field: str, scene: Scene) -> list[int]:
+def _ids(value: Any, field: str, known: frozenset[int]) -> list[int]:
+    """A list of distinct ids of the scene's objects (``known``): linear in its length."""
     if not isinstance(value, list) or any(isinstance(v, bool) or not isinstance(v, int) for v in value):
         raise _bad(field, "must be a list of object ids")
     for v in value:
-        if v not in scene.ids:
+        if v not in known:
             raise _bad(field, f"names object {v}, which is not in the scene")
+    if len(set(value)) != len(value):
+        raise _bad(field, "names an object more than once")
     return list(value)
 
 
 def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
     n = Narrowing.of(scene)
-    n.candidates = _ids(data.get("candidates", n.candidates), "candidates", scene)
-    n.rejected = _ids(data.get("rejected", []), "rejected", scene)
+    known = frozenset(scene.ids)
+    n.candidates = _ids(data.get("candidates", n.candidates), "candidates", known)
+    n.rejected = _ids(data.get("rejected", []), "rejected", known)
     history = data.get("history", [])
     if not isinstance(history, list) or len(history) > _MAX_COUNT:
         raise _bad("history", "must be a list of lists of object ids")
-    n.history = [_ids(h, "history", scene) for h in history]
+    n.history = []
+    for h in history:
+        check("reading a session snapshot")
+        n.history.append(_ids(h, "history", known))
     region = data.get("region")
     if not isinstance(region, list) or len(region) != 4 or any(
             isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or abs(v) > 1e9 for v in region):
@@ -105,7 +113,7 @@ def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
         raise _bad("asked", "must be a list of text")
     n.asked = list(asked)
     n.menu_choice = _text(data.get("menu_choice"), "menu_choice", optional=True)
-    n.corrected = _ids(data["corrected"], "corrected", scene) if data.get("corrected") is not None else None
+    n.corrected = _ids(data["corrected"], "corrected", known) if data.get("corrected") is not None else None
     return n
 
 
@@ -130,12 +138,14 @@ def _result(value: Any, scene: Scene) -> Result | None:
     if obj is not None:
         if not isinstance(obj, dict):
             raise _bad("result", "object must be one of the scene's")
-        _ids([obj.get("id")], "result object", scene)
+        _ids([obj.get("id")], "result object", frozenset(scene.ids))
     return Result(value["outcome"], scene.by_id(obj["id"]) if obj else None, _count(value, "questions"))
 
 
-def read_snapshot(data: Any, spec: FlowSpec) -> Snapshot:
-    """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is wrong."""
+def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> Snapshot:
+    """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is
+    wrong. ``scene``: the snapshot's scene, read before from this very snapshot's ``scene`` (a
+    host's cache of it); it is taken as it is, the rest is checked against it."""
     if not isinstance(data, dict) or data.get("format") != SNAPSHOT_FORMAT:
         raise SessionError("not a session snapshot (missing or unknown 'format')")
     if data.get("flow") != spec.name or data.get("digest") != spec.digest:
@@ -145,10 +155,11 @@ def read_snapshot(data: Any, spec: FlowSpec) -> Snapshot:
     state = data.get("state")
     if not isinstance(state, str) or state not in spec.states:
         raise SessionError(f"snapshot state {state!r} is not in flow {spec.name!r}")
-    try:
-        scene = Scene.from_dict(data.get("scene"), source="snapshot")
-    except SceneError as exc:
-        raise SessionError(f"malformed session snapshot: {exc}") from exc
+    if scene is None:
+        try:
+            scene = Scene.from_dict(data.get("scene"), source="snapshot")
+        except SceneError as exc:
+            raise SessionError(f"malformed session snapshot: {exc}") from exc
     locale = data.get("locale")
     if locale is not None and not isinstance(locale, str):
         raise _bad("locale", "must be text")
@@ -160,9 +171,35 @@ def read_snapshot(data: Any, spec: FlowSpec) -> Snapshot:
     messages = data.get("messages", [])
     if not isinstance(messages, list) or len(messages) > MAX_TRANSCRIPT:
         raise _bad("messages", "must be a list of text")
-    return Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene),
+    snap = Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene),
                     questions=_count(data, "questions"), retries=_count(data, "retries"),
                     messages=[_text(m, "messages") for m in messages],
                     transcript=_transcript(data.get("transcript", [])),
                     reprompt=_text(data.get("reprompt"), "reprompt", optional=True),
                     result=_result(data.get("result"), scene))
+    _possible(snap, spec)
+    return snap
+
+
+def _possible(snap: Snapshot, spec: FlowSpec) -> None:
+    """Refuse a snapshot in a state no dialogue of the flow can be in (a forged one): a result
+    only in a final state of its outcome, "identified" with its object and only then; a state
+    that asks about the objects with some left; "is this it?" about exactly one (its "yes"
+    identifies it, and the engine identifies only a single candidate)."""
+    from .inquiry.registry import kind_of
+
+    state = spec.states[snap.state]
+    result, left = snap.result, len(snap.narrowing.candidates)
+    if result is not None:
+        if not state.final or (state.outcome or "abandoned") != result.outcome:
+            raise _bad("result", f"{result.outcome!r} is not the outcome of state {snap.state!r}")
+        if (result.object is not None) != (result.outcome == "identified"):
+            raise _bad("result", "names an object exactly when the outcome is 'identified'")
+        return
+    if state.final:
+        raise _bad("result", f"is missing, though state {snap.state!r} is final")
+    kind = kind_of(state.kind)
+    if state.waits and kind.needs_objects and left == 0:
+        raise _bad("candidates", f"are none, and state {snap.state!r} asks about them")
+    if kind.name == "confirm" and left != 1:
+        raise _bad("candidates", f"are {left}; 'is this it?' ({snap.state!r}) asks about exactly one")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import os
 import statistics
 import tempfile
 import time
@@ -69,3 +70,83 @@ def bench_serve(sessions: int = 200, flow: str = "adaptive", store: str | None =
             report = asyncio.run(_run(port, sessions, flow))
         report["store"] = "sqlite" if store is None or not store.startswith("redis") else "redis"
         return report
+
+
+def large_scene(seed: int, n: int) -> Any:
+    """A deterministic scene of ``n`` blocks (up to 10,000) on a square grid, each with a
+    shape, a colour and a category, none overlapping: a warehouse shelf seen from the front."""
+    import math
+    import random
+
+    from ..scene import Scene, SceneObject
+    from ..vocabulary import vocabulary
+
+    rng = random.Random(seed)
+    vocab = vocabulary()
+    side = max(1, math.ceil(math.sqrt(n)))
+    cell = 20
+    shapes, colors = list(vocab.shapes)[:3], list(vocab.colors)[:6]
+    objects = [SceneObject(id=i, shape=rng.choice(shapes), color=rng.choice(colors),
+                           attributes={"category": rng.choice(("box", "tin", "jar", "bag"))},
+                           bbox=((i % side) * cell + 2, (i // side) * cell + 2, cell - 4, cell - 4))
+               for i in range(n)]
+    return Scene(width=side * cell, height=side * cell, objects=objects)
+
+
+def _answers(client: Any, other: Any, scene: Any, target: Any, flow: str, turns: int) -> list[float]:
+    """One dialogue on ``scene`` to its end or ``turns`` answers; the seconds of each answer.
+    With ``other`` (a second server on the same store) the answers alternate between the two,
+    so neither has the session's latest version in its cache: each answer is uncached."""
+    compact = {"width": scene.width, "height": scene.height, "objects": [  # what a detector sends: under 1 MiB
+        {"id": o.id, "bbox": list(o.bbox), "shape": o.shape, "color": o.color, "category": o.category}
+        for o in scene.objects]}
+    reply = client.request("start", scene=compact, flow=flow)
+    sid, seconds = reply["session"], list[float]()
+    servers = [client] if other is None else [other, client]
+    while not reply["finished"] and len(seconds) < turns:
+        text = truthful_answer(Prompt.from_dict(reply["prompt"]), target, scene)
+        t0 = time.perf_counter()
+        reply = servers[len(seconds) % len(servers)].request("answer", session=sid, text=text)
+        seconds.append(time.perf_counter() - t0)
+    return seconds
+
+
+def _ms(values: list[float]) -> dict[str, float]:
+    ordered = sorted(values)
+    return {"answers": len(ordered), "p50": round(1000 * statistics.median(ordered), 1),
+            "max": round(1000 * ordered[-1], 1)}
+
+
+def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive", turns: int = 8) -> dict[str, Any]:
+    """Answer latency on an ``objects``-object scene: cached (the server has the session in
+    memory) and uncached (two servers on one SQLite store, answered in turn, so each answer
+    revives the session from its stored snapshot)."""
+    from ..serve.client import Client
+
+    cached: list[float] = []
+    uncached: list[float] = []
+    cpu = {"cached": 0.0, "uncached": 0.0}
+    with tempfile.TemporaryDirectory() as tmp:
+        db = str(Path(tmp) / "bench.db")
+        with running_server("--store", db, "--timeout", "600") as (proc_a, port_a), \
+                running_server("--store", db, "--timeout", "600") as (proc_b, port_b), \
+                Client.connect(port_a, timeout=600) as a, Client.connect(port_b, timeout=600) as b:
+            def spent() -> float:
+                return _cpu_seconds(proc_a.pid) + _cpu_seconds(proc_b.pid)
+
+            for seed in range(dialogues):
+                scene = large_scene(seed, objects)
+                target = scene.objects[(seed * 7919) % len(scene.objects)]
+                for mode, other, into in (("cached", None, cached), ("uncached", b, uncached)):
+                    before = spent()  # (the start request's CPU counts too: the same in both modes)
+                    into += _answers(a, other, scene, target, flow, turns)
+                    cpu[mode] += spent() - before
+    return {"objects": objects, "flow": flow, "dialogues": dialogues,
+            "cached_ms": {**_ms(cached), "server_cpu_per_answer": round(1000 * cpu["cached"] / len(cached), 1)},
+            "uncached_ms": {**_ms(uncached), "server_cpu_per_answer": round(1000 * cpu["uncached"] / len(uncached), 1)}}
+
+
+def _cpu_seconds(pid: int) -> float:
+    """A process' CPU time so far (user and system), from /proc: a shared machine's load does not change it."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")

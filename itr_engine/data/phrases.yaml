@@ -17,6 +17,7 @@ en:
   workload_one: "Only one thing is left: no more questions, just tell me whether it is the one."
   not_known: "I know no '{word}' here; I see {kinds}."
   no_objects: I see no objects here, so there is nothing to find.
+  flow_changed: The dialogue has changed since we last spoke, so I start again.
   ask:
     category: What kind of thing is it?
     shape: What shape is it?
@@ -36,6 +37,7 @@ fr:
   workload_one: "Il ne reste qu'un objet : plus de questions, dites-moi seulement si c'est le bon."
   not_known: "Je ne connais pas de « {word} » ici ; je vois des {kinds}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
+  flow_changed: "Le dialogue a changé depuis notre dernier échange : je recommence."
   ask:
     category: "Qu'est-ce que c'est ?"
     shape: "De quelle forme est-il ?"
@@ -55,6 +57,7 @@ es:
   workload_one: "Solo queda una cosa: no hay más preguntas, dígame solo si es esa."
   not_known: "No conozco ningún «{word}» aquí; veo {kinds}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
+  flow_changed: "El diálogo ha cambiado desde la última vez, así que empiezo de nuevo."
   ask:
     category: "¿Qué es?"
     shape: "¿De qué forma es?"

@@ -18,10 +18,12 @@ from typing import Any
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..engine import Engine
 from ..errors import ItrError, RequestError
+from ..limits import big_call
 from ..perception.backends import perceive
 from ..scene import Scene
 from ..session import Session
 from . import views
+from .connection import MAX_PER_CONNECTION, Connection
 from .sessions import Sessions
 from .store import MemoryStore, SessionStore
 
@@ -31,6 +33,9 @@ MAX_LINE = 1 << 20  # bytes in one request line (an inline scene of many objects
 MAX_DEPTH = 32  # nesting of JSON arrays and objects
 OPS = ("ping", "flows", "start", "answer", "prompt", "snapshot", "resume", "close", "perceive", "workload", "view",
        "sessions")
+#: Ops answered at once, never waiting for a worker thread (a liveness check), in lines of at most QUICK_LINE bytes.
+QUICK_OPS = ("ping",)
+QUICK_LINE = 512
 
 
 _FLOW_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
@@ -105,26 +110,6 @@ def _depth(value: Any, limit: int) -> int:
     return deepest
 
 
-#: Sessions one connection may start or resume (a client that needs more opens another).
-MAX_PER_CONNECTION = 10_000
-
-
-class Connection:
-    """What one client connection has made, to bound it."""
-
-    def __init__(self, limit: int = MAX_PER_CONNECTION) -> None:
-        self.limit = limit
-        self.sessions = 0
-        self._lock = threading.Lock()
-
-    def new_session(self) -> None:
-        with self._lock:
-            if self.sessions >= self.limit:
-                raise RequestError("too_many", f"this connection has started {self.sessions} sessions, the most "
-                                   "one connection may; close it and open another")
-            self.sessions += 1
-
-
 class Server:
     """The protocol's state: loaded flows, live sessions and the store behind them."""
 
@@ -150,7 +135,8 @@ class Server:
             if len(raw) > self.max_line:
                 raise RequestError("too_large", f"a request line is at most {self.max_line} bytes, got {len(raw)}")
             try:
-                request = json.loads(raw, parse_constant=_refuse_constant)
+                with big_call(len(raw)):
+                    request = json.loads(raw, parse_constant=_refuse_constant)
             except (ValueError, UnicodeDecodeError) as exc:  # ValueError: also a 5000-digit number
                 raise RequestError("bad_json", f"not JSON: {str(exc)[:160]}") from exc
             except RecursionError as exc:
@@ -160,12 +146,16 @@ class Server:
             if not isinstance(request, dict):
                 raise RequestError("bad_request", f"a request is a JSON object, got {type(request).__name__}")
             request_id = request.get("id")
+            if connection is not None:
+                connection.request_id = request_id if _finite(request_id) else None
             op = request.get("op")
             if op not in OPS:
                 raise RequestError("unknown_op", f"unknown op {op!r} (known: {', '.join(OPS)})")
             if op in ("start", "resume") and connection is not None:
-                connection.new_session()
+                connection.new_session(lambda sid: self.store.get(sid) is not None)
             reply = getattr(self, f"_op_{op}")(request)
+            if connection is not None and op in ("start", "resume", "close"):
+                (connection.closed if op == "close" else connection.opened)(reply["session"])
             reply = {"id": request_id, "ok": True, **reply}
         except ItrError as exc:  # each error class names its protocol code
             reply = {"id": request_id, "error": {"code": exc.code, "message": str(exc)}}
@@ -177,11 +167,24 @@ class Server:
             return json.dumps({"id": request_id if _finite(request_id) else None, "error": {
                 "code": "bad_request", "message": "the reply would hold a number that is not finite"}})
 
+    def quick(self, line: bytes, connection: Connection | None = None) -> str | None:
+        """The reply to a short ``ping`` line, made where it is called (the event loop), so a
+        server whose workers are all busy still answers it; ``None`` for any other line."""
+        if len(line) > QUICK_LINE or b"ping" not in line:
+            return None
+        try:
+            request = json.loads(line)
+        except ValueError:
+            return None
+        if not isinstance(request, dict) or request.get("op") not in QUICK_OPS:
+            return None
+        return self.handle(line, connection)
+
     # -- helpers ------------------------------------------------------------------------------
     def flow_names(self) -> list[str]:
         """The flows a client may name: ``NAME.yaml`` in the server's flow folders."""
-        return sorted({p.stem for folder in self.flow_dirs for p in folder.glob("*.yaml") if _FLOW_NAME.match(p.stem)
-                       and p.is_file()})
+        return sorted({p.stem for folder in self.flow_dirs for p in folder.glob("*.yaml")
+                       if _FLOW_NAME.fullmatch(p.stem) and p.is_file()})
 
     def engine(self, flow: str) -> Engine:
         """The engine of the flow a client names. A client names a flow, never a path: only
@@ -195,7 +198,7 @@ class Server:
     def _flow_path(self, flow: str) -> Path:
         """The file of the flow a client names, if the server serves one of that name."""
         path = next((folder / f"{flow}.yaml" for folder in self.flow_dirs
-                     if _FLOW_NAME.match(flow) and (folder / f"{flow}.yaml").is_file()), None)
+                     if _FLOW_NAME.fullmatch(flow) and (folder / f"{flow}.yaml").is_file()), None)
         if path is None:
             known = ", ".join(self.flow_names())
             raise RequestError("unknown_flow", f"unknown flow {flow[:64]!r} (known: {known}; a flow is named, "
@@ -272,19 +275,21 @@ class Server:
                                      nms_iou=request.get("nms"), source="request")
 
     def _allowed(self, value: str) -> str:
-        """A client's image or video path, if it lies in one of the server's ``--images`` folders.
-        Every other path gets the same answer, whether it exists or not, so a client learns
-        nothing about the server's files."""
+        """A client's image or video path, if it lies in one of the server's ``--images`` folders
+        (a relative path is taken from each folder in turn; ``..`` or a symbolic link that leads
+        out of them is refused). Every other path gets the same answer, whether it exists or
+        not, so a client learns nothing about the server's files."""
         try:
-            path = Path(value).resolve()
-            inside = any(path.is_relative_to(root) for root in self.image_dirs)
-        except (OSError, ValueError):
-            inside = False
+            given = Path(value)
+            tries = [given.resolve()] if given.is_absolute() else [(root / given).resolve() for root in self.image_dirs]
+            inside = [p for p in tries if any(p.is_relative_to(root) for root in self.image_dirs)]
+        except (OSError, ValueError, RuntimeError):  # (RuntimeError: a symbolic link loop)
+            inside = []
         if not inside:
             roots = ", ".join(str(r) for r in self.image_dirs) or "none were given"
             raise RequestError("bad_image", f"images are read only from the server's --images folders ({roots}), "
-                               "or sent inline as 'image_data' (base64)")
-        return str(path)
+                               "by a path inside one or relative to one, or sent inline as 'image_data' (base64)")
+        return str(next((p for p in inside if p.exists()), inside[0]))
 
     # -- ops ----------------------------------------------------------------------------------
     def _op_ping(self, request: dict[str, Any]) -> dict[str, Any]:

@@ -27,14 +27,19 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import RequestError, SessionError
+from ..engine import Engine
+from ..errors import ItrError, RequestError, SessionError
+from ..phrases import phrase
 from ..scene import Scene
 from ..session import Session
-from .store import SessionStore, StoreConflict
+from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
 
 __all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
 
 MAX_LIVE = 1_000  # sessions cached in memory (a cache only: the store is the truth; others are revived)
+#: Objects of the scenes kept read (by the record's ``scene_key``), so a session revived from
+#: its record (answered on another server, or evicted) does not read its scene again.
+MAX_SCENE_OBJECTS = 200_000
 SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
 STRIPES = 256
 LOCK_WAIT = 30.0  # seconds a request waits for another request on the same session
@@ -63,6 +68,7 @@ class Sessions:
         self._engines = engines
         self.max_live = max_live
         self._live: OrderedDict[str, Live] = OrderedDict()
+        self._scenes: OrderedDict[str, Scene] = OrderedDict()
         self._guard = threading.Lock()
         self._stripes = [threading.Lock() for _ in range(STRIPES)]
 
@@ -101,7 +107,7 @@ class Sessions:
 
     @staticmethod
     def check_id(sid: Any) -> str:
-        if not isinstance(sid, str) or not SESSION_ID.match(sid):
+        if not isinstance(sid, str) or not SESSION_ID.fullmatch(sid):
             raise RequestError("bad_request", "a session id is 1-64 letters, digits, '_' or '-'")
         return sid
 
@@ -125,24 +131,59 @@ class Sessions:
         flow = str(record.get("flow", ""))
         engine = self._engines(flow)
         snapshot = record.get("snapshot")
+        key = record.get("scene_key")
         try:
-            session = engine.resume(snapshot)
+            session = engine.resume(snapshot, scene=self._scene(key) if isinstance(key, str) else None)
         except SessionError as exc:
             if not exc.flow_changed or engine.flow.spec.on_flow_change != "restart":
                 raise RequestError("flow_changed" if exc.flow_changed else "bad_snapshot", str(exc)) from exc
-            assert isinstance(snapshot, dict)
-            session = engine.start(Scene.from_dict(snapshot["scene"], source="snapshot"))
-            session.notice("The dialogue has changed since we last spoke, so I start again.")
+            session = self._restart(engine, snapshot)
+        if isinstance(key, str):
+            self._keep_scene(key, session.scene)
         return Live(flow, session, version)
+
+    def _scene(self, key: str) -> Scene | None:
+        with self._guard:
+            scene = self._scenes.get(key)
+            if scene is not None:
+                self._scenes.move_to_end(key)
+            return scene
+
+    def _keep_scene(self, key: str, scene: Scene) -> None:
+        with self._guard:
+            self._scenes[key] = scene
+            self._scenes.move_to_end(key)
+            total = sum(len(s.objects) for s in self._scenes.values())
+            while total > MAX_SCENE_OBJECTS and len(self._scenes) > 1:
+                total -= len(self._scenes.popitem(last=False)[1].objects)
+
+    @staticmethod
+    def _restart(engine: Engine, snapshot: Any) -> Session:
+        """A session of a changed flow begun again on its snapshot's scene, in its locale and
+        with its prior (as far as the new flow has them); a snapshot without them is refused."""
+        assert isinstance(snapshot, dict)
+        try:
+            scene = Scene.from_dict(snapshot.get("scene"), source="snapshot")
+            raw = snapshot.get("prior")
+            prior = {int(i): float(w) for i, w in raw} if raw else None
+            locale = snapshot.get("locale")
+            session = engine.start(scene, locale=locale if locale in engine.flow.spec.locales else None, prior=prior)
+        except (ItrError, TypeError, ValueError) as exc:
+            raise RequestError("bad_snapshot", f"the flow has changed and the snapshot cannot begin it again: "
+                               f"{exc}") from exc
+        session.notice(phrase(session.locale, "flow_changed"))
+        return session
 
     # -- writing ----------------------------------------------------------------------------
     def create(self, flow: str, session: Session, sid: str | None = None, extra: dict[str, Any] | None = None) -> str:
         """Store a new session under a new server-made id (or ``sid``, which must be free);
         ``extra`` is kept in its record for good (the frame it was started on: ``views``)."""
         sid = sid or new_id()
-        record = {**(extra or {}), "flow": flow, "snapshot": session.to_dict(), "turns": 0, "updated": time.time()}
+        key = new_id()  # the scene's, for this session's life: a record of a new session has a new one
+        record = {**(extra or {}), "flow": flow, "snapshot": session.to_dict(), "turns": 0, "scene_key": key,
+                  "updated": time.time()}
         try:
-            version = self.store.put(sid, record, version=None)
+            version = self._put(sid, record, None)
         except StoreConflict as exc:
             session.close()
             raise RequestError("session_exists", f"session {sid!r} exists already; resume under a new id "
@@ -150,6 +191,7 @@ class Sessions:
         except BaseException:
             session.close()
             raise
+        self._keep_scene(key, session.scene)
         self._cache(sid, Live(flow, session, version))
         return sid
 
@@ -170,8 +212,9 @@ class Sessions:
                 live.session.answer(text)
                 out = {**reply(sid, live.session), "turn": done + 1}
                 new = {**record, "flow": live.flow, "snapshot": live.session.to_dict(), "turns": done + 1,
-                       "last": {"turn": done + 1, "reply": out}, "updated": time.time()}
-                version = self.store.put(sid, new, version=live.version)
+                       "last": {"turn": done + 1, "reply": out}, "scene_key": record.get("scene_key"),
+                       "updated": time.time()}  # the rest (the frame 'view' shows) is kept as it was
+                version = self._put(sid, new, live.version)
             except StoreConflict:
                 self._drop(sid)  # the changed copy is never published
                 if turn is not None or attempt == RETRIES - 1:
@@ -184,6 +227,24 @@ class Sessions:
             self._cache(sid, live)
             return out
         raise AssertionError("unreachable")  # pragma: no cover
+
+    def _put(self, sid: str, record: dict[str, Any], version: int | None) -> int:
+        """Write ``record`` (a compare-and-set on ``version``). A write whose outcome is unknown
+        (no reply came) is found out before the reply, by its ``write`` mark read back: applied,
+        not applied (``store``), or still unknown (``store_unknown``: resend with ``turn``)."""
+        record["write"] = mark = new_id()
+        try:
+            return self.store.put(sid, record, version=version)
+        except StoreUnknown as unknown:
+            try:
+                now = self.store.get(sid)
+            except StoreError:
+                raise unknown from None
+            if now is not None and now.record.get("write") == mark:
+                return now.version  # it was applied
+            if (now is None and version is None) or (now is not None and now.version == version):
+                raise StoreError(f"session {sid}: not saved ({unknown}); nothing was applied") from unknown
+            raise
 
     def close(self, sid: str) -> None:
         if self.store.get(sid) is None:

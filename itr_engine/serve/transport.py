@@ -13,6 +13,7 @@ constant time, and a refused connection is logged and closed.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import hmac
 import json
 import os
@@ -23,50 +24,75 @@ from pathlib import Path
 from typing import Any, BinaryIO, TextIO
 
 from ..defaults import REQUEST_TIMEOUT, STOP_GRACE
+from ..errors import ItrError
+from ..limits import BIG, Budget, within
+from .lines import SHORT_LINE, Limits, LineBudget, TooLong, quiet_accept_errors, read_line
 from .server import Connection, Server, error_line, request_id
 from .workers import Workers
 
-__all__ = ["REQUEST_TIMEOUT", "STOP_GRACE", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
+__all__ = ["IMAGE_BUDGET", "REQUEST_TIMEOUT", "STOP_GRACE", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
 
 WORKERS = 16  # requests in progress at once (each in a worker thread)
+#: Seconds a thread runs before it must let another take Python's lock (the GIL): the event
+#: loop, which reads every client's lines, waits for it after each read, behind every busy
+#: worker; at Python's default (5 ms) 16 busy workers held a ping up for seconds.
+SWITCH_INTERVAL = 0.0005
+#: Bytes of images (decoded, and a backend's working memory) all requests in flight hold at
+#: most together; a request waits for its share (up to its time limit).
+IMAGE_BUDGET = 512 * 2**20
 
 
 class _Runner:
     """Runs ``server.handle`` in worker threads, each request within the time limit, and
     counts the requests in progress (received, not yet answered) for a clean stop."""
 
-    def __init__(self, server: Server, timeout: float) -> None:
+    def __init__(self, server: Server, timeout: float, limits: Limits | None = None) -> None:
         self.server = server
         self.timeout = timeout
+        self.limits = limits or Limits()
+        self.lines = LineBudget(self.limits.buffered)
+        self.budget = Budget(IMAGE_BUDGET)
+        sys.setswitchinterval(SWITCH_INTERVAL)
         self.pool = Workers(WORKERS)
         self.busy = 0
         self.stopping = False
         self._idle = asyncio.Event()
         self.connections: dict[asyncio.Task[None], asyncio.StreamWriter] = {}  # (TCP and Unix sockets)
 
-    def _late(self, line: bytes) -> str:
-        return error_line(request_id(line), "timeout", f"the request took more than {self.timeout:g} s; "
+    def _late(self, line: bytes, connection: Connection) -> str:
+        rid = connection.request_id if connection.request_id is not None or len(line) > BIG else request_id(line)
+        return error_line(rid, "timeout", f"the request took more than {self.timeout:g} s; "
                           "the server goes on (an answer still running is applied or not as a whole)")
 
+    def _handle(self, line: bytes, connection: Connection) -> str:
+        """One request in a worker thread, stopped at its time limit (:mod:`itr_engine.limits`)."""
+        with within(self.timeout, self.budget):
+            return self.server.handle(line, connection)
+
     def run(self, line: bytes, connection: Connection) -> str:
-        future = self.pool.submit(self.server.handle, line, connection)
+        connection.request_id = None
+        future = self.pool.submit(self._handle, line, connection)
         try:
             return future.result(timeout=self.timeout)
         except FutureTimeout:
-            return self._late(line)
+            return self._late(line, connection)
 
     async def arun(self, line: bytes, connection: Connection) -> str:
         if self.stopping:
             return error_line(request_id(line), "stopping", "the server is stopping; nothing was applied: "
                               "send it again to another server, or to this one once it is back")
+        connection.request_id = None
+        quick = self.server.quick(line, connection)
+        if quick is not None:  # a ping is answered at once, however busy the workers are
+            return quick
         self.busy += 1
         self._idle.clear()
         try:
-            future = asyncio.wrap_future(self.pool.submit(self.server.handle, line, connection))
+            future = asyncio.wrap_future(self.pool.submit(self._handle, line, connection))
             async with asyncio.timeout(self.timeout):  # no task per request (wait_for would make one)
                 return await asyncio.shield(future)
         except TimeoutError:
-            return self._late(line)
+            return self._late(line, connection)
         finally:
             self.busy -= 1
             if not self.busy:
@@ -149,10 +175,21 @@ def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = Non
 
 
 def read_token(path: str | None) -> str | None:
-    """The shared token: the file's first line, or ``ITR_TOKEN`` from the environment."""
-    text = Path(path).read_text("utf-8") if path is not None else os.environ.get("ITR_TOKEN", "")
-    lines = text.strip().splitlines()
-    return lines[0].strip() if lines else None
+    """The shared token: the file's first line, or ``ITR_TOKEN`` from the environment (none
+    when neither is given). A file or variable that is given but holds no token is an error,
+    never a server without authentication; a UTF-8 byte-order mark is not part of the token."""
+    if path is not None:
+        text, where = Path(path).read_text("utf-8"), f"--token-file {path}"
+    elif "ITR_TOKEN" in os.environ:
+        text, where = os.environ["ITR_TOKEN"], "ITR_TOKEN"
+    else:
+        return None
+    lines = text.lstrip("\ufeff").strip().splitlines()
+    token = lines[0].strip() if lines else ""
+    if not token:
+        raise ItrError(f"{where} holds no token (it is empty or blank); give a token, or neither the file nor the "
+                       "variable to serve without one")
+    return token
 
 
 async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter, token: str,
@@ -164,7 +201,10 @@ async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter
         given = data.get("token") if isinstance(data, dict) and data.get("op") == "auth" else None
     except (TimeoutError, ValueError, asyncio.LimitOverrunError):
         given, data = None, None
-    ok = isinstance(given, str) and hmac.compare_digest(given.encode(), token.encode())
+    try:
+        ok = isinstance(given, str) and hmac.compare_digest(given.encode(), token.encode())
+    except UnicodeEncodeError:  # a lone surrogate ("\\ud800") is no token
+        ok = False
     rid = data.get("id") if isinstance(data, dict) else None
     if ok:
         writer.write((json.dumps({"id": rid, "ok": True, "auth": True}) + "\n").encode())
@@ -178,38 +218,50 @@ async def _authorised(reader: asyncio.StreamReader, writer: asyncio.StreamWriter
 
 async def _client(runner: _Runner, reader: asyncio.StreamReader, writer: asyncio.StreamWriter,
                   token: str | None, log: TextIO) -> None:
-    server = runner.server
+    server, limits = runner.server, runner.limits
     connection = Connection()
     task = asyncio.current_task()
     assert task is not None
+    if len(runner.connections) >= limits.max_connections:
+        writer.write((error_line(None, "too_many", f"the server has {len(runner.connections)} connections, the "
+                                 "most it keeps; try again later") + "\n").encode())
+        writer.close()
+        return
     runner.connections[task] = writer
+    if hasattr(writer.transport, "max_size"):  # asyncio reads 256 KiB at a time: more than a reader holds
+        writer.transport.max_size = SHORT_LINE
     try:
         if token is not None and not await _authorised(reader, writer, token, log):
             return
         while True:
+            held = 0
             try:
-                line = await reader.readuntil(b"\n")
-            except asyncio.IncompleteReadError as exc:
-                line = exc.partial
-                if not line.strip():
-                    return
-            except asyncio.LimitOverrunError:
-                while True:  # drop the oversized line, then carry on with the next
-                    try:
-                        await reader.readuntil(b"\n")
-                        break
-                    except asyncio.LimitOverrunError as more:
-                        await reader.readexactly(more.consumed)
-                writer.write((_too_large(server) + "\n").encode())
+                async with asyncio.timeout(limits.idle):
+                    line, held = await read_line(reader, runner.lines, server.max_line)
+            except TimeoutError:
+                writer.write((error_line(None, "idle", f"no request for {limits.idle:g} s; the connection is "
+                                         "closed") + "\n").encode())
+                await writer.drain()
+                return
+            except TooLong as dropped:
+                writer.write(((_too_large(server) if dropped.code == "too_large" else error_line(
+                    None, "busy", "the server holds too many long lines at once; send it again")) + "\n").encode())
                 await writer.drain()
                 continue
-            if line.strip():
-                writer.write((await runner.arun(line.rstrip(b"\r\n"), connection)).encode() + b"\n")
-                await writer.drain()
+            try:
+                if not line.strip() and not line.endswith(b"\n"):
+                    return  # the end of the stream
+                if line.strip():
+                    writer.write((await runner.arun(line.rstrip(b"\r\n"), connection)).encode() + b"\n")
+                    await writer.drain()
+            finally:
+                runner.lines.give(held)
             if reader.at_eof():
                 return
     except (ConnectionResetError, BrokenPipeError):
         return
+    except asyncio.CancelledError:  # only a stop cancels it (a request still running after the grace):
+        return  # it ends as when its client goes (cancelled, Python 3.11's streams logged a traceback)
     finally:
         del runner.connections[task]
         writer.close()
@@ -229,11 +281,12 @@ async def _serve(srv: asyncio.AbstractServer, runner: _Runner, grace: float, log
 
 async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,
                     ready: Callable[[int], None] | None = None, *, timeout: float = REQUEST_TIMEOUT,
-                    token: str | None = None, log: TextIO | None = None, grace: float = STOP_GRACE) -> None:
+                    token: str | None = None, log: TextIO | None = None, grace: float = STOP_GRACE,
+                    limits: Limits | None = None) -> None:
     """Serve clients on ``host:port`` (loopback by default) until cancelled."""
-    runner, out = _Runner(server, timeout), log or sys.stderr
-    srv = await asyncio.start_server(lambda r, w: _client(runner, r, w, token, out), host, port,
-                                     limit=server.max_line + 2)
+    runner, out = _Runner(server, timeout, limits), log or sys.stderr
+    quiet_accept_errors(asyncio.get_running_loop(), out)
+    srv = await asyncio.start_server(lambda r, w: _client(runner, r, w, token, out), host, port, limit=SHORT_LINE)
     bound = srv.sockets[0].getsockname()[1]
     if ready is not None:
         ready(bound)
@@ -242,19 +295,50 @@ async def serve_tcp(server: Server, host: str = "127.0.0.1", port: int = 8765,
 
 async def serve_unix(server: Server, path: str, ready: Callable[[str], None] | None = None, *,
                      timeout: float = REQUEST_TIMEOUT, token: str | None = None, log: TextIO | None = None,
-                     grace: float = STOP_GRACE) -> None:
+                     grace: float = STOP_GRACE, limits: Limits | None = None) -> None:
     """Serve clients on a Unix-domain socket at ``path``, readable and writable by its owner only."""
-    runner, out = _Runner(server, timeout), log or sys.stderr
+    runner, out = _Runner(server, timeout, limits), log or sys.stderr
+    quiet_accept_errors(asyncio.get_running_loop(), out)
+    _not_taken(path)
     old = os.umask(0o177)  # the socket is made 0600, with no moment at which others may connect
     try:
         srv = await asyncio.start_unix_server(lambda r, w: _client(runner, r, w, token, out), path,
-                                              limit=server.max_line + 2)
+                                              limit=SHORT_LINE)
     finally:
         os.umask(old)
     os.chmod(path, 0o600)
+    ours = os.stat(path)
     if ready is not None:
         ready(path)
     try:
         await _serve(srv, runner, grace, out)
     finally:
-        Path(path).unlink(missing_ok=True)
+        with contextlib.suppress(FileNotFoundError):  # only our own socket: another server may have bound it since
+            now = os.stat(path)
+            if (now.st_dev, now.st_ino) == (ours.st_dev, ours.st_ino):
+                os.unlink(path)
+
+
+def _not_taken(path: str) -> None:
+    """Refuse a socket path where a server listens (asyncio would remove its socket and bind
+    anew); a socket nobody listens on (left by a server that was killed) is taken over."""
+    import socket
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+    except FileNotFoundError:
+        return
+    if not stat.S_ISSOCK(mode):
+        raise ItrError(f"--unix {path}: exists and is not a socket; give a new path")
+    probe = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    try:
+        probe.settimeout(2.0)
+        probe.connect(path)
+    except (ConnectionRefusedError, FileNotFoundError):
+        return  # stale
+    except OSError as exc:
+        raise ItrError(f"--unix {path}: cannot tell whether a server listens there ({exc})") from exc
+    finally:
+        probe.close()
+    raise ItrError(f"--unix {path}: another server is listening there; stop it, or give another path")

@@ -36,6 +36,8 @@ __all__ = ["MAX_DETECTIONS", "MIN_SCORE", "NMS_IOU", "Detection", "read_detectio
 MAX_DETECTIONS = 5000
 #: Bytes of a detections or labels file at most.
 MAX_FILE = 16 * 2**20
+#: Characters of a detection's own id at most (the scene keeps it as the object's ``detection_id``).
+MAX_REF = 64
 #: Defaults: detections scored below this are dropped; boxes of one category overlapping by
 #: more than this intersection over union are one object (non-maximum suppression).
 MIN_SCORE = 0.3
@@ -49,15 +51,16 @@ class Detection:
     label: str
     score: float
     bbox: tuple[float, float, float, float]
-    ref: str = ""  # the detection's own id, if it had one
+    ref: str | int | None = None  # the detection's own id, if it had one (the object's detection_id)
 
     def to_object(self, id: int, width: int, height: int) -> dict[str, Any]:
-        """The object in scene JSON (the box clipped to the image)."""
+        """The object in scene JSON (the box clipped to the image; ``detection_id`` the detection's own id)."""
         x, y, w, h = self.bbox
         x0, y0 = max(0, math.floor(x)), max(0, math.floor(y))
         x1, y1 = min(width, math.ceil(x + w)), min(height, math.ceil(y + h))
-        return {"id": id, "category": self.label, "score": round(self.score, 4),
-                "bbox": [x0, y0, max(1, x1 - x0), max(1, y1 - y0)]}
+        out = {"id": id, "category": self.label, "score": round(self.score, 4),
+               "bbox": [x0, y0, max(1, x1 - x0), max(1, y1 - y0)]}
+        return out if self.ref is None else {**out, "detection_id": self.ref}
 
 
 def _bad(where: str, why: str) -> SceneError:
@@ -78,6 +81,20 @@ def _get(data: Any, where: str, *keys: str) -> Any:
             raise _bad(where, f"has no {key!r}")
         data, where = data[key], f"{where}.{key}"
     return data
+
+
+def _ref(det: Any, where: str) -> str | int | None:
+    """A detection's own id: vision_msgs' ``id`` (a string; empty is none) or a COCO annotation's
+    ``id`` (a number or a string), kept as given."""
+    raw = det.get("id") if isinstance(det, dict) else None
+    if raw is None or raw == "":
+        return None
+    if isinstance(raw, str) and len(raw) <= MAX_REF:
+        return raw
+    if isinstance(raw, int) and not isinstance(raw, bool) and abs(raw) <= 2**53:
+        return raw
+    raise _bad(f"{where}.id", f"a detection's id is a string of at most {MAX_REF} characters or an integer of at "
+               f"most 2^53, got {str(raw)[:40]!r}")
 
 
 def _label(raw: Any, labels: Mapping[str, str], where: str) -> str:
@@ -121,7 +138,7 @@ def _vision_msgs(data: dict[str, Any], labels: Mapping[str, str]) -> list[Detect
         cy = _number(_get(point, f"{where}.bbox.center", "y"), f"{where}.bbox.center.y")
         w = _number(_get(box, f"{where}.bbox", "size_x"), f"{where}.bbox.size_x", low=0.0)
         h = _number(_get(box, f"{where}.bbox", "size_y"), f"{where}.bbox.size_y", low=0.0)
-        out.append(Detection(best[0], best[1], (cx - w / 2, cy - h / 2, w, h), str(det.get("id", ""))[:64]))
+        out.append(Detection(best[0], best[1], (cx - w / 2, cy - h / 2, w, h), _ref(det, where)))
     return out
 
 
@@ -136,7 +153,7 @@ def _coco(items: list[Any], labels: Mapping[str, str]) -> list[Detection]:
         w, h = (_number(v, f"{where}.bbox", low=0.0) for v in box[2:])
         score = _number(det.get("score", 1.0), f"{where}.score", low=0.0, high=1.0)
         out.append(Detection(_label(_get(det, where, "category_id"), labels, f"{where}.category_id"), score,
-                             (x, y, w, h), str(det.get("id", ""))[:64]))
+                             (x, y, w, h), _ref(det, where)))
     return out
 
 

@@ -22,9 +22,11 @@ class Option:
     key: str
     label: str
     object_id: int | None = None
+    detection_id: str | int | None = None  # the object's detection_id, when its scene came from detections
 
     def to_dict(self) -> dict[str, Any]:
-        return {"key": self.key, "label": self.label, "object_id": self.object_id}
+        out = {"key": self.key, "label": self.label, "object_id": self.object_id}
+        return out if self.detection_id is None else {**out, "detection_id": self.detection_id}
 
 
 @dataclass(frozen=True)

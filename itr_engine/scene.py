@@ -27,8 +27,9 @@ _NO_BOX = (0, 0, 0, 0)
 #: Keys an object may have in JSON; ``shape``, ``color``/``colour`` and ``category`` are
 #: shorthand for the same attributes.
 OBJECT_KEYS = ("id", "bbox", "centroid", "area", "alpha", "contour", "score", "visible", "attributes", "alternatives",
-               "shape",
-               "color", "colour", "category")
+               "detection_id", "shape", "color", "colour", "category")
+#: Characters of a detection's own id at most (vision_msgs' ``id`` string, a COCO annotation id).
+MAX_DETECTION_ID = 64
 #: Coordinates and sizes are pixels: finite, and at most this far from the origin.
 MAX_COORD = 1_000_000
 #: Bytes of a scene JSON file at most (10 000 objects with contours fit).
@@ -82,11 +83,19 @@ class SceneObject:
     visible: float | None = field(default=None, compare=False)  # ground truth: the fraction not occluded
     #: where perception is unsure: attribute -> value -> probability ({"color": {"orange": 0.55, "brown": 0.4}})
     alternatives: Mapping[str, Mapping[str, float]] = field(default_factory=dict, compare=False, hash=False)
+    #: the detector's own id of the detection this object was made from (a vision_msgs ``id``
+    #: string, a COCO annotation id), so a robot can tell which of its detections was meant
+    detection_id: str | int | None = None
 
     def __post_init__(self) -> None:
         where = f"object {self.id!r}"
         if not isinstance(self.id, int) or isinstance(self.id, bool) or not -_MAX_ID <= self.id <= _MAX_ID:
             raise SceneError(f"id must be an integer of at most 2^53, got {_show(self.id)}", source="an object")
+        ref = self.detection_id
+        if ref is not None and not (isinstance(ref, str) and 0 < len(ref) <= MAX_DETECTION_ID) and not (
+                isinstance(ref, int) and not isinstance(ref, bool) and -_MAX_ID <= ref <= _MAX_ID):
+            raise SceneError(f"detection_id must be a string of 1-{MAX_DETECTION_ID} characters or an integer of at "
+                             f"most 2^53, got {_show(ref)}", source=where)
         attrs = check_attributes(self.attributes, where)
         for name in CLOSED:  # the field and the attribute are one value
             given = check_value(name, getattr(self, name), where)
@@ -161,7 +170,7 @@ class SceneObject:
             "alpha": self.alpha,
             "attributes": dict(self.attributes),
         }
-        for name in ("score", "visible"):
+        for name in ("score", "visible", "detection_id"):
             if getattr(self, name) is not None:
                 data[name] = getattr(self, name)
         if self.alternatives:
@@ -209,6 +218,7 @@ class SceneObject:
                 score=data.get("score"),
                 visible=data.get("visible"),
                 alternatives=data.get("alternatives") or {},
+                detection_id=data.get("detection_id"),
             )
         except SceneError as exc:
             raise SceneError(str(exc), source=source) from exc

@@ -48,7 +48,7 @@ def test_errors_share_one_root() -> None:
 
 def test_prompt_option_result_fields() -> None:
     assert {"kind", "text", "options", "region", "candidates"} <= set(Prompt.__dataclass_fields__)
-    assert list(Option.__dataclass_fields__) == ["key", "label", "object_id"]
+    assert list(Option.__dataclass_fields__) == ["key", "label", "object_id", "detection_id"]
     assert list(Result.__dataclass_fields__) == ["outcome", "object", "questions"]
 
 

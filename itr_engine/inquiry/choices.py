@@ -102,7 +102,7 @@ class ChooseKind(InquiryKind):
     def question(self, ctx: Context, state: StateSpec) -> Question:
         scene = ctx.scene
         objects = [scene.by_id(c) for c in ctx.narrowing.candidates]
-        options = [Option(str(i + 1), label, o.id)
+        options = [Option(str(i + 1), label, o.id, o.detection_id)
                    for i, (o, label) in enumerate(zip(objects, labels(objects, scene, ctx.locale), strict=True))]
         from ..descriptions import word
 

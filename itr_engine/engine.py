@@ -70,13 +70,17 @@ class Engine:
             return Session(self, scene, locale=locale, prior=prior)
 
     def policy(self) -> Policy:
-        """The flow's question policy (a plug-in, made once per engine)."""
+        """The flow's question policy (a plug-in, made once per engine), or the one :meth:`use_policy` chose."""
         if self._policy is None:
-            name = self.flow.spec.policy
-            factory = load_plugin(POLICIES, name)
-            made = guarded(factory, group=POLICIES, plugin=name, doing="could not be created:")
-            self._policy = cast(Policy, made)
+            self.use_policy(self.flow.spec.policy)
+        assert self._policy is not None
         return self._policy
+
+    def use_policy(self, name: str) -> None:
+        """Ask by the policy plug-in ``name`` (``fixed``, ``information_gain``, ...) instead of the
+        flow's own, in every session of this engine (a host's setting, as ``itr ros``'s ``policy``)."""
+        factory = load_plugin(POLICIES, name)
+        self._policy = cast(Policy, guarded(factory, group=POLICIES, plugin=name, doing="could not be created:"))
 
     def parser(self) -> ReferenceParser:
         """The flow's reference parser (a plug-in, made once per engine)."""

@@ -34,6 +34,7 @@ EPILOG = """examples:
   itr serve --tcp 8765 --store sessions.db       the JSON-lines protocol on 127.0.0.1:8765
   itr bench serve --sessions 200                 concurrent sessions over TCP
   itr store backup sessions-copy.db              a consistent copy of the session store
+  itr ros --ros-args -p flow:=kitchen           the engine as a ROS 2 node under /itr (extra ros)
 """
 
 
@@ -42,7 +43,7 @@ EPILOG = """examples:
 #: needs none); anything else builds them all.
 GROUPS = {"chat": "dialogue", "test": "dialogue", "validate": "flows", "graph": "flows", "serve": "serve",
           "store": "store", "perceive": "perception", "scenes": "perception", "workload": "metrics",
-          "clutter": "metrics", "reproduce": "metrics", "bench": "bench"}
+          "clutter": "metrics", "reproduce": "metrics", "bench": "bench", "ros": "ros"}
 
 
 def _parser(command: str | None = None) -> argparse.ArgumentParser:

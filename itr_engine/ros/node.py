@@ -1,0 +1,146 @@
+"""The rclpy node ``itr`` (the only module that imports ROS): parameters, QoS, topics and
+services wired to a :class:`~itr_engine.ros.dialogue.Dialogue` (docs/ros.md has the table).
+
+Every callback catches the engine's errors: a bad message gets one ``error`` message (or a
+``start`` that says why not) and the node goes on. Callbacks run one at a time (rclpy's
+single-threaded executor), so the dialogue needs no lock.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any, TextIO
+
+from ..errors import ItrError, RequestError
+from . import payloads
+from .dialogue import Dialogue, Out, Settings
+from .frames import to_bgr
+
+__all__ = ["NODE_NAME", "TOPICS_OUT", "run"]
+
+NODE_NAME = "itr"
+TOPICS_OUT = ("prompt", "result", "candidates", "workload", "error")
+_LATCHED = ("prompt", "result")  # transient-local: a late subscriber gets the last one
+
+
+def _settings(node: Any) -> tuple[Settings, str]:
+    """The parameters, declared with their defaults (``-p flow:=kitchen`` sets one), and the store."""
+    base = Settings()
+    values = {name: node.declare_parameter(name, getattr(base, name)).value
+              for name in ("flow", "locale", "policy", "backend", "min_score", "nms")}
+    store = node.declare_parameter("store", "").value
+    return Settings(**values), str(store)
+
+
+def _typed_detections(msg: Any) -> dict[str, Any]:
+    """A vision_msgs/Detection2DArray as its JSON layout (the fields itr perceive --detections reads)."""
+    def box(d: Any) -> dict[str, Any]:
+        c = d.bbox.center
+        return {"center": {"position": {"x": c.position.x, "y": c.position.y}, "theta": c.theta},
+                "size_x": d.bbox.size_x, "size_y": d.bbox.size_y}
+
+    return {"header": {"stamp": {"sec": msg.header.stamp.sec, "nanosec": msg.header.stamp.nanosec}},
+            "detections": [{"id": d.id, "bbox": box(d), "results": [
+                {"hypothesis": {"class_id": r.hypothesis.class_id, "score": r.hypothesis.score}} for r in d.results]}
+                for d in msg.detections]}
+
+
+def _make_node(namespace: str, err: TextIO) -> tuple[Any, Any]:
+    """The node and its store (closed by the caller)."""
+    from rclpy.node import Node
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+    from sensor_msgs.msg import Image
+    from std_msgs.msg import String
+    from std_srvs.srv import Trigger
+
+    from ..defaults import default_store
+    from ..serve import open_store
+
+    node = Node(NODE_NAME, namespace=namespace)
+    settings, store = _settings(node)
+    if not store:
+        default_store().parent.mkdir(parents=True, exist_ok=True)
+    spec = store or str(default_store())
+    opened = open_store(spec)
+    dialogue = Dialogue(opened, settings, node=node.get_fully_qualified_name())
+    latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    pubs = {t: node.create_publisher(String, t, latched if t in _LATCHED else 10) for t in TOPICS_OUT}
+
+    def publish(messages: list[Out]) -> None:
+        for topic, payload in messages:
+            pubs[topic].publish(String(data=payloads.dumps(payload)))
+
+    def guarded(topic: str, handle: Callable[[Any], list[Out] | None]) -> Callable[[Any], None]:
+        def callback(msg: Any) -> None:
+            try:
+                publish(handle(msg) or [])
+            except ItrError as exc:
+                publish([("error", payloads.error(exc, topic))])
+            except Exception as exc:  # a bug must not end the node; it is reported, not hidden
+                publish([("error", payloads.error(RequestError("internal", f"{type(exc).__name__}: {exc}"), topic))])
+        return callback
+
+    def frame(msg: Any) -> None:
+        image = to_bgr(msg.width, msg.height, msg.encoding, msg.step, msg.data, source="image")
+        dialogue.frame(image, payloads.stamp_of(msg))
+
+    def service(handle: Callable[[], list[Out]]) -> Callable[[Any, Any], Any]:
+        def callback(request: Any, response: Any) -> Any:
+            try:
+                messages = handle()
+            except ItrError as exc:
+                response.success, response.message = False, str(exc)
+                return response
+            except Exception as exc:  # reported in the reply, and the node goes on
+                response.success, response.message = False, f"internal: {type(exc).__name__}: {exc}"
+                return response
+            publish(messages)
+            sid = next((p.get("session") for _, p in messages if "session" in p), "")
+            response.success, response.message = True, str(sid)
+            return response
+        return callback
+
+    node.create_subscription(Image, "image", guarded("image", frame), qos_profile_sensor_data)
+    node.create_subscription(String, "detections/json", guarded("detections/json",
+                                                                lambda m: dialogue.detections(m.data)), 10)
+    node.create_subscription(String, "answer", guarded("answer", lambda m: dialogue.answer(m.data)), 10)
+    try:  # typed detections only where vision_msgs is installed (a ROS installation; not on PyPI)
+        from vision_msgs.msg import Detection2DArray
+    except ImportError:
+        pass
+    else:
+        node.create_subscription(Detection2DArray, "detections", guarded(
+            "detections", lambda m: dialogue.detections_typed(_typed_detections(m))), qos_profile_sensor_data)
+    node.create_service(Trigger, "start", service(dialogue.start))
+    node.create_service(Trigger, "cancel", service(dialogue.cancel))
+    try:
+        publish(dialogue.resume())
+    except ItrError as exc:
+        publish([("error", payloads.error(exc, "store"))])
+    where = f"dialogue {dialogue.running.sid} resumed at turn {dialogue.running.turn}" if dialogue.running else \
+        "waiting for frames and a start"
+    print(f"itr ros: node {node.get_fully_qualified_name()} ready (flow {settings.flow}, store {spec}); {where}",
+          file=err, flush=True)
+    return node, opened
+
+
+def run(namespace: str, ros_args: list[str], err: TextIO) -> int:
+    """``itr ros``: the node under ``namespace`` until Ctrl+C or SIGTERM; 0 on a clean stop."""
+    import rclpy
+    from rclpy.executors import ExternalShutdownException
+
+    rclpy.init(args=["itr", "--ros-args", *ros_args] if ros_args else ["itr"])
+    node = opened = None
+    try:
+        node, opened = _make_node(namespace, err)
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        close = getattr(opened, "close", None)
+        if close is not None:
+            close()
+        rclpy.try_shutdown()
+    return 0

@@ -1,0 +1,97 @@
+"""The ROS tests: real ``itr ros`` processes and an rclpy client, with discovery kept on this
+machine for the whole session (the packaged FastDDS profile allowing only 127.0.0.1,
+``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST``, ``RMW_IMPLEMENTATION=rmw_fastrtps_cpp``) in a ROS
+domain chosen per run, and a namespace per node, so parallel runs never see each other.
+Skipped, with the reason, where rclpy is not installed (CI installs the ``ros`` extra)."""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import random
+import signal
+import subprocess
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+HAVE_RCLPY = importlib.util.find_spec("rclpy") is not None
+NO_RCLPY = "rclpy is not installed (pip install '.[ros]'; make setup installs it)"
+DOMAIN = random.SystemRandom().randint(1, 101)  # one per run; 0 is everyone's default
+
+
+@pytest.fixture(scope="session")
+def ros_env(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
+    """The loopback-only ROS environment, set in this process too (the client reads it)."""
+    if not HAVE_RCLPY:
+        pytest.skip(NO_RCLPY)
+    from itr_engine.ros.client import localhost_env
+
+    env = localhost_env(DOMAIN)
+    env["XDG_STATE_HOME"] = str(tmp_path_factory.mktemp("state"))
+    saved = dict(os.environ)
+    os.environ.clear()
+    os.environ.update(env)
+    yield env
+    os.environ.clear()
+    os.environ.update(saved)
+
+
+def namespace(tag: str) -> str:
+    return f"/itr_test_{os.getpid()}_{tag}"
+
+
+class RosNode:
+    """An ``itr ros`` child process and a client of it; ``restart`` kills and starts it again."""
+
+    def __init__(self, env: dict[str, str], tag: str, params: dict[str, Any]) -> None:
+        from itr_engine.ros.client import NodeClient
+
+        self.env, self.ns, self.params = env, namespace(tag), params
+        self.proc = self._spawn()
+        self.client = NodeClient(self.ns, name=f"client_{tag}")
+        self.client.wait_ready()
+
+    def _spawn(self) -> subprocess.Popen[str]:
+        from itr_engine.ros.client import spawn_node
+
+        return spawn_node(self.ns, self.params, self.env)
+
+    def kill(self, sig: int = signal.SIGKILL) -> int:
+        self.proc.send_signal(sig)
+        return self.proc.wait(timeout=20)
+
+    def restart(self) -> None:
+        self.kill()
+        self.proc = self._spawn()
+        self.client.wait_ready()
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            self.kill(signal.SIGTERM)
+        self.client.close()
+
+
+@pytest.fixture(scope="module")
+def ros_node(request: pytest.FixtureRequest, ros_env: dict[str, str], tmp_path_factory: pytest.TempPathFactory
+             ) -> Iterator[RosNode]:
+    """One node per test module, its parameters from the module's ``NODE_PARAMS``."""
+    tag = request.module.__name__.rsplit(".", 1)[-1]
+    params = {"store": str(Path(tmp_path_factory.mktemp(tag)) / "sessions.db"),
+              **getattr(request.module, "NODE_PARAMS", {})}
+    node = RosNode(ros_env, tag, params)
+    yield node
+    node.stop()
+
+
+@pytest.fixture
+def client(ros_node: RosNode) -> Iterator[Any]:
+    """The module's node's client, with nothing queued and no dialogue left running."""
+    ros_node.client.drain()
+    yield ros_node.client
+    ok, _ = ros_node.client.call("cancel")
+    if ok:  # its result is on its way: take it, so the next test starts with nothing queued
+        ros_node.client.next("result")
+    ros_node.client.drain()

@@ -1,0 +1,55 @@
+"""Helpers of the ROS tests: a frame the node is sure to have, and a dialogue played as a person."""
+
+from __future__ import annotations
+
+import itertools
+import time
+from typing import Any
+
+from itr_engine import Prompt, Scene, SceneObject
+from itr_engine.simulate import truthful_answer
+
+_STAMPS = itertools.count(1000)
+
+
+def new_stamp() -> tuple[int, int]:
+    return (next(_STAMPS), 0)
+
+
+def start_on(client: Any, bgr: Any, detections: str | None = None, *, stamp: tuple[int, int] | None = None,
+             tries: int = 20) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Publish ``bgr`` (and ``detections``) and start a dialogue on them: the workload and first
+    prompt. A frame is published best-effort and the start service is another channel, so the
+    start is checked to have used this very frame (its stamp) and tried again if not."""
+    stamp = stamp or new_stamp()
+    for _ in range(tries):
+        client.frame(bgr, stamp)
+        if detections is not None:
+            client.detections(detections)
+        ok, why = client.call("start")
+        if ok:
+            work = client.next("workload")
+            if work["frame_stamp"] == list(stamp) and (detections is None) == (work["detections_stamp"] is None
+                                                                                 and not any(
+                    o["detection_id"] for o in work["objects"])):
+                return work, client.next("prompt")
+            client.call("cancel")
+            client.next("result")
+            client.drain()
+        elif "no camera frame" not in why:
+            raise AssertionError(why)
+        time.sleep(0.05)
+    raise AssertionError(f"the node never started on the frame stamped {stamp}")
+
+
+def play(client: Any, scene: Scene, target: SceneObject, first: dict[str, Any], *, turns: int = 60
+         ) -> tuple[dict[str, Any], list[dict[str, Any]], list[dict[str, Any]]]:
+    """Answer as a person wanting ``target`` until the result: it, the prompts and the candidates."""
+    prompts, seen = [first], [client.next("candidates")]
+    for _ in range(turns):
+        if prompts[-1]["finished"]:
+            return client.next("result"), prompts, seen
+        client.answer(truthful_answer(Prompt.from_dict(prompts[-1]), target, scene))
+        prompts.append(client.next("prompt"))
+        seen.append(client.next("candidates"))
+    raise AssertionError(f"no result after {turns} answers: {prompts[-1]}")

@@ -2,7 +2,8 @@
 <!-- FastDDS profile for the ROS tests, itr bench ros and CI: one UDPv4 transport that may use only the
      loopback interface (127.0.0.1), no built-in transports (no shared memory, no other interface),
      so discovery and data never leave this machine. Announcements every 0.3 s (default 3 s)
-     let a node and a client find each other in a few tenths of a second. -->
+     let a node and a client find each other in a few tenths of a second, and a participant
+     not heard of for 2 s (default 20 s: a killed node) is forgotten. -->
 <dds xmlns="http://www.eprosima.com">
   <profiles>
     <transport_descriptors>
@@ -22,6 +23,7 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
+            <leaseDuration><sec>2</sec><nanosec>0</nanosec></leaseDuration>
             <leaseAnnouncement><sec>0</sec><nanosec>300000000</nanosec></leaseAnnouncement>
             <initialAnnouncements><count>10</count><period><sec>0</sec><nanosec>100000000</nanosec></period></initialAnnouncements>
           </discovery_config>

@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ItrError
-from .node import TOPICS_OUT
+from .node import LATCHED, TOPICS_OUT
 
 __all__ = ["PROFILE", "NodeClient", "localhost_env", "spawn_node"]
 
@@ -94,7 +94,7 @@ class NodeClient:
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.inbox: dict[str, queue.Queue[tuple[float, dict[str, Any]]]] = {t: queue.Queue() for t in TOPICS_OUT}
         self._subs = [self.node.create_subscription(String, t, self._keeper(t),
-                                                    latched if t in ("prompt", "result") else 10) for t in TOPICS_OUT]
+                                                    latched if t in LATCHED else 10) for t in TOPICS_OUT]
         self.pubs = {"image": self.node.create_publisher(Image, "image", 10),
                      "detections/json": self.node.create_publisher(String, "detections/json", 10),
                      "answer": self.node.create_publisher(String, "answer", 10)}
@@ -124,6 +124,17 @@ class NodeClient:
                 return
             time.sleep(0.02)
         raise ItrError(f"no itr node answered under {self.node.get_namespace()} within {timeout:g} s")
+
+    def wait_gone(self, timeout: float = 20.0) -> None:
+        """Until no node is left under the namespace (one killed is forgotten when its lease ends)."""
+        ns = self.node.get_namespace()
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if not any(space == ns and name != self.node.get_name()
+                       for name, space in self.node.get_node_names_and_namespaces()):
+                return
+            time.sleep(0.05)
+        raise ItrError(f"the node under {ns} is still there after {timeout:g} s")
 
     # -- in -----------------------------------------------------------------------------------
     def image(self, width: int, height: int, encoding: str, step: int, data: bytes,

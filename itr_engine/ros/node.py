@@ -16,11 +16,11 @@ from . import payloads
 from .dialogue import Dialogue, Out, Settings
 from .frames import to_bgr
 
-__all__ = ["NODE_NAME", "TOPICS_OUT", "run"]
+__all__ = ["LATCHED", "NODE_NAME", "TOPICS_OUT", "run"]
 
 NODE_NAME = "itr"
 TOPICS_OUT = ("prompt", "result", "candidates", "workload", "error")
-_LATCHED = ("prompt", "result")  # transient-local: a late subscriber gets the last one
+LATCHED = ("prompt", "result", "candidates", "workload")  # transient-local: a late subscriber gets the last one
 
 
 def _settings(node: Any) -> tuple[Settings, str]:
@@ -64,7 +64,7 @@ def _make_node(namespace: str, err: TextIO) -> tuple[Any, Any]:
     opened = open_store(spec)
     dialogue = Dialogue(opened, settings, node=node.get_fully_qualified_name())
     latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-    pubs = {t: node.create_publisher(String, t, latched if t in _LATCHED else 10) for t in TOPICS_OUT}
+    pubs = {t: node.create_publisher(String, t, latched if t in LATCHED else 10) for t in TOPICS_OUT}
 
     def publish(messages: list[Out]) -> None:
         for topic, payload in messages:
@@ -128,14 +128,21 @@ def run(namespace: str, ros_args: list[str], err: TextIO) -> int:
     """``itr ros``: the node under ``namespace`` until Ctrl+C or SIGTERM; 0 on a clean stop."""
     import rclpy
     from rclpy.executors import ExternalShutdownException
+    from rclpy.signals import SignalHandlerOptions
 
-    rclpy.init(args=["itr", "--ros-args", *ros_args] if ros_args else ["itr"])
+    # SIGINT and SIGTERM both end the spin (rclpy's handlers), so a stop closes the store cleanly
+    rclpy.init(args=["itr", "--ros-args", *ros_args] if ros_args else ["itr"],
+               signal_handler_options=SignalHandlerOptions.ALL)
     node = opened = None
     try:
         node, opened = _make_node(namespace, err)
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:
+        if rclpy.ok():
+            raise
+        # stopped while it was starting: rclpy refuses to make anything once the context is shut down
     finally:
         if node is not None:
             node.destroy_node()

@@ -65,6 +65,7 @@ class RosNode:
 
     def restart(self) -> None:
         self.kill()
+        self.client.wait_gone()  # else a request could still go to the dead node's service
         self.proc = self._spawn()
         self.client.wait_ready()
 

@@ -17,28 +17,31 @@ def new_stamp() -> tuple[int, int]:
 
 
 def start_on(client: Any, bgr: Any, detections: str | None = None, *, stamp: tuple[int, int] | None = None,
-             tries: int = 20) -> tuple[dict[str, Any], dict[str, Any]]:
-    """Publish ``bgr`` (and ``detections``) and start a dialogue on them: the workload and first
-    prompt. A frame is published best-effort and the start service is another channel, so the
-    start is checked to have used this very frame (its stamp) and tried again if not."""
+             then: Any = None, within: float = 15.0) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Publish ``bgr`` stamped ``stamp`` (then the frame ``then``, if given, with a later stamp)
+    and ``detections``, and start a dialogue: the workload and first prompt. A frame goes
+    best-effort and the start service is another channel, so the start is checked to have used
+    the frame stamped ``stamp`` (and the detections, if any) and is tried again if not."""
     stamp = stamp or new_stamp()
-    for _ in range(tries):
+    end = time.monotonic() + within
+    while time.monotonic() < end:
         client.frame(bgr, stamp)
+        if then is not None:
+            client.frame(then, new_stamp())
         if detections is not None:
             client.detections(detections)
         ok, why = client.call("start")
         if ok:
             work = client.next("workload")
-            if work["frame_stamp"] == list(stamp) and (detections is None) == (work["detections_stamp"] is None
-                                                                                 and not any(
-                    o["detection_id"] for o in work["objects"])):
+            detected = any(o["detection_id"] for o in work["objects"])
+            if work["frame_stamp"] == list(stamp) and detected == (detections is not None):
                 return work, client.next("prompt")
             client.call("cancel")
             client.next("result")
             client.drain()
         elif "no camera frame" not in why:
             raise AssertionError(why)
-        time.sleep(0.05)
+        time.sleep(0.1)
     raise AssertionError(f"the node never started on the frame stamped {stamp}")
 
 

@@ -85,6 +85,8 @@ def test_readme_example_is_the_shipped_example() -> None:
 def test_examples_run(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.chdir(ROOT)
     for script in sorted((ROOT / "examples").glob("*.py")):
+        if script.name.startswith("ros_"):  # needs an itr ros node: tests/ros/test_person_example.py runs it
+            continue
         runpy.run_path(str(script), run_name="__main__")
     assert "identified" in capsys.readouterr().out
 

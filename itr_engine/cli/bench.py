@@ -97,6 +97,9 @@ def add_commands(sub: Any) -> None:
     m = add("memory", "a server's resident memory as sessions are started and abandoned")
     m.add_argument("--sessions", type=int, default=30_000, help="sessions started (default 30000)")
 
+    add("ros", "answer -> next prompt and frame -> first prompt through an itr ros node on loopback").add_argument(
+        "--dialogues", type=int, default=40, help="dialogues (default 40; 640x480, half with boxes)")
+
     s = add("serve", "concurrent sessions over TCP against a real server")
     s.add_argument("--sessions", type=int, default=200, help="concurrent TCP sessions (default 200)")
     s.add_argument("--store", help="the server's store (default: a temporary SQLite file)")
@@ -165,6 +168,16 @@ def _show_memory(report: dict[str, Any], args: argparse.Namespace, out: TextIO) 
     print(f"  {report['ratio_to_1000']}x its memory after 1000; {report['cached_live_at_end']} kept in memory "
           "(the rest are in the store)", file=out)
     return 0
+
+
+def _run_ros(args: argparse.Namespace) -> dict[str, Any]:
+    from ..bench.ros import bench_ros
+    return bench_ros(args.dialogues)
+
+
+def _show_ros(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
+    from ..bench.ros import show_ros
+    return show_ros(report, out)
 
 
 def _run_serve(args: argparse.Namespace) -> dict[str, Any]:

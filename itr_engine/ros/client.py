@@ -155,7 +155,7 @@ class NodeClient:
     def answer(self, text: str) -> None:
         self.pubs["answer"].publish(self._String(data=text))
 
-    def call(self, service: str, timeout: float = 10.0) -> tuple[bool, str]:
+    def call(self, service: str, timeout: float = 30.0) -> tuple[bool, str]:
         """``start`` or ``cancel``: (success, message)."""
         done = threading.Event()
         future = self.services[service].call_async(self._Trigger.Request())
@@ -166,13 +166,13 @@ class NodeClient:
         return bool(reply.success), str(reply.message)
 
     # -- out ----------------------------------------------------------------------------------
-    def next(self, topic: str, timeout: float = 10.0) -> dict[str, Any]:
+    def next(self, topic: str, timeout: float = 20.0) -> dict[str, Any]:
         try:
             return self.inbox[topic].get(timeout=timeout)[1]
         except queue.Empty:
             raise ItrError(f"nothing on {topic} within {timeout:g} s") from None
 
-    def timed(self, topic: str, timeout: float = 10.0) -> tuple[float, dict[str, Any]]:
+    def timed(self, topic: str, timeout: float = 20.0) -> tuple[float, dict[str, Any]]:
         """The next message on ``topic`` and when it came (``time.perf_counter()``)."""
         try:
             return self.inbox[topic].get(timeout=timeout)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import re
+import time
 from collections import deque
 from dataclasses import dataclass
 from typing import Any
@@ -28,8 +29,10 @@ from .payloads import Stamp
 
 __all__ = ["FRAMES_KEPT", "Dialogue", "Out", "Settings", "pointer_id"]
 
-#: Frames kept to match detections to by stamp (a detector's boxes arrive after their frame).
-FRAMES_KEPT = 8
+#: Frames kept to match detections to by stamp (a detector's boxes arrive after their frame):
+#: this many at most, and at most FRAMES_BYTES of pixels (the oldest go first).
+FRAMES_KEPT = 30
+FRAMES_BYTES = 256 * 2**20
 #: The answer a ``cancel`` gives: every locale hears it as "quit", so the flow ends ``abandoned``.
 QUIT = "quit"
 #: A scene goes to the protocol inline; the line holds it whole (contours and all).
@@ -48,6 +51,9 @@ class Settings:
     backend: str = DEFAULT_PERCEPTION
     min_score: float = MIN_SCORE
     nms: float = NMS_IOU
+    #: seconds detections may lag the latest frame (by stamps; without them, since they came) and
+    #: still be used: older ones are a detector's that stopped, and the frame is perceived alone
+    max_lag: float = 1.0
 
 
 def pointer_id(node: str) -> str:
@@ -73,7 +79,7 @@ class Dialogue:
             self.engine.use_policy(settings.policy)
         self._pointer = pointer_id(node)
         self._frames: deque[tuple[Stamp | None, Any]] = deque(maxlen=FRAMES_KEPT)
-        self._detections: tuple[Any, Stamp | None] | None = None
+        self._detections: tuple[Any, Stamp | None, float] | None = None  # parsed, stamp, when it came
         self.running: _Running | None = None
 
     # -- the protocol, in this process ---------------------------------------------------------
@@ -87,24 +93,33 @@ class Dialogue:
     def frame(self, image: Any, stamp: Stamp | None = None) -> None:
         """A camera frame (BGR) and its stamp; the latest few are kept."""
         self._frames.append((stamp, image))
+        while len(self._frames) > 1 and sum(f[1].nbytes for f in self._frames) > FRAMES_BYTES:
+            self._frames.popleft()
 
     def detections(self, text: str) -> None:
         """A ``detections/json`` message: checked now (a bad one is an error now, not at ``start``)."""
-        self._detections = payloads.read_detections_json(text)
+        self._detections = (*payloads.read_detections_json(text), time.monotonic())
 
     def detections_typed(self, data: dict[str, Any]) -> None:
         """A typed vision_msgs/Detection2DArray, as the JSON layout (the node converts it)."""
-        self._detections = payloads.read_detections_json(payloads.dumps(data))
+        self.detections(payloads.dumps(data))
 
     def _picture(self) -> tuple[Any, Stamp | None, Any, Stamp | None]:
         """The frame to perceive and its stamp, the detections for it (or None) and theirs: the
-        detections' own frame when both have a stamp and it is kept, else the latest of each."""
+        latest detections unless they lag the latest frame by more than ``max_lag``, with their
+        own frame when both have a stamp and it is kept, else with the latest frame."""
         if not self._frames:
             raise RequestError("no_frame", "no camera frame yet: publish a sensor_msgs/Image on the image topic")
         stamp, image = self._frames[-1]
         if self._detections is None:
             return image, stamp, None, None
-        data, det_stamp = self._detections
+        data, det_stamp, came = self._detections
+        if stamp is not None and det_stamp is not None:
+            lag = (stamp[0] - det_stamp[0]) + (stamp[1] - det_stamp[1]) / 1e9
+        else:
+            lag = time.monotonic() - came
+        if lag > self.settings.max_lag:
+            return image, stamp, None, None
         if det_stamp is not None:
             stamp, image = next(((s, img) for s, img in reversed(self._frames) if s == det_stamp), (stamp, image))
         return image, stamp, data, det_stamp

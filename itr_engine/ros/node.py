@@ -27,7 +27,7 @@ def _settings(node: Any) -> tuple[Settings, str]:
     """The parameters, declared with their defaults (``-p flow:=kitchen`` sets one), and the store."""
     base = Settings()
     values = {name: node.declare_parameter(name, getattr(base, name)).value
-              for name in ("flow", "locale", "policy", "backend", "min_score", "nms")}
+              for name in ("flow", "locale", "policy", "backend", "min_score", "nms", "max_lag")}
     store = node.declare_parameter("store", "").value
     return Settings(**values), str(store)
 

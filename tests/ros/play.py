@@ -9,11 +9,13 @@ from typing import Any
 from itr_engine import Prompt, Scene, SceneObject
 from itr_engine.simulate import truthful_answer
 
-_STAMPS = itertools.count(1000)
+_STAMPS = itertools.count()
 
 
 def new_stamp() -> tuple[int, int]:
-    return (next(_STAMPS), 0)
+    """A stamp 10 ms after the last one (as a 100 Hz camera's)."""
+    n = next(_STAMPS)
+    return (1000 + n // 100, (n % 100) * 10_000_000)
 
 
 def start_on(client: Any, bgr: Any, detections: str | None = None, *, stamp: tuple[int, int] | None = None,

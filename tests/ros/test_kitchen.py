@@ -62,3 +62,10 @@ def test_unstamped_detections_go_with_the_latest_frame_and_any_object_is_found(c
         assert result["object"]["detection_id"] == target.detection_id and result["object"]["id"] == target.id
         assert all(o["detection_id"] == scene.by_id(o["id"]).detection_id for c in candidates
                    for o in c["candidates"])
+
+
+def test_detections_lagging_the_latest_frame_by_more_than_max_lag_are_not_used(client: Any) -> None:
+    stamp = new_stamp()
+    client.detections(_detections(stamp))
+    work, _ = start_on(client, cv2.imread(str(IMAGE)), stamp=(stamp[0] + 5, stamp[1]))  # 5 s on: a stopped detector
+    assert work["detections_stamp"] is None and not any(o["detection_id"] for o in work["objects"])

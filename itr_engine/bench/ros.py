@@ -123,10 +123,10 @@ def show_ros(report: dict[str, Any], out: Any) -> int:
     print(f"itr ros on loopback ({report['flow']}, {report['store']} store, ROS domain {report['domain']}): "
           f"{report['dialogues']} dialogues on {report['frame']} frames in {report['seconds']} s, outcomes "
           f"{report['outcomes']}", file=out)
-    print(f"  {'':<26} {'n':>5} {'p50 ms':>9} {'p99 ms':>9} {'max ms':>9}", file=out)
+    print(f"  {'':<30} {'n':>5} {'p50 ms':>9} {'p99 ms':>9} {'max ms':>9}", file=out)
     for key, name in (("frame_to_first_prompt_ms", "frame -> first prompt"),
                       ("frame_and_detections_to_first_prompt_ms", "frame + boxes -> first prompt"),
                       ("answer_to_prompt_ms", "answer -> next prompt")):
         row = report[key]
-        print(f"  {name:<26} {row['n']:>5} {row['p50']:>9.2f} {row['p99']:>9.2f} {row['max']:>9.2f}", file=out)
+        print(f"  {name:<30} {row['n']:>5} {row['p50']:>9.2f} {row['p99']:>9.2f} {row['max']:>9.2f}", file=out)
     return 0

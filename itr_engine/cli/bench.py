@@ -99,7 +99,6 @@ def add_commands(sub: Any) -> None:
 
     add("ros", "answer -> next prompt and frame -> first prompt through an itr ros node on loopback").add_argument(
         "--dialogues", type=int, default=40, help="dialogues (default 40; 640x480, half with boxes)")
-
     s = add("serve", "concurrent sessions over TCP against a real server")
     s.add_argument("--sessions", type=int, default=200, help="concurrent TCP sessions (default 200)")
     s.add_argument("--store", help="the server's store (default: a temporary SQLite file)")

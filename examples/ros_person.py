@@ -41,8 +41,8 @@ def main() -> int:
 
     rclpy.init()
     node = rclpy.create_node("person", namespace=args.namespace)
-    heard: dict[str, queue.Queue[dict]] = {t: queue.Queue() for t in ("prompt", "result", "error")}
-    for topic, qos in (("prompt", LATCHED), ("result", LATCHED), ("error", 10)):
+    heard: dict[str, queue.Queue[dict]] = {t: queue.Queue() for t in ("prompt", "result", "workload", "error")}
+    for topic, qos in (("prompt", LATCHED), ("result", LATCHED), ("workload", LATCHED), ("error", 10)):
         node.create_subscription(String, topic, lambda m, t=topic: heard[t].put(json.loads(m.data)), qos)
     camera = node.create_publisher(Image, "image", 10)
     detector = node.create_publisher(String, "detections/json", 10)
@@ -62,6 +62,13 @@ def main() -> int:
 def spin(executor: SingleThreadedExecutor) -> None:
     with contextlib.suppress(ExternalShutdownException):
         executor.spin()
+
+
+def call(client) -> Trigger.Response:
+    future = client.call_async(Trigger.Request())
+    while not future.done():
+        time.sleep(0.01)
+    return future.result()
 
 
 def talk(node, args, heard, camera, detector, answer, start, cancel) -> int:
@@ -84,26 +91,31 @@ def talk(node, args, heard, camera, detector, answer, start, cancel) -> int:
     if boxes is not None:  # stamped as the frame: the node measures the colours in this very frame
         boxes["header"] = {"stamp": {"sec": msg.header.stamp.sec, "nanosec": msg.header.stamp.nanosec}}
 
-    for _ in range(50):  # a frame goes best-effort: send again until the node has one
+    stamp = [msg.header.stamp.sec, msg.header.stamp.nanosec]
+    for _ in range(50):  # a frame goes best-effort: send again until the node starts on this very one
         camera.publish(msg)
         if boxes is not None:
             detector.publish(String(data=json.dumps(boxes)))
         time.sleep(0.1)
-        future = start.call_async(Trigger.Request())
-        while not future.done():
-            time.sleep(0.01)
-        reply = future.result()
-        if reply.success or "no camera frame" not in reply.message:
+        reply = call(start)
+        if not reply.success and "no camera frame" not in reply.message:
             break
+        if reply.success:
+            while (work := heard["workload"].get(timeout=10.0))["session"] != reply.message:
+                pass  # an earlier dialogue's, kept for late joiners
+            if work["frame_stamp"] == stamp:  # the workload says which frame the scene came from
+                break
+            call(cancel)  # an older frame: our frame had not arrived yet
     if not reply.success:
         print(f"the node cannot start: {reply.message}", file=sys.stderr)
         return 1
-    session = reply.message
+    session, turn = reply.message, 0
 
     while True:
         prompt = heard["prompt"].get(timeout=10.0)
-        if prompt["session"] != session:  # the last prompt of an earlier dialogue, kept for late joiners
-            continue
+        if prompt["session"] != session or prompt["turn"] < turn:  # an earlier dialogue's, kept for late
+            continue  # joiners, or one shown already (a restarted node publishes its prompt again)
+        turn = prompt["turn"] + 1
         for line in prompt["messages"]:
             print(f"robot: {line}")
         print(f"robot: {prompt['text']}", flush=True)
@@ -112,9 +124,10 @@ def talk(node, args, heard, camera, detector, answer, start, cancel) -> int:
         text = sys.stdin.readline()
         if not text:  # end of input: the dialogue ends, abandoned
             print("you: (end of input)")
-            cancel.call_async(Trigger.Request())
+            call(cancel)
             continue
-        print(f"you: {text.strip()}")
+        if not sys.stdin.isatty():  # a terminal shows what was typed already
+            print(f"you: {text.strip()}")
         answer.publish(String(data=text.strip()))
         while not heard["error"].empty():
             print(f"(the node says: {heard['error'].get()['message']})", file=sys.stderr)

@@ -47,24 +47,8 @@ def _dialogue(client: Any, seed: int, size: tuple[int, int], detected: bool, fir
     # what the node sees in these pixels
     scene = Scene.from_detections(boxes, image=made.image) if boxes else perceive(made.image, backend="blocks")
     text = json.dumps(boxes) if boxes else None
-    while True:  # a frame goes best-effort: a start on an older frame is not a sample
-        t0 = time.perf_counter()
-        client.frame(made.image, stamp)
-        if text is not None:
-            client.detections(text)
-        ok, why = client.call("start")
-        if ok:
-            work = client.next("workload")
-            arrived, prompt = client.timed("prompt")
-            if work["frame_stamp"] == list(stamp):
-                firsts.append(arrived - t0)
-                break
-            client.call("cancel")
-            client.next("result")
-            client.drain()
-        elif "no camera frame" not in why:
-            raise RuntimeError(why)
-        time.sleep(0.05)
+    _, prompt, seconds = client.start_on(made.image, stamp, text)
+    firsts.append(seconds)
     alike = [o for o in scene.objects if sum(p.category == o.category and p.color == o.color
                                              for p in scene.objects) == 1] or scene.objects
     target = alike[seed % len(alike)] if alike else None  # one the simulated person can tell apart by its words

@@ -41,7 +41,7 @@ def localhost_env(domain: int, base: dict[str, str] | None = None) -> dict[str, 
     return env
 
 
-def spawn_node(namespace: str, params: dict[str, Any], env: dict[str, str], *, timeout: float = 30.0
+def spawn_node(namespace: str, params: dict[str, Any], env: dict[str, str], *, timeout: float = 60.0
                ) -> subprocess.Popen[str]:
     """``itr ros`` as a child process, once it says it is ready (its stderr is read on by a thread)."""
     args = [sys.executable, "-m", "itr_engine.cli", "ros", "--namespace", namespace]
@@ -115,7 +115,7 @@ class NodeClient:
             self.inbox[topic].put((time.perf_counter(), json.loads(msg.data)))
         return keep
 
-    def wait_ready(self, timeout: float = 20.0) -> None:
+    def wait_ready(self, timeout: float = 60.0) -> None:
         """Until every publisher has the node subscribed and both services are there."""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
@@ -164,6 +164,37 @@ class NodeClient:
             raise ItrError(f"{service}: no reply within {timeout:g} s")
         reply: Any = future.result()
         return bool(reply.success), str(reply.message)
+
+    def start_on(self, bgr: Any, stamp: tuple[int, int], detections: str | None = None, *,
+                 then: tuple[Any, tuple[int, int]] | None = None, within: float = 15.0
+                 ) -> tuple[dict[str, Any], dict[str, Any], float]:
+        """Publish ``bgr`` stamped ``stamp`` (then the frame ``then``, if given) and ``detections``,
+        and start a dialogue: its workload, first prompt, and the seconds from the publishing to
+        the prompt. A frame goes best-effort and ``start`` is another channel, so the start is
+        checked (by the workload's ``frame_stamp``) to have used this very frame, and the
+        detections if any, and is made again if not."""
+        end = time.monotonic() + within
+        while time.monotonic() < end:
+            t0 = time.perf_counter()
+            self.frame(bgr, stamp)
+            if then is not None:
+                self.frame(*then)
+            if detections is not None:
+                self.detections(detections)
+            ok, why = self.call("start")
+            if ok:
+                work = self.next("workload")
+                arrived, prompt = self.timed("prompt")
+                detected = any(o["detection_id"] is not None for o in work["objects"])
+                if work["frame_stamp"] == list(stamp) and detected == (detections is not None):
+                    return work, prompt, arrived - t0
+                self.call("cancel")
+                self.next("result")
+                self.drain()
+            elif "no camera frame" not in why:
+                raise ItrError(f"start: {why}")
+            time.sleep(0.05)
+        raise ItrError(f"the node never started on the frame stamped {stamp} within {within:g} s")
 
     # -- out ----------------------------------------------------------------------------------
     def next(self, topic: str, timeout: float = 20.0) -> dict[str, Any]:

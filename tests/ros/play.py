@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import itertools
-import time
 from typing import Any
 
 from itr_engine import Prompt, Scene, SceneObject
@@ -19,32 +18,12 @@ def new_stamp() -> tuple[int, int]:
 
 
 def start_on(client: Any, bgr: Any, detections: str | None = None, *, stamp: tuple[int, int] | None = None,
-             then: Any = None, within: float = 15.0) -> tuple[dict[str, Any], dict[str, Any]]:
-    """Publish ``bgr`` stamped ``stamp`` (then the frame ``then``, if given, with a later stamp)
-    and ``detections``, and start a dialogue: the workload and first prompt. A frame goes
-    best-effort and the start service is another channel, so the start is checked to have used
-    the frame stamped ``stamp`` (and the detections, if any) and is tried again if not."""
+             then: Any = None) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Publish ``bgr`` (then the frame ``then``, 10 ms later) and ``detections``, and start a
+    dialogue on that very frame (:meth:`NodeClient.start_on`): the workload and first prompt."""
     stamp = stamp or new_stamp()
-    end = time.monotonic() + within
-    while time.monotonic() < end:
-        client.frame(bgr, stamp)
-        if then is not None:
-            client.frame(then, new_stamp())
-        if detections is not None:
-            client.detections(detections)
-        ok, why = client.call("start")
-        if ok:
-            work = client.next("workload")
-            detected = any(o["detection_id"] for o in work["objects"])
-            if work["frame_stamp"] == list(stamp) and detected == (detections is not None):
-                return work, client.next("prompt")
-            client.call("cancel")
-            client.next("result")
-            client.drain()
-        elif "no camera frame" not in why:
-            raise AssertionError(why)
-        time.sleep(0.1)
-    raise AssertionError(f"the node never started on the frame stamped {stamp}")
+    work, prompt, _ = client.start_on(bgr, stamp, detections, then=None if then is None else (then, new_stamp()))
+    return work, prompt
 
 
 def play(client: Any, scene: Scene, target: SceneObject, first: dict[str, Any], *, turns: int = 60

@@ -25,10 +25,21 @@ LATCHED = ("prompt", "result", "candidates", "workload")  # transient-local: a l
 
 def _settings(node: Any) -> tuple[Settings, str]:
     """The parameters, declared with their defaults (``-p flow:=kitchen`` sets one), and the store."""
+    from rclpy.exceptions import InvalidParameterTypeException
+
     base = Settings()
-    values = {name: node.declare_parameter(name, getattr(base, name)).value
-              for name in ("flow", "locale", "policy", "backend", "min_score", "nms", "max_lag")}
-    store = node.declare_parameter("store", "").value
+    values: dict[str, Any] = {}
+    for name in ("flow", "locale", "policy", "backend", "min_score", "nms", "max_lag", "store"):
+        default = getattr(base, name, "")
+        try:
+            values[name] = node.declare_parameter(name, default).value
+        except InvalidParameterTypeException as exc:
+            kind = "a number (0.5, not 1: write 1.0)" if isinstance(default, float) else "a string"
+            raise ItrError(f"parameter {name} is {kind}") from exc
+    for name, high in (("min_score", 1.0), ("nms", 1.0), ("max_lag", 1e6)):
+        if not 0.0 <= values[name] <= high:
+            raise ItrError(f"parameter {name} is from 0 to {high:g}, got {values[name]}")
+    store = values.pop("store")
     return Settings(**values), str(store)
 
 

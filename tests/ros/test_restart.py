@@ -52,7 +52,9 @@ def test_a_node_killed_mid_dialogue_takes_it_up_again_from_the_store(ros_node: R
 
 @pytest.mark.parametrize(("params", "words"), [({"flow": "no_such_flow"}, "unknown flow"),
                                               ({"policy": "no_such_policy"}, "no such plug-in"),
-                                              ({"store": "redis://127.0.0.1:1/0"}, "Redis")])
+                                              ({"store": "redis://127.0.0.1:1/0"}, "Redis"),
+                                              ({"min_score": "1"}, "min_score is a number"),
+                                              ({"nms": "1.5"}, "nms is from 0 to 1")])
 def test_bad_parameters_stop_the_node_at_its_start_with_a_clear_message(ros_env: dict[str, str],
                                                                        params: dict[str, str], words: str) -> None:
     from itr_engine.ros.client import spawn_node

@@ -1,8 +1,8 @@
 """A person talking to the ``itr ros`` node, in plain rclpy (docs/ros.md has the walk-through).
 
     terminal 1:  itr ros --ros-args -p flow:=kitchen
-    terminal 2:  python examples/ros_person.py examples/scenes/kitchen_01.jpg \
-                     --detections examples/scenes/kitchen_01_detections.json
+    terminal 2:  python examples/ros_person.py examples/detections/kitchen_01.jpg \
+                     --detections examples/detections/kitchen_01.json
 
 It publishes the image (and a detector's boxes, stamped as the frame) as a camera and a
 detector would, calls the ``start`` service, prints each prompt, sends what you type as the

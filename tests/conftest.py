@@ -10,6 +10,7 @@ from itr_engine.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "examples" / "scenes"
+DETECTED = ROOT / "examples" / "detections"  # a detector's boxes (vision_msgs JSON) with their image
 DIALOGS = ROOT / "dialogs"
 
 

@@ -14,10 +14,10 @@ from itr_engine.prompts import Option, Prompt
 from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore
 
-from .conftest import SCENES, run
+from .conftest import DETECTED, SCENES, run
 
-IMAGE = SCENES / "kitchen_01.jpg"
-DETECTIONS = SCENES / "kitchen_01_detections.json"
+IMAGE = DETECTED / "kitchen_01.jpg"
+DETECTIONS = DETECTED / "kitchen_01.json"
 
 
 def _boxes() -> dict[str, tuple[str, tuple[float, float]]]:

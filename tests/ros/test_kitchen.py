@@ -11,12 +11,12 @@ import numpy as np
 
 from itr_engine import Scene
 
-from ..conftest import SCENES
+from ..conftest import DETECTED
 from .play import new_stamp, play, start_on
 
 NODE_PARAMS = {"flow": "kitchen"}
-IMAGE = SCENES / "kitchen_01.jpg"
-DETECTIONS = json.loads((SCENES / "kitchen_01_detections.json").read_text("utf-8"))
+IMAGE = DETECTED / "kitchen_01.jpg"
+DETECTIONS = json.loads((DETECTED / "kitchen_01.json").read_text("utf-8"))
 
 
 def _detections(stamp: tuple[int, int] | None) -> str:

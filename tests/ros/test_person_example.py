@@ -7,7 +7,7 @@ import subprocess
 import sys
 from typing import Any
 
-from ..conftest import ROOT, SCENES
+from ..conftest import DETECTED, ROOT
 from .conftest import RosNode
 
 NODE_PARAMS = {"flow": "kitchen"}
@@ -20,8 +20,8 @@ def _person(ros_node: RosNode, answers: str, *extra: str) -> subprocess.Complete
 
 
 def test_the_person_script_finds_the_black_mug_and_names_its_detection(ros_node: RosNode, client: Any) -> None:
-    run = _person(ros_node, "a mug\nblack\nyes\n", str(SCENES / "kitchen_01.jpg"), "--detections",
-                  str(SCENES / "kitchen_01_detections.json"))
+    run = _person(ros_node, "a mug\nblack\nyes\n", str(DETECTED / "kitchen_01.jpg"), "--detections",
+                  str(DETECTED / "kitchen_01.json"))
     assert run.returncode == 0, run.stderr
     assert "robot: I see 2 white plates" in run.stdout and "1 black mug" in run.stdout and "you: black" in run.stdout
     assert "result: identified after 2 questions: the black mug" in run.stdout
@@ -30,7 +30,7 @@ def test_the_person_script_finds_the_black_mug_and_names_its_detection(ros_node:
 
 def test_the_person_script_says_what_the_node_did_not_understand_and_end_of_input_cancels(
         ros_node: RosNode, client: Any) -> None:
-    run = _person(ros_node, "a teapot\n", str(SCENES / "kitchen_01.jpg"))
+    run = _person(ros_node, "a teapot\n", str(DETECTED / "kitchen_01.jpg"))
     assert run.returncode == 0, run.stderr
     assert "you: a teapot" in run.stdout and "you: (end of input)" in run.stdout
     assert "result: abandoned" in run.stdout

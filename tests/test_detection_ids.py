@@ -14,7 +14,7 @@ from itr_engine.prompts import Option, Prompt
 from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore
 
-from .conftest import DETECTED, SCENES, run
+from .conftest import DETECTED, run
 
 IMAGE = DETECTED / "kitchen_01.jpg"
 DETECTIONS = DETECTED / "kitchen_01.json"
@@ -78,7 +78,7 @@ def test_itr_perceive_json_gives_each_objects_detection_id() -> None:
 
 
 def test_the_protocols_options_and_result_carry_the_detection_id() -> None:
-    server = Server(MemoryStore(), default_flow="kitchen", image_dirs=[SCENES])
+    server = Server(MemoryStore(), default_flow="kitchen", image_dirs=[DETECTED])
 
     def ask(**request: Any) -> dict[str, Any]:
         reply: dict[str, Any] = json.loads(server.handle(json.dumps({"id": 1, **request})))

@@ -68,7 +68,7 @@ def test_every_exception_class_in_the_package_is_in_the_one_tree() -> None:
 
 def test_prompt_option_result_fields() -> None:
     assert {"kind", "text", "options", "region", "candidates"} <= set(Prompt.__dataclass_fields__)
-    assert list(Option.__dataclass_fields__) == ["key", "label", "object_id"]
+    assert list(Option.__dataclass_fields__) == ["key", "label", "object_id", "detection_id"]
     assert list(Result.__dataclass_fields__) == ["outcome", "object", "questions"]
 
 
@@ -105,6 +105,8 @@ def test_readme_example_is_the_shipped_example() -> None:
 def test_examples_run(monkeypatch, capsys) -> None:  # type: ignore[no-untyped-def]
     monkeypatch.chdir(ROOT)
     for script in sorted((ROOT / "examples").glob("*.py")):
+        if script.name.startswith("ros_"):  # needs an itr ros node: tests/ros/test_person_example.py runs it
+            continue
         runpy.run_path(str(script), run_name="__main__")
     assert "identified" in capsys.readouterr().out
 

@@ -38,6 +38,7 @@ EPILOG = """examples:
   itr serve --tcp 8765 --store sessions.db       the JSON-lines protocol on 127.0.0.1:8765
   itr bench serve --sessions 200                 concurrent sessions over TCP
   itr store backup sessions-copy.db              a consistent copy of the session store
+  itr ros --ros-args -p flow:=kitchen           the engine as a ROS 2 node under /itr (extra ros)
 """
 
 
@@ -47,7 +48,7 @@ EPILOG = """examples:
 GROUPS = {"chat": "dialogue", "test": "dialogue", "validate": "flows", "graph": "flows", "serve": "serve",
           "store": "store", "perceive": "perception", "scenes": "perception", "workload": "metrics",
           "clutter": "metrics", "reproduce": "metrics", "bench": "bench", "calibrate": "calibration",
-          "survey": "calibration"}
+          "survey": "calibration", "ros": "ros"}
 
 
 def _parser(command: str | None = None) -> argparse.ArgumentParser:

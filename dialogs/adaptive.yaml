@@ -60,8 +60,8 @@ states:
         es: "Podría ser cualquiera de {count} objetos. {question}"
       location:
         en: "Is it one of the {n} on the {side}?"
-        fr: "Est-ce l'un des {n} {where} ?"
-        es: "¿Es uno de los {n} {where}?"
+        fr: "Est-ce {one} {n} {where} ?"
+        es: "¿Es {one} {n} {where}?"
     next:
       choose: pick
       unique: confirm
@@ -80,7 +80,7 @@ states:
     inquiry: choose
     prompt:
       en: "Which one is it? {options} (or none)"
-      fr: "Lequel est-ce ? {options} (ou aucun)"
+      fr: "{which} est-ce ? {options} (ou aucun)"
       es: "¿Cuál es? {options} (o ninguno)"
     next:
       chosen: confirm
@@ -90,8 +90,8 @@ states:
     inquiry: confirm
     prompt:
       en: "Is this it: {object}?"
-      fr: "Est-ce celui-ci : {object} ?"
-      es: "¿Es este: {object}?"
+      fr: "Est-ce {this} : {object} ?"
+      es: "¿Es {this}: {object}?"
     next:
       yes: identified
       no: start_over

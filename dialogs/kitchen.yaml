@@ -72,7 +72,7 @@ states:
     attribute: color
     prompt:
       en: "I see {candidates}. What colour is it?"
-      fr: "Je vois {candidates}. De quelle couleur est-il ?"
+      fr: "Je vois {candidates}. De quelle couleur est-{it} ?"
       es: "Veo {candidates}. ¿De qué color es?"
     next:
       unique: confirm
@@ -89,8 +89,8 @@ states:
         es: "Podría ser cualquiera de {count}. {question}"
       location:
         en: "Is it one of the {n} on the {side}?"
-        fr: "Est-ce l'un des {n} {where} ?"
-        es: "¿Es uno de los {n} {where}?"
+        fr: "Est-ce {one} {n} {where} ?"
+        es: "¿Es {one} {n} {where}?"
     next:
       choose: pick
       unique: confirm
@@ -109,7 +109,7 @@ states:
     inquiry: choose
     prompt:
       en: "Which one is it? {options} (or none)"
-      fr: "Lequel est-ce ? {options} (ou aucun)"
+      fr: "{which} est-ce ? {options} (ou aucun)"
       es: "¿Cuál es? {options} (o ninguno)"
     next:
       chosen: confirm
@@ -119,8 +119,8 @@ states:
     inquiry: confirm
     prompt:
       en: "Is this it: {object}?"
-      fr: "Est-ce celui-ci : {object} ?"
-      es: "¿Es este: {object}?"
+      fr: "Est-ce {this} : {object} ?"
+      es: "¿Es {this}: {object}?"
     next:
       yes: identified
       no: start_over

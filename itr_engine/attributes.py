@@ -10,13 +10,13 @@ grows without limit.
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 
 from .errors import SceneError
 from .suggest import suggest
 from .vocabulary import vocabulary
 
-__all__ = ["CLOSED", "MAX_ATTRIBUTES", "UNKNOWN", "check_attributes", "check_name", "check_value"]
+__all__ = ["CLOSED", "MAX_ATTRIBUTES", "UNKNOWN", "check_attributes", "check_name", "check_value", "ordered_values"]
 
 UNKNOWN = "unknown"
 #: Attributes whose values come from the vocabulary (the others are open).
@@ -104,3 +104,11 @@ def check_alternatives(raw: object, where: str) -> dict[str, dict[str, float]]:
                              source=where)
         out[key] = probs
     return out
+
+
+def ordered_values(attribute: str, values: Iterable[str]) -> list[str]:
+    """The known ``values`` of ``attribute`` once each (``unknown`` left out): in the
+    vocabulary's order for a closed attribute, alphabetical for an open one."""
+    held = set(values) - {UNKNOWN}
+    closed = vocabulary().closed(attribute)
+    return [v for v in closed if v in held] if closed is not None else sorted(held)

@@ -8,15 +8,16 @@ section of ``data/locales/<locale>.yaml``; nothing here knows a language.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from functools import lru_cache
 from typing import Any
 
 from .scene import UNKNOWN, Scene, SceneObject
 from .vocabulary import BASE, LOCALES, locale_data, vocabulary
 
-__all__ = ["color_word", "describe", "distinct_count", "grid_cell", "inventory", "kinds_of", "labels", "name_of",
-           "noun_phrase", "position", "prompt_values", "side_word", "what_it_is", "where", "word"]
+__all__ = ["agreeing_words", "color_word", "describe", "distinct_count", "gender_of", "grid_cell", "inventory",
+           "kinds_of", "labels", "name_of", "not_there", "noun_phrase", "position", "prompt_values", "side_word",
+           "what_it_is", "where", "word"]
 
 _VOWELS = tuple("aeiouhàâäéèêëîïôöùûüœ")
 
@@ -143,6 +144,32 @@ def describe(obj: SceneObject, scene: Scene, locale: str = BASE) -> str:
                   position=position(obj, scene, locale))
 
 
+def not_there(said: Mapping[str, str], sides: Sequence[str], found: Sequence[SceneObject], scene: Scene,
+              locale: str = BASE) -> str:
+    """What a description that put the object on ``sides`` where no object it names is (``said``:
+    the values it names) did not fit, and where the objects it fits are: "There is no blue
+    square on the right; the blue square is at bottom left." (``found``: one object; several
+    are not listed)."""
+    from .phrases import agreeing
+
+    named = SceneObject(id=-1, bbox=(0, 0, 1, 1), attributes=dict(said))
+    gender = _noun(named, locale, 1)[1]
+    what = what_it_is(named, locale)
+    place = " ".join(where(side, locale) for side in sides)
+    key = "not_there" if len(found) == 1 else "not_there_many"
+    elides = bool(_say(locale)["article"].get("elided")) and what.startswith(_VOWELS)
+    text = agreeing(locale, key, gender, elided=elides)
+    parts = {"what": what, "where": place}
+    if len(found) == 1:
+        obj = found[0]
+        the = noun_phrase(obj, locale)
+        what_found = _words(_say(locale)["what"], noun=the["noun"], adjective=the["adj"])
+        parts.update(the_what=_words("{the} {what}", the=the["the"], what=what_found),
+                     position=position(obj, scene, locale))
+    out = text.format(**parts)
+    return out[0].upper() + out[1:]
+
+
 def name_of(attribute: str, value: str, locale: str = BASE) -> str:
     """A value's word in ``locale`` ("mug" -> "taza", "red" -> "rojo"); the value itself if none."""
     say = _say(locale)
@@ -190,14 +217,33 @@ def distinct_count(scene: Scene) -> int:
     return sum(1 for o in scene.objects if counts[(o.color, o.shape)] == 1)
 
 
+def gender_of(objects: Sequence[SceneObject], locale: str = BASE) -> str:
+    """The gender words about ``objects`` take in ``locale``: ``f`` when every one's noun is
+    feminine ("las tazas"), ``m`` otherwise (and for none)."""
+    return "f" if objects and all(_noun(o, locale, 1)[1] == "f" for o in objects) else "m"
+
+
+def agreeing_words(scene: Scene, candidates: Sequence[int], locale: str = BASE) -> dict[str, str]:
+    """The placeholders that agree with what a prompt is about (the ``say`` section's ``agree``):
+    ``{this}`` with the object shown ("¿Es esta: la taza ...?", "Est-ce celle-ci : ..."), ``{it}``,
+    ``{one}`` and ``{which}`` with the candidates ("De quelle couleur est-elle ?", "¿Es una de las 2
+    a la izquierda?", "Laquelle est-ce ?")."""
+    objects = [scene.by_id(i) for i in candidates]
+    table = _say(locale)["agree"]
+    genders = {"this": gender_of(objects[:1], locale), "": gender_of(objects, locale)}
+    return {k: str(forms[genders.get(k, genders[""]) == "f"]) for k, forms in table.items()}
+
+
 def prompt_values(scene: Scene, candidates: list[int], slots: Mapping[str, str], numbers: Mapping[str, Any],
                   questions: int, locale: str) -> dict[str, str]:
     """The placeholders every prompt may use: the numbers, the slots (``{shape}``, ``{color}``),
-    ``{asked}`` ("3 questions"), ``{candidates}``, ``{inventory}``, ``{distinct}``, ``{object}``."""
+    ``{asked}`` ("3 questions"), ``{candidates}``, ``{inventory}``, ``{distinct}``, ``{object}``, and
+    the words that agree with them (:func:`agreeing_words`)."""
     from .phrases import count_of
 
     first = candidates[0] if candidates else None
     values = {k: str(v) for k, v in numbers.items()}
+    values.update(agreeing_words(scene, candidates, locale))
     values.update({
         "asked": count_of(questions, "question", locale),
         "shape": name_of("shape", slots.get("shape", ""), locale) if "shape" in slots else "",

@@ -12,7 +12,7 @@ from typing import Any
 
 from .yaml12 import load_yaml12
 
-__all__ = ["ask", "count_of", "help_text", "phrase"]
+__all__ = ["agreeing", "ask", "count_of", "help_text", "phrase", "phrase_for"]
 
 FALLBACK = "en"
 
@@ -35,10 +35,29 @@ def phrase(locale: str, key: str) -> str:
     return str(_entry(locale, key))
 
 
-def ask(locale: str, attribute: str) -> str:
-    """The question for ``attribute`` in ``locale`` ("What kind of thing is it?" for category)."""
+def agreeing(locale: str, key: str, gender: str, *, elided: bool = False) -> str:
+    """The sentence ``key`` in ``locale`` agreeing with a noun of ``gender`` (``m``/``f``; an entry
+    may be one sentence for every noun, or one per gender, and ``elided`` for a noun that
+    begins with a vowel where the locale elides: "Il n'y a pas d'assiette ...")."""
+    entry = _entry(locale, key)
+    if isinstance(entry, dict):
+        return str(entry.get("elided") if elided and "elided" in entry else entry.get(gender, entry["m"]))
+    return str(entry)
+
+
+def phrase_for(locale: str, key: str, attribute: str) -> str:
+    """The sentence of table ``key`` for ``attribute`` in ``locale`` (its ``other`` for an
+    attribute it does not list)."""
+    table = _entry(locale, key)
+    return str(table.get(attribute) or table["other"])
+
+
+def ask(locale: str, attribute: str, gender: str = "m") -> str:
+    """The question for ``attribute`` in ``locale`` ("What kind of thing is it?" for category),
+    about candidates of ``gender`` (an entry may have one per gender: "De quelle couleur est-elle ?")."""
     table = _entry(locale, "ask")
-    return str(table.get(attribute) or table["other"].replace("{attribute}", attribute.replace("_", " ")))
+    entry = table.get(attribute) or table["other"].replace("{attribute}", attribute.replace("_", " "))
+    return str(entry.get(gender, entry["m"]) if isinstance(entry, dict) else entry)
 
 
 def help_text(locale: str, known: str, *, descriptions: bool) -> str:

@@ -156,8 +156,7 @@ class Session:
         text = clean(text)
         self.messages, self._moves_since_answer = [], 0
         self._log("person", text)
-        state, kind = self._spec, self._kind
-        stripped = text.strip()
+        state, kind, stripped = self._spec, self._kind, text.strip()
         command = hear_command(text, self.locale) if stripped else None
         if not stripped:
             self._retry("noinput", text)
@@ -165,7 +164,8 @@ class Session:
             self._fire(EXIT_TRIGGERS["quit"])
         elif command == "start_over":
             self._start_over()
-        elif command == "help":
+        elif command == "help":  # what can be said, then the question again (not the last reprompt)
+            self._reprompt = None
             self.messages.append(help_text(self.locale, kind.question(self, state).known,
                                            descriptions=self._flow.spec.descriptions and kind.takes_descriptions))
             self._present()
@@ -215,8 +215,8 @@ class Session:
     def synonyms(self, attribute: str) -> Mapping[str, Sequence[str]]:
         return synonyms(self._flow.spec.vocabulary, self.locale, attribute)
 
-    def understand(self, text: str) -> Reference | None:
-        return understand(self, text, self._host.parser()) if self._flow.spec.descriptions else None
+    def understand(self, text: str, asked: str = "") -> Reference | None:
+        return understand(self, text, self._host.parser(), asked) if self._flow.spec.descriptions else None
 
     def numbers(self) -> dict[str, Any]:
         """The numbers guard expressions read, ``always`` included."""
@@ -226,8 +226,7 @@ class Session:
 
     def pending_inquiry(self) -> Inquiry | None:
         """The question a ``best`` state asks now, as its policy chooses it (cached per candidates)."""
-        state = self._spec
-        n = self.narrowing
+        state, n = self._spec, self.narrowing
         key = (state.name, tuple(n.candidates), tuple(n.asked))
         if self._pending is None or self._pending[0] != key:
             policy = self._host.policy()
@@ -257,8 +256,7 @@ class Session:
         before = self._moves
         self.trigger(trigger)
         if self._moves == before and not self.finished:
-            raise FlowRuntimeError(f"no transition of {trigger!r} held", flow=self._flow.spec.name,
-                                   state=self.state)
+            raise FlowRuntimeError(f"no transition of {trigger!r} held", flow=self._flow.spec.name, state=self.state)
 
     def _understand(self, state: StateSpec, text: str) -> None:
         kind = self._kind
@@ -272,6 +270,8 @@ class Session:
             self.questions += 1
             self.narrowing.history.append(list(self.candidates))
         self.guard_env = self._guards(kind, kind.apply(self, state, q, value))
+        self.messages.extend(self.narrowing.notes)  # what did not fit ("There is no blue square on the right; ...")
+        self.narrowing.notes.clear()
         self._fire(ADVANCE)
 
     def _start_over(self) -> None:

@@ -12,7 +12,7 @@ from .scene import Scene, SceneObject
 from .vocabulary import vocabulary
 from .yaml12 import load_yaml12
 
-__all__ = ["kitchen_categories", "kitchen_scene", "random_scene"]
+__all__ = ["kitchen_categories", "kitchen_scene", "kitchen_values", "random_scene"]
 
 
 def random_scene(seed: int, n: int, width: int = 640, height: int = 480) -> Scene:
@@ -40,12 +40,22 @@ def kitchen_categories() -> dict[str, Any]:
     return data
 
 
-def kitchen_scene(seed: int, n: int, width: int = 640, height: int = 480) -> Scene:
+def kitchen_values() -> list[tuple[str, str]]:
+    """Every (attribute, value) a kitchen scene may hold: each colour and each category of
+    ``data/kitchen.yaml``, in the file's order (what :func:`kitchen_scene`'s ``force`` takes)."""
+    kinds = kitchen_categories()
+    colors = dict.fromkeys(c for kind in kinds.values() for c in kind["colors"])
+    return [("color", c) for c in colors] + [("category", k) for k in kinds]
+
+
+def kitchen_scene(seed: int, n: int, width: int = 640, height: int = 480, *,
+                  force: tuple[str, str] | None = None) -> Scene:
     """A deterministic kitchen table of ``n`` objects (at most 20) seen from above: categories as
     often as in the thesis' Appendix B, each with a colour and a material it comes in, sized
     as it would be (``data/kitchen.yaml``), on a 5 x 4 grid so none overlap. The objects carry
     ``category``, ``color`` and ``material``, not ``shape``: what a detector and a colour
-    measurement give."""
+    measurement give. ``force`` (``("color", "orange")``, ``("category", "lid")``) makes the
+    first object hold that value (a category that comes in that colour, for a colour)."""
     rng = random.Random(seed)
     kinds = kitchen_categories()
     names = list(kinds)
@@ -55,6 +65,8 @@ def kitchen_scene(seed: int, n: int, width: int = 640, height: int = 480) -> Sce
     objects = []
     for i, cell in enumerate(rng.sample(range(cols * rows), n)):
         name = rng.choices(names, weights)[0]
+        if i == 0 and force is not None:
+            name = _forced(force, rng)
         kind = kinds[name]
         (w0, w1), (h0, h1) = kind["size"]
         w = rng.randint(w0, w1)
@@ -65,8 +77,23 @@ def kitchen_scene(seed: int, n: int, width: int = 640, height: int = 480) -> Sce
         w, h = min(w, cw - 4), min(h, ch - 4)
         colors = kind["colors"]
         color = rng.choices(colors, [2.0] + [1.0] * (len(colors) - 1))[0]
+        if i == 0 and force is not None and force[0] == "color":
+            color = force[1]
         x, y = (cell % cols) * cw, (cell // cols) * ch
         objects.append(SceneObject(id=i, bbox=(x + rng.randint(0, cw - w), y + rng.randint(0, ch - h), w, h),
                                    attributes={"category": name, "color": color,
                                                "material": rng.choice(kind["material"])}))
     return Scene(width=width, height=height, objects=objects)
+
+
+def _forced(force: tuple[str, str], rng: random.Random) -> str:
+    """The category of an object that must hold ``force``'s value."""
+    kinds = kitchen_categories()
+    attribute, value = force
+    if attribute == "category" and value in kinds:
+        return value
+    if attribute == "color":
+        names = [k for k, kind in kinds.items() if value in kind["colors"]]
+        if names:
+            return rng.choices(names, [kinds[k]["weight"] for k in names])[0]
+    raise ValueError(f"no kitchen object holds {attribute} {value!r} (data/kitchen.yaml)")

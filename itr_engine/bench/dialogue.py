@@ -8,7 +8,9 @@ numbered choice off (the optimum's repertoire) and on, the exact optimum of that
 
 Worlds: ``blocks`` (the thesis' coloured blocks; fixed order: ``thesis.yaml``, shape, colour,
 halving) and ``kitchen`` (kitchen tables as in the thesis' Appendix B, objects with a category,
-a colour and a material; fixed order: ``kitchen.yaml``, what kind of thing, then colour).
+a colour and a material; fixed order: ``kitchen.yaml``, what kind of thing, then colour). With
+``every_value`` each colour and category of ``data/kitchen.yaml`` is made to appear (one value a
+scene, in turn), so a rare one (a lid, an orange spoon) is met however the dice fall.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from ..policies import optimal_questions
 from ..progress import progress
 from ..scene import Scene
 from ..simulate import play
-from ..testing import kitchen_scene, random_scene
+from ..testing import kitchen_scene, kitchen_values, random_scene
 
 __all__ = ["FLOWS", "PERSONS", "WORLDS", "adaptive_without_choice", "bench_dialogue", "plot"]
 
@@ -60,9 +62,25 @@ def _run(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: f
     return found, result.questions, sum(1 for t in session.transcript if t["role"] == "person")
 
 
-def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0, world: str = "blocks"
-                   ) -> dict[str, Any]:
+#: Failed dialogues a report lists (the first ones), to replay by hand.
+MAX_FAILURES = 20
+
+
+def _values(world: str, every_value: bool) -> list[tuple[str, str]]:
+    if not every_value:
+        return []
+    if world != "kitchen":
+        raise ValueError(f"every_value is for the kitchen world (its values are data/kitchen.yaml's), not {world!r}")
+    return kitchen_values()
+
+
+def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0, world: str = "blocks",
+                   every_value: bool = False) -> dict[str, Any]:
+    """The report; with ``every_value`` (kitchen), scene ``i`` holds the ``i``-th colour or
+    category of ``data/kitchen.yaml`` (cycling), so each appears in a scene at least once when
+    there are as many scenes as values."""
     make, fixed = WORLDS[world]
+    values = _values(world, every_value)
     engines = {"fixed": Engine.from_yaml(fixed), "adaptive": Engine.from_yaml("adaptive"),
                "adaptive_no_choice": adaptive_without_choice()}
     rng = random.Random(seed)
@@ -70,9 +88,11 @@ def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0,
     success: dict[str, list[bool]] = {f: [] for f in FLOWS}
     answers: dict[str, dict[str, list[float]]] = {p: {f: [] for f in FLOWS} for p in PERSONS}
     found_by: dict[str, list[bool]] = {f: [] for f in FLOWS}
+    failures: list[dict[str, Any]] = []
     for i in progress(range(scenes), scenes, "dialogue"):
         n = 3 + i % 10
-        scene = make(seed + i, n)
+        forced = values[i % len(values)] if values else None
+        scene = kitchen_scene(seed + i, n, force=forced) if forced else make(seed + i, n)
         row = by_size.setdefault(n, {k: [] for k in (*FLOWS, "optimum", "log2")})
         best = optimal_questions(scene.objects)
         for target in scene.ids:
@@ -81,9 +101,13 @@ def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0,
                 success[name].append(ok)
                 row[name].append(questions)
                 answers["one_attribute"][name].append(said)
-                ok, _, said = _run(engine, scene, target, rng, noise, describes=True)
-                found_by[name].append(ok)
+                ok_describing, _, said = _run(engine, scene, target, rng, noise, describes=True)
+                found_by[name].append(ok_describing)
                 answers["describes"][name].append(said)
+                for person, fine in (("one_attribute", ok), ("describes", ok_describing)):
+                    if not fine and len(failures) < MAX_FAILURES:
+                        failures.append({"flow": name, "person": person, "seed": seed + i, "objects": n,
+                                         "target": target, "forced": list(forced) if forced else None})
             row["optimum"].append(best[target])
             row["log2"].append(math.log2(n))
     sizes = {n: {k: round(statistics.mean(v), 4) for k, v in row.items()} for n, row in sorted(by_size.items())}
@@ -101,6 +125,8 @@ def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0,
                                  for p, by in answers.items()},
         "success_describing": {k: round(sum(v) / len(v), 4) for k, v in found_by.items()},
         "by_objects": sizes,
+        "every_value": [list(v) for v in values],
+        "failures": failures,
     }
 
 

@@ -58,6 +58,8 @@ def add_commands(sub: Any) -> None:
     d.add_argument("--seed", type=int, default=20_000, help=f"first seed (default 20000; {SEED_NOTE})")
     d.add_argument("--noise", type=float, default=0.0, help="chance that each simulated answer is wrong (default 0)")
     d.add_argument("--plot", metavar="OUT.png", help="draw mean questions against objects")
+    d.add_argument("--every-value", action="store_true", help="kitchen: make each colour and category of "
+                   "data/kitchen.yaml appear, one a scene in turn (as many scenes as values at least)")
 
     lo = add("loop", "dialogues with perception in the loop: the robot has the perceived scene, the simulated "
              "person answers from the truth (thesis, adaptive without and with perception's alternatives)")
@@ -248,7 +250,10 @@ def _show_clutter(report: dict[str, Any], args: argparse.Namespace, out: TextIO)
 def _run_dialogue(args: argparse.Namespace) -> dict[str, Any]:
     from ..bench.dialogue import bench_dialogue, plot
 
-    report = bench_dialogue(scenes=args.scenes, seed=args.seed, noise=args.noise, world=args.world)
+    if args.every_value and args.world != "kitchen":
+        args.usage("--every-value takes the colours and categories of data/kitchen.yaml: it goes with --world kitchen")
+    report = bench_dialogue(scenes=args.scenes, seed=args.seed, noise=args.noise, world=args.world,
+                            every_value=args.every_value)
     if args.plot:
         plot(report, args.plot)
     return report
@@ -276,6 +281,13 @@ def _show_dialogue(report: dict[str, Any], args: argparse.Namespace, out: TextIO
                         ("adaptive_no_choice", "adaptive, no choice")):
         print(f"  {label:<20} {said['one_attribute'][flow]:.3f} -> {said['describes'][flow]:.3f}  "
               f"(success {100 * desc_ok[flow]:.1f} %)", file=out)
+    if report["every_value"]:
+        print(f"every value forced: the {len(report['every_value'])} colours and categories of data/kitchen.yaml, "
+              "one a scene in turn", file=out)
+    for f in report["failures"]:
+        force = f", force={tuple(f['forced'])!r}" if f["forced"] else ""
+        print(f"  failed: {f['flow']}, {f['person']}, {report['world']} scene({f['seed']}, {f['objects']}{force}) "
+              f"target {f['target']}", file=out)
     if args.plot:
         print(f"plot: {args.plot}", file=out)
     return 0

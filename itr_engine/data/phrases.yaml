@@ -9,7 +9,16 @@ en:
   help_describe: "Or describe it in one go, as you would to a person: \"the red mug on the left\", \"the second plate from the left\"."
   help_commands: "At any question: repeat, back, start over, quit."
   not_known: "I know no '{word}' here; I see {kinds}."
+  # the same at a question about an attribute other than the kind of thing: its values here
+  not_known_values:
+    color: "I know no '{word}' here; the colours I see are {values}."
+    material: "I know no '{word}' here; the things I see are made of {values}."
+    size: "I know no '{word}' here; the sizes I see are {values}."
+    other: "I know no '{word}' here; the {attribute} values I see are {values}."
   no_objects: I see no objects here, so there is nothing to find.
+  # a description whose side no object it names is on: said, then where the nearest is
+  not_there: "There is no {what} {where}; {the_what} is at {position}."
+  not_there_many: "There is no {what} {where}."
   ask:
     category: What kind of thing is it?
     shape: What shape is it?
@@ -24,14 +33,25 @@ fr:
   help_describe: "Ou le décrire d'un coup, comme à une personne : « la tasse rouge à gauche »."
   help_commands: "À chaque question : répète, retour, recommencer, quitter."
   not_known: "Je ne connais pas de « {word} » ici ; je vois des {kinds}."
+  not_known_values:
+    color: "Je ne connais pas de « {word} » ici ; les couleurs que je vois : {values}."
+    material: "Je ne connais pas de « {word} » ici ; ce que je vois est en {values}."
+    size: "Je ne connais pas de « {word} » ici ; les tailles que je vois : {values}."
+    other: "Je ne connais pas de « {word} » ici ; les valeurs de « {attribute} » que je vois : {values}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
-  ask:
+  not_there:
+    m: "Il n'y a pas de {what} {where} ; {the_what} est {position}."
+    elided: "Il n'y a pas d'{what} {where} ; {the_what} est {position}."
+  not_there_many:
+    m: "Il n'y a pas de {what} {where}."
+    elided: "Il n'y a pas d'{what} {where}."
+  ask:  # a question about candidates that are all feminine: its "f" ("De quelle couleur est-elle ?")
     category: "Qu'est-ce que c'est ?"
-    shape: "De quelle forme est-il ?"
-    color: "De quelle couleur est-il ?"
-    size: "Quelle taille fait-il ?"
-    material: "En quoi est-il fait ?"
-    pattern: "Quel motif a-t-il ?"
+    shape: {m: "De quelle forme est-il ?", f: "De quelle forme est-elle ?"}
+    color: {m: "De quelle couleur est-il ?", f: "De quelle couleur est-elle ?"}
+    size: {m: "Quelle taille fait-il ?", f: "Quelle taille fait-elle ?"}
+    material: {m: "En quoi est-il fait ?", f: "En quoi est-elle faite ?"}
+    pattern: {m: "Quel motif a-t-il ?", f: "Quel motif a-t-elle ?"}
     other: "Quel est son attribut « {attribute} » ?"
 es:
   question: [pregunta, preguntas]
@@ -39,7 +59,18 @@ es:
   help_describe: "O describirlo de una vez, como a una persona: «la taza roja a la izquierda»."
   help_commands: "En cualquier pregunta: repite, atrás, empezar de nuevo, salir."
   not_known: "No conozco ningún «{word}» aquí; veo {kinds}."
+  not_known_values:
+    color: "No conozco ningún «{word}» aquí; los colores que veo son {values}."
+    material: "No conozco ningún «{word}» aquí; lo que veo es de {values}."
+    size: "No conozco ningún «{word}» aquí; los tamaños que veo son {values}."
+    other: "No conozco ningún «{word}» aquí; los valores de «{attribute}» que veo son {values}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
+  not_there:
+    m: "No hay ningún {what} {where}; {the_what} está {position}."
+    f: "No hay ninguna {what} {where}; {the_what} está {position}."
+  not_there_many:
+    m: "No hay ningún {what} {where}."
+    f: "No hay ninguna {what} {where}."
   ask:
     category: "¿Qué es?"
     shape: "¿De qué forma es?"

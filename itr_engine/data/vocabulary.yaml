@@ -149,7 +149,7 @@ references:
     above: [above, behind, over]
     below: [below, under, underneath, beneath, in front of]
     between: [between, in between]
-  negations: [not, isnt, arent, neither, except, other than, apart from, anything but, any but, none of]
+  negations: [not, isnt, arent, neither, nor, except, other than, apart from, anything but, any but, none of]
   sides:
     left: [left, left hand, left side]
     right: [right, right hand, right side]
@@ -177,6 +177,11 @@ references:
     "8": [eighth, 8th]
     "9": [ninth, 9th]
   conjunctions: {and: [and], or: [or, nor]}
+  # whether an adjective follows its noun ("la taza roja"): a negation before both then denies
+  # the adjective ("ni la taza roja": a mug, not the red one)
+  noun_first: false
+  # words before a noun: an unknown word after one names a thing ("a teapot")
+  articles: [a, an, the, some, any]
 
 # Fuzzy matching: a word within this similarity (0-100, rapidfuzz ratio) of a
 # known word is taken for it; shorter words need to be nearer.

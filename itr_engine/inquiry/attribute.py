@@ -13,7 +13,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from ..attributes import UNKNOWN, check_name
+from ..attributes import check_name, ordered_values
 from ..errors import SceneError
 from ..phrases import ask
 from ..prompts import Prompt
@@ -25,7 +25,8 @@ if TYPE_CHECKING:
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["FILTER_CASES", "FILTER_GUARDS", "AttributeKind", "attribute_kind", "lexicon", "plurals", "scene_lexicons"]
+__all__ = ["FILTER_CASES", "FILTER_GUARDS", "AttributeKind", "attribute_kind", "lexicon", "one_meaning", "plurals",
+           "scene_lexicons"]
 
 FILTER_GUARDS = frozenset({"always", "found", "none_found", "unique", "ambiguous"})
 FILTER_CASES = cases(("found, one left", "found unique"), ("found, several left", "found ambiguous"),
@@ -78,9 +79,7 @@ class AttributeKind(InquiryKind):
     def present(self, scene: Scene, pool: Sequence[int]) -> list[str]:
         """The values of the objects ``pool`` (unknown left out): the vocabulary's order for a
         closed attribute, alphabetical for an open one."""
-        values = {scene.by_id(i).attribute(self.attribute) for i in pool} - {UNKNOWN}
-        closed = vocabulary().closed(self.attribute)
-        return [v for v in closed if v in values] if closed is not None else sorted(values)
+        return ordered_values(self.attribute, (scene.by_id(i).attribute(self.attribute) for i in pool))
 
     def values(self, ctx: Context) -> Lexicon:
         """Every value an answer may name, with its words."""
@@ -91,11 +90,12 @@ class AttributeKind(InquiryKind):
         return ctx.scene.ids if state.scope == "scene" else ctx.narrowing.candidates
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
-        from ..descriptions import name_of
+        from ..descriptions import gender_of, name_of
 
         values = self.present(ctx.scene, self._pool(ctx, state)) or list(vocabulary().closed(self.attribute) or ())
         words = tuple(name_of(self.attribute, v, ctx.locale) for v in values)
-        return Question(placeholders={"question": ask(ctx.locale, self.attribute)},
+        gender = gender_of([ctx.scene.by_id(i) for i in ctx.narrowing.candidates], ctx.locale)
+        return Question(placeholders={"question": ask(ctx.locale, self.attribute, gender)},
                         known=", ".join(words), words=words)
 
     def moves_on(self, ctx: Context, state: StateSpec) -> Guards | None:
@@ -120,7 +120,7 @@ class AttributeKind(InquiryKind):
     def not_understood(self, ctx: Context, text: str) -> str | None:
         from .unknown import not_known
 
-        return not_known(ctx, text, scene_lexicons(ctx))
+        return not_known(ctx, text, scene_lexicons(ctx, self.attribute), self.attribute)
 
     def keep(self, ctx: Context, pool: list[int], value: str) -> Guards:
         """Narrow to the objects of ``pool`` whose attribute is ``value``, or may be (perception's
@@ -157,11 +157,37 @@ MAX_MADE = 1024  # attribute kinds kept (names come from flows and scenes; a new
 _MADE: dict[str, AttributeKind] = {k.attribute: k for k in (SHAPE, COLOR)}
 
 
-def scene_lexicons(ctx: Context) -> dict[str, Lexicon]:
-    """The lexicon of every attribute ``ctx``'s scene holds (what a description may name)."""
+def scene_lexicons(ctx: Context, asked: str = "") -> dict[str, Lexicon]:
+    """The lexicon of every attribute ``ctx``'s scene holds (what a description may name), the
+    attribute ``asked`` first (a word two of them share and the scene holds both meanings of is
+    the question's: the parser gives such a word to the first lexicon naming nothing else); a
+    word whose other meaning the scene does not hold is left to the one it does
+    (:func:`one_meaning`)."""
     from ..policies.base import ANY_ATTRIBUTE, asked_attributes
 
-    return {a: attribute_kind(a).values(ctx) for a in asked_attributes(ctx.scene.objects, (ANY_ATTRIBUTE,))}
+    names = asked_attributes(ctx.scene.objects, (ANY_ATTRIBUTE,))
+    names = [asked, *(a for a in names if a != asked)] if asked in names else names
+    held = {a: {o.attribute(a) for o in ctx.scene.objects} for a in names}
+    return one_meaning({a: attribute_kind(a).values(ctx) for a in names}, held)
+
+
+def one_meaning(lexicons: Mapping[str, Lexicon], held: Mapping[str, set[str]]) -> dict[str, Lexicon]:
+    """``lexicons`` with each word two attributes share ("orange": a colour and a fruit; "glass":
+    a thing and a material; "bois": brown and wood) kept only for the meanings the scene holds
+    (``held``: attribute -> its values there), when it holds some. Meanings that tie stay (the
+    parser gives the word to the attribute the description names no other way: "a glass mug",
+    "the orange glass"; else to the first lexicon's)."""
+    meanings: dict[str, list[tuple[str, str]]] = {}
+    for attribute, lexicon in lexicons.items():
+        for value, words in lexicon.items():
+            for word in words:
+                meanings.setdefault(word, []).append((attribute, value))
+    dropped = {(a, v, word) for word, pairs in meanings.items() if len({a for a, _ in pairs}) > 1
+               and any(v in held.get(a, ()) for a, v in pairs) for a, v in pairs if v not in held.get(a, ())}
+    if not dropped:
+        return dict(lexicons)
+    return {a: {v: tuple(w for w in ws if (a, v, w) not in dropped) for v, ws in lexicon.items()}
+            for a, lexicon in lexicons.items()}
 
 
 def attribute_kind(name: str) -> AttributeKind:

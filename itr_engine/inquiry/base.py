@@ -74,9 +74,10 @@ class Context(Protocol):
         """The flow's own words for ``attribute``'s values (its ``vocabulary:``)."""
         ...
 
-    def understand(self, text: str) -> Reference | None:
-        """The reference a whole description makes, or ``None`` when the flow takes one
-        attribute at a time (``descriptions: false``)."""
+    def understand(self, text: str, asked: str = "") -> Reference | None:
+        """The reference a whole description makes at a question about attribute ``asked``
+        (a word with two meanings is read as that one where the scene holds both), or ``None``
+        when the flow takes one attribute at a time (``descriptions: false``)."""
         ...
 
     def text(self, text: Text) -> str:

@@ -79,12 +79,17 @@ class BestKind(InquiryKind):
         kind = self._ask(asked)
         if isinstance(kind, AttributeKind):
             return kind.read(ctx, state, q, text)
-        return read_description(ctx, text, "", kind.read(ctx, state, q, text))
+        return read_description(ctx, text, LOCATION, kind.read(ctx, state, q, text))
 
     def not_understood(self, ctx: Context, text: str) -> str | None:
+        """What the engine says about an answer not understood, about what was asked: the
+        attribute's values, or nothing more than the reprompt at a location cut (yes or no)."""
         from .unknown import not_known
 
-        return not_known(ctx, text, scene_lexicons(ctx))
+        inquiry = ctx.pending_inquiry()
+        if inquiry is None or inquiry.kind == LOCATION:
+            return None
+        return not_known(ctx, text, scene_lexicons(ctx, inquiry.kind), inquiry.kind)
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
         from .description import apply_description, is_description

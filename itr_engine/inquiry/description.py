@@ -12,8 +12,10 @@ from __future__ import annotations
 import json
 from typing import TYPE_CHECKING
 
+from ..descriptions import not_there
+from ..policies.base import LOCATION
 from ..reference.parse import Reference
-from ..reference.resolution import resolve
+from ..reference.resolution import Fit, fit
 
 if TYPE_CHECKING:
     from .base import Context
@@ -27,14 +29,16 @@ MARK = "description:"
 
 def read_description(ctx: Context, text: str, asked: str, plain: str | None) -> str | None:
     """The answer's value: ``plain`` (the question's own reading) unless the answer is a
-    description that says more than the question asked (then the encoded reference)."""
-    ref = ctx.understand(text)
+    description that says more than the question ``asked`` (an attribute, ``location`` for a
+    location question, "" for "is this it?" and a choice): then the encoded reference. So
+    "no, the one at the front" at "is this it?" narrows as "the one at the front" does."""
+    ref = ctx.understand(text, asked)
     if ref is None or ref.empty:
         return plain
     if absent_kind(ctx, ref):
         return None  # "the black cup" where there is no cup: said so, and asked again
     says_more = set(ref.attributes) - {asked} or ref.negated or ref.landmark or ref.ordinal or ref.extreme \
-        or ref.size or ref.other or (ref.side and asked)  # a side answers a location question itself
+        or ref.size or ref.other or (ref.side and asked != LOCATION)  # a side answers a location question itself
     if plain is not None and not says_more:
         return plain
     return MARK + json.dumps(ref.to_dict(), sort_keys=True)
@@ -67,18 +71,29 @@ def apply_description(ctx: Context, pool: list[int], value: str) -> Guards:
     if changed:
         before, n.slots = n.slots, {a: v for a, v in n.slots.items() if a not in changed}
         merged, found = _corrected(ctx, value)
-        if found:
+        if found.ids:
             n.slots, n.asked = dict(merged.attributes), list(merged.attributes)
             n.region, n.split_step = (0.0, 0.0, float(ctx.scene.width), float(ctx.scene.height)), 0
+            _say_unmet(ctx, merged.attributes, found)
         else:
             n.slots = before
-        return n.filter_to(found)
+        return n.filter_to(found.ids)
     n.slots.update(ref.attributes)
     n.asked.extend(a for a in ref.attributes if a not in n.asked)
-    return n.filter_to(resolve(ref, ctx.scene, pool, shown=n.candidates if ref.other else ()))
+    found = fit(ref, ctx.scene, pool, shown=n.candidates if ref.other else ())
+    _say_unmet(ctx, n.slots, found)
+    return n.filter_to(found.ids)
 
 
-def _corrected(ctx: Context, value: str) -> tuple[Reference, list[int]]:
+def _say_unmet(ctx: Context, said: dict[str, str], found: Fit) -> None:
+    """A note for the person when the side said fitted none of the objects described: what did
+    not fit, and where the nearest is (the dialogue then goes on with it)."""
+    if found.unmet and found.ids:
+        objects = [ctx.scene.by_id(i) for i in found.ids]
+        ctx.narrowing.notes.append(not_there(said, found.unmet, objects, ctx.scene, ctx.locale))
+
+
+def _corrected(ctx: Context, value: str) -> tuple[Reference, Fit]:
     ref = _decode(value)
     n = ctx.narrowing
     # "the other mug": any other mug; "the other one": another of what was said
@@ -86,12 +101,14 @@ def _corrected(ctx: Context, value: str) -> tuple[Reference, list[int]]:
     merged = Reference(said, ref.negated, ref.side, ref.extreme, ref.ordinal, ref.size,
                        ref.other, ref.relation, ref.landmark, ref.second)
     pool = [i for i in ctx.scene.ids if i not in n.rejected]
-    return merged, resolve(merged, ctx.scene, pool)
+    return merged, fit(merged, ctx.scene, pool)
 
 
-def corrects_to(ctx: Context, value: str) -> list[int]:
-    """The objects a correction at "is this it?" would leave (before the shown one is rejected)."""
-    return _corrected(ctx, value)[1]
+def corrects_to(ctx: Context, value: str, *, exactly: bool = False) -> list[int]:
+    """The objects a correction at "is this it?" would leave (before the shown one is rejected);
+    ``exactly``: none when they fit only once a side said is let go (no object is there)."""
+    found = _corrected(ctx, value)[1]
+    return [] if exactly and found.unmet else found.ids
 
 
 def correct(ctx: Context, value: str) -> None:
@@ -102,5 +119,6 @@ def correct(ctx: Context, value: str) -> None:
     "no"."""
     merged, found = _corrected(ctx, value)
     n = ctx.narrowing
-    if found:
-        n.corrected, n.slots = found, dict(merged.attributes)
+    if found.ids:
+        n.corrected, n.slots = found.ids, dict(merged.attributes)
+        _say_unmet(ctx, merged.attributes, found)

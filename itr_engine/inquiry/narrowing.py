@@ -27,7 +27,9 @@ class Narrowing:
     ``asked`` the keys of a policy's questions so far, ``history`` the candidates before
     each counted answer (for ``reset: last``), ``rejected`` objects the person said "no"
     to, ``menu_choice`` the key last chosen at a menu, ``corrected`` the candidates a correction
-    at "is this it?" left ("no, I meant the blue one"): the next reset starts from them.
+    at "is this it?" left ("no, I meant the blue one"): the next reset starts from them;
+    ``notes`` what the engine says about the answer just applied (a description that did not
+    fit as said), which the session says before its next prompt.
     """
 
     candidates: list[int]
@@ -39,6 +41,7 @@ class Narrowing:
     rejected: list[int] = field(default_factory=list)
     menu_choice: str | None = None
     corrected: list[int] | None = None
+    notes: list[str] = field(default_factory=list)  # said before the next prompt, then dropped (no snapshot keeps them)
 
     @classmethod
     def of(cls, scene: Scene, rejected: list[int] | None = None) -> Narrowing:

@@ -47,7 +47,8 @@ class ConfirmKind(InquiryKind):
         said = words(text)  # "no, la azul": the "no" answers the question, the rest corrects
         rest = said[1:] if said and said[0] in yes_no["no"] else said
         value = read_description(ctx, " ".join(rest), "", plain)
-        if plain is None and value is not None and q.highlight is not None and corrects_to(ctx, value) == [q.highlight]:
+        shown = [q.highlight] if q.highlight is not None else None
+        if plain is None and value is not None and corrects_to(ctx, value, exactly=True) == shown:
             return "yes"  # "the black one" about the black fork shown: that one
         return value
 

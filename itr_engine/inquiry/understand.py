@@ -13,10 +13,12 @@ from .base import Context
 __all__ = ["understand"]
 
 
-def understand(ctx: Context, text: str, parser: ReferenceParser) -> Reference:
-    """The reference ``text`` makes in ``ctx``'s scene, as ``parser`` reads it (a parser that
-    raises or returns something else is a PluginError naming it)."""
-    lexicons = scene_lexicons(ctx)
+def understand(ctx: Context, text: str, parser: ReferenceParser, asked: str = "") -> Reference:
+    """The reference ``text`` makes in ``ctx``'s scene, as ``parser`` reads it, at a question
+    about ``asked`` (its lexicon first; a word with two meanings read as the scene and the
+    question say: :func:`~.attribute.one_meaning`). A parser that raises or returns something
+    else is a PluginError naming it."""
+    lexicons = scene_lexicons(ctx, asked)
     name = getattr(parser, "name", type(parser).__name__)
     ref = guarded(lambda: parser.parse(text, lexicons, ctx.locale), group=GROUP, plugin=name)
     if not isinstance(ref, Reference):

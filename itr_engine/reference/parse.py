@@ -20,6 +20,9 @@ __all__ = ["GROUP", "Reference", "ReferenceParser", "RulesParser", "parse_refere
 
 #: The entry-point group of reference parsers (a flow names one with ``parser:``).
 GROUP = "itr_engine.parsers"
+#: Attributes named by a noun ("the mug", "la taza roja"): in a locale that puts the adjective
+#: after the noun, a negation before both denies the adjective ("ni la taza roja": a mug, not red).
+NOUNS = frozenset({"category", "shape"})
 
 
 @dataclass(frozen=True)
@@ -99,7 +102,8 @@ def _find(tokens: list[str], used: set[int], table: Mapping[str, Any]) -> list[t
 def _values(tokens: list[str], used: set[int], lexicons: Mapping[str, Lexicon],
             vocab: Vocabulary) -> list[tuple[int, str, str]]:
     """(position, attribute, value) of each value named in ``tokens``: phrases, then words,
-    then near misspellings; a word two attributes share goes to the one not yet named."""
+    then near misspellings; a word two attributes share goes to the one no other word names (the
+    first lexicon's, if both or neither are: the question's own comes first)."""
     found: list[tuple[int, str, str]] = []
     for attribute, lexicon in lexicons.items():
         for start, _, value in _find(tokens, set(used), {m: [p for p in ps if " " in p] for m, ps in lexicon.items()}):
@@ -111,21 +115,30 @@ def _values(tokens: list[str], used: set[int], lexicons: Mapping[str, Lexicon],
             for w in ws:
                 if " " not in w:
                     by_word.setdefault(w, []).append((a, m))
+    shared: list[tuple[int, list[tuple[str, str]]]] = []
     for i, token in enumerate(tokens):
         if i in used or i in taken or token in vocab.filler:
             continue
         word = token if token in by_word else nearest(token, by_word, vocab)
-        if word is not None:
-            named = {a for _, a, _ in found}
-            options = by_word[word]
-            a, m = next(((a, m) for a, m in options if a not in named), options[0])
-            found.append((i, a, m))
+        if word is None:
+            continue
+        if len({a for a, _ in by_word[word]}) == 1:
+            found.append((i, *by_word[word][0]))
+        else:
+            shared.append((i, by_word[word]))
+    # after the words of one meaning ("a glass mug" is a mug made of glass), from the head noun
+    # on: the last word in English ("the orange glass"), the first where the noun comes first
+    for i, options in (shared if vocab.references.get("noun_first") else reversed(shared)):
+        named = {a for _, a, _ in found}
+        a, m = next(((a, m) for a, m in options if a not in named), options[0])
+        found.append((i, a, m))
     return sorted(found)
 
 
 def _part(tokens: list[str], lexicons: Mapping[str, Lexicon], vocab: Vocabulary) -> Reference:
     """What one stretch of words (the target's, or the landmark's) says."""
     data = vocab.references
+    noun_first = bool(data.get("noun_first"))  # "la taza roja": the adjective after its noun
     used: set[int] = set()
     negations = [end for _, end, _ in _find(tokens, used, {"not": data["negations"]})]
     size = _find(tokens, used, data["superlatives"])
@@ -146,15 +159,27 @@ def _part(tokens: list[str], lexicons: Mapping[str, Lexicon], vocab: Vocabulary)
     attributes: dict[str, str] = {}
     negated: dict[str, tuple[str, ...]] = {}
     filler, either = vocab.filler, set(data["conjunctions"]["or"])
-    denied: set[int] = set()  # positions of negated values
-    for pos, attribute, value in _values(tokens, used, lexicons, vocab):
+    was_denied: dict[str, bool] = {}  # whether each attribute's last value was negated
+    found = _values(tokens, used, lexicons, vocab)
+    passed = -1  # where a negation passed on from a noun to its adjective is
+    for k, (pos, attribute, value) in enumerate(found):
         before = [i for i in range(pos) if tokens[i] not in filler or i + 1 in negations]
         prev = before[-1] if before else -1
-        if prev + 1 in negations or (tokens[prev] in either and prev - 1 in denied if prev >= 0 else False):
+        denied = prev + 1 in negations or pos == passed
+        after = found[k + 1] if k + 1 < len(found) else None
+        if denied and pos != passed and noun_first and attribute in NOUNS and after is not None \
+                and after[0] == pos + 1 and after[1] not in NOUNS:
+            passed, denied = after[0], False  # "ni la taza roja": a mug, not the red one
+        # "not the red one or the blue one", "ni la roja ni la azul": the value after "or" is
+        # denied as the one before it of the same attribute was
+        if denied or (prev >= 0 and tokens[prev] in either and was_denied.get(attribute, False)):
             negated[attribute] = (*negated.get(attribute, ()), value)
-            denied.add(pos)
-        elif attribute not in attributes:
-            attributes[attribute] = value
+            was_denied[attribute] = True
+        else:
+            was_denied[attribute] = False
+            attributes.setdefault(attribute, value)
+    if ordinal_side and ordinal is None:  # "celle de droite": a side, with no number to count
+        side, ordinal_side = ordinal_side, []
     sides = " ".join(dict.fromkeys(m for _, _, m in side)) if not ordinal_side else ""
     return Reference(attributes, negated, sides,
                      extreme[0][2] if extreme else "", ordinal, size[0][2] if size else "", bool(other))

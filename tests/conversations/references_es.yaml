@@ -7,7 +7,7 @@ turns:
     text: "Podría ser cualquiera de 10 objetos. ¿De qué color es?"
     answer: ¿me traes la taza azul, por favor?
   - asks: confirm
-    text: "¿Es este: la taza azul abajo en el centro?"
+    text: "¿Es esta: la taza azul abajo en el centro?"
     answer: no, la roja de la derecha
   - asks: confirm
     text: "la taza roja arriba a la derecha"

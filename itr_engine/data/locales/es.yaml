@@ -65,7 +65,7 @@ understand:
       above: [encima de, encima del, detrás de, detrás del, sobre]
       below: [debajo de, debajo del, delante de, delante del, bajo]
       between: [entre]
-    negations: [no, excepto, salvo, menos, que no sea, cualquiera menos, ninguno de]
+    negations: [no, ni, excepto, salvo, menos, que no sea, cualquiera menos, ninguno de, ninguna de]
     sides:
       left: [izquierda, izquierdo]
       right: [derecha, derecho]
@@ -89,6 +89,8 @@ understand:
       "4": [cuarto, cuarta]
       "5": [quinto, quinta]
     conjunctions: {and: [y, e], or: [o, u, ni]}
+    noun_first: true
+    articles: [el, la, los, las, un, una, unos, unas]
 
 say:
   article: {m: el, f: la, mp: los, fp: las}
@@ -152,6 +154,9 @@ say:
     bottom: abajo en el centro
     bottom right: abajo a la derecha
   sides: {left: izquierda, right: derecha, top: arriba, bottom: abajo}
-  where: {left: a la izquierda, right: a la derecha, top: arriba, bottom: abajo}
+  where: {left: a la izquierda, right: a la derecha, top: arriba, bottom: abajo, middle: en el medio}
   apart: {left: más a la izquierda, right: más a la derecha, top: más al fondo, bottom: más adelante, between: en medio}
   words: {yes: sí, no: "no", none: ninguno, and: "y", or: "o"}
+  # words that agree with what a prompt is about ({this}: the object shown; {it}, {one},
+  # {which}: the candidates; {which} begins a question), [masculine, feminine]
+  agree: {this: [este, esta], it: [él, ella], one: [uno de los, una de las], which: [Cuál, Cuál]}

@@ -91,6 +91,8 @@ understand:
       "4": [quatrième, 4e]
       "5": [cinquième, 5e]
     conjunctions: {and: [et], or: [ou, ni]}
+    noun_first: true
+    articles: [le, la, les, l, un, une, des, du]
 
 say:
   article: {m: le, f: la, mp: les, fp: les, elided: "l'"}
@@ -153,6 +155,9 @@ say:
     bottom: en bas au centre
     bottom right: en bas à droite
   sides: {left: gauche, right: droite, top: haut, bottom: bas}
-  where: {left: à gauche, right: à droite, top: en haut, bottom: en bas}
+  where: {left: à gauche, right: à droite, top: en haut, bottom: en bas, middle: au milieu}
   apart: {left: plus à gauche, right: plus à droite, top: plus au fond, bottom: plus devant, between: au milieu}
   words: {yes: oui, no: non, none: aucun, and: et, or: "ou"}
+  # words that agree with what a prompt is about ({this}: the object shown; {it}, {one},
+  # {which}: the candidates; {which} begins a question), [masculine, feminine]
+  agree: {this: [celui-ci, celle-ci], it: [il, elle], one: [l'un des, l'une des], which: [Lequel, Laquelle]}

@@ -109,8 +109,8 @@ states:
     inquiry: choose
     prompt:
       en: "Which one is it? {options} (or none)"
-      fr: "{which} est-ce ? {options} (ou aucun)"
-      es: "¿Cuál es? {options} (o ninguno)"
+      fr: "{which} est-ce ? {options} (ou {none})"
+      es: "¿Cuál es? {options} (o {none})"
     next:
       chosen: confirm
       no: start_over

@@ -15,11 +15,14 @@ subflows:
 retries:
   max: 2
   nomatch:
-    - "Sorry, \"{heard}\" is not an option. Press {known}."
-    - "Please type just the number of an option: {known}."
+    - en: "Sorry, \"{heard}\" is not an option. Press {known}."
+      fr: "Pardon, « {heard} » n'est pas une option. Tapez {known}."
+    - en: "Please type just the number of an option: {known}."
+      fr: "Tapez seulement le numéro d'une option : {known}."
   noinput:
     - "{prompt}"
-    - "Please type a number: {known}."
+    - en: "Please type a number: {known}."
+      fr: "Tapez un numéro : {known}."
 
 exits:
   nomatch: goodbye
@@ -55,30 +58,32 @@ states:
 
   clutter:
     inquiry: say
-    prompt: "I see {objects} objects; {distinct} of them are the only one of their colour and shape."
+    prompt:
+      en: "I see {objects} objects; {distinct} of them are the only one of their colour and shape."
+      fr: "Je vois {objects} objets ; {distinct} d'entre eux sont seuls de leur couleur et de leur forme."
     next: main
 
   inventory:
     inquiry: say
-    prompt: "I see {inventory}."
+    prompt: {en: "I see {inventory}.", fr: "Je vois {inventory}."}
     next: main
 
   again:
     inquiry: menu
-    prompt: "{options}. Press * for the main menu."
+    prompt: {en: "{options}. Press * for the main menu.", fr: "{options}. Tapez * pour le menu principal."}
     back: main
     options:
       - key: "1"
-        label: Try again
+        label: {en: Try again, fr: Réessayer}
         goto: find
       - key: "9"
-        label: Quit
+        label: {en: Quit, fr: Quitter}
         goto: goodbye
 
   found:
     final: identified
-    prompt: "I will fetch {object}."
+    prompt: {en: "I will fetch {object}.", fr: "Je vais chercher {object}."}
 
   goodbye:
     final: abandoned
-    prompt: Goodbye.
+    prompt: {en: Goodbye., fr: Au revoir.}

@@ -190,7 +190,7 @@ def inventory(scene: Scene, ids: list[int] | None = None, locale: str = BASE) ->
     wanted = set(scene.ids if ids is None else ids)
     objects = [o for o in scene.objects if o.id in wanted]
     if not objects:
-        return "nothing"
+        return word("nothing", locale)
     first: dict[tuple[str, str], SceneObject] = {}
     for o in objects:
         first.setdefault(_kind_key(o, with_color=True), o)

@@ -281,3 +281,33 @@ def test_a_negation_before_a_noun_and_its_adjective_keeps_the_noun() -> None:
     assert parse_reference("no la taza roja", lexicons, "es").to_dict() == {
         "attributes": {"category": "mug"}, "negated": {"color": ["red"]}}
     assert parse_reference("no la taza", lexicons, "es").to_dict() == {"negated": {"category": ["mug"]}}
+
+
+def test_the_engines_own_words_are_said_in_the_sessions_locale() -> None:
+    menu = Engine.from_yaml("menu").start(Scene.load(SCENES / "figure6.json"), locale="fr")
+    assert menu.answer("5").text == "Pardon, « 5 » n'est pas une option. Tapez 1, 2, 3, 9 (0 répète)."
+    assert menu.answer("9").text == "Au revoir."
+    es = Engine.from_yaml("kitchen").start(MUGS, locale="es")
+    es.answer("taza")
+    pick = es.answer("roja")
+    assert pick.kind == "choose" and pick.text.endswith("(o ninguna)") and pick.known[-1] == "ninguna"
+    assert es.answer("ninguna").candidates == [3, 4]
+
+
+def _keys(data: object, at: str = "") -> set[str]:
+    if not isinstance(data, dict):
+        return {at}
+    inner = {k for key, value in data.items() if key not in ("m", "f", "elided") for k in _keys(value, f"{at}.{key}")}
+    return inner or {at}  # a sentence per gender is one sentence
+
+
+def test_every_engine_sentence_and_word_is_in_every_locale() -> None:
+    from itr_engine.phrases import _phrases
+    from itr_engine.vocabulary import locale_data
+
+    table = _phrases()
+    for locale in LOCALES:
+        assert _keys(table[locale]) == _keys(table["en"]), locale
+        say, english = locale_data(locale)["say"], locale_data("en")["say"]
+        for part in ("words", "where", "agree", "sides", "positions", "apart"):
+            assert set(say[part]) == set(english[part]), (locale, part)

@@ -12,7 +12,7 @@ NUMBERS = frozenset({"count", "matched", "questions", "max_questions", "objects"
 #: Placeholders every prompt may use.
 COMMON_PLACEHOLDERS = frozenset({
     "count", "questions", "max_questions", "objects", "shape", "color", "candidates", "inventory",
-    "distinct", "object", "asked", "this", "it", "one", "which",
+    "distinct", "object", "asked", "this", "it", "one", "which", "none",
 })
 
 #: Placeholders reprompts may use on top of their state's.

@@ -104,10 +104,11 @@ class ChooseKind(InquiryKind):
         objects = [scene.by_id(c) for c in ctx.narrowing.candidates]
         options = [Option(str(i + 1), label, o.id)
                    for i, (o, label) in enumerate(zip(objects, labels(objects, scene, ctx.locale), strict=True))]
-        from ..descriptions import word
+        from ..descriptions import agreeing_words
 
+        none = agreeing_words(scene, ctx.narrowing.candidates, ctx.locale)["none"]  # "aucune" of the mugs
         return Question({"options": _listing(options)}, options=options,
-                        known=", ".join(o.key for o in options) + f", {word('none', ctx.locale)}")
+                        known=", ".join(o.key for o in options) + f", {none}")
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
         from ..answers import hear
@@ -170,7 +171,9 @@ class MenuKind(InquiryKind):
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         options = [Option(o.key, ctx.text(o.label), None) for o in state.options]
-        extra = ["0 repeats"] + (["* goes back"] if state.back else [])
+        from ..descriptions import word
+
+        extra = [word("menu_repeat", ctx.locale)] + ([word("menu_back", ctx.locale)] if state.back else [])
         return Question({"options": _listing(options)}, options=options,
                         known=", ".join(o.key for o in options) + " (" + ", ".join(extra) + ")")
 

@@ -23,7 +23,9 @@ say:
   where: {left: on the left, right: on the right, top: at the top, bottom: at the bottom, middle: in the middle}
   # told apart, when two options would read the same ("the grey fork at centre, further left")
   apart: {left: further left, right: further right, top: further back, bottom: further forward, between: in between}
-  words: {yes: "yes", no: "no", none: none, and: and, or: "or"}
+  words: {yes: "yes", no: "no", none: none, and: and, or: "or",
+          nothing: nothing, menu_repeat: "0 repeats", menu_back: "* goes back"}
   # words that agree with what a prompt is about ({this}: the object shown; {it}, {one},
-  # {which}: the candidates; {which} begins a question), [masculine, feminine]
-  agree: {this: [this, this], it: [it, it], one: [one of the, one of the], which: [Which one, Which one]}
+  # {which}, {none}: the candidates; {which} begins a question), [masculine, feminine]
+  agree: {this: [this, this], it: [it, it], one: [one of the, one of the], which: [Which one, Which one],
+          none: [none, none]}

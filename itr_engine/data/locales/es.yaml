@@ -18,7 +18,7 @@ understand:
     brown: [café, beige, madera]
     grey: [plateado, plateada, plata]
   yes: [sí, si, claro, vale, correcto, exacto, eso es, ese es, esa es, es ese, es esa, así es, de acuerdo, efectivamente, ajá]
-  no: [no, nop, incorrecto, ese no, esa no, no es, para nada, otro, otra]
+  no: [no, nop, ninguno, ninguna, incorrecto, ese no, esa no, no es, para nada, otro, otra]
   sides:
     left: [izquierda, izquierdo, a la izquierda]
     right: [derecha, derecho, a la derecha]
@@ -156,7 +156,9 @@ say:
   sides: {left: izquierda, right: derecha, top: arriba, bottom: abajo}
   where: {left: a la izquierda, right: a la derecha, top: arriba, bottom: abajo, middle: en el medio}
   apart: {left: más a la izquierda, right: más a la derecha, top: más al fondo, bottom: más adelante, between: en medio}
-  words: {yes: sí, no: "no", none: ninguno, and: "y", or: "o"}
+  words: {yes: sí, no: "no", none: ninguno, and: "y", or: "o",
+          nothing: nada, menu_repeat: "0 repite", menu_back: "* vuelve atrás"}
   # words that agree with what a prompt is about ({this}: the object shown; {it}, {one},
-  # {which}: the candidates; {which} begins a question), [masculine, feminine]
-  agree: {this: [este, esta], it: [él, ella], one: [uno de los, una de las], which: [Cuál, Cuál]}
+  # {which}, {none}: the candidates; {which} begins a question), [masculine, feminine]
+  agree: {this: [este, esta], it: [él, ella], one: [uno de los, una de las], which: [Cuál, Cuál],
+          none: [ninguno, ninguna]}

@@ -18,7 +18,7 @@ understand:
     grey: [argenté, argentée, argent]
   yes: [oui, ouais, exact, exactement, correct, bien sûr, daccord, "d accord", cest ça, "c est ça", cest elle, cest lui,
         "c est lui", "c est elle", tout à fait, voilà, ok]
-  no: [non, pas ça, "pas celui ci", "pas celle ci", "ce n est pas ça", faux, incorrect, autre, pas du tout]
+  no: [non, aucun, aucune, pas ça, "pas celui ci", "pas celle ci", "ce n est pas ça", faux, incorrect, autre, pas du tout]
   sides:
     left: [gauche, à gauche]
     right: [droite, à droite]
@@ -157,7 +157,9 @@ say:
   sides: {left: gauche, right: droite, top: haut, bottom: bas}
   where: {left: à gauche, right: à droite, top: en haut, bottom: en bas, middle: au milieu}
   apart: {left: plus à gauche, right: plus à droite, top: plus au fond, bottom: plus devant, between: au milieu}
-  words: {yes: oui, no: non, none: aucun, and: et, or: "ou"}
+  words: {yes: oui, no: non, none: aucun, and: et, or: "ou",
+          nothing: rien, menu_repeat: "0 répète", menu_back: "* revient en arrière"}
   # words that agree with what a prompt is about ({this}: the object shown; {it}, {one},
-  # {which}: the candidates; {which} begins a question), [masculine, feminine]
-  agree: {this: [celui-ci, celle-ci], it: [il, elle], one: [l'un des, l'une des], which: [Lequel, Laquelle]}
+  # {which}, {none}: the candidates; {which} begins a question), [masculine, feminine]
+  agree: {this: [celui-ci, celle-ci], it: [il, elle], one: [l'un des, l'une des], which: [Lequel, Laquelle],
+          none: [aucun, aucune]}

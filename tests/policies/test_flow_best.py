@@ -19,7 +19,7 @@ ADAPTIVE = (DIALOGS / "adaptive.yaml").read_text("utf-8")
     ("    choose_when: count <= 4\n", "    choose_when: count <= \n", "choose_when"),
     ("    choose_when: count <= 4\n", "    choose_when: colour > 2\n", "colour"),
     ("      location:\n        en: \"Is it one of the {n} on the {side}?\"\n"
-     "        fr: \"Est-ce l'un des {n} {where} ?\"\n        es: \"¿Es uno de los {n} {where}?\"\n", "",
+     "        fr: \"Est-ce {one} {n} {where} ?\"\n        es: \"¿Es {one} {n} {where}?\"\n", "",
      "'prompts' has no 'location'"),
     ("        en: \"{count} objects could be it. What shape is it?\"\n",
      "        en: \"What shape, {side}?\"\n", "side"),

@@ -102,7 +102,7 @@ def _on_side(objs: list[SceneObject], side: str, size: tuple[float, float] | Non
         best = min(math.hypot(o.center[0] - cx, o.center[1] - cy) for o in objs)
         return [o for o in objs if math.hypot(o.center[0] - cx, o.center[1] - cy) <= best + 1.0], True
     coord, sign = _AXIS[side]
-    group = objs if len(objs) > 1 else frame
+    group = objs if len(objs) > 1 or not frame else frame
     mid = _middle(group, side, size)
     there = [o for o in objs if sign * (o.center[coord] - mid) < 0]
     return there or objs, bool(there)
@@ -114,8 +114,10 @@ def _where(objs: list[SceneObject], ref: Reference, shown: Sequence[int], scene:
         objs = [o for o in objs if o.id not in shown] or objs
     sides = ref.side.split()
     image = (float(scene.width), float(scene.height))
-    frame = [o for o in scene.objects if _fits(o, Reference(ref.attributes, ref.negated))]
+    frame: list[SceneObject] = []  # the scene's objects like the one left, when one is left
     for side in sides:  # two sides at once: each may be the table's, not the group's
+        if len(objs) == 1 and not frame:
+            frame = [o for o in scene.objects if _fits(o, Reference(ref.attributes, ref.negated))]
         objs, met = _on_side(objs, side, image if len(sides) > 1 or len(objs) == 1 else None, frame)
         if not met:
             unmet.append(side)

@@ -284,7 +284,7 @@ def _show_dialogue(report: dict[str, Any], args: argparse.Namespace, out: TextIO
     if report["every_value"]:
         print(f"every value forced: the {len(report['every_value'])} colours and categories of data/kitchen.yaml, "
               "one a scene in turn", file=out)
-    for f in report["failures"]:
+    for f in report["failures"] if not args.noise else ():  # with wrong answers, some are expected to fail
         force = f", force={tuple(f['forced'])!r}" if f["forced"] else ""
         print(f"  failed: {f['flow']}, {f['person']}, {report['world']} scene({f['seed']}, {f['objects']}{force}) "
               f"target {f['target']}", file=out)

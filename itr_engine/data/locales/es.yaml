@@ -128,6 +128,14 @@ say:
       banana: [plátano, plátanos, m]
       apple: [manzana, manzanas, f]
       book: [libro, libros, m]
+      orange: [naranja, naranjas, f]
+      remote: [mando, mandos, m]
+      cell phone: [móvil, móviles, m]
+      scissors: [tijeras, tijeras, f]
+      toothbrush: [cepillo de dientes, cepillos de dientes, m]
+      vase: [jarrón, jarrones, m]
+      keyboard: [teclado, teclados, m]
+      mouse: [ratón, ratones, m]
   # adjectives: [masculine, feminine, masculine plural, feminine plural]
   adjectives:
     color:

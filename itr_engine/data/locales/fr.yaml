@@ -130,6 +130,14 @@ say:
       banana: [banane, bananes, f]
       apple: [pomme, pommes, f]
       book: [livre, livres, m]
+      orange: [orange, oranges, f]
+      remote: [télécommande, télécommandes, f]
+      cell phone: [téléphone, téléphones, m]
+      scissors: [ciseaux, ciseaux, m]
+      toothbrush: [brosse à dents, brosses à dents, f]
+      vase: [vase, vases, m]
+      keyboard: [clavier, claviers, m]
+      mouse: [souris, souris, f]
   # adjectives: [masculine, feminine, masculine plural, feminine plural]
   adjectives:
     color:

@@ -15,7 +15,7 @@ from itr_engine.reference import parse_reference
 from itr_engine.testing import kitchen_categories, kitchen_values
 from itr_engine.vocabulary import LOCALES, vocabulary
 
-from .conftest import SCENES, run
+from .conftest import DIALOGS, SCENES, run
 
 ATTRIBUTES = ("category", "color", "material", "size")
 #: A flow that asks one attribute (``{attribute}``), and takes descriptions.
@@ -311,3 +311,19 @@ def test_every_engine_sentence_and_word_is_in_every_locale() -> None:
         say, english = locale_data(locale)["say"], locale_data("en")["say"]
         for part in ("words", "where", "agree", "sides", "positions", "apart"):
             assert set(say[part]) == set(english[part]), (locale, part)
+
+
+@pytest.mark.parametrize(("locale", "said", "left"), [
+    ("en", "no, the one at the front", [5, 7]), ("en", "yes, at the back", [0, 2]), ("en", "no", [4, 5, 6, 7]),
+    ("es", "no, la de delante", [5, 7]), ("fr", "oui, celle du fond", [0, 2]),
+])
+def test_a_location_cut_answered_with_a_side_of_the_other_way_narrows_both_ways(locale: str, said: str,
+                                                                                  left: list[int]) -> None:
+    eight = Scene.from_dict({"width": 640, "height": 480, "objects": [
+        {"id": i, "category": "mug", "color": "red", "bbox": [x, y, 40, 40]}
+        for i, (x, y) in enumerate([(40, 40), (40, 400), (200, 40), (200, 400), (450, 40), (450, 400), (560, 40),
+                                    (560, 400)])]})
+    text = (DIALOGS / "adaptive.yaml").read_text("utf-8").replace("choose_when: count <= 4", "choose_when: count < 0")
+    session = Engine.from_text(text).start(eight, locale=locale)
+    assert session.prompt.kind == "location" and session.prompt.text.endswith(("left?", "izquierda?", "gauche ?"))
+    assert session.answer(said).candidates == left, session.transcript

@@ -71,7 +71,7 @@ class BestKind(InquiryKind):
         return q
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
-        from .description import read_description
+        from .description import is_description, read_description, with_side
 
         asked = self.asked(ctx, state)
         if asked == "say":
@@ -79,7 +79,12 @@ class BestKind(InquiryKind):
         kind = self._ask(asked)
         if isinstance(kind, AttributeKind):
             return kind.read(ctx, state, q, text)
-        return read_description(ctx, text, LOCATION, kind.read(ctx, state, q, text))
+        axis = (q.side, vocabulary().opposite[q.side]) if q.side else ()  # "left" answers "on the left?" itself
+        plain = kind.read(ctx, state, q, text)
+        value = read_description(ctx, text, LOCATION, plain, axis=axis)
+        if value is not None and is_description(value) and plain in ("yes", "no") and axis:
+            return with_side(value, axis[plain == "no"])  # "no, the one at the front": front, not left
+        return value
 
     def not_understood(self, ctx: Context, text: str) -> str | None:
         """What the engine says about an answer not understood, about what was asked: the

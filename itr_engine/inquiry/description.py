@@ -21,27 +21,40 @@ if TYPE_CHECKING:
     from .base import Context
     from .narrowing import Guards
 
-__all__ = ["MARK", "absent_kind", "apply_description", "correct", "corrects_to", "is_description", "read_description"]
+__all__ = ["MARK", "absent_kind", "apply_description", "correct", "corrects_to", "is_description", "read_description",
+           "with_side"]
 
 #: How an understood description travels as an answer's value (the kinds' values are text).
 MARK = "description:"
 
 
-def read_description(ctx: Context, text: str, asked: str, plain: str | None) -> str | None:
+def read_description(ctx: Context, text: str, asked: str, plain: str | None, *, axis: tuple[str, ...] = ()
+                     ) -> str | None:
     """The answer's value: ``plain`` (the question's own reading) unless the answer is a
     description that says more than the question ``asked`` (an attribute, ``location`` for a
     location question, "" for "is this it?" and a choice): then the encoded reference. So
-    "no, the one at the front" at "is this it?" narrows as "the one at the front" does."""
+    "no, the one at the front" at "is this it?" narrows as "the one at the front" does, and at
+    "Is it one of the 2 on the left?" (``axis``: the sides it asks between) a side of the other
+    way says more too."""
     ref = ctx.understand(text, asked)
     if ref is None or ref.empty:
         return plain
     if absent_kind(ctx, ref):
         return None  # "the black cup" where there is no cup: said so, and asked again
     says_more = set(ref.attributes) - {asked} or ref.negated or ref.landmark or ref.ordinal or ref.extreme \
-        or ref.size or ref.other or (ref.side and asked != LOCATION)  # a side answers a location question itself
+        or ref.size or ref.other or (ref.side and (asked != LOCATION or set(ref.side.split()) - set(axis)))
     if plain is not None and not says_more:
         return plain
     return MARK + json.dumps(ref.to_dict(), sort_keys=True)
+
+
+def with_side(value: str, side: str) -> str:
+    """The encoded description ``value`` with ``side`` among its sides (the yes or no to "Is it
+    one of the 2 on the left?" said with it: "no, the one at the front" is at the front right)."""
+    ref = _decode(value)
+    sides = " ".join(dict.fromkeys([side, *ref.side.split()]))
+    data = {**ref.to_dict(), "side": sides}
+    return MARK + json.dumps(data, sort_keys=True)
 
 
 def absent_kind(ctx: Context, ref: Reference) -> str | None:

@@ -16,8 +16,17 @@ en:
   workload_now: "{count} things could still be it; among them it is {clutter}, and most take about {n} more {questions}."
   workload_one: "Only one thing is left: no more questions, just tell me whether it is the one."
   not_known: "I know no '{word}' here; I see {kinds}."
+  # the same at a question about an attribute other than the kind of thing: its values here
+  not_known_values:
+    color: "I know no '{word}' here; the colours I see are {values}."
+    material: "I know no '{word}' here; the things I see are made of {values}."
+    size: "I know no '{word}' here; the sizes I see are {values}."
+    other: "I know no '{word}' here; the {attribute} values I see are {values}."
   no_objects: I see no objects here, so there is nothing to find.
   flow_changed: The dialogue has changed since we last spoke, so I start again.
+  # a description whose side no object it names is on: said, then where the nearest is
+  not_there: "There is no {what} {where}; {the_what} is at {position}."
+  not_there_many: "There is no {what} {where}."
   ask:
     category: What kind of thing is it?
     shape: What shape is it?
@@ -36,15 +45,26 @@ fr:
   workload_now: "{count} objets sont encore possibles, sur une table {clutter} ; la plupart demandent encore environ {n} {questions}."
   workload_one: "Il ne reste qu'un objet : plus de questions, dites-moi seulement si c'est le bon."
   not_known: "Je ne connais pas de « {word} » ici ; je vois des {kinds}."
+  not_known_values:
+    color: "Je ne connais pas de « {word} » ici ; les couleurs que je vois : {values}."
+    material: "Je ne connais pas de « {word} » ici ; ce que je vois est en {values}."
+    size: "Je ne connais pas de « {word} » ici ; les tailles que je vois : {values}."
+    other: "Je ne connais pas de « {word} » ici ; les valeurs de « {attribute} » que je vois : {values}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
   flow_changed: "Le dialogue a changé depuis notre dernier échange : je recommence."
-  ask:
+  not_there:
+    m: "Il n'y a pas de {what} {where} ; {the_what} est {position}."
+    elided: "Il n'y a pas d'{what} {where} ; {the_what} est {position}."
+  not_there_many:
+    m: "Il n'y a pas de {what} {where}."
+    elided: "Il n'y a pas d'{what} {where}."
+  ask:  # a question about candidates that are all feminine: its "f" ("De quelle couleur est-elle ?")
     category: "Qu'est-ce que c'est ?"
-    shape: "De quelle forme est-il ?"
-    color: "De quelle couleur est-il ?"
-    size: "Quelle taille fait-il ?"
-    material: "En quoi est-il fait ?"
-    pattern: "Quel motif a-t-il ?"
+    shape: {m: "De quelle forme est-il ?", f: "De quelle forme est-elle ?"}
+    color: {m: "De quelle couleur est-il ?", f: "De quelle couleur est-elle ?"}
+    size: {m: "Quelle taille fait-il ?", f: "Quelle taille fait-elle ?"}
+    material: {m: "En quoi est-il fait ?", f: "En quoi est-elle faite ?"}
+    pattern: {m: "Quel motif a-t-il ?", f: "Quel motif a-t-elle ?"}
     other: "Quel est son attribut « {attribute} » ?"
 es:
   question: [pregunta, preguntas]
@@ -56,8 +76,19 @@ es:
   workload_now: "Aún pueden ser {count} cosas, en una mesa {clutter}; la mayoría llevan unas {n} {questions} más."
   workload_one: "Solo queda una cosa: no hay más preguntas, dígame solo si es esa."
   not_known: "No conozco ningún «{word}» aquí; veo {kinds}."
+  not_known_values:
+    color: "No conozco ningún «{word}» aquí; los colores que veo son {values}."
+    material: "No conozco ningún «{word}» aquí; lo que veo es de {values}."
+    size: "No conozco ningún «{word}» aquí; los tamaños que veo son {values}."
+    other: "No conozco ningún «{word}» aquí; los valores de «{attribute}» que veo son {values}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
   flow_changed: "El diálogo ha cambiado desde la última vez, así que empiezo de nuevo."
+  not_there:
+    m: "No hay ningún {what} {where}; {the_what} está {position}."
+    f: "No hay ninguna {what} {where}; {the_what} está {position}."
+  not_there_many:
+    m: "No hay ningún {what} {where}."
+    f: "No hay ninguna {what} {where}."
   ask:
     category: "¿Qué es?"
     shape: "¿De qué forma es?"

@@ -18,7 +18,7 @@ understand:
     brown: [café, beige, madera]
     grey: [plateado, plateada, plata]
   yes: [sí, si, claro, vale, correcto, exacto, eso es, ese es, esa es, es ese, es esa, así es, de acuerdo, efectivamente, ajá]
-  no: [no, nop, incorrecto, ese no, esa no, no es, para nada, otro, otra]
+  no: [no, nop, ninguno, ninguna, incorrecto, ese no, esa no, no es, para nada, otro, otra]
   sides:
     left: [izquierda, izquierdo, a la izquierda]
     right: [derecha, derecho, a la derecha]
@@ -66,7 +66,7 @@ understand:
       above: [encima de, encima del, detrás de, detrás del, sobre]
       below: [debajo de, debajo del, delante de, delante del, bajo]
       between: [entre]
-    negations: [no, excepto, salvo, menos, que no sea, cualquiera menos, ninguno de]
+    negations: [no, ni, excepto, salvo, menos, que no sea, cualquiera menos, ninguno de, ninguna de]
     sides:
       left: [izquierda, izquierdo]
       right: [derecha, derecho]
@@ -90,6 +90,8 @@ understand:
       "4": [cuarto, cuarta]
       "5": [quinto, quinta]
     conjunctions: {and: [y, e], or: [o, u, ni]}
+    noun_first: true
+    articles: [el, la, los, las, un, una, unos, unas]
 
 say:
   article: {m: el, f: la, mp: los, fp: las}
@@ -127,6 +129,14 @@ say:
       banana: [plátano, plátanos, m]
       apple: [manzana, manzanas, f]
       book: [libro, libros, m]
+      orange: [naranja, naranjas, f]
+      remote: [mando, mandos, m]
+      cell phone: [móvil, móviles, m]
+      scissors: [tijeras, tijeras, f]
+      toothbrush: [cepillo de dientes, cepillos de dientes, m]
+      vase: [jarrón, jarrones, m]
+      keyboard: [teclado, teclados, m]
+      mouse: [ratón, ratones, m]
   # adjectives: [masculine, feminine, masculine plural, feminine plural]
   adjectives:
     color:
@@ -153,6 +163,11 @@ say:
     bottom: abajo en el centro
     bottom right: abajo a la derecha
   sides: {left: izquierda, right: derecha, top: arriba, bottom: abajo}
-  where: {left: a la izquierda, right: a la derecha, top: arriba, bottom: abajo}
+  where: {left: a la izquierda, right: a la derecha, top: arriba, bottom: abajo, middle: en el medio}
   apart: {left: más a la izquierda, right: más a la derecha, top: más al fondo, bottom: más adelante, between: en medio}
-  words: {yes: sí, no: "no", none: ninguno, and: "y", or: "o"}
+  words: {yes: sí, no: "no", none: ninguno, and: "y", or: "o",
+          nothing: nada, menu_repeat: "0 repite", menu_back: "* vuelve atrás"}
+  # words that agree with what a prompt is about ({this}: the object shown; {it}, {one},
+  # {which}, {none}: the candidates; {which} begins a question), [masculine, feminine]
+  agree: {this: [este, esta], it: [él, ella], one: [uno de los, una de las], which: [Cuál, Cuál],
+          none: [ninguno, ninguna]}

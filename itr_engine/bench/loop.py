@@ -26,7 +26,7 @@ from ..progress import progress
 from ..scene import Scene, SceneObject
 from ..simulate import play
 
-__all__ = ["WAYS", "bench_loop"]
+__all__ = ["WAYS", "bench_loop", "dialogues", "summary", "wanted_from_labels"]
 
 #: The ways of asking compared: (flow, keep perception's alternatives).
 WAYS: dict[str, tuple[str, bool]] = {"thesis": ("thesis", False), "adaptive_no_alternatives": ("adaptive", False),
@@ -39,7 +39,7 @@ def _as_seen_by_a_person(found: SceneObject, shape: str, color: str) -> SceneObj
                    attributes={**found.attributes, "shape": shape, "color": color})
 
 
-def _dialogues(engines: dict[str, Engine], perceived: Scene,
+def dialogues(engines: dict[str, Engine], perceived: Scene,
                wanted: list[SceneObject]) -> dict[str, list[tuple[bool, int]]]:
     plain = Scene(perceived.width, perceived.height,
                   [replace(o, alternatives={}) for o in perceived.objects])
@@ -53,7 +53,14 @@ def _dialogues(engines: dict[str, Engine], perceived: Scene,
     return out
 
 
-def _summary(rows: list[tuple[bool, int]]) -> dict[str, Any]:
+def wanted_from_labels(perceived: Scene, rows: list[dict[str, Any]]) -> list[SceneObject]:
+    """The objects a person wants, one per labelled brick perception found (``score_labels``'
+    rows): the detection holding its point, with the label's shape and colour."""
+    return [_as_seen_by_a_person(perceived.by_id(r["found"]["id"]), r["shape"], r["color"])
+            for r in rows if r["found"] is not None]
+
+
+def summary(rows: list[tuple[bool, int]]) -> dict[str, Any]:
     return {"dialogues": len(rows), "success": sum(ok for ok, _ in rows) / len(rows) if rows else 0.0,
             "mean_questions": statistics.fmean(q for _, q in rows) if rows else 0.0}
 
@@ -75,14 +82,14 @@ def bench_loop(*, scenes: int = 100, seed: int = 10_000, photos: str | Path | No
             pairs = match(g.truth, perceived)
             missed[name][0] += len(g.truth.objects) - len(pairs)
             missed[name][1] += len(g.truth.objects)
-            got = _dialogues(engines, perceived, [_as_seen_by_a_person(f, t.shape, t.color) for t, f in pairs])
+            got = dialogues(engines, perceived, [_as_seen_by_a_person(f, t.shape, t.color) for t, f in pairs])
             for w in WAYS:
                 rows[w].extend(got[w])
         sets[name] = rows
     if photos is not None:
         sets["photos"], missed["photos"] = _photos(Path(photos), perceiver, engines)
     return {"backend": backend, "scenes": scenes, "seed": seed,
-            "sets": {name: {w: _summary(r) for w, r in rows.items()} for name, rows in sets.items()},
+            "sets": {name: {w: summary(r) for w, r in rows.items()} for name, rows in sets.items()},
             "missed": {name: {"objects": m[1], "missed": m[0]} for name, m in missed.items()}}
 
 
@@ -98,14 +105,9 @@ def _photos(labels: Path, perceiver: Any, engines: dict[str, Engine]) -> tuple[d
     for image_name, spec in table.items():
         perceived = perceiver.perceive(load_image(labels.parent / image_name))
         scored = score_labels(perceived, spec["bricks"], spec.get("ignore", []))
-        wanted = []
-        for brick in scored["bricks"]:
-            missed[1] += 1
-            if brick["found"] is None:
-                missed[0] += 1
-                continue
-            wanted.append(_as_seen_by_a_person(perceived.by_id(brick["found"]["id"]), brick["shape"], brick["color"]))
-        got = _dialogues(engines, perceived, wanted)
+        missed[1] += len(scored["bricks"])
+        missed[0] += len(scored["bricks"]) - scored["found"]
+        got = dialogues(engines, perceived, wanted_from_labels(perceived, scored["bricks"]))
         for w in WAYS:
             rows[w].extend(got[w])
     return rows, missed

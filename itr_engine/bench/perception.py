@@ -6,7 +6,7 @@ import statistics
 import time
 from collections import Counter
 from pathlib import Path
-from typing import Any, cast
+from typing import Any
 
 import cv2
 
@@ -42,7 +42,7 @@ def bench_perception(*, scenes: int = 100, seed: int = BENCH_SEED, backends: lis
     if out_dir:
         out_dir.mkdir(parents=True, exist_ok=True)
     report: dict[str, Any] = {"scenes_per_set": scenes, "first_seed": seed, "size": [width, height], "sets": {}}
-    for set_name in sets or list(SCENE_SETS):
+    for set_name in (sets or list(SCENE_SETS)) if scenes else []:  # --scenes 0: none (the photos alone)
         opts = SCENE_SETS[set_name]
         scores = {n: Score() for n in names}
         times: dict[str, list[float]] = {n: [] for n in names}
@@ -84,33 +84,3 @@ def confusion_table(counts: Counter[Any]) -> dict[str, dict[str, int]]:
         table.setdefault(str(t), {})[str(f)] = c
     return table
 
-
-def bench_photos(labels: str | Path, *, backends: list[str] | None = None,
-                 draw: str | Path | None = None) -> dict[str, Any]:
-    """Score each backend on hand-labelled photographs (a labels YAML beside the images)."""
-    from ..perception.evaluate import score_labels
-    from ..perception.image import load_image
-    from ..yaml12 import load_yaml12
-
-    path = Path(labels)
-    table = cast(dict[str, Any], load_yaml12(path.read_text("utf-8")))
-    plugins = load_plugins("itr_engine.perception")
-    names = backends or plugins.names
-    out: dict[str, Any] = {}
-    for n in names:
-        p = plugins.get(n)()
-        totals = {"bricks": 0, "found": 0, "shape_ok": 0, "color_ok": 0, "false_positives": 0}
-        images = {}
-        for image_name, spec in table.items():
-            img = load_image(path.parent / image_name)
-            found = p.perceive(img)
-            s = score_labels(found, spec["bricks"], spec.get("ignore", []))
-            images[image_name] = s
-            totals["bricks"] += len(spec["bricks"])
-            for k in ("found", "shape_ok", "color_ok", "false_positives"):
-                totals[k] += s[k]
-            if draw:
-                Path(draw).mkdir(parents=True, exist_ok=True)
-                cv2.imwrite(str(Path(draw) / f"photo_{Path(image_name).stem}_{n}.png"), draw_scene(img, found))
-        out[n] = {**totals, "images": images}
-    return out

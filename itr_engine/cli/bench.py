@@ -39,9 +39,10 @@ def add_commands(sub: Any) -> None:
     p.add_argument("--scenes", type=int, default=100, help="scenes per set (default 100)")
     p.add_argument("--seed", type=int, default=10_000, help=f"first seed (default 10000; {SEED_NOTE})")
     p.add_argument("--backend", help="comma-separated backends (default: all installed)")
-    p.add_argument("--draw", metavar="DIR", help="write pictures of the failures to DIR")
-    p.add_argument("--photos", metavar="LABELS.yaml", help="also score hand-labelled photos "
-                   "(e.g. tests/data/fc_reference/lego_labels.yaml)")
+    p.add_argument("--draw", metavar="DIR", help="write pictures of the failures (and of every photo) to DIR")
+    p.add_argument("--photos", metavar="LABELS.yaml", action="append", help="also score hand-labelled photos, per "
+                   "photo and per colour, with dialogues on them (repeatable; e.g. "
+                   "tests/data/fc_reference/lego_labels.yaml; --scenes 0 for the photos alone)")
     p.add_argument("--size", default="640x480", help="WIDTHxHEIGHT of the generated scenes (default 640x480)")
 
     c = add("clutter", "Feature Congestion time per image, against visual-clutter with --reference")
@@ -352,9 +353,9 @@ def _run_perception(args: argparse.Namespace) -> dict[str, Any]:
     report = bench_perception(scenes=args.scenes, seed=args.seed, draw=args.draw, backends=backends,
                               width=width, height=height)
     if args.photos:
-        from ..bench.perception import bench_photos
+        from ..bench.photos import bench_photos
 
-        report["photos"] = bench_photos(args.photos, backends=backends, draw=args.draw)
+        report["photos"] = {labels: bench_photos(labels, backends=backends, draw=args.draw) for labels in args.photos}
     return report
 
 
@@ -377,12 +378,11 @@ def _show_perception(report: dict[str, Any], args: argparse.Namespace, out: Text
             if isinstance(row, dict):
                 for kind in ("shape_confusion", "color_confusion", "alpha_confusion"):
                     _print_confusion(f"{backend}, {kind.split('_')[0]}", row[kind], out)
-    if args.photos:
-        print(f"\n[photos: {args.photos}]", file=out)
-        print(f"{'backend':<10}{'bricks':>8}{'found':>8}{'shape':>8}{'colour':>8}{'false +':>9}", file=out)
-        for backend, row in report["photos"].items():
-            print(f"{backend:<10}{row['bricks']:>8}{row['found']:>8}{row['shape_ok']:>8}{row['color_ok']:>8}"
-                  f"{row['false_positives']:>9}", file=out)
+    if report.get("photos"):
+        from ..bench.photos import photo_lines
+
+        for labels, backends in report["photos"].items():
+            print("\n" + "\n".join(photo_lines(labels, backends)), file=out)
     if args.draw:
         print(f"\npictures of the failures: {args.draw}", file=out)
     return 0

@@ -21,11 +21,12 @@ def _outline(obj: SceneObject) -> np.ndarray:
     return np.array([[x, y], [x + w, y], [x + w, y + h], [x, y + h]], np.int32).reshape(-1, 1, 2)
 
 
-def draw_scene(image: np.ndarray, scene: Scene, *, highlight: Iterable[int] = (), missed: Iterable[SceneObject] = ()
-               ) -> np.ndarray:
+def draw_scene(image: np.ndarray, scene: Scene, *, highlight: Iterable[int] = (), missed: Iterable[SceneObject] = (),
+               labels: Iterable[tuple[tuple[int, int], str]] = ()) -> np.ndarray:
     """A copy of ``image`` (BGR) with ``scene``'s objects drawn; outline colour tells α
     (green 0, amber 1, red 4). ``highlight`` ids are drawn thicker; ``missed`` objects (from a
-    ground truth) are drawn dashed in magenta."""
+    ground truth) are drawn dashed in magenta; ``labels`` are hand-labelled points (x, y) with
+    a text (what the label says), drawn as magenta crosses."""
     out = image.copy()
     h, w = out.shape[:2]
     thick = max(1, round(max(w, h) / 500))
@@ -41,6 +42,10 @@ def draw_scene(image: np.ndarray, scene: Scene, *, highlight: Iterable[int] = ()
             cv2.line(out, (x + bw, j), (x + bw, min(j + 4, y + bh)), (255, 0, 255), thick)
         cv2.putText(out, f"missed {obj.shape} {obj.color}", (x, max(y - 4, 10)), cv2.FONT_HERSHEY_SIMPLEX, font,
                     (255, 0, 255), thick, cv2.LINE_AA)
+    for (px, py), text in labels:
+        cv2.drawMarker(out, (px, py), (255, 0, 255), cv2.MARKER_TILTED_CROSS, 14 * thick, 2 * thick)
+        cv2.putText(out, text, (px + 6 * thick, py + 4 * thick), cv2.FONT_HERSHEY_SIMPLEX, font, (255, 0, 255), thick,
+                    cv2.LINE_AA)
     for obj in scene.objects:
         color = _ALPHA_BGR.get(obj.alpha, (255, 255, 255))
         cv2.polylines(out, [_outline(obj)], True, color, thick * (3 if obj.id in marked else 1) + 1, cv2.LINE_AA)

@@ -8,7 +8,7 @@ import math
 import pytest
 
 from itr_engine import Scene
-from itr_engine.bench.perception import bench_photos
+from itr_engine.bench.photos import bench_photos
 from itr_engine.perception.blocks import BlocksPerceiver
 from itr_engine.perception.evaluate import Score, match, score_scene
 from itr_engine.perception.generate import Block, Style, generate_scene, render

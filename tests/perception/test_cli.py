@@ -81,6 +81,12 @@ def test_bench_perception_small(tmp_path: Path) -> None:
     code, out, _ = run("bench", "perception", "--scenes", "1", "--backend", "blocks",
                        "--photos", str(FC / "lego_labels.yaml"))
     assert code == 0 and "[apart]" in out and "[photos:" in out
+    two = [str(FC / "lego_labels.yaml"), str(FC.parent / "photos2" / "dev.yaml")]
+    code, out, _ = run("bench", "perception", "--scenes", "0", "--backend", "blocks", "--json",
+                       "--photos", two[0], "--photos", two[1])
+    report = json.loads(out)
+    assert code == 0 and report["sets"] == {} and sorted(report["photos"]) == sorted(two)
+    assert report["photos"][two[0]]["blocks"]["bricks"] == 15
 
 
 def test_bench_perception_at_another_size() -> None:

@@ -9,7 +9,8 @@
 # CSS/X11 names), not the generator's colours, so the benchmark is not tuned on itself.
 # LEGO's light colours and dark ones on real photos called for more (each an xkcd name's
 # colour): azure and light blue (blue), maroon (red), reddish brown (brown), pink purple
-# (pink), bluish purple (purple). A dark colour shows less chroma: below L* 50 the
+# (pink), bluish purple (purple), evergreen (green: without a dark green, a dark-green brick at
+L* 21 took the dark browns' name). A dark colour shows less chroma: below L* 50 the
 # neutral bar falls with lightness, to half of it at L* 25 (a reddish-brown brick at
 # L* 28, chroma 11, is brown, not grey).
 
@@ -23,7 +24,7 @@ prototypes:
   red:    [[229, 0, 0], [200, 30, 40], [160, 20, 30], [255, 60, 60], [110, 25, 35]]
   orange: [[249, 115, 6], [255, 140, 0], [230, 100, 30], [255, 165, 60]]
   yellow: [[255, 255, 20], [255, 215, 0], [240, 200, 40], [250, 235, 110]]
-  green:  [[21, 176, 26], [34, 139, 34], [60, 180, 75], [0, 120, 70], [120, 200, 60]]
+  green:  [[21, 176, 26], [34, 139, 34], [60, 180, 75], [0, 120, 70], [120, 200, 60], [5, 71, 42]]
   blue:   [[3, 67, 223], [30, 100, 200], [0, 0, 180], [70, 130, 230], [20, 50, 130], [40, 200, 250], [140, 195, 235]]
   purple: [[126, 30, 156], [128, 0, 128], [150, 80, 190], [90, 30, 120], [90, 60, 200]]
   pink:   [[255, 129, 192], [255, 105, 180], [240, 130, 170], [255, 170, 200], [215, 120, 215]]
@@ -46,5 +47,9 @@ lights:
   spread_mired: 100       # prior: how the rest is spread, by distance from daylight (one sigma)
   fit_sigma: 5            # CIE delta E: how closely a colour under the right light looks like its name
   fit_cap: 10             # delta E: an object no light explains (an odd colour) counts at most this much
+  # a dim photo is brightened until its brightest pixels (99th percentile, brightest channel) are
+  # this light (linear; sRGB 238), at most `most` times: lightness is anchored to the brightest
+  # region of a scene (perception/lights.py), or an under-exposed white reads grey, a yellow brown
+  exposure: {white: 0.85, most: 2.0}
 illuminant_spread: 1.0    # how far (natural-log gains) the brightest pixels' cast may be from a light's
 least_alternative: 0.1    # names less likely than this are left out

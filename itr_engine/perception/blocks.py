@@ -27,11 +27,12 @@ import cv2
 import numpy as np
 
 from ..scene import Scene, SceneObject
-from .colorspace import to_lab
+from .colorspace import linear_to_srgb, srgb_to_linear, to_lab
 from .image import load_frame
 from .palette import Palette, palette
 from .regions import MIN_OBJECT_FRACTION, alpha_from_labels, object_from_mask
 from .shapes import MIN_FILL, ShapeFit, fit_shape, shape_alternatives
+from .splits import largest_contour, split_by_color, split_by_necks, split_by_seams
 
 __all__ = ["BlocksPerceiver"]
 
@@ -39,7 +40,6 @@ WORK_SIDE = 640  # images are analysed with their longer side at most this
 _CORE = np.ones((5, 5), np.uint8)
 _OPEN = np.ones((3, 3), np.uint8)
 _CLOSE = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
-_RIM = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9))
 
 
 BORDER_ASPECT = 2.5  # a shapeless blob at the frame this many times longer than wide is a surface's edge
@@ -49,6 +49,7 @@ EDGE_STEP = 24  # a step this large (0-255, any channel) in that median is an ed
 EDGE_SHARE = 0.6  # a blob lying this much on such an edge is the blend of the two surfaces there
 SURFACE_APART = 15.0  # delta E: a blob at the frame this far from the surface under it ...
 SURFACE_MATCH = 5.0  # ... and this near a surface found elsewhere is a piece of that surface
+FRAME_SPAN = 0.6  # a blob lying along a side of the frame for this share of it is a surface, not a block
 
 
 def local_background(image: np.ndarray, exclude: np.ndarray | None = None,
@@ -101,38 +102,6 @@ def _sharpen_edges(out: np.ndarray, med: np.ndarray, image: np.ndarray) -> np.nd
     return edge
 
 
-def _split_by_color(names: np.ndarray, comp: np.ndarray, min_piece: int) -> list[np.ndarray]:
-    """Split a blob (crop mask ``comp``) where its pixels take different colour names."""
-    inside = names[comp]
-    # at least two bins, so the runner-up exists (zero) when every pixel has one colour name
-    counts = np.bincount(inside, minlength=max(int(names.max()) + 1, 2))
-    order = np.argsort(counts)[::-1]
-    if counts[order[1]] < max(0.12 * comp.sum(), min_piece):
-        return [comp]
-    lab_img = np.where(comp, names + 1, 0).astype(np.uint8)
-    lab_img = cv2.medianBlur(lab_img, 5)
-    seeds = np.zeros(comp.shape, np.int32)
-    pieces = 0
-    for value in np.unique(lab_img[comp]):
-        if value == 0:
-            continue
-        # opening drops the thin rims where a block's edge blends with the table
-        body = cv2.morphologyEx((lab_img == value).astype(np.uint8), cv2.MORPH_OPEN, _RIM)
-        n, cc, stats, _ = cv2.connectedComponentsWithStats(body, connectivity=4)
-        for k in range(1, n):
-            if stats[k, cv2.CC_STAT_AREA] >= min_piece:
-                pieces += 1
-                seeds[cc == k] = pieces
-    if pieces < 2:
-        return [comp]
-    # give every pixel of the blob to its nearest piece
-    _, nearest = cv2.distanceTransformWithLabels((seeds == 0).astype(np.uint8), cv2.DIST_L2, 5,
-                                                 labelType=cv2.DIST_LABEL_PIXEL)
-    ys, xs = np.nonzero(seeds)
-    owner = np.zeros(int(nearest.max()) + 1, np.int32)
-    owner[nearest[ys, xs]] = seeds[ys, xs]
-    assigned = owner[nearest]
-    return [comp & (assigned == k) for k in range(1, pieces + 1)]
 
 
 def _merge_alike(pieces: list[np.ndarray], norm: np.ndarray, distance: float,
@@ -156,7 +125,7 @@ def _merge_alike(pieces: list[np.ndarray], norm: np.ndarray, distance: float,
 
 def _solid(comp: np.ndarray, *, thickness: float = 8.0, solidity: float = 0.5) -> bool:
     """Is this blob a body (at least ``thickness`` px thick, not a ragged streak of texture or an edge)?"""
-    hull = cv2.convexHull(_largest_contour(comp))
+    hull = cv2.convexHull(largest_contour(comp))
     if float(comp.sum()) < solidity * max(float(cv2.contourArea(hull)), 1.0):
         return False
     dist = cv2.distanceTransform(comp.astype(np.uint8), cv2.DIST_L2, 3)
@@ -168,6 +137,16 @@ def _at_border(part: np.ndarray, x: int, y: int, w: int, h: int, margin: int = 2
     ys, xs = np.nonzero(part)
     return bool(xs.min() + x <= margin or ys.min() + y <= margin or xs.max() + x >= w - 1 - margin
                 or ys.max() + y >= h - 1 - margin)
+
+
+def _along_the_frame(part: np.ndarray, x: int, y: int, w: int, h: int, margin: int = 2) -> bool:
+    """Whether the crop mask ``part`` lies along a side of the frame for ``FRAME_SPAN`` of it:
+    seen from above a table, a block is a small part of the view, and what runs along most of
+    a side of it is a surface the frame cuts (a wall, a box, the table's own edge)."""
+    ys, xs = np.nonzero(part)
+    sides = ((ys[xs + x <= margin], h), (ys[xs + x >= w - 1 - margin], h),  # left, right: its rows there
+             (xs[ys + y <= margin], w), (xs[ys + y >= h - 1 - margin], w))  # top, bottom: its columns there
+    return any(len(on) and float(on.max() - on.min() + 1) >= FRAME_SPAN * side for on, side in sides)
 
 
 def _lab(bgr: np.ndarray) -> np.ndarray:
@@ -197,30 +176,29 @@ def _another_surface(lab: np.ndarray, comp: np.ndarray, at: tuple[int, int], siz
 
 
 def _elongated(part: np.ndarray) -> bool:
-    (_, _), (rw, rh), _ = cv2.minAreaRect(_largest_contour(part))
+    (_, _), (rw, rh), _ = cv2.minAreaRect(largest_contour(part))
     return bool(max(rw, rh) >= BORDER_ASPECT * max(min(rw, rh), 1.0))
 
 
-def _largest_contour(mask: np.ndarray) -> np.ndarray:
-    contours, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
-    return max(contours, key=cv2.contourArea)
 
 
-def _split_by_necks(piece: np.ndarray, min_piece: int) -> tuple[list[np.ndarray], int]:
-    """Watershed on the distance transform; returns the parts and how many cores were found."""
-    m = piece.astype(np.uint8)
-    dist = cv2.distanceTransform(m, cv2.DIST_L2, 5)
-    cores = (dist >= 0.55 * float(dist.max())).astype(np.uint8)
-    n, markers = cv2.connectedComponents(cores)
-    if n <= 2:
-        return [piece], n - 1
-    markers = markers.astype(np.int32) + 1
-    markers[(m > 0) & (cores == 0)] = 0
-    relief = cv2.cvtColor(cv2.normalize(-dist, None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8), cv2.COLOR_GRAY2BGR)
-    cv2.watershed(relief, markers)
-    parts = [piece & (markers == k) for k in range(2, n + 1)]
-    parts = [p for p in parts if p.sum() >= min_piece]
-    return (parts if len(parts) >= 2 else [piece]), n - 1
+
+
+def _mean_fill(parts: list[np.ndarray]) -> float:
+    """How well the parts fit their shapes, on the whole (their fills weighed by area)."""
+    areas = [float(p.sum()) for p in parts]
+    return sum(fit_shape(largest_contour(p)).fill * a for p, a in zip(parts, areas, strict=True)) / sum(areas)
+
+
+def _if_better(piece: np.ndarray, parts: list[np.ndarray], fit: ShapeFit, *, seams: bool = False) -> list[np.ndarray]:
+    """``parts`` if the piece was cut and its parts fit their shapes at least as well as the
+    whole did: every part (a cut at necks), or on the whole (a cut along seams, which are seen:
+    a part may be a shape none of ours fits)."""
+    if len(parts) < 2:
+        return [piece]
+    fills = [fit_shape(largest_contour(p)).fill for p in parts]
+    better = (_mean_fill(parts) if seams else min(fills)) >= fit.fill
+    return parts if better else [piece]
 
 
 def _sample(part: np.ndarray, crop: np.ndarray) -> np.ndarray:
@@ -282,25 +260,27 @@ class BlocksPerceiver:
             if surfaces is not None and _at_border(comp, x, y, w, h) and \
                     _another_surface(lab, comp, (x, y), (w, h), surfaces):
                 continue  # a wedge of a second surface between its edge and the frame
+            if _along_the_frame(comp, x, y, w, h):
+                continue  # a strip of another surface (a wall, a box's side) along a side of the frame
             norm = smooth[sl]  # named as seen: dividing by a surface's colour would tint it
             names = np.zeros((bh, bw), np.int32)
             names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
             for part, shaped, cores in self._objects(comp, names, norm, min_px):
-                shape = shaped.shape
-                if shape == "unknown" and _at_border(part, x, y, w, h) and _elongated(part):
+                if not shaped.sure and _at_border(part, x, y, w, h) and _elongated(part):
                     continue  # a shapeless sliver at the frame: a surface's edge, not an object
                 found.append((part, x, y, shaped, norm))
                 labels[sl][part] = len(found)
-                if shape == "unknown" and cores > 1:
+                if not shaped.sure and cores > 1:
                     inseparable.add(len(found))
         boxes = [(x, y, p.shape[1], p.shape[0]) for p, x, y, _, _ in found]
         alphas = alpha_from_labels(labels, range(1, len(found) + 1), boxes=boxes,
                                    inseparable=frozenset(inseparable))
         objects = []
-        samples = [_sample(part, crop) for part, _, _, _, crop in found]
-        # which light the scene is under: the brightest pixels and the objects' colours say (lights.py)
-        weights = pal.light_weights(np.percentile(smooth[::4, ::4].reshape(-1, 3), 99, axis=0)[::-1] / 255.0,
-                                    np.array(samples, np.float32).reshape(-1, 3))
+        # how bright and which light the scene is under: the brightest pixels and the objects' colours say
+        brightest = np.percentile(smooth[::4, ::4].reshape(-1, 3), 99, axis=0)[::-1] / 255.0
+        gain = np.float32(pal.exposure(brightest))
+        samples = [linear_to_srgb(srgb_to_linear(_sample(part, crop)) * gain) for part, _, _, _, crop in found]
+        weights = pal.light_weights(brightest, np.array(samples, np.float32).reshape(-1, 3))
         for idx, ((part, x, y, shaped, _), alpha, rgb) in enumerate(zip(found, alphas, samples, strict=True),
                                                                      start=1):
             color, maybe = pal.reading(rgb, weights)
@@ -312,21 +292,24 @@ class BlocksPerceiver:
 
     def _objects(self, comp: np.ndarray, names: np.ndarray, norm: np.ndarray,
                  min_px: int) -> list[tuple[np.ndarray, ShapeFit, int]]:
-        """The objects in one blob: (mask, its shape fit, distance-transform cores found)."""
+        """The objects in one blob: (mask, its shape fit, distance-transform cores found); a
+        piece of one colour that no shape fits is cut along its seams (``names``: each pixel's
+        colour name), else at its necks, if its parts fit shapes better."""
         out = []
         weight = (self.colors or palette()).lightness_weight
-        for piece in _merge_alike(_split_by_color(names, comp, min_px), norm, self.split_distance, weight):
+        for piece in _merge_alike(split_by_color(names, comp, min_px), norm, self.split_distance, weight):
             if not _solid(piece):
                 continue
-            fit = fit_shape(_largest_contour(piece))
+            fit = fit_shape(largest_contour(piece))
             parts, cores = [piece], 1
             if fit.fill < MIN_FILL + 0.08 and piece.sum() >= 2 * min_px:
-                parts, cores = _split_by_necks(piece, min_px)
-                if len(parts) > 1 and min(fit_shape(_largest_contour(p)).fill for p in parts) < fit.fill:
-                    parts = [piece]
+                necks, cores = split_by_necks(piece, min_px)
+                parts = _if_better(piece, necks, fit)
+                if len(parts) == 1:
+                    parts = _if_better(piece, split_by_seams(piece, names, min_px), fit, seams=True)
             for part in parts:
                 if part.sum() >= min_px and (len(parts) == 1 or _solid(part)):
-                    out.append((part, fit if len(parts) == 1 else fit_shape(_largest_contour(part)), cores))
+                    out.append((part, fit if len(parts) == 1 else fit_shape(largest_contour(part)), cores))
         return out
 
     def _foreground(self, lab: np.ndarray, lab_bg: np.ndarray, size: tuple[int, int]) -> np.ndarray:

@@ -122,12 +122,19 @@ def _contains(obj: SceneObject, point: tuple[float, float]) -> bool:
     return x <= point[0] <= x + w and y <= point[1] <= y + h
 
 
+def _inside(point: tuple[float, float], box: tuple[float, ...]) -> bool:
+    x, y, w, h = box
+    return x <= point[0] <= x + w and y <= point[1] <= y + h
+
+
 def score_labels(found: Scene, bricks: list[dict[str, Any]], ignore: Sequence[dict[str, Any]] = ()) -> dict[str, Any]:
     """Score detections against hand labels given as points (``at``) with ``shape`` and ``color``.
 
     A brick is found when a detection's bbox contains its point (the smallest such detection
     is taken) and covers at most ``MAX_LABEL_COVER`` of the image (a blob of half the floor is
-    not a brick); detections that hold no labelled point and no ``ignore`` point are false positives.
+    not a brick); detections that hold no labelled point and no ``ignore`` point (``at``), and
+    whose middle is in no ``ignore`` box (``box``: x, y, w, h; a figure of several pieces put
+    together, hands), are false positives.
     """
     limit = MAX_LABEL_COVER * found.width * found.height
     used: set[int] = set()
@@ -145,8 +152,10 @@ def score_labels(found: Scene, bricks: list[dict[str, Any]], ignore: Sequence[di
                      "found": None if obj is None else {"id": obj.id, "shape": obj.shape, "color": obj.color},
                      "shape_ok": obj is not None and obj.shape == brick["shape"],
                      "color_ok": obj is not None and obj.color in colors})
-    spots = [(float(i["at"][0]), float(i["at"][1])) for i in ignore]
-    extra = [o.id for o in found.objects if o.id not in used and not any(_contains(o, p) for p in spots)]
+    spots = [(float(i["at"][0]), float(i["at"][1])) for i in ignore if "at" in i]
+    areas = [tuple(float(v) for v in i["box"]) for i in ignore if "box" in i]
+    extra = [o.id for o in found.objects if o.id not in used and not any(_contains(o, p) for p in spots)
+             and not any(_inside(o.center, a) for a in areas)]
     return {"bricks": rows, "found": sum(r["found"] is not None for r in rows),
             "shape_ok": sum(r["shape_ok"] for r in rows), "color_ok": sum(r["color_ok"] for r in rows),
             "false_positives": len(extra)}

@@ -74,6 +74,8 @@ class Lights:
     cast_spread: float = 1.0  # natural-log gains: how far the brightest pixels' cast may be from a light's
     fit_sigma: float = 5.0
     fit_cap: float = 15.0
+    white_level: float = 1.0  # linear: the scene's brightest pixels are taken to be (at least) this light ...
+    most_exposure: float = 1.0  # ... brightening a dim photo at most this many times (1: never)
 
     @classmethod
     def from_config(cls, raw: dict[str, Any], cast_spread: float) -> Lights:
@@ -81,8 +83,19 @@ class Lights:
         mired = np.linspace(1e6 / high, 1e6 / low, int(raw["steps"]))
         mired[np.argmin(np.abs(mired - 1e6 / DAYLIGHT_K))] = 1e6 / DAYLIGHT_K  # daylight exactly
         kelvin = 1e6 / mired
+        exposure = raw.get("exposure", {})
         return cls(kelvin, planckian_gains(kelvin), float(raw["spread_mired"]), float(raw["daylight_share"]),
-                   cast_spread, float(raw["fit_sigma"]), float(raw["fit_cap"]))
+                   cast_spread, float(raw["fit_sigma"]), float(raw["fit_cap"]), float(exposure.get("white", 1.0)),
+                   float(exposure.get("most", 1.0)))
+
+    def exposure(self, brightest_rgb01: Any) -> float:
+        """How many times brighter the scene is seen than the photo shows it: a dim photo (its
+        brightest pixels, sRGB 0-1, below :attr:`white_level` in linear light) is brightened
+        until they reach it, at most :attr:`most_exposure` times. Lightness is anchored to the
+        brightest region of a scene, which looks white or nearly (Gilchrist's anchoring rule),
+        so an under-exposed photo's white does not read grey, nor its yellow brown."""
+        top = float(np.max(srgb_to_linear(np.asarray(brightest_rgb01, np.float64))))
+        return float(np.clip(self.white_level / max(top, 1e-4), 1.0, self.most_exposure))
 
     @property
     def daylight(self) -> int:

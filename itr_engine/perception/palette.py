@@ -60,6 +60,10 @@ class Palette:
         out: np.ndarray = np.minimum(np.sqrt(self._chromatic(lab)[0].min(axis=1)), np.hypot(lab[:, 1], lab[:, 2]))
         return out
 
+    def exposure(self, brightest_rgb01: np.ndarray) -> float:
+        """How much to brighten a dim photo's colours before naming them (see :meth:`.Lights.exposure`)."""
+        return self.lights.exposure(brightest_rgb01) if self.lights else 1.0
+
     def light_weights(self, brightest_rgb01: np.ndarray, samples_rgb01: np.ndarray) -> np.ndarray:
         """How likely each of :attr:`lights` lit the scene (see :mod:`.lights`); daylight alone: [1]."""
         return self.lights.weights(self.misfit, brightest_rgb01, samples_rgb01) if self.lights else np.ones(1)

@@ -101,13 +101,14 @@ def test_real_lego_photos_are_reported_not_hidden() -> None:
     """Four real photos, labelled by hand (tests/data/fc_reference/lego_labels.yaml).
 
     The numbers are what `itr bench perception --photos` reports; this guards them against
-    regressions: 15 of 15 bricks found, 14 shapes and 13 colours right, 1 false detection
+    regressions: 15 of 15 bricks found, 15 shapes and 14 colours right, 1 false detection
     (a sliver of the chair at the top left of lego_image_605). Before the local surface model,
-    the hull rectangles and the palette's LEGO colours: 12 found, 8 shapes, 6 colours, 4 false.
-    """
-    r = bench_photos(FC / "lego_labels.yaml", backends=["blocks"])["blocks"]
+    the hull rectangles and the palette's LEGO colours: 12 found, 8 shapes, 6 colours, 4 false;
+    before the guessed shapes, the dark green and the exposure: 14 shapes, 13 colours (the round
+    brick 'unknown', the dark green one 'brown')."""
+    r = bench_photos(FC / "lego_labels.yaml", backends=["blocks"], dialogue=False)["blocks"]
     assert r["bricks"] == 15
-    assert r["found"] >= 14 and r["shape_ok"] >= 12 and r["color_ok"] >= 13
+    assert r["found"] >= 15 and r["shape_ok"] >= 15 and r["color_ok"] >= 14
     assert r["false_positives"] <= 1
 
 

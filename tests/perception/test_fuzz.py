@@ -127,10 +127,10 @@ def test_random_frames_always_give_a_scene(engine: Engine, backend: str) -> None
 
 def test_a_blob_of_one_colour_name_is_not_split() -> None:
     """The IndexError's own case: every pixel of a blob takes the same colour name."""
-    from itr_engine.perception.blocks import _split_by_color
+    from itr_engine.perception.splits import split_by_color
 
     names = np.zeros((20, 20), np.intp)
     comp = np.zeros((20, 20), bool)
     comp[5:15, 5:15] = True
-    pieces = _split_by_color(names, comp, 10)
+    pieces = split_by_color(names, comp, 10)
     assert len(pieces) == 1 and (pieces[0] == comp).all()

@@ -37,7 +37,8 @@ def test_the_photo_report_adds_up(tmp_path: Path) -> None:
         original = cv2.imread(str(PHOTOS2 / name))
         assert drawn is not None and drawn.shape == original.shape and not np.array_equal(drawn, original)
     text = "\n".join(photo_lines("dev.yaml", {"blocks": r}))
-    assert "[photos: dev.yaml]" in text and "colours (rows: label" in text and "dialogues, adaptive_alternatives" in text
+    assert "[photos: dev.yaml]" in text and "colours (rows: label" in text
+    assert "dialogues, adaptive_alternatives" in text
 
 
 def test_a_missed_brick_is_marked_on_the_picture(tmp_path: Path) -> None:
@@ -55,7 +56,7 @@ def test_a_missed_brick_is_marked_on_the_picture(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize("labels", ["dev.yaml", "test.yaml"])
 def test_the_new_photos_are_labelled_inside_their_images(labels: str) -> None:
-    """Each label's point and each ignore point lies inside its photo; every shape and colour
+    """Each label's point and each ignore point or box lies inside its photo; every shape and colour
     is a word of the vocabulary; the photos are at most 1024 px on the long side."""
     from itr_engine.perception.palette import palette
 
@@ -68,4 +69,5 @@ def test_the_new_photos_are_labelled_inside_their_images(labels: str) -> None:
             assert brick["shape"] in ("circle", "square", "rectangle", "triangle")
             assert {brick["color"], *brick.get("also", [])} <= names
         for spot in spec.get("ignore", []):
-            assert 0 <= spot["at"][0] < w and 0 <= spot["at"][1] < h, (image, spot)
+            x, y, bw, bh = spot["box"] if "box" in spot else (*spot["at"], 0, 0)
+            assert min(x, y) >= 0 and x + bw <= w and y + bh <= h, (image, spot)

@@ -3,7 +3,8 @@
 # image as stored), its shape seen from above and its colour in our vocabulary (`also`: other
 # words a person might fairly use). `ignore`: things that are not bricks (hands, tools, screws
 # in the table, tangram pieces already put together into a figure, a tangram parallelogram,
-# which is none of the four shapes); a detection there counts neither way.
+# which is none of the four shapes); a detection holding an ignore point (`at`), or whose middle
+# is in an ignore box (`box`: x, y, w, h, for a figure put together or hands), counts neither way.
 # The split into this half and test.yaml was fixed before perception was run on either.
 tr_three_bricks_black.jpg:
   bricks:
@@ -20,10 +21,9 @@ tangram_bateau_4_right.jpg:
     - {at: [328, 277], shape: triangle, color: black, note: "medium triangle against the parallelogram"}
     - {at: [441, 238], shape: triangle, color: black, note: "small triangle on its own"}
   ignore:
+    - {box: [555, 30, 170, 140], note: "a figure put together from the other set"}
+    - {box: [0, 100, 230, 230], note: "hands"}
     - {at: [335, 228], note: "parallelogram"}
-    - {at: [640, 95], note: "a figure put together from the other set"}
-    - {at: [60, 200], note: "hands"}
-    - {at: [25, 150], note: "hands"}
     - {at: [940, 300], note: "tools and a bag beside the table"}
     - {at: [960, 390], note: "tools and a bag beside the table"}
     - {at: [437, 345], note: "screw in the table"}
@@ -39,12 +39,12 @@ tangram_cygne_23_left.jpg:
     - {at: [627, 188], shape: square, color: black, note: "square"}
     - {at: [655, 225], shape: triangle, color: black, note: "large triangle against the square"}
   ignore:
+    - {box: [140, 75, 120, 190], note: "a figure put together from the other set"}
+    - {box: [630, 0, 130, 120], note: "hands"}
+    - {box: [770, 0, 130, 70], note: "hands"}
+    - {box: [0, 0, 80, 40], note: "hands"}
+    - {box: [0, 310, 95, 100], note: "hands"}
     - {at: [672, 90], note: "parallelogram under a hand"}
-    - {at: [680, 25], note: "hands"}
-    - {at: [820, 30], note: "hands"}
-    - {at: [30, 370], note: "hands"}
-    - {at: [30, 20], note: "hands"}
-    - {at: [200, 170], note: "a figure put together from the other set"}
     - {at: [940, 300], note: "tools and a bag beside the table"}
     - {at: [960, 390], note: "tools and a bag beside the table"}
     - {at: [437, 345], note: "screw in the table"}

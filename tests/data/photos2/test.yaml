@@ -15,8 +15,8 @@ tangram_bateau_8_right.jpg:
     - {at: [325, 275], shape: triangle, color: black, note: "medium triangle against the parallelogram"}
     - {at: [303, 298], shape: triangle, color: black, note: "small triangle against the medium one"}
   ignore:
+    - {box: [550, 160, 175, 145], note: "a figure put together from the other set"}
     - {at: [335, 235], note: "parallelogram"}
-    - {at: [635, 230], note: "a figure put together from the other set"}
     - {at: [940, 300], note: "tools and a bag beside the table"}
     - {at: [960, 390], note: "tools and a bag beside the table"}
     - {at: [437, 345], note: "screw in the table"}
@@ -29,12 +29,10 @@ tangram_coeur_10_right.jpg:
     - {at: [215, 70], shape: triangle, color: black, note: "small triangle"}
     - {at: [230, 121], shape: square, color: black, note: "square"}
   ignore:
+    - {box: [585, 135, 160, 135], note: "a figure put together from the other set"}
+    - {box: [135, 125, 115, 175], note: "four triangles put together"}
+    - {box: [0, 140, 60, 130], note: "hands"}
     - {at: [285, 80], note: "parallelogram"}
-    - {at: [185, 220], note: "four triangles put together"}
-    - {at: [205, 272], note: "four triangles put together"}
-    - {at: [165, 165], note: "four triangles put together"}
-    - {at: [660, 200], note: "a figure put together from the other set"}
-    - {at: [20, 200], note: "hands"}
     - {at: [940, 300], note: "tools and a bag beside the table"}
     - {at: [960, 390], note: "tools and a bag beside the table"}
     - {at: [437, 345], note: "screw in the table"}
@@ -48,11 +46,11 @@ tangram_bol_2_left.jpg:
     - {at: [633, 175], shape: square, color: black, note: "square"}
     - {at: [716, 150], shape: triangle, color: black, note: "small triangle beside the pieces under the hands"}
   ignore:
+    - {box: [195, 75, 110, 215], note: "a figure put together from the other set"}
+    - {box: [735, 0, 150, 190], note: "pieces and hands"}
+    - {box: [0, 120, 60, 140], note: "hands"}
     - {at: [780, 140], note: "pieces under the hands"}
     - {at: [845, 150], note: "pieces under the hands"}
-    - {at: [800, 50], note: "hands"}
-    - {at: [20, 190], note: "hands"}
-    - {at: [250, 180], note: "a figure put together from the other set"}
     - {at: [940, 300], note: "tools and a bag beside the table"}
     - {at: [960, 390], note: "tools and a bag beside the table"}
     - {at: [437, 345], note: "screw in the table"}

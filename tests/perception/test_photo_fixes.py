@@ -1,0 +1,95 @@
+"""What the second round of real photos showed, each on general grounds: a dim photo is
+brightened before its colours are named, a dark green is green, a ragged blob gets its likeliest
+shape with the others as alternatives, and blocks of one colour side by side are cut along the
+seam between them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from itr_engine.bench.photos import bench_photos
+from itr_engine.perception.blocks import BlocksPerceiver
+from itr_engine.perception.colorspace import to_lab
+from itr_engine.perception.palette import palette
+from itr_engine.perception.shapes import fit_shape, shape_alternatives
+
+PHOTOS2 = Path(__file__).resolve().parents[1] / "data" / "photos2"
+
+
+def test_a_dim_photo_is_brightened_before_its_colours_are_named() -> None:
+    """An under-exposed photo (its brightest pixels at sRGB 185): the white block reads white,
+    not grey (before: grey, L* 75), and a grey one stays grey. Lightness is anchored to the
+    brightest region (lights.py)."""
+    img = np.full((480, 640, 3), (100, 100, 102), np.uint8)
+    cv2.rectangle(img, (80, 100), (170, 190), (182, 184, 185), -1)  # white, dim
+    cv2.rectangle(img, (300, 300), (390, 360), (70, 70, 72), -1)  # grey, dim
+    found = sorted(BlocksPerceiver().perceive(img).objects, key=lambda o: o.bbox[0])
+    assert [o.color for o in found] == ["white", "grey"]
+    assert palette().exposure(np.array([0.95, 0.95, 0.95])) == 1.0  # a well exposed photo is left alone
+    assert palette().exposure(np.array([0.1, 0.1, 0.1])) == pytest.approx(2.0)  # at most twice
+
+
+def test_a_dark_green_is_green_not_brown() -> None:
+    """The dark green 1x2 brick of lego_image_605 (sRGB 34, 56, 47: L* 21, chroma 11, hue 165)
+    took the dark browns' name for want of a dark green prototype."""
+    lab = to_lab(np.array([[34, 56, 47]], np.float32) / 255.0)
+    assert palette().name(lab) == "green"
+    assert palette().name(to_lab(np.array([[77, 54, 62]], np.float32) / 255.0)) == "brown"  # a reddish brown stays
+
+
+def _bumpy_triangle(radius: int) -> np.ndarray:
+    m = np.zeros((300, 300), np.uint8)
+    pts = np.array([[50, 250], [250, 250], [150, 60]])
+    cv2.fillPoly(m, [pts], 1)
+    for a, b in ((0, 1), (1, 2), (2, 0)):
+        cx, cy = (pts[a] + pts[b]) // 2
+        cv2.circle(m, (int(cx), int(cy)), radius, 1, -1)
+    contours, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    return max(contours, key=cv2.contourArea)
+
+
+def test_a_ragged_outline_gets_its_likeliest_shape_with_alternatives() -> None:
+    """A triangle with bumps on its sides fits no shape, nor does its hull (before: unknown);
+    it is a triangle by its hull, a guess (not sure), and when the bumps make a rectangle
+    nearly as likely, that is an alternative."""
+    fit = fit_shape(_bumpy_triangle(14))
+    assert fit.shape == "triangle" and not fit.sure
+    doubtful = fit_shape(_bumpy_triangle(26))
+    chances = shape_alternatives(doubtful)
+    assert doubtful.shape == "triangle" and next(iter(chances)) == "triangle" and len(chances) == 2
+    assert sum(chances.values()) <= 1.0
+    assert fit_shape(np.array([[[0, 0]], [[1, 0]], [[0, 1]]], np.int32)).shape == "unknown"  # a speck has none
+
+
+@pytest.mark.parametrize("kind", ["square_and_triangle", "offset_squares"])
+def test_blocks_of_one_colour_side_by_side_are_cut_along_their_seam(kind: str) -> None:
+    """Two black pieces with light rims against each other (tangram pieces, bricks side by
+    side): the closing of the foreground mask made them one blob (before: one 'unknown' or one
+    'rectangle'); the thin line of another colour between them cuts it."""
+    img = np.full((480, 640, 3), (220, 222, 225), np.uint8)
+    if kind == "square_and_triangle":
+        polys = [np.array([[200, 150], [280, 150], [280, 230], [200, 230]]),
+                 np.array([[282, 150], [282, 310], [442, 310]])]
+        want = ["square", "triangle"]
+    else:
+        polys = [np.array([[x, y], [x + 80, y], [x + 80, y + 80], [x, y + 80]]) for x, y in ((200, 150), (282, 190))]
+        want = ["square", "square"]
+    for poly in polys:
+        cv2.fillPoly(img, [poly], (30, 30, 30))
+        cv2.polylines(img, [poly], True, (245, 245, 245), 2)
+    found = sorted(BlocksPerceiver().perceive(img).objects, key=lambda o: o.bbox[0])
+    assert [o.shape for o in found] == want and {o.color for o in found} == {"black"}
+
+
+def test_the_development_photos_are_reported_not_hidden() -> None:
+    """The development half of the second round (tests/data/photos2/dev.yaml): what
+    `itr bench perception --photos` reports, guarded against regressions. Before this round:
+    6 of 14 found, 6 colours, 4 shapes, 4 false objects (docs/perception-photos.md)."""
+    r = bench_photos(PHOTOS2 / "dev.yaml", backends=["blocks"], dialogue=False)["blocks"]
+    assert r["bricks"] == 14
+    assert r["found"] >= 9 and r["color_ok"] >= 9 and r["shape_ok"] >= 8
+    assert r["false_positives"] <= 3

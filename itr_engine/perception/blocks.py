@@ -49,7 +49,6 @@ EDGE_STEP = 24  # a step this large (0-255, any channel) in that median is an ed
 EDGE_SHARE = 0.6  # a blob lying this much on such an edge is the blend of the two surfaces there
 SURFACE_APART = 15.0  # delta E: a blob at the frame this far from the surface under it ...
 SURFACE_MATCH = 5.0  # ... and this near a surface found elsewhere is a piece of that surface
-FRAME_SPAN = 0.6  # a blob lying along a side of the frame for this share of it is a surface, not a block
 
 
 def local_background(image: np.ndarray, exclude: np.ndarray | None = None,
@@ -137,16 +136,6 @@ def _at_border(part: np.ndarray, x: int, y: int, w: int, h: int, margin: int = 2
     ys, xs = np.nonzero(part)
     return bool(xs.min() + x <= margin or ys.min() + y <= margin or xs.max() + x >= w - 1 - margin
                 or ys.max() + y >= h - 1 - margin)
-
-
-def _along_the_frame(part: np.ndarray, x: int, y: int, w: int, h: int, margin: int = 2) -> bool:
-    """Whether the crop mask ``part`` lies along a side of the frame for ``FRAME_SPAN`` of it:
-    seen from above a table, a block is a small part of the view, and what runs along most of
-    a side of it is a surface the frame cuts (a wall, a box, the table's own edge)."""
-    ys, xs = np.nonzero(part)
-    sides = ((ys[xs + x <= margin], h), (ys[xs + x >= w - 1 - margin], h),  # left, right: its rows there
-             (xs[ys + y <= margin], w), (xs[ys + y >= h - 1 - margin], w))  # top, bottom: its columns there
-    return any(len(on) and float(on.max() - on.min() + 1) >= FRAME_SPAN * side for on, side in sides)
 
 
 def _lab(bgr: np.ndarray) -> np.ndarray:
@@ -260,8 +249,6 @@ class BlocksPerceiver:
             if surfaces is not None and _at_border(comp, x, y, w, h) and \
                     _another_surface(lab, comp, (x, y), (w, h), surfaces):
                 continue  # a wedge of a second surface between its edge and the frame
-            if _along_the_frame(comp, x, y, w, h):
-                continue  # a strip of another surface (a wall, a box's side) along a side of the frame
             norm = smooth[sl]  # named as seen: dividing by a surface's colour would tint it
             names = np.zeros((bh, bw), np.int32)
             names[comp] = pal.name_rgb8(norm[comp][:, ::-1])

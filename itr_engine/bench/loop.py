@@ -16,7 +16,7 @@ from __future__ import annotations
 import statistics
 from dataclasses import replace
 from pathlib import Path
-from typing import Any, cast
+from typing import Any
 
 from ..engine import Engine
 from ..perception.evaluate import match
@@ -95,11 +95,10 @@ def bench_loop(*, scenes: int = 100, seed: int = 10_000, photos: str | Path | No
 
 def _photos(labels: Path, perceiver: Any, engines: dict[str, Engine]) -> tuple[dict[str, list[tuple[bool, int]]],
                                                                              list[int]]:
-    from ..perception.evaluate import score_labels
+    from ..perception.evaluate import read_labels, score_labels
     from ..perception.image import load_image
-    from ..yaml12 import load_yaml12
 
-    table = cast(dict[str, Any], load_yaml12(labels.read_text("utf-8")))
+    table = read_labels(labels)
     rows: dict[str, list[tuple[bool, int]]] = {w: [] for w in WAYS}
     missed = [0, 0]
     for image_name, spec in table.items():

@@ -13,16 +13,15 @@ from __future__ import annotations
 
 from collections import Counter
 from pathlib import Path
-from typing import Any, cast
+from typing import Any
 
 import cv2
 
 from ..engine import Engine
 from ..perception.draw import draw_scene
-from ..perception.evaluate import score_labels
+from ..perception.evaluate import read_labels, score_labels
 from ..perception.image import load_image
 from ..plugins import load_plugins
-from ..yaml12 import load_yaml12
 from .loop import WAYS, dialogues, summary, wanted_from_labels
 from .perception import confusion_table
 
@@ -36,7 +35,7 @@ def bench_photos(labels: str | Path, *, backends: list[str] | None = None,
                  draw: str | Path | None = None, dialogue: bool = True) -> dict[str, Any]:
     """Score each backend on the photos of a labels file (images beside it); see the module docstring."""
     path = Path(labels)
-    table = cast(dict[str, Any], load_yaml12(path.read_text("utf-8")))
+    table = read_labels(path)
     plugins = load_plugins("itr_engine.perception")
     engines = {way: Engine.from_yaml(flow) for way, (flow, _) in WAYS.items()} if dialogue else {}
     out: dict[str, Any] = {}

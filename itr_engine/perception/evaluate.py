@@ -5,11 +5,13 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
+from ..errors import SceneError
 from ..scene import Scene, SceneObject
 
-__all__ = ["IOU_MATCH", "Score", "bbox_iou", "match", "score_labels", "score_scene"]
+__all__ = ["IOU_MATCH", "Score", "bbox_iou", "match", "read_labels", "score_labels", "score_scene"]
 
 IOU_MATCH = 0.5
 MAX_LABEL_COVER = 0.25
@@ -159,3 +161,29 @@ def score_labels(found: Scene, bricks: list[dict[str, Any]], ignore: Sequence[di
     return {"bricks": rows, "found": sum(r["found"] is not None for r in rows),
             "shape_ok": sum(r["shape_ok"] for r in rows), "color_ok": sum(r["color_ok"] for r in rows),
             "false_positives": len(extra)}
+
+
+def read_labels(path: str | Path) -> dict[str, dict[str, Any]]:
+    """A hand-labels file (``lego_labels.yaml``'s format: image name to its ``bricks`` and
+    ``ignore``), checked: a :class:`SceneError` naming the file if it cannot be read or is not
+    of that form."""
+    import yaml
+
+    from ..yaml12 import load_yaml12
+
+    where = str(path)
+    try:
+        table = load_yaml12(Path(path).read_text("utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(f"cannot read the labels: {exc.strerror or exc}"
+                         if isinstance(exc, OSError) else f"cannot read the labels: {exc}", source=where) from exc
+    except yaml.YAMLError as exc:
+        raise SceneError(f"not a labels file: {str(exc).splitlines()[0]}", source=where) from exc
+    if not isinstance(table, dict) or not table:
+        raise SceneError("not a labels file: expected image names, each with its bricks", source=where)
+    for image, spec in table.items():
+        bricks = spec.get("bricks") if isinstance(spec, dict) else None
+        if not isinstance(bricks, list) or not all(isinstance(b, dict) and {"at", "shape", "color"} <= set(b)
+                                                   for b in bricks):
+            raise SceneError(f"{image}: expected 'bricks', each with 'at', 'shape' and 'color'", source=where)
+    return table

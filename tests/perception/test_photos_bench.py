@@ -71,3 +71,19 @@ def test_the_new_photos_are_labelled_inside_their_images(labels: str) -> None:
         for spot in spec.get("ignore", []):
             x, y, bw, bh = spot["box"] if "box" in spot else (*spot["at"], 0, 0)
             assert min(x, y) >= 0 and x + bw <= w and y + bh <= h, (image, spot)
+
+
+@pytest.mark.parametrize(("text", "says"), [(None, "cannot read the labels"), ("x: [1, 2\n", "not a labels file"),
+                                            ("- a\n", "not a labels file"),
+                                            ("a.jpg: {bricks: [{at: [1, 2]}]}\n", "each with 'at', 'shape'")])
+def test_a_bad_labels_file_is_one_clear_error(tmp_path: Path, text: str | None, says: str) -> None:
+    """A labels file that is missing, not YAML, not image names or without a brick's shape is a
+    SceneError naming the file (it was a traceback)."""
+    from itr_engine.errors import SceneError
+
+    labels = tmp_path / "labels.yaml"
+    if text is not None:
+        labels.write_text(text, "utf-8")
+    with pytest.raises(SceneError, match=says) as caught:
+        bench_photos(labels, backends=["blocks"], dialogue=False)
+    assert caught.value.source == str(labels)

@@ -5,11 +5,13 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
+from ..errors import SceneError
 from ..scene import Scene, SceneObject
 
-__all__ = ["IOU_MATCH", "Score", "bbox_iou", "match", "score_labels", "score_scene"]
+__all__ = ["IOU_MATCH", "Score", "bbox_iou", "match", "read_labels", "score_labels", "score_scene"]
 
 IOU_MATCH = 0.5
 MAX_LABEL_COVER = 0.25
@@ -122,12 +124,19 @@ def _contains(obj: SceneObject, point: tuple[float, float]) -> bool:
     return x <= point[0] <= x + w and y <= point[1] <= y + h
 
 
+def _inside(point: tuple[float, float], box: tuple[float, ...]) -> bool:
+    x, y, w, h = box
+    return x <= point[0] <= x + w and y <= point[1] <= y + h
+
+
 def score_labels(found: Scene, bricks: list[dict[str, Any]], ignore: Sequence[dict[str, Any]] = ()) -> dict[str, Any]:
     """Score detections against hand labels given as points (``at``) with ``shape`` and ``color``.
 
     A brick is found when a detection's bbox contains its point (the smallest such detection
     is taken) and covers at most ``MAX_LABEL_COVER`` of the image (a blob of half the floor is
-    not a brick); detections that hold no labelled point and no ``ignore`` point are false positives.
+    not a brick); detections that hold no labelled point and no ``ignore`` point (``at``), and
+    whose middle is in no ``ignore`` box (``box``: x, y, w, h; a figure of several pieces put
+    together, hands), are false positives.
     """
     limit = MAX_LABEL_COVER * found.width * found.height
     used: set[int] = set()
@@ -145,8 +154,36 @@ def score_labels(found: Scene, bricks: list[dict[str, Any]], ignore: Sequence[di
                      "found": None if obj is None else {"id": obj.id, "shape": obj.shape, "color": obj.color},
                      "shape_ok": obj is not None and obj.shape == brick["shape"],
                      "color_ok": obj is not None and obj.color in colors})
-    spots = [(float(i["at"][0]), float(i["at"][1])) for i in ignore]
-    extra = [o.id for o in found.objects if o.id not in used and not any(_contains(o, p) for p in spots)]
+    spots = [(float(i["at"][0]), float(i["at"][1])) for i in ignore if "at" in i]
+    areas = [tuple(float(v) for v in i["box"]) for i in ignore if "box" in i]
+    extra = [o.id for o in found.objects if o.id not in used and not any(_contains(o, p) for p in spots)
+             and not any(_inside(o.center, a) for a in areas)]
     return {"bricks": rows, "found": sum(r["found"] is not None for r in rows),
             "shape_ok": sum(r["shape_ok"] for r in rows), "color_ok": sum(r["color_ok"] for r in rows),
             "false_positives": len(extra)}
+
+
+def read_labels(path: str | Path) -> dict[str, dict[str, Any]]:
+    """A hand-labels file (``lego_labels.yaml``'s format: image name to its ``bricks`` and
+    ``ignore``), checked: a :class:`SceneError` naming the file if it cannot be read or is not
+    of that form."""
+    import yaml
+
+    from ..yaml12 import load_yaml12
+
+    where = str(path)
+    try:
+        table = load_yaml12(Path(path).read_text("utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(f"cannot read the labels: {exc.strerror or exc}"
+                         if isinstance(exc, OSError) else f"cannot read the labels: {exc}", source=where) from exc
+    except yaml.YAMLError as exc:
+        raise SceneError(f"not a labels file: {str(exc).splitlines()[0]}", source=where) from exc
+    if not isinstance(table, dict) or not table:
+        raise SceneError("not a labels file: expected image names, each with its bricks", source=where)
+    for image, spec in table.items():
+        bricks = spec.get("bricks") if isinstance(spec, dict) else None
+        if not isinstance(bricks, list) or not all(isinstance(b, dict) and {"at", "shape", "color"} <= set(b)
+                                                   for b in bricks):
+            raise SceneError(f"{image}: expected 'bricks', each with 'at', 'shape' and 'color'", source=where)
+    return table

@@ -12,6 +12,7 @@ from itr_engine import ItrError
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
 
 from .app import ItrApp
+from .prefetch import terminal
 
 __all__ = ["main"]
 
@@ -30,6 +31,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--ascii", action="store_true", help="draw the scene in plain ASCII")
     p.add_argument("--debug", action="store_true", help="show the traceback of an unexpected error")
     args = p.parse_args(argv)
+    if not terminal():  # (Textual would wait for keys that never come, at most of a core, for ever)
+        print("itr tui: the terminal app needs a terminal, and its standard input or output is not one (a pipe, a "
+              "file, /dev/null); run it in a terminal, or use 'itr chat' for the dialogue over a pipe", file=sys.stderr)
+        return 2
     camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
     source: str | int | None = args.source if args.source else camera
     try:

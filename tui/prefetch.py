@@ -17,13 +17,15 @@ from __future__ import annotations
 import argparse
 import os
 import struct
+import sys
 import threading
 from concurrent.futures import Future
 from typing import Any, NamedTuple
 
 from .picture import Grid, Marks, Picture
 
-__all__ = ["Reading", "done_within", "first_frame_shown", "peek", "read", "start", "start_from_argv", "take"]
+__all__ = ["Reading", "done_within", "first_frame_shown", "peek", "read", "start", "start_from_argv", "take",
+           "terminal"]
 
 _lock = threading.Lock()
 _pending: dict[tuple[str, str], Future[Reading]] = {}
@@ -248,6 +250,11 @@ def take(source: str | int, backend: str) -> Future[Reading] | None:
         return _pending.pop((str(source), backend), None)
 
 
+def terminal() -> bool:
+    """Whether ``itr tui`` has a terminal to read keys from and draw on (standard input and output)."""
+    return all(stream is not None and stream.isatty() for stream in (sys.__stdin__, sys.__stdout__))
+
+
 def start_from_argv(argv: list[str]) -> None:
     """What ``itr tui ARGS`` does first: start reading what it will open, if it is a file
     (parsed leniently here: the app's own parser reports any mistake), and pause the cyclic
@@ -272,8 +279,8 @@ def start_from_argv(argv: list[str]) -> None:
         args, _ = p.parse_known_args(argv)
     except SystemExit:
         return
-    if args.camera is not None or any(a in ("-h", "--help") for a in argv):
-        return
+    if args.camera is not None or any(a in ("-h", "--help") for a in argv) or not terminal():
+        return  # (no terminal: the app will not start, and says so)
     if args.source is None:
         from importlib import resources
 

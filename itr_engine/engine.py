@@ -7,9 +7,8 @@ from pathlib import Path
 from typing import Any, cast
 
 from .defaults import DEFAULT_PERCEPTION
-from .errors import FlowValidationError, Problem
 from .flow.compile import CompiledFlow
-from .flow.load import load_flow, load_flow_text, packaged_flow, packaged_flows
+from .flow.load import load_flow, load_flow_text, packaged_flow
 from .plugins import guarded, load_plugin
 from .policies.base import Policy
 from .reference.parse import GROUP as PARSERS
@@ -40,14 +39,7 @@ class Engine:
     @classmethod
     def from_yaml(cls, path: str | Path) -> Engine:
         """Load a flow file; a packaged flow's name ("thesis", "menu") works too."""
-        p = Path(path)
-        if not p.exists():
-            if p.suffix in ("", ".yaml") and p.stem in packaged_flows():
-                p = packaged_flow(p.stem)
-            else:
-                raise FlowValidationError([Problem(str(path), 1, 1, f"no flow file {str(path)!r}, and no packaged "
-                                                   f"flow of that name (packaged: {', '.join(packaged_flows())})")])
-        return cls(CompiledFlow(load_flow(p)))
+        return cls(CompiledFlow(load_flow(path)))
 
     @classmethod
     def from_text(cls, text: str, name: str = "<flow>") -> Engine:

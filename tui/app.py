@@ -13,8 +13,9 @@ from textual import work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
+from textual.screen import Screen
 from textual.suggester import SuggestFromList
-from textual.widgets import Button, DataTable, Footer, Header, Input, RichLog, Static
+from textual.widgets import Button, Footer, Header, Input, RichLog, Static
 
 from itr_engine import Engine, ItrError, Prompt, Session
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
@@ -22,36 +23,31 @@ from itr_engine.inquiry.registry import find
 from itr_engine.options import check_locale
 
 from . import prefetch
-from .model import Loaded, Outlook, Transcript, bundled_scene, load_source, outlook, rows_for
+from .model import Loaded, Outlook, Transcript, bundled_scene, labels, load_source, outlook, rows_for
 from .picture import Marks
-from .screens import HelpScreen, OpenScreen
+from .screens import HelpScreen, MainScreen, OpenScreen
 from .thumbnail import Thumbnail
-from .widgets import CandidateList, DialogueLog, OptionButton
+from .widgets import AnswerBox, CandidateList, DialogueLog, OptionButton, indicator, mini_indicator
 
 __all__ = ["ItrApp", "OptionButton"]
 
 COMMANDS = ("repeat", "back", "quit", "none")
 QUIT_AGAIN = 3.0  # seconds within which a second q quits
 FIRST_FRAME_WAIT = 0.4  # seconds the first frame waits for a scene being read, to show it at once
-ANSWER_PLACEHOLDER = "your answer"
-#: What the answer box says once the dialogue has ended, and what it then takes.
-ENDED_HINT = "type r to start again, o to open another image, q to quit"
-AFTER_THE_END = {"r": "restart", "restart": "restart", "again": "restart", "o": "open", "open": "open",
-                 "q": "quit", "quit": "quit", "exit": "quit"}
 
 
 class ItrApp(App[None]):
     """Find an object by answering the robot's questions, with the scene and its workload in view."""
 
-    TITLE = "itr: which one do you mean?"
     CSS_PATH = "app.tcss"
-    # the layout follows the terminal's size: Textual sets these classes on the screen on every
-    # resize (app.tcss hides the scene and the candidates on -narrow or -short screens)
+    AUTO_FOCUS = "#answer"  # what is typed goes to the answer box from the first frame
+    # the layout follows the terminal's size (app.tcss hides the scene and the list on -narrow or -short screens)
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (70, "-wide")]
     VERTICAL_BREAKPOINTS = [(0, "-short"), (18, "-tall")]
+    # the plain keys act only after Esc (screens.MainScreen types them into the answer box otherwise)
     BINDINGS = [
         Binding("r", "restart", "Restart", show=False),
-        Binding("o", "open", "Open image", show=False),
+        Binding("o", "open", "Open", show=False),
         Binding("c", "camera", "Camera", show=False),
         Binding("t", "transcript", "Transcript", show=False),
         Binding("question_mark", "help", "Help", show=False),
@@ -78,6 +74,8 @@ class ItrApp(App[None]):
         self.measure = measure
         self.engine = Engine.from_yaml(dialog)
         self.locale = check_locale(locale, self.engine.flow.spec)  # a locale the flow lacks: an error now
+        self.labels = labels(self.locale)
+        self.title = self.labels["title"]
         self.loaded: Loaded | None = None
         self.session: Session | None = None
         self.transcript = Transcript()
@@ -96,18 +94,21 @@ class ItrApp(App[None]):
             self._exit_renderables.clear()
 
     # -- layout ----------------------------------------------------------------------------------
+    def get_default_screen(self) -> Screen[None]:
+        return MainScreen(self.labels, "answer")
+
     def compose(self) -> ComposeResult:
         yield Header()
         with Horizontal(id="main"):
             with Vertical(id="left"):
                 yield Thumbnail(mode=self.mode, id="thumb")
-                yield Static("Reading the scene...", id="indicator")
+                yield Static(self.labels["reading"], id="indicator")
             with Vertical(id="right"):
                 yield Static("", id="mini")
-                yield CandidateList(id="candidates", zebra_stripes=True, cursor_type="row")
+                yield CandidateList(self.labels, id="candidates", zebra_stripes=True, cursor_type="row")
                 yield DialogueLog(id="dialogue", wrap=True, markup=False, min_width=20)
                 yield Horizontal(id="options")
-                yield Input(placeholder=ANSWER_PLACEHOLDER, id="answer")
+                yield AnswerBox(placeholder=self.labels["answer"], id="answer")
         yield Footer()
 
     def on_mount(self) -> None:
@@ -142,7 +143,7 @@ class ItrApp(App[None]):
         loaded.predict(self.engine)  # the first time: the candidate list's "asks"
         copy = self.engine.resume(snapshot)  # a copy: the session itself stays with the main thread
         try:
-            value = outlook(loaded, self.engine, copy)
+            value = outlook(loaded, self.engine, copy, self.locale)
         finally:
             copy.close()
         self.call_from_thread(self._outlook_ready, turn, value)
@@ -163,11 +164,14 @@ class ItrApp(App[None]):
 
     def _load_failed(self, source: str | int, exc: ItrError) -> None:
         self.query_one("#thumb").loading = False
-        self.notify(str(exc), title="Cannot open that", severity="error", timeout=8)
-        if self.loaded is None:
-            self.query_one("#indicator", Static).update(Text(f"No scene: {exc}", style="bold red"))
+        self.notify(str(exc), title=self.labels["cannot_open"], severity="error", timeout=8)
+        if self.loaded is None:  # no scene at all: the box says what it takes (o, q), and has the focus
+            self.query_one("#indicator", Static).update(Text(self.labels.text("no_scene_indicator", error=exc),
+                                                             style="bold red"))
             said = str(exc) if getattr(exc, "source", None) else f"{source}: {exc}"  # an ImageError names its file
-            self._say(f"I could not read {said}. Press o to open another image.")
+            self._say(self.labels.text("no_scene_said", what=said))
+            self.query_one("#answer", Input).placeholder = self.labels["no_scene"]
+            self.query_one("#answer", Input).focus()
 
     def _scene_ready(self, loaded: Loaded) -> None:
         if self.loaded is not None:
@@ -196,13 +200,13 @@ class ItrApp(App[None]):
         answer = self.query_one("#answer", Input)
         answer.disabled = False
         answer.value = ""
-        answer.placeholder = ANSWER_PLACEHOLDER
+        answer.placeholder = self.labels["answer"]
         self._show(self.session.prompt)
         answer.focus()
 
     def _say(self, text: str, *, robot: bool = True) -> None:
         log = self.query_one("#dialogue", DialogueLog)
-        log.say(Text(("robot: " if robot else "you:   ") + text, style="bold" if robot else "cyan"))
+        log.say(Text(self.labels["robot" if robot else "you"] + text, style="bold" if robot else "cyan"))
 
     def _show(self, prompt: Prompt) -> None:
         for message in prompt.messages:
@@ -231,13 +235,12 @@ class ItrApp(App[None]):
             result = self.session.result
             assert result is not None
             self.transcript.add("result", result.outcome, questions=result.questions)
-            answer.placeholder = ENDED_HINT  # the box stays a text box: what is typed now is read as below
+            answer.placeholder = self.labels["ended"]  # the box stays a text box: what is typed now is read as below
             answer.focus()
 
     def _show_options(self, prompt: Prompt) -> None:
-        """The options as buttons in fixed slots, relabelled for each prompt. Slots are never
-        removed: removal finishes later, so a button mounted again under the same id would clash
-        with the one still being removed (a re-shown choice used to crash the app)."""
+        """The options as buttons in fixed slots, relabelled for each prompt (never removed: removal
+        finishes later, and a button mounted again under the same id would clash with it)."""
         box = self.query_one("#options", Horizontal)
         wanted: list[tuple[str, str]] = []
         kind = find(prompt.kind)
@@ -260,11 +263,12 @@ class ItrApp(App[None]):
 
     def answer(self, text: str) -> None:
         if self.session is None:
+            self._command(text, "no_scene_again")
             return
         if self.session.finished:
-            self._after_the_end(text)
+            self._command(text, "ended_said")
             return
-        self._say(text or "(nothing)", robot=False)
+        self._say(text or self.labels["nothing"], robot=False)
         self.transcript.add("person", text)
         try:
             prompt = self.session.answer(text)
@@ -273,23 +277,26 @@ class ItrApp(App[None]):
             return
         self._show(prompt)
 
-    def _after_the_end(self, text: str) -> None:
-        """What is typed once the dialogue has ended: r (or "start over") starts again, o opens
-        another image, q (or "quit") quits; anything else is answered with what can be done."""
+    def _command(self, text: str, otherwise: str) -> None:
+        """What is typed with no dialogue to answer (it has ended, or there is no scene): r (or "start
+        over") starts again, o opens another image, q (or "quit") quits, in the app's locale or
+        English; anything else is answered with the label ``otherwise``."""
         from itr_engine.answers import hear_command
 
         said = text.strip().lower()
-        command = AFTER_THE_END.get(said) or {"start_over": "restart", "quit": "quit"}.get(
+        command = self.labels.commands.get(said) or {"start_over": "restart", "quit": "quit"}.get(
             hear_command(text, self.locale or "en") or "")
-        if command == "restart":
+        if command == "restart" and self.loaded is not None:
             self.action_restart()
         elif command == "open":
             self.action_open()
         elif command == "quit":
             self.exit()
+        elif self.loaded is None and self.session is None and self.query_one("#thumb").loading:
+            self.notify(self.labels["reading"])  # the scene is still being read
         elif said:
             self._say(text, robot=False)
-            self._say(f"This dialogue has ended. {ENDED_HINT[0].upper()}{ENDED_HINT[1:]}.")
+            self._say(self.labels[otherwise])
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         if event.input.id == "answer":
@@ -309,7 +316,7 @@ class ItrApp(App[None]):
         ids = list(prompt.candidates)
         if self.session is not None and self.session.finished and self.session.result and self.session.result.object:
             ids = [self.session.result.object.id]
-        self.query_one("#candidates", CandidateList).show(rows_for(self.loaded, ids, self.locale))
+        self.query_one("#candidates", CandidateList).show(rows_for(self.loaded, ids, self.locale or "en"))
 
     def _refresh_thumb(self, prompt: Prompt) -> None:
         assert self.loaded is not None and self.session is not None
@@ -326,30 +333,19 @@ class ItrApp(App[None]):
         if self.loaded is None or self.session is None:
             return
         if o is None:  # the first look-ahead is still running
-            self.query_one("#indicator", Static).update(Text("Scene: working out how hard it is...", style="bold"))
+            self.query_one("#indicator", Static).update(Text(self.labels["working_scene"], style="bold"))
             return
-        text = Text()
-        text.append("Scene: ", style="bold")
-        text.append(f"{len(self.loaded.scene.objects)} objects, clutter C {o.scene_value:.4f} ")
-        text.append(f" {o.scene_level} {o.scene_words} ", style=f"bold black on {o.scene_color}")
-        fc = "measuring..." if self.clutter is None else f"{self.clutter:.2f}"
-        text.append(f"\nFeature Congestion: {fc}\n")
-        text.append("Still to come: ", style="bold")
-        sentence = "working it out..." if self._outlook_pending else o.sentence
-        text.append(f" {sentence} ", style=f"bold black on {o.color}")
-        self.query_one("#indicator", Static).update(text)
-        mini = Text()  # the indicator in one line, for small terminals
-        mini.append(f" {len(self.session.prompt.candidates)}/{len(self.loaded.scene.objects)} ")
-        mini.append(f" {o.scene_words} ", style=f"bold black on {o.scene_color}")
-        mini.append(" ")
-        mini.append(f" {sentence} ", style=f"bold black on {o.color}")
-        self.query_one("#mini", Static).update(mini)
+        objects = len(self.loaded.scene.objects)
+        self.query_one("#indicator", Static).update(indicator(self.labels, objects, o, self.clutter,
+                                                              self._outlook_pending))
+        self.query_one("#mini", Static).update(mini_indicator(self.labels, len(self.session.prompt.candidates),
+                                                              objects, o, self._outlook_pending))
 
     # -- actions ----------------------------------------------------------------------------------
     def action_restart(self) -> None:
         if self.loaded is not None:
             self.query_one("#dialogue", RichLog).clear()
-            self._say("Starting again.")
+            self._say(self.labels["starting_again"])
             self._start()
 
     def action_open(self) -> None:
@@ -364,11 +360,11 @@ class ItrApp(App[None]):
         if self.loaded is not None and self.loaded.source != str(bundled_scene()):
             folder = Path(self.loaded.source).parent
             start = folder if folder.is_dir() else start
-        self.push_screen(OpenScreen(start), chosen)
+        self.push_screen(OpenScreen(start, self.labels), chosen)
 
     def action_camera(self) -> None:
         if self.camera is None:
-            self.notify("No camera was given (start with --camera N or --camera VIDEO).", severity="warning")
+            self.notify(self.labels["no_camera"], severity="warning")
             return
         self.query_one("#thumb").loading = True
         self.load(self.camera)
@@ -377,12 +373,12 @@ class ItrApp(App[None]):
         try:
             path = self.transcript.save(Path.cwd())
         except OSError as exc:
-            self.notify(f"Cannot save the transcript: {exc}", severity="error")
+            self.notify(self.labels.text("not_saved", error=exc), severity="error")
             return
-        self.notify(f"Transcript saved: {path}")
+        self.notify(self.labels.text("saved", path=path))
 
     def action_help(self) -> None:
-        self.push_screen(HelpScreen())
+        self.push_screen(HelpScreen(self.labels))
 
     def action_ask_quit(self) -> None:
         """A bare q quits only when pressed twice (a word typed after the dialogue ended, such as
@@ -392,7 +388,13 @@ class ItrApp(App[None]):
             self.exit()
             return
         self._quit_asked = now
-        self.notify("Press q again to quit (Ctrl+Q quits at once).", timeout=QUIT_AGAIN)
+        self.notify(self.labels["quit_again"], timeout=QUIT_AGAIN)
 
     def action_leave_input(self) -> None:
-        self.query_one("#candidates", DataTable).focus()
+        """Esc: out of the answer box, and the plain keys act (r, o, c, t, ?, q) until a key that
+        is not one of them is typed (it goes back into the box, with that key)."""
+        screen = self.screen
+        if isinstance(screen, MainScreen):
+            screen.keys = True
+            self.set_focus(None)
+            self.notify(self.labels["keys_mode"], timeout=6)

@@ -5,26 +5,53 @@ from __future__ import annotations
 import json
 import time
 from dataclasses import dataclass, field
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 from itr_engine import Engine, Scene, SceneObject, Session, position
 from itr_engine.defaults import DEFAULT_PERCEPTION
 from itr_engine.descriptions import name_of, what_it_is, word
-from itr_engine.metrics import (
-    category,
-    flow_attributes,
-    mean_expected,
-    noq_category,
-    predict_questions,
-    scene_workload,
-)
+from itr_engine.metrics import WorkloadReport, category, flow_workload, mean_expected, noq_category, predict_questions
 
 if TYPE_CHECKING:
     from .picture import Picture
 
-__all__ = ["Loaded", "Row", "bundled_scene", "load_source", "rows_for"]
+__all__ = ["Labels", "Loaded", "Row", "bundled_scene", "labels", "load_source", "rows_for"]
+
+
+class Labels:
+    """The app's own words in one locale (``labels.yaml``), English for any it leaves out."""
+
+    def __init__(self, locale: str, own: dict[str, Any], english: dict[str, Any]) -> None:
+        self.locale = locale
+        self._words = {**english, **own}
+        # what the box takes after the end: this locale's words and the English ones (people mix)
+        self.commands: dict[str, str] = {**english["commands"], **own.get("commands", {})}
+
+    def __getitem__(self, key: str) -> str:
+        return str(self._words[key])
+
+    def text(self, key: str, **fields: Any) -> str:
+        return self[key].format(**fields)
+
+    def count(self, key: str, n: int, **fields: Any) -> str:
+        """The singular or plural form of ``key`` for ``n`` (filled in with ``count=n``)."""
+        singular, plural = self._words[key]
+        return str(singular if n == 1 else plural).format(count=n, **fields)
+
+    def table(self, key: str) -> dict[str, str]:
+        return {str(k): str(v) for k, v in self._words[key].items()}
+
+
+@lru_cache(maxsize=8)
+def labels(locale: str | None = None) -> Labels:
+    """The app's words in ``locale`` (``None``: English)."""
+    import yaml
+
+    data = cast(dict[str, Any], yaml.safe_load(Path(__file__).with_name("labels.yaml").read_text("utf-8")))
+    return Labels(locale or "en", data.get(locale or "en", {}), data["en"])
 
 
 def bundled_scene() -> Path:
@@ -39,7 +66,7 @@ class Loaded:
     source: str
     picture: Picture
     scene: Scene
-    workload: dict[str, Any]
+    workload: WorkloadReport  # over the attributes the flow asks about
     #: Questions the dialogue would ask for each object as the target: worked out with the
     #: look-ahead, after the first question is on screen (a dialogue played per object)
     predicted: dict[int, int] | None = None
@@ -57,8 +84,7 @@ def load_source(source: str | int, engine: Engine, *, backend: str = DEFAULT_PER
 
     started = prefetch.take(source, backend)
     picture, scene = started.result() if started is not None else prefetch.read(source, backend)
-    workload = scene_workload(scene, flow_attributes(engine.flow.spec, scene))
-    return Loaded(str(source), picture, scene, workload)
+    return Loaded(str(source), picture, scene, flow_workload(scene, engine))
 
 
 @dataclass(frozen=True)
@@ -70,7 +96,7 @@ class Row:
     w: float
     asks: int | None  # None until it is worked out
     level: int
-    words: str
+    words: str  # what the category says of the object ("very hard", to single out), in the app's locale
     color: str
 
 
@@ -94,16 +120,14 @@ def _what(obj: SceneObject, locale: str) -> str:
 
 def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[Row]:
     """The candidate list: numbered in the order the dialogue holds them, in ``locale``'s words."""
-    by_id = {o["id"]: o for o in loaded.workload["objects"]}
     rows = []
     for n, cid in enumerate(candidates, start=1):
         obj = loaded.scene.by_id(cid)
-        info = by_id[cid]
-        cat = info["category"]
-        what = _what(obj, locale)
+        figures = loaded.workload.by_id(cid)
+        cat = category(figures.category.level, locale)
         asks = loaded.predicted.get(cid, 0) if loaded.predicted is not None else None
-        rows.append(Row(n, cid, what, position(obj, loaded.scene, locale), info["W"], asks, cat["level"],
-                        cat["words"], cat["color"]))
+        rows.append(Row(n, cid, _what(obj, locale), position(obj, loaded.scene, locale), figures.W, asks, cat.level,
+                        cat.object, cat.color))
     return rows
 
 
@@ -121,17 +145,18 @@ class Outlook:
     scene_words: str
 
 
-def outlook(loaded: Loaded, engine: Engine, session: Session) -> Outlook:
+def outlook(loaded: Loaded, engine: Engine, session: Session, locale: str | None = None) -> Outlook:
+    words = labels(locale)
     remaining = mean_expected(engine, session) if not session.finished else 0.0
     level = noq_category(max(1, round(remaining))) if remaining > 0 else 1
     cat = category(level)
-    sentence = "done" if session.finished else (f"{remaining:.1f} more questions expected" if remaining else
-                                                "no more questions: just confirm")
-    sc = loaded.workload.get("scene_clutter")  # absent for a scene with no objects
-    if sc is None:
-        return Outlook(0.0, 1, remaining, level, sentence, cat.color, category(1).color, "no objects")
-    scat = category(sc["category"]["level"])
-    return Outlook(sc["value"], scat.level, remaining, level, sentence, cat.color, scat.color, scat.words)
+    sentence = words["done"] if session.finished else (words.text("expected", count=f"{remaining:.1f}") if remaining
+                                                       else words["just_confirm"])
+    clutter = loaded.workload.scene_clutter  # None for a scene with no objects
+    if clutter is None:
+        return Outlook(0.0, 1, remaining, level, sentence, cat.color, category(1).color, words["no_objects"])
+    scat = category(clutter.category.level, locale)
+    return Outlook(clutter.value, scat.level, remaining, level, sentence, cat.color, scat.color, scat.words)
 
 
 @dataclass

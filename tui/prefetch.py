@@ -279,8 +279,8 @@ def start_from_argv(argv: list[str]) -> None:
         args, _ = p.parse_known_args(argv)
     except SystemExit:
         return
-    if args.camera is not None or any(a in ("-h", "--help") for a in argv) or not terminal():
-        return  # (no terminal: the app will not start, and says so)
+    if args.camera is not None or any(a in ("-h", "--help") for a in argv):
+        return
     if args.source is None:
         from importlib import resources
 

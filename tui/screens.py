@@ -1,35 +1,60 @@
-"""The modal screens: open another image (a file picker) and help."""
+"""The screens: the main one (where every letter is text unless the person left the answer box
+with Esc), and the modal ones: open another image (a file picker) and help."""
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
+from textual import events
 from textual.app import ComposeResult
-from textual.binding import Binding
+from textual.binding import ActiveBinding, Binding
 from textual.containers import Horizontal, Vertical
-from textual.screen import ModalScreen
+from textual.screen import ModalScreen, Screen
 from textual.widgets import Button, DirectoryTree, Input, Label, Static
 
-__all__ = ["HelpScreen", "OpenScreen"]
+from .model import Labels
 
-HELP = """\
-[b]Finding an object[/b]
-The robot asks short questions. Answer in a word: a shape (circle, square, rectangle,
-triangle), a colour, yes or no, left or right, or the number of a choice. Misspellings
-are fine. [b]repeat[/b] asks again, [b]back[/b] goes back in a menu, [b]quit[/b] stops.
+__all__ = ["KEYS", "HelpScreen", "MainScreen", "OpenScreen"]
 
-[b]Keys[/b] (Esc leaves the answer box; Ctrl works from anywhere)
-  r / Ctrl+R   start the dialogue again        o / Ctrl+O   open another image
-  c            take a camera frame (--camera)  t / Ctrl+T   save the transcript
-  ? / F1       this help                       q q / Ctrl+Q quit
-  Tab          accept the suggested word       1-9          pick a numbered option
+#: The plain keys that act once the person has left the answer box (Esc), and nowhere else.
+KEYS = ("r", "o", "c", "t", "question_mark", "q")
 
-[b]The screen[/b]
-Left: the scene, candidates outlined and numbered as in the list, others dimmed, the
-object found outlined in green. Below it: how cluttered the scene is, and how many
-questions are still expected. Right: the candidates with their workload W (thesis
-Equations 1-5), the questions this dialogue would ask for each, and the category.
-"""
+
+class MainScreen(Screen[None]):
+    """The app's screen. A printable key that reaches it from outside a text box (the candidate
+    list clicked, an option button, nothing focused) is typed into the answer box: a person who
+    believes they are typing an answer never opens the file picker with the o of "no". Only
+    after Esc (``keys``) do the plain keys of :data:`KEYS` act. The footer's words are the app's
+    locale's."""
+
+    def __init__(self, labels: Labels, answer: str) -> None:
+        super().__init__(id="_default")
+        self.labels = labels
+        self.answer = answer  # the id of the answer box
+        self.keys = False
+
+    def on_key(self, event: events.Key) -> None:
+        if not event.is_printable or isinstance(self.focused, Input):
+            return
+        if self.keys and event.key in KEYS:
+            return  # to the app's binding
+        event.stop()
+        event.prevent_default()
+        box = self.query_one(f"#{self.answer}", Input)
+        box.focus()
+        box.insert_text_at_cursor(event.character or "")
+
+    def on_descendant_focus(self, event: events.DescendantFocus) -> None:
+        if isinstance(event.widget, Input):
+            self.keys = False
+
+    @property
+    def active_bindings(self) -> dict[str, ActiveBinding]:
+        words = self.labels.table("keys")
+        return {key: active._replace(binding=dataclasses.replace(
+                    active.binding, description=words.get(active.binding.action, active.binding.description)))
+                for key, active in super().active_bindings.items()}
 
 
 class HelpScreen(ModalScreen[None]):
@@ -40,10 +65,14 @@ class HelpScreen(ModalScreen[None]):
                             border: round $accent; background: $surface; padding: 0 1; }
     """
 
+    def __init__(self, labels: Labels) -> None:
+        super().__init__()
+        self.labels = labels
+
     def compose(self) -> ComposeResult:
         with Vertical():
-            yield Static(HELP)
-            yield Button("Close", id="close", variant="primary")
+            yield Static(self.labels["help"])
+            yield Button(self.labels["close"], id="close", variant="primary")
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
         self.dismiss(None)
@@ -62,18 +91,19 @@ class OpenScreen(ModalScreen[str | None]):
     OpenScreen Horizontal { height: auto; }
     """
 
-    def __init__(self, start: Path) -> None:
+    def __init__(self, start: Path, labels: Labels) -> None:
         super().__init__()
         self.start = start
+        self.labels = labels
 
     def compose(self) -> ComposeResult:
         with Vertical():
-            yield Label("Open an image (PNG, JPEG, ...) or a scene JSON: type a path, or Tab to pick a file.")
-            yield Input(placeholder=f"path/to/image.jpg (relative to {self.start})", id="path")
+            yield Label(self.labels["open_label"])
+            yield Input(placeholder=self.labels.text("open_placeholder", folder=self.start), id="path")
             yield DirectoryTree(str(self.start), id="tree")
             with Horizontal():
-                yield Button("Open", id="open", variant="primary")
-                yield Button("Cancel", id="cancel")
+                yield Button(self.labels["open_button"], id="open", variant="primary")
+                yield Button(self.labels["cancel"], id="cancel")
 
     def on_directory_tree_file_selected(self, event: DirectoryTree.FileSelected) -> None:
         self.dismiss(str(event.path))

@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
-from ..defaults import DEFAULT_DIALOG
+from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..errors import ItrError
 
 if TYPE_CHECKING:
@@ -28,6 +28,8 @@ def add_commands(sub: Any) -> None:
     chat.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help="flow file or packaged flow name "
                       f"(default: {DEFAULT_DIALOG}; --dialog thesis gives the thesis method)")
     chat.add_argument("--locale", help="prompt language, one the flow has (e.g. fr)")
+    chat.add_argument("--backend", default=DEFAULT_PERCEPTION, help="perception backend for an image (default "
+                      f"{DEFAULT_PERCEPTION})")
     chat.add_argument("--transcript", metavar="FILE", help="append every turn to FILE as JSON lines")
     chat.set_defaults(func=lambda args, io: cmd_chat(args, io.stdin, io.out))
 
@@ -50,7 +52,7 @@ def cmd_chat(args: argparse.Namespace, stdin: TextIO, out: TextIO) -> int:
     from ..sources import read_scene, source_of
 
     engine = Engine.from_yaml(args.dialog)
-    scene = read_scene(source_of(args.scene))
+    scene = read_scene(source_of(args.scene), backend=args.backend)
     session = engine.start(scene, locale=args.locale)
     with contextlib.ExitStack() as stack:
         log = stack.enter_context(Path(args.transcript).open("a", encoding="utf-8")) if args.transcript else None

@@ -13,11 +13,11 @@ __all__ = ["add_commands"]
 def add_commands(sub: Any) -> None:
     val = sub.add_parser("validate", help="check flow files", description="Check flow files; print "
                          "file:line:col: message for every problem. Exit 0 if all are valid, 1 if not.")
-    val.add_argument("flows", nargs="+", metavar="FLOW.yaml")
+    val.add_argument("flows", nargs="+", metavar="FLOW", help="a flow file, or a packaged flow's name (thesis)")
     val.set_defaults(func=lambda args, io: cmd_validate(args, io.out, io.err))
 
     graph = sub.add_parser("graph", help="a flow as a Mermaid state diagram")
-    graph.add_argument("flow", metavar="FLOW.yaml")
+    graph.add_argument("flow", metavar="FLOW", help="a flow file, or a packaged flow's name (thesis)")
     graph.add_argument("--exits", action="store_true", help="also draw the nomatch/quit/max_questions/empty exits")
     graph.set_defaults(func=lambda args, io: cmd_graph(args, io.out))
 

@@ -9,17 +9,20 @@ from collections.abc import Sequence
 from importlib import import_module
 from typing import Any, NamedTuple, TextIO
 
+from .. import __version__
 from ..errors import FlowError, ItrError
 
 __all__ = ["main"]
 
 EPILOG = """examples:
   itr tui                                        the terminal app on the bundled scene
-  itr tui examples/scenes/figure23.jpg --dialog thesis
-  itr chat examples/scenes/figure6.json          talk through the thesis dialogue
+  itr tui examples/scenes/figure23.jpg --dialog thesis   the thesis method (the default flow is adaptive)
+  itr tui examples/scenes/kitchen_table.json --dialog kitchen --locale fr   a kitchen, in French
+  itr chat examples/scenes/figure6.json          the same dialogue on a plain terminal (adaptive flow)
+  itr chat examples/scenes/figure6.json --dialog thesis   the thesis method: shape, colour, halving
   itr chat examples/scenes/figure6.json --dialog menu --transcript talk.jsonl
   itr validate my_flow.yaml                      file:line:col: message for each problem
-  itr graph dialogs/thesis.yaml > thesis.mmd     Mermaid state diagram
+  itr graph thesis > thesis.mmd                  a flow (a file, or a packaged flow's name) as a Mermaid diagram
   itr test tests/conversations/*.yaml            run scripted conversations
   itr bench engine --sessions 10000              memory per session, time per turn
   itr perceive examples/scenes/figure23.jpg --draw found.png   the blocks in a photo
@@ -50,14 +53,15 @@ def _parser(command: str | None = None) -> argparse.ArgumentParser:
                                 "(shape? colour? is it on the left?) until it finds the object you mean.",
                                 epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--debug", action="store_true", help="show a traceback on errors")
+    p.add_argument("--version", action="version", version=f"itr {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
     tui = sub.add_parser("tui", help="the terminal app (the main job): scene, candidates, workload, dialogue",
                          description="The Textual app: the scene drawn in the terminal, the candidates with their "
                          "workload, a clutter indicator and the dialogue. 'itr tui --help' shows its options.",
                          add_help=False)
-    tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--camera N|VIDEO] "
-                     "[--backend NAME] [--ascii] [--debug]")
+    tui.add_argument("rest", nargs=argparse.REMAINDER, help="IMAGE|SCENE.json [--dialog FLOW] [--locale LOCALE] "
+                     "[--camera N|VIDEO] [--backend NAME] [--ascii] [--debug]")
     for group in [GROUPS[command]] if command in GROUPS else dict.fromkeys(GROUPS.values()):
         import_module(f"{__package__}.{group}").add_commands(sub)
     _own_errors(sub)
@@ -114,9 +118,10 @@ def _tui(argv: list[str], io: Streams) -> int:
     """``itr tui``: the Textual app (tui/, installed as itr_tui), imported only for this command.
     (mypy checks tui/ on its own, but cannot map the package name onto that folder: pyproject.)"""
     try:
-        from itr_tui.prefetch import start_from_argv
+        from itr_tui.prefetch import start_from_argv, terminal
 
-        start_from_argv(argv)  # read the scene while Textual is imported
+        if terminal():  # (without one the app does not start, and says so)
+            start_from_argv(argv)  # read the scene while Textual is imported
         from itr_tui import main as tui_main
     except ModuleNotFoundError as exc:
         if exc.name not in ("textual", "rich", "itr_tui"):

@@ -33,10 +33,11 @@ def add_commands(sub: Any) -> None:
                    "the thesis' V = 1/(s h)); V = 1 / the product of how many objects share each value")
     w.set_defaults(func=lambda args, io: cmd_workload(args, io.out))
 
-    c = sub.add_parser("clutter", help="Feature Congestion clutter of an image or a folder",
+    c = sub.add_parser("clutter", help="Feature Congestion clutter of an image, a scene JSON or a folder",
                        description="Feature Congestion (Rosenholtz et al. 2007), agreeing with visual-clutter "
-                       "1.0.7. A folder is measured image by image into --csv, in parallel with --jobs.")
-    c.add_argument("image", metavar="IMAGE|DIR")
+                       "1.0.7. A scene JSON is drawn from its objects first, as itr tui shows it. A folder is "
+                       "measured image by image into --csv, in parallel with --jobs.")
+    c.add_argument("image", metavar="IMAGE|SCENE.json|DIR")
     c.add_argument("--json", action="store_true", help="one JSON document")
     c.add_argument("--unit-gain", action="store_true", help="MATLAB-faithful pyramid (no gain of 2 per level)")
     c.add_argument("--csv", metavar="OUT.csv", help="with a folder: write one row per image here")
@@ -63,55 +64,81 @@ def _attributes(args: argparse.Namespace) -> tuple[str, ...] | None:
 def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
     from ..descriptions import describe
     from ..engine import Engine
-    from ..metrics import measure, scene_workload
-    from ..metrics.predict import flow_attributes, predict_questions
-    from ..metrics.workload import THESIS_ATTRIBUTES
+    from ..metrics import category, flow_workload, format_w
+    from ..metrics.predict import predict_questions
+    from ..metrics.report import THESIS_ATTRIBUTES
+    from ..metrics.workload import workload_report
     from ..sources import read_scene, source_of
 
     scene = read_scene(source_of(args.scene), backend=args.backend)
     engine = Engine.from_yaml(args.dialog)
-    asked = _attributes(args) or flow_attributes(engine.flow.spec, scene)
-    attributes = None if asked == THESIS_ATTRIBUTES else asked  # None: the thesis' own table
-    report = measure("workload", scene) if attributes is None else scene_workload(scene, attributes)
+    chosen = _attributes(args)
+    report = flow_workload(scene, engine) if chosen is None else workload_report(scene, chosen)
     predicted = predict_questions(engine, scene)
-    report["predicted_with"] = args.dialog
-    for o in report["objects"]:
-        o["predicted_questions"] = predicted[o["id"]]
     if args.json:
-        print(json.dumps(report), file=out)
+        data = report.to_dict()
+        data["predicted_with"] = args.dialog
+        for o in data["objects"]:
+            o["predicted_questions"] = predicted[o["id"]]
+        print(json.dumps(data), file=out)
         return 0
-    if attributes is None:
-        print(f"{'id':>3} {'shape':<10}{'colour':<8}{'s':>3}{'h':>3}{'a':>3}{'V':>9}{'E':>10}{'C':>9}{'W':>11}"
-              f"{'asks':>6}  category (W)", file=out)
-    else:
-        print(f"{'id':>3} {'object':<24}" + "".join(f"{a[:8]:>9}" for a in attributes)
-              + f"{'a':>3}{'V':>9}{'E':>10}{'C':>9}{'W':>11}{'asks':>6}  category (W)", file=out)
-    for o in report["objects"]:
-        cat = o["category"]
-        if attributes is None:
-            head = f"{o['id']:>3} {o['shape']:<10}{o['color']:<8}{o['s']:>3}{o['h']:>3}"
-        else:
-            words = describe(scene.by_id(o["id"]), scene).removeprefix("the ").split(" at ")[0]
-            head = f"{o['id']:>3} {words[:23]:<24}" + "".join(f"{o['shared'][a]:>9}" for a in attributes)
-        print(f"{head}{o['alpha']:>3}{o['V']:>9.4f}{o['E']:>10.6f}{o['C']:>9.4f}{o['W']:>11.4f}"
-              f"{o['predicted_questions']:>6}  {cat['level']} {cat['words']} ({cat['sentence']})", file=out)
+    thesis = report.attributes == THESIS_ATTRIBUTES
+    head = ["id", "shape", "colour", "s", "h"] if thesis else ["id", "object", *report.attributes]
+    rows = [[*head, "a", "V", "E", "C", "W", "asks", f"{category(1).single_out} (W)"]]
+    for o in report.objects:
+        what = [o.shape, o.color, str(o.s), str(o.h)] if thesis else \
+            [describe(scene.by_id(o.id), scene).removeprefix("the ").split(" at ")[0],
+             *(str(o.shared[a]) for a in report.attributes)]
+        cat = o.category
+        rows.append([str(o.id), *what, str(o.alpha), f"{o.V:.4f}", f"{o.E:.6f}", f"{o.C:.4f}", format_w(o.W),
+                     str(predicted[o.id]), f"{cat.level} {cat.object} ({cat.questions} questions with the thesis' "
+                     "method)"])
+    words = {1, 2} if thesis else {1}  # left-aligned: words; numbers to the right
+    for line in _columns(rows, left=words | {len(rows[0]) - 1}):
+        print(line, file=out)
     print(f"asks: the questions {args.dialog} asks for that object, found by running it with truthful answers; "
-          "category (W): Table 10's workload category, with the questions the thesis' own method (shape, colour, "
-          "halving) needed for such objects (Table 11)", file=out)
-    for key, label in (("scene_clutter", "scene clutter (Eq. 3)"), ("averaged_object_clutter",
-                                                                     "averaged object clutter")):
-        if key in report:
-            v = report[key]
-            print(f"{label}: {v['value']:.4f}, category {v['category']['level']} {v['category']['words']}", file=out)
+          "to single out (W): Table 10's workload category, with the questions the thesis' own method (shape, "
+          "colour, halving) needed for such objects (Table 11); W = e^C, written 1.0×10⁵ for 100000", file=out)
+    for label, clutter in (("scene clutter (Eq. 3)", report.scene_clutter),
+                           ("averaged object clutter", report.averaged_object_clutter)):
+        if clutter is not None:
+            print(f"{label}: {clutter.value:.4f}, category {clutter.category.level} {clutter.category.words}",
+                  file=out)
     return 0
 
 
+def _columns(rows: list[list[str]], *, left: set[int]) -> list[str]:
+    """``rows`` as lines of columns as wide as their widest cell, two spaces apart (so no two
+    columns ever run together); the columns in ``left`` are aligned left, the others right."""
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+    return ["  ".join(cell.ljust(w) if i in left else cell.rjust(w) for i, (cell, w) in enumerate(zip(row, widths,
+                                                                                                      strict=True)))
+            .rstrip() for row in rows]
+
+
 def _measure(path: str, unit_gain: bool) -> dict[str, Any]:
+    """An image file's Feature Congestion; a scene JSON's, on the scene drawn as ``itr tui`` draws it."""
     from ..metrics.congestion import FeatureCongestion
+    from ..sources import is_scene_file
 
     t0 = time.perf_counter()
-    result = FeatureCongestion(unit_gain=unit_gain).measure(None, path)
+    image: Any = path
+    if is_scene_file(path):
+        from ..perception import render_scene
+        from ..scene import Scene
+
+        image = render_scene(Scene.load(path))
+    result = FeatureCongestion(unit_gain=unit_gain).measure(None, image)
     return {"image": path, **result, "seconds": round(time.perf_counter() - t0, 3)}
+
+
+def _digest(path: Path) -> str | None:
+    """The SHA-256 of an image file (None for a scene JSON, drawn, never a reference image)."""
+    import hashlib
+
+    from ..sources import is_scene_file
+
+    return None if is_scene_file(str(path)) else hashlib.sha256(path.read_bytes()).hexdigest()
 
 
 def _one_thread() -> None:
@@ -136,7 +163,7 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
 
         result = _measure(str(src), args.unit_gain)
 
-        result["scale"] = clutter_scale(result["feature_congestion"])
+        result["scale"] = clutter_scale(result["feature_congestion"], digest=_digest(src))
         if args.json:
             print(json.dumps(result), file=out)
         else:

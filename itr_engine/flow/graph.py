@@ -14,14 +14,15 @@ def _id(name: str) -> str:
 
 
 def _label(text: str) -> str:
-    return text.replace(":", " ").replace('"', "'")
+    """``text`` fit for a Mermaid label: no colon (it ends a label) or double quote, one space between words."""
+    return " ".join(text.replace(":", " ").replace('"', "'").split())
 
 
 def mermaid(flow: FlowSpec, *, exits: bool = False) -> str:
     """Mermaid ``stateDiagram-v2`` text; ``exits`` adds the nomatch/quit/max_questions edges."""
     lines = ["stateDiagram-v2", f"    %% flow {flow.name} ({flow.file})"]
     for state in flow.states.values():
-        kind = f"final: {state.outcome}" if state.final else state.kind
+        kind = f"final, {state.outcome}" if state.final else state.kind
         lines.append(f'    state "{state.name} ({_label(kind)})" as {_id(state.name)}')
     lines.append(f"    [*] --> {_id(flow.start)}")
     for state in flow.states.values():

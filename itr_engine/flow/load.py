@@ -17,7 +17,7 @@ from .spec import FlowSpec, MenuOption, StateSpec, TransitionSpec
 from .states import read_retries, read_state
 from .words import read_vocabulary
 
-__all__ = ["load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
+__all__ = ["flow_path", "load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
 
 FLOW_KEYS = ("flow", "version", "description", "locale", "max_questions", "policy", "on_flow_change", "start",
              "retries", "exits", "subflows", "states", "vocabulary", "descriptions", "parser")
@@ -46,9 +46,22 @@ def packaged_flow(name: str) -> FsPath:
     return FsPath(str(path))
 
 
-def load_flow(path: str | FsPath) -> FlowSpec:
-    """Load and check the flow file at ``path`` (subflows included)."""
-    return _load_file(FsPath(path), ())
+def flow_path(flow: str | FsPath) -> FsPath:
+    """Where the flow ``flow`` is: a flow file's path, or a packaged flow's name (``thesis``,
+    ``thesis.yaml``) when no file of that name is here. Every command and call that takes a flow
+    takes either."""
+    path = FsPath(flow)
+    if path.exists() or len(path.parts) != 1 or path.suffix not in ("", ".yaml"):
+        return path
+    if path.stem in packaged_flows():
+        return packaged_flow(path.stem)
+    raise FlowValidationError([Problem(str(flow), 1, 1, "cannot read flow: no such file, and no packaged flow of "
+                                                        f"that name (packaged: {', '.join(packaged_flows())})")])
+
+
+def load_flow(flow: str | FsPath) -> FlowSpec:
+    """Load and check a flow (a file's path or a packaged flow's name, :func:`flow_path`), subflows included."""
+    return _load_file(flow_path(flow), ())
 
 
 def _read(path: FsPath) -> str:

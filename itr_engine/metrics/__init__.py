@@ -2,6 +2,9 @@
 
 Built-ins (``itr_engine.metrics`` entry points): ``workload`` (thesis Equations 1-5,
 :mod:`.workload`) and ``feature_congestion`` (Rosenholtz et al., :mod:`.congestion`).
+A flow's own figures (over the attributes it asks about: what ``itr tui`` shows):
+``flow_workload(scene, engine_or_flow) -> WorkloadReport`` (:mod:`.report`; ``to_dict()`` for
+JSON); ``scene_workload(scene)`` is the thesis' shape and colour, as a dict.
 Names are imported on first use (:mod:`itr_engine.lazy`).
 """
 
@@ -14,19 +17,21 @@ from ..lazy import exports
 if TYPE_CHECKING:
     from .base import Metric, measure
     from .congestion import feature_congestion
-    from .predict import expected_questions, flow_attributes, mean_expected, predict_questions
+    from .predict import expected_questions, flow_attributes, flow_workload, mean_expected, predict_questions
+    from .report import Clutter, ObjectWorkload, WorkloadReport, format_w
     from .reproduction import reproduce
     from .tables import Category, category, noq_category, workload_category
     from .workload import scene_workload
 
 _HOMES = {"Metric": "base", "measure": "base", "feature_congestion": "congestion", "expected_questions": "predict",
-          "flow_attributes": "predict", "mean_expected": "predict", "predict_questions": "predict",
-          "reproduce": "reproduction",
+          "flow_attributes": "predict", "flow_workload": "predict", "mean_expected": "predict",
+          "predict_questions": "predict", "Clutter": "report", "ObjectWorkload": "report", "WorkloadReport": "report",
+          "format_w": "report", "reproduce": "reproduction",
           "Category": "tables", "category": "tables", "noq_category": "tables", "workload_category": "tables",
           "scene_workload": "workload"}
 
-__all__ = ["Category", "Metric", "category", "expected_questions", "feature_congestion", "flow_attributes",
-           "mean_expected", "measure",
+__all__ = ["Category", "Clutter", "Metric", "ObjectWorkload", "WorkloadReport", "category", "expected_questions",
+           "feature_congestion", "flow_attributes", "flow_workload", "format_w", "mean_expected", "measure",
            "noq_category", "predict_questions", "reproduce", "scene_workload", "workload_category"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

@@ -1,10 +1,12 @@
-"""Predicted workload: the questions a flow and its policy would ask, found by running them."""
+"""A flow's workload: the attributes it asks about and the figures over them
+(:func:`flow_workload`), and the questions it and its policy would ask, found by running them."""
 
 from __future__ import annotations
 
 import statistics
 
 from ..engine import Engine
+from ..flow.load import load_flow
 from ..flow.spec import FlowSpec
 from ..inquiry.attribute import AttributeKind
 from ..inquiry.registry import find
@@ -12,9 +14,10 @@ from ..policies.base import asked_attributes
 from ..scene import Scene
 from ..session import Session
 from ..simulate import play
-from .workload import THESIS_ATTRIBUTES
+from .report import THESIS_ATTRIBUTES, WorkloadReport
+from .workload import workload_report
 
-__all__ = ["expected_questions", "flow_attributes", "mean_expected", "predict_questions"]
+__all__ = ["expected_questions", "flow_attributes", "flow_workload", "mean_expected", "predict_questions"]
 
 
 def flow_attributes(flow: FlowSpec, scene: Scene) -> tuple[str, ...]:
@@ -28,6 +31,15 @@ def flow_attributes(flow: FlowSpec, scene: Scene) -> tuple[str, ...]:
             asked_attributes(scene.objects, state.order) if state.prompts else []
         out += [a for a in names if a not in out]
     return tuple(out) or THESIS_ATTRIBUTES
+
+
+def flow_workload(scene: Scene, flow: Engine | FlowSpec | str) -> WorkloadReport:
+    """The workload figures ``flow`` gives ``scene`` (what ``itr tui`` and ``itr workload --dialog``
+    show): V, E, C, W and category per object over the attributes the flow asks about here
+    (:func:`flow_attributes`), and the scene's clutter. ``flow``: an :class:`Engine`, a loaded
+    :class:`FlowSpec`, or a flow file's path or packaged name (``"kitchen"``)."""
+    spec = flow.flow.spec if isinstance(flow, Engine) else flow if isinstance(flow, FlowSpec) else load_flow(flow)
+    return workload_report(scene, flow_attributes(spec, scene))
 
 
 def predict_questions(engine: Engine, scene: Scene, *, prior: dict[int, float] | None = None) -> dict[int, int]:

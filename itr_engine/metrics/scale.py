@@ -13,10 +13,14 @@ from typing import Any
 __all__ = ["clutter_scale"]
 
 
-def clutter_scale(value: float) -> dict[str, Any]:
-    """The reference images nearest below and above ``value``, and a sentence saying so."""
+def clutter_scale(value: float, *, digest: str | None = None) -> dict[str, Any]:
+    """The reference images nearest below and above ``value``, and a sentence saying so. ``digest``
+    is the SHA-256 of the image measured: a reference image is never placed beside itself (its
+    entry is left out, and ``itself`` names it)."""
     text = (Path(__file__).resolve().parent.parent / "data" / "clutter_scale.json").read_text("utf-8")
-    scale: list[dict[str, Any]] = json.loads(text)["scale"]
+    entries: list[dict[str, Any]] = json.loads(text)["scale"]
+    itself = next((s for s in entries if digest is not None and s.get("sha256") == digest), None)
+    scale = [s for s in entries if s is not itself]
     below = [s for s in scale if s["value"] <= value]
     above = [s for s in scale if s["value"] > value]
     low, high = (below[-1] if below else None), (above[0] if above else None)
@@ -27,4 +31,6 @@ def clutter_scale(value: float) -> dict[str, Any]:
     else:
         assert low is not None
         where = f"above {low['what']} ({low['value']:.2f}), the most cluttered reference image"
-    return {"below": low, "above": high, "sentence": where}
+    if itself is not None:
+        where += f"; it is the reference image {itself['what']} ({itself['value']:.2f} with visual-clutter)"
+    return {"below": low, "above": high, "itself": itself, "sentence": where}

@@ -33,25 +33,39 @@ def _meanings() -> dict[str, Any]:
 
 @dataclass(frozen=True)
 class Category:
-    """A clutter category 1-5 with what it means to a person."""
+    """A clutter category 1-5 with what it means to a person, in one language."""
 
     level: int
-    words: str  # Table 6
+    words: str  # Table 6: what it says of a scene ("Extremely Cluttered")
     short: str
     color: str  # hex, green (1) to red (5)
     questions: str  # Table 11's range of questions to expect
+    object: str = ""  # what it says of one object, read before ``single_out``: "very hard" (to single out)
+    single_out: str = "to single out"
 
     @property
     def sentence(self) -> str:
         return str(_meanings()["sentence"]).format(short=self.short, questions=self.questions)
 
+    @property
+    def object_words(self) -> str:
+        """What the category says of one object: "very hard to single out"."""
+        return f"{self.object} {self.single_out}"
+
     def to_dict(self) -> dict[str, Any]:
-        return {"level": self.level, "words": self.words, "color": self.color, "sentence": self.sentence}
+        return {"level": self.level, "words": self.words, "object_words": self.object_words, "color": self.color,
+                "sentence": self.sentence}
 
 
-def category(level: int) -> Category:
-    info = _meanings()["categories"][level]
-    return Category(level, str(info["words"]), str(info["short"]), str(info["color"]), str(info["questions"]))
+def category(level: int, locale: str | None = None) -> Category:
+    """Category ``level`` (1-5), its words in ``locale`` (``data/categories.yaml``; English by
+    default, and for whatever a locale leaves out)."""
+    meanings = _meanings()
+    info = meanings["categories"][level]
+    there = meanings.get("locales", {}).get(locale or "en", {})
+    own = {**info, **there.get("categories", {}).get(level, {})}
+    return Category(level, str(own["words"]), str(info["short"]), str(info["color"]), str(info["questions"]),
+                    str(own["object"]), str(there.get("single_out", meanings["single_out"])))
 
 
 def _lowest_fitting(value: float, uppers: list[float]) -> int:

@@ -14,13 +14,15 @@ from __future__ import annotations
 import math
 import sys
 from collections import Counter
+from types import MappingProxyType
 from typing import Any
 
 from ..scene import UNKNOWN, Scene, SceneObject
+from .report import THESIS_ATTRIBUTES, Clutter, ObjectWorkload, WorkloadReport
 from .tables import category, tables, upper_category, workload_category
 
-__all__ = ["THESIS_ATTRIBUTES", "WorkloadMetric", "clutter_of", "ease", "object_workload", "scene_workload",
-           "variability", "workload"]
+__all__ = ["THESIS_ATTRIBUTES", "WorkloadMetric", "clutter_of", "ease", "scene_workload", "variability", "workload",
+           "workload_report"]
 
 
 def variability(s: int, h: int) -> float:
@@ -45,10 +47,6 @@ def workload(c: float) -> float:
     return math.exp(c) if c < math.log(MAX_W) else MAX_W
 
 
-#: The attributes the thesis asks about, and so the workload's default.
-THESIS_ATTRIBUTES = ("shape", "color")
-
-
 def _shared(scene: Scene, attributes: tuple[str, ...]) -> dict[int, dict[str, int]]:
     """For each object, how many objects share its value of each attribute. A value that is
     ``unknown`` cannot be asked about, so every object of the scene counts as sharing it."""
@@ -58,37 +56,38 @@ def _shared(scene: Scene, attributes: tuple[str, ...]) -> dict[int, dict[str, in
             for o in scene.objects}
 
 
-def object_workload(obj: SceneObject, s: int, h: int, shared: dict[str, int] | None = None) -> dict[str, Any]:
-    """One object's V, E, C, W: the thesis' s and h, or ``shared`` (attribute -> objects sharing it)."""
-    v = 1.0 / math.prod(shared.values()) if shared else variability(s, h)
+def _object(obj: SceneObject, shared: dict[str, int]) -> ObjectWorkload:
+    v = 1.0 / math.prod(shared.values())
     e = ease(v, obj.alpha)
     c = clutter_of(e)
     w = workload(c)
-    cat = category(workload_category(w))
-    out = {"id": obj.id, "shape": obj.shape, "color": obj.color, "alpha": obj.alpha, "s": s, "h": h,
-           "V": v, "E": e, "C": c, "W": w, "category": cat.to_dict()}
-    if shared is not None:
-        out["shared"] = dict(shared)
-    return out
+    return ObjectWorkload(obj.id, obj.shape, obj.color, obj.alpha, MappingProxyType(dict(shared)), v, e, c, w,
+                          category(workload_category(w)))
+
+
+def workload_report(scene: Scene, attributes: tuple[str, ...] = THESIS_ATTRIBUTES) -> WorkloadReport:
+    """Every object's V, E, C, W and category over ``attributes``; the scene's clutter and
+    averaged object clutter (:func:`~itr_engine.metrics.flow_workload` chooses the attributes
+    a flow asks about)."""
+    if not isinstance(attributes, tuple | list) or not all(isinstance(a, str) for a in attributes):
+        raise TypeError(f"the workload is computed over attribute names, not {type(attributes).__name__}; "
+                        "for a flow's (an Engine's) figures, call itr_engine.metrics.flow_workload(scene, engine)")
+    attributes = tuple(attributes)
+    shared = _shared(scene, attributes)
+    objects = tuple(_object(o, shared[o.id]) for o in scene.objects)
+    if not objects:
+        return WorkloadReport(attributes, (), None, None)
+    c_scene = clutter_of(sum(o.E for o in objects))
+    averaged = sum(o.C for o in objects) / len(objects)
+    return WorkloadReport(attributes, objects,
+                          Clutter(c_scene, category(upper_category(c_scene, "scene_clutter_upper"))),
+                          Clutter(averaged, category(upper_category(averaged, "averaged_object_clutter_upper"))))
 
 
 def scene_workload(scene: Scene, attributes: tuple[str, ...] = THESIS_ATTRIBUTES) -> dict[str, Any]:
-    """Per object V, E, C, W and category over ``attributes`` (the thesis' shape and colour by
-    default); the scene's clutter and averaged object clutter."""
-    shared = _shared(scene, attributes)
-    objects = [object_workload(o, shared[o.id].get("shape", 1), shared[o.id].get("color", 1),
-                               shared[o.id] if attributes != THESIS_ATTRIBUTES else None)
-               for o in scene.objects]
-    out: dict[str, Any] = {"objects": objects}
-    if objects:
-        c_scene = clutter_of(sum(o["E"] for o in objects))
-        averaged = sum(o["C"] for o in objects) / len(objects)
-        out["scene_clutter"] = {"value": c_scene,
-                                "category": category(upper_category(c_scene, "scene_clutter_upper")).to_dict()}
-        out["averaged_object_clutter"] = {
-            "value": averaged,
-            "category": category(upper_category(averaged, "averaged_object_clutter_upper")).to_dict()}
-    return out
+    """:func:`workload_report` as JSON (the thesis' shape and colour by default): per object V, E,
+    C, W and category, the scene's clutter and averaged object clutter."""
+    return workload_report(scene, attributes).to_dict()
 
 
 class WorkloadMetric:

@@ -92,7 +92,7 @@ async def test_cluttered_bundled_scene_with_the_adaptive_flow() -> None:
         await _say(pilot, "yes")
         assert app.session.result is not None and app.session.result.object is not None
         assert app.session.result.object.id == hidden.id
-        assert "Extremely Cluttered" in str(app.query_one("#candidates", DataTable).get_row_at(0)[-1])
+        assert "5 very hard" in str(app.query_one("#candidates", DataTable).get_row_at(0)[-1])  # to single out
 
 
 async def test_an_unreadable_image_from_the_picker_keeps_the_scene(tmp_path: Path) -> None:

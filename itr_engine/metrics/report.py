@@ -1,0 +1,103 @@
+"""The workload report: what :func:`~itr_engine.metrics.flow_workload` gives, as typed values.
+
+A :class:`WorkloadReport` holds one :class:`ObjectWorkload` per object (thesis Equations 1, 2,
+4 and 5 over the attributes a flow asks about) and the scene's two clutter figures
+(:class:`Clutter`: Equation 3 and the averaged object clutter, Section 3.5.2). Every value is
+frozen; ``to_dict()`` gives the JSON of ``itr workload --json`` and the protocol's ``workload``.
+:func:`format_w` writes a workload for a person (W = e^C grows past millions).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from .tables import Category
+
+__all__ = ["THESIS_ATTRIBUTES", "Clutter", "ObjectWorkload", "WorkloadReport", "format_w"]
+
+#: The attributes the thesis asks about, and so the workload's default.
+THESIS_ATTRIBUTES = ("shape", "color")
+
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def format_w(w: float) -> str:
+    """W for a person, at most 9 characters: three significant digits below 1000 ("1.22",
+    "46.5", "475"), above that a power of ten ("1.0×10⁵", "3.2×10⁷")."""
+    if round(w) < 1000:
+        return f"{w:.2f}" if w < 9.995 else f"{w:.1f}" if w < 99.95 else f"{w:.0f}"
+    mantissa, exponent = f"{w:.1e}".split("e")
+    return f"{mantissa}×10{str(int(exponent)).translate(_SUPERSCRIPT)}"
+
+
+@dataclass(frozen=True)
+class ObjectWorkload:
+    """One object's figures. ``shared``: for each attribute the flow asks about, how many objects
+    share this one's value (itself included); V = 1 / their product (the thesis' 1 / (s h) for
+    shape and colour), E = V / 2^alpha, C = 1 / (M E), W = e^C; ``category``: Table 10's for W."""
+
+    id: int
+    shape: str
+    color: str
+    alpha: int
+    shared: Mapping[str, int]
+    V: float
+    E: float
+    C: float
+    W: float
+    category: Category
+
+    @property
+    def s(self) -> int:
+        """Objects of this one's shape (the thesis' s; 1 when shape is not asked about)."""
+        return self.shared.get("shape", 1)
+
+    @property
+    def h(self) -> int:
+        """Objects of this one's colour (the thesis' h; 1 when colour is not asked about)."""
+        return self.shared.get("color", 1)
+
+    def to_dict(self, *, thesis: bool = False) -> dict[str, Any]:
+        out = {"id": self.id, "shape": self.shape, "color": self.color, "alpha": self.alpha, "s": self.s,
+               "h": self.h, "V": self.V, "E": self.E, "C": self.C, "W": self.W, "category": self.category.to_dict()}
+        if not thesis:
+            out["shared"] = dict(self.shared)
+        return out
+
+
+@dataclass(frozen=True)
+class Clutter:
+    """A scene-wide clutter figure and its Table 13 category."""
+
+    value: float
+    category: Category
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"value": self.value, "category": self.category.to_dict()}
+
+
+@dataclass(frozen=True)
+class WorkloadReport:
+    """The workload of every object over ``attributes``, and the scene's clutter (both ``None``
+    for a scene with no objects)."""
+
+    attributes: tuple[str, ...]
+    objects: tuple[ObjectWorkload, ...]
+    scene_clutter: Clutter | None
+    averaged_object_clutter: Clutter | None
+
+    def by_id(self, object_id: int) -> ObjectWorkload:
+        return next(o for o in self.objects if o.id == object_id)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON: ``objects`` (with ``shared`` unless the attributes are the thesis' shape and
+        colour), ``attributes``, and ``scene_clutter``, ``averaged_object_clutter`` when there are objects."""
+        thesis = self.attributes == THESIS_ATTRIBUTES
+        out: dict[str, Any] = {"objects": [o.to_dict(thesis=thesis) for o in self.objects],
+                               "attributes": list(self.attributes)}
+        if self.scene_clutter is not None and self.averaged_object_clutter is not None:
+            out["scene_clutter"] = self.scene_clutter.to_dict()
+            out["averaged_object_clutter"] = self.averaged_object_clutter.to_dict()
+        return out

@@ -1,6 +1,8 @@
 """Question policies (``itr_engine.policies`` entry points): which inquiry to make next.
 
-Built-ins: ``fixed`` (the flow's order, as the thesis) and ``information_gain``.
+Built-ins: ``fixed`` (the flow's order, as the thesis) and ``information_gain``. A policy's
+location cut is an :class:`Inquiry` ``("location", axis, threshold, side, members)``;
+:func:`cuts` and :func:`median_cut` build them from the candidates (docs/plugins.md).
 :func:`optimal_questions` gives the exact optimum of the same repertoire, for benchmarks.
 Names are imported on first use (:mod:`itr_engine.lazy`).
 """
@@ -12,13 +14,15 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .base import Inquiry, Policy, partition
+    from .base import Inquiry, Policy, cuts, median_cut, partition
     from .builtin import FixedPolicy, InformationGainPolicy
     from .optimum import optimal_questions
 
-_HOMES = {"Inquiry": "base", "Policy": "base", "partition": "base", "FixedPolicy": "builtin",
+_HOMES = {"Inquiry": "base", "Policy": "base", "cuts": "base", "median_cut": "base", "partition": "base",
+          "FixedPolicy": "builtin",
           "InformationGainPolicy": "builtin", "optimal_questions": "optimum"}
 
-__all__ = ["FixedPolicy", "InformationGainPolicy", "Inquiry", "Policy", "optimal_questions", "partition"]
+__all__ = ["FixedPolicy", "InformationGainPolicy", "Inquiry", "Policy", "cuts", "median_cut", "optimal_questions",
+           "partition"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

@@ -41,6 +41,7 @@ class MainScreen(Screen[None]):
             return  # to the app's binding
         event.stop()
         event.prevent_default()
+        self.keys = False  # at once: the keys that follow, before the box has the focus, are text too
         box = self.query_one(f"#{self.answer}", Input)
         box.focus()
         box.insert_text_at_cursor(event.character or "")

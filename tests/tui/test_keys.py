@@ -7,7 +7,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from itr_tui import ItrApp
-from itr_tui.screens import OpenScreen
+from itr_tui.screens import MainScreen, OpenScreen
+from textual import events
 from textual.widgets import DataTable, Footer, Input, RichLog, Static
 
 from ..conftest import SCENES
@@ -101,6 +102,14 @@ async def test_letters_typed_outside_the_box_go_into_it_unless_the_person_presse
         assert app.focused is answer and answer.value == "s"
         await pilot.press("o")  # in the box: text again
         assert answer.value == "so" and len(app.screen_stack) == 1
+        answer.value = ""
+        await pilot.press("escape")
+        screen = app.screen
+        assert isinstance(screen, MainScreen) and screen.keys
+        for c in "hello":  # one burst, as a terminal sends it: each key before the box has the focus
+            screen.on_key(events.Key(c, c))
+        await _ready(pilot)
+        assert answer.value == "hello" and len(app.screen_stack) == 1, answer.value  # the o was a key
 
 
 async def test_an_option_button_with_the_focus_passes_letters_to_the_box() -> None:

@@ -61,9 +61,9 @@ class CandidateList(DataTable[str | Text]):
             self.add_columns(c["number"], c["what"], c["w"], c["asks"], category(1, self.labels.locale).single_out)
 
     def show(self, rows: list[Row]) -> None:
-        self._headed()  # (the app may show rows as it mounts, before this list's own mount)
         self._rows = rows
-        self.clear()
+        self.clear(columns=True)  # the columns too: each keeps the width of the widest cell it ever had
+        self._headed()
         cells = []
         for row in rows:
             known = row.asks if row.asks is not None else self._predicted.get(row.object_id)

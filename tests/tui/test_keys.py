@@ -132,6 +132,7 @@ async def test_the_apps_own_words_are_in_its_locale() -> None:
         assert headers[-1] == "à distinguer" and "objet, où" in headers
         badges = [str(table.get_row_at(i)[-1]) for i in range(table.row_count)]
         assert all(("facile" in b or "difficile" in b) and "Cluttered" not in b for b in badges), badges
+        assert table.virtual_size.width <= table.scrollable_content_region.width  # longer words, still no cut
         indicator = str(app.query_one("#indicator", Static).render())
         assert "Scène" in indicator and "encombr" in indicator and "Cluttered" not in indicator
         assert app.title == "itr : lequel voulez-vous dire ?" and _answer(app).placeholder == "votre réponse"
@@ -168,3 +169,11 @@ async def test_a_kitchens_workload_is_readable_and_every_row_and_column_is_in_vi
         assert table.virtual_size.width <= table.scrollable_content_region.width  # no column cut off
         assert table.virtual_size.height <= table.scrollable_content_region.height  # every row in view
         assert app.query_one("#dialogue", RichLog).region.height >= 8
+    app = ItrApp(str(SCENES / "kitchen_table.json"), dialog="kitchen", measure=False, locale="fr")
+    async with app.run_test(size=(200, 40)) as pilot:  # wide first (as a first frame drawn before its layout)
+        await _ready(pilot)
+        table = app.query_one("#candidates", DataTable)
+        for size in ((120, 36), (100, 30), (160, 40)):
+            await pilot.resize_terminal(*size)
+            await _ready(pilot)
+            assert table.virtual_size.width <= table.scrollable_content_region.width, size

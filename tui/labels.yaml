@@ -47,10 +47,7 @@ en:
   cancel: Cancel
   help: |
     [b]Finding an object[/b]
-    The robot asks short questions. Answer in a word: a shape (circle, square, rectangle,
-    triangle), a colour, yes or no, left or right, or the number of a choice; or describe it
-    ("the red mug on the left"). Misspellings are fine. [b]repeat[/b] asks again, [b]back[/b]
-    goes back, [b]help[/b] says what you can answer, [b]quit[/b] stops.
+    The robot asks short questions. Answer in a word: a shape (circle, square, rectangle, triangle), a colour, yes or no, left or right, or the number of a choice; or describe it ("the red mug on the left"). Misspellings are fine. [b]repeat[/b] asks again, [b]back[/b] goes back, [b]help[/b] says what you can answer, [b]quit[/b] stops.
 
     [b]Keys[/b] (Esc leaves the answer box; Ctrl works from anywhere)
       Tab or →     take the suggested word         1-9          pick a numbered option
@@ -60,13 +57,7 @@ en:
     The plain keys act only after Esc: while you type, every letter is text.
 
     [b]The screen[/b]
-    Left: the scene, candidates outlined and numbered as in the list, others dimmed, the
-    object found outlined in green. Below it: how cluttered the scene is (thesis Table 6),
-    and how many questions are still expected. Right: the candidates with their workload W
-    (thesis Equations 1-5, over what this dialogue asks about; 1.0×10⁵ is 100000), the
-    questions this dialogue would ask for each ("asks"), and how hard each is to single
-    out: 1 very easy (the thesis' method needed 1-2 questions for such objects), 2 easy
-    (3-4), 3 not so easy (5-6), 4 hard (7-8), 5 very hard (9 or more).
+    Left: the scene, candidates outlined and numbered as in the list, others dimmed, the object found outlined in green. Below it: how cluttered the scene is (thesis Table 6), and how many questions are still expected. Right: the candidates with their workload W (thesis Equations 1-5, over what this dialogue asks about; 1.0×10⁵ is 100000), the questions this dialogue would ask for each ("asks"), and how hard each is to single out: 1 very easy (the thesis' method needed 1-2 questions for such objects), 2 easy (3-4), 3 not so easy (5-6), 4 hard (7-8), 5 very hard (9 or more).
 fr:
   title: "itr : lequel voulez-vous dire ?"
   reading: Lecture de la scène...
@@ -108,27 +99,17 @@ fr:
   cancel: Annuler
   help: |
     [b]Trouver un objet[/b]
-    Le robot pose de courtes questions. Répondez d'un mot : une forme (rond, carré,
-    rectangle, triangle), une couleur, oui ou non, gauche ou droite, ou le numéro d'un choix ;
-    ou décrivez-le (« la tasse rouge à gauche »). Les fautes de frappe passent. [b]répète[/b]
-    redemande, [b]retour[/b] revient en arrière, [b]aide[/b] dit ce que vous pouvez répondre,
-    [b]quitter[/b] arrête.
+    Le robot pose de courtes questions. Répondez d'un mot : une forme (rond, carré, rectangle, triangle), une couleur, oui ou non, gauche ou droite, ou le numéro d'un choix ; ou décrivez-le (« la tasse rouge à gauche »). Les fautes de frappe passent. [b]répète[/b] redemande, [b]retour[/b] revient en arrière, [b]aide[/b] dit ce que vous pouvez répondre, [b]quitter[/b] arrête.
 
     [b]Touches[/b] (Échap quitte la zone de réponse ; Ctrl marche partout)
-      Tab ou →     prendre le mot suggéré          1-9          choisir une option numérotée
+      Tab ou →     prendre le mot suggéré          1-9          une option numérotée
       r / Ctrl+R   recommencer le dialogue         o / Ctrl+O   ouvrir une autre image
-      c            prendre une image (--camera)    t / Ctrl+T   enregistrer la transcription
+      c            prendre une image (--camera)    t / Ctrl+T   sauver la transcription
       ? / F1       cette aide                      q q / Ctrl+Q quitter
     Les touches simples n'agissent qu'après Échap : pendant que vous tapez, chaque lettre est du texte.
 
     [b]L'écran[/b]
-    À gauche : la scène, les candidats entourés et numérotés comme dans la liste, les autres
-    assombris, l'objet trouvé entouré de vert. Dessous : l'encombrement de la scène (tableau 6
-    de la thèse) et le nombre de questions encore attendues. À droite : les candidats, leur
-    charge W (équations 1-5 de la thèse, sur ce que ce dialogue demande ; 1.0×10⁵ vaut
-    100000), les questions que ce dialogue poserait pour chacun et la difficulté à le
-    distinguer : 1 très facile (la méthode de la thèse demandait 1-2 questions pour de tels
-    objets), 2 facile (3-4), 3 moins facile (5-6), 4 difficile (7-8), 5 très difficile (9 ou plus).
+    À gauche : la scène, les candidats entourés et numérotés comme dans la liste, les autres assombris, l'objet trouvé entouré de vert. Dessous : l'encombrement de la scène (tableau 6 de la thèse) et le nombre de questions encore attendues. À droite : les candidats, leur charge W (équations 1-5 de la thèse, sur ce que ce dialogue demande ; 1.0×10⁵ vaut 100000), les questions que ce dialogue poserait pour chacun et la difficulté à le distinguer : 1 très facile (la méthode de la thèse demandait 1-2 questions pour de tels objets), 2 facile (3-4), 3 moins facile (5-6), 4 difficile (7-8), 5 très difficile (9 ou plus).
 es:
   title: "itr: ¿cuál quiere decir?"
   reading: Leyendo la escena...
@@ -170,23 +151,14 @@ es:
   cancel: Cancelar
   help: |
     [b]Encontrar un objeto[/b]
-    El robot hace preguntas cortas. Responda con una palabra: una forma (círculo, cuadrado,
-    rectángulo, triángulo), un color, sí o no, izquierda o derecha, o el número de una opción;
-    o descríbalo («la taza roja de la izquierda»). Las faltas de ortografía valen. [b]repite[/b]
-    pregunta otra vez, [b]atrás[/b] vuelve, [b]ayuda[/b] dice qué puede responder, [b]salir[/b] termina.
+    El robot hace preguntas cortas. Responda con una palabra: una forma (círculo, cuadrado, rectángulo, triángulo), un color, sí o no, izquierda o derecha, o el número de una opción; o descríbalo («la taza roja de la izquierda»). Las faltas de ortografía valen. [b]repite[/b] pregunta otra vez, [b]atrás[/b] vuelve, [b]ayuda[/b] dice qué puede responder, [b]salir[/b] termina.
 
     [b]Teclas[/b] (Esc sale de la caja de respuesta; Ctrl funciona en todas partes)
-      Tab o →      tomar la palabra sugerida       1-9          elegir una opción numerada
+      Tab o →      tomar la palabra sugerida       1-9          una opción numerada
       r / Ctrl+R   empezar de nuevo                o / Ctrl+O   abrir otra imagen
       c            tomar un fotograma (--camera)   t / Ctrl+T   guardar la transcripción
       ? / F1       esta ayuda                      q q / Ctrl+Q salir
     Las teclas simples solo actúan tras Esc: mientras escribe, cada letra es texto.
 
     [b]La pantalla[/b]
-    Izquierda: la escena, los candidatos rodeados y numerados como en la lista, los demás
-    atenuados, el objeto encontrado rodeado de verde. Debajo: lo recargada que está la escena
-    (tabla 6 de la tesis) y cuántas preguntas se esperan aún. Derecha: los candidatos, su
-    carga W (ecuaciones 1-5 de la tesis, sobre lo que este diálogo pregunta; 1.0×10⁵ es
-    100000), las preguntas que este diálogo haría para cada uno y lo difícil que es
-    distinguirlo: 1 muy fácil (el método de la tesis necesitaba 1-2 preguntas para objetos así),
-    2 fácil (3-4), 3 menos fácil (5-6), 4 difícil (7-8), 5 muy difícil (9 o más).
+    Izquierda: la escena, los candidatos rodeados y numerados como en la lista, los demás atenuados, el objeto encontrado rodeado de verde. Debajo: lo recargada que está la escena (tabla 6 de la tesis) y cuántas preguntas se esperan aún. Derecha: los candidatos, su carga W (ecuaciones 1-5 de la tesis, sobre lo que este diálogo pregunta; 1.0×10⁵ es 100000), las preguntas que este diálogo haría para cada uno y lo difícil que es distinguirlo: 1 muy fácil (el método de la tesis necesitaba 1-2 preguntas para objetos así), 2 fácil (3-4), 3 menos fácil (5-6), 4 difícil (7-8), 5 muy difícil (9 o más).

@@ -137,6 +137,7 @@ def test_ctrl_c_while_the_tui_starts_is_one_line(monkeypatch: pytest.MonkeyPatch
         raise KeyboardInterrupt
 
     monkeypatch.setattr(prefetch, "start_from_argv", interrupted)
+    monkeypatch.setattr(prefetch, "terminal", lambda: True)  # (without one, nothing is started)
     err = io.StringIO()
     assert main(["tui"], stderr=err) == 130
     assert err.getvalue() == "interrupted\n"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+
 from itr_tui import ItrApp
 
 from ..conftest import SCENES
@@ -11,6 +12,7 @@ from ..conftest import SCENES
 async def _settle(pilot) -> None:  # type: ignore[no-untyped-def]
     await pilot.pause()  # the look-ahead and the clutter worker start once the prompt is painted
     await pilot.app.workers.wait_for_complete()
+    pilot.app.query_one("#answer").cursor_blink = False  # the box has the focus: a blinking cursor is a coin toss
     await pilot.pause()
 
 

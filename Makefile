@@ -17,7 +17,7 @@ $(BIN)/itr: pyproject.toml
 # An editable install compiles nothing, and where PYTHONDONTWRITEBYTECODE is set nothing is ever
 # written: every command would compile the modules it imports again (50-80 ms a start). A wheel
 # install compiles them; so does this (Python recompiles in memory any module edited since).
-COMPILE = $(BIN)/python -m compileall -q itr_engine tui plugins >/dev/null
+COMPILE = $(BIN)/python -m compileall -q itr_engine itr_tui plugins >/dev/null
 bytecode: setup
 	@$(COMPILE)
 
@@ -27,7 +27,7 @@ run: setup bytecode
 	$(BIN)/itr tui $(SCENE)
 
 lint: setup
-	$(BIN)/ruff check itr_engine tui tests examples plugins
+	$(BIN)/ruff check itr_engine itr_tui tests examples plugins
 	$(BIN)/mypy
 
 services:

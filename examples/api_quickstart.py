@@ -2,7 +2,7 @@
 
 from itr_engine import Engine, Scene, SceneObject
 
-engine = Engine.from_yaml("dialogs/thesis.yaml")     # Engine.default() = packaged thesis flow
+engine = Engine.from_yaml("thesis")     # a packaged flow by name, or a file; Engine.default() = the thesis flow
 # scene = engine.perceive("examples/scenes/figure23.jpg")   # or a BGR array, a camera index, a video
 scene = Scene(width=640, height=480, objects=[
     SceneObject(id=0, shape="square", color="red", bbox=(10, 20, 50, 50)),

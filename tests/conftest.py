@@ -32,7 +32,7 @@ from itr_engine.cli.main import main  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "examples" / "scenes"
-DIALOGS = ROOT / "dialogs"
+DIALOGS = ROOT / "itr_engine" / "dialogs"
 
 
 def run(*argv: str, stdin: str = "") -> tuple[int, str, str]:

@@ -89,7 +89,7 @@ def test_the_cycle_finder_finds_a_cycle() -> None:
 
 
 def test_no_module_is_over_400_lines() -> None:
-    long = {str(p.relative_to(ROOT)): n for p in [*PACKAGE.rglob("*.py"), *(ROOT / "tui").rglob("*.py")]
+    long = {str(p.relative_to(ROOT)): n for p in [*PACKAGE.rglob("*.py"), *(ROOT / "itr_tui").rglob("*.py")]
             if (n := len(p.read_text("utf-8").splitlines())) > MAX_LINES}
     assert long == {}
 
@@ -116,3 +116,14 @@ def test_every_package_is_listed_for_the_wheel() -> None:
     listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text("utf-8"))["tool"]["setuptools"]["packages"])
     found = {".".join(p.parent.relative_to(ROOT).parts) for p in PACKAGE.rglob("__init__.py")}
     assert found - listed == set()
+
+
+def test_every_package_lies_where_its_name_says() -> None:
+    """Only then is an editable install a plain path entry: for a package kept in a folder of
+    another name setuptools needs its import hook, which it announces at every install ("Please
+    be careful with folders in your working directory...") and ``site`` loads at every start."""
+    import tomllib
+
+    setuptools = tomllib.loads((ROOT / "pyproject.toml").read_text("utf-8"))["tool"]["setuptools"]
+    assert setuptools.get("package-dir", {}) in ({}, {"": "."})
+    assert [p for p in setuptools["packages"] if not (ROOT / p.replace(".", "/") / "__init__.py").is_file()] == []

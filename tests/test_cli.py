@@ -129,9 +129,8 @@ def test_ctrl_c_while_the_tui_starts_is_one_line(monkeypatch: pytest.MonkeyPatch
     line and status 130, as for every other command, not a traceback."""
     import io
 
-    from itr_tui import prefetch
-
     from itr_engine.cli.main import main
+    from itr_tui import prefetch
 
     def interrupted(argv: list[str]) -> None:
         raise KeyboardInterrupt

@@ -220,7 +220,7 @@ def host_parsers(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[No
 def test_a_host_brings_its_own_reference_parser(host_parsers: None) -> None:
     from itr_engine import FlowError, PluginError
 
-    text = (SCENES.parent.parent / "dialogs" / "kitchen.yaml").read_text("utf-8")
+    text = (SCENES.parent.parent / "itr_engine" / "dialogs" / "kitchen.yaml").read_text("utf-8")
     engine = Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: colour_words"))
     session = engine.start(KITCHEN)
     assert session.answer("colour green").candidates == [13, 15]  # read by the host's parser

@@ -115,8 +115,7 @@ def main(argv: Sequence[str] | None = None, *, stdin: TextIO | None = None, stdo
 
 
 def _tui(argv: list[str], io: Streams) -> int:
-    """``itr tui``: the Textual app (tui/, installed as itr_tui), imported only for this command.
-    (mypy checks tui/ on its own, but cannot map the package name onto that folder: pyproject.)"""
+    """``itr tui``: the Textual app (the package ``itr_tui``), imported only for this command."""
     try:
         from itr_tui.prefetch import start_from_argv, terminal
 

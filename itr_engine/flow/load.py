@@ -31,7 +31,7 @@ def _digest(text: str) -> str:
 
 
 def packaged_flows() -> list[str]:
-    """Names of the flows shipped in ``dialogs/``."""
+    """Names of the flows shipped in ``itr_engine/dialogs/``."""
     root = resources.files("itr_engine.dialogs")
     return sorted(p.name[:-5] for p in root.iterdir() if p.name.endswith(".yaml"))
 

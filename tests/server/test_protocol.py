@@ -246,7 +246,7 @@ def test_a_client_names_flows_and_never_reaches_a_file(tmp_path: Path) -> None:
     secret.write_text("SECRET_LINE: x:0:0\n")
     mine = tmp_path / "flows"
     mine.mkdir()
-    thesis = (ROOT / "dialogs" / "thesis.yaml").read_text()
+    thesis = (ROOT / "itr_engine" / "dialogs" / "thesis.yaml").read_text()
     (mine / "mine.yaml").write_text(thesis.replace("flow: thesis", "flow: mine"))
     with Client.spawn([*SERVE, "--stdio", "--store", "memory", "--flows", str(mine), "--flow", "mine"]) as client:
         assert client.request("flows")["flows"] == ["mine"]
@@ -269,7 +269,7 @@ def test_a_subflow_stays_inside_its_flows_folder(tmp_path: Path) -> None:
     (tmp_path / "outside.yaml").write_text("SECRET_LINE: x\n")
     inner = tmp_path / "flows"
     inner.mkdir()
-    text = (ROOT / "dialogs" / "menu.yaml").read_text()
+    text = (ROOT / "itr_engine" / "dialogs" / "menu.yaml").read_text()
     for ref in ("../outside.yaml", str(tmp_path / "outside.yaml"), "../../../../etc/passwd"):
         (inner / "m.yaml").write_text(text.replace("find: thesis.yaml", f"find: {ref}"))
         with pytest.raises(FlowError, match="outside this flow's folder") as caught:

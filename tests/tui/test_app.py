@@ -5,12 +5,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from itr_tui import ItrApp
-from itr_tui.app import OptionButton
-from itr_tui.thumbnail import Thumbnail
 from textual.widgets import DataTable, Input, RichLog, Static
 
 from itr_engine import Scene
+from itr_tui import ItrApp
+from itr_tui.app import OptionButton
+from itr_tui.thumbnail import Thumbnail
 
 from ..conftest import ROOT, SCENES
 
@@ -187,10 +187,9 @@ async def test_camera_is_a_video_file(tmp_path: Path) -> None:
 
 
 def test_ascii_thumbnail_has_no_colour() -> None:
+    from itr_engine.perception import render_scene
     from itr_tui.picture import Marks, cells
     from itr_tui.thumbnail import RAMP
-
-    from itr_engine.perception import render_scene
 
     scene = Scene.load(SCENES / "figure6.json")
     rgb, labels = cells(render_scene(scene), scene, Marks(tuple(scene.ids)), 40, 12)
@@ -408,10 +407,9 @@ async def test_the_candidates_say_where_perception_is_unsure() -> None:
 async def test_the_questions_each_candidate_asks_are_filled_in_by_the_look_ahead() -> None:
     """The first frame does not wait for a dialogue played per object: "asks" is pending (…)
     until the look-ahead, started after the paint, has worked them out."""
-    from itr_tui.widgets import PENDING
-
     from itr_engine import Engine
     from itr_engine.metrics import predict_questions
+    from itr_tui.widgets import PENDING
 
     app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
     async with app.run_test(size=(120, 36)) as pilot:

@@ -13,9 +13,10 @@ import random
 from pathlib import Path
 
 import pytest
+from textual.widgets import Input, RichLog
+
 from itr_tui import ItrApp
 from itr_tui.app import OptionButton
-from textual.widgets import Input, RichLog
 
 from ..conftest import ROOT, SCENES
 

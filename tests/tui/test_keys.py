@@ -6,10 +6,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from itr_tui import ItrApp
-from itr_tui.screens import MainScreen, OpenScreen
 from textual import events
 from textual.widgets import DataTable, Footer, Input, RichLog, Static
+
+from itr_tui import ItrApp
+from itr_tui.screens import MainScreen, OpenScreen
 
 from ..conftest import SCENES
 

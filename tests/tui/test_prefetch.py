@@ -1,4 +1,4 @@
-"""The scene is read while the app starts (tui/prefetch.py), and what it reads is what the app
+"""The scene is read while the app starts (itr_tui/prefetch.py), and what it reads is what the app
 would have read; a bad file is reported by the app as it always was."""
 
 from __future__ import annotations
@@ -7,11 +7,11 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from itr_tui import prefetch
-from itr_tui.model import bundled_scene, load_source
 
 from itr_engine import ImageError
 from itr_engine.defaults import DEFAULT_PERCEPTION
+from itr_tui import prefetch
+from itr_tui.model import bundled_scene, load_source
 
 from ..conftest import SCENES
 
@@ -57,8 +57,9 @@ def test_an_error_read_ahead_reaches_the_app_as_its_own(tmp_path: Path) -> None:
 async def test_a_scene_read_ahead_is_in_the_first_frame() -> None:
     """When the reading started before Textual is done, the app shows it as it mounts: the first
     question is in the first frame, and no loading worker runs."""
-    from itr_tui import ItrApp
     from textual.widgets import RichLog
+
+    from itr_tui import ItrApp
 
     prefetch.start_from_argv([])
     started = prefetch.peek(str(bundled_scene()), DEFAULT_PERCEPTION)

@@ -129,14 +129,14 @@ def test_ctrl_c_while_the_tui_starts_is_one_line(monkeypatch: pytest.MonkeyPatch
     line and status 130, as for every other command, not a traceback."""
     import io
 
-    from itr_tui import prefetch
-
     from itr_engine.cli.main import main
+    from itr_tui import prefetch
 
     def interrupted(argv: list[str]) -> None:
         raise KeyboardInterrupt
 
     monkeypatch.setattr(prefetch, "start_from_argv", interrupted)
+    monkeypatch.setattr(prefetch, "terminal", lambda: True)  # (without one, nothing is started)
     err = io.StringIO()
     assert main(["tui"], stderr=err) == 130
     assert err.getvalue() == "interrupted\n"

@@ -12,13 +12,13 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import yaml
 
 from ..errors import CategoriesError
 from ..files import read_text_capped
-from ..yaml12 import Yaml12Loader, _FastLoader
+from ..yaml12 import Yaml12Loader, _FastLoader, load_yaml12
 
 __all__ = ["FORMAT", "LEVELS", "Categories", "Category", "load_categories", "read_categories", "thesis_categories"]
 
@@ -40,13 +40,28 @@ class Category:
     color: str  # hex, green (1) to red (5)
     questions: str  # the range of questions to expect ("3-4", "9 or more")
     questions_by: str = "the thesis' method"
+    object: str = ""  # what it says of one object, read before ``single_out``: "very hard" (to single out)
+    single_out: str = "to single out"
 
     @property
     def sentence(self) -> str:
         return f"{self.short}: {self.questions} questions with {self.questions_by}"
 
+    @property
+    def object_words(self) -> str:
+        """What the category says of one object: "very hard to single out"."""
+        return f"{self.object} {self.single_out}"
+
     def to_dict(self) -> dict[str, Any]:
-        return {"level": self.level, "words": self.words, "color": self.color, "sentence": self.sentence}
+        return {"level": self.level, "words": self.words, "object_words": self.object_words, "color": self.color,
+                "sentence": self.sentence}
+
+
+@lru_cache(maxsize=1)
+def _words() -> dict[str, Any]:
+    """``data/category_words.yaml``: what a level says of one object, and the words in other languages."""
+    text = resources.files("itr_engine").joinpath("data/category_words.yaml").read_text("utf-8")
+    return cast(dict[str, Any], load_yaml12(text))
 
 
 def _half_up(x: float) -> int:
@@ -68,11 +83,18 @@ class Categories:
     about: str = ""
     calibration: dict[str, Any] = field(default_factory=dict)
 
-    def category(self, level: int) -> Category:
+    def category(self, level: int, locale: str | None = None) -> Category:
+        """Level ``level`` with its words: this file's (English), or ``locale``'s where
+        ``data/category_words.yaml`` has them."""
         info = self.levels[level]
         lo, hi = self.questions[level]
         said = f"{lo:g} or more" if level == max(self.questions) else f"{lo:g}-{hi:g}" if lo != hi else f"{lo:g}"
-        return Category(level, info["words"], info["short"], info["color"], said, self.questions_by)
+        words = _words()
+        there = words.get("locales", {}).get(locale or "en", {})
+        own = there.get("levels", {}).get(level, {})
+        return Category(level, str(own.get("words", info["words"])), info["short"], info["color"], said,
+                        self.questions_by, str(own.get("object", words["objects"][level])),
+                        str(there.get("single_out", words["single_out"])))
 
     def fc_levels(self, value: float) -> list[int]:
         """The levels whose Feature Congestion range holds ``value`` (Table 8; they overlap)."""

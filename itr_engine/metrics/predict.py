@@ -1,17 +1,36 @@
-"""Predicted workload: the questions a flow and its policy would ask, found by running them."""
+"""A flow's workload: the attributes it asks about and the figures over them
+(:func:`flow_workload`), and the questions it and its policy would ask, found by running them."""
 
 from __future__ import annotations
 
 import statistics
 
 from ..engine import Engine
+from ..flow.load import load_flow
+from ..flow.spec import FlowSpec
 from ..scene import Scene
 from ..session import Session
 from ..simulate import play
 from .asked import flow_attributes
+from .categories import Categories
 from .outlook import expected_for
+from .report import WorkloadReport
+from .workload import workload_report
 
-__all__ = ["expected_questions", "flow_attributes", "mean_expected", "predict_questions"]
+__all__ = ["expected_questions", "flow_attributes", "flow_workload", "mean_expected", "predict_questions"]
+
+
+def flow_workload(scene: Scene, flow: Engine | FlowSpec | str, *,
+                  categories: Categories | None = None) -> WorkloadReport:
+    """The workload figures ``flow`` gives ``scene`` (what ``itr tui`` and ``itr workload --dialog``
+    show): V, E, C, W and category per object over the attributes the flow asks about here
+    (:func:`flow_attributes`), and the scene's clutter. ``flow``: an :class:`Engine` (its
+    categories unless ``categories`` is given), a loaded :class:`FlowSpec`, or a flow file's path
+    or packaged name (``"kitchen"``); ``categories``: default the thesis'."""
+    spec = flow.flow.spec if isinstance(flow, Engine) else flow if isinstance(flow, FlowSpec) else load_flow(flow)
+    if categories is None and isinstance(flow, Engine):
+        categories = flow.categories
+    return workload_report(scene, flow_attributes(spec, scene), categories=categories)
 
 
 def predict_questions(engine: Engine, scene: Scene, *, prior: dict[int, float] | None = None) -> dict[int, int]:

@@ -26,10 +26,10 @@ def tables() -> dict[str, Any]:
     return cast(dict[str, Any], load_yaml12(_text("thesis_tables.yaml")))
 
 
-def category(level: int, categories: Categories | None = None) -> Category:
-    """What level 1-5 means (Table 6's words, colour, questions to expect), by ``categories``
-    (default: the thesis')."""
-    return (categories or thesis_categories()).category(level)
+def category(level: int, locale: str | None = None, categories: Categories | None = None) -> Category:
+    """What level 1-5 means (Table 6's words, what it says of one object, colour, questions to
+    expect), by ``categories`` (default: the thesis'), in ``locale`` (default English)."""
+    return (categories or thesis_categories()).category(level, locale)
 
 
 def workload_category(w: float, categories: Categories | None = None) -> int:

@@ -1,5 +1,5 @@
 """``itr tui --connect``: the app as the screen of a running robot, on real ``itr serve --tcp``
-processes (tui/remote.py, tui/remote_app.py), driven with Pilot as a person would."""
+processes (itr_tui/remote.py, itr_tui/remote_app.py), driven with Pilot as a person would."""
 
 from __future__ import annotations
 
@@ -8,13 +8,13 @@ from collections.abc import Callable
 from pathlib import Path
 
 import pytest
-from itr_tui.launch import main as tui_main
-from itr_tui.remote import ATTACH, Link, Remote, parse_url
-from itr_tui.remote_app import RemoteApp
 from textual.coordinate import Coordinate
 from textual.widgets import DataTable, Input, RichLog, Static
 
 from itr_engine import ItrError
+from itr_tui.launch import main as tui_main
+from itr_tui.remote import ATTACH, Link, Remote, parse_url
+from itr_tui.remote_app import RemoteApp
 
 from ..conftest import SCENES
 from .conftest import BUNDLED, Robot

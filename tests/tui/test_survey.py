@@ -9,7 +9,6 @@ import shutil
 from pathlib import Path
 
 import pytest
-from itr_tui.survey import SurveyApp, survey_images
 from textual.widgets import Input, Static
 
 from itr_engine import ItrError
@@ -17,6 +16,7 @@ from itr_engine.cli.main import main
 from itr_engine.metrics import load_categories
 from itr_engine.metrics.survey_file import SurveyFile
 from itr_engine.simulate import truthful_answer
+from itr_tui.survey import SurveyApp, survey_images
 
 from ..conftest import SCENES
 

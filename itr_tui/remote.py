@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from itr_engine import Engine, ItrError, Prompt, ProtocolError, Result, Scene, SceneObject, Session
+from itr_engine.metrics import WorkloadReport
 from itr_engine.serve import Client
 
 from .model import Loaded, Outlook
@@ -297,8 +298,8 @@ class Remote:
         session = RemoteSession(self.link, sid, view)
         self.session = session
         self.engine = _same_engine(view)
-        return Loaded(f"session {sid[:8]}", _picture(view), Scene.from_dict(view["scene"], source="server"),
-                      view["workload"])
+        scene = Scene.from_dict(view["scene"], source="server")
+        return Loaded(f"session {sid[:8]}", _picture(view), scene, _workload(scene, view["workload"]))
 
     def _resolve(self, wanted: str) -> str:
         """The session to attach to: ``wanted``, or with ``newest`` the open session written
@@ -383,11 +384,21 @@ def _same_engine(view: dict[str, Any]) -> Engine | None:
     return engine
 
 
+def _workload(scene: Scene, sent: Any) -> WorkloadReport:
+    """The workload the server's view gives, as the app's typed report: worked out here over the
+    attributes the server's figures are over (the same equations on the same scene)."""
+    from itr_engine.metrics import workload_report
+
+    attributes = sent.get("attributes") if isinstance(sent, dict) else None
+    names = tuple(str(a) for a in attributes) if isinstance(attributes, list) and attributes else ("shape", "color")
+    return workload_report(scene, names)
+
+
 def outlook_unknown(loaded: Loaded) -> Outlook:
     """The indicator when the flow is not here to look ahead with: the scene's clutter only."""
     from itr_engine.metrics import category
 
-    sc = loaded.workload.get("scene_clutter")
-    scat = category(sc["category"]["level"] if sc else 1)
-    return Outlook(sc["value"] if sc else 0.0, scat.level, 0.0, 1, "not known here (the server's flow)",
+    sc = loaded.workload.scene_clutter
+    scat = category(sc.category.level if sc else 1)
+    return Outlook(sc.value if sc else 0.0, scat.level, 0.0, 1, "not known here (the server's flow)",
                    category(1).color, scat.color, scat.words if sc else "no objects")

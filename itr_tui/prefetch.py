@@ -17,13 +17,15 @@ from __future__ import annotations
 import argparse
 import os
 import struct
+import sys
 import threading
 from concurrent.futures import Future
 from typing import Any, NamedTuple
 
 from .picture import Grid, Marks, Picture
 
-__all__ = ["Reading", "done_within", "first_frame_shown", "peek", "read", "start", "start_from_argv", "take"]
+__all__ = ["Reading", "done_within", "first_frame_shown", "peek", "read", "start", "start_from_argv", "take",
+           "terminal"]
 
 _lock = threading.Lock()
 _pending: dict[tuple[str, str], Future[Reading]] = {}
@@ -246,6 +248,11 @@ def take(source: str | int, backend: str) -> Future[Reading] | None:
     """The reading started for ``source`` with ``backend``, if any (each is taken once)."""
     with _lock:
         return _pending.pop((str(source), backend), None)
+
+
+def terminal() -> bool:
+    """Whether ``itr tui`` has a terminal to read keys from and draw on (standard input and output)."""
+    return all(stream is not None and stream.isatty() for stream in (sys.__stdin__, sys.__stdout__))
 
 
 def start_from_argv(argv: list[str]) -> None:

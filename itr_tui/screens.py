@@ -1,0 +1,131 @@
+"""The screens: the main one (where every letter is text unless the person left the answer box
+with Esc), and the modal ones: open another image (a file picker) and help."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from textual import events
+from textual.app import ComposeResult
+from textual.binding import ActiveBinding, Binding
+from textual.containers import Horizontal, Vertical
+from textual.screen import ModalScreen, Screen
+from textual.widgets import Button, DirectoryTree, Input, Label, Static
+
+from .model import Labels
+
+__all__ = ["KEYS", "HelpScreen", "MainScreen", "OpenScreen"]
+
+#: The plain keys that act once the person has left the answer box (Esc), and nowhere else.
+KEYS = ("r", "o", "c", "t", "question_mark", "q")
+
+
+class MainScreen(Screen[None]):
+    """The app's screen. A printable key that reaches it from outside a text box (the candidate
+    list clicked, an option button, nothing focused) is typed into the answer box: a person who
+    believes they are typing an answer never opens the file picker with the o of "no". Only
+    after Esc (``keys``) do the plain keys of :data:`KEYS` act. The footer's words are the app's
+    locale's."""
+
+    def __init__(self, labels: Labels, answer: str) -> None:
+        super().__init__(id="_default")
+        self.labels = labels
+        self.answer = answer  # the id of the answer box
+        self.keys = False
+
+    def on_key(self, event: events.Key) -> None:
+        if not event.is_printable or isinstance(self.focused, Input):
+            return
+        if self.keys and event.key in KEYS:
+            return  # to the app's binding
+        event.stop()
+        event.prevent_default()
+        self.keys = False  # at once: the keys that follow, before the box has the focus, are text too
+        box = self.query_one(f"#{self.answer}", Input)
+        box.focus()
+        box.insert_text_at_cursor(event.character or "")
+
+    def on_descendant_focus(self, event: events.DescendantFocus) -> None:
+        if isinstance(event.widget, Input):
+            self.keys = False
+
+    @property
+    def active_bindings(self) -> dict[str, ActiveBinding]:
+        words = self.labels.table("keys")
+        return {key: active._replace(binding=dataclasses.replace(
+                    active.binding, description=words.get(active.binding.action, active.binding.description)))
+                for key, active in super().active_bindings.items()}
+
+
+class HelpScreen(ModalScreen[None]):
+    BINDINGS = [Binding("escape,q,question_mark", "dismiss", "Close")]
+    DEFAULT_CSS = """
+    HelpScreen { align: center middle; }
+    HelpScreen > Vertical { width: 90; max-width: 100%; height: auto; max-height: 100%;
+                            border: round $accent; background: $surface; padding: 0 1; }
+    """
+
+    def __init__(self, labels: Labels) -> None:
+        super().__init__()
+        self.labels = labels
+
+    def compose(self) -> ComposeResult:
+        with Vertical():
+            yield Static(self.labels["help"])
+            yield Button(self.labels["close"], id="close", variant="primary")
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        self.dismiss(None)
+
+
+class OpenScreen(ModalScreen[str | None]):
+    """Pick an image (or a scene JSON) to open; the app checks it and keeps the current scene if it fails."""
+
+    BINDINGS = [Binding("escape", "cancel", "Cancel")]
+    AUTO_FOCUS = "#path"  # typing goes to the path box first; Tab moves to the tree
+    DEFAULT_CSS = """
+    OpenScreen { align: center middle; }
+    OpenScreen > Vertical { width: 90; max-width: 100%; height: 80%; border: round $accent;
+                            background: $surface; padding: 0 1; }
+    OpenScreen DirectoryTree { height: 1fr; }
+    OpenScreen Horizontal { height: auto; }
+    """
+
+    def __init__(self, start: Path, labels: Labels) -> None:
+        super().__init__()
+        self.start = start
+        self.labels = labels
+
+    def compose(self) -> ComposeResult:
+        with Vertical():
+            yield Label(self.labels["open_label"])
+            yield Input(placeholder=self.labels.text("open_placeholder", folder=self.start), id="path")
+            yield DirectoryTree(str(self.start), id="tree")
+            with Horizontal():
+                yield Button(self.labels["open_button"], id="open", variant="primary")
+                yield Button(self.labels["cancel"], id="cancel")
+
+    def on_directory_tree_file_selected(self, event: DirectoryTree.FileSelected) -> None:
+        self.dismiss(str(event.path))
+
+    def _chosen(self, value: str) -> str | None:
+        value = value.strip()
+        if not value:
+            return None
+        path = Path(value).expanduser()
+        return str(path if path.is_absolute() or path.exists() else self.start / path)
+
+    def on_input_submitted(self, event: Input.Submitted) -> None:
+        chosen = self._chosen(event.value)
+        if chosen:
+            self.dismiss(chosen)
+
+    def on_button_pressed(self, event: Button.Pressed) -> None:
+        if event.button.id == "open":
+            self.dismiss(self._chosen(self.query_one("#path", Input).value))
+        else:
+            self.dismiss(None)
+
+    def action_cancel(self) -> None:
+        self.dismiss(None)

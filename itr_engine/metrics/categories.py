@@ -101,11 +101,17 @@ class Categories:
         return [k for k, (lo, hi) in sorted(self.feature_congestion.items()) if lo <= value <= hi]
 
     def fc_category(self, value: float) -> int:
-        """Table 9's rule: the mean of the levels whose range holds ``value``, rounded half up; in no
-        range (below, above or between them), the level of the nearest range."""
+        """Table 9's rule: the mean of the levels whose range holds ``value``, rounded half up; below
+        every range the lowest level, above every range the highest (a calibration from few images
+        may give ranges out of order: a blank table is never 'very cluttered'); between ranges,
+        the level of the nearest one."""
         holding = self.fc_levels(value)
         if holding:
             return _half_up(sum(holding) / len(holding))
+        if value < min(lo for lo, _ in self.feature_congestion.values()):
+            return min(self.feature_congestion)
+        if value > max(hi for _, hi in self.feature_congestion.values()):
+            return max(self.feature_congestion)
         return min(self.feature_congestion, key=lambda k: (min(abs(value - b) for b in self.feature_congestion[k]), k))
 
     def workload_category(self, w: float) -> int:

@@ -17,8 +17,8 @@ import numpy as np
 from ..errors import ImageError
 from ..files import read_capped, regular_file
 
-__all__ = ["MAX_PIXELS", "MIN_SIDE", "VIDEO_SUFFIXES", "as_bgr", "decode_image", "image_size", "load_frame",
-           "load_image"]
+__all__ = ["MAX_ASPECT", "MAX_PIXELS", "MIN_SIDE", "VIDEO_SUFFIXES", "as_bgr", "decode_image", "image_size",
+           "load_frame", "load_image"]
 
 MAX_PIXELS = 50_000_000  # about 8000 x 6000; larger images are refused before decoding
 MAX_BYTES = 200 * 1024 * 1024
@@ -26,6 +26,9 @@ MAX_BYTES = 200 * 1024 * 1024
 #: header): a small 16-bit RGBA PNG under the pixel limit would otherwise decode to gigabytes.
 MAX_DECODED = 160 * 1024 * 1024
 MIN_SIDE = 8
+#: The most one side may be longer than the other: analysed with its longer side at 640 px, a
+#: 30000x8 strip would be less than a pixel high (OpenCV then fails); a scene is no such strip.
+MAX_ASPECT = 40
 VIDEO_SUFFIXES = frozenset({".mp4", ".avi", ".mkv", ".mov", ".webm", ".m4v", ".mpg", ".mpeg"})
 
 
@@ -141,6 +144,9 @@ def as_bgr(array: Any, *, source: str = "array") -> np.ndarray:
                          source=source)
     if h * w > MAX_PIXELS:
         raise ImageError(f"the image is {w}x{h} pixels, more than the limit of {MAX_PIXELS:,}", source=source)
+    if max(h, w) > MAX_ASPECT * min(h, w):
+        raise ImageError(f"the image is {w}x{h} pixels: one side is more than {MAX_ASPECT} times the other (a "
+                         "strip, not a scene)", source=source)
     if img.dtype == np.uint8:
         pass
     elif img.dtype == np.uint16:

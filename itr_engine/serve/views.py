@@ -69,9 +69,9 @@ def _flag(request: dict[str, Any], name: str, default: bool) -> bool:
 
 
 def _count(request: dict[str, Any], name: str, low: int, high: int, default: int | None) -> int | None:
-    value = request.get(name, default)
-    if value is None:
-        return None
+    value = request.get(name)
+    if value is None:  # not given, or given as null: the default
+        return default
     if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
         raise RequestError("bad_request", f"{name!r} is a whole number from {low} to {high}")
     return value

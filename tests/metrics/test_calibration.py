@@ -184,3 +184,14 @@ def test_a_corrupted_categories_file_is_refused_cleanly_or_read(at: int, cut: in
         assert cats.fc_category(value) in (1, 2, 3, 4, 5)
         assert cats.workload_category(value) in (1, 2, 3, 4, 5)
         assert cats.noq_category(int(value)) in (1, 2, 3, 4, 5)
+
+
+def test_a_value_beyond_every_range_is_the_lowest_or_highest_level_whatever_the_order() -> None:
+    """A calibration from few ratings may put level 4's range below level 1's: a blank table (a
+    value below every range) was then 'Very, Very Cluttered', the nearest range's level."""
+    text = ("format: itr-categories 1\nfeature_congestion:\n  1: [1.7741, 1.80]\n  2: [1.81, 1.85]\n"
+            "  3: [1.86, 1.90]\n  4: [1.7627, 2.1270]\n  5: [2.13, 2.20]\n")
+    mine = read_categories(text, "few.yaml", base=thesis_categories())
+    assert mine.fc_category(1.2483) == 1
+    assert mine.fc_category(5.0) == 5
+    assert thesis_categories().fc_category(1.0) == 1 and thesis_categories().fc_category(9.0) == 5

@@ -85,6 +85,15 @@ def test_one_pixel_image(tmp_path: Path) -> None:
         load_image(p)
 
 
+@pytest.mark.parametrize("shape", [(8, 30000, 3), (30000, 8, 3)])
+def test_a_strip_is_refused_as_an_image_not_as_an_opencv_failure(tmp_path: Path, shape: tuple[int, int, int]) -> None:
+    """8x30000 passed the 8x8 check and then failed inside OpenCV's resize (a 'plugin' error)."""
+    p = tmp_path / "strip.png"
+    cv2.imwrite(str(p), np.full(shape, 200, np.uint8))
+    with pytest.raises(ImageError, match=r"more than 40 times the other"):
+        Engine.default().perceive(str(p))
+
+
 def _refused_peak(path: Path, message: str) -> int:
     """The peak memory (bytes traced) of refusing the image at ``path`` with ``message``."""
     tracemalloc.start()

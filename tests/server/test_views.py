@@ -99,6 +99,9 @@ def test_bad_view_and_sessions_requests_get_clear_errors() -> None:
         reply = _call(server, **request)
         assert reply["error"]["code"] == code and words in reply["error"]["message"], (request, reply)
     assert _call(server, op="ping")["pong"]  # and the server goes on
+    # a null is as if not given (it was an AssertionError, 'internal')
+    assert "sessions" in _call(server, op="sessions", limit=None)
+    assert "unchanged" not in _call(server, op="view", session=sid, since=None)
 
 
 @pytest.mark.parametrize("store", ["memory", "sqlite"])

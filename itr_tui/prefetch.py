@@ -251,7 +251,10 @@ def take(source: str | int, backend: str) -> Future[Reading] | None:
 
 
 def terminal() -> bool:
-    """Whether ``itr tui`` has a terminal to read keys from and draw on (standard input and output)."""
+    """Whether ``itr tui`` has a terminal to read keys from and draw on (standard input and output),
+    or is driven by another driver Textual is told of (``itr web``: textual-serve's, over pipes)."""
+    if os.environ.get("TEXTUAL_DRIVER"):
+        return True
     return all(stream is not None and stream.isatty() for stream in (sys.__stdin__, sys.__stdout__))
 
 

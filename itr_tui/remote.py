@@ -30,7 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from itr_engine import Engine, ItrError, Prompt, ProtocolError, Result, Scene, SceneObject, Session
-from itr_engine.metrics import WorkloadReport
+from itr_engine.metrics import WorkloadReport, thesis_categories
 from itr_engine.serve import Client
 
 from .model import Loaded, Outlook
@@ -385,20 +385,16 @@ def _same_engine(view: dict[str, Any]) -> Engine | None:
 
 
 def _workload(scene: Scene, sent: Any) -> WorkloadReport:
-    """The workload the server's view gives, as the app's typed report: worked out here over the
-    attributes the server's figures are over (the same equations on the same scene)."""
+    """The server's workload as a typed report: worked out here over the attributes it is over."""
     from itr_engine.metrics import workload_report
 
-    attributes = sent.get("attributes") if isinstance(sent, dict) else None
-    names = tuple(str(a) for a in attributes) if isinstance(attributes, list) and attributes else ("shape", "color")
-    return workload_report(scene, names)
+    names = sent.get("attributes") if isinstance(sent, dict) else None
+    return workload_report(scene, tuple(map(str, names)) if isinstance(names, list) and names else ("shape", "color"))
 
 
 def outlook_unknown(loaded: Loaded) -> Outlook:
     """The indicator when the flow is not here to look ahead with: the scene's clutter only."""
-    from itr_engine.metrics import category
-
     sc = loaded.workload.scene_clutter
-    scat = category(sc.category.level if sc else 1)
+    scat = sc.category if sc else thesis_categories().category(1)
     return Outlook(sc.value if sc else 0.0, scat.level, 0.0, 1, "not known here (the server's flow)",
-                   category(1).color, scat.color, scat.words if sc else "no objects")
+                   thesis_categories().category(1).color, scat.color, scat.words if sc else "no objects")

@@ -15,6 +15,9 @@ def test_every_data_file_is_listed_in_the_package_data() -> None:
     files = [p.relative_to(data).as_posix() for p in data.rglob("*")
              if p.is_file() and "__pycache__" not in p.parts and p.suffix != ".py"]
     assert files
-    left_out = [f for f in files if not any(fnmatch(f, g) and f.count("/") == g.count("/")
-                                            for g in globs["itr_engine.data"])]
+    def listed(f: str) -> bool:  # by the globs of the package that holds it (data, data.locales, ...)
+        *folders, name = f.split("/")
+        return any(fnmatch(name, g) for g in globs.get(".".join(["itr_engine", "data", *folders]), []))
+
+    left_out = [f for f in files if not listed(f)]
     assert left_out == []

@@ -172,7 +172,7 @@ class Dialogue:
     def resume(self) -> list[Out]:
         """At the node's start: the dialogue this node was running (in the store), its prompt again."""
         stored = self.server.store.get(self._pointer)
-        sid = stored.record.get("session") if stored is not None else None
+        sid = stored.record.get("bookmark") if stored is not None else None
         if not isinstance(sid, str):
             return []
         try:
@@ -204,7 +204,7 @@ class Dialogue:
 
     def _point(self, sid: str) -> None:
         stored = self.server.store.get(self._pointer)
-        self.server.store.put(self._pointer, {"ros_node": self._pointer, "session": sid},
+        self.server.store.put(self._pointer, {"bookmark": sid, "ros_node": self._pointer},
                               version=stored.version if stored is not None else None)
 
     def _unpoint(self) -> None:

@@ -1,7 +1,9 @@
 """A stored session's record, as every store writes and reads it, checked in full both ways.
 
 A record is ``{"flow": name, "snapshot": Session.to_dict(), "turns": answers so far,
-"last": {"turn", "reply"} or none, "write": a mark of the write}``; its version is a whole
+"last": {"turn", "reply"} or none, "write": a mark of the write}``, or a bookmark: ``{"bookmark":
+session id, ...}``, which a front end keeps under an id of its own to find the session it runs
+after a restart (``itr ros``); the ``sessions`` op lists no bookmark. Its version is a whole
 number from 1. A record or version that is anything else (a store edited by hand, a bit
 flipped) is a :class:`StoreError` naming the session, never an ``internal`` error deep in a
 request, and ``itr store check`` does not count it readable.
@@ -49,6 +51,10 @@ def decode(session_id: str, text: str) -> dict[str, Any]:
         raise StoreError(f"session {session_id}: the stored record is not JSON ({exc})") from exc
     if not isinstance(data, dict):
         raise StoreError(f"session {session_id}: the stored record is not a JSON object")
+    if "bookmark" in data:
+        if not isinstance(data["bookmark"], str):
+            raise StoreError(f"session {session_id}: the stored bookmark is malformed: 'bookmark' is not an id")
+        return data
     last = data.get("last")
     good_last = last is None or (isinstance(last, dict) and _whole(last.get("turn"), 1, MAX_TURNS)
                                  and isinstance(last.get("reply"), dict))

@@ -127,8 +127,8 @@ def op_sessions(server: Server, request: dict[str, Any]) -> dict[str, Any]:
         records = iter(sorted(found, key=lambda f: -float(f[1].record.get("updated", 0)) if f[1] else 0))
     out = []
     for sid, stored in records:
-        if stored is None:
-            continue  # closed meanwhile
+        if stored is None or "bookmark" in stored.record:
+            continue  # closed meanwhile, or a front end's bookmark of a session (itr ros), not one
         snapshot = stored.record.get("snapshot")
         finished = isinstance(snapshot, dict) and snapshot.get("result") is not None
         if only_open and finished:

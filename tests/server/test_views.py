@@ -139,3 +139,15 @@ def test_the_frame_outlives_answers_and_a_killed_server(tmp_path: Path) -> None:
             assert client.request("view", session=sid, frame=True)["frame"] == frame
     finally:
         server.stop()
+
+
+def test_a_front_ends_bookmark_in_the_store_is_not_a_session_and_breaks_no_listing() -> None:
+    """itr ros keeps the id of the session it runs under an id of its own; the records check took
+    that bookmark for a malformed session (the node's restart was lost, 'sessions' failed)."""
+    store = MemoryStore()
+    server = Server(store)
+    sid = _call(server, op="start", scene=FIG6, flow="thesis")["session"]
+    store.put("ros-itr_itr", {"bookmark": sid, "ros_node": "ros-itr_itr"}, version=None)
+    stored = store.get("ros-itr_itr")
+    assert stored is not None and stored.record["bookmark"] == sid
+    assert [s["session"] for s in _call(server, op="sessions")["sessions"]] == [sid]

@@ -18,7 +18,7 @@ async def _levels(app: ItrApp) -> list[int]:
         await app.workers.wait_for_complete()
         await pilot.pause()
         assert app.loaded is not None
-        return [o["category"]["level"] for o in app.loaded.workload["objects"]]
+        return [o.category.level for o in app.loaded.workload.objects]
 
 
 async def test_the_badges_follow_the_categories_file() -> None:

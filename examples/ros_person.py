@@ -112,7 +112,11 @@ def talk(node, args, heard, camera, detector, answer, start, cancel) -> int:
     session, turn = reply.message, 0
 
     while True:
-        prompt = heard["prompt"].get(timeout=10.0)
+        try:
+            prompt = heard["prompt"].get(timeout=10.0)
+        except queue.Empty:  # a node stopped or restarting: say so, and go on waiting
+            print("(no word from the robot for 10 s: is itr ros running? waiting...)", file=sys.stderr, flush=True)
+            continue
         if prompt["session"] != session or prompt["turn"] < turn:  # an earlier dialogue's, kept for late
             continue  # joiners, or one shown already (a restarted node publishes its prompt again)
         turn = prompt["turn"] + 1

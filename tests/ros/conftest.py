@@ -17,6 +17,8 @@ from typing import Any
 
 import pytest
 
+from ..conftest import TEST_HOME
+
 HAVE_RCLPY = importlib.util.find_spec("rclpy") is not None
 NO_RCLPY = "rclpy is not installed (pip install '.[ros]'; make setup installs it)"
 DOMAIN = random.SystemRandom().randint(1, 101)  # one per run; 0 is everyone's default
@@ -30,7 +32,9 @@ def ros_env(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]
     from itr_engine.ros.client import localhost_env
 
     env = localhost_env(DOMAIN)
-    env["XDG_STATE_HOME"] = str(tmp_path_factory.mktemp("state"))
+    # a state folder of the ROS tests' own, inside the run's home (tests/conftest.py): the rest of
+    # the session sees it too, and must still find its state in the run's home
+    env["XDG_STATE_HOME"] = str(TEST_HOME / "ros-state")
     saved = dict(os.environ)
     os.environ.clear()
     os.environ.update(env)

@@ -14,6 +14,7 @@ from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, state_dir
 from .app import ItrApp
 from .prefetch import terminal
 from .remote_cli import remote_app, remote_options
+from .web import end_with_page, on_page
 
 __all__ = ["main", "parser"]
 
@@ -21,10 +22,6 @@ __all__ = ["main", "parser"]
 def main(argv: Sequence[str] | None = None) -> int:
     p = parser()
     args = p.parse_args(argv)
-    if not terminal():  # (Textual would wait for keys that never come, at most of a core, for ever)
-        print("itr tui: the terminal app needs a terminal, and its standard input or output is not one (a pipe, a "
-              "file, /dev/null); run it in a terminal, or use 'itr chat' for the dialogue over a pipe", file=sys.stderr)
-        return 2
     camera: str | int | None = int(args.camera) if args.camera and args.camera.isdigit() else args.camera
     source: str | int | None = args.source if args.source else camera
     options = {"dialog": args.dialog, "camera": camera, "backend": args.backend, "debug": args.debug,
@@ -36,6 +33,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ItrError as exc:
         print(f"itr tui: {exc}", file=sys.stderr)
         return 1
+    if not terminal():  # (after the options are checked: Textual would wait for keys that never come, for ever)
+        print("itr tui: the terminal app needs a terminal, and its standard input or output is not one (a pipe, a "
+              "file, /dev/null); run it in a terminal, or use 'itr chat' for the dialogue over a pipe", file=sys.stderr)
+        return 2
+    if on_page():
+        end_with_page(app)  # (the web driver alone would leave it running once the page is gone)
     app.run()
     if app.failure is not None:
         log = _crash_log(app.failure)

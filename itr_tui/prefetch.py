@@ -251,7 +251,12 @@ def take(source: str | int, backend: str) -> Future[Reading] | None:
 
 
 def terminal() -> bool:
-    """Whether ``itr tui`` has a terminal to read keys from and draw on (standard input and output)."""
+    """Whether ``itr tui`` has a terminal to read keys from and draw on (standard input and output),
+    or is the app of a page of ``itr web`` (textual-serve's web driver: its pipes are the page's)."""
+    from .web import on_page
+
+    if on_page():
+        return True
     return all(stream is not None and stream.isatty() for stream in (sys.__stdin__, sys.__stdout__))
 
 

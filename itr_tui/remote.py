@@ -20,7 +20,6 @@ No Textual here (the app in ``app.py`` shows what this gives).
 
 from __future__ import annotations
 
-import base64
 import contextlib
 import threading
 import time
@@ -30,19 +29,15 @@ from pathlib import Path
 from typing import Any
 
 from itr_engine import Engine, ItrError, Prompt, ProtocolError, Result, Scene, SceneObject, Session
-from itr_engine.metrics import WorkloadReport
 from itr_engine.serve import Client
 
-from .model import Loaded, Outlook
-from .picture import Picture
+from .model import Loaded
+from .remote_view import image_data, picture, workload
 
 __all__ = ["ATTACH", "POLL_EVERY", "Link", "Remote", "RemoteSession", "parse_url"]
 
 POLL_EVERY = 1.0  # seconds between two looks at the session (and between two tries to reconnect)
 CONNECT_TIMEOUT = 10.0  # seconds a connection or a reply may take
-#: Bytes of an image file sent as it is (the server takes at most 768 KiB inline; larger ones are
-#: sent shrunk, as a JPEG).
-MAX_SENT = 700 * 1024
 #: The source the app loads to attach to the session named with ``--session``.
 ATTACH = "(the robot's session)"
 
@@ -69,11 +64,19 @@ class Link:
         self.where = parse_url(url)
         self.token = token
         self.lost: str | None = None  # why the server cannot be reached, while it cannot
-        self.closed = False  # the app has ended: nothing waits for the server any more
+        self._closed = False
+        #: whether the app is still running (set by the app): once it is not, the link is closed
+        #: whatever ended it, and a worker waiting for the server gives up (the process can end)
+        self.alive: Callable[[], bool] = lambda: True
         #: called with a one-line sentence when the server is lost, and with None when it is back
         self.on_change: Callable[[str | None], None] = lambda _: None
         self._client: Client | None = None
         self._lock = threading.Lock()
+
+    @property
+    def closed(self) -> bool:
+        """The app has ended (or is ending): nothing waits for the server any more."""
+        return self._closed or not self.alive()
 
     def request(self, op: str, **fields: Any) -> dict[str, Any]:
         """One request; ``ProtocolError("closed")`` if the server cannot be reached now."""
@@ -119,7 +122,7 @@ class Link:
     def close(self) -> None:
         """The app has ended: the connection is closed now, or by the request in progress as it
         ends (the app never waits for the network)."""
-        self.closed = True
+        self._closed = True
         if self._lock.acquire(blocking=False):
             try:
                 self._drop()
@@ -299,7 +302,7 @@ class Remote:
         self.session = session
         self.engine = _same_engine(view)
         scene = Scene.from_dict(view["scene"], source="server")
-        return Loaded(f"session {sid[:8]}", _picture(view), scene, _workload(scene, view["workload"]))
+        return Loaded(f"session {sid[:8]}", picture(view), scene, workload(scene, view["workload"]))
 
     def _resolve(self, wanted: str) -> str:
         """The session to attach to: ``wanted``, or with ``newest`` the open session written
@@ -312,10 +315,10 @@ class Remote:
                 waiting = True
                 self.on_status(f"No dialogue going on at {self.link.url}: waiting for the robot to start one")
             time.sleep(POLL_EVERY)
+        if sid is None:  # (before anything is said: the app is ending, its screen is gone)
+            raise ItrError("the app ended before the robot started a dialogue")
         if waiting:
             self.on_status(None)
-        if sid is None:
-            raise ItrError("the app ended before the robot started a dialogue")
         return sid
 
     def newest_open(self) -> str | None:
@@ -328,7 +331,7 @@ class Remote:
         path = Path(source)
         if path.suffix.lower() == ".json":
             return self.link.request("start", scene=Scene.load(path).to_dict(), **fields)
-        return self.link.request("start", image_data=_image_data(path), **fields)
+        return self.link.request("start", image_data=image_data(path), **fields)
 
     def again(self) -> str:
         """What to load to start the dialogue on screen again: the file it was started with."""
@@ -336,40 +339,6 @@ class Remote:
             raise ItrError("this dialogue is the robot's: it starts its own dialogues (press o to start one here "
                            "with an image or a scene file)")
         return self.started_from
-
-
-def _image_data(path: Path) -> str:
-    """An image file as the server takes it inline: as it is, or shrunk to a JPEG if too large."""
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise ItrError(f"{path}: cannot read it ({exc.strerror or exc})") from exc
-    if len(data) > MAX_SENT:
-        import cv2
-
-        from itr_engine.perception import load_frame
-
-        image = load_frame(str(path))
-        scale = min(1.0, 1600 / max(image.shape[:2]))
-        small = cv2.resize(image, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA) if scale < 1 else image
-        ok, encoded = cv2.imencode(".jpg", small, [cv2.IMWRITE_JPEG_QUALITY, 85])
-        if not ok or len(encoded) > MAX_SENT:
-            raise ItrError(f"{path}: too large to send to the server, even shrunk")
-        data = encoded.tobytes()
-    return base64.b64encode(data).decode("ascii")
-
-
-def _picture(view: dict[str, Any]) -> Picture:
-    """The thumbnail's picture: the server's frame, scaled to the scene's own size (the marks
-    are drawn in the scene's coordinates)."""
-    import cv2
-    import numpy as np
-
-    from itr_engine.perception.image import decode_image
-
-    frame = decode_image(base64.b64decode(view["frame"]["jpeg"]), "the server's frame")
-    size = (int(view["scene"]["width"]), int(view["scene"]["height"]))
-    return Picture(np.ascontiguousarray(cv2.resize(frame, size, interpolation=cv2.INTER_LINEAR)))
 
 
 def _same_engine(view: dict[str, Any]) -> Engine | None:
@@ -382,23 +351,3 @@ def _same_engine(view: dict[str, Any]) -> Engine | None:
         return None
     copy.close()
     return engine
-
-
-def _workload(scene: Scene, sent: Any) -> WorkloadReport:
-    """The workload the server's view gives, as the app's typed report: worked out here over the
-    attributes the server's figures are over (the same equations on the same scene)."""
-    from itr_engine.metrics import workload_report
-
-    attributes = sent.get("attributes") if isinstance(sent, dict) else None
-    names = tuple(str(a) for a in attributes) if isinstance(attributes, list) and attributes else ("shape", "color")
-    return workload_report(scene, names)
-
-
-def outlook_unknown(loaded: Loaded) -> Outlook:
-    """The indicator when the flow is not here to look ahead with: the scene's clutter only."""
-    from itr_engine.metrics import category
-
-    sc = loaded.workload.scene_clutter
-    scat = category(sc.category.level if sc else 1)
-    return Outlook(sc.value if sc else 0.0, scat.level, 0.0, 1, "not known here (the server's flow)",
-                   category(1).color, scat.color, scat.words if sc else "no objects")

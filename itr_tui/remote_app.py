@@ -24,7 +24,8 @@ from itr_engine.serve.client import RESEND
 
 from .app import ItrApp
 from .model import Loaded
-from .remote import POLL_EVERY, Remote, RemoteSession, outlook_unknown
+from .remote import POLL_EVERY, Remote, RemoteSession
+from .remote_view import outlook_unknown
 from .widgets import DialogueLog
 
 __all__ = ["RemoteApp"]
@@ -54,6 +55,11 @@ class RemoteApp(ItrApp):
         self.remote.link.on_change = lambda text: self.call_from_thread(self._link_said, text)
         self.remote.on_status = lambda text: self.call_from_thread(self._status, text)
         self.set_interval(POLL_EVERY, self._poll)
+
+    def on_ready(self) -> None:
+        # from now on a link whose app has stopped running is closed, whatever stopped it (a page
+        # of itr web gone, SIGTERM): a worker waiting for the server ends, and so does the process
+        self.remote.link.alive = lambda: self.is_running
 
     def on_unmount(self) -> None:
         self.remote.link.close()  # a load waiting for the server gives up

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import contextlib
 import hmac
 import os
 import secrets
@@ -26,7 +27,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["main"]
+__all__ = ["end_with_page", "main", "on_page"]
 
 LOOPBACK = ("127.0.0.1", "localhost", "::1")
 COLUMNS = 48  # cells across the page at least (the app's compact layout works from 40)
@@ -66,6 +67,30 @@ def main(argv: Sequence[str] | None = None) -> int:
     server = _server_class()(command, host=args.host, port=args.port, token=token, font_size=args.font_size)
     asyncio.run(server.run())
     return 0
+
+
+def on_page() -> bool:
+    """Whether this ``itr tui`` is the app of a page (textual-serve's web driver)."""
+    return os.environ.get("TEXTUAL_DRIVER", "").endswith(":WebDriver")
+
+
+def end_with_page(app: Any) -> None:
+    """End ``app`` when its page goes: textual-serve's web driver stops reading when its standard
+    input ends (the websocket closed, ``itr web`` stopped or killed) but leaves the app running,
+    for ever. A daemon thread waits for the pipe's hang-up (without reading from it) and exits
+    the app."""
+    import select
+    import threading
+
+    def watch() -> None:
+        poll = select.poll()
+        poll.register(sys.__stdin__.fileno() if sys.__stdin__ else 0, select.POLLHUP)
+        while not poll.poll(1000):  # (POLLHUP, POLLERR and POLLNVAL are always reported)
+            pass
+        with contextlib.suppress(RuntimeError):  # ("App is not running": it has ended already)
+            app.call_from_thread(app.exit)
+
+    threading.Thread(target=watch, name="itr-web-page", daemon=True).start()
 
 
 def _check(tui_args: list[str]) -> None:

@@ -11,6 +11,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import urllib.error
@@ -191,3 +192,75 @@ def test_beyond_loopback_a_token_is_made_unless_refused() -> None:
     made = _token(p.parse_args(["--host", "0.0.0.0"]), p)
     assert made is not None and len(made) >= 20 and made != _token(p.parse_args(["--host", "0.0.0.0"]), p)
     assert _token(p.parse_args(["--host", "0.0.0.0", "--no-token"]), p) is None
+
+
+def _children(pid: int) -> list[int]:
+    """The processes whose parent is ``pid`` (from /proc)."""
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rpartition(")")[2].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _page_app(served: Web) -> tuple[int, Any]:
+    """Open the page's websocket (no browser: the bytes only) until its app has drawn; the app's pid."""
+    import socket
+
+    host, port = served.base.removeprefix("http://").split(":")
+    sock = socket.create_connection((host, int(port)), timeout=30)
+    sock.sendall(f"GET /ws/-?width=80&height=24 HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\n"
+                 "Connection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+                 "Sec-WebSocket-Version: 13\r\n\r\n".encode())
+    got = b""
+    while len(got) < 8000:  # the app is up and has drawn its screen (waiting for the robot's dialogue)
+        chunk = sock.recv(65536)
+        assert chunk, got[:300]
+        got += chunk
+    apps = [c for sh in _children(served.proc.pid) for c in [sh, *_children(sh)]]
+    tui = [p for p in apps if "tui" in Path(f"/proc/{p}/cmdline").read_text().split("\0")
+           and "python" in Path(f"/proc/{p}/cmdline").read_text().split("\0")[0]]
+    assert len(tui) == 1, apps
+    return tui[0], sock
+
+
+def _ends(pid: int, seconds: float = 30.0) -> bool:
+    import time
+
+    deadline = time.monotonic() + seconds  # a bounded wait for the end, not a timing
+    while _alive(pid) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return not _alive(pid)
+
+
+@pytest.mark.parametrize("how", ["web-killed", "sigterm"])
+def test_the_page_app_ends_when_its_page_goes_and_on_sigterm(robot: Robot, how: str) -> None:
+    served = Web("--connect", robot.url, "--session", "newest")  # no session: the app waits for one
+    try:
+        pid, sock = _page_app(served)
+        if how == "web-killed":  # the page's itr web gone at once: its pipes hang up
+            served.proc.kill()
+            served.proc.wait(timeout=30)
+            assert served.proc.stderr is not None
+            served.proc.stderr.close()
+        else:
+            os.kill(pid, signal.SIGTERM)
+        ended = _ends(pid)
+        if not ended:
+            os.kill(pid, signal.SIGKILL)
+        sock.close()
+        assert ended, f"the page's itr tui ({how}) is still running"
+    finally:
+        if served.proc.poll() is None:
+            served.stop()

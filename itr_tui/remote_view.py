@@ -1,0 +1,75 @@
+"""What the remote app shows of a server's session, made from its ``view`` (remote.py's helpers):
+the thumbnail's picture, the typed workload report, the indicator without the flow, and an
+image file as the server takes it inline."""
+
+from __future__ import annotations
+
+import base64
+from pathlib import Path
+from typing import Any
+
+from itr_engine import ItrError, Scene
+from itr_engine.metrics import WorkloadReport
+
+from .model import Loaded, Outlook
+from .picture import Picture
+
+__all__ = ["MAX_SENT", "image_data", "outlook_unknown", "picture", "workload"]
+
+#: Bytes of an image file sent as it is (the server takes at most 768 KiB inline; larger ones are
+#: sent shrunk, as a JPEG).
+MAX_SENT = 700 * 1024
+
+
+def image_data(path: Path) -> str:
+    """An image file as the server takes it inline: as it is, or shrunk to a JPEG if too large."""
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise ItrError(f"{path}: cannot read it ({exc.strerror or exc})") from exc
+    if len(data) > MAX_SENT:
+        import cv2
+
+        from itr_engine.perception import load_frame
+
+        image = load_frame(str(path))
+        scale = min(1.0, 1600 / max(image.shape[:2]))
+        small = cv2.resize(image, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA) if scale < 1 else image
+        ok, encoded = cv2.imencode(".jpg", small, [cv2.IMWRITE_JPEG_QUALITY, 85])
+        if not ok or len(encoded) > MAX_SENT:
+            raise ItrError(f"{path}: too large to send to the server, even shrunk")
+        data = encoded.tobytes()
+    return base64.b64encode(data).decode("ascii")
+
+
+def picture(view: dict[str, Any]) -> Picture:
+    """The thumbnail's picture: the server's frame, scaled to the scene's own size (the marks
+    are drawn in the scene's coordinates)."""
+    import cv2
+    import numpy as np
+
+    from itr_engine.perception.image import decode_image
+
+    frame = decode_image(base64.b64decode(view["frame"]["jpeg"]), "the server's frame")
+    size = (int(view["scene"]["width"]), int(view["scene"]["height"]))
+    return Picture(np.ascontiguousarray(cv2.resize(frame, size, interpolation=cv2.INTER_LINEAR)))
+
+
+def workload(scene: Scene, sent: Any) -> WorkloadReport:
+    """The workload the server's view gives, as the app's typed report: worked out here over the
+    attributes the server's figures are over (the same equations on the same scene)."""
+    from itr_engine.metrics import workload_report
+
+    attributes = sent.get("attributes") if isinstance(sent, dict) else None
+    names = tuple(str(a) for a in attributes) if isinstance(attributes, list) and attributes else ("shape", "color")
+    return workload_report(scene, names)
+
+
+def outlook_unknown(loaded: Loaded) -> Outlook:
+    """The indicator when the flow is not here to look ahead with: the scene's clutter only."""
+    from itr_engine.metrics import category
+
+    sc = loaded.workload.scene_clutter
+    scat = category(sc.category.level if sc else 1)
+    return Outlook(sc.value if sc else 0.0, scat.level, 0.0, 1, "not known here (the server's flow)",
+                   category(1).color, scat.color, scat.words if sc else "no objects")

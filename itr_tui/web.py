@@ -30,6 +30,7 @@ from typing import Any
 __all__ = ["end_with_page", "main", "on_page"]
 
 LOOPBACK = ("127.0.0.1", "localhost", "::1")
+ANY = ("0.0.0.0", "::", "")  # every address of the machine: any Host, but the page's Origin must be it
 COLUMNS = 48  # cells across the page at least (the app's compact layout works from 40)
 PAGE = Path(__file__).parent / "page"
 
@@ -142,6 +143,26 @@ def _server_class() -> Any:
                              statics_path=Path(textual_serve.__file__).parent / "static", templates_path=PAGE)
             self.token = token
             self.font_size = font_size
+            self.bound = port  # the port bound (known once it listens, with --port 0)
+
+        def _foreign(self, request: web.Request) -> str | None:
+            """Why a request is not from this server's own page (None: it is): its Host is not
+            the address listened on (a name another site resolves here, DNS rebinding), or the
+            browser says (Origin) that another site's page sent it."""
+            host = request.host
+            own = {f"{self.host}:{self.bound}", f"[{self.host}]:{self.bound}"}
+            if self.host in LOOPBACK:
+                own |= {f"{h}:{self.bound}" for h in ("127.0.0.1", "localhost", "[::1]")}
+            if self.host not in ANY and host not in own:
+                return f"Host {host!r} is not this server's address"
+            origin = request.headers.get("Origin")
+            if origin is not None and origin not in (f"http://{host}", f"https://{host}"):
+                return f"a page of {origin} is not this server's"
+            return None
+
+        def _refuse(self, request: web.Request, why: str) -> web.HTTPForbidden:
+            print(f"itr web: refused {request.path} from {request.remote}: {why}", file=sys.stderr, flush=True)
+            return web.HTTPForbidden(text=f"itr web: {why}")
 
         def _allowed(self, given: str | None) -> bool:
             if self.token is None:
@@ -158,6 +179,8 @@ def _server_class() -> Any:
         async def handle_index(self, request: web.Request) -> web.StreamResponse:
             from urllib.parse import quote
 
+            if (why := self._foreign(request)) is not None:
+                raise self._refuse(request, why)
             given = request.query.get("token")
             ask = not self._allowed(given)
             size = request.query.get("fontsize", "")
@@ -171,6 +194,8 @@ def _server_class() -> Any:
             return response
 
         async def handle_socket(self, request: web.Request) -> web.StreamResponse:
+            if (why := self._foreign(request)) is not None:
+                raise self._refuse(request, why)
             if not self._allowed(request.match_info["token"]):
                 print(f"itr web: refused a page from {request.remote}: no valid token", file=sys.stderr, flush=True)
                 raise web.HTTPForbidden(text="no valid token")
@@ -183,7 +208,7 @@ def _server_class() -> Any:
             await runner.setup()
             site = web.TCPSite(runner, self.host, self.port)
             await site.start()
-            port = runner.addresses[0][1]
+            port = self.bound = runner.addresses[0][1]
             query = f"/?token={self.token}" if self.token else "/"
             print(f"itr web: serving itr tui on http://{self.host}:{port}{query} (Ctrl+C stops)", file=sys.stderr,
                   flush=True)

@@ -264,3 +264,37 @@ def test_the_page_app_ends_when_its_page_goes_and_on_sigterm(robot: Robot, how: 
     finally:
         if served.proc.poll() is None:
             served.stop()
+
+
+def _handshake(served: Web, path: str, **headers: str) -> str:
+    """The status line ``itr web`` answers a websocket handshake (or a page request) with."""
+    import socket
+
+    host, port = served.base.removeprefix("http://").split(":")
+    fields = {"Host": f"{host}:{port}", **{k.replace("_", "-"): v for k, v in headers.items()}}
+    if path.startswith("/ws/"):
+        fields |= {"Upgrade": "websocket", "Connection": "Upgrade", "Sec-WebSocket-Version": "13",
+                   "Sec-WebSocket-Key": "dGhlIHNhbXBsZSBub25jZQ=="}
+    with socket.create_connection((host, int(port)), timeout=30) as sock:
+        sock.sendall((f"GET {path} HTTP/1.1\r\n" + "".join(f"{k}: {v}\r\n" for k, v in fields.items())
+                      + "\r\n").encode())
+        return sock.recv(65536).decode("latin-1").split("\r\n")[0]
+
+
+def test_only_the_servers_own_page_may_open_the_app(robot: Robot) -> None:
+    served = Web("--connect", robot.url)
+    port = served.base.rpartition(":")[2]
+    try:
+        for path, headers, status in (
+                ("/ws/-", {"Origin": "http://evil.example"}, "403"),  # another site's page in the user's browser
+                ("/ws/-", {"Origin": f"http://evil.example:{port}"}, "403"),
+                ("/ws/-", {"Host": f"evil.example:{port}", "Origin": f"http://evil.example:{port}"}, "403"),
+                ("/", {"Host": f"evil.example:{port}"}, "403"),  # a name resolved here (DNS rebinding)
+                ("/ws/-", {"Origin": f"http://127.0.0.1:{port}"}, "101"),
+                ("/ws/-", {"Host": f"localhost:{port}", "Origin": f"http://localhost:{port}"}, "101"),
+                ("/", {"Host": f"localhost:{port}"}, "200"),
+                ("/", {}, "200")):
+            line = _handshake(served, path, **headers)
+            assert line.split()[1] == status, (path, headers, line)
+    finally:
+        served.stop()

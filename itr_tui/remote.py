@@ -34,10 +34,12 @@ from itr_engine.serve import Client
 from .model import Loaded
 from .remote_view import image_data, picture, workload
 
-__all__ = ["ATTACH", "POLL_EVERY", "Link", "Remote", "RemoteSession", "parse_url"]
+__all__ = ["ATTACH", "POLL_EVERY", "REFUSED", "Link", "Remote", "RemoteSession", "parse_url"]
 
 POLL_EVERY = 1.0  # seconds between two looks at the session (and between two tries to reconnect)
 CONNECT_TIMEOUT = 10.0  # seconds a connection or a reply may take
+#: What the person is told when the server refuses the token (or its absence).
+REFUSED = "the robot's server refused the token: give --token-file or ITR_TOKEN"
 #: The source the app loads to attach to the session named with ``--session``.
 ATTACH = "(the robot's session)"
 
@@ -88,6 +90,9 @@ class Link:
                     self._client = self._connect()
                 reply = self._client.request(op, **fields)
             except ProtocolError as exc:
+                if exc.code == "unauthorized":  # (the server's words are for programmers)
+                    self._back()
+                    raise ItrError(REFUSED) from exc
                 if exc.code not in ("closed", "stopping"):
                     self._back()
                     raise

@@ -24,7 +24,7 @@ from itr_engine.serve.client import RESEND
 
 from .app import ItrApp
 from .model import Loaded
-from .remote import POLL_EVERY, Remote, RemoteSession
+from .remote import POLL_EVERY, REFUSED, Remote, RemoteSession
 from .remote_view import outlook_unknown
 from .widgets import DialogueLog
 
@@ -82,6 +82,17 @@ class RemoteApp(ItrApp):
         except ItrError as exc:
             return partial(self._load_failed, source, exc)
         return partial(self._scene_ready, loaded)
+
+    def _load_failed(self, source: str | int, exc: ItrError) -> None:
+        if str(exc) != REFUSED:
+            super()._load_failed(source, exc)
+            return
+        # the token: nothing another file would mend (no "o to open another image")
+        self.query_one("#thumb").loading = False
+        self.notify(REFUSED, severity="error", timeout=8)
+        self.query_one("#indicator", Static).update(Text(f"No session: {REFUSED}", style="bold red"))
+        self._line("note", f"{REFUSED[0].upper()}{REFUSED[1:]}. Press q to quit.")
+        self.query_one("#answer", Input).placeholder = "q to quit"
 
     def _scene_ready(self, loaded: Loaded) -> None:
         if self.remote.engine is not None:

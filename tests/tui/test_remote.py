@@ -143,10 +143,13 @@ async def test_the_servers_token_is_given_and_a_wrong_one_is_said_not_retried(tm
             async with app.run_test(size=(120, 36)) as pilot:
                 indicator = app.query_one("#indicator", Static)
                 await _until(pilot, lambda a=app, i=indicator: a.session is not None  # type: ignore[misc]
-                             or "No scene" in str(i.render()))
+                             or "No session" in str(i.render()))
                 assert (app.session is not None) == works
-                if not works:
-                    assert "unauthorized" in str(indicator.render()) and not app.query_one("#link").display
+                if not works:  # said for the person, without "o to open another image"
+                    said = str(indicator.render()) + _log(app).replace("\n", " ")
+                    assert "the robot's server refused the token: give --token-file or ITR_TOKEN" in said
+                    assert "unauthorized" not in said and "open another" not in said
+                    assert not app.query_one("#link").display
     finally:
         robot.stop()
 

@@ -25,7 +25,7 @@ from itr_engine.options import check_locale
 from . import prefetch
 from .model import Loaded, Outlook, Transcript, bundled_scene, labels, load_source, outlook, rows_for
 from .picture import Marks
-from .screens import HelpScreen, MainScreen, OpenScreen
+from .screens import HelpScreen, MainScreen, OpenScreen, open_folder
 from .thumbnail import Thumbnail
 from .widgets import AnswerBox, CandidateList, DialogueLog, OptionButton, indicator, mini_indicator
 
@@ -354,13 +354,9 @@ class ItrApp(App[None]):
                 self.query_one("#thumb").loading = True
                 self.load(path)
 
-        # the folder of the image the person opened, else where they started the app (never the
-        # package's data folder, where the bundled scene lives)
-        start = Path.cwd()
-        if self.loaded is not None and self.loaded.source != str(bundled_scene()):
-            folder = Path(self.loaded.source).parent
-            start = folder if folder.is_dir() else start
-        self.push_screen(OpenScreen(start, self.labels), chosen)
+        where = open_folder(self.loaded.source if self.loaded else None, self.labels, self.notify)
+        if where is not None:  # (None: no file may be opened here, itr web without --files; said)
+            self.push_screen(OpenScreen(where[0], self.labels, where[1]), chosen)
 
     def action_camera(self) -> None:
         if self.camera is None:

@@ -20,6 +20,8 @@ en:
   no_scene_again: There is no scene to ask about. Type o and Enter to open an image, q to quit.
   no_scene_indicator: "No scene: {error}"
   cannot_open: Cannot open that
+  no_files: "This page cannot open files of the machine that runs itr web (itr web --files DIR lets it open those in DIR)."
+  outside_files: "{path} is not in the folder this page may open ({folder})."
   commands: {r: restart, restart: restart, again: restart, o: open, open: open, q: quit, quit: quit, exit: quit}
   # after Esc, plain keys act; anything else typed goes back into the answer box
   keys_mode: "keys: r restart, o open, c camera, t transcript, ? help, q quit; type to answer"
@@ -73,6 +75,8 @@ fr:
   no_scene_again: Il n'y a pas de scène. Tapez o puis Entrée pour ouvrir une image, q pour quitter.
   no_scene_indicator: "Pas de scène : {error}"
   cannot_open: Impossible d'ouvrir ce fichier
+  no_files: "Cette page ne peut pas ouvrir les fichiers de la machine qui fait tourner itr web (itr web --files DOSSIER lui permet d'ouvrir ceux de DOSSIER)."
+  outside_files: "{path} n'est pas dans le dossier que cette page peut ouvrir ({folder})."
   commands: {recommencer: restart, ouvrir: open, quitter: quit}
   keys_mode: "touches : r recommencer, o ouvrir, c caméra, t transcription, ? aide, q quitter ; tapez pour répondre"
   columns: {number: "n°", what: "objet, où", w: W, asks: questions}
@@ -125,6 +129,8 @@ es:
   no_scene_again: No hay ninguna escena. Escriba o y Intro para abrir una imagen, q para salir.
   no_scene_indicator: "Sin escena: {error}"
   cannot_open: No se puede abrir
+  no_files: "Esta página no puede abrir archivos de la máquina que ejecuta itr web (itr web --files CARPETA le deja abrir los de CARPETA)."
+  outside_files: "{path} no está en la carpeta que esta página puede abrir ({folder})."
   commands: {reiniciar: restart, "de nuevo": restart, abrir: open, salir: quit}
   keys_mode: "teclas: r reiniciar, o abrir, c cámara, t transcripción, ? ayuda, q salir; escriba para responder"
   columns: {number: "n.º", what: "objeto, dónde", w: W, asks: preguntas}

@@ -4,6 +4,8 @@ with Esc), and the modal ones: open another image (a file picker) and help."""
 from __future__ import annotations
 
 import dataclasses
+import os
+from collections.abc import Callable
 from pathlib import Path
 
 from textual import events
@@ -14,8 +16,9 @@ from textual.screen import ModalScreen, Screen
 from textual.widgets import Button, DirectoryTree, Input, Label, Static
 
 from .model import Labels
+from .web import FILES, on_page
 
-__all__ = ["KEYS", "HelpScreen", "MainScreen", "OpenScreen"]
+__all__ = ["KEYS", "HelpScreen", "MainScreen", "OpenScreen", "open_folder"]
 
 #: The plain keys that act once the person has left the answer box (Esc), and nowhere else.
 KEYS = ("r", "o", "c", "t", "question_mark", "q")
@@ -79,6 +82,27 @@ class HelpScreen(ModalScreen[None]):
         self.dismiss(None)
 
 
+def open_folder(source: str | None, labels: Labels, notify: Callable[..., None]) -> tuple[Path, Path | None] | None:
+    """Where the picker starts, and the folder it is kept in (None: anywhere): the folder of the
+    image the person opened, else where the app started (never the package's data folder, where
+    the bundled scene lives). On a page of ``itr web``, only the folder ``itr web --files DIR``
+    gave, and without one nothing at all (None, said): a visitor must not read the files of the
+    machine that runs it."""
+    from .model import bundled_scene
+
+    start = Path.cwd()
+    if source is not None and source != str(bundled_scene()) and Path(source).parent.is_dir():
+        start = Path(source).parent
+    if not on_page():
+        return start, None
+    folder = os.environ.get(FILES, "")
+    if not folder:
+        notify(labels["no_files"], severity="warning", timeout=8)
+        return None
+    root = Path(folder).resolve()
+    return (start if start.resolve().is_relative_to(root) else root), root
+
+
 class OpenScreen(ModalScreen[str | None]):
     """Pick an image (or a scene JSON) to open; the app checks it and keeps the current scene if it fails."""
 
@@ -92,29 +116,36 @@ class OpenScreen(ModalScreen[str | None]):
     OpenScreen Horizontal { height: auto; }
     """
 
-    def __init__(self, start: Path, labels: Labels) -> None:
+    def __init__(self, start: Path, labels: Labels, root: Path | None = None) -> None:
         super().__init__()
         self.start = start
         self.labels = labels
+        self.root = root  # the folder it may open files of (None: any)
 
     def compose(self) -> ComposeResult:
         with Vertical():
             yield Label(self.labels["open_label"])
             yield Input(placeholder=self.labels.text("open_placeholder", folder=self.start), id="path")
-            yield DirectoryTree(str(self.start), id="tree")
+            yield DirectoryTree(str(self.root or self.start), id="tree")
             with Horizontal():
                 yield Button(self.labels["open_button"], id="open", variant="primary")
                 yield Button(self.labels["cancel"], id="cancel")
 
     def on_directory_tree_file_selected(self, event: DirectoryTree.FileSelected) -> None:
-        self.dismiss(str(event.path))
+        chosen = self._chosen(str(event.path))  # (a link in the folder may lead out of it)
+        if chosen:
+            self.dismiss(chosen)
 
     def _chosen(self, value: str) -> str | None:
         value = value.strip()
         if not value:
             return None
         path = Path(value).expanduser()
-        return str(path if path.is_absolute() or path.exists() else self.start / path)
+        path = path if path.is_absolute() or path.exists() else self.start / path
+        if self.root is not None and not path.resolve().is_relative_to(self.root):
+            self.notify(self.labels.text("outside_files", path=path, folder=self.root), severity="error")
+            return None
+        return str(path)
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
         chosen = self._chosen(event.value)

@@ -27,12 +27,14 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["end_with_page", "main", "on_page"]
+__all__ = ["FILES", "end_with_page", "main", "on_page"]
 
 LOOPBACK = ("127.0.0.1", "localhost", "::1")
 ANY = ("0.0.0.0", "::", "")  # every address of the machine: any Host, but the page's Origin must be it
 COLUMNS = 48  # cells across the page at least (the app's compact layout works from 40)
 PAGE = Path(__file__).parent / "page"
+#: The environment variable that tells a page's app the folder it may open files of ("": none).
+FILES = "ITR_WEB_FILES"
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -45,6 +47,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--web-token-file", metavar="FILE", help="the page's token: the file's first line (default "
                    "ITR_WEB_TOKEN; beyond loopback without either, one is made and printed in the URL)")
     p.add_argument("--no-token", action="store_true", help="serve beyond loopback without a token (a warning)")
+    p.add_argument("--files", metavar="DIR", help="the folder whose files a page may open (o, Ctrl+O); "
+                   "by default none: a visitor must not read the files of this machine")
     p.add_argument("--font-size", type=int, default=16, metavar="PX", help="the largest font size (default 16)")
     return p
 
@@ -60,6 +64,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("itr web: needs textual-serve: pip install 'itr_engine[web]' (make setup installs it)", file=sys.stderr)
         return 1
     _check(tui_args)
+    if args.files is not None and not Path(args.files).is_dir():
+        p.error(f"--files {args.files}: not a folder")
+    os.environ[FILES] = str(Path(args.files).resolve()) if args.files else ""  # (each page's app reads it)
     token = _token(args, p)
     if args.host not in LOOPBACK and token is None:
         print(f"itr web: listening on {args.host}, not only this machine, without a token: anyone who reaches the "

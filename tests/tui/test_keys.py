@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 from textual import events
 from textual.widgets import DataTable, Footer, Input, RichLog, Static
 
@@ -178,3 +179,43 @@ async def test_a_kitchens_workload_is_readable_and_every_row_and_column_is_in_vi
             await pilot.resize_terminal(*size)
             await _ready(pilot)
             assert table.virtual_size.width <= table.scrollable_content_region.width, size
+
+
+def _said(app: ItrApp, words: str) -> bool:
+    return any(words in str(n.message) for n in app._notifications)
+
+
+async def test_on_a_page_of_itr_web_no_file_is_opened_unless_a_folder_is_given(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import shutil
+
+    # what itr web gives each page's app (textual-serve's driver; its --files, here none)
+    monkeypatch.setenv("TEXTUAL_DRIVER", "textual.drivers.web_driver:WebDriver")
+    monkeypatch.setenv("ITR_WEB_FILES", "")
+    app = ItrApp(dialog="adaptive", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        assert len(app.screen_stack) == 1 and _said(app, "cannot open files")
+        await pilot.press("escape", "o")
+        await pilot.pause()
+        assert len(app.screen_stack) == 1
+    allowed = tmp_path / "images"
+    allowed.mkdir()
+    shutil.copy(SCENES / "figure6.json", allowed / "mine.json")
+    monkeypatch.setenv("ITR_WEB_FILES", str(allowed))
+    app = ItrApp(dialog="adaptive", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        assert isinstance(app.screen, OpenScreen) and app.screen.root == allowed.resolve()
+        app.screen.query_one("#path", Input).value = "/etc/passwd"  # outside the folder: refused, said
+        await pilot.press("enter")
+        await pilot.pause()
+        assert isinstance(app.screen, OpenScreen) and _said(app, "is not in the folder")
+        app.screen.query_one("#path", Input).value = "mine.json"
+        await pilot.press("enter")
+        await _ready(pilot)
+        assert app.loaded is not None and app.loaded.source == str(allowed / "mine.json")

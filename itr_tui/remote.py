@@ -307,7 +307,9 @@ class Remote:
         self.session = session
         self.engine = _same_engine(view)
         scene = Scene.from_dict(view["scene"], source="server")
-        return Loaded(f"session {sid[:8]}", picture(view), scene, workload(scene, view["workload"]))
+        shown, note = picture(view)
+        self.on_status(note)  # (None: nothing to say; a note for the last session said is cleared)
+        return Loaded(f"session {sid[:8]}", shown, scene, workload(scene, view["workload"]))
 
     def _resolve(self, wanted: str) -> str:
         """The session to attach to: ``wanted``, or with ``newest`` the open session written

@@ -8,17 +8,19 @@ import base64
 from pathlib import Path
 from typing import Any
 
-from itr_engine import ItrError, Scene
+from itr_engine import ImageError, ItrError, Scene
 from itr_engine.metrics import WorkloadReport
 
 from .model import Loaded, Outlook
 from .picture import Picture
 
-__all__ = ["MAX_SENT", "image_data", "outlook_unknown", "picture", "workload"]
+__all__ = ["MAX_DRAWN", "MAX_SENT", "image_data", "outlook_unknown", "picture", "workload"]
 
 #: Bytes of an image file sent as it is (the server takes at most 768 KiB inline; larger ones are
 #: sent shrunk, as a JPEG).
 MAX_SENT = 700 * 1024
+#: Pixels of the largest scene drawn (its picture is made at the scene's own size).
+MAX_DRAWN = 16_000_000
 
 
 def image_data(path: Path) -> str:
@@ -42,17 +44,28 @@ def image_data(path: Path) -> str:
     return base64.b64encode(data).decode("ascii")
 
 
-def picture(view: dict[str, Any]) -> Picture:
+def picture(view: dict[str, Any]) -> tuple[Picture, str | None]:
     """The thumbnail's picture: the server's frame, scaled to the scene's own size (the marks
-    are drawn in the scene's coordinates)."""
+    are drawn in the scene's coordinates), and a note when it cannot be: a frame this app does
+    not read (a tiny scene's frame is a few pixels) gives a blank picture with the scene's
+    objects marked on it, and a scene too large to draw no picture at all. The session is shown
+    and answered either way."""
     import cv2
     import numpy as np
 
     from itr_engine.perception.image import decode_image
 
-    frame = decode_image(base64.b64decode(view["frame"]["jpeg"]), "the server's frame")
-    size = (int(view["scene"]["width"]), int(view["scene"]["height"]))
-    return Picture(np.ascontiguousarray(cv2.resize(frame, size, interpolation=cv2.INTER_LINEAR)))
+    size = (max(int(view["scene"]["width"]), 1), max(int(view["scene"]["height"]), 1))
+    if size[0] * size[1] > MAX_DRAWN:
+        return (Picture(np.zeros((8, 8, 3), np.uint8)),
+                f"The scene is {size[0]}x{size[1]}, too large to draw here: no picture (the list has its objects).")
+    try:
+        frame = decode_image(base64.b64decode(view["frame"]["jpeg"]), "the server's frame")
+    except (ImageError, KeyError, TypeError, ValueError) as exc:  # (no frame, or one not read here)
+        why = str(exc) if isinstance(exc, ImageError) else "the server sent no frame"
+        return (Picture(np.full((size[1], size[0], 3), 48, np.uint8)),
+                f"No picture ({why}): the scene's objects are marked on a blank one.")
+    return Picture(np.ascontiguousarray(cv2.resize(frame, size, interpolation=cv2.INTER_LINEAR))), None
 
 
 def workload(scene: Scene, sent: Any) -> WorkloadReport:

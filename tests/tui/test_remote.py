@@ -269,3 +269,23 @@ async def test_over_a_unix_socket(tmp_path: Path) -> None:
         proc.wait(timeout=60)
         assert proc.stderr is not None
         proc.stderr.close()
+
+
+@pytest.mark.parametrize("size", [(1, 1), (8, 100000)], ids=["1x1", "8x100000"])
+async def test_a_session_of_a_tiny_scene_is_shown_and_answered(robot: Robot, size: tuple[int, int]) -> None:
+    scene = json.loads((SCENES / "figure6.json").read_text())
+    scene["width"], scene["height"] = size  # the objects' boxes as they are: outside such a scene
+    with robot.client() as other:
+        sid = other.request("start", scene=scene)["session"]
+    app = _app(robot, attach=sid)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _until(pilot, lambda: app.session is not None
+                     or "No scene" in str(app.query_one("#indicator", Static).render()))
+        assert app.session is not None, _log(app)
+        assert "could not read" not in _log(app)
+        link = app.query_one("#link", Static)  # the note: the picture is left out or blank
+        assert link.display and "No picture" in str(link.render())
+        question = app.session.prompt.text
+        await _say(pilot, app, "red")
+        await _until(pilot, lambda: app.session is not None and app.session.prompt.text != question)
+    assert _stored(robot, sid)["turn"] == 1

@@ -42,6 +42,7 @@ class RemoteApp(ItrApp):
         self.remote = remote
         self._polling = False
         self._gone: set[str] = set()  # sessions a poll found no longer answerable
+        self._before: str | None = None  # how the dialogue the robot moved on from ended (said first)
 
     @property
     def remote_session(self) -> RemoteSession | None:
@@ -107,6 +108,10 @@ class RemoteApp(ItrApp):
         answer = self.query_one("#answer", Input)
         answer.disabled = False
         answer.value = ""
+        answer.placeholder = self.labels["answer"]  # (not the ended dialogue's "type r to start again")
+        if self._before is not None:  # the robot moved on: how its last dialogue ended stays in the log
+            self._line("note", f"The robot's last dialogue ended: {self._before}")
+            self._before = None
         self._remote_moved()
         answer.focus()
 
@@ -167,6 +172,8 @@ class RemoteApp(ItrApp):
 
     def _follow(self, source: str) -> None:
         self.notify("The robot has started another dialogue.", timeout=5)
+        ended = self.remote_session
+        self._before = ended.prompt.text if ended is not None and ended.finished else None
         self.query_one("#thumb").loading = True
         self.load(source)
 

@@ -187,7 +187,11 @@ async def test_newest_waits_for_the_robots_dialogue_and_follows_it_to_the_next(r
             await _until(pilot, lambda: app.remote.session is not None and app.remote.session.sid == second)
             await _until(pilot, lambda: app.session is not None and app.loaded is not None
                          and len(app.loaded.scene.objects) == 6)
-            assert "Found it" not in _log(app)  # a new dialogue on a clean screen
+            # a new dialogue, the last one's end kept in one line, and the box asks for an answer again
+            said = _log(app).split("\n")
+            assert said[0].startswith("note:  The robot's last dialogue ended: Found it") and len(said) >= 2
+            assert "Found it" not in " ".join(said[1:]) and "type r to start again" not in _log(app)
+            assert app.query_one("#answer", Input).placeholder == app.labels["answer"]
 
 
 async def test_a_session_in_french_is_shown_in_french(robot: Robot) -> None:

@@ -151,6 +151,7 @@ def _server_class() -> Any:
             self.token = token
             self.font_size = font_size
             self.bound = port  # the port bound (known once it listens, with --port 0)
+            self.pages: set[asyncio.Task[Any]] = set()  # the websockets open, each running a page's app
 
         def _foreign(self, request: web.Request) -> str | None:
             """Why a request is not from this server's own page (None: it is): its Host is not
@@ -206,7 +207,13 @@ def _server_class() -> Any:
             if not self._allowed(request.match_info["token"]):
                 print(f"itr web: refused a page from {request.remote}: no valid token", file=sys.stderr, flush=True)
                 raise web.HTTPForbidden(text="no valid token")
-            response: web.StreamResponse = await self.handle_websocket(request)
+            task = asyncio.current_task()
+            assert task is not None
+            self.pages.add(task)
+            try:
+                response: web.StreamResponse = await self.handle_websocket(request)
+            finally:
+                self.pages.discard(task)
             return response
 
         async def run(self) -> None:
@@ -226,6 +233,11 @@ def _server_class() -> Any:
             try:
                 await stop.wait()
             finally:
+                # each page's app told to quit (textual-serve's handler, cancelled, closes its
+                # websocket and waits for its app to end), rather than waiting for the pages to go
+                for task in list(self.pages):
+                    task.cancel()
+                await asyncio.gather(*self.pages, return_exceptions=True)
                 await runner.cleanup()
 
     return WebServer

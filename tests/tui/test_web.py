@@ -244,7 +244,7 @@ def _ends(pid: int, seconds: float = 30.0) -> bool:
     return not _alive(pid)
 
 
-@pytest.mark.parametrize("how", ["web-killed", "sigterm"])
+@pytest.mark.parametrize("how", ["web-killed", "web-stopped", "sigterm"])
 def test_the_page_app_ends_when_its_page_goes_and_on_sigterm(robot: Robot, how: str) -> None:
     served = Web("--connect", robot.url, "--session", "newest")  # no session: the app waits for one
     try:
@@ -252,6 +252,11 @@ def test_the_page_app_ends_when_its_page_goes_and_on_sigterm(robot: Robot, how: 
         if how == "web-killed":  # the page's itr web gone at once: its pipes hang up
             served.proc.kill()
             served.proc.wait(timeout=30)
+            assert served.proc.stderr is not None
+            served.proc.stderr.close()
+        elif how == "web-stopped":  # itr web stopped (SIGTERM) with the page open: it ends, and so does the page
+            served.proc.terminate()
+            served.proc.wait(timeout=20)  # (not the 60 s aiohttp would wait for the page to go)
             assert served.proc.stderr is not None
             served.proc.stderr.close()
         else:

@@ -24,7 +24,8 @@ from itr_engine.serve.client import RESEND
 
 from .app import ItrApp
 from .model import Loaded
-from .remote import POLL_EVERY, Remote, RemoteSession, outlook_unknown
+from .remote import POLL_EVERY, REFUSED, Remote, RemoteSession
+from .remote_view import outlook_unknown
 from .widgets import DialogueLog
 
 __all__ = ["RemoteApp"]
@@ -41,6 +42,7 @@ class RemoteApp(ItrApp):
         self.remote = remote
         self._polling = False
         self._gone: set[str] = set()  # sessions a poll found no longer answerable
+        self._before: str | None = None  # how the dialogue the robot moved on from ended (said first)
 
     @property
     def remote_session(self) -> RemoteSession | None:
@@ -54,6 +56,11 @@ class RemoteApp(ItrApp):
         self.remote.link.on_change = lambda text: self.call_from_thread(self._link_said, text)
         self.remote.on_status = lambda text: self.call_from_thread(self._status, text)
         self.set_interval(POLL_EVERY, self._poll)
+
+    def on_ready(self) -> None:
+        # from now on a link whose app has stopped running is closed, whatever stopped it (a page
+        # of itr web gone, SIGTERM): a worker waiting for the server ends, and so does the process
+        self.remote.link.alive = lambda: self.is_running
 
     def on_unmount(self) -> None:
         self.remote.link.close()  # a load waiting for the server gives up
@@ -77,6 +84,17 @@ class RemoteApp(ItrApp):
             return partial(self._load_failed, source, exc)
         return partial(self._scene_ready, loaded)
 
+    def _load_failed(self, source: str | int, exc: ItrError) -> None:
+        if str(exc) != REFUSED:
+            super()._load_failed(source, exc)
+            return
+        # the token: nothing another file would mend (no "o to open another image")
+        self.query_one("#thumb").loading = False
+        self.notify(REFUSED, severity="error", timeout=8)
+        self.query_one("#indicator", Static).update(Text(f"No session: {REFUSED}", style="bold red"))
+        self._line("note", f"{REFUSED[0].upper()}{REFUSED[1:]}. Press q to quit.")
+        self.query_one("#answer", Input).placeholder = "q to quit"
+
     def _scene_ready(self, loaded: Loaded) -> None:
         if self.remote.engine is not None:
             self.engine = self.remote.engine  # the session's own flow, for the look-ahead
@@ -90,6 +108,10 @@ class RemoteApp(ItrApp):
         answer = self.query_one("#answer", Input)
         answer.disabled = False
         answer.value = ""
+        answer.placeholder = self.labels["answer"]  # (not the ended dialogue's "type r to start again")
+        if self._before is not None:  # the robot moved on: how its last dialogue ended stays in the log
+            self._line("note", f"The robot's last dialogue ended: {self._before}")
+            self._before = None
         self._remote_moved()
         answer.focus()
 
@@ -150,6 +172,8 @@ class RemoteApp(ItrApp):
 
     def _follow(self, source: str) -> None:
         self.notify("The robot has started another dialogue.", timeout=5)
+        ended = self.remote_session
+        self._before = ended.prompt.text if ended is not None and ended.finished else None
         self.query_one("#thumb").loading = True
         self.load(source)
 

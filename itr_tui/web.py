@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import contextlib
 import hmac
 import os
 import secrets
@@ -26,11 +27,14 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["main"]
+__all__ = ["FILES", "end_with_page", "main", "on_page"]
 
 LOOPBACK = ("127.0.0.1", "localhost", "::1")
+ANY = ("0.0.0.0", "::", "")  # every address of the machine: any Host, but the page's Origin must be it
 COLUMNS = 48  # cells across the page at least (the app's compact layout works from 40)
 PAGE = Path(__file__).parent / "page"
+#: The environment variable that tells a page's app the folder it may open files of ("": none).
+FILES = "ITR_WEB_FILES"
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -43,6 +47,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--web-token-file", metavar="FILE", help="the page's token: the file's first line (default "
                    "ITR_WEB_TOKEN; beyond loopback without either, one is made and printed in the URL)")
     p.add_argument("--no-token", action="store_true", help="serve beyond loopback without a token (a warning)")
+    p.add_argument("--files", metavar="DIR", help="the folder whose files a page may open (o, Ctrl+O); "
+                   "by default none: a visitor must not read the files of this machine")
     p.add_argument("--font-size", type=int, default=16, metavar="PX", help="the largest font size (default 16)")
     return p
 
@@ -58,6 +64,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("itr web: needs textual-serve: pip install 'itr_engine[web]' (make setup installs it)", file=sys.stderr)
         return 1
     _check(tui_args)
+    if args.files is not None and not Path(args.files).is_dir():
+        p.error(f"--files {args.files}: not a folder")
+    os.environ[FILES] = str(Path(args.files).resolve()) if args.files else ""  # (each page's app reads it)
     token = _token(args, p)
     if args.host not in LOOPBACK and token is None:
         print(f"itr web: listening on {args.host}, not only this machine, without a token: anyone who reaches the "
@@ -66,6 +75,30 @@ def main(argv: Sequence[str] | None = None) -> int:
     server = _server_class()(command, host=args.host, port=args.port, token=token, font_size=args.font_size)
     asyncio.run(server.run())
     return 0
+
+
+def on_page() -> bool:
+    """Whether this ``itr tui`` is the app of a page (textual-serve's web driver)."""
+    return os.environ.get("TEXTUAL_DRIVER", "").endswith(":WebDriver")
+
+
+def end_with_page(app: Any) -> None:
+    """End ``app`` when its page goes: textual-serve's web driver stops reading when its standard
+    input ends (the websocket closed, ``itr web`` stopped or killed) but leaves the app running,
+    for ever. A daemon thread waits for the pipe's hang-up (without reading from it) and exits
+    the app."""
+    import select
+    import threading
+
+    def watch() -> None:
+        poll = select.poll()
+        poll.register(sys.__stdin__.fileno() if sys.__stdin__ else 0, select.POLLHUP)
+        while not poll.poll(1000):  # (POLLHUP, POLLERR and POLLNVAL are always reported)
+            pass
+        with contextlib.suppress(RuntimeError):  # ("App is not running": it has ended already)
+            app.call_from_thread(app.exit)
+
+    threading.Thread(target=watch, name="itr-web-page", daemon=True).start()
 
 
 def _check(tui_args: list[str]) -> None:
@@ -117,6 +150,27 @@ def _server_class() -> Any:
                              statics_path=Path(textual_serve.__file__).parent / "static", templates_path=PAGE)
             self.token = token
             self.font_size = font_size
+            self.bound = port  # the port bound (known once it listens, with --port 0)
+            self.pages: set[asyncio.Task[Any]] = set()  # the websockets open, each running a page's app
+
+        def _foreign(self, request: web.Request) -> str | None:
+            """Why a request is not from this server's own page (None: it is): its Host is not
+            the address listened on (a name another site resolves here, DNS rebinding), or the
+            browser says (Origin) that another site's page sent it."""
+            host = request.host
+            own = {f"{self.host}:{self.bound}", f"[{self.host}]:{self.bound}"}
+            if self.host in LOOPBACK:
+                own |= {f"{h}:{self.bound}" for h in ("127.0.0.1", "localhost", "[::1]")}
+            if self.host not in ANY and host not in own:
+                return f"Host {host!r} is not this server's address"
+            origin = request.headers.get("Origin")
+            if origin is not None and origin not in (f"http://{host}", f"https://{host}"):
+                return f"a page of {origin} is not this server's"
+            return None
+
+        def _refuse(self, request: web.Request, why: str) -> web.HTTPForbidden:
+            print(f"itr web: refused {request.path} from {request.remote}: {why}", file=sys.stderr, flush=True)
+            return web.HTTPForbidden(text=f"itr web: {why}")
 
         def _allowed(self, given: str | None) -> bool:
             if self.token is None:
@@ -133,6 +187,8 @@ def _server_class() -> Any:
         async def handle_index(self, request: web.Request) -> web.StreamResponse:
             from urllib.parse import quote
 
+            if (why := self._foreign(request)) is not None:
+                raise self._refuse(request, why)
             given = request.query.get("token")
             ask = not self._allowed(given)
             size = request.query.get("fontsize", "")
@@ -146,10 +202,18 @@ def _server_class() -> Any:
             return response
 
         async def handle_socket(self, request: web.Request) -> web.StreamResponse:
+            if (why := self._foreign(request)) is not None:
+                raise self._refuse(request, why)
             if not self._allowed(request.match_info["token"]):
                 print(f"itr web: refused a page from {request.remote}: no valid token", file=sys.stderr, flush=True)
                 raise web.HTTPForbidden(text="no valid token")
-            response: web.StreamResponse = await self.handle_websocket(request)
+            task = asyncio.current_task()
+            assert task is not None
+            self.pages.add(task)
+            try:
+                response: web.StreamResponse = await self.handle_websocket(request)
+            finally:
+                self.pages.discard(task)
             return response
 
         async def run(self) -> None:
@@ -158,7 +222,7 @@ def _server_class() -> Any:
             await runner.setup()
             site = web.TCPSite(runner, self.host, self.port)
             await site.start()
-            port = runner.addresses[0][1]
+            port = self.bound = runner.addresses[0][1]
             query = f"/?token={self.token}" if self.token else "/"
             print(f"itr web: serving itr tui on http://{self.host}:{port}{query} (Ctrl+C stops)", file=sys.stderr,
                   flush=True)
@@ -169,6 +233,11 @@ def _server_class() -> Any:
             try:
                 await stop.wait()
             finally:
+                # each page's app told to quit (textual-serve's handler, cancelled, closes its
+                # websocket and waits for its app to end), rather than waiting for the pages to go
+                for task in list(self.pages):
+                    task.cancel()
+                await asyncio.gather(*self.pages, return_exceptions=True)
                 await runner.cleanup()
 
     return WebServer

@@ -1,1 +1,1 @@
-"""Data files only (a package so that setuptools ships them without a warning)."""
+"""The page ``itr web`` serves (``app_index.html``): data only, a package so that it is installed."""

@@ -143,10 +143,13 @@ async def test_the_servers_token_is_given_and_a_wrong_one_is_said_not_retried(tm
             async with app.run_test(size=(120, 36)) as pilot:
                 indicator = app.query_one("#indicator", Static)
                 await _until(pilot, lambda a=app, i=indicator: a.session is not None  # type: ignore[misc]
-                             or "No scene" in str(i.render()))
+                             or "No session" in str(i.render()))
                 assert (app.session is not None) == works
-                if not works:
-                    assert "unauthorized" in str(indicator.render()) and not app.query_one("#link").display
+                if not works:  # said for the person, without "o to open another image"
+                    said = str(indicator.render()) + _log(app).replace("\n", " ")
+                    assert "the robot's server refused the token: give --token-file or ITR_TOKEN" in said
+                    assert "unauthorized" not in said and "open another" not in said
+                    assert not app.query_one("#link").display
     finally:
         robot.stop()
 
@@ -184,7 +187,11 @@ async def test_newest_waits_for_the_robots_dialogue_and_follows_it_to_the_next(r
             await _until(pilot, lambda: app.remote.session is not None and app.remote.session.sid == second)
             await _until(pilot, lambda: app.session is not None and app.loaded is not None
                          and len(app.loaded.scene.objects) == 6)
-            assert "Found it" not in _log(app)  # a new dialogue on a clean screen
+            # a new dialogue, the last one's end kept in one line, and the box asks for an answer again
+            said = _log(app).split("\n")
+            assert said[0].startswith("note:  The robot's last dialogue ended: Found it") and len(said) >= 2
+            assert "Found it" not in " ".join(said[1:]) and "type r to start again" not in _log(app)
+            assert app.query_one("#answer", Input).placeholder == app.labels["answer"]
 
 
 async def test_a_session_in_french_is_shown_in_french(robot: Robot) -> None:
@@ -266,3 +273,23 @@ async def test_over_a_unix_socket(tmp_path: Path) -> None:
         proc.wait(timeout=60)
         assert proc.stderr is not None
         proc.stderr.close()
+
+
+@pytest.mark.parametrize("size", [(1, 1), (8, 100000)], ids=["1x1", "8x100000"])
+async def test_a_session_of_a_tiny_scene_is_shown_and_answered(robot: Robot, size: tuple[int, int]) -> None:
+    scene = json.loads((SCENES / "figure6.json").read_text())
+    scene["width"], scene["height"] = size  # the objects' boxes as they are: outside such a scene
+    with robot.client() as other:
+        sid = other.request("start", scene=scene)["session"]
+    app = _app(robot, attach=sid)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _until(pilot, lambda: app.session is not None
+                     or "No scene" in str(app.query_one("#indicator", Static).render()))
+        assert app.session is not None, _log(app)
+        assert "could not read" not in _log(app)
+        link = app.query_one("#link", Static)  # the note: the picture is left out or blank
+        assert link.display and "No picture" in str(link.render())
+        question = app.session.prompt.text
+        await _say(pilot, app, "red")
+        await _until(pilot, lambda: app.session is not None and app.session.prompt.text != question)
+    assert _stored(robot, sid)["turn"] == 1

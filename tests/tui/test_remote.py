@@ -213,7 +213,7 @@ async def test_another_file_starts_another_session_and_r_starts_it_again(robot: 
         async with app.run_test(size=(120, 36)) as pilot:
             await _until(pilot, lambda: app.session is not None)
             await pilot.press("ctrl+r")  # the robot's dialogue: not this screen's to start again
-            assert any("the robot's" in n.message for n in app._notifications)
+            await _until(pilot, lambda: any("the robot's" in n.message for n in app._notifications))
             app.load(str(SCENES / "figure6.json"))  # as the open screen does with a file chosen
             await _until(pilot, lambda: app.remote.session is not None and app.remote.session.sid != robots)
             mine = app.remote.session.sid

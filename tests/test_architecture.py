@@ -95,16 +95,14 @@ def test_no_module_is_over_400_lines() -> None:
 
 
 def test_no_lazy_name_is_hidden_by_a_submodule_of_the_same_name() -> None:
-    """A package that exports names on first use (``_HOMES``) must not export a name that is
-    also one of its submodules: importing the submodule would replace the name with it."""
+    """A package that exports names on first use (:mod:`itr_engine.lazy`) must not export a name
+    that is also one of its submodules: importing the submodule would replace the name with it."""
+    from itr_engine.lazy import homes
+
     clashes = []
     for init in PACKAGE.rglob("__init__.py"):
-        tree = ast.parse(init.read_text("utf-8"))
-        for node in ast.walk(tree):
-            if isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "_HOMES" for t in node.targets):
-                homes = ast.literal_eval(node.value)
-                clashes += [f"{init.parent.name}.{name}" for name, home in homes.items()
-                            if name != home and (init.parent / f"{name}.py").exists()]
+        clashes += [f"{init.parent.name}.{name}" for name, home in homes(init).items()
+                    if name != home.removeprefix(".") and (init.parent / f"{name}.py").exists()]
     assert clashes == []
 
 

@@ -116,9 +116,11 @@ def test_lazy_names_are_never_shadowed_by_their_modules() -> None:
     name on the package once imported (``itr_engine.describe`` the module, not the function)."""
     import importlib
 
+    from itr_engine.lazy import homes as read_homes
+
     for package in ("itr_engine", "itr_engine.metrics", "itr_engine.perception", "itr_engine.policies"):
         module = importlib.import_module(package)
-        homes = module._HOMES
+        homes = {name: home.removeprefix(".") for name, home in read_homes(module.__file__).items()}
         assert set(homes) == set(module.__all__), package
         assert not set(homes) & set(homes.values()), package
         for home in set(homes.values()):

@@ -14,13 +14,13 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .base import Context, InquiryKind, KindName, Question
-    from .narrowing import Narrowing
-    from .registry import KINDS, kind_of, register
+    from .base import Context as Context
+    from .base import InquiryKind as InquiryKind
+    from .base import KindName as KindName
+    from .base import Question as Question
+    from .narrowing import Narrowing as Narrowing
+    from .registry import KINDS as KINDS
+    from .registry import kind_of as kind_of
+    from .registry import register as register
 
-__all__ = ["KINDS", "Context", "InquiryKind", "KindName", "Narrowing", "Question", "kind_of", "register"]
-
-_HOMES = {"KINDS": "registry", "kind_of": "registry", "register": "registry", "Context": "base",
-          "InquiryKind": "base", "KindName": "base", "Question": "base", "Narrowing": "narrowing"}
-
-__getattr__, __dir__ = exports(__name__, globals(), _HOMES)
+__getattr__, __dir__ = exports(__name__, globals())

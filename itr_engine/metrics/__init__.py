@@ -15,27 +15,29 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .base import Metric, measure
-    from .categories import Categories, load_categories, read_categories, thesis_categories
-    from .congestion import feature_congestion
-    from .predict import expected_questions, flow_attributes, flow_workload, mean_expected, predict_questions
-    from .report import Clutter, ObjectWorkload, WorkloadReport, format_w
-    from .reproduction import reproduce
-    from .tables import Category, category, fc_category, noq_category, workload_category
-    from .workload import scene_workload, workload_report
+    from .base import Metric as Metric
+    from .base import measure as measure
+    from .categories import Categories as Categories
+    from .categories import load_categories as load_categories
+    from .categories import read_categories as read_categories
+    from .categories import thesis_categories as thesis_categories
+    from .congestion import feature_congestion as feature_congestion
+    from .predict import expected_questions as expected_questions
+    from .predict import flow_attributes as flow_attributes
+    from .predict import flow_workload as flow_workload
+    from .predict import mean_expected as mean_expected
+    from .predict import predict_questions as predict_questions
+    from .report import Clutter as Clutter
+    from .report import ObjectWorkload as ObjectWorkload
+    from .report import WorkloadReport as WorkloadReport
+    from .report import format_w as format_w
+    from .reproduction import reproduce as reproduce
+    from .tables import Category as Category
+    from .tables import category as category
+    from .tables import fc_category as fc_category
+    from .tables import noq_category as noq_category
+    from .tables import workload_category as workload_category
+    from .workload import scene_workload as scene_workload
+    from .workload import workload_report as workload_report
 
-_HOMES = {"Metric": "base", "measure": "base", "Categories": "categories", "load_categories": "categories",
-          "read_categories": "categories", "thesis_categories": "categories", "fc_category": "tables",
-          "feature_congestion": "congestion", "expected_questions": "predict",
-          "flow_attributes": "predict", "flow_workload": "predict", "mean_expected": "predict",
-          "predict_questions": "predict", "Clutter": "report", "ObjectWorkload": "report", "WorkloadReport": "report",
-          "format_w": "report", "reproduce": "reproduction",
-          "Category": "tables", "category": "tables", "noq_category": "tables", "workload_category": "tables",
-          "scene_workload": "workload", "workload_report": "workload"}
-
-__all__ = ["Categories", "Category", "Clutter", "Metric", "ObjectWorkload", "WorkloadReport", "category",
-           "expected_questions", "fc_category", "feature_congestion", "flow_attributes", "flow_workload", "format_w",
-           "load_categories", "mean_expected", "measure", "noq_category", "predict_questions", "read_categories",
-           "reproduce", "scene_workload", "thesis_categories", "workload_category", "workload_report"]
-
-__getattr__, __dir__ = exports(__name__, globals(), _HOMES)
+__getattr__, __dir__ = exports(__name__, globals())

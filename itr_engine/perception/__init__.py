@@ -12,18 +12,14 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .backends import perceive, perceiver
-    from .base import Frame, Perceiver
-    from .draw import draw_scene
-    from .generate import generate_scene, render_scene
-    from .image import load_frame, load_image
+    from .backends import perceive as perceive
+    from .backends import perceiver as perceiver
+    from .base import Frame as Frame
+    from .base import Perceiver as Perceiver
+    from .draw import draw_scene as draw_scene
+    from .generate import generate_scene as generate_scene
+    from .generate import render_scene as render_scene
+    from .image import load_frame as load_frame
+    from .image import load_image as load_image
 
-_HOMES = {"perceive": "backends", "perceiver": "backends",
-          "Frame": "base", "Perceiver": "base", "draw_scene": "draw", "generate_scene": "generate",
-          "render_scene": "generate",
-          "load_frame": "image", "load_image": "image"}
-
-__all__ = ["Frame", "Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image", "perceive", "perceiver",
-           "render_scene"]
-
-__getattr__, __dir__ = exports(__name__, globals(), _HOMES)
+__getattr__, __dir__ = exports(__name__, globals())

@@ -14,15 +14,13 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .base import Inquiry, Policy, cuts, median_cut, partition
-    from .builtin import FixedPolicy, InformationGainPolicy
-    from .optimum import optimal_questions
+    from .base import Inquiry as Inquiry
+    from .base import Policy as Policy
+    from .base import cuts as cuts
+    from .base import median_cut as median_cut
+    from .base import partition as partition
+    from .builtin import FixedPolicy as FixedPolicy
+    from .builtin import InformationGainPolicy as InformationGainPolicy
+    from .optimum import optimal_questions as optimal_questions
 
-_HOMES = {"Inquiry": "base", "Policy": "base", "cuts": "base", "median_cut": "base", "partition": "base",
-          "FixedPolicy": "builtin",
-          "InformationGainPolicy": "builtin", "optimal_questions": "optimum"}
-
-__all__ = ["FixedPolicy", "InformationGainPolicy", "Inquiry", "Policy", "cuts", "median_cut", "optimal_questions",
-           "partition"]
-
-__getattr__, __dir__ = exports(__name__, globals(), _HOMES)
+__getattr__, __dir__ = exports(__name__, globals())

@@ -11,11 +11,8 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .parse import Reference, parse_reference
-    from .resolution import resolve
+    from .parse import Reference as Reference
+    from .parse import parse_reference as parse_reference
+    from .resolution import resolve as resolve
 
-_HOMES = {"Reference": "parse", "parse_reference": "parse", "resolve": "resolution"}
-
-__all__ = ["Reference", "parse_reference", "resolve"]
-
-__getattr__, __dir__ = exports(__name__, globals(), _HOMES)
+__getattr__, __dir__ = exports(__name__, globals())

@@ -14,12 +14,9 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .dialogue import Dialogue, Settings
-    from .frames import to_bgr
-    from .node import run
+    from .dialogue import Dialogue as Dialogue
+    from .dialogue import Settings as Settings
+    from .frames import to_bgr as to_bgr
+    from .node import run as run
 
-_HOMES = {"Dialogue": "dialogue", "Settings": "dialogue", "to_bgr": "frames", "run": "node"}
-
-__all__ = ["Dialogue", "Settings", "run", "to_bgr"]
-
-__getattr__, __dir__ = exports(__name__, globals(), _HOMES)
+__getattr__, __dir__ = exports(__name__, globals())

@@ -11,18 +11,16 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .client import Client
-    from .server import Server
-    from .store import MemoryStore, RedisStore, SessionStore, SQLiteStore, open_store
-    from .transport import read_token, serve_stdio, serve_tcp, serve_unix
+    from .client import Client as Client
+    from .server import Server as Server
+    from .store import MemoryStore as MemoryStore
+    from .store import RedisStore as RedisStore
+    from .store import SessionStore as SessionStore
+    from .store import SQLiteStore as SQLiteStore
+    from .store import open_store as open_store
+    from .transport import read_token as read_token
+    from .transport import serve_stdio as serve_stdio
+    from .transport import serve_tcp as serve_tcp
+    from .transport import serve_unix as serve_unix
 
-_HOMES = {"Client": "client", "Server": "server", "read_token": "transport", "serve_stdio": "transport",
-          "serve_tcp": "transport",
-          "serve_unix": "transport",
-          "MemoryStore": "store", "RedisStore": "store", "SQLiteStore": "store", "SessionStore": "store",
-          "open_store": "store"}
-
-__all__ = ["Client", "MemoryStore", "RedisStore", "SQLiteStore", "Server", "SessionStore", "open_store",
-           "read_token", "serve_stdio", "serve_tcp", "serve_unix"]
-
-__getattr__, __dir__ = exports(__name__, globals(), _HOMES)
+__getattr__, __dir__ = exports(__name__, globals())

@@ -9,6 +9,7 @@ grows without limit.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Mapping
 
@@ -77,8 +78,6 @@ MAX_ALTERNATIVES = 8
 def check_alternatives(raw: object, where: str) -> dict[str, dict[str, float]]:
     """Perception's alternatives: attribute -> value -> probability (0-1, summing to at most 1),
     each name and value checked as an attribute's ("orange 0.55 / brown 0.40")."""
-    import math
-
     if not isinstance(raw, Mapping):
         raise SceneError(f"alternatives must be a mapping of attribute to {{value: probability}}, got "
                          f"{type(raw).__name__}", source=where)

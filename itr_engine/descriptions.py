@@ -12,6 +12,7 @@ from collections.abc import Mapping, Sequence
 from functools import lru_cache
 from typing import Any
 
+from .phrases import agreeing, count_of
 from .scene import UNKNOWN, Scene, SceneObject
 from .vocabulary import BASE, LOCALES, locale_data, vocabulary
 
@@ -150,8 +151,6 @@ def not_there(said: Mapping[str, str], sides: Sequence[str], found: Sequence[Sce
     the values it names) did not fit, and where the objects it fits are: "There is no blue
     square on the right; the blue square is at bottom left." (``found``: one object; several
     are not listed)."""
-    from .phrases import agreeing
-
     named = SceneObject(id=-1, bbox=(0, 0, 1, 1), attributes=dict(said))
     gender = _noun(named, locale, 1)[1]
     what = what_it_is(named, locale)
@@ -239,8 +238,6 @@ def prompt_values(scene: Scene, candidates: list[int], slots: Mapping[str, str],
     """The placeholders every prompt may use: the numbers, the slots (``{shape}``, ``{color}``),
     ``{asked}`` ("3 questions"), ``{candidates}``, ``{inventory}``, ``{distinct}``, ``{object}``, and
     the words that agree with them (:func:`agreeing_words`)."""
-    from .phrases import count_of
-
     first = candidates[0] if candidates else None
     values = {k: str(v) for k, v in numbers.items()}
     values.update(agreeing_words(scene, candidates, locale))

@@ -18,6 +18,8 @@ from typing import Any
 from .attributes import CLOSED, UNKNOWN, check_alternatives, check_attributes, check_value
 from .errors import SceneError
 from .files import read_capped
+from .limits import check
+from .sizes import size_words
 from .suggest import suggest
 
 __all__ = ["UNKNOWN", "Scene", "SceneObject"]
@@ -251,7 +253,6 @@ def _sized(objects: list[SceneObject]) -> list[SceneObject]:
     (:mod:`itr_engine.sizes`: "the big plate", "the small one")."""
     if not any(o.category != UNKNOWN and "size" not in o.attributes for o in objects):
         return objects
-    from .sizes import size_words
 
     words = size_words([(o.category, o.area or 0.0) for o in objects])
     return [replace(o, attributes={**o.attributes, "size": w}) if o.category != UNKNOWN and "size" not in o.attributes
@@ -311,7 +312,6 @@ class Scene:
                 raise SceneError(f"scene is missing {key!r}", source=source)
         if not isinstance(data["objects"], list):
             raise SceneError("'objects' must be a list", source=source)
-        from .limits import check
 
         objects = []
         for i, o in enumerate(data["objects"]):

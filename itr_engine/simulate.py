@@ -9,8 +9,10 @@ from __future__ import annotations
 import random
 from typing import TYPE_CHECKING
 
+from .inquiry.attribute import AttributeKind
 from .inquiry.registry import find
 from .prompts import Prompt, Result
+from .reference.describe import describe_target, words_for
 from .scene import Scene, SceneObject
 
 if TYPE_CHECKING:
@@ -42,16 +44,12 @@ MAX_ANSWERS = 200
 
 def _about_objects(prompt: Prompt) -> bool:
     """Whether ``prompt`` asks about the objects' attributes (where a description fits)."""
-    from .inquiry.attribute import AttributeKind
-
     return isinstance(find(prompt.kind), AttributeKind)
 
 
 def describing_answer(target: SceneObject, scene: Scene) -> str:
     """A whole description of ``target`` in one breath ("the red mug on the left"), as few
     words as tell it apart (:mod:`itr_engine.reference.describe`)."""
-    from .reference.describe import describe_target, words_for
-
     return words_for(describe_target(target, scene))
 
 

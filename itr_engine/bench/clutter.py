@@ -5,7 +5,11 @@ from __future__ import annotations
 
 import json
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -26,8 +30,6 @@ for path in sys.argv[1:]:
 
 def run_reference(python: str, paths: list[str]) -> dict[str, dict[str, float]]:
     """Time visual-clutter in its own interpreter (a separate virtual environment) on ``paths``."""
-    import subprocess
-
     try:
         done = subprocess.run([python, "-c", _REFERENCE_SCRIPT, *paths], capture_output=True, text=True,
                               timeout=60 * len(paths) + 60, check=False)
@@ -54,8 +56,6 @@ REPEATS = 3
 
 def _whole(argv: list[str]) -> float:
     """The wall time of one whole process, as a person who types the command waits for it."""
-    import subprocess
-
     t0 = time.perf_counter()
     done = subprocess.run(argv, capture_output=True, text=True, timeout=600, check=False)
     if done.returncode != 0:
@@ -65,8 +65,6 @@ def _whole(argv: list[str]) -> float:
 
 def whole_processes(paths: list[str], reference: str | None) -> dict[str, Any]:
     """``itr clutter PATH --json`` and (with ``reference``) the reference, each a whole process."""
-    import sys
-
     ours = [_whole([sys.executable, "-m", "itr_engine.cli", "clutter", p, "--json"]) for p in paths]
     row: dict[str, Any] = {"images": len(paths), "ours_median_s": round(statistics.median(ours), 3)}
     if reference:
@@ -79,8 +77,6 @@ def whole_processes(paths: list[str], reference: str | None) -> dict[str, Any]:
 def bench_clutter(*, scenes: int = 100, seed: int = 10_000, reference: str | None = None) -> dict[str, Any]:
     """Feature Congestion time per image at 640x480 and 1280x720 (reading a PNG and computing),
     against visual-clutter 1.0.7 run in the interpreter ``reference`` when given."""
-    import tempfile
-
     import cv2
 
     from ..metrics.congestion import FeatureCongestion
@@ -125,8 +121,6 @@ def bench_clutter(*, scenes: int = 100, seed: int = 10_000, reference: str | Non
 
 def reference_seconds() -> float | None:
     """The reference's median wall time per 640x480 image, as recorded beside its values."""
-    from importlib import resources
-
     try:
         text = resources.files("itr_engine").joinpath("data/fc_reference_times.json").read_text("utf-8")
     except OSError:

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from ..engine import Engine
-from ..perception.evaluate import match
+from ..perception.evaluate import match, read_labels, score_labels
 from ..perception.generate import generate_scene
 from ..plugins import load_plugins
 from ..progress import progress
@@ -95,7 +95,6 @@ def bench_loop(*, scenes: int = 100, seed: int = 10_000, photos: str | Path | No
 
 def _photos(labels: Path, perceiver: Any, engines: dict[str, Engine]) -> tuple[dict[str, list[tuple[bool, int]]],
                                                                              list[int]]:
-    from ..perception.evaluate import read_labels, score_labels
     from ..perception.image import load_image
 
     table = read_labels(labels)

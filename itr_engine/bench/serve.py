@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import asyncio
 import json
+import math
 import os
+import random
 import statistics
 import tempfile
 import time
@@ -12,8 +14,11 @@ from pathlib import Path
 from typing import Any
 
 from ..prompts import Prompt
+from ..scene import Scene, SceneObject
+from ..serve.client import Client
 from ..simulate import truthful_answer
 from ..testing import random_scene
+from ..vocabulary import vocabulary
 from .processes import running_server
 
 __all__ = ["bench_serve"]
@@ -75,11 +80,6 @@ def bench_serve(sessions: int = 200, flow: str = "adaptive", store: str | None =
 def large_scene(seed: int, n: int) -> Any:
     """A deterministic scene of ``n`` blocks (up to 10,000) on a square grid, each with a
     shape, a colour and a category, none overlapping: a warehouse shelf seen from the front."""
-    import math
-    import random
-
-    from ..scene import Scene, SceneObject
-    from ..vocabulary import vocabulary
 
     rng = random.Random(seed)
     vocab = vocabulary()
@@ -121,8 +121,6 @@ def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive"
     """Answer latency on an ``objects``-object scene: cached (the server has the session in
     memory) and uncached (two servers on one SQLite store, answered in turn, so each answer
     revives the session from its stored snapshot)."""
-    from ..serve.client import Client
-
     cached: list[float] = []
     uncached: list[float] = []
     cpu = {"cached": 0.0, "uncached": 0.0}

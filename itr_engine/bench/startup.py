@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from ..flow.load import packaged_flow
 from ..progress import progress
 
 __all__ = ["bench_startup"]
@@ -58,6 +59,4 @@ def bench_startup(runs: int = 10) -> dict[str, Any]:
 
 
 def _packaged(name: str) -> Path:
-    from ..flow.load import packaged_flow
-
     return packaged_flow(name)

@@ -15,6 +15,7 @@ from .reader import Reader
 from .source import MAX_BYTES, load_source
 from .spec import FlowSpec, MenuOption, StateSpec, TransitionSpec
 from .states import read_retries, read_state
+from .validate import validate
 from .words import read_vocabulary
 
 __all__ = ["flow_path", "load_flow", "load_flow_text", "packaged_flow", "packaged_flows"]
@@ -81,8 +82,6 @@ def _load_file(path: FsPath, stack: tuple[str, ...]) -> FlowSpec:
 def load_flow_text(text: str, file: str = "<flow>", *, _stack: tuple[str, ...] = (),
                    _base: FsPath | None = None) -> FlowSpec:
     """Load and check a flow given as text (``file`` names it in messages)."""
-    from .validate import validate  # the graph checks need the states first
-
     source = load_source(text, file)
     problems: list[Problem] = []
     spec = _build(Reader(source, problems), text, _stack, _base or FsPath("."))

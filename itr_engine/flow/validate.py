@@ -7,6 +7,7 @@ from collections.abc import Callable
 
 from ..errors import Problem
 from ..inquiry.registry import find
+from ..plugins import plugin_names
 from ..suggest import closest, suggest
 from .spec import FlowSpec, StateSpec, Text
 
@@ -20,15 +21,11 @@ POLICIES = ("fixed", "information_gain")
 
 def known_policies() -> list[str]:
     """The installed policy plug-ins (``itr_engine.policies`` entry points)."""
-    from ..plugins import plugin_names
-
     return plugin_names("itr_engine.policies") or list(POLICIES)  # names only: no plug-in is imported
 
 
 def known_parsers() -> list[str]:
     """The installed reference parsers (``itr_engine.parsers`` entry points)."""
-    from ..plugins import plugin_names
-
     return plugin_names("itr_engine.parsers") or ["rules"]
 
 

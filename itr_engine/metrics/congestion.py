@@ -29,6 +29,7 @@ import cv2
 import numpy as np
 
 from ..perception.colorspace import linear_table
+from ..perception.image import as_bgr, load_frame
 
 __all__ = ["FeatureCongestion", "feature_congestion"]
 
@@ -349,8 +350,6 @@ class FeatureCongestion:
 
     def _maps(self, image_bgr: np.ndarray) -> dict[str, np.ndarray]:
         """The collapsed colour, contrast and orientation maps (float32)."""
-        from ..perception.image import as_bgr
-
         bgr = as_bgr(image_bgr)
         lab = reference_lab(bgr)
         lab_pyr = [pyramid(plane, self.levels, unit_gain=self.unit_gain) for plane in lab]
@@ -373,8 +372,6 @@ class FeatureCongestion:
         return m
 
     def measure(self, scene: Any, image: Any) -> dict[str, Any]:
-        from ..perception.image import load_frame
-
         picture = load_frame(image)
         h, w = picture.shape[:2]
         note: dict[str, Any] = {}

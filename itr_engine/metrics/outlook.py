@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 from ..options import render
 from ..phrases import phrase, phrases
 from ..scene import Scene
+from ..session import Session
 from ..simulate import play
 from .asked import flow_attributes
 from .calibration import half_up
@@ -30,8 +31,6 @@ __all__ = ["Outlook", "expected_for", "outlook", "workload_words"]
 def expected_for(host: Host, session: Session) -> dict[int, int]:
     """For each candidate still possible, the questions still to come if it is the one meant (played
     on copies of the session; the caller holds ``host.lock``)."""
-    from ..session import Session
-
     if session.finished:
         return {}
     snapshot = session.to_dict()

@@ -6,6 +6,7 @@ from collections import defaultdict
 from typing import Any
 
 from .categories import thesis_categories
+from .survey_tables import thesis_survey
 from .tables import appendix_b, noq_category, tables, upper_category, workload_category
 from .workload import clutter_of, ease, variability, workload
 
@@ -112,7 +113,5 @@ def _table14() -> dict[str, Any]:
 
 def reproduce() -> dict[str, Any]:
     """Every reproducible number, recomputed, with the printed value beside it."""
-    from .survey_tables import thesis_survey
-
     return {**thesis_survey(), "appendix_b_columns": _columns(), "table12": _table12(),
             "worked_examples": _worked_examples(), "table14": _table14()}

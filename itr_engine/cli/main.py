@@ -4,6 +4,7 @@ one line on stderr (``--debug`` for a traceback)."""
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from importlib import import_module
@@ -155,8 +156,6 @@ def _interrupted(io: Streams) -> int:
 def _silence(stream: Any) -> None:
     """Point the process's stdout at /dev/null when ``stream`` is it, so the interpreter's final
     flush does not fail again (another stream, such as a caller's StringIO, is left alone)."""
-    import os
-
     if stream is sys.stdout:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
 

@@ -14,6 +14,7 @@ from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..errors import ImageError, ItrError
 from ..files import IMAGE_SUFFIXES
 from ..progress import progress
+from .calibration import print_survey_tables
 
 __all__ = ["IMAGE_SUFFIXES", "add_commands", "cmd_clutter", "cmd_reproduce", "cmd_workload"]
 
@@ -269,7 +270,6 @@ def cmd_reproduce(args: argparse.Namespace, out: TextIO) -> int:
         got = ex["recomputed"]
         print(f"  {ex['name']}: V {got['V']:.5f} E {got['E']:.6f} C {got['C']:.4f} W {got['W']:.4f} "
               f"(printed W {ex['printed']['W']}) {'REPRODUCED' if ex['reproduced'] else 'NOT reproduced'}", file=out)
-    from .calibration import print_survey_tables
 
     print_survey_tables(r, out)
     t14 = r["table14"]

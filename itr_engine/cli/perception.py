@@ -58,8 +58,6 @@ def add_commands(sub: Any) -> None:
 
 def _point(text: str) -> tuple[int, int]:
     """"X,Y" as two integers (an ItrError naming the option otherwise)."""
-    from ..errors import ImageError
-
     parts = text.replace(" ", "").split(",")
     if len(parts) != 2 or not all(p.lstrip("-").isdigit() and len(p) < 8 for p in parts):
         raise ImageError(f"--white takes a pixel as X,Y (two integers), got {text[:40]!r}")

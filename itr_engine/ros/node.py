@@ -11,7 +11,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any, TextIO
 
+from ..defaults import default_store
 from ..errors import ItrError, RequestError
+from ..serve import open_store
 from . import payloads
 from .dialogue import Dialogue, Out, Settings
 from .frames import to_bgr
@@ -64,8 +66,6 @@ def _make_node(namespace: str, err: TextIO) -> tuple[Any, Any]:
     from std_msgs.msg import String
     from std_srvs.srv import Trigger
 
-    from ..defaults import default_store
-    from ..serve import open_store
 
     node = Node(NODE_NAME, namespace=namespace)
     settings, store = _settings(node)

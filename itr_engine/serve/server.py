@@ -9,6 +9,8 @@ after every turn, so a server that is killed and started again continues them.
 
 from __future__ import annotations
 
+import base64
+import binascii
 import json
 import re
 import threading
@@ -18,6 +20,7 @@ from typing import Any
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..engine import Engine
 from ..errors import ItrError, RequestError
+from ..flow.load import packaged_flow
 from ..limits import big_call
 from ..perception.backends import perceive
 from ..scene import Scene
@@ -42,8 +45,6 @@ _FLOW_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]{0,63}$")
 
 
 def _packaged_dir() -> Path:
-    from ..flow.load import packaged_flow
-
     return packaged_flow("thesis").parent
 
 
@@ -68,9 +69,6 @@ def _white(request: dict[str, Any]) -> tuple[int, int] | None:
 
 def _inline_image(text: str) -> Any:
     """An image sent inline: base64 of a PNG, JPEG, ... file, decoded and checked like a file."""
-    import base64
-    import binascii
-
     from ..perception.image import decode_image
 
     if len(text) > MAX_INLINE_IMAGE * 4 // 3 + 4:

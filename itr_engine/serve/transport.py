@@ -17,6 +17,9 @@ import contextlib
 import hmac
 import json
 import os
+import signal
+import socket
+import stat
 import sys
 from collections.abc import Callable, Sequence
 from concurrent.futures import TimeoutError as FutureTimeout
@@ -135,8 +138,6 @@ def serve_stdio(server: Server, stdin: BinaryIO | None = None, stdout: Any = Non
     """Answer request lines from ``stdin`` until it closes (one reply line each, in order), or
     until one of ``stop_signals`` comes (``itr serve --stdio``: SIGTERM, SIGINT): at once while
     it waits for a line, after answering the request in progress otherwise."""
-    import signal
-
     src = stdin or sys.stdin.buffer
     out = stdout or sys.stdout
     runner = _Runner(server, timeout)
@@ -322,9 +323,6 @@ async def serve_unix(server: Server, path: str, ready: Callable[[str], None] | N
 def _not_taken(path: str) -> None:
     """Refuse a socket path where a server listens (asyncio would remove its socket and bind
     anew); a socket nobody listens on (left by a server that was killed) is taken over."""
-    import socket
-    import stat
-
     try:
         mode = os.stat(path).st_mode
     except FileNotFoundError:

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import os
-import select
 import signal
 import socket
 import sqlite3
@@ -20,6 +19,7 @@ from itr_engine.bench.isolation import slow_image
 from itr_engine.serve.client import Client, ProtocolError
 
 from ..conftest import SCENES
+from ..helpers import replied, wait_for
 from .conftest import SERVE, TcpServer
 
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
@@ -32,12 +32,20 @@ def test_a_slow_request_does_not_hold_up_other_clients(tmp_path: Path) -> None:
         with socket.create_connection(("127.0.0.1", server.port)) as slow, server.client() as other:
             sid = other.request("start", scene=FIG6, flow="thesis")["session"]
             slow.sendall(json.dumps({"op": "perceive", "id": 1, "image": str(big)}).encode() + b"\n")
-            time.sleep(0.05)
-            for text in ("square", "purple"):  # another session's answers and pings, meanwhile
-                other.request("answer", session=sid, text=text)
+            served, deadline = 0, time.monotonic() + 120
+            answers = iter(("square", "purple"))
+            while not replied(slow):  # another session's answers, prompts and pings, meanwhile
+                assert time.monotonic() < deadline, "the slow request was not answered within 120 s"
+                text = next(answers, None)
+                if text is None:
+                    other.request("prompt", session=sid)
+                else:
+                    other.request("answer", session=sid, text=text)
                 other.request("ping")
-            pending = select.select([slow], [], [], 0)[0]
-            assert not pending, "the slow request finished first; the image is not slow enough to tell"
+                served += 1
+            # a server that serves one request at a time answers at most the first of them (sent
+            # before it read the slow one) while the slow one runs
+            assert served >= 3, f"{served} requests served while the slow one ran (held up, or the image too fast)"
             with slow.makefile() as replies:
                 assert "scene" in json.loads(replies.readline())  # and it is answered in the end
     finally:
@@ -66,9 +74,12 @@ def test_a_locked_store_is_an_error_reply_and_others_are_served(tmp_path: Path) 
             blocker.execute("BEGIN EXCLUSIVE")
             a.sendall(json.dumps({"op": "answer", "id": 2, "session": sid, "text": "square", "turn": 1}).encode()
                       + b"\n")
-            time.sleep(0.05)
-            assert b.request("ping")["pong"] is True  # while a's answer waits for the file
-            assert not select.select([a], [], [], 0)[0]
+            served, deadline = 0, time.monotonic() + 60
+            while not replied(a):  # while a's answer waits for the file (the store's 2 s), b is served
+                assert time.monotonic() < deadline, "a's answer got no reply within 60 s: the server waits for good"
+                assert b.request("ping")["pong"] is True and "thesis" in b.request("flows")["flows"]
+                served += 1
+            assert served >= 3, f"{served} of b's requests served while a's answer waited for the store"
             with a.makefile() as replies:
                 assert json.loads(replies.readline())["error"]["code"] == "store"
             blocker.execute("ROLLBACK")
@@ -107,8 +118,14 @@ def test_a_token_is_required_when_the_server_has_one(tmp_path: Path) -> None:
             assert none.send_raw(json.dumps({"op": "ping", "id": 1}))["error"]["code"] == "unauthorized"
         assert server.proc is not None and server.proc.stderr is not None
         os.set_blocking(server.proc.stderr.fileno(), False)
-        time.sleep(0.2)
-        logged = server.proc.stderr.read() or ""
+        stderr, logged = server.proc.stderr, ""
+
+        def both_logged() -> bool:
+            nonlocal logged
+            logged += stderr.read() or ""
+            return logged.count("refused a connection") >= 2
+
+        wait_for(both_logged, "the two refused connections in the server's log")
         assert logged.count("refused a connection") == 2 and "s3cret" not in logged and "guess" not in logged
     finally:
         server.stop()

@@ -287,13 +287,15 @@ def test_tags_never_run_code(index: int, tmp_path: Path, monkeypatch: pytest.Mon
     monkeypatch.chdir(tmp_path)
     canary = tmp_path / CANARY
     payload = _canary_payloads(canary)[index]
+    tag = payload.split()[1]  # refused by name: not loaded and then rejected as an unknown key
+    told = f"tag '{'tag:yaml.org,2002:' + tag[2:] if tag.startswith('!!') else tag}' is not allowed"
     for where in (THESIS + "\n" + payload + "\n", payload + "\n" + THESIS,
                   THESIS.replace("prompt: What shape is the object?", "prompt: " + payload.split(": ", 1)[1])):
         f = tmp_path / "evil.yaml"
         f.write_text(where)
         with pytest.raises(FlowError) as info:
             load_flow(f)
-        assert "not allowed" in str(info.value) or "unknown key" in str(info.value)
+        assert any(told in p.message for p in info.value.problems), str(info.value)
         assert re.match(r"^.*evil\.yaml:\d+:\d+: ", str(info.value))
     assert not canary.exists()
 

@@ -1,4 +1,4 @@
-"""Shared helpers, and the test run's own home: nothing a test (or a process it starts) does may
+"""The shared fixtures, and the test run's own home: nothing a test (or a process it starts) does may
 touch the user's state. Before any test module is imported, ``HOME`` and the XDG base
 directories point into one temporary folder (``TEST_HOME``), for this process and, through
 the environment, every process it starts; at the end of the run, anything newer than the start
@@ -7,7 +7,6 @@ in the user's own state folders fails the run (:func:`pytest_sessionfinish`)."""
 from __future__ import annotations
 
 import atexit
-import io
 import os
 import shutil
 import tempfile
@@ -28,19 +27,8 @@ os.environ.update(HOME=str(TEST_HOME), XDG_STATE_HOME=str(TEST_HOME / ".local" /
                   XDG_DATA_HOME=str(TEST_HOME / ".local" / "share"))
 
 from itr_engine import Scene  # noqa: E402  (after the environment is set: nothing may read the real one)
-from itr_engine.cli.main import main  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
-SCENES = ROOT / "examples" / "scenes"
-DETECTED = ROOT / "examples" / "detections"  # a detector's boxes (vision_msgs JSON) with their image
-DIALOGS = ROOT / "itr_engine" / "dialogs"
-
-
-def run(*argv: str, stdin: str = "") -> tuple[int, str, str]:
-    """The ``itr`` command in this process: (exit status, stdout, stderr)."""
-    out, err = io.StringIO(), io.StringIO()
-    code = main(list(argv), stdin=io.StringIO(stdin), stdout=out, stderr=err)
-    return code, out.getvalue(), err.getvalue()
+from .helpers import DIALOGS, SCENES  # noqa: E402
 
 
 @pytest.fixture

@@ -18,7 +18,7 @@ from itr_engine.perception.evaluate import match
 from itr_engine.perception.generate import generate_scene
 from itr_engine.scene import SceneObject
 
-from .conftest import run
+from .helpers import run
 
 
 def _table(alternatives: dict[str, dict[str, float]] | None) -> Scene:

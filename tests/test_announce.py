@@ -9,7 +9,7 @@ import pytest
 from itr_engine import Engine, FlowError, Scene
 from itr_engine.metrics import thesis_categories
 
-from .conftest import ROOT
+from .helpers import ROOT
 
 FLOW = ROOT / "tests" / "conversations" / "flows" / "announce.yaml"
 KITCHEN = ROOT / "examples" / "scenes" / "kitchen_table.json"

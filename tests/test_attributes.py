@@ -78,7 +78,7 @@ def test_workload_over_chosen_attributes_from_the_cli_and_the_server(tmp_path: P
     from itr_engine.serve.server import Server
     from itr_engine.serve.store import MemoryStore
 
-    from .conftest import run
+    from .helpers import run
 
     scene = {"width": 300, "height": 300, "objects": [MUG, {**MUG, "id": 1, "color": "blue",
                                                              "bbox": [200, 20, 50, 50]}]}

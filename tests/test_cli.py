@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from .conftest import DIALOGS, ROOT, SCENES, run
+from .helpers import DIALOGS, ROOT, SCENES, run
 
 
 def test_chat_figure6(tmp_path: Path) -> None:

@@ -13,7 +13,7 @@ import pytest
 
 from itr_engine import __version__
 
-from .conftest import ROOT, SCENES, run
+from .helpers import ROOT, SCENES, run
 
 FC = ROOT / "tests" / "data" / "fc_reference"
 

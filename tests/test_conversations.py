@@ -13,7 +13,7 @@ from itr_engine.conversations import run_script
 from itr_engine.simulate import truthful_answer
 from itr_engine.yaml12 import load_yaml12
 
-from .conftest import DIALOGS, ROOT
+from .helpers import DIALOGS, ROOT
 
 SCRIPTS = sorted((ROOT / "tests" / "conversations").glob("*.yaml"))
 

@@ -17,7 +17,7 @@ from itr_engine.inquiry.attribute import lexicon
 from itr_engine.reference import Reference, parse_reference
 from itr_engine.vocabulary import LOCALES, vocabulary
 
-from .conftest import SCENES, run
+from .helpers import SCENES, run
 
 
 def test_the_corpus_is_large_enough_and_every_case_has_a_truth() -> None:

@@ -14,7 +14,7 @@ from itr_engine.prompts import Option, Prompt
 from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore
 
-from .conftest import DETECTED, run
+from .helpers import DETECTED, run
 
 IMAGE = DETECTED / "kitchen_01.jpg"
 DETECTIONS = DETECTED / "kitchen_01.json"

@@ -20,7 +20,7 @@ from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore
 from itr_engine.sizes import size_words
 
-from .conftest import SCENES, run
+from .helpers import SCENES, run
 
 TRUTH = Scene.load(SCENES / "kitchen_01.json")
 NAMES = sorted({o.category for o in TRUTH.objects})

@@ -13,7 +13,7 @@ import pytest
 from itr_engine import Engine, FlowError, Scene, SessionError
 from itr_engine.flow.load import load_flow, load_flow_text
 
-from .conftest import DIALOGS, ROOT, SCENES, run
+from .helpers import DIALOGS, ROOT, SCENES, run
 
 EMPTY = ROOT / "tests" / "data" / "empty_table.json"
 

@@ -10,7 +10,7 @@ import pytest
 from itr_engine import Engine, FlowSyntaxError, FlowValidationError
 from itr_engine.flow.load import load_flow, load_flow_text
 
-from .conftest import DIALOGS
+from .helpers import DIALOGS
 
 LOC = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<col>\d+): (?P<msg>.+)$")
 

@@ -11,7 +11,7 @@ import pytest
 from itr_engine import FlowError
 from itr_engine.flow.load import load_flow_text
 
-from .conftest import DIALOGS
+from .helpers import DIALOGS
 
 ADAPTIVE = (DIALOGS / "adaptive.yaml").read_text("utf-8")
 

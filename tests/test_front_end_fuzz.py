@@ -14,7 +14,7 @@ from pathlib import Path
 
 from itr_engine.serve.client import Client
 
-from .conftest import ROOT, SCENES
+from .helpers import ROOT, SCENES
 
 ITR = [sys.executable, "-m", "itr_engine.cli"]
 FLOWS = ("thesis", "adaptive", "menu")

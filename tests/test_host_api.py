@@ -11,7 +11,7 @@ from itr_engine import AnswerError, AsyncSession, Engine, Scene, SessionError
 from itr_engine.simulate import truthful_answer
 from itr_engine.testing import random_scene
 
-from .conftest import SCENES
+from .helpers import SCENES
 
 
 def test_events_prompt_candidates_result_and_error() -> None:

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from itr_engine import FlowError, ItrError
 from itr_engine.flow.load import load_flow, load_flow_text
 
-from .conftest import DIALOGS
+from .helpers import DIALOGS
 
 THESIS = (DIALOGS / "thesis.yaml").read_text("utf-8")
 LOC = re.compile(r"^[^:\n]+:\d+:\d+: \S")

@@ -15,7 +15,7 @@ from itr_engine.policies import InformationGainPolicy, optimal_questions
 from itr_engine.simulate import play
 from itr_engine.testing import kitchen_scene
 
-from .conftest import DIALOGS, SCENES
+from .helpers import DIALOGS, SCENES
 
 KITCHEN = (DIALOGS / "kitchen.yaml").read_text("utf-8")
 

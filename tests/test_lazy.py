@@ -13,7 +13,7 @@ import pytest
 
 from itr_engine.lazy import homes
 
-from .conftest import ROOT
+from .helpers import ROOT
 
 LAZY = sorted(p for p in (ROOT / "itr_engine").rglob("__init__.py") if "exports(__name__" in p.read_text("utf-8"))
 

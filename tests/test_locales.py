@@ -10,7 +10,7 @@ from itr_engine.answers import hear, hear_command, words
 from itr_engine.descriptions import describe, inventory, kinds_of
 from itr_engine.vocabulary import LOCALES, locale_data, vocabulary
 
-from .conftest import DIALOGS, SCENES
+from .helpers import DIALOGS, SCENES
 
 TABLE = SCENES / "kitchen_table.json"
 

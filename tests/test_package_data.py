@@ -6,7 +6,7 @@ from __future__ import annotations
 import tomllib
 from fnmatch import fnmatch
 
-from .conftest import ROOT
+from .helpers import ROOT
 
 
 def test_every_data_file_is_listed_in_the_package_data() -> None:

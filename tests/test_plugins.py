@@ -13,7 +13,7 @@ from itr_engine.perception import perceiver
 from itr_engine.perception.backends import MADE
 from itr_engine.plugins import forget, load_plugins
 
-from .conftest import DIALOGS
+from .helpers import DIALOGS
 
 pytest.importorskip("itr_plugin_example", reason="make setup installs plugins/itr-plugin-example")
 
@@ -73,7 +73,7 @@ def test_a_flow_can_use_the_plugin_policy() -> None:
     engine = Engine.from_text(text)
     from itr_engine import Scene
 
-    from .conftest import SCENES
+    from .helpers import SCENES
 
     session = engine.start(Scene.load(SCENES / "figure23.json"))
     assert session.prompt.kind == "color"  # information_gain would ask shape first here

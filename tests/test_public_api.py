@@ -11,7 +11,7 @@ from pathlib import Path
 import itr_engine
 from itr_engine import Engine, Option, Prompt, Result
 
-from .conftest import ROOT
+from .helpers import ROOT
 
 EXPECTED = {
     "AnswerError", "AsyncSession", "Engine", "FlowError", "FlowRuntimeError", "FlowSyntaxError",

@@ -14,7 +14,7 @@ from itr_engine.inquiry.attribute import attribute_kind
 from itr_engine.reference import Reference, parse_reference, resolve
 from itr_engine.simulate import play
 
-from .conftest import SCENES
+from .helpers import SCENES
 
 KITCHEN = Scene.load(SCENES / "kitchen_02.json")
 

@@ -13,7 +13,8 @@ from pathlib import Path
 
 from itr_engine.defaults import default_store, state_dir
 
-from .conftest import SCENES, TEST_HOME, USER_STATE, written_since
+from .conftest import TEST_HOME, USER_STATE, written_since
+from .helpers import SCENES
 
 
 def test_the_state_directory_is_the_runs_own() -> None:

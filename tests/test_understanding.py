@@ -15,7 +15,7 @@ from itr_engine.reference import parse_reference
 from itr_engine.testing import kitchen_categories, kitchen_values
 from itr_engine.vocabulary import LOCALES, vocabulary
 
-from .conftest import DIALOGS, SCENES, run
+from .helpers import DIALOGS, SCENES, run
 
 ATTRIBUTES = ("category", "color", "material", "size")
 #: A flow that asks one attribute (``{attribute}``), and takes descriptions.

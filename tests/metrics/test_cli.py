@@ -7,7 +7,7 @@ import json
 import shutil
 from pathlib import Path
 
-from ..conftest import SCENES, run
+from ..helpers import SCENES, run
 
 FC = Path(__file__).resolve().parent.parent / "data" / "fc_reference"
 

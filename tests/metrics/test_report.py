@@ -13,7 +13,7 @@ from itr_engine import Engine, Scene
 from itr_engine.flow.load import load_flow
 from itr_engine.metrics import WorkloadReport, category, flow_workload, format_w, scene_workload
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 
 def test_format_w_stays_short_and_readable() -> None:

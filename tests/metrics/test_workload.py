@@ -12,7 +12,7 @@ from itr_engine.metrics.reproduction import exact_v
 from itr_engine.metrics.tables import appendix_b, noq_category, upper_category, workload_category
 from itr_engine.metrics.workload import clutter_of, ease, workload
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 
 @pytest.fixture(scope="module")

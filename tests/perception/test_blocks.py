@@ -13,8 +13,7 @@ from itr_engine.perception.blocks import BlocksPerceiver
 from itr_engine.perception.evaluate import Score, match, score_scene
 from itr_engine.perception.generate import Block, Style, generate_scene, render
 
-from ..conftest import SCENES
-from .conftest import FC
+from ..helpers import FC, SCENES
 
 PERCEIVER = BlocksPerceiver()
 

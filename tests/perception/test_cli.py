@@ -9,8 +9,7 @@ import cv2
 
 from itr_engine import Scene
 
-from ..conftest import SCENES, run
-from .conftest import FC
+from ..helpers import FC, SCENES, run
 
 
 def test_perceive_json_is_the_design_format(tmp_path: Path) -> None:

@@ -15,7 +15,7 @@ from itr_engine.perception.generate import GeneratedScene
 from itr_engine.plugins import load_plugins
 from itr_engine.vocabulary import vocabulary
 
-from .conftest import BACKENDS
+from ..helpers import perception_backends
 
 
 def test_both_builtins_are_registered_through_entry_points() -> None:
@@ -24,7 +24,7 @@ def test_both_builtins_are_registered_through_entry_points() -> None:
     assert set(plugins.errors) <= {"broken_example"}  # the example distribution's deliberately broken one
 
 
-@pytest.fixture(params=BACKENDS)
+@pytest.fixture(params=perception_backends())
 def backend(request: pytest.FixtureRequest) -> str:
     return str(request.param)
 

@@ -13,7 +13,7 @@ from itr_engine import PluginError, Scene
 from itr_engine.perception import Frame, perceive, render_scene
 from itr_engine.perception.backends import MADE
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 TRUTH = Scene.load(SCENES / "kitchen_02.json")
 

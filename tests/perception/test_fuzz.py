@@ -16,8 +16,7 @@ import pytest
 
 from itr_engine import Engine, Scene
 
-from ..conftest import SCENES
-from .conftest import BACKENDS, FC
+from ..helpers import FC, SCENES, perception_backends
 
 FRAMES = 400
 PHOTOS = sorted(FC.glob("lego_*.jpg")) + sorted(SCENES.glob("*.jpg"))
@@ -109,7 +108,7 @@ def engine() -> Engine:
     return Engine.default()
 
 
-@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("backend", perception_backends())
 def test_random_frames_always_give_a_scene(engine: Engine, backend: str) -> None:
     failures = []
     for seed in range(FRAMES):

@@ -18,7 +18,7 @@ from itr_engine.cli.main import main
 from itr_engine.perception import load_frame, load_image
 from itr_engine.perception.generate import GeneratedScene, generate_scene
 
-from ..conftest import run
+from ..helpers import run
 
 
 def _chunk(kind: bytes, data: bytes) -> bytes:

@@ -11,7 +11,7 @@ import pytest
 from itr_engine.bench.photos import MISSED, bench_photos, photo_lines
 from itr_engine.yaml12 import load_yaml12
 
-from .conftest import FC
+from ..helpers import FC
 
 PHOTOS2 = Path(__file__).resolve().parents[1] / "data" / "photos2"
 

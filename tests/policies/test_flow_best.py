@@ -10,7 +10,7 @@ import pytest
 
 from itr_engine import Engine, FlowError
 
-from ..conftest import DIALOGS, SCENES, run
+from ..helpers import DIALOGS, SCENES, run
 
 ADAPTIVE = (DIALOGS / "adaptive.yaml").read_text("utf-8")
 

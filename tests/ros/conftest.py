@@ -9,8 +9,6 @@ from __future__ import annotations
 import importlib.util
 import os
 import random
-import signal
-import subprocess
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -18,6 +16,7 @@ from typing import Any
 import pytest
 
 from ..conftest import TEST_HOME
+from ..helpers import RosNode
 
 HAVE_RCLPY = importlib.util.find_spec("rclpy") is not None
 NO_RCLPY = "rclpy is not installed (pip install '.[ros]'; make setup installs it)"
@@ -41,42 +40,6 @@ def ros_env(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]
     yield env
     os.environ.clear()
     os.environ.update(saved)
-
-
-def namespace(tag: str) -> str:
-    return f"/itr_test_{os.getpid()}_{tag}"
-
-
-class RosNode:
-    """An ``itr ros`` child process and a client of it; ``restart`` kills and starts it again."""
-
-    def __init__(self, env: dict[str, str], tag: str, params: dict[str, Any]) -> None:
-        from itr_engine.ros.client import NodeClient
-
-        self.env, self.ns, self.params = env, namespace(tag), params
-        self.proc = self._spawn()
-        self.client = NodeClient(self.ns, name=f"client_{tag}")
-        self.client.wait_ready()
-
-    def _spawn(self) -> subprocess.Popen[str]:
-        from itr_engine.ros.client import spawn_node
-
-        return spawn_node(self.ns, self.params, self.env)
-
-    def kill(self, sig: int = signal.SIGKILL) -> int:
-        self.proc.send_signal(sig)
-        return self.proc.wait(timeout=20)
-
-    def restart(self) -> None:
-        self.kill()
-        self.client.wait_gone()  # else a request could still go to the dead node's service
-        self.proc = self._spawn()
-        self.client.wait_ready()
-
-    def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.kill(signal.SIGTERM)
-        self.client.close()
 
 
 @pytest.fixture(scope="module")

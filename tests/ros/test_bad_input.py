@@ -10,7 +10,7 @@ from typing import Any
 import cv2
 import pytest
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 from .play import start_on
 
 GOOD = SCENES / "blocks_03.jpg"

@@ -11,7 +11,7 @@ import pytest
 from itr_engine.metrics import flow_attributes, scene_workload
 from itr_engine.perception import perceive
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 from .play import play, start_on
 
 NODE_PARAMS = {"flow": "adaptive"}

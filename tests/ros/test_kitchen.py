@@ -11,7 +11,7 @@ import numpy as np
 
 from itr_engine import Scene
 
-from ..conftest import DETECTED
+from ..helpers import DETECTED
 from .play import new_stamp, play, start_on
 
 NODE_PARAMS = {"flow": "kitchen"}

@@ -7,8 +7,7 @@ import subprocess
 import sys
 from typing import Any
 
-from ..conftest import DETECTED, ROOT
-from .conftest import RosNode
+from ..helpers import DETECTED, ROOT, RosNode
 
 NODE_PARAMS = {"flow": "kitchen"}
 SCRIPT = ROOT / "examples" / "ros_person.py"

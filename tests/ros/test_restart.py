@@ -14,8 +14,7 @@ from itr_engine import ItrError, Prompt
 from itr_engine.perception import perceive
 from itr_engine.simulate import truthful_answer
 
-from ..conftest import SCENES
-from .conftest import RosNode, namespace
+from ..helpers import SCENES, RosNode, namespace
 from .play import play, start_on
 
 NODE_PARAMS = {"flow": "thesis"}

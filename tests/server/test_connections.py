@@ -13,7 +13,7 @@ from pathlib import Path
 
 from itr_engine.serve.client import Client
 
-from .conftest import SERVE, TcpServer
+from ..helpers import SERVE, TcpServer
 
 
 def _rss(pid: int) -> int:

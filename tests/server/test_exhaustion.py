@@ -17,7 +17,7 @@ import pytest
 
 from itr_engine.serve.client import Client
 
-from .conftest import TcpServer
+from ..helpers import TcpServer
 
 HOSTILE = 16
 LIMIT_S = 3  # the server's --timeout: short, so the test is

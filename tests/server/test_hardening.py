@@ -24,7 +24,7 @@ from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore, RedisStore, SQLiteStore
 from itr_engine.serve.transport import read_token
 
-from .conftest import SERVE, TcpServer
+from ..helpers import SERVE, TcpServer
 
 FIG = {"width": 200, "height": 100, "objects": [
     {"id": 1, "shape": "square", "color": "red", "bbox": [10, 10, 30, 30]},

@@ -14,8 +14,7 @@ import pytest
 
 from itr_engine.errors import ProtocolError
 
-from ..conftest import SCENES
-from .conftest import TcpServer
+from ..helpers import SCENES, TcpServer
 
 
 @pytest.fixture

@@ -15,18 +15,15 @@ from pathlib import Path
 
 import pytest
 
-from itr_engine.bench.isolation import slow_image
 from itr_engine.serve.client import Client, ProtocolError
 
-from ..conftest import SCENES
-from ..helpers import replied, wait_for
-from .conftest import SERVE, TcpServer
+from ..helpers import SCENES, SERVE, TcpServer, big_picture, replied, wait_for
 
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
 
 def test_a_slow_request_does_not_hold_up_other_clients(tmp_path: Path) -> None:
-    big = slow_image(tmp_path)
+    big = big_picture(tmp_path)
     server = TcpServer(str(tmp_path / "s.db"), "--images", str(tmp_path)).start()
     try:
         with socket.create_connection(("127.0.0.1", server.port)) as slow, server.client() as other:
@@ -53,7 +50,7 @@ def test_a_slow_request_does_not_hold_up_other_clients(tmp_path: Path) -> None:
 
 
 def test_a_request_over_the_time_limit_gets_a_timeout_reply(tmp_path: Path) -> None:
-    big = slow_image(tmp_path)
+    big = big_picture(tmp_path)
     server = TcpServer(str(tmp_path / "s.db"), "--images", str(tmp_path), "--timeout", "0.2").start()
     try:
         with server.client() as client:

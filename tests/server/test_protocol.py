@@ -17,8 +17,7 @@ from itr_engine.prompts import Prompt
 from itr_engine.serve.client import Client, ProtocolError
 from itr_engine.simulate import truthful_answer
 
-from ..conftest import ROOT, SCENES
-from .conftest import SERVE, TcpServer, stop_all
+from ..helpers import ROOT, SCENES, SERVE, TcpServer, stop_all
 
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 

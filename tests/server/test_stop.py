@@ -21,7 +21,7 @@ import pytest
 
 from itr_engine.serve.client import Client
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 

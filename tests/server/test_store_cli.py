@@ -6,7 +6,7 @@ from pathlib import Path
 
 from itr_engine.serve.store import SQLiteStore
 
-from ..conftest import run
+from ..helpers import run
 
 
 def test_backup_and_check_a_store_in_use(tmp_path: Path) -> None:

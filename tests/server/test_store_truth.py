@@ -12,12 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from itr_engine.bench.fleet import Redis
 from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore, RedisStore, SessionStore, SQLiteStore, StoreConflict, open_store
 
-from ..conftest import SCENES
-from .conftest import TcpServer, stop_all
+from ..helpers import SCENES, RedisServer, TcpServer, stop_all
 
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
@@ -195,7 +193,7 @@ def test_a_prior_weight_is_bounded() -> None:
         assert reply["error"]["code"] == "session" and len(reply["error"]["message"]) < 200
 
 
-def test_a_stopped_redis_is_an_error_reply_and_the_server_goes_on(redis_server: Redis) -> None:
+def test_a_stopped_redis_is_an_error_reply_and_the_server_goes_on(redis_server: RedisServer) -> None:
     import signal
 
     redis = redis_server.proc

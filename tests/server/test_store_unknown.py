@@ -12,10 +12,9 @@ from collections.abc import Iterator
 
 import pytest
 
-from itr_engine.bench.fleet import Redis
 from itr_engine.errors import ProtocolError
 
-from .conftest import TcpServer
+from ..helpers import RedisServer, TcpServer
 
 FIG = {"width": 200, "height": 100, "objects": [
     {"id": 1, "shape": "square", "color": "red", "bbox": [10, 10, 30, 30]},
@@ -86,7 +85,7 @@ class SlowProxy:
 
 
 @pytest.fixture
-def proxied(redis_server: Redis) -> Iterator[tuple[SlowProxy, TcpServer]]:
+def proxied(redis_server: RedisServer) -> Iterator[tuple[SlowProxy, TcpServer]]:
     port = int(redis_server.url.rsplit(":", 1)[1].split("/")[0])
     proxy = SlowProxy(port)
     server = TcpServer(f"redis://127.0.0.1:{proxy.port}/0").start()

@@ -16,8 +16,7 @@ from itr_engine.serve.server import Server
 from itr_engine.serve.store import MemoryStore, SQLiteStore
 from itr_engine.serve.views import FRAME_SIZE, MAX_FRAME, MAX_LISTED, frame_record
 
-from ..conftest import ROOT, SCENES
-from .conftest import TcpServer
+from ..helpers import ROOT, SCENES, TcpServer
 
 FIGURE26 = ROOT / "itr_engine" / "data" / "figure26.jpg"
 FIG6 = json.loads((SCENES / "figure6.json").read_text())

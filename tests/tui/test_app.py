@@ -12,7 +12,7 @@ from itr_tui import ItrApp
 from itr_tui.app import OptionButton
 from itr_tui.thumbnail import Thumbnail
 
-from ..conftest import ROOT, SCENES
+from ..helpers import ROOT, SCENES
 
 EMPTY = ROOT / "tests" / "data" / "empty_table.json"
 

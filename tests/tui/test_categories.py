@@ -7,7 +7,7 @@ from pathlib import Path
 from itr_tui import ItrApp
 from itr_tui.launch import main
 
-from ..conftest import ROOT, SCENES
+from ..helpers import ROOT, SCENES
 
 STRICT = ROOT / "tests" / "conversations" / "flows" / "strict_categories.yaml"
 

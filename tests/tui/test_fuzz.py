@@ -18,7 +18,7 @@ from textual.widgets import Input, RichLog
 from itr_tui import ItrApp
 from itr_tui.app import OptionButton
 
-from ..conftest import ROOT, SCENES
+from ..helpers import ROOT, SCENES
 
 SEQUENCES_PER_APP = 40  # x 8 apps = 320 sequences
 JUNK = ("banana", "asdf qwer", "!!!", "   ", "", "12345", "the thing", "ñandú", "\x1b[31mred", "yes no", "red or blue",

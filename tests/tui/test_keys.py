@@ -13,7 +13,7 @@ from textual.widgets import DataTable, Footer, Input, RichLog, Static
 from itr_tui import ItrApp
 from itr_tui.screens import MainScreen, OpenScreen
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 
 async def _ready(pilot) -> None:  # type: ignore[no-untyped-def]

@@ -13,7 +13,7 @@ from itr_engine.defaults import DEFAULT_PERCEPTION
 from itr_tui import prefetch
 from itr_tui.model import bundled_scene, load_source
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 
 @pytest.fixture(autouse=True)

@@ -16,8 +16,7 @@ from itr_tui.launch import main as tui_main
 from itr_tui.remote import ATTACH, Link, Remote, parse_url
 from itr_tui.remote_app import RemoteApp
 
-from ..conftest import SCENES
-from .conftest import BUNDLED, Robot
+from ..helpers import BUNDLED, SCENES, Robot
 
 
 async def _until(pilot, what: Callable[[], bool], seconds: float = 30.0) -> None:  # type: ignore[no-untyped-def]
@@ -256,7 +255,7 @@ def test_nothing_is_read_ahead_here_for_a_scene_that_is_the_servers() -> None:
 async def test_over_a_unix_socket(tmp_path: Path) -> None:
     import subprocess
 
-    from .conftest import SERVE
+    from ..helpers import SERVE
 
     socket = tmp_path / "itr.sock"
     proc = subprocess.Popen([*SERVE, "--unix", str(socket), "--store", str(tmp_path / "s.db")],

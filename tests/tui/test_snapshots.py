@@ -6,7 +6,7 @@ import pytest
 
 from itr_tui import ItrApp
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 
 async def _settle(pilot) -> None:  # type: ignore[no-untyped-def]

@@ -18,7 +18,7 @@ from itr_engine.metrics.survey_file import SurveyFile
 from itr_engine.simulate import truthful_answer
 from itr_tui.survey import SurveyApp, survey_images
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 NAMES = ("blocks_01.jpg", "blocks_02.jpg", "figure23.jpg")
 

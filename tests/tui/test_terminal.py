@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from ..conftest import SCENES
+from ..helpers import SCENES
 
 ITR_TUI = [sys.executable, "-m", "itr_engine.cli", "tui"]
 

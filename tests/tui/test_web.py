@@ -22,7 +22,7 @@ from typing import Any
 
 import pytest
 
-from .conftest import Robot
+from ..helpers import Robot
 
 WEB = [sys.executable, "-m", "itr_engine.cli", "web"]
 PHONE, DESKTOP = (400, 640), (1280, 800)  # window sizes: 55x23 cells (the compact layout), and 142x31

@@ -1,18 +1,26 @@
 """Helpers for tests and benchmarks: deterministic random scenes (no image needed): the
-thesis' blocks (:func:`random_scene`) and kitchen tables (:func:`kitchen_scene`)."""
+thesis' blocks (:func:`random_scene`) and kitchen tables (:func:`kitchen_scene`); one simulated
+dialogue (:func:`play_one`) and ``adaptive.yaml`` without its numbered choice
+(:func:`adaptive_without_choice`), the repertoire of the exact optimum."""
 
 from __future__ import annotations
 
 import random
+from dataclasses import replace
 from functools import lru_cache
 from importlib import resources
 from typing import Any, cast
 
+from .engine import Engine
+from .flow.compile import CompiledFlow
+from .flow.load import load_flow, packaged_flow
 from .scene import Scene, SceneObject
+from .simulate import play
 from .vocabulary import vocabulary
 from .yaml12 import load_yaml12
 
-__all__ = ["kitchen_categories", "kitchen_scene", "kitchen_values", "random_scene"]
+__all__ = ["adaptive_without_choice", "kitchen_categories", "kitchen_scene", "kitchen_values", "play_one",
+           "random_scene"]
 
 
 def random_scene(seed: int, n: int, width: int = 640, height: int = 480) -> Scene:
@@ -97,3 +105,25 @@ def _forced(force: tuple[str, str], rng: random.Random) -> str:
         if names:
             return rng.choices(names, [kinds[k]["weight"] for k in names])[0]
     raise ValueError(f"no kitchen object holds {attribute} {value!r} (data/kitchen.yaml)")
+
+
+def adaptive_without_choice() -> Engine:
+    """adaptive.yaml with its numbered choice switched off (no ``choose_when``), so it asks only
+    shape, colour and location questions, the repertoire of the optimum. Built from the loaded
+    flow, not by editing its text."""
+    spec = load_flow(packaged_flow("adaptive"))
+    states = {name: replace(state, choose_when=None) if state.choose_when is not None else state
+              for name, state in spec.states.items()}
+    if states == spec.states:
+        raise ValueError("adaptive.yaml no longer has a choose_when to switch off")
+    return Engine(CompiledFlow(replace(spec, name="adaptive_no_choice", states=states)))
+
+
+def play_one(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: float = 0.0, *,
+             describes: bool = False) -> tuple[bool, int, int]:
+    """(found, questions, the person's answers) of one dialogue with a simulated person looking for
+    ``target`` (:func:`itr_engine.simulate.play`)."""
+    session = engine.start(scene)
+    result = play(session, scene.by_id(target), rng=rng, noise=noise, describes=describes)
+    found = result.outcome == "identified" and result.object is not None and result.object.id == target
+    return found, result.questions, sum(1 for t in session.transcript if t["role"] == "person")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import io
 import os
+import random
 import re
 import select
 import signal
@@ -18,12 +19,15 @@ import socket
 import subprocess
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, TypeVar
 
+from itr_engine import Engine, Scene
 from itr_engine.cli.main import main
+from itr_engine.policies import optimal_questions
 from itr_engine.serve.client import Client
+from itr_engine.testing import play_one
 
 T = TypeVar("T")
 
@@ -42,6 +46,32 @@ def run(*argv: str, stdin: str = "") -> tuple[int, str, str]:
     out, err = io.StringIO(), io.StringIO()
     code = main(list(argv), stdin=io.StringIO(stdin), stdout=out, stderr=err)
     return code, out.getvalue(), err.getvalue()
+
+
+def dialogue_figures(engine: Engine, scenes: Sequence[Scene], *, seed: int = 0, noise: float = 0.0,
+                     describing: bool = False) -> dict[str, float]:
+    """A simulated person looks for every object of every scene in turn, answering one attribute a
+    question (wrong with probability ``noise``); with ``describing``, a second person first
+    describes the object in one breath. The share of dialogues that ``found`` the object, the mean
+    ``questions`` and person's ``answers`` (and ``found_describing``, ``answers_describing``)."""
+    rng = random.Random(seed)
+    runs = {"": [play_one(engine, scene, o.id, rng, noise) for scene in scenes for o in scene.objects]}
+    if describing:
+        runs["_describing"] = [play_one(engine, scene, o.id, rng, noise, describes=True)
+                               for scene in scenes for o in scene.objects]
+    figures: dict[str, float] = {}
+    for suffix, played in runs.items():
+        found, questions, answers = zip(*played, strict=True)
+        figures |= {f"found{suffix}": sum(found) / len(found), f"answers{suffix}": sum(answers) / len(answers)}
+        if not suffix:
+            figures["questions"] = sum(questions) / len(questions)
+    return figures
+
+
+def optimum(scenes: Sequence[Scene]) -> float:
+    """The exact optimum's mean questions over every object of every scene as the target."""
+    best = [q for scene in scenes for q in optimal_questions(scene.objects).values()]
+    return sum(best) / len(best)
 
 
 def perception_backends() -> list[str]:

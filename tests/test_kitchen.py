@@ -9,13 +9,12 @@ from pathlib import Path
 import pytest
 
 from itr_engine import Engine, FlowError, Scene
-from itr_engine.bench.dialogue import bench_dialogue
 from itr_engine.descriptions import inventory
 from itr_engine.policies import InformationGainPolicy, optimal_questions
 from itr_engine.simulate import play
-from itr_engine.testing import kitchen_scene
+from itr_engine.testing import adaptive_without_choice, kitchen_scene
 
-from .helpers import DIALOGS, SCENES
+from .helpers import DIALOGS, SCENES, dialogue_figures, optimum
 
 KITCHEN = (DIALOGS / "kitchen.yaml").read_text("utf-8")
 
@@ -72,10 +71,12 @@ def test_the_optimum_works_over_any_attributes() -> None:
 
 
 def test_kitchen_dialogues_succeed_and_information_gain_is_near_the_optimum() -> None:
-    report = bench_dialogue(scenes=60, seed=900, world="kitchen")  # test seeds; the benchmark starts at 20000
-    assert report["fixed_flow"] == "kitchen"
-    assert all(v == 1.0 for v in report["success"].values()), report["success"]
-    assert report["information_gain_over_optimum"] <= 0.03, report["mean_questions"]
+    scenes = [kitchen_scene(900 + i, 3 + i % 10) for i in range(60)]  # test seeds; the benchmark starts at 20000
+    figures = {flow: dialogue_figures(engine, scenes) for flow, engine in (
+        ("kitchen", Engine.from_yaml("kitchen")), ("adaptive", Engine.from_yaml("adaptive")),
+        ("adaptive_no_choice", adaptive_without_choice()))}
+    assert all(f["found"] == 1.0 for f in figures.values()), figures
+    assert figures["adaptive_no_choice"]["questions"] / optimum(scenes) - 1 <= 0.03, figures
 
 
 def test_a_simulated_person_finds_every_object_of_a_kitchen_with_the_kitchen_flow() -> None:

@@ -13,8 +13,9 @@ from itr_engine.answers import hear, nearest
 from itr_engine.inquiry.attribute import attribute_kind
 from itr_engine.reference import Reference, parse_reference, resolve
 from itr_engine.simulate import play
+from itr_engine.testing import adaptive_without_choice, kitchen_scene, random_scene
 
-from .helpers import SCENES
+from .helpers import SCENES, dialogue_figures
 
 KITCHEN = Scene.load(SCENES / "kitchen_02.json")
 
@@ -139,15 +140,16 @@ def test_near_misspellings_only_of_nearly_the_same_length() -> None:
 
 
 def test_a_person_who_describes_first_needs_about_two_answers() -> None:
-    from itr_engine.bench.dialogue import bench_dialogue
-
-    for world in ("kitchen", "blocks"):
-        report = bench_dialogue(scenes=30, seed=950, world=world)  # test seeds; the benchmark starts at 20000
-        said = report["answers_per_dialogue"]
-        assert all(v == 1.0 for v in report["success_describing"].values()), report["success_describing"]
-        assert said["describes"]["adaptive"] <= 2.1 < said["one_attribute"]["adaptive"], said
-        if world == "blocks":  # the thesis' flow reads one attribute at a time: describing gains nothing
-            assert said["describes"]["fixed"] == said["one_attribute"]["fixed"]
+    for make, fixed in ((kitchen_scene, "kitchen"), (random_scene, "thesis")):
+        scenes = [make(950 + i, 3 + i % 10) for i in range(30)]  # test seeds; the benchmark starts at 20000
+        figures = {flow: dialogue_figures(engine, scenes, describing=True) for flow, engine in (
+            ("fixed", Engine.from_yaml(fixed)), ("adaptive", Engine.from_yaml("adaptive")),
+            ("adaptive_no_choice", adaptive_without_choice()))}
+        assert all(f["found_describing"] == 1.0 for f in figures.values()), figures
+        adaptive = figures["adaptive"]
+        assert adaptive["answers_describing"] <= 2.1 < adaptive["answers"], adaptive
+        if fixed == "thesis":  # the thesis' flow reads one attribute at a time: describing gains nothing
+            assert figures["fixed"]["answers_describing"] == figures["fixed"]["answers"]
 
 
 def test_the_described_words_denote_the_object_they_were_made_for() -> None:

@@ -9,13 +9,12 @@ from itertools import combinations
 import pytest
 
 from itr_engine import Engine, Scene, SceneObject
-from itr_engine.bench.dialogue import bench_dialogue
 from itr_engine.inquiry.attribute import lexicon
 from itr_engine.reference import parse_reference
-from itr_engine.testing import kitchen_categories, kitchen_values
+from itr_engine.testing import adaptive_without_choice, kitchen_categories, kitchen_scene, kitchen_values
 from itr_engine.vocabulary import LOCALES, vocabulary
 
-from .helpers import DIALOGS, SCENES, run
+from .helpers import DIALOGS, SCENES, dialogue_figures, run
 
 ATTRIBUTES = ("category", "color", "material", "size")
 #: A flow that asks one attribute (``{attribute}``), and takes descriptions.
@@ -126,10 +125,12 @@ def test_an_orange_spoon_is_found_at_the_colour_question() -> None:
 def test_kitchen_dialogues_succeed_with_every_colour_and_category_forced_to_appear() -> None:
     values = kitchen_values()
     assert ("color", "orange") in values and ("category", "half plate") in values
-    report = bench_dialogue(scenes=len(values), seed=960, world="kitchen", every_value=True)
-    assert report["every_value"] == [list(v) for v in values]
-    assert all(v == 1.0 for v in report["success"].values()), report["failures"]
-    assert all(v == 1.0 for v in report["success_describing"].values()), report["failures"]
+    scenes = [kitchen_scene(960 + i, 3 + i % 10, force=value) for i, value in enumerate(values)]
+    for attribute, value in values:
+        assert any(o.attribute(attribute) == value for scene in scenes for o in scene.objects), value
+    for engine in (Engine.from_yaml("kitchen"), Engine.from_yaml("adaptive"), adaptive_without_choice()):
+        figures = dialogue_figures(engine, scenes, describing=True)
+        assert figures["found"] == figures["found_describing"] == 1.0, (engine.name, figures)
 
 
 def test_every_value_is_refused_outside_the_kitchen() -> None:

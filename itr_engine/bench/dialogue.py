@@ -19,20 +19,16 @@ import math
 import random
 import statistics
 from collections.abc import Callable
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from ..engine import Engine
-from ..flow.compile import CompiledFlow
-from ..flow.load import load_flow, packaged_flow
 from ..policies import optimal_questions
 from ..progress import progress
 from ..scene import Scene
-from ..simulate import play
-from ..testing import kitchen_scene, kitchen_values, random_scene
+from ..testing import adaptive_without_choice, kitchen_scene, kitchen_values, play_one, random_scene
 
-__all__ = ["FLOWS", "PERSONS", "WORLDS", "adaptive_without_choice", "bench_dialogue", "plot"]
+__all__ = ["FLOWS", "PERSONS", "WORLDS", "bench_dialogue", "plot"]
 
 FLOWS = ("fixed", "adaptive", "adaptive_no_choice")
 #: The simulated people: one who answers each question with one attribute, and one who
@@ -41,27 +37,6 @@ PERSONS = ("one_attribute", "describes")
 #: Each world: how its scenes are made, and its fixed-order flow.
 WORLDS: dict[str, tuple[Callable[[int, int], Scene], str]] = {
     "blocks": (random_scene, "thesis"), "kitchen": (kitchen_scene, "kitchen")}
-def adaptive_without_choice() -> Engine:
-    """adaptive.yaml with its numbered choice switched off (no ``choose_when``), so it asks only
-    shape, colour and location questions, the repertoire of the optimum. Built from the loaded
-    flow, not by editing its text."""
-    spec = load_flow(packaged_flow("adaptive"))
-    states = {name: replace(state, choose_when=None) if state.choose_when is not None else state
-              for name, state in spec.states.items()}
-    if states == spec.states:
-        raise ValueError("adaptive.yaml no longer has a choose_when for this benchmark to switch off")
-    return Engine(CompiledFlow(replace(spec, name="adaptive_no_choice", states=states)))
-
-
-def _run(engine: Engine, scene: Scene, target: int, rng: random.Random, noise: float, *,
-         describes: bool = False) -> tuple[bool, int, int]:
-    """(found, questions, the person's answers) of one dialogue."""
-    session = engine.start(scene)
-    result = play(session, scene.by_id(target), rng=rng, noise=noise, describes=describes)
-    found = result.outcome == "identified" and result.object is not None and result.object.id == target
-    return found, result.questions, sum(1 for t in session.transcript if t["role"] == "person")
-
-
 #: Failed dialogues a report lists (the first ones), to replay by hand.
 MAX_FAILURES = 20
 
@@ -97,11 +72,11 @@ def bench_dialogue(*, scenes: int = 200, seed: int = 20_000, noise: float = 0.0,
         best = optimal_questions(scene.objects)
         for target in scene.ids:
             for name, engine in engines.items():
-                ok, questions, said = _run(engine, scene, target, rng, noise)
+                ok, questions, said = play_one(engine, scene, target, rng, noise)
                 success[name].append(ok)
                 row[name].append(questions)
                 answers["one_attribute"][name].append(said)
-                ok_describing, _, said = _run(engine, scene, target, rng, noise, describes=True)
+                ok_describing, _, said = play_one(engine, scene, target, rng, noise, describes=True)
                 found_by[name].append(ok_describing)
                 answers["describes"][name].append(said)
                 for person, fine in (("one_attribute", ok), ("describes", ok_describing)):

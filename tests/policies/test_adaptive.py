@@ -6,13 +6,14 @@ import random
 import statistics
 
 from itr_engine import Engine, Scene, SceneObject
-from itr_engine.bench.dialogue import adaptive_without_choice, bench_dialogue
 from itr_engine.geometry import inside
 from itr_engine.metrics.predict import predict_questions
 from itr_engine.perception.generate import generate_scene
 from itr_engine.policies import InformationGainPolicy, optimal_questions, partition
 from itr_engine.simulate import noisy_answer, truthful_answer
-from itr_engine.testing import random_scene
+from itr_engine.testing import adaptive_without_choice, random_scene
+
+from ..helpers import dialogue_figures, optimum
 
 
 def _changes_something(prompt_kind: str, region: tuple[int, ...] | None, candidates: list[int],
@@ -61,17 +62,20 @@ def test_the_thesis_order_does_ask_needless_questions() -> None:
 
 
 def test_within_3_percent_of_the_optimum_and_20_percent_fewer_than_the_thesis() -> None:
-    report = bench_dialogue(scenes=120, seed=500)  # test seeds; the benchmark starts at 20000
-    assert report["success"]["fixed"] >= 0.99 and report["success"]["adaptive"] >= 0.99
-    assert report["success"]["adaptive_no_choice"] >= 0.99
-    assert report["information_gain_over_optimum"] <= 0.03, report["mean_questions"]
-    assert report["fewer_than_fixed"] >= 0.20, report["mean_questions"]
-    assert report["mean_questions"]["adaptive"] <= report["mean_questions"]["adaptive_no_choice"]
+    scenes = [random_scene(500 + i, 3 + i % 10) for i in range(120)]  # test seeds; the benchmark starts at 20000
+    fixed, adaptive, no_choice = (dialogue_figures(engine, scenes) for engine in (
+        Engine.from_yaml("thesis"), Engine.from_yaml("adaptive"), adaptive_without_choice()))
+    assert fixed["found"] >= 0.99 and adaptive["found"] >= 0.99 and no_choice["found"] >= 0.99
+    best = optimum(scenes)
+    assert no_choice["questions"] / best - 1 <= 0.03, (no_choice, best)
+    assert 1 - no_choice["questions"] / fixed["questions"] >= 0.20, (no_choice, fixed)
+    assert adaptive["questions"] <= no_choice["questions"]
 
 
 def test_with_ten_percent_wrong_answers_adaptive_still_finds_it() -> None:
-    report = bench_dialogue(scenes=100, seed=700, noise=0.1)
-    assert report["success"]["adaptive"] >= 0.90, report["success"]
+    scenes = [random_scene(700 + i, 3 + i % 10) for i in range(100)]
+    figures = dialogue_figures(Engine.from_yaml("adaptive"), scenes, seed=700, noise=0.1)
+    assert figures["found"] >= 0.90, figures
 
 
 def test_optimum_is_exact_on_a_small_case() -> None:

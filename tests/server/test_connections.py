@@ -13,7 +13,7 @@ from pathlib import Path
 
 from itr_engine.serve.client import Client
 
-from ..helpers import SERVE, TcpServer
+from ..helpers import SERVE, TcpServer, wait_for
 
 
 def _rss(pid: int) -> int:
@@ -31,11 +31,20 @@ def _reply(sock: socket.socket) -> dict[str, object]:
     return reply
 
 
+def _pong(port: int) -> bool:
+    """Whether a new connection is taken and its ping answered (not refused as one too many)."""
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+        sock.sendall(b'{"op": "ping", "id": 0}\n')
+        return _reply(sock).get("pong") is True
+
+
 def test_one_connection_past_the_limit_is_told_too_many_and_an_idle_one_is_closed() -> None:
     server = TcpServer("memory", "--max-connections", "8", "--idle", "1").start()
     try:
         held = [socket.create_connection(("127.0.0.1", server.port), timeout=10) for _ in range(8)]
-        time.sleep(0.2)
+        for sock in held[1:]:  # answered: the server holds them, and held[0] (accepted first, silent)
+            sock.sendall(b'{"op": "ping", "id": 0}\n')
+            assert _reply(sock)["pong"] is True
         with socket.create_connection(("127.0.0.1", server.port), timeout=10) as extra:
             reply = _reply(extra)
         assert reply["error"]["code"] == "too_many"  # type: ignore[index]
@@ -43,9 +52,7 @@ def test_one_connection_past_the_limit_is_told_too_many_and_an_idle_one_is_close
         assert reply["error"]["code"] == "idle"  # type: ignore[index]
         for sock in held:
             sock.close()
-        time.sleep(0.2)
-        with server.client() as c:  # the server goes on
-            assert c.request("ping")["pong"] is True
+        wait_for(lambda: _pong(server.port), "the server to take a new connection once the others closed")
     finally:
         server.kill()
 

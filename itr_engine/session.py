@@ -13,6 +13,8 @@ from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS, CompiledFlow
 from .flow.spec import StateSpec, Text
 from .flow.words import synonyms
 from .inquiry.base import InquiryKind, KindName, Question
+from .inquiry.best import BestOptions
+from .inquiry.choices import MENU
 from .inquiry.narrowing import Guards, Narrowing
 from .inquiry.registry import find, kind_of
 from .inquiry.understand import understand
@@ -102,7 +104,7 @@ class Session:
     @property
     def menu_choice(self) -> str | None:
         """The key last chosen at a menu (the flow's machine reads it)."""
-        return self.narrowing.menu_choice
+        return MENU.chosen(self)
 
     @property
     def prompt(self) -> Prompt:
@@ -231,7 +233,8 @@ class Session:
         if self._pending is None or self._pending[0] != key:
             policy = self._host.policy()
             objects = [self.scene.by_id(i) for i in n.candidates]
-            order = (*asked_attributes(objects, state.order), *(o for o in state.order if o == LOCATION))
+            wanted = state.own(BestOptions).order
+            order = (*asked_attributes(objects, wanted), *(o for o in wanted if o == LOCATION))
             choice = guarded(lambda: policy.choose(objects, prior=self.prior, asked=tuple(n.asked), order=order),
                              group="itr_engine.policies", plugin=self._flow.spec.policy)
             self._pending = (key, choice)
@@ -310,12 +313,8 @@ class Session:
         if state.subflow is not None:
             self.narrowing.reset(self.scene)
             self.questions = 0
-        if state.reset == "everything":
-            self.narrowing.rejected = []
-        if state.reset in ("all", "everything"):
-            self.narrowing.reset(self.scene)
-        elif state.reset == "last":
-            self.narrowing.undo(self.scene)
+        if kind is not None:
+            kind.arrive(self, state)  # a say state's reset
         if kind is None or not kind.needs_answer:  # a final, say or subflow state
             if state.prompt:
                 self.messages.append(render(self.text(state.prompt), self._values(Question())))

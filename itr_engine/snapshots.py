@@ -3,6 +3,12 @@
 A snapshot comes back from a store or from a client, so nothing in it is trusted: every
 field is checked for type and range (a forged ``result``, a ``reprompt`` that is not text,
 negative counters, unknown objects) and refused with one ``SessionError`` naming the field.
+
+Format 2 keeps each inquiry kind's own slot of the narrowing under the kind's name
+(``"kinds": {"location": {"region": ..., "split_step": ...}, "menu": {"menu_choice": ...}}``),
+written and checked by the kind itself (``InquiryKind.load_state``), so this module knows no
+kind's fields. Format 1 (before) had those fields flat beside the others; it is still read:
+each of the two kinds that kept state then reads its slot from the flat fields.
 """
 
 from __future__ import annotations
@@ -14,18 +20,26 @@ from .errors import SceneError, SessionError
 from .flow.names import OUTCOMES
 from .flow.spec import FlowSpec
 from .inquiry.narrowing import Narrowing
+from .inquiry.registry import find, kind_of
+from .inquiry.slots import MAX_COUNT, KindState
+from .inquiry.slots import bad as _bad
+from .inquiry.slots import count as _count
+from .inquiry.slots import ids as _ids
+from .inquiry.slots import text as _text
 from .limits import check
 from .prompts import Result
 from .scene import Scene
 
-__all__ = ["MAX_TRANSCRIPT", "SNAPSHOT_FORMAT", "Snapshot", "read_snapshot"]
+__all__ = ["MAX_TRANSCRIPT", "READS", "SNAPSHOT_FORMAT", "Snapshot", "read_snapshot"]
 
-SNAPSHOT_FORMAT = 1
+SNAPSHOT_FORMAT = 2
+#: The formats read (1: the kinds' slots flat beside the other fields).
+READS = (1, 2)
+#: The kinds that kept state in format 1, each reading its slot from the flat fields.
+_FORMAT_1_KINDS = ("location", "menu")
 #: Entries a session's transcript keeps (the newest): "repeat" for ever must not grow a session,
 #: its snapshot or the time of each answer without bound.
 MAX_TRANSCRIPT = 1000
-_MAX_COUNT = 1_000_000
-_MAX_TEXT = 10_000
 _ROLES = ("person", "engine")
 
 
@@ -55,55 +69,18 @@ class Snapshot:
                 "prior": [[i, w] for i, w in self.prior.items()] if self.prior is not None else None}
 
 
-def _bad(field: str, why: str) -> SessionError:
-    return SessionError(f"malformed session snapshot: {field} {why}")
-
-
-def _count(data: dict[str, Any], field: str) -> int:
-    value = data.get(field, 0)
-    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= _MAX_COUNT:
-        raise _bad(field, f"must be a whole number from 0 to {_MAX_COUNT}")
-    return value
-
-
-def _text(value: Any, field: str, *, optional: bool = False) -> Any:
-    if value is None and optional:
-        return None
-    if not isinstance(value, str) or len(value) > _MAX_TEXT:
-        raise _bad(field, f"must be text of at most {_MAX_TEXT} characters")
-    return value
-
-
-def _ids(value: Any, field: str, known: frozenset[int]) -> list[int]:
-    """A list of distinct ids of the scene's objects (``known``): linear in its length."""
-    if not isinstance(value, list) or any(isinstance(v, bool) or not isinstance(v, int) for v in value):
-        raise _bad(field, "must be a list of object ids")
-    for v in value:
-        if v not in known:
-            raise _bad(field, f"names object {v}, which is not in the scene")
-    if len(set(value)) != len(value):
-        raise _bad(field, "names an object more than once")
-    return list(value)
-
-
 def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
     n = Narrowing.of(scene)
     known = frozenset(scene.ids)
     n.candidates = _ids(data.get("candidates", n.candidates), "candidates", known)
     n.rejected = _ids(data.get("rejected", []), "rejected", known)
     history = data.get("history", [])
-    if not isinstance(history, list) or len(history) > _MAX_COUNT:
+    if not isinstance(history, list) or len(history) > MAX_COUNT:
         raise _bad("history", "must be a list of lists of object ids")
     n.history = []
     for h in history:
         check("reading a session snapshot")
         n.history.append(_ids(h, "history", known))
-    region = data.get("region")
-    if not isinstance(region, list) or len(region) != 4 or any(
-            isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or abs(v) > 1e9 for v in region):
-        raise _bad("region", "must be four finite numbers")
-    n.region = (float(region[0]), float(region[1]), float(region[2]), float(region[3]))
-    n.split_step = _count(data, "split_step")
     slots = data.get("slots", {})
     if not isinstance(slots, dict) or not all(isinstance(k, str) and isinstance(v, str) for k, v in slots.items()):
         raise _bad("slots", "must map attribute names to values (text)")
@@ -112,9 +89,23 @@ def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
     if not isinstance(asked, list) or not all(isinstance(a, str) for a in asked):
         raise _bad("asked", "must be a list of text")
     n.asked = list(asked)
-    n.menu_choice = _text(data.get("menu_choice"), "menu_choice", optional=True)
     n.corrected = _ids(data["corrected"], "corrected", known) if data.get("corrected") is not None else None
+    n.kinds = _kinds({name: data for name in _FORMAT_1_KINDS} if data["format"] == 1 else data.get("kinds", {}),
+                     scene)
     return n
+
+
+def _kinds(value: Any, scene: Scene) -> dict[str, KindState]:
+    """Each kind's own slot, read and checked by the kind named."""
+    if not isinstance(value, dict):
+        raise _bad("kinds", "must map inquiry kinds to their state")
+    out: dict[str, KindState] = {}
+    for name, slot in value.items():
+        kind = find(name) if isinstance(name, str) else None
+        if kind is None:
+            raise _bad("kinds", f"names {name!r}, which is no inquiry kind")
+        out[name] = kind.load_state(slot, scene)
+    return out
 
 
 def _transcript(value: Any) -> list[dict[str, Any]]:
@@ -146,7 +137,7 @@ def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> S
     """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is
     wrong. ``scene``: the snapshot's scene, read before from this very snapshot's ``scene`` (a
     host's cache of it); it is taken as it is, the rest is checked against it."""
-    if not isinstance(data, dict) or data.get("format") != SNAPSHOT_FORMAT:
+    if not isinstance(data, dict) or data.get("format") not in READS:
         raise SessionError("not a session snapshot (missing or unknown 'format')")
     if data.get("flow") != spec.name or data.get("digest") != spec.digest:
         raise SessionError(f"snapshot is of flow {data.get('flow')!r} ({data.get('digest')}), but this engine "
@@ -186,8 +177,6 @@ def _possible(snap: Snapshot, spec: FlowSpec) -> None:
     only in a final state of its outcome, "identified" with its object and only then; a state
     that asks about the objects with some left; "is this it?" about exactly one (its "yes"
     identifies it, and the engine identifies only a single candidate)."""
-    from .inquiry.registry import kind_of
-
     state = spec.states[snap.state]
     result, left = snap.result, len(snap.narrowing.candidates)
     if result is not None:

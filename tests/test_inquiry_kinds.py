@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterator
 from dataclasses import dataclass
+from typing import Any
 
 import pytest
 
-from itr_engine import Engine, Prompt, Scene, SceneObject
-from itr_engine.flow.spec import StateSpec
+from itr_engine import Engine, FlowValidationError, Prompt, Scene, SceneObject, Session, SessionError
+from itr_engine.flow.keys import StateKeys
+from itr_engine.flow.spec import KindOptions, StateSpec
 from itr_engine.inquiry import KINDS, Context, InquiryKind, KindName, Question, register
 from itr_engine.inquiry.attribute import FILTER_CASES, FILTER_GUARDS
 from itr_engine.inquiry.narrowing import Guards
@@ -99,7 +102,101 @@ def test_the_toy_kind_gets_reprompts_and_guards_like_any_other(size_kind: Inquir
 
 
 def test_a_flow_naming_an_unregistered_kind_is_refused() -> None:
-    from itr_engine import FlowValidationError
-
     with pytest.raises(FlowValidationError, match="size"):
         Engine.from_text(FLOW)
+
+
+# -- a kind with a key of its own and a slot of session state, in this file only ---------------
+
+TALLY_FLOW = FLOW.replace("inquiry: size", "inquiry: tally\n    cut: 500").replace(
+    '"Is it big or small? ({count} objects)"', '"Big or small? (said so far: {said})"')
+
+
+@dataclass(frozen=True)
+class TallyOptions(KindOptions):
+    """``cut``: the area that is big."""
+
+    cut: float = 1000.0
+
+
+@dataclass
+class Tally:
+    """What the person said at the tally question so far (kept in the session's narrowing)."""
+
+    said: list[str]
+
+    def to_dict(self) -> dict[str, object]:
+        return {"said": list(self.said)}
+
+    def reset(self, scene: Scene) -> None:
+        self.said = []
+
+
+@dataclass(frozen=True)
+class TallyKind(SizeKind):
+    """Big or small against the state's own ``cut``, remembering every answer it was given."""
+
+    keys: frozenset[str] = frozenset({"cut"})
+    placeholders: frozenset[str] = frozenset({"said"})
+
+    def read_options(self, keys: StateKeys) -> TallyOptions | None:
+        cut = keys.data.get("cut")
+        if isinstance(cut, bool) or not isinstance(cut, (int, float)) or cut <= 0:
+            keys.fail(keys.at("cut"), f"'cut' must be a positive area, got {cut!r}")
+            return None
+        return TallyOptions(float(cut))
+
+    def fresh_state(self, scene: Scene) -> Tally:
+        return Tally([])
+
+    def load_state(self, data: Any, scene: Scene) -> Tally:
+        said = data.get("said") if isinstance(data, dict) else None
+        if not isinstance(said, list) or not all(s in ("big", "small") for s in said):
+            raise SessionError("malformed session snapshot: said must be a list of big or small")
+        return Tally(list(said))
+
+    def question(self, ctx: Context, state: StateSpec) -> Question:
+        own: Tally = self.own_state(ctx)
+        return Question({"said": ", ".join(own.said) or "nothing"}, known="big, small")
+
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+        own: Tally = self.own_state(ctx)
+        own.said.append(value)
+        cut, n = state.own(TallyOptions).cut, ctx.narrowing
+        return n.filter_to([i for i in n.candidates if (_area(ctx.scene.by_id(i)) >= cut) == (value == "big")])
+
+
+@pytest.fixture
+def tally_kind() -> Iterator[InquiryKind]:
+    kind = register(TallyKind(KindName("tally")))
+    yield kind
+    del KINDS["tally"]
+
+
+def test_a_toy_kind_reads_its_own_key_keeps_its_own_state_and_a_snapshot_keeps_it(tally_kind: InquiryKind) -> None:
+    """A kind with a state key of its own (``cut``), a slot of session state of its own and
+    that slot in the snapshot, added by this file alone (``register``), no engine module edited."""
+    engine = Engine.from_text(TALLY_FLOW)
+    assert engine.flow.spec.states["size"].kind_options == TallyOptions(500.0)
+    session = engine.start(_scene())
+    assert session.prompt.text == "Big or small? (said so far: nothing)"
+    assert session.answer("big").kind == "choose"  # 30x30 and 40x40 are over the cut of 500, not the median
+    assert session.prompt.candidates == [2, 3]
+    data = json.loads(json.dumps(session.to_dict()))
+    assert data["kinds"] == {"tally": {"said": ["big"]}}
+    session.close()
+    again = Session.from_dict(engine, data)
+    assert again.narrowing.kinds["tally"] == Tally(["big"])
+    assert again.answer("none").kind == "say"  # the flow's "lost": nothing else to check; the slot went on
+    data["kinds"] = {"tally": {"said": ["huge"]}}
+    with pytest.raises(SessionError, match="said must be a list of big or small"):
+        Session.from_dict(engine, data)
+
+
+def test_a_toy_kinds_own_key_is_checked_by_the_kind_and_refused_elsewhere(tally_kind: InquiryKind) -> None:
+    with pytest.raises(FlowValidationError, match=r"'cut' must be a positive area, got -3") as bad:
+        Engine.from_text(TALLY_FLOW.replace("cut: 500", "cut: -3"))
+    assert (bad.value.problems[0].line, bad.value.problems[0].column) == (10, 10)  # at the key's value
+    on_confirm = TALLY_FLOW.replace('prompt: "Is it this one?"', 'prompt: "Is it this one?"\n    cut: 3')
+    with pytest.raises(FlowValidationError, match=r"'cut' has no meaning for a confirm state \(only tally\)"):
+        Engine.from_text(on_confirm)

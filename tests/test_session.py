@@ -29,6 +29,39 @@ def test_snapshot_round_trip_mid_dialogue(fig6: Scene) -> None:
     assert [t["role"] for t in again.transcript].count("person") == 4
 
 
+def _format_1(data: dict[str, object]) -> dict[str, object]:
+    """A snapshot as format 1 wrote it: the kinds' slots flat beside the other fields."""
+    kinds = data.pop("kinds")
+    assert isinstance(kinds, dict)
+    location = kinds.get("location", {"region": [0, 0, 640, 480], "split_step": 0})
+    return {**data, "format": 1, **location, "menu_choice": kinds.get("menu", {}).get("menu_choice")}
+
+
+def test_a_stored_format_1_snapshot_goes_on_where_it_was() -> None:
+    """Sessions stored before the kinds kept their own slots (format 1) still load, with a
+    location halving's region and step as they were."""
+    scene = Scene(width=640, height=480, objects=[
+        SceneObject(id=i, shape="circle", color="red", bbox=box) for i, box in
+        enumerate([(40, 40, 40, 40), (40, 400, 40, 40), (200, 300, 40, 40)])])
+    engine = Engine.default()
+    s = engine.start(scene)
+    for answer in ("circle", "red", "yes", "no"):
+        s.answer(answer)
+    data = s.to_dict()
+    assert data["format"] == 2 and data["kinds"]["location"] == {"region": [0.0, 240.0, 320.0, 480.0], "split_step": 2}
+    old = _format_1(json.loads(json.dumps(data)))
+    s.close()
+    again = Session.from_dict(engine, old)
+    assert (again.prompt.kind, again.prompt.region, again.candidates) == ("location", (0, 240, 160, 480), [1, 2])
+    assert again.to_dict()["kinds"]["location"] == data["kinds"]["location"]
+    again.answer("yes")
+    assert again.answer("yes").kind == "say" and again.result is not None and again.result.object is not None
+    assert again.result.object.id == 1
+    old["region"] = [0, 0, "wide", 1]
+    with pytest.raises(SessionError, match="region must be four finite numbers"):
+        Session.from_dict(engine, old)
+
+
 def test_snapshot_of_changed_flow_is_refused(fig6: Scene, thesis_text: str) -> None:
     s = Engine.default().start(fig6)
     changed = Engine.from_text(thesis_text.replace("What shape is the object?", "Which shape?"), "thesis.yaml")
@@ -139,7 +172,13 @@ def test_repeating_for_ever_does_not_grow_the_session(fig6: Scene) -> None:
     ("locale", ["en"], "locale must be text"),
     ("candidates", [0, 77], "names object 77"),
     ("candidates", ["0"], "candidates must be a list of object ids"),
-    ("region", [0, 0, float("nan"), 1], "region must be four finite numbers"),
+    ("kinds", {"location": {"region": [0, 0, float("nan"), 1]}}, "region must be four finite numbers"),
+    ("kinds", {"location": {"region": [0, 0, 1, 1], "split_step": -1}}, "split_step must be a whole number"),
+    ("kinds", {"menu": {"menu_choice": 7}}, "menu_choice must be text"),
+    ("kinds", {"tele port!": {}}, "names 'tele port!', which is no inquiry kind"),
+    ("kinds", {"teleport": {}}, "'teleport', which keeps no state"),
+    ("kinds", {"confirm": {}}, "'confirm', which keeps no state"),
+    ("kinds", [], "kinds must map inquiry kinds"),
     ("messages", [{"a": 1}], "messages must be text"),
     ("scene", {"width": 1}, "scene is missing"),
     ("state", ["start"], "is not in flow"),

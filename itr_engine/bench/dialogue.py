@@ -26,6 +26,7 @@ from typing import Any
 from ..engine import Engine
 from ..flow.compile import CompiledFlow
 from ..flow.load import load_flow, packaged_flow
+from ..inquiry.best import BestOptions
 from ..policies import optimal_questions
 from ..progress import progress
 from ..scene import Scene
@@ -46,8 +47,8 @@ def adaptive_without_choice() -> Engine:
     shape, colour and location questions, the repertoire of the optimum. Built from the loaded
     flow, not by editing its text."""
     spec = load_flow(packaged_flow("adaptive"))
-    states = {name: replace(state, choose_when=None) if state.choose_when is not None else state
-              for name, state in spec.states.items()}
+    states = {name: replace(state, kind_options=replace(state.own(BestOptions), choose_when=None))
+              if state.own(BestOptions).choose_when is not None else state for name, state in spec.states.items()}
     if states == spec.states:
         raise ValueError("adaptive.yaml no longer has a choose_when for this benchmark to switch off")
     return Engine(CompiledFlow(replace(spec, name="adaptive_no_choice", states=states)))

@@ -13,7 +13,7 @@ from ..inquiry.simple import SAY
 from .expr import parse
 from .reader import Reader
 from .source import MAX_BYTES, load_source
-from .spec import FlowSpec, MenuOption, StateSpec, TransitionSpec
+from .spec import FlowSpec, StateSpec, TransitionSpec
 from .states import read_retries, read_state
 from .words import read_vocabulary
 
@@ -209,7 +209,7 @@ def _inline(flow: FlowSpec, parent: StateSpec, sub: FlowSpec) -> None:
         copy.name = prefix + state.name
         copy.exits = {k: prefix + v for k, v in state.exits.items()}
         copy.transitions = [TransitionSpec(t.guard, prefix + t.target, t.path) for t in state.transitions]
-        copy.options = [MenuOption(o.key, o.label, prefix + o.target, o.path) for o in state.options]
+        copy.kind_options = state.kind_options.retarget(prefix) if state.kind_options is not None else None
         copy.back = prefix + state.back if state.back else None
         if copy.final and copy.outcome in outcomes:
             back = outcomes[copy.outcome]

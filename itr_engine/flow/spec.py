@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TypeVar
 
 from ..errors import Problem
 from ..prompts import KindName
 from .expr import Expr
 from .source import Path, Source
 
-__all__ = ["FlowSpec", "MenuOption", "Retries", "StateSpec", "Text", "TransitionSpec"]
+__all__ = ["FlowSpec", "KindOptions", "MenuOption", "Retries", "StateSpec", "Text", "TransitionSpec"]
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,29 @@ class Retries:
     noinput: tuple[Text, ...]
 
 
+@dataclass(frozen=True)
+class KindOptions:
+    """What a state's inquiry kind read from its own keys (``split``, ``options``, ``prompts``,
+    ...): each kind subclasses it, with a default for every field, and reads it in
+    :meth:`~itr_engine.inquiry.base.InquiryKind.read_options`. The flow's checks, its graph and
+    its machine see a kind's options only through these three methods."""
+
+    def texts(self) -> tuple[Text, ...]:
+        """The flow texts among the options (each checked for its placeholders and locales)."""
+        return ()
+
+    def branches(self) -> tuple[MenuOption, ...]:
+        """Keyed targets (a menu's options): a transition each, taken when its key is chosen."""
+        return ()
+
+    def retarget(self, prefix: str) -> KindOptions:
+        """The options with every target prefixed (a subflow's states copied into its parent)."""
+        return self
+
+
+_O = TypeVar("_O", bound=KindOptions)
+
+
 @dataclass
 class StateSpec:
     name: str
@@ -56,9 +80,6 @@ class StateSpec:
     path: Path
     prompt: Text | None = None
     outcome: str | None = None  # for final states
-    scope: str = "candidates"
-    split: tuple[str, ...] = ("x", "y")
-    options: list[MenuOption] = field(default_factory=list)
     back: str | None = None
     transitions: list[TransitionSpec] = field(default_factory=list)
     counted: bool = False
@@ -66,16 +87,22 @@ class StateSpec:
     subflow: str | None = None
     exits: dict[str, str] = field(default_factory=dict)  # nomatch / quit / max_questions targets
     flow_file: str = ""
-    prompts: dict[str, Text] = field(default_factory=dict)  # best: a prompt per kind of question
-    choose_when: Expr | None = None  # best: when to offer a numbered choice instead of a question
-    order: tuple[str, ...] = ("attributes", "location")  # best: what its policy may ask, in order
-    reset: str | None = None  # say: reset the inquiry (all / last)
+    kind_options: KindOptions | None = None  # what its kind read from its own keys (KindOptions)
     waits: bool = False  # asks and waits for an answer (so retries and exits apply); set by the loader
     broken: bool = False  # had a problem already reported; skip checks that would only echo it
 
     @property
     def final(self) -> bool:
         return self.kind == "final"  # states.FINAL
+
+    @property
+    def options(self) -> tuple[MenuOption, ...]:
+        """Keyed targets (a menu's options), as its kind's options give them."""
+        return self.kind_options.branches() if self.kind_options is not None else ()
+
+    def own(self, cls: type[_O]) -> _O:
+        """The state's kind options if they are a ``cls``, else ``cls``'s defaults."""
+        return self.kind_options if isinstance(self.kind_options, cls) else cls()
 
     def targets(self) -> list[str]:
         out = [t.target for t in self.transitions] + [o.target for o in self.options]

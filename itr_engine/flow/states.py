@@ -1,4 +1,9 @@
-"""Reading one state of a flow file: what it asks (its inquiry kind), its prompts, its transitions."""
+"""Reading one state of a flow file: what it asks (its inquiry kind), its prompts, its transitions.
+
+The keys every state shares are read here; a kind's own keys (``split``, ``options``,
+``prompts``, ...) are the kind's to read (``InquiryKind.read_options``, :mod:`.keys`), and
+a key of one kind on a state of another is refused here, naming the kinds that take it.
+"""
 
 from __future__ import annotations
 
@@ -9,34 +14,39 @@ from ..inquiry.attribute import attribute_kind
 from ..inquiry.base import InquiryKind
 from ..inquiry.registry import ATTRIBUTE, KINDS, find, is_attribute
 from ..inquiry.simple import SAY, SUBFLOW
-from ..policies.base import ANY_ATTRIBUTE, DEFAULT_ORDER, LOCATION
 from ..prompts import KindName
 from .expr import ExprError, parse
-from .names import COMMON_PLACEHOLDERS, NUMBERS, OUTCOMES, REPROMPT_PLACEHOLDERS, RESETS
+from .keys import StateKeys
+from .names import COMMON_PLACEHOLDERS, NUMBERS, OUTCOMES, REPROMPT_PLACEHOLDERS
 from .reader import Reader, typename
 from .source import Path
-from .spec import FlowSpec, MenuOption, Retries, StateSpec, Text, TransitionSpec
+from .spec import FlowSpec, Retries, StateSpec, Text, TransitionSpec
 
-__all__ = ["FINAL", "STATE_KEYS", "read_retries", "read_state"]
+__all__ = ["COMMON_KEYS", "FINAL", "read_retries", "read_state", "state_keys"]
 
 #: The kind of a final state (it asks nothing; not an inquiry kind).
 FINAL = KindName("final")
 
-STATE_KEYS = ("inquiry", "final", "subflow", "prompt", "prompts", "scope", "split", "options", "back", "next",
-              "retries", "counted", "choose_when", "order", "reset", "attribute")
-#: State keys that only some inquiry kinds take (each kind lists its own in ``keys``).
+#: The keys any state may have; the rest are the kinds' own (each kind lists its own in ``keys``).
+COMMON_KEYS = ("inquiry", "final", "subflow", "prompt", "next", "retries", "counted", "attribute")
 RETRY_KEYS = ("max", "nomatch", "noinput")
-KIND_KEYS = ("options", "back", "split", "scope", "prompts", "choose_when", "order", "reset")
-OPTION_KEYS = ("key", "label", "goto")
-SCOPES = ("candidates", "scene")
-AXES = ("x", "y")
+
+
+def _kind_keys() -> tuple[str, ...]:
+    """The keys only some inquiry kinds take, in a stable order (the registered kinds')."""
+    return tuple(dict.fromkeys(k for kind in KINDS.values() for k in sorted(kind.keys)))
+
+
+def state_keys() -> tuple[str, ...]:
+    """Every key a state may have: the common ones and every registered kind's own."""
+    return (*COMMON_KEYS, *(k for k in _kind_keys() if k not in COMMON_KEYS))
 
 def read_state(r: Reader, name: str, raw: Any, retries: Retries | None, exits: dict[str, str],
            locales: set[str], subflows: dict[str, FlowSpec]) -> StateSpec | None:
     path: Path = ("states", name)
     if not name.replace("_", "a").replace("-", "a").isalnum():
         r.fail(path, f"state name {name!r} must be letters, digits, '_' or '-'", key=True)
-    data = r.mapping(raw, path, f"state {name!r}", STATE_KEYS)
+    data = r.mapping(raw, path, f"state {name!r}", state_keys())
     if not data and not isinstance(raw, dict):
         return None
     chosen = [k for k in ("inquiry", "final", "subflow") if k in data]
@@ -63,23 +73,15 @@ def read_state(r: Reader, name: str, raw: Any, retries: Retries | None, exits: d
     allowed = COMMON_PLACEHOLDERS | (kind.placeholders if kind else frozenset())
     if "prompt" in data:
         state.prompt = r.text(data["prompt"], (*path, "prompt"), allowed, locales)
-    elif "prompts" in takes:
-        state.prompts = _best_prompts(r, data.get("prompts"), (*path, "prompts"), allowed, locales)
-    elif "subflow" not in data:
+    elif "prompts" not in takes and "subflow" not in data:  # a best state's prompts are its own
         r.fail(path, f"state {name!r} has no 'prompt' (what to {'say' if state.final else 'ask'})", key=True)
     state.counted = bool(data.get("counted", kind.counted if kind else False))
     if "counted" in data and not isinstance(data["counted"], bool):
         r.fail((*path, "counted"), "'counted' must be true or false")
-    state.scope = r.string(data, "scope", path, default="candidates", choices=SCOPES) or "candidates"
-    if "split" in data:
-        state.split = _split(r, data["split"], (*path, "split"))
     state.retries = read_retries(r, data.get("retries"), (*path, "retries"), retries, locales, required=False)
     state.back = r.string(data, "back", path)
-    _kind_keys(r, data, path, state, takes)
-    if "options" in data:
-        state.options = _options(r, data["options"], (*path, "options"), locales)
-    elif "options" in takes:
-        r.fail(path, f"{state.kind} state {name!r} has no 'options'", key=True)
+    if kind is not None:
+        state.kind_options = kind.read_options(StateKeys(r, data, path, locales, allowed, is_attribute))
     guards = set(kind.guards) if kind else set()
     if state.broken:
         guards = {g for k in KINDS.values() for g in k.guards}
@@ -87,7 +89,7 @@ def read_state(r: Reader, name: str, raw: Any, retries: Retries | None, exits: d
         guards = set(OUTCOMES) | {"always"}
     if "next" in data:
         state.transitions = _transitions(r, data["next"], (*path, "next"), guards, state)
-    for key in KIND_KEYS:
+    for key in _kind_keys():
         if key in data and key not in takes:
             kinds = ", ".join(k.name for k in KINDS.values() if key in k.keys)
             r.fail((*path, key), f"{key!r} has no meaning for a {state.kind} state (only {kinds})", key=True)
@@ -112,88 +114,6 @@ def _attribute(r: Reader, data: dict[str, Any], path: Path) -> InquiryKind | Non
     except ItrError as exc:
         r.fail((*path, "attribute"), str(exc))
         return None
-
-
-def _best_prompts(r: Reader, raw: Any, path: Path, allowed: frozenset[str], locales: set[str]) -> dict[str, Text]:
-    """A ``best`` state's prompts: ``location`` (a cut), one per attribute it names, and
-    ``attribute`` for any other attribute (without one, the engine's own question is asked)."""
-    if raw is None:
-        r.fail(path[:-1], "a best state needs 'prompts' (at least 'location'; 'attribute' for any attribute, or "
-               "one per attribute: category, color, ...)", key=True)
-        return {}
-    if not isinstance(raw, dict):
-        r.fail(path, f"'prompts' must be a mapping of what is asked to its prompt, got {typename(raw)}")
-        return {}
-    if LOCATION not in raw:
-        r.fail(path, f"'prompts' has no {LOCATION!r} (the policy may cut the candidates in two)", key=True)
-    out = {}
-    for ask, value in raw.items():
-        if ask not in (LOCATION, ATTRIBUTE) and not is_attribute(ask):
-            r.fail((*path, str(ask)), f"{str(ask)!r} is not an attribute (a prompt here is for 'location', "
-                   "'attribute', or an attribute such as category or color)", key=True)
-            continue
-        # side, n: a location cut's; question: an attribute question's
-        own = allowed - {"question"} if ask == LOCATION else (allowed - {"side", "where", "n"}) | {"question"}
-        text = r.text(value, (*path, ask), own, locales)
-        if text is not None:
-            out[ask] = text
-    return out
-
-
-def _kind_keys(r: Reader, data: dict[str, Any], path: Path, state: StateSpec, takes: frozenset[str]) -> None:
-    """``choose_when`` and ``order`` of a best state, ``reset`` of a say state."""
-    if "choose_when" in data and "choose_when" in takes:
-        raw = data["choose_when"]
-        try:
-            state.choose_when = parse(str(raw), guards=set(), numbers=set(NUMBERS))
-        except ExprError as exc:
-            r.fail((*path, "choose_when"), f"{exc} (choose_when reads numbers such as count)", offset=exc.offset)
-    if "order" in data and "order" in takes:
-        raw = data["order"]
-        fine = isinstance(raw, list) and raw and len(set(map(str, raw))) == len(raw) and all(
-            a in (ANY_ATTRIBUTE, LOCATION) or is_attribute(a) for a in raw)
-        if not fine:
-            r.fail((*path, "order"), f"'order' must list attributes (category, color, ...), {ANY_ATTRIBUTE!r} for "
-                   f"every one the scene carries, and {LOCATION!r}, each once (default: {', '.join(DEFAULT_ORDER)})")
-        else:
-            state.order = tuple(raw)
-    if "reset" in data and "reset" in takes:
-        state.reset = r.string(data, "reset", path, choices=RESETS)
-
-
-def _split(r: Reader, raw: Any, path: Path) -> tuple[str, ...]:
-    axes = [raw] if isinstance(raw, str) else raw
-    if not isinstance(axes, list) or not axes or any(a not in AXES for a in axes):
-        r.fail(path, "'split' must be x, y, or a list of them in the order to alternate (e.g. [x, y])")
-        return ("x", "y")
-    return tuple(axes)
-
-
-def _options(r: Reader, raw: Any, path: Path, locales: set[str]) -> list[MenuOption]:
-    if not isinstance(raw, list) or not raw:
-        r.fail(path, "'options' must be a list of {key, label, goto}")
-        return []
-    out: list[MenuOption] = []
-    seen: dict[str, int] = {}
-    for i, item in enumerate(raw):
-        where = (*path, i)
-        data = r.mapping(item, where, "a menu option", OPTION_KEYS)
-        key = r.string(data, "key", where, required=True)
-        goto = r.string(data, "goto", where, required=True)
-        label = r.text(data["label"], (*where, "label"), COMMON_PLACEHOLDERS, locales) if "label" in data else None
-        if "label" not in data:
-            r.fail(where, "menu option has no 'label'")
-        if key is None or goto is None or label is None:
-            continue
-        if len(key) != 1 or key not in "0123456789*#":
-            r.fail((*where, "key"), f"menu key must be one digit, '*' or '#' (like a phone keypad), got {key!r}")
-        elif key in ("0", "*"):
-            r.fail((*where, "key"), f"menu key {key!r} is reserved: 0 repeats the menu, * goes back")
-        if key in seen:
-            r.fail((*where, "key"), f"duplicate menu key {key!r} (also option {seen[key] + 1})")
-        seen[key] = i
-        out.append(MenuOption(key, label, goto, where))
-    return out
 
 
 def _transitions(r: Reader, raw: Any, path: Path, guards: set[str], state: StateSpec) -> list[TransitionSpec]:

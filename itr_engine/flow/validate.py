@@ -157,8 +157,7 @@ def _check_cases(state: StateSpec, fail: Fail) -> None:
 
 def _texts(state: StateSpec) -> list[Text]:
     out = [state.prompt] if state.prompt else []
-    out += list(state.prompts.values())
-    out += [o.label for o in state.options]
+    out += list(state.kind_options.texts()) if state.kind_options is not None else []
     if state.retries:
         out += list(state.retries.nomatch) + list(state.retries.noinput)
     return out

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 from ..attributes import check_name, ordered_values
 from ..errors import SceneError
+from ..flow.spec import KindOptions
 from ..phrases import ask
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
@@ -22,11 +23,12 @@ from ..vocabulary import Lexicon, vocabulary
 from .base import Context, InquiryKind, KindName, Question, cases
 
 if TYPE_CHECKING:
+    from ..flow.keys import StateKeys
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["FILTER_CASES", "FILTER_GUARDS", "AttributeKind", "attribute_kind", "lexicon", "one_meaning", "plurals",
-           "scene_lexicons"]
+__all__ = ["FILTER_CASES", "FILTER_GUARDS", "SCOPES", "AttributeKind", "AttributeOptions", "attribute_kind", "lexicon",
+           "one_meaning", "plurals", "scene_lexicons"]
 
 FILTER_GUARDS = frozenset({"always", "found", "none_found", "unique", "ambiguous"})
 FILTER_CASES = cases(("found, one left", "found unique"), ("found, several left", "found ambiguous"),
@@ -61,6 +63,17 @@ def lexicon(attribute: str, present: Sequence[str], extra: Mapping[str, Sequence
     return out
 
 
+#: What an attribute question offers: the values of the candidates, or of the whole scene.
+SCOPES = ("candidates", "scene")
+
+
+@dataclass(frozen=True)
+class AttributeOptions(KindOptions):
+    """``scope``: whose values the question offers (:data:`SCOPES`)."""
+
+    scope: str = "candidates"
+
+
 @dataclass(frozen=True)
 class AttributeKind(InquiryKind):
     """An open question about one attribute of the objects; the answer keeps those with
@@ -86,8 +99,12 @@ class AttributeKind(InquiryKind):
         return lexicon(self.attribute, self.present(ctx.scene, ctx.scene.ids), ctx.synonyms(self.attribute),
                        ctx.locale)
 
+    def read_options(self, keys: StateKeys) -> AttributeOptions | None:
+        scope = keys.string("scope", choices=SCOPES) if "scope" in keys.data else None
+        return AttributeOptions(scope) if scope is not None else None
+
     def _pool(self, ctx: Context, state: StateSpec) -> list[int]:
-        return ctx.scene.ids if state.scope == "scene" else ctx.narrowing.candidates
+        return ctx.scene.ids if state.own(AttributeOptions).scope == "scene" else ctx.narrowing.candidates
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         from ..descriptions import gender_of, name_of

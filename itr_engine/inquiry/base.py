@@ -2,7 +2,9 @@
 
 A kind never reaches into a session: it reads the scene, the session's
 :class:`~.narrowing.Narrowing` and its flow state, and changes only the narrowing.
-So Session is events, input, commands and snapshots, and a kind is one object.
+So Session is events, input, commands and snapshots, and a kind is one object: it reads
+its own state keys into its own options (``read_options``), and keeps its own slot of the
+narrowing (``fresh_state``/``load_state``), which a snapshot stores under the kind's name.
 """
 
 from __future__ import annotations
@@ -17,10 +19,12 @@ from ..prompts import KindName, Option, Prompt
 from ..scene import Scene, SceneObject
 
 if TYPE_CHECKING:
-    from ..flow.spec import StateSpec, Text
+    from ..flow.keys import StateKeys
+    from ..flow.spec import KindOptions, StateSpec, Text
     from ..policies.base import Inquiry
     from ..reference.parse import Reference
     from .narrowing import Guards, Narrowing
+    from .slots import KindState
 
 __all__ = ["Case", "Context", "InquiryKind", "KindName", "Question", "cases"]
 
@@ -89,7 +93,7 @@ class Context(Protocol):
         ...
 
     def pending_inquiry(self) -> Inquiry | None:
-        """The question the flow's policy chooses now (for a ``best`` state)."""
+        """The question the flow's policy chooses now (for a ``best`` state, among its ``order``)."""
         ...
 
 
@@ -108,6 +112,11 @@ class InquiryKind:
     ``more_options`` (key, label) buttons beyond the prompt's options ("none of these");
     ``takes_descriptions`` whether, in a flow with ``descriptions: true``, an answer may be a
     whole description ("the red mug on the left").
+
+    A kind with keys of its own reads them in :meth:`read_options` (into a frozen
+    :class:`~itr_engine.flow.spec.KindOptions` of its own, ``state.kind_options``); one that
+    remembers something across answers keeps it in its own slot of the narrowing
+    (:meth:`fresh_state`, :meth:`load_state`, :meth:`own_state`).
     """
 
     name: KindName
@@ -123,6 +132,39 @@ class InquiryKind:
     shows_options: bool = False
     more_options: tuple[tuple[str, str], ...] = ()
     takes_descriptions: bool = False
+
+    # -- its own keys and its own state -----------------------------------------------------------
+    def read_options(self, keys: StateKeys) -> KindOptions | None:
+        """The state keys only this kind takes (those of :attr:`keys` the state has, ``back``
+        aside), read into its options; a problem goes to ``keys`` with its position, never
+        raised. ``None``: it reads none."""
+        return None
+
+    def fresh_state(self, scene: Scene) -> KindState | None:
+        """Its own slot of a session's narrowing, as a new inquiry over ``scene`` starts
+        (``None``: it keeps nothing across answers)."""
+        return None
+
+    def load_state(self, data: Any, scene: Scene) -> KindState:
+        """Its slot read back from a snapshot (its ``to_dict()``), checked in full: a value of
+        the wrong type or out of range is a SessionError naming the field (:mod:`.slots`)."""
+        from .slots import bad
+
+        raise bad("kinds", f"has a slot for {self.name!r}, which keeps no state")
+
+    def own_state(self, ctx: Context) -> Any:
+        """Its slot of ``ctx``'s narrowing (made fresh the first time it is needed)."""
+        slot = ctx.narrowing.kinds.get(self.name)
+        if slot is None:
+            slot = self.fresh_state(ctx.scene)
+            if slot is None:
+                raise TypeError(f"inquiry kind {self.name!r} keeps no state")
+            ctx.narrowing.kinds[self.name] = slot
+        return slot
+
+    def arrive(self, ctx: Context, state: StateSpec) -> None:
+        """What arriving at a state of this kind does to the narrowing, before anything is
+        said or asked (a ``say`` state's ``reset``)."""
 
     # -- asking ----------------------------------------------------------------------------------
     def asked(self, ctx: Context, state: StateSpec) -> KindName:

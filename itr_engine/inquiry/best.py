@@ -1,22 +1,31 @@
-"""``best`` states: the flow's policy chooses the question (an attribute or a location cut)."""
+"""``best`` states: the flow's policy chooses the question (an attribute or a location cut).
+
+Its keys (``prompts``, ``choose_when``, ``order``) are read here into :class:`BestOptions`."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-from ..flow.spec import Text
-from ..policies.base import LOCATION
+from ..flow.expr import Expr, ExprError, parse
+from ..flow.names import NUMBERS
+from ..flow.reader import typename
+from ..flow.spec import KindOptions, Text
+from ..policies.base import ANY_ATTRIBUTE, DEFAULT_ORDER, LOCATION
 from ..vocabulary import vocabulary
 from .attribute import FILTER_CASES, FILTER_GUARDS, AttributeKind, attribute_kind, scene_lexicons
 from .base import Context, InquiryKind, KindName, Question, cases
 from .location import side_question
 
 if TYPE_CHECKING:
+    from ..flow.keys import StateKeys
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["BestKind"]
+__all__ = ["BestKind", "BestOptions"]
+
+#: ``inquiry: attribute``'s word, a prompt for any attribute the policy asks about.
+_ANY = "attribute"
 
 
 #: The prompt of an attribute question when the flow gives none: the engine's own question.
@@ -27,6 +36,66 @@ def _count_word(n: int, locale: str) -> str:
     """"two" for 2 (the vocabulary's number words, 1-9, "dos" in es), digits beyond."""
     names = vocabulary(locale).numbers.get(str(n))
     return names[0] if names else str(n)
+
+
+@dataclass(frozen=True)
+class BestOptions(KindOptions):
+    """``prompts``: a prompt per kind of question; ``choose_when``: when to offer a numbered
+    choice instead of a question; ``order``: what its policy may ask, in order."""
+
+    prompts: dict[str, Text] = field(default_factory=dict)
+    choose_when: Expr | None = None
+    order: tuple[str, ...] = DEFAULT_ORDER
+
+    def texts(self) -> tuple[Text, ...]:
+        return tuple(self.prompts.values())
+
+
+def _prompts(keys: StateKeys) -> dict[str, Text]:
+    """A ``best`` state's prompts: ``location`` (a cut), one per attribute it names, and
+    ``attribute`` for any other attribute (without one, the engine's own question is asked)."""
+    raw, path = keys.data.get("prompts"), keys.at("prompts")
+    if raw is None:
+        keys.fail(keys.path, "a best state needs 'prompts' (at least 'location'; 'attribute' for any attribute, or "
+                  "one per attribute: category, color, ...)", key=True)
+        return {}
+    if not isinstance(raw, dict):
+        keys.fail(path, f"'prompts' must be a mapping of what is asked to its prompt, got {typename(raw)}")
+        return {}
+    if LOCATION not in raw:
+        keys.fail(path, f"'prompts' has no {LOCATION!r} (the policy may cut the candidates in two)", key=True)
+    out = {}
+    for ask, value in raw.items():
+        if ask not in (LOCATION, _ANY) and not keys.is_attribute(ask):
+            keys.fail((*path, str(ask)), f"{str(ask)!r} is not an attribute (a prompt here is for 'location', "
+                      "'attribute', or an attribute such as category or color)", key=True)
+            continue
+        # side, n: a location cut's; question: an attribute question's
+        allowed = keys.allowed
+        own = allowed - {"question"} if ask == LOCATION else (allowed - {"side", "where", "n"}) | {"question"}
+        text = keys.text(value, (*path, ask), own)
+        if text is not None:
+            out[ask] = text
+    return out
+
+
+def _choose_when(keys: StateKeys) -> Expr | None:
+    try:
+        return parse(str(keys.data["choose_when"]), guards=set(), numbers=set(NUMBERS))
+    except ExprError as exc:
+        keys.fail(keys.at("choose_when"), f"{exc} (choose_when reads numbers such as count)", offset=exc.offset)
+        return None
+
+
+def _order(keys: StateKeys) -> tuple[str, ...]:
+    raw: Any = keys.data["order"]
+    fine = isinstance(raw, list) and raw and len(set(map(str, raw))) == len(raw) and all(
+        a in (ANY_ATTRIBUTE, LOCATION) or keys.is_attribute(a) for a in raw)
+    if not fine:
+        keys.fail(keys.at("order"), f"'order' must list attributes (category, color, ...), {ANY_ATTRIBUTE!r} for "
+                  f"every one the scene carries, and {LOCATION!r}, each once (default: {', '.join(DEFAULT_ORDER)})")
+        return DEFAULT_ORDER
+    return tuple(raw)
 
 
 @dataclass(frozen=True)
@@ -43,6 +112,12 @@ class BestKind(InquiryKind):
     takes_descriptions: bool = True
     placeholders: frozenset[str] = frozenset({"side", "where", "n", "question"})
 
+    def read_options(self, keys: StateKeys) -> BestOptions:
+        data = keys.data
+        return BestOptions(prompts={} if "prompt" in data else _prompts(keys),
+                           choose_when=_choose_when(keys) if "choose_when" in data else None,
+                           order=_order(keys) if "order" in data else DEFAULT_ORDER)
+
     def _ask(self, name: str) -> InquiryKind:
         return self.asks.get(name) or attribute_kind(name)
 
@@ -52,9 +127,10 @@ class BestKind(InquiryKind):
 
     def prompt_text(self, ctx: Context, state: StateSpec) -> Text | None:
         asked = self.asked(ctx, state)
+        prompts = state.own(BestOptions).prompts
         if asked == LOCATION or asked == "say":
-            return state.prompts.get(asked)
-        return state.prompts.get(asked) or state.prompts.get("attribute") or _JUST_THE_QUESTION
+            return prompts.get(asked)
+        return prompts.get(asked) or prompts.get(_ANY) or _JUST_THE_QUESTION
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         inquiry = ctx.pending_inquiry()
@@ -118,7 +194,8 @@ class BestKind(InquiryKind):
             return {"found": True, "unique": True}
         if left == 0:
             return {"none_found": True}
-        if (state.choose_when is not None and state.choose_when.evaluate(ctx.numbers())) or \
+        choose_when = state.own(BestOptions).choose_when
+        if (choose_when is not None and choose_when.evaluate(ctx.numbers())) or \
                 ctx.pending_inquiry() is None:
             return {"choose": True}
         return None

@@ -1,22 +1,29 @@
-"""Numbered choices: ``choose`` (one of the candidates) and ``menu`` (an IVR menu)."""
+"""Numbered choices: ``choose`` (one of the candidates) and ``menu`` (an IVR menu: its
+``options`` key read into :class:`MenuOptions`, the key last chosen in its slot, :class:`MenuState`)."""
 
 from __future__ import annotations
 
 import random
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 from ..descriptions import labels
+from ..flow.names import COMMON_PLACEHOLDERS
+from ..flow.spec import KindOptions, MenuOption, Text
 from ..prompts import Option, Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import vocabulary
+from . import slots
 from .base import Context, InquiryKind, KindName, Question, cases
 
 if TYPE_CHECKING:
+    from ..flow.keys import StateKeys
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["CHOOSE", "MENU", "NONE", "ChooseKind", "MenuKind", "read_key"]
+__all__ = ["CHOOSE", "MENU", "NONE", "ChooseKind", "MenuKind", "MenuOptions", "MenuState", "read_key"]
+
+OPTION_KEYS = ("key", "label", "goto")
 
 #: A choose answer meaning "none of these".
 NONE = "none"
@@ -158,6 +165,64 @@ class ChooseKind(InquiryKind):
 
 
 @dataclass(frozen=True)
+class MenuOptions(KindOptions):
+    """A menu's ``options``: each a key, its label and the state it goes to."""
+
+    options: tuple[MenuOption, ...] = ()
+
+    def texts(self) -> tuple[Text, ...]:
+        return tuple(o.label for o in self.options)
+
+    def branches(self) -> tuple[MenuOption, ...]:
+        return self.options
+
+    def retarget(self, prefix: str) -> MenuOptions:
+        return replace(self, options=tuple(MenuOption(o.key, o.label, prefix + o.target, o.path)
+                                           for o in self.options))
+
+
+@dataclass(slots=True)
+class MenuState:
+    """The key last chosen at a menu (the machine takes that option's transition)."""
+
+    menu_choice: str | None = None
+
+    def reset(self, scene: Scene) -> None:
+        """A menu's key outlives a reset (it is read at once, by the transition it chooses)."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"menu_choice": self.menu_choice}
+
+
+def _menu_options(keys: StateKeys) -> tuple[MenuOption, ...]:
+    raw, path = keys.data["options"], keys.at("options")
+    if not isinstance(raw, list) or not raw:
+        keys.fail(path, "'options' must be a list of {key, label, goto}")
+        return ()
+    out: list[MenuOption] = []
+    seen: dict[str, int] = {}
+    for i, item in enumerate(raw):
+        where = (*path, i)
+        data = keys.r.mapping(item, where, "a menu option", OPTION_KEYS)
+        key = keys.r.string(data, "key", where, required=True)
+        goto = keys.r.string(data, "goto", where, required=True)
+        label = keys.text(data["label"], (*where, "label"), COMMON_PLACEHOLDERS) if "label" in data else None
+        if "label" not in data:
+            keys.fail(where, "menu option has no 'label'")
+        if key is None or goto is None or label is None:
+            continue
+        if len(key) != 1 or key not in "0123456789*#":
+            keys.fail((*where, "key"), f"menu key must be one digit, '*' or '#' (like a phone keypad), got {key!r}")
+        elif key in ("0", "*"):
+            keys.fail((*where, "key"), f"menu key {key!r} is reserved: 0 repeats the menu, * goes back")
+        if key in seen:
+            keys.fail((*where, "key"), f"duplicate menu key {key!r} (also option {seen[key] + 1})")
+        seen[key] = i
+        out.append(MenuOption(key, label, goto, where))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
 class MenuKind(InquiryKind):
     """An IVR menu: numbered options, each with its own target; 0 repeats, * goes back."""
 
@@ -169,8 +234,27 @@ class MenuKind(InquiryKind):
     back_key: str | None = "*"
     shows_options: bool = True
 
+    def read_options(self, keys: StateKeys) -> MenuOptions:
+        if "options" not in keys.data:
+            keys.fail(keys.path, f"{self.name} state {keys.name!r} has no 'options'", key=True)
+            return MenuOptions()
+        return MenuOptions(_menu_options(keys))
+
+    def fresh_state(self, scene: Scene) -> MenuState:
+        return MenuState()
+
+    def load_state(self, data: Any, scene: Scene) -> MenuState:
+        if not isinstance(data, dict):
+            raise slots.bad("menu", "must be a mapping of menu_choice")
+        return MenuState(slots.text(data.get("menu_choice"), "menu_choice", optional=True))
+
+    def chosen(self, ctx: Context) -> str | None:
+        """The key last chosen at a menu."""
+        slot = ctx.narrowing.kinds.get(self.name)
+        return slot.menu_choice if isinstance(slot, MenuState) else None
+
     def question(self, ctx: Context, state: StateSpec) -> Question:
-        options = [Option(o.key, ctx.text(o.label), None) for o in state.options]
+        options = [Option(o.key, ctx.text(o.label), None) for o in state.own(MenuOptions).options]
         from ..descriptions import word
 
         extra = [word("menu_repeat", ctx.locale)] + ([word("menu_back", ctx.locale)] if state.back else [])
@@ -181,7 +265,8 @@ class MenuKind(InquiryKind):
         return read_key(text, q.options, fuzzy_labels=True)
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
-        ctx.narrowing.menu_choice = value
+        own: MenuState = self.own_state(ctx)
+        own.menu_choice = value
         return {}
 
     def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:

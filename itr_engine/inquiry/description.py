@@ -86,7 +86,7 @@ def apply_description(ctx: Context, pool: list[int], value: str) -> Guards:
         merged, found = _corrected(ctx, value)
         if found.ids:
             n.slots, n.asked = dict(merged.attributes), list(merged.attributes)
-            n.region, n.split_step = (0.0, 0.0, float(ctx.scene.width), float(ctx.scene.height)), 0
+            n.reset_kinds(ctx.scene)  # a location halving asks from the whole scene again
             _say_unmet(ctx, merged.attributes, found)
         else:
             n.slots = before

@@ -1,22 +1,57 @@
-"""Location questions: "Is it on the left?", halving the region the candidates are in."""
+"""Location questions: "Is it on the left?", halving the region the candidates are in.
+
+The kind in one module: its key (``split``, read into :class:`LocationOptions`), its slot of the
+narrowing (:class:`LocationState`: the region halved to, the halvings asked) and their checks.
+"""
 
 from __future__ import annotations
 
 import random
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
+from ..flow.spec import KindOptions
 from ..geometry import Region, halves, inside
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import vocabulary
 from .base import Context, InquiryKind, KindName, Question, cases, yes_no_mistake
+from .slots import bad, count, region
 
 if TYPE_CHECKING:
+    from ..flow.keys import StateKeys
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["LOCATION", "LocationKind", "side_question"]
+__all__ = ["AXES", "LOCATION", "LocationKind", "LocationOptions", "LocationState", "side_question"]
+
+#: The axes a location state may halve along: x (left/right), y (top/bottom).
+AXES = ("x", "y")
+
+
+@dataclass(frozen=True)
+class LocationOptions(KindOptions):
+    """``split``: the axes to alternate, in order."""
+
+    split: tuple[str, ...] = AXES
+
+
+@dataclass(slots=True)
+class LocationState:
+    """Where the halvings have narrowed to (``region``), and how many were asked (``split_step``)."""
+
+    region: Region
+    split_step: int = 0
+
+    @classmethod
+    def of(cls, scene: Scene) -> LocationState:
+        return cls((0.0, 0.0, float(scene.width), float(scene.height)))
+
+    def reset(self, scene: Scene) -> None:
+        self.region, self.split_step = LocationState.of(scene).region, 0
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"region": list(self.region), "split_step": self.split_step}
 
 
 def side_question(side: str, asked: Region, other: Region, locale: str, **placeholders: str) -> Question:
@@ -44,10 +79,30 @@ class LocationKind(InquiryKind):
     keys: frozenset[str] = frozenset({"split"})
     placeholders: frozenset[str] = frozenset({"side", "where"})
 
+    def read_options(self, keys: StateKeys) -> LocationOptions | None:
+        if "split" not in keys.data:
+            return None
+        raw = keys.data["split"]
+        axes = [raw] if isinstance(raw, str) else raw
+        if not isinstance(axes, list) or not axes or any(a not in AXES for a in axes):
+            keys.fail(keys.at("split"),
+                      "'split' must be x, y, or a list of them in the order to alternate (e.g. [x, y])")
+            return None
+        return LocationOptions(tuple(axes))
+
+    def fresh_state(self, scene: Scene) -> LocationState:
+        return LocationState.of(scene)
+
+    def load_state(self, data: Any, scene: Scene) -> LocationState:
+        if not isinstance(data, dict):
+            raise bad("location", "must be a mapping of region and split_step")
+        return LocationState(region(data.get("region"), "region"), count(data, "split_step"))
+
     def question(self, ctx: Context, state: StateSpec) -> Question:
-        n = ctx.narrowing
-        axis = state.split[n.split_step % len(state.split)]
-        asked, other = halves(n.region, axis)
+        own: LocationState = self.own_state(ctx)
+        split = state.own(LocationOptions).split
+        axis = split[own.split_step % len(split)]
+        asked, other = halves(own.region, axis)
         return side_question("left" if axis == "x" else "top", asked, other, ctx.locale)
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
@@ -58,14 +113,14 @@ class LocationKind(InquiryKind):
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
         assert q.region is not None and q.other is not None
-        n = ctx.narrowing
+        n, own = ctx.narrowing, self.own_state(ctx)
         yes = value == "yes"
         half = q.region if yes else q.other
-        n.split_step += 1
+        own.split_step += 1
         matches = [i for i in n.candidates if inside(ctx.scene.by_id(i).center, half)]
         guards = n.filter_to(matches)
         if matches:
-            n.region = half
+            own.region = half
         return {**guards, "yes": yes, "no": not yes}
 
     def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:

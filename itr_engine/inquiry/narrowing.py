@@ -1,16 +1,20 @@
 """The dialogue's narrowing state: what the answers so far have left, apart from the session.
 
 Inquiry kinds change a :class:`Narrowing` and nothing else of a session; a snapshot
-keeps its fields as they are, so a restored session narrows on from where it was.
+keeps its fields as they are, so a restored session narrows on from where it was. What only
+one kind remembers (a location question's region, a menu's last key) is that kind's own slot
+(``kinds``, by the kind's name): the narrowing resets the slots and never reads them.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from ..geometry import Region
 from ..scene import Scene
+
+if TYPE_CHECKING:
+    from .slots import KindState
 
 __all__ = ["Guards", "Narrowing"]
 
@@ -22,31 +26,29 @@ Guards = dict[str, bool | int]
 class Narrowing:
     """Candidates and what led to them.
 
-    ``region`` is where a location halving has narrowed to, ``split_step`` how many
-    halvings were asked, ``slots`` the attribute values heard (``{"shape": "square"}``),
+    ``slots`` the attribute values heard (``{"shape": "square"}``),
     ``asked`` the keys of a policy's questions so far, ``history`` the candidates before
     each counted answer (for ``reset: last``), ``rejected`` objects the person said "no"
-    to, ``menu_choice`` the key last chosen at a menu, ``corrected`` the candidates a correction
-    at "is this it?" left ("no, I meant the blue one"): the next reset starts from them;
+    to, ``corrected`` the candidates a correction at "is this it?" or a choice left ("no, I
+    meant the blue one"): the next reset starts from them; ``kinds`` each kind's own slot (a
+    location question's region, a menu's last key: ``InquiryKind.own_state``);
     ``notes`` what the engine says about the answer just applied (a description that did not
     fit as said), which the session says before its next prompt.
     """
 
     candidates: list[int]
-    region: Region
-    split_step: int = 0
     slots: dict[str, str] = field(default_factory=dict)
     asked: list[str] = field(default_factory=list)
     history: list[list[int]] = field(default_factory=list)
     rejected: list[int] = field(default_factory=list)
-    menu_choice: str | None = None
     corrected: list[int] | None = None
+    kinds: dict[str, KindState] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)  # said before the next prompt, then dropped (no snapshot keeps them)
 
     @classmethod
     def of(cls, scene: Scene, rejected: list[int] | None = None) -> Narrowing:
         """A fresh inquiry over ``scene``: every object not ``rejected`` is a candidate."""
-        out = cls([], (0.0, 0.0, float(scene.width), float(scene.height)), rejected=list(rejected or []))
+        out = cls([], rejected=list(rejected or []))
         out.reset(scene)
         return out
 
@@ -56,13 +58,17 @@ class Narrowing:
         rejected = set(self.rejected)
         corrected = [i for i in self.corrected or () if i not in rejected]
         self.candidates = corrected or [i for i in scene.ids if i not in rejected]
-        self.region = (0.0, 0.0, float(scene.width), float(scene.height))
-        self.split_step = 0
+        self.reset_kinds(scene)
         if not corrected:
             self.slots = {}
         self.asked = list(self.slots)
         self.history = []
         self.corrected = None
+
+    def reset_kinds(self, scene: Scene) -> None:
+        """Every kind's own slot starts again (a location halving asks from the whole scene)."""
+        for slot in self.kinds.values():
+            slot.reset(scene)
 
     def undo(self, scene: Scene) -> None:
         """Back to the candidates as they were before the last answer (a ``reset: last`` state)."""
@@ -82,8 +88,9 @@ class Narrowing:
                 "unique": len(matches) == 1, "ambiguous": len(matches) > 1}
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain JSON-able fields, shared with nothing (copied field by field: they are flat)."""
-        return {"candidates": list(self.candidates), "region": list(self.region), "split_step": self.split_step,
-                "slots": dict(self.slots), "asked": list(self.asked), "history": [list(h) for h in self.history],
-                "rejected": list(self.rejected), "menu_choice": self.menu_choice,
-                "corrected": list(self.corrected) if self.corrected is not None else None}
+        """Plain JSON-able fields, shared with nothing; each kind's slot under its name, as the
+        kind writes it (``notes`` are not kept)."""
+        return {"candidates": list(self.candidates), "slots": dict(self.slots), "asked": list(self.asked),
+                "history": [list(h) for h in self.history], "rejected": list(self.rejected),
+                "corrected": list(self.corrected) if self.corrected is not None else None,
+                "kinds": {name: slot.to_dict() for name, slot in self.kinds.items()}}

@@ -6,15 +6,18 @@ import random
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from ..flow.names import RESETS
+from ..flow.spec import KindOptions
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from .base import Context, InquiryKind, KindName, Question, cases, yes_no_mistake
 
 if TYPE_CHECKING:
+    from ..flow.keys import StateKeys
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["CONFIRM", "SAY", "SUBFLOW", "ConfirmKind"]
+__all__ = ["CONFIRM", "SAY", "SUBFLOW", "ConfirmKind", "SayKind", "SayOptions"]
 
 
 @dataclass(frozen=True)
@@ -68,10 +71,40 @@ class ConfirmKind(InquiryKind):
         return yes_no_mistake(truth)
 
 
+@dataclass(frozen=True)
+class SayOptions(KindOptions):
+    """``reset``: start the inquiry again as the state is reached (:data:`~itr_engine.flow.names.RESETS`:
+    ``all``, ``last`` answer undone, ``everything``, the rejections too)."""
+
+    reset: str | None = None
+
+
+@dataclass(frozen=True)
+class SayKind(InquiryKind):
+    """Says its prompt and moves on; ``reset`` may start the inquiry again."""
+
+    keys: frozenset[str] = frozenset({"reset"})
+    cases: tuple[tuple[str, frozenset[str]], ...] = cases(("always", ""))
+    counted: bool = False
+    needs_answer: bool = False
+    needs_objects: bool = False
+
+    def read_options(self, keys: StateKeys) -> SayOptions | None:
+        reset = keys.string("reset", choices=RESETS) if "reset" in keys.data else None
+        return SayOptions(reset) if reset is not None else None
+
+    def arrive(self, ctx: Context, state: StateSpec) -> None:
+        reset, n = state.own(SayOptions).reset, ctx.narrowing
+        if reset == "everything":
+            n.rejected = []
+        if reset in ("all", "everything"):
+            n.reset(ctx.scene)
+        elif reset == "last":
+            n.undo(ctx.scene)
+
+
 CONFIRM = ConfirmKind(KindName("confirm"))
-#: Says its prompt and moves on; ``reset`` may start the inquiry again.
-SAY = InquiryKind(KindName("say"), keys=frozenset({"reset"}), cases=cases(("always", "")), counted=False,
-                  needs_answer=False, needs_objects=False)
+SAY = SayKind(KindName("say"))
 #: Runs another flow; its outcome is the guard.
 SUBFLOW = InquiryKind(KindName("subflow"), guards=frozenset({"always", "identified", "not_identified", "abandoned"}),
                       counted=False, needs_answer=False, needs_objects=False)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..flow.spec import FlowSpec
 from ..inquiry.attribute import AttributeKind
+from ..inquiry.best import BestOptions
 from ..inquiry.registry import find
 from ..policies.base import asked_attributes
 from ..scene import Scene
@@ -18,8 +19,8 @@ def flow_attributes(flow: FlowSpec, scene: Scene) -> tuple[str, ...]:
     shape and colour when it asks none. The workload's V is computed over these."""
     out: list[str] = []
     for state in flow.states.values():
-        kind = find(state.kind)
+        kind, best = find(state.kind), state.own(BestOptions)
         names = [kind.attribute] if isinstance(kind, AttributeKind) else \
-            asked_attributes(scene.objects, state.order) if state.prompts else []
+            asked_attributes(scene.objects, best.order) if best.prompts else []
         out += [a for a in names if a not in out]
     return tuple(out) or THESIS_ATTRIBUTES

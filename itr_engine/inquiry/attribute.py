@@ -20,7 +20,7 @@ from ..phrases import ask
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import Lexicon, vocabulary
-from .base import Context, InquiryKind, KindName, Question, cases
+from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases
 
 if TYPE_CHECKING:
     from ..flow.keys import StateKeys
@@ -122,14 +122,14 @@ class AttributeKind(InquiryKind):
         left = len(ctx.narrowing.candidates)
         return {"found": True, "unique": left == 1, "ambiguous": left > 1}
 
-    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
         from ..answers import hear
-        from .description import is_description, read_description
+        from .description import read_description
         from .unknown import unknown_words
 
         plain = hear(text, self.values(ctx), vocab=vocabulary(ctx.locale)).value
         value = read_description(ctx, text, self.attribute, plain)
-        if self.attribute == "category" and plain is None and value is not None and is_description(value) \
+        if self.attribute == "category" and plain is None and isinstance(value, Description) \
                 and unknown_words(ctx, text, scene_lexicons(ctx)):
             return plain  # "the red teapot": not some red thing; a thing not known here
         return value
@@ -149,10 +149,10 @@ class AttributeKind(InquiryKind):
                       key=lambda o: -o.chance(self.attribute, value))  # stable: the scene's order otherwise
         return ctx.narrowing.filter_to([o.id for o in kept])
 
-    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
-        from .description import apply_description, is_description
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
+        from .description import apply_description
 
-        if is_description(value):
+        if isinstance(value, Description):
             return apply_description(ctx, self._pool(ctx, state), value)
         return self.keep(ctx, self._pool(ctx, state), value)
 

@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     from .narrowing import Guards, Narrowing
     from .slots import KindState
 
-__all__ = ["Case", "Context", "InquiryKind", "KindName", "Question", "cases"]
+__all__ = ["Case", "Context", "Description", "InquiryKind", "KindName", "Meaning", "Question", "cases"]
 
 
 #: An outcome class of an answer, with the guards true in it.
@@ -58,6 +58,19 @@ class Question:
             return self.words
         return tuple(w.strip() for w in self.known.replace("(", ",").replace(")", "").split(",")
                      if w.strip() and " " not in w.strip())
+
+
+@dataclass(frozen=True)
+class Description:
+    """An answer that is a whole description ("the red mug on the left"), as ``read`` gives it:
+    the reference it makes, applied to the candidates as one (:mod:`.description`)."""
+
+    reference: Reference
+
+
+#: What ``read`` makes of an answer: its canonical word ("yes", "red", a menu key), or a whole
+#: description (in a flow that takes them).
+Meaning = str | Description
 
 
 class Context(Protocol):
@@ -184,8 +197,9 @@ class InquiryKind:
         return None
 
     # -- answering -------------------------------------------------------------------------------
-    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
-        """The canonical meaning of ``text`` for this question, or ``None``."""
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
+        """The meaning of ``text`` for this question (its canonical word, or a whole
+        :class:`Description`), or ``None``."""
         return None
 
     def not_understood(self, ctx: Context, text: str) -> str | None:
@@ -193,7 +207,7 @@ class InquiryKind:
         reprompt (the kinds that ask about the scene: "I know no 'teapot' here; ...")."""
         return None
 
-    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
         """Change the narrowing for the understood answer ``value``; the guards that hold."""
         return {}
 

@@ -14,7 +14,7 @@ from ..flow.spec import KindOptions, Text
 from ..policies.base import ANY_ATTRIBUTE, DEFAULT_ORDER, LOCATION
 from ..vocabulary import vocabulary
 from .attribute import FILTER_CASES, FILTER_GUARDS, AttributeKind, attribute_kind, scene_lexicons
-from .base import Context, InquiryKind, KindName, Question, cases
+from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases
 from .location import side_question
 
 if TYPE_CHECKING:
@@ -146,8 +146,8 @@ class BestKind(InquiryKind):
         q = side_question(inquiry.side, asked, other, ctx.locale, n=_count_word(len(inquiry.members), ctx.locale))
         return q
 
-    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
-        from .description import is_description, read_description, with_side
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
+        from .description import read_description, with_side
 
         asked = self.asked(ctx, state)
         if asked == "say":
@@ -156,9 +156,10 @@ class BestKind(InquiryKind):
         if isinstance(kind, AttributeKind):
             return kind.read(ctx, state, q, text)
         axis = (q.side, vocabulary().opposite[q.side]) if q.side else ()  # "left" answers "on the left?" itself
-        plain = kind.read(ctx, state, q, text)
+        said = kind.read(ctx, state, q, text)  # the location question's own reading: yes, no or None
+        plain = said if isinstance(said, str) else None
         value = read_description(ctx, text, LOCATION, plain, axis=axis)
-        if value is not None and is_description(value) and plain in ("yes", "no") and axis:
+        if isinstance(value, Description) and plain in ("yes", "no") and axis:
             return with_side(value, axis[plain == "no"])  # "no, the one at the front": front, not left
         return value
 
@@ -172,13 +173,13 @@ class BestKind(InquiryKind):
             return None
         return not_known(ctx, text, scene_lexicons(ctx, inquiry.kind), inquiry.kind)
 
-    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
-        from .description import apply_description, is_description
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
+        from .description import apply_description
 
         inquiry = ctx.pending_inquiry()
         assert inquiry is not None
         n = ctx.narrowing
-        if is_description(value):
+        if isinstance(value, Description):
             return apply_description(ctx, n.candidates, value)
         n.asked.append(inquiry.key)
         kind = self._ask(inquiry.kind)

@@ -14,7 +14,7 @@ from ..prompts import Option, Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import vocabulary
 from . import slots
-from .base import Context, InquiryKind, KindName, Question, cases
+from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases
 
 if TYPE_CHECKING:
     from ..flow.keys import StateKeys
@@ -117,7 +117,7 @@ class ChooseKind(InquiryKind):
         return Question({"options": _listing(options)}, options=options,
                         known=", ".join(o.key for o in options) + f", {none}")
 
-    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
         from ..answers import hear
         from ..descriptions import word
         from .description import corrects_to, read_description
@@ -130,7 +130,7 @@ class ChooseKind(InquiryKind):
         if described is None:  # fits none of these: a correction ("no, I meant a plate") if it fits others
             value = read_description(ctx, text, "", None)
             shown = {o.object_id for o in q.options}
-            if value is None:
+            if not isinstance(value, Description):
                 return None
             named = set(corrects_to(ctx, value))
             return value if named and not shown & named else None
@@ -142,13 +142,13 @@ class ChooseKind(InquiryKind):
             return NONE
         return _read_description(ctx, text, q.options)
 
-    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
-        from .description import correct, is_description
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
+        from .description import correct
 
         n = ctx.narrowing
-        if value == NONE or is_description(value):
+        if value == NONE or isinstance(value, Description):
             n.rejected.extend(o.object_id for o in q.options if o.object_id is not None)
-            if is_description(value):
+            if isinstance(value, Description):
                 correct(ctx, value)  # the next reset starts from what the correction names
             return {"chosen": False, "no": True}
         chosen = next(o.object_id for o in q.options if o.key == value)
@@ -261,12 +261,12 @@ class MenuKind(InquiryKind):
         return Question({"options": _listing(options)}, options=options,
                         known=", ".join(o.key for o in options) + " (" + ", ".join(extra) + ")")
 
-    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
         return read_key(text, q.options, fuzzy_labels=True)
 
-    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
         own: MenuState = self.own_state(ctx)
-        own.menu_choice = value
+        own.menu_choice = str(value)  # a key (a menu reads no descriptions)
         return {}
 
     def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:

@@ -9,33 +9,31 @@ is applied to the candidates at once, and every attribute it named counts as ask
 
 from __future__ import annotations
 
-import json
-from typing import TYPE_CHECKING
+from dataclasses import replace
+from typing import TYPE_CHECKING, Any
 
 from ..descriptions import not_there
 from ..policies.base import LOCATION
 from ..reference.parse import Reference
 from ..reference.resolution import Fit, fit
+from .base import Description
 
 if TYPE_CHECKING:
-    from .base import Context
+    from .base import Context, Meaning
     from .narrowing import Guards
 
-__all__ = ["MARK", "absent_kind", "apply_description", "correct", "corrects_to", "is_description", "read_description",
+__all__ = ["absent_kind", "apply_description", "correct", "corrects_to", "read_description",
            "with_side"]
-
-#: How an understood description travels as an answer's value (the kinds' values are text).
-MARK = "description:"
 
 
 def read_description(ctx: Context, text: str, asked: str, plain: str | None, *, axis: tuple[str, ...] = ()
-                     ) -> str | None:
+                     ) -> Meaning | None:
     """The answer's value: ``plain`` (the question's own reading) unless the answer is a
     description that says more than the question ``asked`` (an attribute, ``location`` for a
-    location question, "" for "is this it?" and a choice): then the encoded reference. So
+    location question, "" for "is this it?" and a choice): then the reference. So
     "no, the one at the front" at "is this it?" narrows as "the one at the front" does, and at
     "Is it one of the 2 on the left?" (``axis``: the sides it asks between) a side of the other
-    way says more too."""
+    way says more too (a :class:`~.base.Description` of the reference, in its plain form)."""
     ref = ctx.understand(text, asked)
     if ref is None or ref.empty:
         return plain
@@ -45,16 +43,25 @@ def read_description(ctx: Context, text: str, asked: str, plain: str | None, *, 
         or ref.size or ref.other or (ref.side and (asked != LOCATION or set(ref.side.split()) - set(axis)))
     if plain is not None and not says_more:
         return plain
-    return MARK + json.dumps(ref.to_dict(), sort_keys=True)
+    return Description(_plain(ref))
 
 
-def with_side(value: str, side: str) -> str:
-    """The encoded description ``value`` with ``side`` among its sides (the yes or no to "Is it
+def _plain(ref: Reference) -> Reference:
+    """``ref`` in its plain form: its values as text, every mapping in the order of its keys (so
+    the attributes a description names are remembered and counted as asked in one order,
+    whatever order a parser gave them in)."""
+    return Reference.from_dict(_sorted(ref.to_dict()))
+
+
+def _sorted(value: Any) -> Any:
+    return {k: _sorted(value[k]) for k in sorted(value)} if isinstance(value, dict) else value
+
+
+def with_side(value: Description, side: str) -> Description:
+    """The description ``value`` with ``side`` among its sides (the yes or no to "Is it
     one of the 2 on the left?" said with it: "no, the one at the front" is at the front right)."""
-    ref = _decode(value)
-    sides = " ".join(dict.fromkeys([side, *ref.side.split()]))
-    data = {**ref.to_dict(), "side": sides}
-    return MARK + json.dumps(data, sort_keys=True)
+    ref = value.reference
+    return Description(replace(ref, side=" ".join(dict.fromkeys([side, *ref.side.split()]))))
 
 
 def absent_kind(ctx: Context, ref: Reference) -> str | None:
@@ -63,21 +70,13 @@ def absent_kind(ctx: Context, ref: Reference) -> str | None:
     return kind if kind is not None and not any(o.category == kind for o in ctx.scene.objects) else None
 
 
-def is_description(value: str) -> bool:
-    return value.startswith(MARK)
-
-
-def _decode(value: str) -> Reference:
-    return Reference.from_dict(json.loads(value[len(MARK):]))
-
-
-def apply_description(ctx: Context, pool: list[int], value: str) -> Guards:
-    """Narrow ``pool`` to what the encoded reference ``value`` fits; remember its values.
+def apply_description(ctx: Context, pool: list[int], value: Description) -> Guards:
+    """Narrow ``pool`` to what the description ``value`` fits; remember its values.
 
     An answer that changes what was said before ("no, I meant a plate" after "a mug", "not
     red, blue") corrects it: what was said, with the corrected values replaced and the rest
     kept, over every object not rejected (a location halving answered before is asked again)."""
-    ref = _decode(value)
+    ref = value.reference
     n = ctx.narrowing
     changed = {a for a, v in ref.attributes.items() if n.slots.get(a, v) != v} | \
         {a for a, vs in ref.negated.items() if n.slots.get(a) in vs}
@@ -106,8 +105,8 @@ def _say_unmet(ctx: Context, said: dict[str, str], found: Fit) -> None:
         ctx.narrowing.notes.append(not_there(said, found.unmet, objects, ctx.scene, ctx.locale))
 
 
-def _corrected(ctx: Context, value: str) -> tuple[Reference, Fit]:
-    ref = _decode(value)
+def _corrected(ctx: Context, value: Description) -> tuple[Reference, Fit]:
+    ref = value.reference
     n = ctx.narrowing
     # "the other mug": any other mug; "the other one": another of what was said
     said = ref.attributes if ref.other and ref.attributes else {**n.slots, **ref.attributes}
@@ -117,14 +116,14 @@ def _corrected(ctx: Context, value: str) -> tuple[Reference, Fit]:
     return merged, fit(merged, ctx.scene, pool)
 
 
-def corrects_to(ctx: Context, value: str, *, exactly: bool = False) -> list[int]:
+def corrects_to(ctx: Context, value: Description, *, exactly: bool = False) -> list[int]:
     """The objects a correction at "is this it?" would leave (before the shown one is rejected);
     ``exactly``: none when they fit only once a side said is let go (no object is there)."""
     found = _corrected(ctx, value)[1]
     return [] if exactly and found.unmet else found.ids
 
 
-def correct(ctx: Context, value: str) -> None:
+def correct(ctx: Context, value: Description) -> None:
     """A correction at "is this it?": what was said before, with the corrected values replaced
     (the others kept; "the other mug" keeps only what it says, "the other one" all that was
     said before), over every object not

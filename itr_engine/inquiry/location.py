@@ -15,7 +15,7 @@ from ..geometry import Region, halves, inside
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import vocabulary
-from .base import Context, InquiryKind, KindName, Question, cases, yes_no_mistake
+from .base import Context, InquiryKind, KindName, Meaning, Question, cases, yes_no_mistake
 from .slots import bad, count, region
 
 if TYPE_CHECKING:
@@ -105,13 +105,13 @@ class LocationKind(InquiryKind):
         asked, other = halves(own.region, axis)
         return side_question("left" if axis == "x" else "top", asked, other, ctx.locale)
 
-    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
         from ..answers import hear
 
         vocab = vocabulary(ctx.locale)
         return hear(text, vocab.side_lexicon(q.side), vocab=vocab).value
 
-    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
         assert q.region is not None and q.other is not None
         n, own = ctx.narrowing, self.own_state(ctx)
         yes = value == "yes"

@@ -10,7 +10,7 @@ from ..flow.names import RESETS
 from ..flow.spec import KindOptions
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
-from .base import Context, InquiryKind, KindName, Question, cases, yes_no_mistake
+from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases, yes_no_mistake
 
 if TYPE_CHECKING:
     from ..flow.keys import StateKeys
@@ -38,7 +38,7 @@ class ConfirmKind(InquiryKind):
         return Question(highlight=candidates[0] if candidates else None,
                         known=f"{word('yes', ctx.locale)}, {word('no', ctx.locale)}")
 
-    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
         from ..answers import hear, words
         from ..vocabulary import vocabulary
         from .description import corrects_to, read_description
@@ -51,16 +51,16 @@ class ConfirmKind(InquiryKind):
         rest = said[1:] if said and said[0] in yes_no["no"] else said
         value = read_description(ctx, " ".join(rest), "", plain)
         shown = [q.highlight] if q.highlight is not None else None
-        if plain is None and value is not None and corrects_to(ctx, value, exactly=True) == shown:
+        if plain is None and isinstance(value, Description) and corrects_to(ctx, value, exactly=True) == shown:
             return "yes"  # "the black one" about the black fork shown: that one
         return value
 
-    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
-        from .description import correct, is_description
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
+        from .description import correct
 
         if value != "yes" and q.highlight is not None:
             ctx.narrowing.rejected.append(q.highlight)
-        if is_description(value):
+        if isinstance(value, Description):
             correct(ctx, value)
         return {"yes": value == "yes", "no": value != "yes"}
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable
 from contextlib import AbstractContextManager
 from typing import Any, Protocol
 
@@ -10,21 +10,18 @@ from .answers import clean, hear_command
 from .descriptions import prompt_values
 from .errors import AnswerError, FlowRuntimeError, ItrError, SessionError
 from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS, CompiledFlow
-from .flow.spec import StateSpec, Text
-from .flow.words import synonyms
+from .flow.spec import StateSpec
 from .inquiry.base import InquiryKind, KindName, Question
-from .inquiry.best import BestOptions
 from .inquiry.choices import MENU
 from .inquiry.narrowing import Guards, Narrowing
 from .inquiry.registry import find, kind_of
-from .inquiry.understand import understand
 from .options import check_locale, check_prior, render
 from .phrases import help_text, phrase
-from .plugins import guarded
-from .policies.base import LOCATION, Inquiry, Policy, asked_attributes
+from .policies.base import Policy
 from .prompts import Prompt, Result
-from .reference.parse import Reference, ReferenceParser
+from .reference.parse import ReferenceParser
 from .scene import Scene
+from .session_parts import KindContext, MachineModel
 from .snapshots import MAX_TRANSCRIPT, Snapshot, read_snapshot
 
 __all__ = ["Host", "Session"]
@@ -54,37 +51,34 @@ class Session:
     """A dialogue in progress. Create with ``Engine.start(scene)``. The session holds the events,
     the input, the commands ("repeat", "back", "quit", "how hard is it?"), the counters and
     snapshots; what each state asks and what an answer changes is its inquiry kind's
-    (:mod:`itr_engine.inquiry`), working on :attr:`narrowing`."""
-
-    # set on the instance by the transitions machine
-    state: str
-    trigger: Callable[..., bool]
+    (:mod:`itr_engine.inquiry`), working on the session's narrowing through a context of its
+    own (:class:`~itr_engine.session_parts.KindContext`); the flow's machine drives a model of
+    its own (:class:`~itr_engine.session_parts.MachineModel`). Its public members are read-only
+    but for what ``answer``, ``notice``, ``on`` and ``close`` do."""
 
     def __init__(self, host: Host, scene: Scene, *, locale: str | None = None,
                  prior: dict[int, float] | None = None, _snapshot: Snapshot | None = None) -> None:
         self._host = host
-        self._flow, self.scene = host.flow, scene
-        self.locale = check_locale(locale, self._flow.spec)
-        self.prior = check_prior(prior, scene)
-        self.narrowing = Narrowing.of(scene)
-        self.guard_env: dict[str, Any] = {}
+        self._flow = host.flow
+        checked_locale = check_locale(locale, self._flow.spec)
+        checked_prior = check_prior(prior, scene)
+        self._model = MachineModel(self._entered, lambda: MENU.chosen(self._ctx))
+        self._ctx = KindContext(host, self._flow.spec, self._model, scene, checked_locale, checked_prior)
         self._listeners: dict[str, list[Callable[[Any], None]]] = {}
-        self._pending: tuple[tuple[Any, ...], Inquiry | None] | None = None
-        self.questions = self.retries = 0
-        self.messages: list[str] = []
-        self.transcript: list[dict[str, Any]] = []
+        self._messages: list[str] = []
+        self._transcript: list[dict[str, Any]] = []
         self._reprompt: str | None = None
         self._result: Result | None = None
         self._prompt: Prompt | None = None
         self._moves = self._moves_since_answer = 0
         try:
             if _snapshot is None:
-                self._flow.add(self, self._flow.spec.start)
+                self._flow.add(self._model, self._flow.spec.start)
                 self._arrive()
             else:
                 self._restore(_snapshot)
         except BaseException:
-            self._flow.remove(self)  # a session that failed to start leaves nothing on the machine
+            self._flow.remove(self._model)  # a session that failed to start leaves nothing on the machine
             raise
 
     # -- public API ------------------------------------------------------------------------------
@@ -99,12 +93,37 @@ class Session:
     @property
     def candidates(self) -> list[int]:
         """The ids still possible."""
-        return self.narrowing.candidates
+        return self._ctx.narrowing.candidates
 
     @property
-    def menu_choice(self) -> str | None:
-        """The key last chosen at a menu (the flow's machine reads it)."""
-        return MENU.chosen(self)
+    def state(self) -> str:
+        """The name of the flow state the dialogue is in."""
+        return self._model.state
+
+    @property
+    def scene(self) -> Scene:
+        return self._ctx.scene
+
+    @property
+    def locale(self) -> str:
+        """The locale the session speaks."""
+        return self._ctx.locale
+
+    @property
+    def prior(self) -> dict[int, float] | None:
+        """The prior it was started with (object id -> weight), checked."""
+        return self._ctx.prior
+
+    @property
+    def questions(self) -> int:
+        """The questions counted so far (the thesis' NOQ)."""
+        return self._ctx.questions
+
+    @property
+    def transcript(self) -> list[dict[str, Any]]:
+        """What was said, oldest first (the newest MAX_TRANSCRIPT entries): ``{role: person|engine,
+        state, text}`` each (a copy)."""
+        return list(self._transcript)
 
     @property
     def prompt(self) -> Prompt:
@@ -115,7 +134,7 @@ class Session:
 
     def notice(self, text: str) -> Prompt:
         """Put a host's notice before the current prompt's messages; the prompt as it now reads."""
-        self.messages.insert(0, text)
+        self._messages.insert(0, text)
         if not self.finished:
             self._prompt = self._build_prompt()
         return self.prompt
@@ -155,7 +174,7 @@ class Session:
         if not isinstance(text, str):
             raise AnswerError(f"an answer is text, got {type(text).__name__}")
         text = clean(text)
-        self.messages, self._moves_since_answer = [], 0
+        self._messages, self._moves_since_answer = [], 0
         self._log("person", text)
         state, kind, stripped = self._spec, self._kind, text.strip()
         command = hear_command(text, self.locale) if stripped else None
@@ -167,8 +186,8 @@ class Session:
             self._start_over()
         elif command in ("help", "workload"):  # help: what can be said, then the question again (not the last
             self._reprompt = None               # reprompt); "workload": "how hard is it?", for the candidates now
-            self.messages.append(self._host.workload_words(self) if command == "workload" else help_text(
-                self.locale, kind.question(self, state).known,
+            self._messages.append(self._host.workload_words(self) if command == "workload" else help_text(
+                self.locale, kind.question(self._ctx, state).known,
                 descriptions=self._flow.spec.descriptions and kind.takes_descriptions))
             self._present()
         elif command == "repeat" or (kind.repeat_key is not None and stripped == kind.repeat_key):
@@ -186,12 +205,13 @@ class Session:
     def close(self) -> None:
         """Detach from the flow's machine (done by itself when the dialogue ends)."""
         with self._host.lock:
-            self._flow.remove(self)
+            self._flow.remove(self._model)
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-able snapshot; ``Session.from_dict(engine, data)`` continues it."""
-        return Snapshot(self.state, self.locale, self.scene, self.prior, self.narrowing, self.questions, self.retries,
-                        self.messages, self.transcript, self._reprompt, self._result).to_dict(self._flow.spec)
+        c = self._ctx
+        return Snapshot(self.state, c.locale, c.scene, c.prior, c.narrowing, c.questions, c.retries, self._messages,
+                        self._transcript, self._reprompt, self._result).to_dict(self._flow.spec)
 
     @classmethod
     def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None) -> Session:
@@ -200,45 +220,14 @@ class Session:
         snap = read_snapshot(data, host.flow.spec, scene=scene)
         return cls(host, snap.scene, locale=snap.locale, prior=snap.prior, _snapshot=snap)
 
-    # -- machine callbacks -----------------------------------------------------------------------
-    def entered(self) -> None:
-        """Called by the machine after every transition."""
+    # -- the machine's callback (MachineModel.entered) -------------------------------------------
+    def _entered(self) -> None:
         self._moves += 1
         self._moves_since_answer += 1
         if self._moves_since_answer > MAX_AUTO_MOVES:
             raise FlowRuntimeError("too many moves without an answer (a loop of say states?)",
                                    flow=self._flow.spec.name, state=self.state)
         self._arrive()
-
-    # -- what inquiry kinds see (itr_engine.inquiry.base.Context) --------------------------------
-    def text(self, text: Text) -> str:
-        return text.get(self.locale, self._flow.spec.locale)
-
-    def synonyms(self, attribute: str) -> Mapping[str, Sequence[str]]:
-        return synonyms(self._flow.spec.vocabulary, self.locale, attribute)
-
-    def understand(self, text: str, asked: str = "") -> Reference | None:
-        return understand(self, text, self._host.parser(), asked) if self._flow.spec.descriptions else None
-
-    def numbers(self) -> dict[str, Any]:
-        """The numbers guard expressions read, ``always`` included."""
-        return {"count": len(self.candidates), "questions": self.questions, "retries": self.retries,
-                "max_questions": self._flow.spec.max_questions, "objects": len(self.scene.objects),
-                "matched": 0, "always": True}
-
-    def pending_inquiry(self) -> Inquiry | None:
-        """The question a ``best`` state asks now, as its policy chooses it (cached per candidates)."""
-        state, n = self._spec, self.narrowing
-        key = (state.name, tuple(n.candidates), tuple(n.asked))
-        if self._pending is None or self._pending[0] != key:
-            policy = self._host.policy()
-            objects = [self.scene.by_id(i) for i in n.candidates]
-            wanted = state.own(BestOptions).order
-            order = (*asked_attributes(objects, wanted), *(o for o in wanted if o == LOCATION))
-            choice = guarded(lambda: policy.choose(objects, prior=self.prior, asked=tuple(n.asked), order=order),
-                             group="itr_engine.policies", plugin=self._flow.spec.policy)
-            self._pending = (key, choice)
-        return self._pending[1]
 
     # -- internals -------------------------------------------------------------------------------
     @property
@@ -252,96 +241,98 @@ class Session:
     def _guards(self, kind: InquiryKind, holds: Guards) -> dict[str, Any]:
         """The guard environment: the numbers, every guard of ``kind`` false but those that
         ``holds``, and ``count`` as the candidates now are."""
-        return {**self.numbers(), **{g: False for g in kind.guards}, **holds,
+        return {**self._ctx.numbers(), **{g: False for g in kind.guards}, **holds,
                 "count": len(self.candidates), "always": True}
 
     def _fire(self, trigger: str) -> None:
         before = self._moves
-        self.trigger(trigger)
+        self._model.trigger(trigger)
         if self._moves == before and not self.finished:
             raise FlowRuntimeError(f"no transition of {trigger!r} held", flow=self._flow.spec.name, state=self.state)
 
     def _understand(self, state: StateSpec, text: str) -> None:
-        kind = self._kind
-        q = kind.question(self, state)
-        value = kind.read(self, state, q, text)
+        kind, ctx = self._kind, self._ctx
+        q = kind.question(ctx, state)
+        value = kind.read(ctx, state, q, text)
         if value is None:
             self._retry("nomatch", text)
             return
-        self.retries, self._reprompt = 0, None
+        ctx.retries, self._reprompt = 0, None
         if state.counted:
-            self.questions += 1
-            self.narrowing.history.append(list(self.candidates))
-        self.guard_env = self._guards(kind, kind.apply(self, state, q, value))
-        self.messages.extend(self.narrowing.notes)  # what did not fit ("There is no blue square on the right; ...")
-        self.narrowing.notes.clear()
+            ctx.questions += 1
+            ctx.narrowing.history.append(list(self.candidates))
+        self._model.guard_env = self._guards(kind, kind.apply(ctx, state, q, value))
+        self._messages.extend(ctx.narrowing.notes)  # what did not fit ("There is no blue square on the right; ...")
+        ctx.narrowing.notes.clear()
         self._fire(ADVANCE)
 
     def _start_over(self) -> None:
         """"start over", at any question: every object a candidate again, from the flow's start."""
-        self.narrowing, self.retries, self._reprompt = Narrowing.of(self.scene), 0, None
-        self._flow.remove(self)
-        self._flow.add(self, self._flow.spec.start)
+        self._ctx.narrowing, self._ctx.retries, self._reprompt = Narrowing.of(self.scene), 0, None
+        self._flow.remove(self._model)
+        self._flow.add(self._model, self._flow.spec.start)
         self._arrive()
 
     def _retry(self, why: str, text: str) -> None:
-        self.retries += 1
+        ctx = self._ctx
+        ctx.retries += 1
         retries = self._spec.retries
         assert retries is not None
-        if self.retries > retries.max:
-            self.retries, self._reprompt = 0, None
+        if ctx.retries > retries.max:
+            ctx.retries, self._reprompt = 0, None
             self._fire(EXIT_TRIGGERS["nomatch"])
             return
         texts = retries.nomatch if why == "nomatch" else retries.noinput
-        q = self._kind.question(self, self._spec)
+        q = self._kind.question(ctx, self._spec)
         base = self._values(q)
-        prompt = self._kind.prompt_text(self, self._spec)
-        original = render(self.text(prompt), base) if prompt else ""
-        template = self.text(texts[min(self.retries, len(texts)) - 1])
+        prompt = self._kind.prompt_text(ctx, self._spec)
+        original = render(ctx.text(prompt), base) if prompt else ""
+        template = ctx.text(texts[min(ctx.retries, len(texts)) - 1])
         self._reprompt = render(template, {**base, "known": q.known, "prompt": original, "heard": text.strip()})
-        self.messages.extend(note for note in [self._kind.not_understood(self, text)] if note and why == "nomatch")
+        self._messages.extend(note for note in [self._kind.not_understood(ctx, text)] if note and why == "nomatch")
         self._present()
 
     def _values(self, q: Question) -> dict[str, str]:
         """Placeholder values: the numbers, the slots, descriptions of the scene, the question's own."""
-        return {**prompt_values(self.scene, self.candidates, self.narrowing.slots, self.numbers(), self.questions,
-                                self.locale), **q.placeholders}
+        ctx = self._ctx
+        return {**prompt_values(ctx.scene, self.candidates, ctx.narrowing.slots, ctx.numbers(), ctx.questions,
+                                ctx.locale), **q.placeholders}
 
     def _arrive(self) -> None:
-        state = self._spec
+        state, ctx = self._spec, self._ctx
         kind = find(state.kind)
         if state.subflow is not None:
-            self.narrowing.reset(self.scene)
-            self.questions = 0
+            ctx.narrowing.reset(self.scene)
+            ctx.questions = 0
         if kind is not None:
-            kind.arrive(self, state)  # a say state's reset
+            kind.arrive(ctx, state)  # a say state's reset
         if kind is None or not kind.needs_answer:  # a final, say or subflow state
             if state.prompt:
-                self.messages.append(render(self.text(state.prompt), self._values(Question())))
+                self._messages.append(render(ctx.text(state.prompt), self._values(Question())))
             self._prompt = None
             if state.final:
                 self._finish(state)
             else:
-                self.guard_env = self.numbers()
-                self.trigger(ADVANCE)
+                self._model.guard_env = ctx.numbers()
+                self._model.trigger(ADVANCE)
             return
-        if state.counted and self.questions >= self._flow.spec.max_questions:
+        if state.counted and ctx.questions >= self._flow.spec.max_questions:
             self._prompt = None
-            self.trigger(EXIT_TRIGGERS["max_questions"])
+            self._model.trigger(EXIT_TRIGGERS["max_questions"])
             return
         if kind.needs_objects and not self.scene.objects:
             # nothing to ask about: the flow's ``empty`` exit says so; a flow without one gets
             # the engine's own sentence before its max_questions exit
             if "empty" not in state.exits:
-                self.messages.append(phrase(self.locale, "no_objects"))
+                self._messages.append(phrase(self.locale, "no_objects"))
             self._prompt = None
-            self.trigger(EXIT_TRIGGERS["empty"])
+            self._model.trigger(EXIT_TRIGGERS["empty"])
             return
-        holds = kind.moves_on(self, state)
+        holds = kind.moves_on(ctx, state)
         if holds is not None:
             self._prompt = None
-            self.guard_env = self._guards(kind, holds)
-            self.trigger(ADVANCE)
+            self._model.guard_env = self._guards(kind, holds)
+            self._model.trigger(ADVANCE)
             return
         self._present()
 
@@ -350,19 +341,19 @@ class Session:
         self._log("engine", self._prompt.text)
 
     def _build_prompt(self) -> Prompt:
-        state = self._spec
+        state, ctx, messages = self._spec, self._ctx, self._messages
         if state.final:
-            return Prompt(KindName("say"), self.messages[-1] if self.messages else "",
-                          candidates=list(self.candidates), messages=self.messages[:-1], state=state.name)
+            return Prompt(KindName("say"), messages[-1] if messages else "",
+                          candidates=list(self.candidates), messages=messages[:-1], state=state.name)
         kind = self._kind
-        q = kind.question(self, state)
-        prompt = kind.prompt_text(self, state)
+        q = kind.question(ctx, state)
+        prompt = kind.prompt_text(ctx, state)
         assert prompt is not None
-        text = self._reprompt or render(self.text(prompt), self._values(q))
+        text = self._reprompt or render(ctx.text(prompt), self._values(q))
         x0, y0, x1, y1 = q.region if q.region else (0.0, 0.0, 0.0, 0.0)
-        return Prompt(kind.asked(self, state), text, options=list(q.options),
+        return Prompt(kind.asked(ctx, state), text, options=list(q.options),
                       region=(round(x0), round(y0), round(x1), round(y1)) if q.region else None,
-                      candidates=list(self.candidates), messages=list(self.messages), state=state.name,
+                      candidates=list(self.candidates), messages=list(messages), state=state.name,
                       highlight=q.highlight, reprompt=self._reprompt is not None,
                       known=q.known_words)
 
@@ -374,26 +365,27 @@ class Session:
                 raise FlowRuntimeError(f"reached 'identified' with {len(self.candidates)} candidates",
                                        flow=self._flow.spec.name, state=state.name)
             obj = self.scene.by_id(self.candidates[0])
-        questions = self._flow.spec.max_questions if outcome == "not_identified" else self.questions
+        questions = self._flow.spec.max_questions if outcome == "not_identified" else self._ctx.questions
         self._result = Result(outcome, obj, questions)
         self._prompt = self._build_prompt()
         self._log("engine", self._prompt.text)
-        self._flow.remove(self)
+        self._flow.remove(self._model)
 
     def _log(self, role: str, text: str) -> None:
-        self.transcript.append({"role": role, "state": self.state, "text": text})
-        del self.transcript[:-MAX_TRANSCRIPT]
+        self._transcript.append({"role": role, "state": self.state, "text": text})
+        del self._transcript[:-MAX_TRANSCRIPT]
 
     def _restore(self, snap: Snapshot) -> None:
-        self.narrowing = snap.narrowing
-        self.questions, self.retries = snap.questions, snap.retries
-        self.messages, self.transcript, self._reprompt = snap.messages, snap.transcript, snap.reprompt
+        ctx = self._ctx
+        ctx.narrowing = snap.narrowing
+        ctx.questions, ctx.retries = snap.questions, snap.retries
+        self._messages, self._transcript, self._reprompt = snap.messages, snap.transcript, snap.reprompt
         if snap.result is not None:
             self._result = snap.result
-            self.state = snap.state
+            self._model.state = snap.state
             self._prompt = self._build_prompt()
             return
-        self._flow.add(self, snap.state)
+        self._flow.add(self._model, snap.state)
         if not self._spec.waits:
             raise SessionError("snapshot stopped in a state that does not wait for an answer", state=snap.state)
         self._prompt = self._build_prompt()

@@ -40,7 +40,8 @@ def test_one_machine_shared_by_sessions(fig6) -> None:  # type: ignore[no-untype
     machine = engine.flow.machine
     assert machine.has_queue and not machine.auto_transitions
     sessions = [engine.start(fig6) for _ in range(5)]
-    assert machine.models == sessions
+    assert len(machine.models) == 5 and [m.state for m in machine.models] == [s.state for s in sessions]
+    assert not any(hasattr(s, name) for s in sessions for name in ("trigger", "itr_advance", "is_ask_shape"))
     assert all(s.state == "ask_shape" for s in sessions)
     sessions[0].answer("square")
     assert sessions[0].state == "ask_color"

@@ -186,7 +186,7 @@ def test_a_toy_kind_reads_its_own_key_keeps_its_own_state_and_a_snapshot_keeps_i
     assert data["kinds"] == {"tally": {"said": ["big"]}}
     session.close()
     again = Session.from_dict(engine, data)
-    assert again.narrowing.kinds["tally"] == Tally(["big"])
+    assert again.to_dict()["kinds"] == {"tally": {"said": ["big"]}}  # read back by the kind, written again
     assert again.answer("none").kind == "say"  # the flow's "lost": nothing else to check; the slot went on
     data["kinds"] = {"tally": {"said": ["huge"]}}
     with pytest.raises(SessionError, match="said must be a list of big or small"):

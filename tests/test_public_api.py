@@ -189,3 +189,21 @@ def test_each_command_is_built_by_the_group_the_table_names() -> None:
     for command, group in GROUPS.items():
         assert command in commands(_parser(command)), command
         assert commands(_parser(command)) == {c for c, g in GROUPS.items() if g == group}, command
+
+
+SESSION_SURFACE = {"answer", "candidates", "close", "finished", "from_dict", "locale", "notice", "on", "prior",
+                   "prompt", "questions", "result", "scene", "state", "to_dict", "transcript"}
+
+
+def test_a_session_shows_only_its_api() -> None:
+    """The machine's plumbing (its model, guard environment, menu key, ``entered``) and what the
+    inquiry kinds see (their context: ``text``, ``understand``, ``numbers``, ...) are not a
+    session's public surface; what it shows is read-only but for its methods."""
+    from itr_engine import Scene, SceneObject, Session
+
+    assert {n for n in dir(Session) if not n.startswith("_")} == SESSION_SURFACE
+    session = Engine.default().start(Scene(100, 100, [SceneObject(0, "square", "red", (10, 10, 20, 20))]))
+    assert {n for n in vars(session) if not n.startswith("_")} == set()
+    for name in SESSION_SURFACE - {"answer", "close", "from_dict", "notice", "on", "to_dict"}:
+        assert isinstance(getattr(Session, name), property), name
+        assert getattr(type(session), name).fset is None, name

@@ -20,8 +20,8 @@ KITCHEN = Scene.load(SCENES / "kitchen_02.json")
 
 
 def _lexicons(scene: Scene) -> dict[str, dict[str, tuple[str, ...]]]:
-    session = Engine.from_yaml("kitchen").start(scene)
-    return {a: attribute_kind(a).values(session) for a in ("category", "color", "material", "size")}
+    session = Engine.from_yaml("kitchen").start(scene)  # its kinds see it through its context
+    return {a: attribute_kind(a).values(session._ctx) for a in ("category", "color", "material", "size")}
 
 
 @pytest.mark.parametrize(("text", "meant"), [
@@ -158,7 +158,7 @@ def test_the_described_words_denote_the_object_they_were_made_for() -> None:
     session = Engine.from_yaml("kitchen").start(KITCHEN)
     for obj in KITCHEN.objects:
         words = describing_answer(obj, KITCHEN)
-        assert resolve(understand(session, words, RulesParser()), KITCHEN, KITCHEN.ids) == [obj.id], words
+        assert resolve(understand(session._ctx, words, RulesParser()), KITCHEN, KITCHEN.ids) == [obj.id], words
 
 
 def test_help_says_what_can_be_said_now_and_changes_nothing() -> None:

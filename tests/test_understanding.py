@@ -267,7 +267,7 @@ def test_french_and_spanish_words_agree_with_what_they_are_about() -> None:
 ])
 def test_neither_nor_denies_both(locale: str, text: str) -> None:
     session = Engine.from_yaml("adaptive").start(Scene.load(SCENES / "kitchen_table.json"), locale=locale)
-    ref = session.understand(text)
+    ref = session._ctx.understand(text)  # what the session's inquiry kinds see of it
     assert ref is not None and ref.negated == {"color": ("red", "blue")}, ref
     if ref.attributes:
         return  # this table's mugs are all red or blue

@@ -327,3 +327,21 @@ def test_a_location_cut_answered_with_a_side_of_the_other_way_narrows_both_ways(
     session = Engine.from_text(text).start(eight, locale=locale)
     assert session.prompt.kind == "location" and session.prompt.text.endswith(("left?", "izquierda?", "gauche ?"))
     assert session.answer(said).candidates == left, session.transcript
+
+
+def test_a_whole_description_is_read_as_a_value_not_as_text() -> None:
+    """``read`` gives a description as a Description holding its Reference (no JSON inside one
+    answer), in its plain form: its attributes in the order of their names, so they are
+    remembered and counted as asked in one order whatever order the parser gave them in."""
+    from itr_engine.inquiry import kind_of
+    from itr_engine.inquiry.base import Description
+
+    engine = Engine.from_yaml("kitchen")
+    session = engine.start(Scene.load(SCENES / "kitchen_table.json"))
+    state = engine.flow.spec.states[session.state]
+    kind, ctx = kind_of(state.kind), session._ctx  # what the session's kinds see of it
+    value = kind.read(ctx, state, kind.question(ctx, state), "the red mug on the left")
+    assert isinstance(value, Description)
+    assert (list(value.reference.attributes.items()), value.reference.side) == \
+        ([("category", "mug"), ("color", "red")], "left")
+    assert kind.read(ctx, state, kind.question(ctx, state), "mug") == "mug"  # what was asked only: its word

@@ -12,7 +12,6 @@ from .errors import AnswerError, FlowRuntimeError, ItrError, SessionError
 from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS, CompiledFlow
 from .flow.spec import StateSpec
 from .inquiry.base import InquiryKind, KindName, Question
-from .inquiry.choices import MENU
 from .inquiry.narrowing import Guards, Narrowing
 from .inquiry.registry import find, kind_of
 from .options import check_locale, check_prior, render
@@ -62,7 +61,7 @@ class Session:
         self._flow = host.flow
         checked_locale = check_locale(locale, self._flow.spec)
         checked_prior = check_prior(prior, scene)
-        self._model = MachineModel(self._entered, lambda: MENU.chosen(self._ctx))
+        self._model = MachineModel(self._entered, self._chosen)
         self._ctx = KindContext(host, self._flow.spec, self._model, scene, checked_locale, checked_prior)
         self._listeners: dict[str, list[Callable[[Any], None]]] = {}
         self._messages: list[str] = []
@@ -228,6 +227,11 @@ class Session:
             raise FlowRuntimeError("too many moves without an answer (a loop of say states?)",
                                    flow=self._flow.spec.name, state=self.state)
         self._arrive()
+
+    def _chosen(self) -> str | None:
+        """The key chosen at the state's kind (a menu's), which the machine's keyed transitions read."""
+        kind = find(self._spec.kind)
+        return kind.chosen(self._ctx) if kind is not None else None
 
     # -- internals -------------------------------------------------------------------------------
     @property

@@ -41,6 +41,7 @@ def state_keys() -> tuple[str, ...]:
     """Every key a state may have: the common ones and every registered kind's own."""
     return (*COMMON_KEYS, *(k for k in _kind_keys() if k not in COMMON_KEYS))
 
+
 def read_state(r: Reader, name: str, raw: Any, retries: Retries | None, exits: dict[str, str],
            locales: set[str], subflows: dict[str, FlowSpec]) -> StateSpec | None:
     path: Path = ("states", name)

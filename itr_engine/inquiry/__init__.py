@@ -4,7 +4,9 @@ Each kind (:class:`InquiryKind`) holds everything about one way of asking: the g
 its answers set, the cases a flow must cover, the state keys it takes, its prompt's
 parts, how it reads an answer, what the answer does to the candidates
 (:class:`Narrowing`), how a simulated person answers it and whether a front end shows
-its options. ``registry.KINDS`` is the table; ``registry.register`` adds a kind.
+its options, the state keys only it takes (read into its own ``KindOptions``) and its own slot
+of the narrowing (stored in a snapshot under its name). ``registry.KINDS`` is the table;
+``registry.register`` adds a kind.
 """
 
 from __future__ import annotations

@@ -175,6 +175,11 @@ class InquiryKind:
             ctx.narrowing.kinds[self.name] = slot
         return slot
 
+    def chosen(self, ctx: Context) -> str | None:
+        """The key last chosen at a state of this kind: its keyed targets' transition for that key
+        holds (``KindOptions.branches``: a menu's options). ``None``: none chosen."""
+        return None
+
     def arrive(self, ctx: Context, state: StateSpec) -> None:
         """What arriving at a state of this kind does to the narrowing, before anything is
         said or asked (a ``say`` state's ``reset``)."""

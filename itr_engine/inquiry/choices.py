@@ -249,7 +249,6 @@ class MenuKind(InquiryKind):
         return MenuState(slots.text(data.get("menu_choice"), "menu_choice", optional=True))
 
     def chosen(self, ctx: Context) -> str | None:
-        """The key last chosen at a menu."""
         slot = ctx.narrowing.kinds.get(self.name)
         return slot.menu_choice if isinstance(slot, MenuState) else None
 

@@ -6,15 +6,18 @@ import random
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from ..flow.names import RESETS
+from ..flow.spec import KindOptions
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
-from .base import Context, InquiryKind, KindName, Question, cases, yes_no_mistake
+from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases, yes_no_mistake
 
 if TYPE_CHECKING:
+    from ..flow.keys import StateKeys
     from ..flow.spec import StateSpec
     from .narrowing import Guards
 
-__all__ = ["CONFIRM", "SAY", "SUBFLOW", "ConfirmKind"]
+__all__ = ["CONFIRM", "SAY", "SUBFLOW", "ConfirmKind", "SayKind", "SayOptions"]
 
 
 @dataclass(frozen=True)
@@ -35,7 +38,7 @@ class ConfirmKind(InquiryKind):
         return Question(highlight=candidates[0] if candidates else None,
                         known=f"{word('yes', ctx.locale)}, {word('no', ctx.locale)}")
 
-    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> str | None:
+    def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
         from ..answers import hear, words
         from ..vocabulary import vocabulary
         from .description import corrects_to, read_description
@@ -48,16 +51,16 @@ class ConfirmKind(InquiryKind):
         rest = said[1:] if said and said[0] in yes_no["no"] else said
         value = read_description(ctx, " ".join(rest), "", plain)
         shown = [q.highlight] if q.highlight is not None else None
-        if plain is None and value is not None and corrects_to(ctx, value, exactly=True) == shown:
+        if plain is None and isinstance(value, Description) and corrects_to(ctx, value, exactly=True) == shown:
             return "yes"  # "the black one" about the black fork shown: that one
         return value
 
-    def apply(self, ctx: Context, state: StateSpec, q: Question, value: str) -> Guards:
-        from .description import correct, is_description
+    def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
+        from .description import correct
 
         if value != "yes" and q.highlight is not None:
             ctx.narrowing.rejected.append(q.highlight)
-        if is_description(value):
+        if isinstance(value, Description):
             correct(ctx, value)
         return {"yes": value == "yes", "no": value != "yes"}
 
@@ -68,10 +71,40 @@ class ConfirmKind(InquiryKind):
         return yes_no_mistake(truth)
 
 
+@dataclass(frozen=True)
+class SayOptions(KindOptions):
+    """``reset``: start the inquiry again as the state is reached (:data:`~itr_engine.flow.names.RESETS`:
+    ``all``, ``last`` answer undone, ``everything``, the rejections too)."""
+
+    reset: str | None = None
+
+
+@dataclass(frozen=True)
+class SayKind(InquiryKind):
+    """Says its prompt and moves on; ``reset`` may start the inquiry again."""
+
+    keys: frozenset[str] = frozenset({"reset"})
+    cases: tuple[tuple[str, frozenset[str]], ...] = cases(("always", ""))
+    counted: bool = False
+    needs_answer: bool = False
+    needs_objects: bool = False
+
+    def read_options(self, keys: StateKeys) -> SayOptions | None:
+        reset = keys.string("reset", choices=RESETS) if "reset" in keys.data else None
+        return SayOptions(reset) if reset is not None else None
+
+    def arrive(self, ctx: Context, state: StateSpec) -> None:
+        reset, n = state.own(SayOptions).reset, ctx.narrowing
+        if reset == "everything":
+            n.rejected = []
+        if reset in ("all", "everything"):
+            n.reset(ctx.scene)
+        elif reset == "last":
+            n.undo(ctx.scene)
+
+
 CONFIRM = ConfirmKind(KindName("confirm"))
-#: Says its prompt and moves on; ``reset`` may start the inquiry again.
-SAY = InquiryKind(KindName("say"), keys=frozenset({"reset"}), cases=cases(("always", "")), counted=False,
-                  needs_answer=False, needs_objects=False)
+SAY = SayKind(KindName("say"))
 #: Runs another flow; its outcome is the guard.
 SUBFLOW = InquiryKind(KindName("subflow"), guards=frozenset({"always", "identified", "not_identified", "abandoned"}),
                       counted=False, needs_answer=False, needs_objects=False)

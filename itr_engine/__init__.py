@@ -1,6 +1,8 @@
 """itr_engine: Interactive Text Response for a robot that must find "that thing".
 
-The public API is what ``__all__`` lists; everything else is private and may change.
+The public API is what ``__all__`` lists (with the subpackages' own ``__all__``,
+:mod:`itr_engine.errors` and :mod:`itr_engine.defaults`; docs/api.md); everything else is
+private and may change.
 Names are imported on first use (PEP 562), so ``import itr_engine`` and the ``itr``
 command start without loading the engine, asyncio or rapidfuzz until they are needed.
 """
@@ -13,7 +15,8 @@ from .lazy import exports
 
 if TYPE_CHECKING:
     from .aio import AsyncSession
-    from .descriptions import describe, position
+    from .answers import hear_command
+    from .descriptions import describe, name_of, position, what_it_is, word
     from .engine import Engine
     from .errors import (
         AnswerError,
@@ -32,9 +35,12 @@ if TYPE_CHECKING:
         SessionError,
         StoreError,
     )
+    from .files import IMAGE_SUFFIXES, image_files
     from .prompts import Option, Prompt, Result
     from .scene import Scene, SceneObject
     from .session import Session
+    from .showing import more_options, shows_options
+    from .sources import is_scene_file, read_scene, source_of
 
 #: Where each public name lives.
 _HOMES = {
@@ -45,9 +51,14 @@ _HOMES = {
     "ScriptError": "errors", "SessionError": "errors", "StoreError": "errors",
     "Option": "prompts", "Prompt": "prompts", "Result": "prompts", "Scene": "scene", "SceneObject": "scene",
     "Session": "session",
+    # for front ends (docs/api.md)
+    "hear_command": "answers", "name_of": "descriptions", "what_it_is": "descriptions", "word": "descriptions",
+    "IMAGE_SUFFIXES": "files", "image_files": "files", "more_options": "showing", "shows_options": "showing",
+    "is_scene_file": "sources", "read_scene": "sources", "source_of": "sources",
 }
 
 __all__ = [
+    "IMAGE_SUFFIXES",
     "AnswerError",
     "AsyncSession",
     "Engine",
@@ -72,7 +83,17 @@ __all__ = [
     "SessionError",
     "StoreError",
     "describe",
+    "hear_command",
+    "image_files",
+    "is_scene_file",
+    "more_options",
+    "name_of",
     "position",
+    "read_scene",
+    "shows_options",
+    "source_of",
+    "what_it_is",
+    "word",
 ]
 
 __version__ = "0.1.0"

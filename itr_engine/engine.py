@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Any, cast
 from .defaults import DEFAULT_PERCEPTION
 from .flow.compile import CompiledFlow
 from .flow.load import load_flow, load_flow_text, packaged_flow
+from .options import check_locale
 from .plugins import guarded, load_plugin
 from .policies.base import Policy
 from .reference.parse import GROUP as PARSERS
@@ -77,6 +78,16 @@ class Engine:
     @property
     def name(self) -> str:
         return self.flow.spec.name
+
+    @property
+    def locales(self) -> tuple[str, ...]:
+        """The locales the flow has prompts in: a session's ``locale=`` is one of them."""
+        return tuple(self.flow.spec.locales)
+
+    def check_locale(self, locale: str | None) -> str:
+        """The locale a session started with ``locale`` speaks (``None``: the flow's own); a
+        :class:`~itr_engine.SessionError` naming the flow's locales when it has no prompts in it."""
+        return check_locale(locale, self.flow.spec)
 
     def start(self, scene: Scene, *, locale: str | None = None, prior: dict[int, float] | None = None) -> Session:
         """A new dialogue about ``scene``. ``prior`` weighs the objects (e.g. those this person

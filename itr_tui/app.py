@@ -17,10 +17,8 @@ from textual.screen import Screen
 from textual.suggester import SuggestFromList
 from textual.widgets import Button, Footer, Header, Input, RichLog, Static
 
-from itr_engine import Engine, ItrError, Prompt, Session
+from itr_engine import Engine, ItrError, Prompt, Session, hear_command, more_options, shows_options
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
-from itr_engine.inquiry.registry import find
-from itr_engine.options import check_locale
 
 from . import prefetch
 from .model import Loaded, Outlook, Transcript, bundled_scene, labels, load_source, outlook, rows_for
@@ -73,7 +71,7 @@ class ItrApp(App[None]):
         self.mode = mode
         self.measure = measure
         self.engine = Engine.from_yaml(dialog)
-        self.locale = check_locale(locale, self.engine.flow.spec)  # a locale the flow lacks: an error now
+        self.locale = self.engine.check_locale(locale)  # a locale the flow lacks: an error now
         self.labels = labels(self.locale)
         self.title = self.labels["title"]
         self.loaded: Loaded | None = None
@@ -243,10 +241,9 @@ class ItrApp(App[None]):
         finishes later, and a button mounted again under the same id would clash with it)."""
         box = self.query_one("#options", Horizontal)
         wanted: list[tuple[str, str]] = []
-        kind = find(prompt.kind)
-        if kind is not None and kind.shows_options and not (self.session and self.session.finished):
+        if shows_options(prompt) and not (self.session and self.session.finished):
             wanted = [(o.key, f"{o.key}: {o.label.removeprefix('the ')}") for o in prompt.options]
-            wanted.extend(kind.more_options)
+            wanted.extend(more_options(prompt))
         slots = list(box.query(OptionButton).results(OptionButton))
         more = [OptionButton(id=f"opt-slot-{i}") for i in range(len(slots), len(wanted))]
         if more:
@@ -281,8 +278,6 @@ class ItrApp(App[None]):
         """What is typed with no dialogue to answer (it has ended, or there is no scene): r (or "start
         over") starts again, o opens another image, q (or "quit") quits, in the app's locale or
         English; anything else is answered with the label ``otherwise``."""
-        from itr_engine.answers import hear_command
-
         said = text.strip().lower()
         command = self.labels.commands.get(said) or {"start_over": "restart", "quit": "quit"}.get(
             hear_command(text, self.locale or "en") or "")

@@ -10,9 +10,8 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
-from itr_engine import Engine, Scene, SceneObject, Session, position
+from itr_engine import Engine, Scene, SceneObject, Session, name_of, position, what_it_is, word
 from itr_engine.defaults import DEFAULT_PERCEPTION
-from itr_engine.descriptions import name_of, what_it_is, word
 from itr_engine.metrics import WorkloadReport, category, flow_workload, mean_expected, noq_category, predict_questions
 
 if TYPE_CHECKING:
@@ -119,12 +118,13 @@ def _what(obj: SceneObject, locale: str) -> str:
 
 
 def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[Row]:
-    """The candidate list: numbered in the order the dialogue holds them, in ``locale``'s words."""
+    """The candidate list: numbered in the order the dialogue holds them, in ``locale``'s words;
+    each object's level and colour are the report's (the engine's categories, or the server's)."""
     rows = []
     for n, cid in enumerate(candidates, start=1):
         obj = loaded.scene.by_id(cid)
         figures = loaded.workload.by_id(cid)
-        cat = category(figures.category.level, locale)
+        cat = figures.category.localized(locale)
         asks = loaded.predicted.get(cid, 0) if loaded.predicted is not None else None
         rows.append(Row(n, cid, _what(obj, locale), position(obj, loaded.scene, locale), figures.W, asks, cat.level,
                         cat.object, cat.color))
@@ -157,7 +157,7 @@ def outlook(loaded: Loaded, engine: Engine, session: Session, locale: str | None
     if clutter is None:
         return Outlook(0.0, 1, remaining, level, sentence, cat.color, category(1, locale, cats).color,
                        words["no_objects"])
-    scat = category(clutter.category.level, locale, cats)
+    scat = clutter.category.localized(locale)  # (the report's: the engine's categories)
     return Outlook(clutter.value, scat.level, remaining, level, sentence, cat.color, scat.color, scat.words)
 
 

@@ -42,9 +42,8 @@ class Reading(NamedTuple):
 def read(source: str | int, backend: str) -> Reading:
     """The picture and scene of ``source`` (a scene file, an image, a video, a camera index),
     as the app shows them: a scene file is drawn, anything else perceived."""
+    from itr_engine import Scene, is_scene_file
     from itr_engine.perception import load_frame, perceive, render_scene
-    from itr_engine.scene import Scene
-    from itr_engine.sources import is_scene_file
 
     if is_scene_file(source):
         scene = Scene.load(source)

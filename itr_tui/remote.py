@@ -29,10 +29,11 @@ from pathlib import Path
 from typing import Any
 
 from itr_engine import Engine, ItrError, Prompt, ProtocolError, Result, Scene, SceneObject, Session
+from itr_engine.metrics import WorkloadReport
 from itr_engine.serve import Client
 
 from .model import Loaded
-from .remote_view import image_data, picture, workload
+from .remote_view import image_data, picture
 
 __all__ = ["ATTACH", "POLL_EVERY", "REFUSED", "Link", "Remote", "RemoteSession", "parse_url"]
 
@@ -309,7 +310,7 @@ class Remote:
         scene = Scene.from_dict(view["scene"], source="server")
         shown, note = picture(view)
         self.on_status(note)  # (None: nothing to say; a note for the last session said is cleared)
-        return Loaded(f"session {sid[:8]}", shown, scene, workload(scene, view["workload"]))
+        return Loaded(f"session {sid[:8]}", shown, scene, _workload(view, scene))
 
     def _resolve(self, wanted: str) -> str:
         """The session to attach to: ``wanted``, or with ``newest`` the open session written
@@ -346,6 +347,15 @@ class Remote:
             raise ItrError("this dialogue is the robot's: it starts its own dialogues (press o to start one here "
                            "with an image or a scene file)")
         return self.started_from
+
+
+def _workload(view: dict[str, Any], scene: Scene) -> WorkloadReport:
+    """The server's workload report of ``scene``, decoded (an ItrError if it is not one, or
+    not of this scene's objects)."""
+    report = WorkloadReport.from_dict(view.get("workload"), "the server's workload report")
+    if sorted(o.id for o in report.objects) != sorted(o.id for o in scene.objects):
+        raise ItrError("the server's workload report is not of the objects of its scene")
+    return report
 
 
 def _same_engine(view: dict[str, Any]) -> Engine | None:

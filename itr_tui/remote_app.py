@@ -20,7 +20,7 @@ from textual import work
 from textual.widgets import Input, Static
 
 from itr_engine import ItrError, Session
-from itr_engine.serve.client import RESEND
+from itr_engine.serve import RESEND
 
 from .app import ItrApp
 from .model import Loaded
@@ -117,7 +117,7 @@ class RemoteApp(ItrApp):
 
     def look_ahead(self, loaded: Loaded, snapshot: dict[str, Any], turn: int) -> Any:
         if self.remote.engine is None:  # the server's flow is not here (or not this version of it)
-            self._outlook_ready(turn, outlook_unknown(loaded))
+            self._outlook_ready(turn, outlook_unknown(loaded, self.locale))
             return None
         return super().look_ahead(loaded, snapshot, turn)  # (ItrApp's worker)
 

@@ -1,6 +1,6 @@
 """What the remote app shows of a server's session, made from its ``view`` (remote.py's helpers):
-the thumbnail's picture, the typed workload report, the indicator without the flow, and an
-image file as the server takes it inline."""
+the thumbnail's picture, the indicator without the flow, and an image file as the server takes
+it inline (the workload report is the server's, decoded: ``WorkloadReport.from_dict``)."""
 
 from __future__ import annotations
 
@@ -8,13 +8,12 @@ import base64
 from pathlib import Path
 from typing import Any
 
-from itr_engine import ImageError, ItrError, Scene
-from itr_engine.metrics import WorkloadReport
+from itr_engine import ImageError, ItrError
 
 from .model import Loaded, Outlook
 from .picture import Picture
 
-__all__ = ["MAX_DRAWN", "MAX_SENT", "image_data", "outlook_unknown", "picture", "workload"]
+__all__ = ["MAX_DRAWN", "MAX_SENT", "image_data", "outlook_unknown", "picture"]
 
 #: Bytes of an image file sent as it is (the server takes at most 768 KiB inline; larger ones are
 #: sent shrunk, as a JPEG).
@@ -53,7 +52,7 @@ def picture(view: dict[str, Any]) -> tuple[Picture, str | None]:
     import cv2
     import numpy as np
 
-    from itr_engine.perception.image import decode_image
+    from itr_engine.perception import decode_image
 
     size = (max(int(view["scene"]["width"]), 1), max(int(view["scene"]["height"]), 1))
     if size[0] * size[1] > MAX_DRAWN:
@@ -68,21 +67,12 @@ def picture(view: dict[str, Any]) -> tuple[Picture, str | None]:
     return Picture(np.ascontiguousarray(cv2.resize(frame, size, interpolation=cv2.INTER_LINEAR))), None
 
 
-def workload(scene: Scene, sent: Any) -> WorkloadReport:
-    """The workload the server's view gives, as the app's typed report: worked out here over the
-    attributes the server's figures are over (the same equations on the same scene)."""
-    from itr_engine.metrics import workload_report
-
-    attributes = sent.get("attributes") if isinstance(sent, dict) else None
-    names = tuple(str(a) for a in attributes) if isinstance(attributes, list) and attributes else ("shape", "color")
-    return workload_report(scene, names)
-
-
-def outlook_unknown(loaded: Loaded) -> Outlook:
-    """The indicator when the flow is not here to look ahead with: the scene's clutter only."""
+def outlook_unknown(loaded: Loaded, locale: str | None = None) -> Outlook:
+    """The indicator when the flow is not here to look ahead with: the scene's clutter only (its
+    category as the server sent it, in ``locale``'s words)."""
     from itr_engine.metrics import category
 
     sc = loaded.workload.scene_clutter
-    scat = category(sc.category.level if sc else 1)
+    scat = sc.category.localized(locale) if sc else category(1, locale)
     return Outlook(sc.value if sc else 0.0, scat.level, 0.0, 1, "not known here (the server's flow)",
                    category(1).color, scat.color, scat.words if sc else "no objects")

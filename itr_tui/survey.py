@@ -22,11 +22,9 @@ from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
 from textual.widgets import Button, Footer, Header, Input, RichLog, Static
 
-from itr_engine import Engine, ItrError, Scene, Session
+from itr_engine import Engine, ItrError, Scene, Session, image_files
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
-from itr_engine.files import image_files
-from itr_engine.metrics import thesis_categories
-from itr_engine.metrics.survey_file import SurveyFile
+from itr_engine.metrics import SurveyFile, thesis_categories
 
 from .picture import Marks, Picture
 from .thumbnail import Thumbnail

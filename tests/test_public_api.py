@@ -18,6 +18,9 @@ EXPECTED = {
     "FlowValidationError", "ImageError", "ItrError", "Option", "PluginError", "Problem", "Prompt", "ProtocolError",
     "RequestError", "Result", "Scene", "SceneError", "SceneObject", "ScriptError", "Session", "SessionError",
     "StoreError", "describe", "position",
+    # what the front ends need (docs/api.md)
+    "IMAGE_SUFFIXES", "hear_command", "image_files", "is_scene_file", "more_options", "name_of", "read_scene",
+    "shows_options", "source_of", "what_it_is", "word",
 }
 
 
@@ -30,8 +33,44 @@ def test_all_is_the_contract() -> None:
 def test_perception_surface() -> None:
     import itr_engine.perception as perception
 
-    assert set(perception.__all__) == {"Frame", "Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image",
-                                       "perceive", "perceiver", "render_scene"}
+    assert set(perception.__all__) == {"Frame", "Perceiver", "decode_image", "draw_scene", "generate_scene",
+                                       "load_frame", "load_image", "perceive", "perceiver", "render_scene"}
+
+
+def test_front_end_surfaces() -> None:
+    """What the front ends import of metrics, serve and the defaults (tests/test_import_boundaries.py)."""
+    import itr_engine.defaults as defaults
+    import itr_engine.metrics as metrics
+    import itr_engine.serve as serve
+
+    assert {"THESIS_ATTRIBUTES", "FeatureCongestion", "SurveyFile", "WorkloadReport", "clutter_scale",
+            "flow_workload", "workload_report"} <= set(metrics.__all__)
+    assert {"RESEND", "Client", "Limits", "Server", "open_store", "read_token"} <= set(serve.__all__)
+    assert set(defaults.__all__) == {"DEFAULT_DIALOG", "DEFAULT_EXPIRE", "DEFAULT_PERCEPTION", "IDLE",
+                                     "MAX_CONNECTIONS", "REQUEST_TIMEOUT", "STOP_GRACE", "default_store", "state_dir"}
+
+
+def test_what_a_front_end_shows_of_a_prompt() -> None:
+    """A choose or menu prompt's options are buttons (with "none of these" after a choose's);
+    an attribute question's are not, and a kind not known here shows none."""
+    from itr_engine import more_options, shows_options
+    from itr_engine.inquiry import KindName
+
+    assert shows_options(Prompt(KindName("choose"), "which?")) and shows_options(Prompt(KindName("menu"), "?"))
+    assert more_options(Prompt(KindName("choose"), "which?")) == (("none", "none of these"),)
+    assert more_options(Prompt(KindName("menu"), "?")) == ()
+    for kind in ("shape", "color", "confirm", "location", "a plug-in kind of a server"):
+        assert not shows_options(Prompt(KindName(kind), "?")) and more_options(Prompt(KindName(kind), "?")) == ()
+
+
+def test_the_engine_says_its_locales() -> None:
+    import pytest
+
+    engine = Engine.from_yaml("adaptive")
+    assert set(engine.locales) == {"en", "es", "fr"}
+    assert engine.check_locale(None) == "en" and engine.check_locale("fr") == "fr"
+    with pytest.raises(itr_engine.SessionError, match=r"has no locale 'de'.*it has: en"):
+        engine.check_locale("de")
 
 
 def test_importing_the_package_does_not_import_opencv() -> None:

@@ -49,15 +49,14 @@ def add_commands(sub: Any) -> None:
 
 def _workloads(survey: Any, folder: Path, dialog: str, backend: str) -> dict[tuple[str, int], float]:
     """W of each object the survey has questions for, its scene read from ``folder``."""
-    from ..engine import Engine
-    from ..metrics import flow_attributes, scene_workload
-    from ..sources import read_scene
+    from .. import Engine, read_scene
+    from ..metrics import flow_workload
 
     engine = Engine.from_yaml(dialog)
     out: dict[tuple[str, int], float] = {}
     for image in sorted({k[0] for k in survey.questions}):
         scene = read_scene(str(folder / image), backend=backend)
-        ws = {o["id"]: o["W"] for o in scene_workload(scene, flow_attributes(engine.flow.spec, scene))["objects"]}
+        ws = {o.id: o.W for o in flow_workload(scene, engine).objects}
         out.update({(image, obj): ws[obj] for (img, obj) in survey.questions if img == image and obj in ws})
     return out
 
@@ -69,8 +68,8 @@ def cmd_calibrate(args: argparse.Namespace, out: TextIO) -> int:
     if args.fc:
         fc = read_fc(args.fc)
     else:
-        from ..files import image_files
-        from ..metrics.congestion import FeatureCongestion
+        from .. import image_files
+        from ..metrics import FeatureCongestion
 
         folder = Path(args.images)
         if not folder.is_dir():

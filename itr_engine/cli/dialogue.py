@@ -13,8 +13,7 @@ from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..errors import ItrError
 
 if TYPE_CHECKING:
-    from ..prompts import Prompt
-    from ..session import Session
+    from .. import Prompt, Session
 
 __all__ = ["add_commands"]
 
@@ -48,8 +47,7 @@ def _show(prompt: Prompt, out: TextIO) -> None:
 
 
 def cmd_chat(args: argparse.Namespace, stdin: TextIO, out: TextIO) -> int:
-    from ..engine import Engine
-    from ..sources import read_scene, source_of
+    from .. import Engine, read_scene, source_of
 
     engine = Engine.from_yaml(args.dialog)
     scene = read_scene(source_of(args.scene), backend=args.backend)

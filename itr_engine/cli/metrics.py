@@ -10,9 +10,9 @@ import time
 from pathlib import Path
 from typing import Any, TextIO
 
+from .. import IMAGE_SUFFIXES
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 from ..errors import ImageError, ItrError
-from ..files import IMAGE_SUFFIXES
 from ..progress import progress
 
 __all__ = ["IMAGE_SUFFIXES", "add_commands", "cmd_clutter", "cmd_reproduce", "cmd_workload"]
@@ -67,13 +67,16 @@ def _attributes(args: argparse.Namespace) -> tuple[str, ...] | None:
 
 
 def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
-    from ..descriptions import describe
-    from ..engine import Engine
-    from ..metrics import category, flow_workload, format_w, load_categories
-    from ..metrics.predict import predict_questions
-    from ..metrics.report import THESIS_ATTRIBUTES
-    from ..metrics.workload import workload_report
-    from ..sources import read_scene, source_of
+    from .. import Engine, describe, read_scene, source_of
+    from ..metrics import (
+        THESIS_ATTRIBUTES,
+        category,
+        flow_workload,
+        format_w,
+        load_categories,
+        predict_questions,
+        workload_report,
+    )
 
     categories = load_categories(args.categories)
     scene = read_scene(source_of(args.scene), backend=args.backend)
@@ -128,14 +131,14 @@ def _columns(rows: list[list[str]], *, left: set[int]) -> list[str]:
 
 def _measure(path: str, unit_gain: bool) -> dict[str, Any]:
     """An image file's Feature Congestion; a scene JSON's, on the scene drawn as ``itr tui`` draws it."""
-    from ..metrics.congestion import FeatureCongestion
-    from ..sources import is_scene_file
+    from .. import is_scene_file
+    from ..metrics import FeatureCongestion
 
     t0 = time.perf_counter()
     image: Any = path
     if is_scene_file(path):
+        from .. import Scene
         from ..perception import render_scene
-        from ..scene import Scene
 
         image = render_scene(Scene.load(path))
     result = FeatureCongestion(unit_gain=unit_gain).measure(None, image)
@@ -146,7 +149,7 @@ def _digest(path: Path) -> str | None:
     """The SHA-256 of an image file (None for a scene JSON, drawn, never a reference image)."""
     import hashlib
 
-    from ..sources import is_scene_file
+    from .. import is_scene_file
 
     return None if is_scene_file(str(path)) else hashlib.sha256(path.read_bytes()).hexdigest()
 
@@ -172,7 +175,7 @@ def _categories(args: argparse.Namespace) -> Any:
     command a person waits for)."""
     if args.categories is None:
         return None
-    from ..metrics.categories import load_categories
+    from ..metrics import load_categories
 
     return load_categories(args.categories)
 
@@ -181,7 +184,7 @@ def cmd_clutter(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
     src = Path(args.image)
     categories = _categories(args)
     if not src.is_dir():
-        from ..metrics.scale import clutter_scale
+        from ..metrics import clutter_scale
 
         result = _measure(str(src), args.unit_gain)
 

@@ -67,7 +67,7 @@ def _point(text: str) -> tuple[int, int]:
 
 
 def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
-    from ..descriptions import what_it_is
+    from .. import what_it_is
     from ..plugins import load_plugins
 
     if args.list:
@@ -81,13 +81,13 @@ def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
         args.usage("give an IMAGE, VIDEO or CAMERA index (or --list for the installed backends)")
     if args.labels and not args.detections:
         args.usage("--labels names the classes of --detections; give --detections FILE too")
-    from ..perception.backends import perceive
-    from ..sources import source_of
+    from .. import source_of
+    from ..perception import perceive
 
     source = source_of(args.image)
     if args.detections:
+        from .. import Scene
         from ..perception import load_frame
-        from ..scene import Scene
 
         scene = Scene.from_detections(args.detections, args.labels, load_frame(source), min_score=args.min_score,
                                       nms_iou=args.nms, source=str(args.image))

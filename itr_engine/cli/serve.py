@@ -68,10 +68,7 @@ def _home(path: Path) -> str:
 
 def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
 
-    from ..serve.lines import Limits
-    from ..serve.server import Server
-    from ..serve.store import open_store
-    from ..serve.transport import read_token, serve_stdio, serve_tcp, serve_unix
+    from ..serve import Limits, Server, open_store, read_token, serve_stdio, serve_tcp, serve_unix
 
     if not 0 < args.timeout <= 3600:
         args.usage("--timeout is a number of seconds above 0 and at most 3600")

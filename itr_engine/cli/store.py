@@ -37,7 +37,7 @@ def add_commands(sub: Any) -> None:
 def _open(spec: str | None, expire: float | None = None) -> Any:
     from pathlib import Path
 
-    from ..serve.store import SQLiteStore
+    from ..serve import SQLiteStore
 
     if spec is not None and (spec.startswith(("redis://", "rediss://", "unix://")) or spec == "memory"):
         raise ItrError("only a SQLite store is checked or backed up here; for Redis use its own BGSAVE / "

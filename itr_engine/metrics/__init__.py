@@ -17,10 +17,12 @@ from ..lazy import exports
 if TYPE_CHECKING:
     from .base import Metric, measure
     from .categories import Categories, load_categories, read_categories, thesis_categories
-    from .congestion import feature_congestion
+    from .congestion import FeatureCongestion, feature_congestion
     from .predict import expected_questions, flow_attributes, flow_workload, mean_expected, predict_questions
-    from .report import Clutter, ObjectWorkload, WorkloadReport, format_w
+    from .report import THESIS_ATTRIBUTES, Clutter, ObjectWorkload, WorkloadReport, format_w
     from .reproduction import reproduce
+    from .scale import clutter_scale
+    from .survey_file import SurveyFile
     from .tables import Category, category, fc_category, noq_category, workload_category
     from .workload import scene_workload, workload_report
 
@@ -31,9 +33,13 @@ _HOMES = {"Metric": "base", "measure": "base", "Categories": "categories", "load
           "predict_questions": "predict", "Clutter": "report", "ObjectWorkload": "report", "WorkloadReport": "report",
           "format_w": "report", "reproduce": "reproduction",
           "Category": "tables", "category": "tables", "noq_category": "tables", "workload_category": "tables",
-          "scene_workload": "workload", "workload_report": "workload"}
+          "scene_workload": "workload", "workload_report": "workload",
+          # for front ends (docs/api.md)
+          "FeatureCongestion": "congestion", "THESIS_ATTRIBUTES": "report", "clutter_scale": "scale",
+          "SurveyFile": "survey_file"}
 
-__all__ = ["Categories", "Category", "Clutter", "Metric", "ObjectWorkload", "WorkloadReport", "category",
+__all__ = ["THESIS_ATTRIBUTES", "Categories", "Category", "Clutter", "FeatureCongestion", "Metric", "ObjectWorkload",
+           "SurveyFile", "WorkloadReport", "category", "clutter_scale",
            "expected_questions", "fc_category", "feature_congestion", "flow_attributes", "flow_workload", "format_w",
            "load_categories", "mean_expected", "measure", "noq_category", "predict_questions", "read_categories",
            "reproduce", "scene_workload", "thesis_categories", "workload_category", "workload_report"]

@@ -8,7 +8,7 @@ from __future__ import annotations
 import bisect
 import itertools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -19,6 +19,7 @@ import yaml
 from ..errors import CategoriesError
 from ..files import read_text_capped
 from ..yaml12 import Yaml12Loader, _FastLoader, load_yaml12
+from .checked import Fields
 
 __all__ = ["FORMAT", "LEVELS", "Categories", "Category", "load_categories", "read_categories", "thesis_categories"]
 
@@ -56,12 +57,47 @@ class Category:
         return {"level": self.level, "words": self.words, "object_words": self.object_words, "color": self.color,
                 "sentence": self.sentence}
 
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "a category") -> Category:
+        """The inverse of :meth:`to_dict`, checked (a category that came as JSON, say in the
+        protocol's ``workload``): ``to_dict()`` of what it gives is ``data`` again."""
+        f = Fields(data, where, ("level", "words", "object_words", "color", "sentence"))
+        short, colon, rest = f.text("sentence").partition(": ")
+        questions, with_, by = rest.partition(" questions with ")
+        if not colon or not with_:
+            raise f.bad(f"sentence is not 'SHORT: N questions with METHOD': {f.data['sentence'][:80]!r}")
+        said = f.text("object_words")
+        single_out = next((s for s in _single_outs() if said.endswith(f" {s}")), None)
+        if single_out is None:
+            raise f.bad(f"object_words does not end with what a level says of an object ({_single_outs()[0]!r}, "
+                        f"...): {said[:80]!r}")
+        return cls(f.integer("level", min(LEVELS), max(LEVELS)), f.text("words"), short, f.text("color"), questions,
+                   by, said.removesuffix(f" {single_out}"), single_out)
+
+    def localized(self, locale: str | None) -> Category:
+        """This level's words in ``locale`` (``data/category_words.yaml``; what the locale leaves
+        out stays as it is): the colour, the questions and the short word stay the categories
+        file's. English (``None``) gives the English object words."""
+        words = _words()
+        there = words.get("locales", {}).get(locale or "en", {})
+        own = there.get("levels", {}).get(self.level, {})
+        return replace(self, words=str(own.get("words", self.words)),
+                       object=str(own.get("object", words["objects"][self.level])),
+                       single_out=str(there.get("single_out", words["single_out"])))
+
 
 @lru_cache(maxsize=1)
 def _words() -> dict[str, Any]:
     """``data/category_words.yaml``: what a level says of one object, and the words in other languages."""
     text = resources.files("itr_engine").joinpath("data/category_words.yaml").read_text("utf-8")
     return cast(dict[str, Any], load_yaml12(text))
+
+
+def _single_outs() -> tuple[str, ...]:
+    """What follows a level's word for one object, in every locale ("to single out" first)."""
+    words = _words()
+    return (str(words["single_out"]), *(str(v["single_out"]) for v in words.get("locales", {}).values()
+                                        if "single_out" in v))
 
 
 def _half_up(x: float) -> int:
@@ -89,12 +125,7 @@ class Categories:
         info = self.levels[level]
         lo, hi = self.questions[level]
         said = f"{lo:g} or more" if level == max(self.questions) else f"{lo:g}-{hi:g}" if lo != hi else f"{lo:g}"
-        words = _words()
-        there = words.get("locales", {}).get(locale or "en", {})
-        own = there.get("levels", {}).get(level, {})
-        return Category(level, str(own.get("words", info["words"])), info["short"], info["color"], said,
-                        self.questions_by, str(own.get("object", words["objects"][level])),
-                        str(there.get("single_out", words["single_out"])))
+        return Category(level, info["words"], info["short"], info["color"], said, self.questions_by).localized(locale)
 
     def fc_levels(self, value: float) -> list[int]:
         """The levels whose Feature Congestion range holds ``value`` (Table 8; they overlap)."""

@@ -19,7 +19,7 @@ from ..simulate import play
 from .asked import flow_attributes
 from .calibration import half_up
 from .categories import Categories
-from .workload import scene_workload
+from .workload import workload_report
 
 if TYPE_CHECKING:
     from ..session import Host, Session
@@ -59,8 +59,8 @@ def outlook(host: Host, session: Session, categories: Categories) -> Outlook:
     ids = list(session.candidates)
     scene = session.scene
     among = Scene(scene.width, scene.height, [scene.by_id(i) for i in ids])
-    report = scene_workload(among, flow_attributes(host.flow.spec, among), categories=categories) if ids else {}
-    levels = sorted(o["category"]["level"] for o in report.get("objects", []))
+    report = workload_report(among, flow_attributes(host.flow.spec, among), categories=categories) if ids else None
+    levels = sorted(o.category.level for o in report.objects) if report is not None else []
     expected = expected_for(host, session)
     questions = half_up(statistics.median(expected.values())) if expected else 0
     return Outlook(len(ids), statistics.median_low(levels) if levels else 1, questions)

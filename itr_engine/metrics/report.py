@@ -3,7 +3,8 @@
 A :class:`WorkloadReport` holds one :class:`ObjectWorkload` per object (thesis Equations 1, 2,
 4 and 5 over the attributes a flow asks about) and the scene's two clutter figures
 (:class:`Clutter`: Equation 3 and the averaged object clutter, Section 3.5.2). Every value is
-frozen; ``to_dict()`` gives the JSON of ``itr workload --json`` and the protocol's ``workload``.
+frozen; ``to_dict()`` gives the JSON of ``itr workload --json`` and the protocol's ``workload``,
+and ``from_dict()`` reads it back, checked (the remote app decodes the server's report).
 :func:`format_w` writes a workload for a person (W = e^C grows past millions).
 """
 
@@ -11,9 +12,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 from typing import Any
 
 from .categories import Category
+from .checked import Fields
 
 __all__ = ["THESIS_ATTRIBUTES", "Clutter", "ObjectWorkload", "WorkloadReport", "format_w"]
 
@@ -66,6 +69,28 @@ class ObjectWorkload:
             out["shared"] = dict(self.shared)
         return out
 
+    @classmethod
+    def from_dict(cls, data: Any, attributes: tuple[str, ...] = THESIS_ATTRIBUTES,
+                  where: str = "an object's workload") -> ObjectWorkload:
+        """The inverse of :meth:`to_dict` for figures over ``attributes``, checked: ``shared`` as
+        given (the thesis' shape and colour: from ``s`` and ``h``), and agreeing with ``s`` and ``h``."""
+        thesis = attributes == THESIS_ATTRIBUTES
+        f = Fields(data, where, ("id", "shape", "color", "alpha", "s", "h", "V", "E", "C", "W", "category",
+                                 *(() if thesis else ("shared",))))
+        s, h = f.integer("s", 1), f.integer("h", 1)
+        if thesis:
+            shared = {"shape": s, "color": h}
+        else:
+            given = Fields(data["shared"], f"{where}.shared", attributes)
+            if set(given.data) != set(attributes):
+                raise given.bad(f"names {sorted(given.data)}, not the report's attributes {list(attributes)}")
+            shared = {a: given.integer(a, 1) for a in attributes}
+            if (shared.get("shape", 1), shared.get("color", 1)) != (s, h):
+                raise f.bad(f"s and h ({s}, {h}) disagree with shared {shared}")
+        return cls(f.integer("id"), f.text("shape"), f.text("color"), f.integer("alpha", 0),
+                   MappingProxyType(shared), f.number("V"), f.number("E"), f.number("C"), f.number("W"),
+                   Category.from_dict(data["category"], f"{where}.category"))
+
 
 @dataclass(frozen=True)
 class Clutter:
@@ -76,6 +101,12 @@ class Clutter:
 
     def to_dict(self) -> dict[str, Any]:
         return {"value": self.value, "category": self.category.to_dict()}
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "a clutter figure") -> Clutter:
+        """The inverse of :meth:`to_dict`, checked."""
+        f = Fields(data, where, ("value", "category"))
+        return cls(f.number("value"), Category.from_dict(data["category"], f"{where}.category"))
 
 
 @dataclass(frozen=True)
@@ -101,3 +132,20 @@ class WorkloadReport:
             out["scene_clutter"] = self.scene_clutter.to_dict()
             out["averaged_object_clutter"] = self.averaged_object_clutter.to_dict()
         return out
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "a workload report") -> WorkloadReport:
+        """The inverse of :meth:`to_dict`, checked (a report that came as JSON: the protocol's
+        ``workload``, ``itr workload --json``); ``to_dict()`` of what it gives is ``data`` again,
+        keys it does not know left out. An :class:`~itr_engine.ItrError` says what is wrong, and where."""
+        f = Fields(data, where, ("objects", "attributes"))
+        attributes = f.texts("attributes")
+        objects = tuple(ObjectWorkload.from_dict(o, attributes, f"{where}: objects[{i}]")
+                        for i, o in enumerate(f.items("objects")))
+        if len({o.id for o in objects}) != len(objects):
+            raise f.bad("an object id is given twice")
+        if not objects:
+            return cls(attributes, (), None, None)
+        clutter = Fields(data, where, ("scene_clutter", "averaged_object_clutter"))
+        return cls(attributes, objects, Clutter.from_dict(clutter.data["scene_clutter"], f"{where}: scene_clutter"),
+                   Clutter.from_dict(clutter.data["averaged_object_clutter"], f"{where}: averaged_object_clutter"))

@@ -16,14 +16,14 @@ if TYPE_CHECKING:
     from .base import Frame, Perceiver
     from .draw import draw_scene
     from .generate import generate_scene, render_scene
-    from .image import load_frame, load_image
+    from .image import decode_image, load_frame, load_image
 
 _HOMES = {"perceive": "backends", "perceiver": "backends",
           "Frame": "base", "Perceiver": "base", "draw_scene": "draw", "generate_scene": "generate",
           "render_scene": "generate",
-          "load_frame": "image", "load_image": "image"}
+          "load_frame": "image", "load_image": "image", "decode_image": "image"}
 
-__all__ = ["Frame", "Perceiver", "draw_scene", "generate_scene", "load_frame", "load_image", "perceive", "perceiver",
-           "render_scene"]
+__all__ = ["Frame", "Perceiver", "decode_image", "draw_scene", "generate_scene", "load_frame", "load_image", "perceive",
+           "perceiver", "render_scene"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

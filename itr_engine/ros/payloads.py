@@ -84,13 +84,14 @@ def candidates(state: dict[str, Any], turn: int, scene: Scene) -> dict[str, Any]
 
 
 def workload(sid: str, scene: Scene, attributes: tuple[str, ...]) -> dict[str, Any]:
-    from ..metrics import scene_workload
+    from ..metrics import workload_report
 
-    report = scene_workload(scene, attributes)
-    objects = [{"id": o["id"], "detection_id": scene.by_id(o["id"]).detection_id, "W": o["W"],
-                "category": o["category"]} for o in report["objects"]]
+    report = workload_report(scene, attributes)
+    objects = [{"id": o.id, "detection_id": scene.by_id(o.id).detection_id, "W": o.W,
+                "category": o.category.to_dict()} for o in report.objects]
+    clutter = {"scene_clutter": report.scene_clutter, "averaged_object_clutter": report.averaged_object_clutter}
     return {"session": sid, "attributes": list(attributes), "objects": objects,
-            **{k: report[k] for k in ("scene_clutter", "averaged_object_clutter") if k in report}}
+            **{k: c.to_dict() for k, c in clutter.items() if c is not None}}
 
 
 def error(exc: ItrError, topic: str) -> dict[str, Any]:

@@ -11,18 +11,19 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
-    from .client import Client
+    from .client import RESEND, Client
+    from .lines import Limits
     from .server import Server
     from .store import MemoryStore, RedisStore, SessionStore, SQLiteStore, open_store
     from .transport import read_token, serve_stdio, serve_tcp, serve_unix
 
-_HOMES = {"Client": "client", "Server": "server", "read_token": "transport", "serve_stdio": "transport",
-          "serve_tcp": "transport",
+_HOMES = {"Client": "client", "RESEND": "client", "Server": "server", "read_token": "transport",
+          "serve_stdio": "transport", "serve_tcp": "transport",
           "serve_unix": "transport",
           "MemoryStore": "store", "RedisStore": "store", "SQLiteStore": "store", "SessionStore": "store",
-          "open_store": "store"}
+          "open_store": "store", "Limits": "lines"}
 
-__all__ = ["Client", "MemoryStore", "RedisStore", "SQLiteStore", "Server", "SessionStore", "open_store",
-           "read_token", "serve_stdio", "serve_tcp", "serve_unix"]
+__all__ = ["RESEND", "Client", "Limits", "MemoryStore", "RedisStore", "SQLiteStore", "Server", "SessionStore",
+           "open_store", "read_token", "serve_stdio", "serve_tcp", "serve_unix"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

@@ -15,13 +15,11 @@ import threading
 from pathlib import Path
 from typing import Any
 
+from .. import Engine, Scene, Session
 from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
-from ..engine import Engine
 from ..errors import ItrError, RequestError
 from ..limits import big_call
-from ..perception.backends import perceive
-from ..scene import Scene
-from ..session import Session
+from ..perception import perceive
 from . import views
 from .connection import MAX_PER_CONNECTION, Connection
 from .sessions import Sessions
@@ -71,7 +69,7 @@ def _inline_image(text: str) -> Any:
     import base64
     import binascii
 
-    from ..perception.image import decode_image
+    from ..perception import decode_image
 
     if len(text) > MAX_INLINE_IMAGE * 4 // 3 + 4:
         raise RequestError("too_large", f"an inline image is at most {MAX_INLINE_IMAGE} bytes")
@@ -236,7 +234,7 @@ class Server:
             return Scene.from_dict(request[key], source="request")
         ref = self._picture(request, key)
         if frames is not None:  # read once: perceived, and kept (a camera's next frame would differ)
-            from ..perception.image import load_frame
+            from ..perception import load_frame
 
             ref = load_frame(ref, frame=-1 if key == "video" else None)
             frames.append(ref)
@@ -265,7 +263,7 @@ class Server:
                                "'camera' or 'video'), or with 'width' and 'height'")
         picture = None
         if sources:
-            from ..perception.image import load_frame
+            from ..perception import load_frame
 
             picture = load_frame(self._picture(request, sources[0]), frame=-1 if sources[0] == "video" else None)
             if frames is not None:

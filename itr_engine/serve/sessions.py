@@ -27,11 +27,9 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
-from ..engine import Engine
+from .. import Engine, Scene, Session
 from ..errors import ItrError, RequestError, SessionError
 from ..phrases import phrase
-from ..scene import Scene
-from ..session import Session
 from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
 
 __all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]

@@ -79,7 +79,7 @@ def _count(request: dict[str, Any], name: str, low: int, high: int, default: int
 
 def op_view(server: Server, request: dict[str, Any]) -> dict[str, Any]:
     """The ``view`` op: one session as a screen shows it (see docs/protocol.md)."""
-    from ..metrics import flow_attributes, scene_workload
+    from ..metrics import flow_workload
 
     sid = server._sid(request)
     since = _count(request, "since", 0, 10**9, None)
@@ -94,7 +94,7 @@ def op_view(server: Server, request: dict[str, Any]) -> dict[str, Any]:
         snapshot = session.to_dict()
         reply = {**server._state(sid, session), "turn": turn, "flow": live.flow, "locale": snapshot.get("locale"),
                  "scene": scene.to_dict(),
-                 "workload": scene_workload(scene, flow_attributes(server.engine(live.flow).flow.spec, scene)),
+                 "workload": flow_workload(scene, server.engine(live.flow)).to_dict(),
                  "history": [{"role": e["role"], "text": e["text"]} for e in session.transcript]}
     if with_snapshot:
         reply["snapshot"] = snapshot

@@ -6,14 +6,26 @@ from __future__ import annotations
 import dataclasses
 import json
 import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, cast
 
 import pytest
 
-from itr_engine import Engine, Scene
+from itr_engine import Engine, ItrError, Scene
 from itr_engine.flow.load import load_flow
-from itr_engine.metrics import WorkloadReport, category, flow_workload, format_w, scene_workload
+from itr_engine.metrics import (
+    Category,
+    WorkloadReport,
+    category,
+    flow_workload,
+    format_w,
+    load_categories,
+    scene_workload,
+    thesis_categories,
+)
 
-from ..conftest import SCENES
+from ..conftest import ROOT, SCENES
 
 
 def test_format_w_stays_short_and_readable() -> None:
@@ -60,3 +72,74 @@ def test_category_words_for_a_scene_and_for_an_object_in_each_locale() -> None:
     assert category(5, "fr").object_words == "très difficile à distinguer"
     assert category(1, "es").words == "Nada recargada" and category(1, "es").color == category(1).color
     assert category(3, "de").words == "Very Cluttered"  # a locale with no words: English
+
+
+# -- the report read back from its JSON (the remote app decodes the server's) ------------------------
+STRICT = ROOT / "tests" / "conversations" / "flows" / "strict_categories.yaml"
+
+
+@pytest.mark.parametrize(("scene", "flow", "categories"), [
+    ("figure26.json", "thesis", None), ("kitchen_01.json", "kitchen", None), ("kitchen_table.json", "adaptive", STRICT),
+])
+def test_a_report_comes_back_from_its_json_as_it_was(scene: str, flow: str, categories: Path | None) -> None:
+    engine = Engine.from_yaml(flow, categories=categories)
+    report = flow_workload(Scene.load(SCENES / scene), engine)
+    data = json.loads(json.dumps(report.to_dict()))
+    back = WorkloadReport.from_dict(data)
+    assert back == report and back.to_dict() == data
+    assert json.dumps(back.to_dict()) == json.dumps(report.to_dict())  # byte for byte
+    empty = flow_workload(Scene(width=10, height=10), engine)
+    assert WorkloadReport.from_dict(json.loads(json.dumps(empty.to_dict()))) == empty
+
+
+def test_a_category_comes_back_from_its_json_in_any_locale() -> None:
+    for cats in (thesis_categories(), load_categories(STRICT)):
+        for level in (1, 2, 3, 4, 5):
+            for locale in (None, "fr", "es"):
+                cat = cats.category(level, locale)
+                assert Category.from_dict(json.loads(json.dumps(cat.to_dict()))) == cat
+
+
+def test_a_category_in_a_locale_keeps_its_files_level_colour_and_questions() -> None:
+    strict = load_categories(STRICT)
+    for cats in (thesis_categories(), strict):
+        for level in (1, 2, 3, 4, 5):
+            for locale in (None, "en", "fr", "es", "de"):
+                assert cats.category(level).localized(locale) == cats.category(level, locale)
+    fr = strict.category(5).localized("fr")
+    assert fr.object_words == "très difficile à distinguer" and fr.color == strict.category(5).color
+    assert fr.questions == strict.category(5).questions and "a survey's dialogues" in fr.sentence
+
+
+def _report() -> dict[str, Any]:
+    report = flow_workload(Scene.load(SCENES / "kitchen_01.json"), "kitchen")
+    return cast(dict[str, Any], json.loads(json.dumps(report.to_dict())))
+
+
+@pytest.mark.parametrize(("change", "said"), [
+    (lambda d: d.pop("attributes"), "a workload report: is missing attributes"),
+    (lambda d: d.update(objects={}), "a workload report: objects must be a list, not dict"),
+    (lambda d: d["objects"].__setitem__(1, 7), r"objects\[1\]: must be a JSON object, not int"),
+    (lambda d: d["objects"][0]["category"].update(level=7), r"objects\[0\].category: level must be a whole number "
+                                                           "from 1 to 5, not '7'"),
+    (lambda d: d["objects"][0]["category"].update(level=True), r"objects\[0\].category: level must be a whole"),
+    (lambda d: d["objects"][0].update(W="big"), r"objects\[0\]: W must be a number, not 'big'"),
+    (lambda d: d["objects"][0]["shared"].pop("category"), r"objects\[0\].shared: is missing category"),
+    (lambda d: d["objects"][0]["shared"].update(weight=2), r"objects\[0\].shared: names \['category', 'color', "
+                                                           r"'material', 'size', 'weight'\], not the report's"),
+    (lambda d: d["objects"][0].update(h=99), r"objects\[0\]: s and h \(1, 99\) disagree with shared"),
+    (lambda d: d["objects"][1].update(id=d["objects"][0]["id"]), "an object id is given twice"),
+    (lambda d: d.pop("scene_clutter"), "a workload report: is missing scene_clutter"),
+    (lambda d: d["scene_clutter"]["category"].update(sentence="hard"), r"scene_clutter.category: sentence is not "
+                                                                       "'SHORT: N questions with METHOD'"),
+    (lambda d: d["averaged_object_clutter"]["category"].update(object_words="hard"),
+     "averaged_object_clutter.category: object_words does not end with what a level says of an object"),
+])
+def test_a_report_that_is_not_one_is_refused_saying_where(change: Callable[[dict[str, Any]], object],
+                                                           said: str) -> None:
+    data = _report()
+    change(data)
+    with pytest.raises(ItrError, match=said):
+        WorkloadReport.from_dict(data)
+    with pytest.raises(ItrError, match="a workload report: must be a JSON object, not list"):
+        WorkloadReport.from_dict([])

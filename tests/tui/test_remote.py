@@ -7,12 +7,15 @@ import json
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
 import pytest
 from textual.coordinate import Coordinate
 from textual.widgets import DataTable, Input, RichLog, Static
 
 from itr_engine import ItrError
 from itr_tui.launch import main as tui_main
+from itr_tui.model import Loaded
+from itr_tui.picture import Picture
 from itr_tui.remote import ATTACH, Link, Remote, parse_url
 from itr_tui.remote_app import RemoteApp
 
@@ -293,3 +296,31 @@ async def test_a_session_of_a_tiny_scene_is_shown_and_answered(robot: Robot, siz
         await _say(pilot, app, "red")
         await _until(pilot, lambda: app.session is not None and app.session.prompt.text != question)
     assert _stored(robot, sid)["turn"] == 1
+
+
+def test_the_servers_workload_report_is_decoded_not_worked_out_again(robot: Robot) -> None:
+    """The figures shown are the server's (its categories, not this machine's): a level and colour
+    the server sends are the ones the list shows; a report that is not one is refused, said."""
+    from itr_engine import Scene
+    from itr_engine.metrics import WorkloadReport
+    from itr_tui.model import rows_for
+    from itr_tui.remote import _workload
+
+    with robot.client() as other:
+        sid = other.request("start", scene=Scene.load(SCENES / "figure6.json").to_dict())["session"]
+        view = other.request("view", session=sid, frame=False)
+    scene = Scene.from_dict(view["scene"])
+    assert _workload(view, scene) == WorkloadReport.from_dict(view["workload"])
+    sent = view["workload"]["objects"][0]
+    sent["category"] = {**sent["category"], "level": 5, "color": "#123456"}  # a calibrated server's, say
+    report = _workload(view, scene)
+    assert report.by_id(sent["id"]).category.color == "#123456"
+    loaded = Loaded("server", Picture(np.zeros((8, 8, 3), np.uint8)), scene, report)
+    row = rows_for(loaded, [sent["id"]], "fr")[0]
+    assert (row.level, row.color, row.words) == (5, "#123456", "très difficile")
+    del view["workload"]["objects"][0]
+    with pytest.raises(ItrError, match="not of the objects of its scene"):
+        _workload(view, scene)
+    view["workload"] = {"objects": "none"}
+    with pytest.raises(ItrError, match="the server's workload report: is missing attributes"):
+        _workload(view, scene)

@@ -90,7 +90,8 @@ def cmd_calibrate(args: argparse.Namespace, out: TextIO) -> int:
         raise CategoriesError(f"cannot write it: {exc.strerror or exc}", file=args.out) from exc
     if args.json:
         print(json.dumps({"categories": cal.categories.to_data(), "table8": cal.ranges, "table9": cal.final,
-                          "unmatched": cal.unmatched, "workload": cal.workload}, default=list), file=out)
+                          "unmatched": cal.unmatched, "workload": cal.workload.to_dict() if cal.workload else {}},
+                         default=list), file=out)
         return 0
     print(f"Table 7: {len(cal.images)} images rated ({len(cal.unmatched)} with no Feature Congestion value"
           f"{': ' + ', '.join(cal.unmatched) if cal.unmatched else ''})", file=out)
@@ -108,13 +109,13 @@ def cmd_calibrate(args: argparse.Namespace, out: TextIO) -> int:
         print(f"  {k[:23]:<24}{cal.fc[k]:>8.4f}{level:>3}  (rated {cal.images[k].level})", file=out)
     if cal.workload:
         w = cal.workload
-        print(f"Workload (Tables 10-11) from the questions of {w['objects']} objects:", file=out)
-        for level, (lo, hi) in w["final"].items():
-            note = " (empty: its median W is not above the level below's)" if level in w["empty"] else ""
-            print(f"  {level}  W {lo:.4f} - {hi:.4f}   (median W {w['medians'][level]:.4f} of "
-                  f"{len(w['chosen'].get(level, []))} objects){note}", file=out)
+        print(f"Workload (Tables 10-11) from the questions of {w.objects} objects:", file=out)
+        for level, (lo, hi) in w.final.items():
+            note = " (empty: its median W is not above the level below's)" if level in w.empty else ""
+            print(f"  {level}  W {lo:.4f} - {hi:.4f}   (median W {w.medians[level]:.4f} of "
+                  f"{len(w.chosen.get(level, []))} objects){note}", file=out)
         print("  objects whose W is of their questions' level (Table 12): " + ", ".join(
-            f"level {k} {v:.0f} %" for k, v in w["percent_match"].items()), file=out)
+            f"level {k} {v:.0f} %" for k, v in w.percent_match.items()), file=out)
     print(f"categories written to {args.out} (use it with --categories {args.out})", file=out)
     return 0
 

@@ -16,7 +16,7 @@ import csv
 import math
 import statistics
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -24,8 +24,19 @@ from ..errors import CategoriesError
 from ..files import read_text_capped
 from .categories import LEVELS, Categories, thesis_categories
 
-__all__ = ["RATING_FIELDS", "Agreement", "Calibration", "Survey", "agreement", "calibrate", "half_up",
-           "least_deviation", "read_fc", "read_survey"]
+__all__ = [
+    "RATING_FIELDS",
+    "Agreement",
+    "Calibration",
+    "Survey",
+    "WorkloadCalibration",
+    "agreement",
+    "calibrate",
+    "half_up",
+    "least_deviation",
+    "read_fc",
+    "read_survey",
+]
 
 #: The columns of a survey file (``itr survey`` appends rows; a row is a rating, or with
 #: ``object`` and ``questions`` the questions one object took).
@@ -181,6 +192,28 @@ def read_fc(path: str | Path) -> dict[str, float]:
     return out
 
 
+@dataclass(frozen=True)
+class WorkloadCalibration:
+    """What :func:`calibrate` found for the workload levels (Tables 10-11), from the objects'
+    questions: ``levels`` each object's NOQ level (by ``IMAGE#OBJECT``), ``chosen`` the objects
+    of a level that agree most, ``ranges`` their W, ``medians`` and ``final`` the rising bounds
+    between levels (``empty``: a level left with none), ``percent_match`` Table 12's figure."""
+
+    objects: int
+    chosen: dict[int, list[str]]
+    ranges: dict[int, tuple[float, float]]
+    medians: dict[int, float]
+    filled: list[int]
+    final: dict[int, tuple[float, float]]
+    empty: list[int]
+    levels: dict[str, int]
+    percent_match: dict[int, float]
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON (``itr calibrate --json``'s ``workload``)."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
 @dataclass
 class Calibration:
     """What :func:`calibrate` found, every step kept for the report (Tables 7-9, and 10-11)."""
@@ -193,7 +226,7 @@ class Calibration:
     final: dict[str, int]  # Table 9
     unmatched: list[str]  # rated images with no Feature Congestion value
     categories: Categories
-    workload: dict[str, Any] = field(default_factory=dict)
+    workload: WorkloadCalibration | None = None
 
 
 def calibrate(images: Mapping[str, Agreement], fc: Mapping[str, float], *, base: Categories | None = None,
@@ -219,7 +252,7 @@ def calibrate(images: Mapping[str, Agreement], fc: Mapping[str, float], *, base:
         _calibrate_workload(out, objects, workloads)
     out.categories = replace(out.categories, calibration={"images": len(rated), "raters": max(
         len(a.values) for a in rated.values()), "chosen": {k: v for k, v in chosen.items()},
-        "filled_levels": filled, **({"objects": out.workload["objects"]} if out.workload else {})})
+        "filled_levels": filled, **({"objects": out.workload.objects} if out.workload else {})})
     return out
 
 
@@ -257,6 +290,5 @@ def _calibrate_workload(out: Calibration, objects: Mapping[tuple[str, int], Agre
     match = {level: [calibrated.workload_category(w[k]) == level for k in level_of if level_of[k] == level]
              for level in LEVELS}
     percent = {level: round(100 * sum(m) / len(m), 2) for level, m in match.items() if m}
-    out.workload = {"objects": len(known), "chosen": chosen, "ranges": raw, "medians": medians, "filled": filled,
-                    "final": rising, "empty": empty, "levels": level_of, "percent_match": percent}
+    out.workload = WorkloadCalibration(len(known), chosen, raw, medians, filled, rising, empty, level_of, percent)
     out.categories = calibrated

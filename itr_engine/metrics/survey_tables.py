@@ -105,9 +105,10 @@ def _table10() -> dict[str, Any]:
     w = {(str(r["image"]), i): float(r["W"]) for i, r in enumerate(rows)}
     cal = calibrate(thesis_ratings(), thesis_fc(), objects=objects, workloads=w, source="Appendix B")
     ours = cal.workload
+    assert ours is not None  # (every Appendix B object has its questions and its W)
     printed = thesis_categories().workload
-    return {"ours": {k: list(v) for k, v in ours["final"].items()}, "printed": {k: list(v) for k, v in printed.items()},
-            "percent_match": ours["percent_match"], "printed_percent_match": tables()["table12_percent_match"],
+    return {"ours": {k: list(v) for k, v in ours.final.items()}, "printed": {k: list(v) for k, v in printed.items()},
+            "percent_match": ours.percent_match, "printed_percent_match": tables()["table12_percent_match"],
             "reproduced": False,
             "why_not": "Table 10 was not made from the questions: the thesis cut the sorted distinct workloads at "
                        "the knee of Figure 21's curve (6.82 to 17.81 as level 4, the part below in three); from "

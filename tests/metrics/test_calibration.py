@@ -118,7 +118,7 @@ def test_calibrated_workload_levels_from_questions() -> None:
     cats = cal.categories
     assert [cats.workload_category(w) for w in (1.1, 2.2, 3.5, 11.0, 40.0)] == [1, 2, 3, 4, 5]
     assert cats.category(2).sentence == "moderate: 3-4 questions with the survey's dialogues"
-    assert cal.workload["percent_match"] == {1: 100.0, 2: 100.0, 3: 100.0, 4: 100.0, 5: 100.0}
+    assert cal.workload is not None and cal.workload.percent_match == {1: 100.0, 2: 100.0, 3: 100.0, 4: 100.0, 5: 100.0}
     read_categories(cats.to_yaml(), "again.yaml")  # what it writes reads back
 
 

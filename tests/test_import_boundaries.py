@@ -51,8 +51,6 @@ PINNED: dict[str, dict[str, str]] = {
         "itr_engine.bench": "the benchmarks behind 'itr bench' (never imported by the engine)",
         "itr_engine.flow.load": "'itr flows check' reads a flow file with its positioned errors",
         "itr_engine.flow.graph": "'itr flows graph' draws a flow as Mermaid",
-        "itr_engine.metrics.calibration": "'itr calibrate': a survey and Feature Congestion values to a categories "
-                                          "file",
         "itr_engine.perception.generate": "'itr generate': the thesis' figure scenes and the scene colours",
         "itr_engine.progress": "the progress line of a long command",
         "itr_engine.phrases": "'itr chat' says its result in the session's locale ('3 questions')",

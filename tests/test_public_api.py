@@ -43,8 +43,9 @@ def test_front_end_surfaces() -> None:
     import itr_engine.metrics as metrics
     import itr_engine.serve as serve
 
-    assert {"THESIS_ATTRIBUTES", "FeatureCongestion", "SurveyFile", "WorkloadReport", "clutter_scale",
-            "flow_workload", "workload_report"} <= set(metrics.__all__)
+    assert {"THESIS_ATTRIBUTES", "Calibration", "FeatureCongestion", "SurveyFile", "WorkloadCalibration",
+            "WorkloadReport", "calibrate", "clutter_scale", "flow_workload", "read_fc", "read_survey",
+            "workload_report"} <= set(metrics.__all__)
     assert {"RESEND", "Client", "Limits", "Server", "open_store", "read_token"} <= set(serve.__all__)
     assert set(defaults.__all__) == {"DEFAULT_DIALOG", "DEFAULT_EXPIRE", "DEFAULT_PERCEPTION", "IDLE",
                                      "MAX_CONNECTIONS", "REQUEST_TIMEOUT", "STOP_GRACE", "default_store", "state_dir"}

@@ -62,7 +62,7 @@ def _workloads(survey: Any, folder: Path, dialog: str, backend: str) -> dict[tup
 
 
 def cmd_calibrate(args: argparse.Namespace, out: TextIO) -> int:
-    from ..metrics.calibration import calibrate, read_fc, read_survey
+    from ..metrics import calibrate, read_fc, read_survey
 
     survey = read_survey(args.ratings)
     if args.fc:

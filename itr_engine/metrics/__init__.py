@@ -16,6 +16,7 @@ from ..lazy import exports
 
 if TYPE_CHECKING:
     from .base import Metric, measure
+    from .calibration import Calibration, WorkloadCalibration, calibrate, read_fc, read_survey
     from .categories import Categories, load_categories, read_categories, thesis_categories
     from .congestion import FeatureCongestion, feature_congestion
     from .predict import expected_questions, flow_attributes, flow_workload, mean_expected, predict_questions
@@ -36,12 +37,14 @@ _HOMES = {"Metric": "base", "measure": "base", "Categories": "categories", "load
           "scene_workload": "workload", "workload_report": "workload",
           # for front ends (docs/api.md)
           "FeatureCongestion": "congestion", "THESIS_ATTRIBUTES": "report", "clutter_scale": "scale",
-          "SurveyFile": "survey_file"}
+          "SurveyFile": "survey_file", "Calibration": "calibration", "WorkloadCalibration": "calibration",
+          "calibrate": "calibration", "read_fc": "calibration", "read_survey": "calibration"}
 
-__all__ = ["THESIS_ATTRIBUTES", "Categories", "Category", "Clutter", "FeatureCongestion", "Metric", "ObjectWorkload",
-           "SurveyFile", "WorkloadReport", "category", "clutter_scale",
-           "expected_questions", "fc_category", "feature_congestion", "flow_attributes", "flow_workload", "format_w",
-           "load_categories", "mean_expected", "measure", "noq_category", "predict_questions", "read_categories",
-           "reproduce", "scene_workload", "thesis_categories", "workload_category", "workload_report"]
+__all__ = ["THESIS_ATTRIBUTES", "Calibration", "Categories", "Category", "Clutter", "FeatureCongestion", "Metric",
+           "ObjectWorkload", "SurveyFile", "WorkloadCalibration", "WorkloadReport", "calibrate", "category",
+           "clutter_scale", "expected_questions", "fc_category", "feature_congestion", "flow_attributes",
+           "flow_workload", "format_w", "load_categories", "mean_expected", "measure", "noq_category",
+           "predict_questions", "read_categories", "read_fc", "read_survey", "reproduce", "scene_workload",
+           "thesis_categories", "workload_category", "workload_report"]
 
 __getattr__, __dir__ = exports(__name__, globals(), _HOMES)

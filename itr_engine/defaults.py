@@ -11,8 +11,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["DEFAULT_DIALOG", "DEFAULT_EXPIRE", "DEFAULT_PERCEPTION", "IDLE", "MAX_CONNECTIONS", "REQUEST_TIMEOUT",
-           "STOP_GRACE", "default_store", "state_dir"]
+__all__ = ["DEFAULT_DIALOG", "DEFAULT_EXPIRE", "DEFAULT_PERCEPTION", "DETECTION_MIN_SCORE", "DETECTION_NMS_IOU", "IDLE",
+           "MAX_CONNECTIONS", "REQUEST_TIMEOUT", "STOP_GRACE", "default_store", "state_dir"]
 
 #: The flow a front end runs when none is named: fewest questions (``--dialog thesis`` gives
 #: the thesis method).
@@ -20,6 +20,12 @@ DEFAULT_DIALOG = "adaptive"
 
 #: The perception backend used when none is named.
 DEFAULT_PERCEPTION = "blocks"
+
+#: A scene from a detector's boxes (``Scene.from_detections``, the ROS node's ``min_score`` and
+#: ``nms_iou``): boxes scored below the first are dropped, boxes of one category overlapping by
+#: more than the second (intersection over union) are one object.
+DETECTION_MIN_SCORE = 0.3
+DETECTION_NMS_IOU = 0.5
 
 #: ``itr serve``: seconds one request may take before its client gets a 'timeout' reply, and
 #: seconds the requests in progress get to finish when the server is stopped.

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from .defaults import DETECTION_MIN_SCORE, DETECTION_NMS_IOU
 from .errors import SceneError
 from .files import read_capped
 from .geometry import CONTACT_PX, alpha_for
@@ -38,10 +39,11 @@ MAX_DETECTIONS = 5000
 MAX_FILE = 16 * 2**20
 #: Characters of a detection's own id at most (the scene keeps it as the object's ``detection_id``).
 MAX_REF = 64
-#: Defaults: detections scored below this are dropped; boxes of one category overlapping by
-#: more than this intersection over union are one object (non-maximum suppression).
-MIN_SCORE = 0.3
-NMS_IOU = 0.5
+#: Defaults (named in :mod:`itr_engine.defaults`, which the ROS node's parameters start from):
+#: detections scored below MIN_SCORE are dropped; boxes of one category overlapping by more
+#: than NMS_IOU intersection over union are one object (non-maximum suppression).
+MIN_SCORE = DETECTION_MIN_SCORE
+NMS_IOU = DETECTION_NMS_IOU
 
 
 @dataclass(frozen=True)

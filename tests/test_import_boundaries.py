@@ -38,7 +38,6 @@ PINNED: dict[str, dict[str, str]] = {
     "tui": {},
     "ros": {
         "itr_engine.lazy": "the package's lazy __init__ table",
-        "itr_engine.detections": "the detector's score and overlap defaults the node's parameters start from",
     },
     "serve": {
         "itr_engine.lazy": "the package's lazy __init__ table",

@@ -47,7 +47,8 @@ def test_front_end_surfaces() -> None:
             "WorkloadReport", "calibrate", "clutter_scale", "flow_workload", "read_fc", "read_survey",
             "workload_report"} <= set(metrics.__all__)
     assert {"RESEND", "Client", "Limits", "Server", "open_store", "read_token"} <= set(serve.__all__)
-    assert set(defaults.__all__) == {"DEFAULT_DIALOG", "DEFAULT_EXPIRE", "DEFAULT_PERCEPTION", "IDLE",
+    assert set(defaults.__all__) == {"DEFAULT_DIALOG", "DEFAULT_EXPIRE", "DEFAULT_PERCEPTION", "DETECTION_MIN_SCORE",
+                                     "DETECTION_NMS_IOU", "IDLE",
                                      "MAX_CONNECTIONS", "REQUEST_TIMEOUT", "STOP_GRACE", "default_store", "state_dir"}
 
 

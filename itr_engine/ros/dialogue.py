@@ -20,8 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .. import Scene
-from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
-from ..detections import MIN_SCORE, NMS_IOU
+from ..defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION, DETECTION_MIN_SCORE, DETECTION_NMS_IOU
 from ..errors import RequestError
 from ..serve import Server, SessionStore
 from . import payloads
@@ -49,8 +48,8 @@ class Settings:
     locale: str = ""  # the flow's own when empty
     policy: str = ""  # the flow's own when empty
     backend: str = DEFAULT_PERCEPTION
-    min_score: float = MIN_SCORE
-    nms: float = NMS_IOU
+    min_score: float = DETECTION_MIN_SCORE
+    nms: float = DETECTION_NMS_IOU
     #: seconds detections may lag the latest frame (by stamps; without them, since they came) and
     #: still be used: older ones are a detector's that stopped, and the frame is perceived alone
     max_lag: float = 1.0

@@ -17,21 +17,30 @@ from ..lazy import exports
 if TYPE_CHECKING:
     from .base import Metric as Metric
     from .base import measure as measure
+    from .calibration import Calibration as Calibration
+    from .calibration import WorkloadCalibration as WorkloadCalibration
+    from .calibration import calibrate as calibrate
+    from .calibration import read_fc as read_fc
+    from .calibration import read_survey as read_survey
     from .categories import Categories as Categories
     from .categories import load_categories as load_categories
     from .categories import read_categories as read_categories
     from .categories import thesis_categories as thesis_categories
+    from .congestion import FeatureCongestion as FeatureCongestion
     from .congestion import feature_congestion as feature_congestion
     from .predict import expected_questions as expected_questions
     from .predict import flow_attributes as flow_attributes
     from .predict import flow_workload as flow_workload
     from .predict import mean_expected as mean_expected
     from .predict import predict_questions as predict_questions
+    from .report import THESIS_ATTRIBUTES as THESIS_ATTRIBUTES
     from .report import Clutter as Clutter
     from .report import ObjectWorkload as ObjectWorkload
     from .report import WorkloadReport as WorkloadReport
     from .report import format_w as format_w
     from .reproduction import reproduce as reproduce
+    from .scale import clutter_scale as clutter_scale
+    from .survey_file import SurveyFile as SurveyFile
     from .tables import Category as Category
     from .tables import category as category
     from .tables import fc_category as fc_category

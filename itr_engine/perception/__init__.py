@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from .draw import draw_scene as draw_scene
     from .generate import generate_scene as generate_scene
     from .generate import render_scene as render_scene
+    from .image import decode_image as decode_image
     from .image import load_frame as load_frame
     from .image import load_image as load_image
 

@@ -11,7 +11,9 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
+    from .client import RESEND as RESEND
     from .client import Client as Client
+    from .lines import Limits as Limits
     from .server import Server as Server
     from .store import MemoryStore as MemoryStore
     from .store import RedisStore as RedisStore

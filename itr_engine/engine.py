@@ -9,9 +9,8 @@ from typing import TYPE_CHECKING, Any, cast
 from .defaults import DEFAULT_PERCEPTION
 from .flow.compile import CompiledFlow
 from .flow.load import load_flow, load_flow_text, packaged_flow
-from .plugins import guarded, load_plugin
+from .plugins import PARSERS, POLICIES, Registry, default_registry, guarded
 from .policies.base import Policy
-from .reference.parse import GROUP as PARSERS
 from .reference.parse import ReferenceParser
 from .scene import Scene
 from .session import Session
@@ -22,7 +21,6 @@ if TYPE_CHECKING:
 __all__ = ["Engine"]
 
 DEFAULT_FLOW = "thesis"  # Engine.default(): the thesis method (a public contract)
-POLICIES = "itr_engine.policies"
 
 
 class Engine:
@@ -30,10 +28,16 @@ class Engine:
 
     The engine is the :class:`~itr_engine.session.Host` of its sessions: it gives each the
     compiled flow, the flow's policy and the lock they take turns on the machine with.
+
+    ``registry``: the plug-ins and inquiry kinds the engine uses (:class:`~itr_engine.plugins.Registry`;
+    the process's by default). Give the same registry to the constructor that loads the flow
+    (``from_yaml(..., registry=)``) when it holds kinds the flow names.
     """
 
-    def __init__(self, flow: CompiledFlow, *, categories: Categories | str | Path | None = None) -> None:
+    def __init__(self, flow: CompiledFlow, *, categories: Categories | str | Path | None = None,
+                 registry: Registry | None = None) -> None:
         self.flow = flow
+        self.registry = registry or default_registry()
         self._categories: Categories | None = None
         if categories is not None:
             self.categories = categories  # a path is read by the setter
@@ -59,20 +63,26 @@ class Engine:
             else value
 
     @classmethod
-    def from_yaml(cls, path: str | Path, *, categories: Categories | str | Path | None = None) -> Engine:
+    def from_yaml(cls, path: str | Path, *, categories: Categories | str | Path | None = None,
+                  registry: Registry | None = None) -> Engine:
         """Load a flow file; a packaged flow's name ("thesis", "menu") works too. ``categories``: a
-        categories file or :class:`~itr_engine.metrics.Categories` (default: the thesis')."""
-        return cls(CompiledFlow(load_flow(path)), categories=categories)
+        categories file or :class:`~itr_engine.metrics.Categories` (default: the thesis');
+        ``registry``: the engine's plug-ins and kinds (the process's by default)."""
+        reg = registry or default_registry()
+        with reg.active():
+            return cls(CompiledFlow(load_flow(path)), categories=categories, registry=reg)
 
     @classmethod
-    def from_text(cls, text: str, name: str = "<flow>", *,
-                  categories: Categories | str | Path | None = None) -> Engine:
-        return cls(CompiledFlow(load_flow_text(text, name)), categories=categories)
+    def from_text(cls, text: str, name: str = "<flow>", *, categories: Categories | str | Path | None = None,
+                  registry: Registry | None = None) -> Engine:
+        reg = registry or default_registry()
+        with reg.active():
+            return cls(CompiledFlow(load_flow_text(text, name)), categories=categories, registry=reg)
 
     @classmethod
-    def default(cls) -> Engine:
+    def default(cls, *, registry: Registry | None = None) -> Engine:
         """The packaged thesis flow."""
-        return cls.from_yaml(packaged_flow(DEFAULT_FLOW))
+        return cls.from_yaml(packaged_flow(DEFAULT_FLOW), registry=registry)
 
     @property
     def name(self) -> str:
@@ -82,7 +92,7 @@ class Engine:
         """A new dialogue about ``scene``. ``prior`` weighs the objects (e.g. those this person
         fetched before) for policies that use one; uniform when not given. For asyncio, see
         :meth:`itr_engine.AsyncSession.start`."""
-        with self.lock:
+        with self.lock, self.registry.active():
             session = Session(self, scene, locale=locale, prior=prior)
             if self.flow.spec.announce == "workload" and not session.finished:
                 session.notice(self.workload_words(session, first=True))
@@ -106,14 +116,14 @@ class Engine:
     def use_policy(self, name: str) -> None:
         """Ask by the policy plug-in ``name`` (``fixed``, ``information_gain``, ...) instead of the
         flow's own, in every session of this engine (a host's setting, as ``itr ros``'s ``policy``)."""
-        factory = load_plugin(POLICIES, name)
+        factory = self.registry.load(POLICIES, name)
         self._policy = cast(Policy, guarded(factory, group=POLICIES, plugin=name, doing="could not be created:"))
 
     def parser(self) -> ReferenceParser:
         """The flow's reference parser (a plug-in, made once per engine)."""
         if self._parser is None:
             name = self.flow.spec.parser
-            factory = load_plugin(PARSERS, name)
+            factory = self.registry.load(PARSERS, name)
             self._parser = cast(ReferenceParser, guarded(factory, group=PARSERS, plugin=name,
                                                          doing="could not be created:"))
         return self._parser
@@ -121,7 +131,7 @@ class Engine:
     def resume(self, data: dict[str, Any], *, scene: Scene | None = None) -> Session:
         """Continue a session from its ``to_dict()`` snapshot (``scene``: its scene, if the
         host has it already from this snapshot: a 10,000-object scene takes a second to read)."""
-        with self.lock:
+        with self.lock, self.registry.active():
             return Session.from_dict(self, data, scene=scene)
 
     def perceive(self, image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None) -> Scene:
@@ -129,4 +139,4 @@ class Engine:
         here for the embedding API's convenience)."""
         from .perception.backends import perceive
 
-        return perceive(image, backend=backend, frame=frame)
+        return perceive(image, backend=backend, frame=frame, registry=self.registry)

@@ -18,7 +18,7 @@ from .inquiry.registry import find, kind_of
 from .inquiry.understand import understand
 from .options import check_locale, check_prior, render
 from .phrases import help_text, phrase
-from .plugins import guarded
+from .plugins import POLICIES, Registry, guarded
 from .policies.base import LOCATION, Inquiry, Policy, asked_attributes
 from .prompts import Prompt, Result
 from .reference.parse import Reference, ReferenceParser
@@ -41,6 +41,7 @@ class Host(Protocol):
     def policy(self) -> Policy: ...
 
     def parser(self) -> ReferenceParser: ...
+    registry: Registry  # the plug-ins and inquiry kinds its sessions use (itr_engine.plugins)
     def workload_words(self, session: Session, *, first: bool = False) -> str: ...
 
 
@@ -233,7 +234,7 @@ class Session:
             objects = [self.scene.by_id(i) for i in n.candidates]
             order = (*asked_attributes(objects, state.order), *(o for o in state.order if o == LOCATION))
             choice = guarded(lambda: policy.choose(objects, prior=self.prior, asked=tuple(n.asked), order=order),
-                             group="itr_engine.policies", plugin=self._flow.spec.policy)
+                             group=POLICIES, plugin=self._flow.spec.policy)
             self._pending = (key, choice)
         return self._pending[1]
 
@@ -244,7 +245,7 @@ class Session:
 
     @property
     def _kind(self) -> InquiryKind:
-        return kind_of(self._spec.kind)
+        return kind_of(self._spec.kind, registry=self._host.registry)
 
     def _guards(self, kind: InquiryKind, holds: Guards) -> dict[str, Any]:
         """The guard environment: the numbers, every guard of ``kind`` false but those that
@@ -364,8 +365,7 @@ class Session:
         return Prompt(kind.asked(self, state), text, options=list(q.options),
                       region=(round(x0), round(y0), round(x1), round(y1)) if q.region else None,
                       candidates=list(self.candidates), messages=list(self.messages), state=state.name,
-                      highlight=q.highlight, reprompt=self._reprompt is not None,
-                      known=q.known_words)
+                      highlight=q.highlight, reprompt=self._reprompt is not None, known=q.known_words)
 
     def _finish(self, state: StateSpec) -> None:
         outcome = state.outcome or "abandoned"

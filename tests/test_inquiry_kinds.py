@@ -1,17 +1,20 @@
-"""A kind of question is one object: a toy kind, defined and registered here, runs a dialogue."""
+"""A kind of question is one object: a toy kind, defined and registered here, runs a dialogue.
+It is registered in a registry of its own, which the test's engines are given: no other engine
+sees it, and nothing needs cleaning up afterwards."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import dataclass
 
 import pytest
 
-from itr_engine import Engine, Prompt, Scene, SceneObject
+from itr_engine import Engine, PluginError, Prompt, Scene, SceneObject
 from itr_engine.flow.spec import StateSpec
 from itr_engine.inquiry import KINDS, Context, InquiryKind, KindName, Question, register
 from itr_engine.inquiry.attribute import FILTER_CASES, FILTER_GUARDS
 from itr_engine.inquiry.narrowing import Guards
+from itr_engine.inquiry.registry import kinds
+from itr_engine.plugins import Registry
 from itr_engine.simulate import play, truthful_answer
 
 FLOW = """
@@ -68,10 +71,11 @@ def _area(o: SceneObject) -> float:
 
 
 @pytest.fixture
-def size_kind() -> Iterator[InquiryKind]:
-    kind = register(SizeKind(KindName("size")))
-    yield kind
-    del KINDS["size"]
+def sizes() -> Registry:
+    """A registry holding the toy kind (beside the built-ins)."""
+    registry = Registry()
+    register(SizeKind(KindName("size")), registry=registry)
+    return registry
 
 
 def _scene() -> Scene:
@@ -80,22 +84,42 @@ def _scene() -> Scene:
         SceneObject(id=i, shape="square", color="red", bbox=(i * 100 + 5, 5, s, s)) for i, s in enumerate(sides)])
 
 
-def test_a_kind_defined_in_a_test_runs_a_whole_dialogue(size_kind: InquiryKind) -> None:
-    engine = Engine.from_text(FLOW)
+def test_a_kind_defined_in_a_test_runs_a_whole_dialogue(sizes: Registry) -> None:
+    engine = Engine.from_text(FLOW, registry=sizes)
     scene = _scene()
     for target in scene.objects:
         session = engine.start(scene)
         assert session.prompt.kind == "size" and session.prompt.known == ("big", "small")
-        result = play(session, target)
+        with sizes.active():  # the simulated person looks the prompt's kind up by name
+            result = play(session, target)
         assert result.outcome == "identified" and result.object == target
         assert session.transcript[0]["text"] == "Is it big or small? (4 objects)"
 
 
-def test_the_toy_kind_gets_reprompts_and_guards_like_any_other(size_kind: InquiryKind) -> None:
-    session = Engine.from_text(FLOW).start(_scene())
+def test_the_toy_kind_gets_reprompts_and_guards_like_any_other(sizes: Registry) -> None:
+    session = Engine.from_text(FLOW, registry=sizes).start(_scene())
     assert session.answer("medium").text == "Big or small? (I know: big, small)"
     assert session.answer("small").kind == "choose"
     assert truthful_answer(session.prompt, _scene().objects[1], _scene()) == "2"
+
+
+def test_two_engines_in_one_process_have_their_own_kinds(sizes: Registry) -> None:
+    from itr_engine import FlowValidationError
+
+    session = Engine.from_text(FLOW, registry=sizes).start(_scene())
+    with pytest.raises(FlowValidationError, match="size"):
+        Engine.from_text(FLOW)  # the process's registry has no such kind
+    assert "size" not in KINDS and "size" in kinds(sizes)
+    snapshot = session.to_dict()
+    assert Engine.from_text(FLOW, registry=sizes).resume(snapshot).prompt.kind == "size"
+    assert session.answer("big").kind in ("confirm", "choose")  # the first engine goes on
+
+
+def test_the_kinds_table_is_read_only() -> None:
+    with pytest.raises(TypeError):
+        del KINDS["say"]  # type: ignore[attr-defined]
+    with pytest.raises(PluginError, match="not an InquiryKind"):
+        register("size", registry=Registry())  # type: ignore[arg-type]
 
 
 def test_a_flow_naming_an_unregistered_kind_is_refused() -> None:

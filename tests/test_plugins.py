@@ -10,8 +10,7 @@ import pytest
 
 from itr_engine import Engine, PluginError
 from itr_engine.perception import perceiver
-from itr_engine.perception.backends import MADE
-from itr_engine.plugins import forget, load_plugins
+from itr_engine.plugins import PERCEPTION, POLICIES, Registry, load_plugins
 
 from .conftest import DIALOGS
 
@@ -19,41 +18,39 @@ pytest.importorskip("itr_plugin_example", reason="make setup installs plugins/it
 
 
 def test_the_example_distribution_is_discovered() -> None:
-    perception = load_plugins("itr_engine.perception")
+    perception = load_plugins(PERCEPTION)
     assert {"blocks", "thesis", "aruco"} <= set(perception.names)
-    assert "color_first" in load_plugins("itr_engine.policies").names
+    assert "color_first" in load_plugins(POLICIES).names
 
 
 @pytest.fixture
-def broken_plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
+def broken_plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Registry]:
     """A distribution whose perception entry point raises on import, installed for this test only
-    (an environment a user sets up with 'make setup' carries no broken plug-in)."""
+    (an environment a user sets up with 'make setup' carries no broken plug-in), and a registry
+    that finds it (the process's found its entry points before, and keeps them)."""
     (tmp_path / "itr_broken_fixture.py").write_text('raise ImportError("this plug-in is broken on purpose")\n')
     info = tmp_path / "itr_broken_fixture-0.0.dist-info"
     info.mkdir()
     (info / "METADATA").write_text("Metadata-Version: 2.1\nName: itr-broken-fixture\nVersion: 0.0\n")
     (info / "entry_points.txt").write_text("[itr_engine.perception]\nbroken_example = itr_broken_fixture:Nothing\n")
     monkeypatch.syspath_prepend(str(tmp_path))
-    forget()
-    yield
-    monkeypatch.undo()
-    forget()
-    MADE.pop("broken_example", None)
+    yield Registry()
 
 
 def test_the_user_environment_has_no_broken_plugin() -> None:
-    assert load_plugins("itr_engine.perception").errors == {}
+    assert load_plugins(PERCEPTION).errors == {}
 
 
-def test_a_plugin_that_raises_on_import_is_reported_by_name_and_skipped(broken_plugin: None) -> None:
-    perception = load_plugins("itr_engine.perception")
+def test_a_plugin_that_raises_on_import_is_reported_by_name_and_skipped(broken_plugin: Registry) -> None:
+    perception = broken_plugin.plugins(PERCEPTION)
     assert "broken_example" not in perception.names
     err = perception.errors["broken_example"]
     assert isinstance(err, PluginError) and err.plugin == "broken_example"
     assert "broken on purpose" in str(err)
-    with pytest.raises(PluginError, match=r"broken_example.*broken on purpose"):
-        perceiver("broken_example")
-    assert perceiver("blocks") is not None  # the rest keep working
+    with pytest.raises(PluginError, match=r"broken_example. \(itr_engine.perception\).*broken on purpose"):
+        perceiver("broken_example", registry=broken_plugin)
+    assert perceiver("blocks", registry=broken_plugin) is not None  # the rest keep working
+    assert "broken_example" not in load_plugins(PERCEPTION).names  # the process's registry is untouched
 
 
 def test_the_aruco_backend_finds_tagged_objects() -> None:
@@ -92,8 +89,8 @@ def test_plugins_are_imported_once_and_only_when_named() -> None:
             "from itr_engine import Engine\n"
             "Engine.from_yaml('adaptive').policy()\n"
             "print('itr_plugin_example.policy' in sys.modules, 'itr_plugin_example.aruco' in sys.modules)\n"
-            "from itr_engine.plugins import _load\n"
+            "from itr_engine.plugins import default_registry\n"
             "Engine.from_yaml('adaptive').policy()\n"
-            "print(_load.cache_info().misses)\n")
+            "print(default_registry().loads)\n")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=60)
     assert done.stdout.split() == ["False", "False", "False", "False", "1"]

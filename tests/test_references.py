@@ -11,6 +11,7 @@ import pytest
 from itr_engine import Engine, Scene
 from itr_engine.answers import hear, nearest
 from itr_engine.inquiry.attribute import attribute_kind
+from itr_engine.plugins import Registry
 from itr_engine.reference import Reference, parse_reference, resolve
 from itr_engine.simulate import play
 
@@ -200,9 +201,9 @@ class Broken:
 
 
 @pytest.fixture
-def host_parsers(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[None]:
-    """A distribution with two reference parsers, installed for this test only."""
-    from itr_engine.plugins import forget
+def host_parsers(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Registry]:
+    """A distribution with two reference parsers, installed for this test only, and a registry
+    that finds them (the process's found its entry points before, and keeps them)."""
 
     (tmp_path / "itr_parser_fixture.py").write_text(HOST_PARSER)
     info = tmp_path / "itr_parser_fixture-0.0.dist-info"
@@ -211,27 +212,27 @@ def host_parsers(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[No
     (info / "entry_points.txt").write_text("[itr_engine.parsers]\ncolour_words = itr_parser_fixture:ColourWords\n"
                                            "broken = itr_parser_fixture:Broken\n")
     monkeypatch.syspath_prepend(str(tmp_path))
-    forget()
-    yield
-    monkeypatch.undo()
-    forget()
+    yield Registry()
 
 
-def test_a_host_brings_its_own_reference_parser(host_parsers: None) -> None:
+def test_a_host_brings_its_own_reference_parser(host_parsers: Registry) -> None:
     from itr_engine import FlowError, PluginError
 
     text = (SCENES.parent.parent / "itr_engine" / "dialogs" / "kitchen.yaml").read_text("utf-8")
-    engine = Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: colour_words"))
+    engine = Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: colour_words"),
+                              registry=host_parsers)
     session = engine.start(KITCHEN)
     assert session.answer("colour green").candidates == [13, 15]  # read by the host's parser
-    broken = Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: broken"))
+    broken = Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: broken"),
+                              registry=host_parsers)
     session = broken.start(KITCHEN)
     with pytest.raises(PluginError, match=r"broken.*the NLU service is down"):
         session.answer("the red mug")
     assert session.prompt.kind == "category" and not session.finished  # the session goes on
     assert session.answer("repeat").kind == "category"
     with pytest.raises(FlowError, match=r"unknown parser 'colour_word'.*did you mean 'colour_words'"):
-        Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: colour_word"))
+        Engine.from_text(text.replace("descriptions: true", "descriptions: true\nparser: colour_word"),
+                         registry=host_parsers)
 
 
 @pytest.mark.parametrize(("first", "correction", "then"), [

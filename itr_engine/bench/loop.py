@@ -21,7 +21,7 @@ from typing import Any
 from ..engine import Engine
 from ..perception.evaluate import match
 from ..perception.generate import generate_scene
-from ..plugins import load_plugins
+from ..plugins import PERCEPTION, load_plugins
 from ..progress import progress
 from ..scene import Scene, SceneObject
 from ..simulate import play
@@ -69,7 +69,7 @@ def bench_loop(*, scenes: int = 100, seed: int = 10_000, photos: str | Path | No
                backend: str = "blocks") -> dict[str, Any]:
     """The three ways of asking over ``scenes`` photo-like generated scenes (and the
     hand-labelled ``photos``), perception in the loop."""
-    perceiver = load_plugins("itr_engine.perception").get(backend)()
+    perceiver = load_plugins(PERCEPTION).get(backend)()
     engines = {way: Engine.from_yaml(flow) for way, (flow, _) in WAYS.items()}
     sets: dict[str, dict[str, list[tuple[bool, int]]]] = {}
     missed: dict[str, list[int]] = {}

@@ -13,7 +13,7 @@ import cv2
 from ..perception.draw import draw_scene
 from ..perception.evaluate import Score, match, score_scene
 from ..perception.generate import generate_scene
-from ..plugins import load_plugins
+from ..plugins import PERCEPTION, load_plugins
 from ..progress import progress
 
 __all__ = ["BENCH_SEED", "SCENE_SETS", "bench_perception", "confusion_table"]
@@ -32,7 +32,7 @@ def bench_perception(*, scenes: int = 100, seed: int = BENCH_SEED, backends: lis
                      sets: list[str] | None = None, draw: str | Path | None = None,
                      width: int = 640, height: int = 480) -> dict[str, Any]:
     """Score each backend on ``scenes`` generated scenes of each set; optionally draw the failures."""
-    plugins = load_plugins("itr_engine.perception")
+    plugins = load_plugins(PERCEPTION)
     names = backends or plugins.names
     perceivers = {n: plugins.get(n)() for n in names}
     warm = generate_scene(seed - 1, width=width, height=height).image

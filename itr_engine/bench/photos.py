@@ -21,7 +21,7 @@ from ..engine import Engine
 from ..perception.draw import draw_scene
 from ..perception.evaluate import read_labels, score_labels
 from ..perception.image import load_image
-from ..plugins import load_plugins
+from ..plugins import PERCEPTION, load_plugins
 from .loop import WAYS, dialogues, summary, wanted_from_labels
 from .perception import confusion_table
 
@@ -36,7 +36,7 @@ def bench_photos(labels: str | Path, *, backends: list[str] | None = None,
     """Score each backend on the photos of a labels file (images beside it); see the module docstring."""
     path = Path(labels)
     table = read_labels(path)
-    plugins = load_plugins("itr_engine.perception")
+    plugins = load_plugins(PERCEPTION)
     engines = {way: Engine.from_yaml(flow) for way, (flow, _) in WAYS.items()} if dialogue else {}
     out: dict[str, Any] = {}
     for name in backends or plugins.names:

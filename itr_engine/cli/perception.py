@@ -68,10 +68,10 @@ def _point(text: str) -> tuple[int, int]:
 
 def cmd_perceive(args: argparse.Namespace, out: TextIO) -> int:
     from ..descriptions import what_it_is
-    from ..plugins import load_plugins
+    from ..plugins import PERCEPTION, load_plugins
 
     if args.list:
-        plugins = load_plugins("itr_engine.perception")
+        plugins = load_plugins(PERCEPTION)
         for name in plugins.names:
             print(f"{name}{'  (default)' if name == DEFAULT_PERCEPTION else ''}", file=out)
         for name, err in plugins.errors.items():

@@ -20,16 +20,16 @@ POLICIES = ("fixed", "information_gain")
 
 def known_policies() -> list[str]:
     """The installed policy plug-ins (``itr_engine.policies`` entry points)."""
-    from ..plugins import plugin_names
+    from .. import plugins
 
-    return plugin_names("itr_engine.policies") or list(POLICIES)  # names only: no plug-in is imported
+    return plugins.plugin_names(plugins.POLICIES) or list(POLICIES)  # names only: no plug-in is imported
 
 
 def known_parsers() -> list[str]:
     """The installed reference parsers (``itr_engine.parsers`` entry points)."""
-    from ..plugins import plugin_names
+    from ..plugins import PARSERS, plugin_names
 
-    return plugin_names("itr_engine.parsers") or ["rules"]
+    return plugin_names(PARSERS) or ["rules"]
 
 
 def _edges(state: StateSpec) -> list[str]:

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 from ..attributes import check_name, ordered_values
 from ..errors import SceneError
 from ..phrases import ask
+from ..plugins import Registry, current
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import Lexicon, vocabulary
@@ -153,8 +154,7 @@ COLOR = AttributeKind(KindName("color"))
 #: Names of flow parts that are never an attribute question (a final state's kind, the
 #: ``inquiry: attribute`` marker, a best state's ``order`` words).
 RESERVED = frozenset({"final", "attribute", "attributes", "location", "say", "best"})
-MAX_MADE = 1024  # attribute kinds kept (names come from flows and scenes; a new one is cheap)
-_MADE: dict[str, AttributeKind] = {k.attribute: k for k in (SHAPE, COLOR)}
+MAX_MADE = 1024  # attribute kinds a registry keeps (names come from flows and scenes; a new one is cheap)
 
 
 def scene_lexicons(ctx: Context, asked: str = "") -> dict[str, Lexicon]:
@@ -190,15 +190,21 @@ def one_meaning(lexicons: Mapping[str, Lexicon], held: Mapping[str, set[str]]) -
             for a, lexicon in lexicons.items()}
 
 
-def attribute_kind(name: str) -> AttributeKind:
-    """The question about attribute ``name`` (one object per attribute, made on first use)."""
+def attribute_kind(name: str, *, registry: Registry | None = None) -> AttributeKind:
+    """The question about attribute ``name`` (one object per attribute and registry, made on
+    first use; ``registry``: the current one by default)."""
     key = check_name(name, "an attribute question")
     if key in RESERVED:
         raise SceneError(f"{key!r} names a part of a flow, not an attribute that can be asked about",
                          source="an attribute question")
-    kind = _MADE.get(key)
+    made = (registry or current()).table("attribute kinds", _shape_and_color)
+    kind = made.get(key)
     if kind is None:
         kind = AttributeKind(KindName(key))
-        if len(_MADE) < MAX_MADE:
-            _MADE[key] = kind
+        if len(made) < MAX_MADE:
+            made[key] = kind
     return kind
+
+
+def _shape_and_color() -> dict[str, AttributeKind]:
+    return {k.attribute: k for k in (SHAPE, COLOR)}

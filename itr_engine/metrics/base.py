@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from ..errors import PluginError
-from ..plugins import guarded, load_plugin
+from ..plugins import METRICS, current, guarded
 from ..scene import Scene
 
-__all__ = ["METRICS", "Metric", "measure"]
+if TYPE_CHECKING:
+    from ..plugins import Registry
 
-METRICS = "itr_engine.metrics"
+__all__ = ["METRICS", "Metric", "measure"]
 
 
 @runtime_checkable
@@ -27,10 +28,11 @@ class Metric(Protocol):
     def measure(self, scene: Scene | None, image: Any) -> dict[str, Any]: ...
 
 
-def measure(name: str, scene: Scene | None, image: Any = None) -> dict[str, Any]:
-    """Run the metric plug-in ``name``; a plug-in that raises is reported by name."""
-    factory = load_plugin(METRICS, name)
-    result = guarded(lambda: factory().measure(scene, image), group=METRICS, plugin=name)
+def measure(name: str, scene: Scene | None, image: Any = None, *, registry: Registry | None = None) -> dict[str, Any]:
+    """Run the metric plug-in ``name`` (made once per registry; ``registry``: the current one);
+    a plug-in that raises is reported by name."""
+    metric = (registry or current()).make(METRICS, name)
+    result = guarded(lambda: metric.measure(scene, image), group=METRICS, plugin=name)
     if not isinstance(result, dict):
         raise PluginError(f"returned {type(result).__name__}, not a dict", group=METRICS, plugin=name)
     return result

@@ -5,17 +5,20 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, cast
+from typing import TYPE_CHECKING, Any, cast
 
 from ..defaults import DEFAULT_PERCEPTION
 from ..errors import PluginError
-from ..plugins import guarded, load_plugin, plugin_names
+from ..plugins import PERCEPTION, current, guarded
 from ..scene import Scene
 from .base import Frame, Perceiver
 
-__all__ = ["GROUP", "MADE", "MAX_ANALYSED", "WORK_PER_PIXEL", "perceive", "perceiver"]
+if TYPE_CHECKING:
+    from ..plugins import Registry
 
-GROUP = "itr_engine.perception"
+__all__ = ["GROUP", "MAX_ANALYSED", "WORK_PER_PIXEL", "perceive", "perceiver"]
+
+GROUP = PERCEPTION
 
 #: Pixels a backend analyses at most: a larger image is shrunk to this many first (its aspect
 #: kept) and the objects found are scaled back to the image's own coordinates, so no image a
@@ -26,24 +29,19 @@ MAX_ANALYSED = 2_100_000
 WORK_PER_PIXEL = 40
 
 
-#: Backends made so far, by name (one instance per process: a backend may build tables once).
-MADE: dict[str, Perceiver] = {}
-
-
-def perceiver(backend: str = DEFAULT_PERCEPTION) -> Perceiver:
-    """The perception backend named ``backend`` (made once per process)."""
-    if backend not in MADE:
-        if not plugin_names(GROUP):
-            raise PluginError("no perception backend is installed, so images cannot be read; "
-                              "give a scene JSON file instead", group=GROUP, plugin=backend)
-        factory = load_plugin(GROUP, backend)
-        MADE[backend] = cast(Perceiver, guarded(factory, group=GROUP, plugin=backend, doing="could not be created:"))
-    return MADE[backend]
+def perceiver(backend: str = DEFAULT_PERCEPTION, *, registry: Registry | None = None) -> Perceiver:
+    """The perception backend named ``backend`` (made once per registry: a backend may build
+    tables once; ``registry``: the current one by default)."""
+    reg = registry or current()
+    if not reg.names(GROUP):
+        raise PluginError("no perception backend is installed, so images cannot be read; "
+                          "give a scene JSON file instead", group=GROUP, plugin=backend)
+    return cast(Perceiver, reg.make(GROUP, backend))
 
 
 def perceive(image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None,
              metadata: Mapping[str, Any] | None = None, detections: Any = None,
-             white: tuple[int, int] | None = None) -> Scene:
+             white: tuple[int, int] | None = None, registry: Registry | None = None) -> Scene:
     """Find the objects in an image with a perception plug-in.
 
     ``image`` is a path, a BGR numpy array, a camera index or a video file (its first
@@ -52,12 +50,12 @@ def perceive(image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None
     ``white``: a pixel (x, y) of something white (a white card): the light's colour is taken
     from it and divided out first (:mod:`.balance`). A bad
     image raises :class:`ImageError`; a plug-in that is missing, fails to load or raises
-    gives a :class:`PluginError` naming it.
+    gives a :class:`PluginError` naming it. ``registry``: where the backend is found (the current one).
     """
     from ..limits import check, claim
     from .image import load_frame  # OpenCV is imported only when an image is read
 
-    chosen = perceiver(backend)
+    chosen = perceiver(backend, registry=registry)
     full = load_frame(image, frame=frame)
     height, width = full.shape[:2]
     if white is not None and not (0 <= white[0] < width and 0 <= white[1] < height):

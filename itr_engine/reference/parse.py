@@ -14,12 +14,13 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
 from ..answers import nearest, words
+from ..plugins import PARSERS
 from ..vocabulary import Lexicon, Vocabulary, vocabulary
 
 __all__ = ["GROUP", "Reference", "ReferenceParser", "RulesParser", "parse_reference"]
 
 #: The entry-point group of reference parsers (a flow names one with ``parser:``).
-GROUP = "itr_engine.parsers"
+GROUP = PARSERS
 #: Attributes named by a noun ("the mug", "la taza roja"): in a locale that puts the adjective
 #: after the noun, a negation before both denies the adjective ("ni la taza roja": a mug, not red).
 NOUNS = frozenset({"category", "shape"})

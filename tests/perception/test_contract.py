@@ -10,9 +10,8 @@ import pytest
 
 from itr_engine import Engine, ImageError, PluginError, Scene
 from itr_engine.perception import Perceiver, perceive, perceiver
-from itr_engine.perception.backends import MADE
 from itr_engine.perception.generate import GeneratedScene
-from itr_engine.plugins import load_plugins
+from itr_engine.plugins import PERCEPTION, Registry, load_plugins
 from itr_engine.vocabulary import vocabulary
 
 from .conftest import BACKENDS
@@ -101,7 +100,7 @@ def test_unknown_backend_names_the_known_ones(engine: Engine) -> None:
         perceiver("nope")
 
 
-def test_a_raising_backend_is_reported_by_name(scene7: GeneratedScene, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_raising_backend_is_reported_by_name(scene7: GeneratedScene) -> None:
     class Broken:
         name = "broken"
 
@@ -114,10 +113,11 @@ def test_a_raising_backend_is_reported_by_name(scene7: GeneratedScene, monkeypat
         def perceive(self, image: object) -> object:
             return {"width": 1}
 
-    monkeypatch.setitem(MADE, "broken", Broken())
-    monkeypatch.setitem(MADE, "liar", Liar())
+    registry = Registry()
+    registry.add(PERCEPTION, "broken", Broken)
+    registry.add(PERCEPTION, "liar", Liar)
     with pytest.raises(PluginError, match=r"plug-in 'broken'.*ZeroDivisionError: boom"):
-        perceive(scene7.image, backend="broken")
+        perceive(scene7.image, backend="broken", registry=registry)
     with pytest.raises(PluginError, match="returned dict, not a Scene"):
-        perceive(scene7.image, backend="liar")
-    assert perceive(scene7.image).objects  # the others keep working
+        perceive(scene7.image, backend="liar", registry=registry)
+    assert perceive(scene7.image, registry=registry).objects  # the others keep working

@@ -11,7 +11,7 @@ import pytest
 
 from itr_engine import PluginError, Scene
 from itr_engine.perception import Frame, perceive, render_scene
-from itr_engine.perception.backends import MADE
+from itr_engine.plugins import PERCEPTION, Registry
 
 from ..conftest import SCENES
 
@@ -45,13 +45,13 @@ class Raises:
 
 
 def test_a_plugin_gets_the_frame_with_its_detections_source_and_metadata(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+        tmp_path: Path) -> None:
     photo = tmp_path / "table.png"
     assert cv2.imwrite(str(photo), render_scene(TRUTH))
     boxes = [{"category_id": o.category, "bbox": list(o.bbox), "score": 0.9} for o in TRUTH.objects]
-    sidecar = Sidecar()
-    monkeypatch.setitem(MADE, "sidecar", sidecar)
-    scene = perceive(photo, backend="sidecar", detections=boxes, metadata={"stamp": 12.5})
+    sidecar, registry = Sidecar(), Registry()
+    registry.add(PERCEPTION, "sidecar", lambda: sidecar)
+    scene = perceive(photo, backend="sidecar", detections=boxes, metadata={"stamp": 12.5}, registry=registry)
     assert [(o.category, o.color) for o in scene.objects] == [(o.category, o.color) for o in TRUTH.objects]
     frame = sidecar.seen[0]
     assert frame.source == str(photo) and frame.metadata == {"stamp": 12.5}
@@ -59,7 +59,8 @@ def test_a_plugin_gets_the_frame_with_its_detections_source_and_metadata(
     assert scene.source == str(photo)
 
 
-def test_a_plugin_that_raises_on_a_frame_is_named(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setitem(MADE, "raises", Raises())
+def test_a_plugin_that_raises_on_a_frame_is_named() -> None:
+    registry = Registry()
+    registry.add(PERCEPTION, "raises", Raises)
     with pytest.raises(PluginError, match=r"raises.*the detector's server is down"):
-        perceive(render_scene(TRUTH), backend="raises")
+        perceive(render_scene(TRUTH), backend="raises", registry=registry)

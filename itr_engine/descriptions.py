@@ -9,11 +9,10 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Mapping, Sequence
-from functools import lru_cache
 from typing import Any
 
 from .scene import UNKNOWN, Scene, SceneObject
-from .vocabulary import BASE, LOCALES, locale_data, vocabulary
+from .vocabulary import BASE, locale_data, vocabulary
 
 __all__ = ["agreeing_words", "color_word", "describe", "distinct_count", "gender_of", "grid_cell", "inventory",
            "kinds_of", "labels", "name_of", "not_there", "noun_phrase", "position", "prompt_values", "side_word",
@@ -22,9 +21,10 @@ __all__ = ["agreeing_words", "color_word", "describe", "distinct_count", "gender
 _VOWELS = tuple("aeiouhàâäéèêëîïôöùûüœ")
 
 
-@lru_cache(maxsize=len(LOCALES))
 def _say(locale: str) -> dict[str, Any]:
-    return dict(locale_data(locale if locale in LOCALES else BASE)["say"])
+    """``locale``'s ``say`` section (read once per file); English's for a locale without a file."""
+    say: dict[str, Any] = (locale_data(locale) or locale_data(BASE))["say"]
+    return say
 
 
 def grid_cell(obj: SceneObject, scene: Scene) -> str:
@@ -76,11 +76,17 @@ def labels(objects: list[SceneObject], scene: Scene, locale: str = BASE) -> list
     return out
 
 
-def _plural(word: str) -> str:
+def _plural(word: str, locale: str) -> str:
+    """The plural of a value no noun of ``locale`` names: the packaged vocabulary's (the value
+    is an English word), else by ``locale``'s rule (``say.plural``: [ending, replacement]
+    pairs, the first whose ending ``word`` has)."""
     words = vocabulary().values["category"].get(word, ())
     if len(words) > 1:
         return words[1]
-    return f"{word}es" if word.endswith(("s", "x", "ch", "sh")) else f"{word}s"
+    for ending, replacement in _say(locale)["plural"]:
+        if word.endswith(ending):
+            return word[:len(word) - len(ending)] + str(replacement)
+    return word
 
 
 def _noun(obj: SceneObject, locale: str, n: int) -> tuple[str, str]:
@@ -93,7 +99,7 @@ def _noun(obj: SceneObject, locale: str, n: int) -> tuple[str, str]:
         entry = say["nouns"].get(attribute, {}).get(value)
         if entry is not None:
             return str(entry[0 if n == 1 else 1]), str(entry[2])
-        return (value if n == 1 else _plural(value)), "m"
+        return (value if n == 1 else _plural(value, locale)), "m"
     singular, plural, gender = say["object"]
     return str(singular if n == 1 else plural), str(gender)
 

@@ -1,18 +1,36 @@
 """Helpers for tests and benchmarks: deterministic random scenes (no image needed): the
-thesis' blocks (:func:`random_scene`) and kitchen tables (:func:`kitchen_scene`)."""
+thesis' blocks (:func:`random_scene`) and kitchen tables (:func:`kitchen_scene`); a plug-in
+distribution written into a folder for one test (:func:`plugin_distribution`)."""
 
 from __future__ import annotations
 
 import random
+from collections.abc import Mapping
 from functools import lru_cache
 from importlib import resources
+from pathlib import Path
 from typing import Any, cast
 
 from .scene import Scene, SceneObject
 from .vocabulary import vocabulary
 from .yaml12 import load_yaml12
 
-__all__ = ["kitchen_categories", "kitchen_scene", "kitchen_values", "random_scene"]
+__all__ = ["kitchen_categories", "kitchen_scene", "kitchen_values", "plugin_distribution", "random_scene"]
+
+
+def plugin_distribution(folder: Path, module: str, source: str, entry_points: Mapping[str, Mapping[str, str]]) -> Path:
+    """Write into ``folder`` the module ``module`` (``source``) and the metadata of a
+    distribution declaring ``entry_points`` (group -> plug-in name -> ``"module:attr"``), as pip
+    would install it. With ``folder`` on ``sys.path`` (``PYTHONPATH`` for another process), a
+    new :class:`~itr_engine.plugins.Registry` finds its plug-ins. Returns ``folder``."""
+    (folder / f"{module}.py").write_text(source, "utf-8")
+    info = folder / f"{module}-0.0.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {module.replace('_', '-')}\nVersion: 0.0\n")
+    (info / "entry_points.txt").write_text("".join(
+        f"[{group}]\n" + "".join(f"{name} = {value}\n" for name, value in names.items())
+        for group, names in entry_points.items()))
+    return folder
 
 
 def random_scene(seed: int, n: int, width: int = 640, height: int = 480) -> Scene:

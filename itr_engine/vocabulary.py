@@ -5,23 +5,33 @@ of words: add a synonym to the data file and every inquiry understands it. Anoth
 locale's words (``data/locales/<locale>.yaml``, its ``understand`` section, laid out as
 ``vocabulary.yaml``) come first and the English ones stay understood after them (people
 mix: "la taza red"); a locale without a file is understood in English.
+
+The locales are the files there, ``data/locales/*.yaml`` (:func:`locales`), and those of
+the folders named in ``ITR_LOCALES`` (``os.pathsep``-separated, before the packaged ones: a
+host adds or mends a language without touching the package).
 """
 
 from __future__ import annotations
 
+import os
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 from importlib import resources
-from typing import Any
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from .yaml12 import load_yaml12
 
-__all__ = ["LOCALES", "Vocabulary", "locale_data", "vocabulary"]
+if TYPE_CHECKING:
+    from importlib.resources.abc import Traversable
+
+__all__ = ["LOCALE_PATH", "Vocabulary", "locale_data", "locales", "vocabulary"]
 
 #: The locale whose words are ``vocabulary.yaml``'s own.
 BASE = "en"
-#: Locales with packaged words (``data/locales/<locale>.yaml``).
-LOCALES = ("en", "es", "fr")
+#: The environment variable naming more folders of ``<locale>.yaml`` files.
+LOCALE_PATH = "ITR_LOCALES"
 
 Lexicon = dict[str, tuple[str, ...]]
 
@@ -82,10 +92,36 @@ def _read(name: str) -> Any:
     return load_yaml12(resources.files("itr_engine").joinpath(f"data/{name}").read_text("utf-8"))
 
 
-@lru_cache(maxsize=len(LOCALES))
+def _extra() -> str:
+    return os.environ.get(LOCALE_PATH, "")
+
+
+@lru_cache(maxsize=8)
+def _files_in(extra: str) -> Mapping[str, Traversable]:
+    folders: list[Traversable] = [Path(p) for p in extra.split(os.pathsep) if p]
+    folders.append(resources.files("itr_engine").joinpath("data/locales"))
+    out: dict[str, Traversable] = {}
+    for folder in reversed(folders):  # the first folder naming a locale wins
+        if folder.is_dir():
+            out.update({f.name.removesuffix(".yaml"): f for f in folder.iterdir() if f.name.endswith(".yaml")})
+    return out
+
+
+def locales() -> tuple[str, ...]:
+    """The locales with words: one ``<locale>.yaml`` each (packaged, or in ``ITR_LOCALES``), sorted."""
+    return tuple(sorted(_files_in(_extra())))
+
+
 def locale_data(locale: str) -> dict[str, Any]:
-    """``data/locales/<locale>.yaml`` (``{}`` for a locale without one)."""
-    return dict(_read(f"locales/{locale}.yaml")) if locale in LOCALES else {}
+    """``<locale>.yaml`` (``{}`` for a locale without one)."""
+    extra = _extra()
+    return _locale_file(locale, extra) if locale in _files_in(extra) else {}
+
+
+@lru_cache(maxsize=32)
+def _locale_file(locale: str, extra: str) -> dict[str, Any]:
+    data: Any = load_yaml12(_files_in(extra)[locale].read_text("utf-8"))
+    return dict(data)
 
 
 def _merge(first: Any, then: Any) -> Any:
@@ -115,14 +151,15 @@ def _said(say: dict[str, Any]) -> dict[str, Any]:
 
 def vocabulary(locale: str = BASE) -> Vocabulary:
     """The vocabulary answers in ``locale`` are understood with (parsed once per locale)."""
-    return _vocabulary(locale if locale in LOCALES else BASE)
+    extra = _extra()
+    return _vocabulary(locale if locale in _files_in(extra) else BASE, extra)
 
 
-@lru_cache(maxsize=len(LOCALES))
-def _vocabulary(locale: str) -> Vocabulary:
+@lru_cache(maxsize=32)
+def _vocabulary(locale: str, extra: str) -> Vocabulary:
     raw: Any = _read("vocabulary.yaml")
     if locale != BASE:
-        data = locale_data(locale)
+        data = _locale_file(locale, extra)
         raw = _merge(_merge(data.get("understand", {}), _said(data.get("say", {}))), raw)
     return Vocabulary(
         shapes=_lexicon(raw["shapes"]),

@@ -15,7 +15,7 @@ from itr_engine.bench.corpus import CONSTRUCTIONS, generated_cases, hand_cases
 from itr_engine.bench.references import bench_references, play_case
 from itr_engine.inquiry.attribute import lexicon
 from itr_engine.reference import Reference, parse_reference
-from itr_engine.vocabulary import LOCALES, vocabulary
+from itr_engine.vocabulary import locales, vocabulary
 
 from .conftest import SCENES, run
 
@@ -28,7 +28,7 @@ def test_the_corpus_is_large_enough_and_every_case_has_a_truth() -> None:
     assert len(hand) + len(generated) >= 500
     for case in [*hand, *generated]:
         assert case.scene.by_id(case.target) is not None and case.construction in CONSTRUCTIONS
-    for locale in LOCALES:
+    for locale in locales():
         mine = [c for c in hand if c.locale == locale] + generated_cases(locale, 30, 40_000)
         assert {c.construction for c in mine} == set(CONSTRUCTIONS), locale
 
@@ -58,13 +58,13 @@ def test_hand_written_expressions_are_understood_in_every_locale() -> None:
         assert ok, transcript
         found[case.locale] += 1
         at_best[case.locale] += answers == 2 + len(case.then)
-    for locale in LOCALES:  # the few left are ambiguous as written ("the spoon next to the fork")
+    for locale in locales():  # the few left are ambiguous as written ("the spoon next to the fork")
         assert at_best[locale] >= 0.85 * found[locale], (locale, at_best[locale], found[locale])
 
 
 def test_the_benchmark_reports_every_locale_and_construction() -> None:
     report = bench_references(scenes=2, seed=40_000, show=2)
-    for locale in LOCALES:
+    for locale in locales():
         data = report["by_locale"][locale]
         assert data["all"]["n"] > 0 and data["all"]["success"] >= 0.95
         assert set(data["constructions"]) == set(CONSTRUCTIONS)
@@ -74,15 +74,15 @@ def test_the_benchmark_reports_every_locale_and_construction() -> None:
 
 
 TABLE = Scene.load(SCENES / "kitchen_table.json")
-_WORDS = sorted({w for locale in LOCALES for lex in (vocabulary(locale).colors, vocabulary(locale).sides)
-                 for ws in lex.values() for w in ws} | {w for locale in LOCALES for ws in
+_WORDS = sorted({w for locale in locales() for lex in (vocabulary(locale).colors, vocabulary(locale).sides)
+                 for ws in lex.values() for w in ws} | {w for locale in locales() for ws in
                  vocabulary(locale).references["relations"].values() for w in ws} |
                 {"the", "la", "el", "l'", "mug", "taza", "tasse", "plate", "not", "no", "pas", "second", "segunda",
                  "and", "y", "et", "between", "entre", "other", "otra", "biggest", "más", "grande", "nor", "ni"})
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(locale=st.sampled_from(LOCALES),
+@given(locale=st.sampled_from(locales()),
        text=st.one_of(st.text(max_size=80), st.lists(st.sampled_from(_WORDS), max_size=14).map(" ".join)))
 def test_the_parser_never_raises_and_always_returns_a_reference(locale: str, text: str) -> None:
     lexicons = {"category": lexicon("category", ["mug", "plate", "fork"], {}, locale),
@@ -93,7 +93,7 @@ def test_the_parser_never_raises_and_always_returns_a_reference(locale: str, tex
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(locale=st.sampled_from(LOCALES), answers=st.lists(st.lists(st.sampled_from(_WORDS), max_size=8).map(" ".join),
+@given(locale=st.sampled_from(locales()), answers=st.lists(st.lists(st.sampled_from(_WORDS), max_size=8).map(" ".join),
                                                         max_size=6))
 def test_sessions_take_any_description_in_any_locale(locale: str, answers: list[str]) -> None:
     session = Engine.from_yaml("adaptive").start(TABLE, locale=locale)

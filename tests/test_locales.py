@@ -3,12 +3,14 @@ said in the session's locale: descriptions with gender and number, sides, known 
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
-from itr_engine import Engine, Scene
+from itr_engine import Engine, Scene, SceneObject
 from itr_engine.answers import hear, hear_command, words
 from itr_engine.descriptions import describe, inventory, kinds_of
-from itr_engine.vocabulary import LOCALES, locale_data, vocabulary
+from itr_engine.vocabulary import locale_data, locales, vocabulary
 
 from .conftest import DIALOGS, SCENES
 
@@ -55,7 +57,7 @@ def test_a_locale_without_words_is_understood_in_english() -> None:
 
 
 def test_no_word_of_a_locale_means_two_things_in_one_lexicon() -> None:
-    for locale in LOCALES:
+    for locale in locales():
         vocab = vocabulary(locale)
         for name, lexicon in (("colors", vocab.colors), ("shapes", vocab.shapes), ("numbers", vocab.numbers),
                               ("commands", vocab.commands), ("sides", vocab.sides),
@@ -70,7 +72,7 @@ def test_no_word_of_a_locale_means_two_things_in_one_lexicon() -> None:
 
 def test_every_locale_names_every_packaged_colour_shape_and_position() -> None:
     en = locale_data("en")["say"]
-    for locale in LOCALES:
+    for locale in locales():
         say = locale_data(locale)["say"]
         assert set(say) == set(en), locale
         assert set(say["positions"]) == set(en["positions"])
@@ -111,3 +113,48 @@ def test_known_words_are_the_locales(table: Scene) -> None:
     session.answer("une théière")
     assert session.prompt.reprompt and "Je connais" not in session.prompt.text
     assert "théière" in " ".join(session.prompt.messages) and "assiettes" in " ".join(session.prompt.messages)
+
+
+#: A flow asking in English or German: what the flows add for a new language.
+GERMAN_FLOW = """
+flow: kinds_de
+version: 1
+start: what
+retries: {max: 2, nomatch: {en: "Say one of: {known}.", de: "Sag eins von: {known}."},
+          noinput: {en: "Say one of: {known}.", de: "Sag eins von: {known}."}}
+exits: {nomatch: lost, quit: lost, max_questions: lost}
+states:
+  what:
+    inquiry: attribute
+    attribute: category
+    prompt: {en: "What is it? ({count} objects: {inventory})", de: "Was ist es? ({count} Dinge: {inventory})"}
+    next: {unique: done, ambiguous: what, none_found: what}
+  done: {final: identified, prompt: {en: "Found it.", de: "Gefunden."}}
+  lost: {final: not_identified, prompt: {en: "Sorry.", de: "Schade."}}
+"""
+
+
+def test_a_new_language_is_one_locale_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A German file in a folder of ``ITR_LOCALES`` (English's `say` with its words and its
+    plural rule: data, no code) is listed, understood, and pluralises names no noun gives."""
+    import yaml
+
+    say = dict(locale_data("en")["say"])
+    say.update(article={"m": "der", "f": "die", "mp": "die", "fp": "die"}, object=["Ding", "Dinge", "m"],
+               plural=[["e", "en"], ["el", "el"], ["er", "er"], ["", "e"]],
+               nouns={"category": {"fork": ["Gabel", "Gabeln", "f"]}})
+    data = {"understand": {"yes": ["ja", "genau"], "no": ["nein"]}, "say": say}
+    (tmp_path / "de.yaml").write_text(yaml.safe_dump(data, allow_unicode=True), "utf-8")
+    assert "de" not in locales() and vocabulary("de") is vocabulary("en")
+    monkeypatch.setenv("ITR_LOCALES", str(tmp_path))
+    assert locales() == ("de", "en", "es", "fr")
+    assert hear("genau", vocabulary("de").yes_no).value == "yes"
+    scene = Scene(width=300, height=100, objects=[
+        SceneObject(id=i, shape="circle", color="red", attributes={"category": c}, bbox=(i * 60 + 5, 5, 40, 40))
+        for i, c in enumerate(["tasse", "tasse", "teller", "teller", "fork"])])
+    assert inventory(scene, None, "de") == "2 red tassen, 2 red teller, 1 red Gabel"  # the rule, then the noun
+    assert inventory(scene, None, "en") == "2 red tasses, 2 red tellers, 1 red fork"
+    session = Engine.from_text(GERMAN_FLOW).start(scene, locale="de")
+    assert session.prompt.text == "Was ist es? (5 Dinge: 2 red tassen, 2 red teller, 1 red Gabel)"
+    assert session.answer("Gabel").text == "Gefunden."
+    assert session.result is not None and session.result.object == scene.objects[4]

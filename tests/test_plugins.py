@@ -11,6 +11,7 @@ import pytest
 from itr_engine import Engine, PluginError
 from itr_engine.perception import perceiver
 from itr_engine.plugins import PERCEPTION, POLICIES, Registry, load_plugins
+from itr_engine.testing import plugin_distribution
 
 from .conftest import DIALOGS
 
@@ -28,11 +29,8 @@ def broken_plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[R
     """A distribution whose perception entry point raises on import, installed for this test only
     (an environment a user sets up with 'make setup' carries no broken plug-in), and a registry
     that finds it (the process's found its entry points before, and keeps them)."""
-    (tmp_path / "itr_broken_fixture.py").write_text('raise ImportError("this plug-in is broken on purpose")\n')
-    info = tmp_path / "itr_broken_fixture-0.0.dist-info"
-    info.mkdir()
-    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: itr-broken-fixture\nVersion: 0.0\n")
-    (info / "entry_points.txt").write_text("[itr_engine.perception]\nbroken_example = itr_broken_fixture:Nothing\n")
+    plugin_distribution(tmp_path, "itr_broken_fixture", 'raise ImportError("this plug-in is broken on purpose")\n',
+                        {PERCEPTION: {"broken_example": "itr_broken_fixture:Nothing"}})
     monkeypatch.syspath_prepend(str(tmp_path))
     yield Registry()
 

@@ -11,9 +11,10 @@ import pytest
 from itr_engine import Engine, Scene
 from itr_engine.answers import hear, nearest
 from itr_engine.inquiry.attribute import attribute_kind
-from itr_engine.plugins import Registry
+from itr_engine.plugins import PARSERS, Registry
 from itr_engine.reference import Reference, parse_reference, resolve
 from itr_engine.simulate import play
+from itr_engine.testing import plugin_distribution
 
 from .conftest import SCENES
 
@@ -205,12 +206,8 @@ def host_parsers(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Re
     """A distribution with two reference parsers, installed for this test only, and a registry
     that finds them (the process's found its entry points before, and keeps them)."""
 
-    (tmp_path / "itr_parser_fixture.py").write_text(HOST_PARSER)
-    info = tmp_path / "itr_parser_fixture-0.0.dist-info"
-    info.mkdir()
-    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: itr-parser-fixture\nVersion: 0.0\n")
-    (info / "entry_points.txt").write_text("[itr_engine.parsers]\ncolour_words = itr_parser_fixture:ColourWords\n"
-                                           "broken = itr_parser_fixture:Broken\n")
+    plugin_distribution(tmp_path, "itr_parser_fixture", HOST_PARSER, {PARSERS: {
+        "colour_words": "itr_parser_fixture:ColourWords", "broken": "itr_parser_fixture:Broken"}})
     monkeypatch.syspath_prepend(str(tmp_path))
     yield Registry()
 

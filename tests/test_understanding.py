@@ -13,7 +13,7 @@ from itr_engine.bench.dialogue import bench_dialogue
 from itr_engine.inquiry.attribute import lexicon
 from itr_engine.reference import parse_reference
 from itr_engine.testing import kitchen_categories, kitchen_values
-from itr_engine.vocabulary import LOCALES, vocabulary
+from itr_engine.vocabulary import locales, vocabulary
 
 from .conftest import DIALOGS, SCENES, run
 
@@ -59,7 +59,7 @@ def _shared(locale: str) -> list[tuple[str, tuple[str, str], tuple[str, str]]]:
     return [(w, p, q) for w, pairs in sorted(meanings.items()) for p, q in combinations(pairs, 2) if p[0] != q[0]]
 
 
-SHARED = [(locale, *case) for locale in LOCALES for case in _shared(locale)]
+SHARED = [(locale, *case) for locale in locales() for case in _shared(locale)]
 
 
 def test_the_words_with_two_meanings_are_found_in_every_locale() -> None:
@@ -306,7 +306,7 @@ def test_every_engine_sentence_and_word_is_in_every_locale() -> None:
     from itr_engine.vocabulary import locale_data
 
     table = _phrases()
-    for locale in LOCALES:
+    for locale in locales():
         assert _keys(table[locale]) == _keys(table["en"]), locale
         say, english = locale_data(locale)["say"], locale_data("en")["say"]
         for part in ("words", "where", "agree", "sides", "positions", "apart"):

@@ -25,9 +25,8 @@ from ..scene import Scene, SceneObject
 from ..simulate import truthful_answer
 from .corpus import CONSTRUCTIONS, Case, generated_cases, hand_cases
 
-__all__ = ["LOCALES", "bench_references", "play_case"]
+__all__ = ["bench_references", "play_case"]
 
-LOCALES = ("en", "es", "fr")
 MAX_ANSWERS = 30
 
 
@@ -62,11 +61,15 @@ def _summary(rows: list[tuple[Case, bool, int]]) -> dict[str, Any]:
             "at_best": sum(ok and n == 2 + len(c.then) for c, ok, n in rows) / len(rows) if rows else 0.0}
 
 
-def bench_references(scenes: int = 30, seed: int = 40_000, flow: str = "adaptive", locales: tuple[str, ...] = LOCALES,
-                     show: int = 0) -> dict[str, Any]:
+def bench_references(scenes: int = 30, seed: int = 40_000, flow: str = "adaptive",
+                     locales: tuple[str, ...] | None = None, show: int = 0) -> dict[str, Any]:
     """Every case of the corpus (the hand-written ones and templates over ``scenes`` tables per
-    locale) through a dialogue of ``flow``; the report by locale, construction and source, and
-    (``show``) the first cases that took more answers than they should, with their dialogues."""
+    locale; ``locales``: every locale by default) through a dialogue of ``flow``; the report by
+    locale, construction and source, and (``show``) the first cases that took more answers than
+    they should, with their dialogues."""
+    from ..vocabulary import locales as every_locale
+
+    locales = locales or every_locale()
     engine = Engine.from_yaml(flow)
     cases = [c for c in hand_cases() if c.locale in locales]
     for locale in locales:

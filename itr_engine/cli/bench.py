@@ -77,8 +77,7 @@ def add_commands(sub: Any) -> None:
     r.add_argument("--scenes", type=int, default=30, help="generated kitchen tables per locale (default 30)")
     r.add_argument("--seed", type=int, default=40_000, help=f"first seed (default 40000; {SEED_NOTE})")
     r.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"the flow (default {DEFAULT_DIALOG})")
-    r.add_argument("--locale", action="append", choices=("en", "es", "fr"),
-                   help="only this locale (repeatable; default all three)")
+    r.add_argument("--locale", action="append", help="only this locale (repeatable; default every one)")
     r.add_argument("--show", type=int, default=0, metavar="N",
                    help="print N expressions that took more answers than they should, with their dialogues")
 
@@ -251,10 +250,14 @@ def _show_loop(report: dict[str, Any], args: argparse.Namespace, out: TextIO) ->
 
 
 def _run_references(args: argparse.Namespace) -> dict[str, Any]:
-    from ..bench.references import LOCALES, bench_references
+    from ..bench.references import bench_references
+    from ..vocabulary import locales
 
+    for locale in args.locale or ():
+        if locale not in locales():
+            args.usage(f"--locale {locale!r}: no such locale (known: {', '.join(locales())})")
     return bench_references(scenes=args.scenes, seed=args.seed, flow=args.dialog,
-                            locales=tuple(args.locale or LOCALES), show=args.show)
+                            locales=tuple(args.locale or ()) or None, show=args.show)
 
 
 def _show_references(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:

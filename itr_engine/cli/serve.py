@@ -119,9 +119,7 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
         from ..serve.workers import Workers
 
         still = Workers.wait(args.grace)  # requests answered at their time limit may still be at work
-        close = getattr(store, "close", None)
-        if close is not None:
-            close()  # SQLite: the log folded into the .db, so the file alone is a backup
+        store.close()  # SQLite: the log folded into the .db, so the file alone is a backup
     if still:  # in a native call (OpenCV) that cannot be stopped: end without the interpreter's
         print(f"itr serve: {still} request(s) still at work after the grace; ending now", file=err, flush=True)
         sys.stdout.flush()  # clean-up, which would abort ("terminate called without an active exception")

@@ -37,12 +37,12 @@ def add_commands(sub: Any) -> None:
 def _open(spec: str | None, expire: float | None = None) -> Any:
     from pathlib import Path
 
-    from ..serve.store import SQLiteStore
+    from ..serve.store import SQLiteStore, store_scheme
 
-    if spec is not None and (spec.startswith(("redis://", "rediss://", "unix://")) or spec == "memory"):
-        raise ItrError("only a SQLite store is checked or backed up here; for Redis use its own BGSAVE / "
-                       "redis-check-rdb")
-    path = Path(spec) if spec else default_store()
+    if spec is not None and store_scheme(spec) != "sqlite":
+        raise ItrError(f"only a SQLite store is checked or backed up here, not a {store_scheme(spec)} store; for Redis "
+                       "use its own BGSAVE / redis-check-rdb")
+    path = Path(spec.removeprefix("sqlite://")) if spec else default_store()
     if not path.is_file():
         raise ItrError(f"{path}: no session store there (give --store FILE)")
     return SQLiteStore(path, expire=expire)

@@ -157,8 +157,7 @@ def run(namespace: str, ros_args: list[str], err: TextIO) -> int:
     finally:
         if node is not None:
             node.destroy_node()
-        close = getattr(opened, "close", None)
-        if close is not None:
-            close()
+        if opened is not None:
+            opened.close()
         rclpy.try_shutdown()
     return 0

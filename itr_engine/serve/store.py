@@ -8,23 +8,34 @@ and fails if the id is taken. ``SQLiteStore`` (the default) needs no server: one
 WAL mode, ``UPDATE ... WHERE version = ?`` in one transaction. ``RedisStore`` lets several
 server processes share sessions (a Lua script does the compare-and-set atomically).
 ``MemoryStore`` is for tests and for hosts that do not need persistence.
+
+Stores are plug-ins of the ``itr_engine.stores`` entry-point group, named by the URL scheme
+they open (``sqlite``, ``redis``, ``rediss``, ``unix``, ``memory``; the built-ins' openers are
+below): :func:`open_store` picks one by the scheme of what it is given, so a PostgreSQL
+store is a distribution of its own with a ``postgresql`` entry point.
 """
 
 from __future__ import annotations
 
 import math
+import re
 import sqlite3
 import threading
 import time
 from pathlib import Path
-from typing import Any, NamedTuple, Protocol
+from typing import TYPE_CHECKING, Any, NamedTuple, Protocol, cast
 
 from ..defaults import DEFAULT_EXPIRE
 from ..errors import StoreConflict, StoreError
+from ..plugins import STORES, current, guarded
 from .records import MAX_RECORD, cutoff, decode, encode, version
 
+if TYPE_CHECKING:
+    from ..plugins import Registry
+
 __all__ = ["EXPIRE", "MAX_RECORD", "MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreConflict",
-           "StoreError", "StoreUnknown", "Stored", "open_store"]
+           "StoreError", "StoreUnknown", "Stored", "open_memory", "open_redis", "open_sqlite", "open_store",
+           "store_scheme"]
 
 #: Seconds a store waits for a lock or a connection before it gives up (a locked SQLite file,
 #: a stopped Redis): the request fails with code ``store``, the server goes on.
@@ -61,6 +72,10 @@ class SessionStore(Protocol):
 
     def purge(self) -> int:
         """Forget the sessions idle past the store's expiry; how many."""
+        ...
+
+    def close(self) -> None:
+        """Let the store's files or connections go (a server calls it once, when it stops)."""
         ...
 
 
@@ -118,6 +133,9 @@ class MemoryStore:
             for sid in gone:
                 del self._data[sid]
         return len(gone)
+
+    def close(self) -> None:
+        """Nothing to let go: the sessions go with the process."""
 
 
 class SQLiteStore:
@@ -313,14 +331,50 @@ class RedisStore:
     def purge(self) -> int:
         return 0  # Redis forgets each session itself (every write sets its key's expiry)
 
+    def close(self) -> None:
+        self._r.close()
 
-def open_store(spec: str | None, *, expire: float | None = EXPIRE) -> SessionStore:
-    """``None`` or ``memory`` -> MemoryStore; ``redis://...`` -> RedisStore; anything else is a
-    SQLite path. Sessions unwritten for ``expire`` seconds are forgotten (none or 0: never)."""
-    if spec is None or spec == "memory":
-        return MemoryStore(expire=expire)
-    if spec.startswith(("redis://", "rediss://", "unix://")):
-        return RedisStore(spec, expire=expire)
-    store = SQLiteStore(spec, expire=expire)
+
+def open_memory(url: str, *, expire: float | None = EXPIRE) -> MemoryStore:
+    """The ``memory`` store plug-in (``memory`` or ``memory://``)."""
+    return MemoryStore(expire=expire)
+
+
+def open_redis(url: str, *, expire: float | None = EXPIRE) -> RedisStore:
+    """The ``redis``, ``rediss`` and ``unix`` store plug-ins (a Redis URL)."""
+    return RedisStore(url, expire=expire)
+
+
+def open_sqlite(url: str, *, expire: float | None = EXPIRE) -> SQLiteStore:
+    """The ``sqlite`` store plug-in: a path, or ``sqlite://PATH``; the expired sessions are purged."""
+    store = SQLiteStore(url.removeprefix("sqlite://"), expire=expire)
     store.purge()
     return store
+
+
+_SCHEME = re.compile(r"([A-Za-z][A-Za-z0-9+.-]*)://")
+
+
+def store_scheme(spec: str | None) -> str:
+    """The store plug-in ``spec`` names: its URL scheme (``redis://...`` -> ``redis``);
+    ``memory`` (or none) -> ``memory``; anything else is a path, ``sqlite``."""
+    if spec is None or spec == "memory":
+        return "memory"
+    found = _SCHEME.match(spec)
+    return found.group(1).lower() if found else "sqlite"
+
+
+def open_store(spec: str | None, *, expire: float | None = EXPIRE, registry: Registry | None = None) -> SessionStore:
+    """The store ``spec`` names, opened by the ``itr_engine.stores`` plug-in of its scheme
+    (:func:`store_scheme`; ``registry``: where the plug-ins are found, the current one).
+    Sessions unwritten for ``expire`` seconds are forgotten (none or 0: never). An unknown
+    scheme is a StoreError listing the known ones; a plug-in that raises, a PluginError naming it."""
+    reg = registry or current()
+    scheme = store_scheme(spec)
+    if scheme not in reg.names(STORES):
+        raise StoreError(f"{spec}: no session store for the scheme {scheme!r} (known: {', '.join(reg.names(STORES))}; "
+                         "a path is a SQLite file)")
+    opener = reg.load(STORES, scheme)
+    store = guarded(lambda: opener(spec or "memory", expire=expire), group=STORES, plugin=scheme,
+                    doing="could not open the store:")
+    return cast(SessionStore, store)

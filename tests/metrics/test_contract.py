@@ -11,13 +11,13 @@ import pytest
 from itr_engine import PluginError, Scene
 from itr_engine.metrics import Metric, measure
 from itr_engine.perception.generate import generate_scene
-from itr_engine.plugins import load_plugins
+from itr_engine.plugins import METRICS, load_plugins
 
-NAMES = load_plugins("itr_engine.metrics").names
+NAMES = load_plugins(METRICS).names
 
 
 def test_builtins_are_registered() -> None:
-    plugins = load_plugins("itr_engine.metrics")
+    plugins = load_plugins(METRICS)
     assert {"workload", "feature_congestion"} <= set(plugins.names) and not plugins.errors
 
 
@@ -40,7 +40,7 @@ def _finite(value: object) -> bool:
 @pytest.mark.parametrize("name", NAMES)
 def test_measures_a_scene_and_image_as_json(name: str, sample: tuple[Scene, np.ndarray]) -> None:
     scene, image = sample
-    metric = load_plugins("itr_engine.metrics").get(name)()
+    metric = load_plugins(METRICS).get(name)()
     assert isinstance(metric, Metric) and metric.name == name
     first = measure(name, scene, image)
     assert first == measure(name, scene, image)  # deterministic

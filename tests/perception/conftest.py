@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from itr_engine.perception.generate import GeneratedScene, generate_scene
-from itr_engine.plugins import load_plugins
+from itr_engine.plugins import PERCEPTION, load_plugins
 
 DATA = Path(__file__).resolve().parent.parent / "data"
 FC = DATA / "fc_reference"
-BACKENDS = load_plugins("itr_engine.perception").names
+BACKENDS = load_plugins(PERCEPTION).names
 
 
 @pytest.fixture(scope="session")

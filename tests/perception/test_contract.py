@@ -18,7 +18,7 @@ from .conftest import BACKENDS
 
 
 def test_both_builtins_are_registered_through_entry_points() -> None:
-    plugins = load_plugins("itr_engine.perception")
+    plugins = load_plugins(PERCEPTION)
     assert {"blocks", "thesis"} <= set(plugins.names)
     assert set(plugins.errors) <= {"broken_example"}  # the example distribution's deliberately broken one
 

@@ -5,21 +5,21 @@ from __future__ import annotations
 import pytest
 
 from itr_engine import Engine, FlowError, PluginError, Scene, SceneObject
-from itr_engine.plugins import load_plugins
+from itr_engine.plugins import POLICIES, load_plugins
 from itr_engine.policies import Inquiry, Policy, partition
 from itr_engine.testing import random_scene
 
-NAMES = load_plugins("itr_engine.policies").names
+NAMES = load_plugins(POLICIES).names
 
 
 def test_builtins_are_registered() -> None:
-    plugins = load_plugins("itr_engine.policies")
+    plugins = load_plugins(POLICIES)
     assert {"fixed", "information_gain"} <= set(plugins.names) and not plugins.errors
 
 
 @pytest.fixture(params=NAMES)
 def policy(request: pytest.FixtureRequest) -> Policy:
-    p = load_plugins("itr_engine.policies").get(request.param)()
+    p = load_plugins(POLICIES).get(request.param)()
     assert isinstance(p, Policy) and p.name == request.param
     return p
 

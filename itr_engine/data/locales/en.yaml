@@ -7,6 +7,9 @@ say:
   what: "{adjective} {noun}"
   counted: "{n} {adjective} {noun}"
   object: [object, objects, m]
+  # the plural of a name no noun here gives (a detector's own label): the first [ending,
+  # replacement] whose ending the word has ("box" -> "boxes")
+  plural: [[s, ses], [x, xes], [ch, ches], [sh, shes], ["", s]]
   nouns: {}
   adjectives: {}
   positions:

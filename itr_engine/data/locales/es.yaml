@@ -99,6 +99,9 @@ say:
   what: "{noun} {adjective}"
   counted: "{n} {noun} {adjective}"
   object: [objeto, objetos, m]
+  # the plural of a name no noun here gives (a detector's own label): the first [ending,
+  # replacement] whose ending the word has ("lápiz" -> "lápices", "tenedor" -> "tenedores")
+  plural: [[z, ces], [a, as], [e, es], [i, is], [o, os], [u, us], [á, ás], [é, és], [ó, ós], [s, s], [x, x], ["", es]]
   nouns:
     shape:
       circle: [círculo, círculos, m]

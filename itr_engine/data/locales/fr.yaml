@@ -101,6 +101,9 @@ say:
   what: "{noun} {adjective}"
   counted: "{n} {noun} {adjective}"
   object: [objet, objets, m]
+  # the plural of a name no noun here gives (a detector's own label): the first [ending,
+  # replacement] whose ending the word has ("gâteau" -> "gâteaux", "verre" -> "verres")
+  plural: [[s, s], [x, x], [z, z], [au, aux], [eu, eux], ["", s]]
   nouns:
     shape:
       circle: [cercle, cercles, m]

@@ -1,0 +1,125 @@
+"""Session stores are plug-ins of ``itr_engine.stores``, chosen by the URL scheme: a store a
+distribution registers by entry point serves sessions with no change to the engine."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from itr_engine import PluginError
+from itr_engine.errors import StoreError
+from itr_engine.plugins import STORES, Registry
+from itr_engine.serve.store import MemoryStore, RedisStore, SQLiteStore, open_store, store_scheme
+from itr_engine.testing import plugin_distribution
+
+from ..conftest import SCENES
+from .conftest import TcpServer
+
+FIG6 = json.loads((SCENES / "figure6.json").read_text())
+
+#: A store of one JSON file (``jsonfile://PATH``), every write a compare-and-set, as a
+#: third party would write one; ``broken://`` raises when opened.
+FIXTURE = '''
+import json, threading
+from pathlib import Path
+
+from itr_engine.serve.store import Stored, StoreConflict
+
+
+class JsonFileStore:
+    def __init__(self, url, *, expire=None):
+        self.path = Path(url.removeprefix("jsonfile://"))
+        self.lock = threading.Lock()
+        if not self.path.exists():
+            self.path.write_text("{}")
+
+    def _all(self):
+        return json.loads(self.path.read_text())
+
+    def get(self, session_id):
+        found = self._all().get(session_id)
+        return Stored(found["record"], found["version"]) if found else None
+
+    def put(self, session_id, record, *, version):
+        with self.lock:
+            data = self._all()
+            if (data[session_id]["version"] if session_id in data else None) != version:
+                raise StoreConflict(f"session {session_id} changed since version {version}")
+            data[session_id] = {"record": record, "version": (version or 0) + 1}
+            self.path.write_text(json.dumps(data))
+            return data[session_id]["version"]
+
+    def delete(self, session_id):
+        with self.lock:
+            data = self._all()
+            data.pop(session_id, None)
+            self.path.write_text(json.dumps(data))
+
+    def ids(self):
+        return sorted(self._all())
+
+    def purge(self):
+        return 0
+
+    def close(self):
+        pass
+
+
+def broken(url, *, expire=None):
+    raise ConnectionRefusedError("the database is down")
+'''
+
+
+@pytest.fixture
+def store_plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Registry]:
+    """A distribution with two store plug-ins, installed for this test (and the servers it
+    starts) only, and a registry that finds them."""
+    plugin_distribution(tmp_path, "itr_store_fixture", FIXTURE, {STORES: {
+        "jsonfile": "itr_store_fixture:JsonFileStore", "broken": "itr_store_fixture:broken"}})
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.setenv("PYTHONPATH", str(tmp_path))
+    yield Registry()
+
+
+def test_a_store_registered_by_entry_point_is_chosen_by_its_scheme(store_plugin: Registry, tmp_path: Path) -> None:
+    url = f"jsonfile://{tmp_path / 'sessions.json'}"
+    store = open_store(url, registry=store_plugin)
+    assert type(store).__name__ == "JsonFileStore"
+    server = TcpServer(url).start()  # the server process finds the plug-in the same way
+    try:
+        with server.client() as client:
+            sid = client.request("start", scene=FIG6, flow="thesis")["session"]
+            assert client.request("answer", session=sid, text="square")["prompt"]["kind"] == "color"
+    finally:
+        server.stop()
+    kept = json.loads((tmp_path / "sessions.json").read_text())
+    assert list(kept) == [sid] and kept[sid]["version"] == 2
+    stored = store.get(sid)
+    assert stored is not None and stored.version == 2
+
+
+def test_a_store_plugin_that_raises_is_named(store_plugin: Registry) -> None:
+    with pytest.raises(PluginError, match=r"'broken' \(itr_engine.stores\).*ConnectionRefusedError: the database"):
+        open_store("broken://db", registry=store_plugin)
+    assert isinstance(open_store("memory", registry=store_plugin), MemoryStore)  # the others keep working
+
+
+def test_an_unknown_scheme_lists_the_known_ones(tmp_path: Path) -> None:
+    with pytest.raises(StoreError, match=r"'postgresql' \(known: memory, redis, rediss, sqlite, unix; a path is a "):
+        open_store("postgresql://db.local/itr")
+    assert "postgresql" not in Registry().names(STORES)
+
+
+def test_the_built_in_stores_by_scheme(tmp_path: Path, redis_url: str) -> None:
+    assert [store_scheme(s) for s in (None, "memory", "memory://", "x.db", "/a/b://c", "sqlite:///a.db",
+                                      "Redis://h", "unix:///tmp/r.sock")] == [
+        "memory", "memory", "memory", "sqlite", "sqlite", "sqlite", "redis", "unix"]
+    for spec, kind in ((None, MemoryStore), ("memory://", MemoryStore), (str(tmp_path / "a.db"), SQLiteStore),
+                       (f"sqlite://{tmp_path / 'b.db'}", SQLiteStore), (redis_url, RedisStore)):
+        store = open_store(spec)
+        assert isinstance(store, kind), spec
+        store.close()
+    assert (tmp_path / "b.db").is_file()

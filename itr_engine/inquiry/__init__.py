@@ -4,7 +4,8 @@ Each kind (:class:`InquiryKind`) holds everything about one way of asking: the g
 its answers set, the cases a flow must cover, the state keys it takes, its prompt's
 parts, how it reads an answer, what the answer does to the candidates
 (:class:`Narrowing`), how a simulated person answers it and whether a front end shows
-its options. ``registry.KINDS`` is the table; ``registry.register`` adds a kind.
+its options. The table is each registry's (:class:`itr_engine.plugins.Registry`; ``KINDS``
+shows the current one's, read-only); ``register(kind, registry=...)`` adds a kind.
 """
 
 from __future__ import annotations

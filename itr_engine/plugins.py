@@ -86,6 +86,9 @@ class Registry:
 
     def _entry_points(self, group: str) -> dict[str, EntryPoint]:
         _check(group)
+        found = self._found.get(group)
+        if found is not None:
+            return found
         with self._lock:
             if group not in self._found:
                 from importlib.metadata import entry_points  # 10 ms: only when a plug-in is looked for
@@ -112,6 +115,8 @@ class Registry:
         if name in added:
             return added[name]
         key = (group, name)
+        if key in self._loaded:
+            return self._loaded[key]
         with self._lock:
             if key in self._loaded:
                 return self._loaded[key]
@@ -134,6 +139,8 @@ class Registry:
         """The plug-in ``name`` of ``group`` called once (a backend may build its tables once),
         the same object afterwards; what the call raises is a PluginError naming it."""
         key = (group, name)
+        if key in self._made:
+            return self._made[key]
         with self._lock:
             if key not in self._made:
                 factory = self.load(group, name)

@@ -92,3 +92,32 @@ def test_plugins_are_imported_once_and_only_when_named() -> None:
             "print(default_registry().loads)\n")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=60)
     assert done.stdout.split() == ["False", "False", "False", "False", "1"]
+
+
+def test_a_registry_makes_each_backend_once_and_two_registries_differ() -> None:
+    from itr_engine.metrics.base import measure
+    from itr_engine.plugins import METRICS
+
+    made: list[object] = []
+
+    class Counting:
+        name, needs_image = "counting", False
+
+        def __init__(self) -> None:
+            made.append(self)
+
+        def measure(self, scene: object, image: object) -> dict[str, int]:
+            return {"made": len(made)}
+
+    first, second = Registry(), Registry()
+    for registry in (first, second):
+        registry.add(METRICS, "counting", Counting)
+    assert [measure("counting", None, registry=first) for _ in range(3)] == [{"made": 1}] * 3
+    assert measure("counting", None, registry=second) == {"made": 2}
+    assert first.make(PERCEPTION, "blocks") is first.make(PERCEPTION, "blocks") is not second.make(PERCEPTION, "blocks")
+    with pytest.raises(PluginError, match=r"'counting' \(itr_engine.metrics\): no such plug-in"):
+        measure("counting", None)  # the process's registry has no such metric
+    first.add(METRICS, "fails", lambda: 1 / 0)
+    with pytest.raises(PluginError, match=r"'fails' \(itr_engine.metrics\): could not be created: ZeroDivisionError"):
+        measure("fails", None, registry=first)
+    assert measure("counting", None, registry=first) == {"made": 2}  # the registry goes on

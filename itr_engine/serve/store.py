@@ -368,7 +368,8 @@ def open_store(spec: str | None, *, expire: float | None = EXPIRE, registry: Reg
     """The store ``spec`` names, opened by the ``itr_engine.stores`` plug-in of its scheme
     (:func:`store_scheme`; ``registry``: where the plug-ins are found, the current one).
     Sessions unwritten for ``expire`` seconds are forgotten (none or 0: never). An unknown
-    scheme is a StoreError listing the known ones; a plug-in that raises, a PluginError naming it."""
+    scheme is a StoreError listing the known ones; a plug-in that raises (opening, or a
+    third party's store at work), a PluginError naming it."""
     reg = registry or current()
     scheme = store_scheme(spec)
     if scheme not in reg.names(STORES):
@@ -377,4 +378,8 @@ def open_store(spec: str | None, *, expire: float | None = EXPIRE, registry: Reg
     opener = reg.load(STORES, scheme)
     store = guarded(lambda: opener(spec or "memory", expire=expire), group=STORES, plugin=scheme,
                     doing="could not open the store:")
+    if not str(getattr(opener, "__module__", "")).startswith("itr_engine."):
+        from .guarded_store import GuardedStore
+
+        store = GuardedStore(store, scheme)
     return cast(SessionStore, store)

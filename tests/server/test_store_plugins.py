@@ -12,6 +12,7 @@ import pytest
 from itr_engine import PluginError
 from itr_engine.errors import StoreError
 from itr_engine.plugins import STORES, Registry
+from itr_engine.serve.guarded_store import GuardedStore
 from itr_engine.serve.store import MemoryStore, RedisStore, SQLiteStore, open_store, store_scheme
 from itr_engine.testing import plugin_distribution
 
@@ -21,7 +22,7 @@ from .conftest import TcpServer
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
 
 #: A store of one JSON file (``jsonfile://PATH``), every write a compare-and-set, as a
-#: third party would write one; ``broken://`` raises when opened.
+#: third party would write one; ``broken://`` raises when opened, ``flaky://`` when read.
 FIXTURE = '''
 import json, threading
 from pathlib import Path
@@ -31,7 +32,7 @@ from itr_engine.serve.store import Stored, StoreConflict
 
 class JsonFileStore:
     def __init__(self, url, *, expire=None):
-        self.path = Path(url.removeprefix("jsonfile://"))
+        self.path = Path(url.split("://", 1)[1])
         self.lock = threading.Lock()
         if not self.path.exists():
             self.path.write_text("{}")
@@ -68,6 +69,11 @@ class JsonFileStore:
         pass
 
 
+class Flaky(JsonFileStore):
+    def get(self, session_id):
+        raise OSError("the disk is gone")
+
+
 def broken(url, *, expire=None):
     raise ConnectionRefusedError("the database is down")
 '''
@@ -78,7 +84,8 @@ def store_plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Re
     """A distribution with two store plug-ins, installed for this test (and the servers it
     starts) only, and a registry that finds them."""
     plugin_distribution(tmp_path, "itr_store_fixture", FIXTURE, {STORES: {
-        "jsonfile": "itr_store_fixture:JsonFileStore", "broken": "itr_store_fixture:broken"}})
+        "jsonfile": "itr_store_fixture:JsonFileStore", "broken": "itr_store_fixture:broken",
+        "flaky": "itr_store_fixture:Flaky"}})
     monkeypatch.syspath_prepend(str(tmp_path))
     monkeypatch.setenv("PYTHONPATH", str(tmp_path))
     yield Registry()
@@ -87,7 +94,7 @@ def store_plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Re
 def test_a_store_registered_by_entry_point_is_chosen_by_its_scheme(store_plugin: Registry, tmp_path: Path) -> None:
     url = f"jsonfile://{tmp_path / 'sessions.json'}"
     store = open_store(url, registry=store_plugin)
-    assert type(store).__name__ == "JsonFileStore"
+    assert isinstance(store, GuardedStore) and type(store.store).__name__ == "JsonFileStore"
     server = TcpServer(url).start()  # the server process finds the plug-in the same way
     try:
         with server.client() as client:
@@ -105,6 +112,20 @@ def test_a_store_plugin_that_raises_is_named(store_plugin: Registry) -> None:
     with pytest.raises(PluginError, match=r"'broken' \(itr_engine.stores\).*ConnectionRefusedError: the database"):
         open_store("broken://db", registry=store_plugin)
     assert isinstance(open_store("memory", registry=store_plugin), MemoryStore)  # the others keep working
+
+
+def test_a_store_plugin_that_raises_at_work_is_named_and_the_server_goes_on(store_plugin: Registry,
+                                                                          tmp_path: Path) -> None:
+    server = TcpServer(f"flaky://{tmp_path / 'sessions.json'}").start()
+    try:
+        with server.client() as client:
+            sid = client.request("start", scene=FIG6, flow="thesis")["session"]
+            reply = client.send_raw(json.dumps({"op": "answer", "id": 2, "session": sid, "text": "square"}))
+            assert reply["error"]["code"] == "plugin"
+            assert "'flaky' (itr_engine.stores): get() raised OSError: the disk is gone" in reply["error"]["message"]
+            assert client.request("ping")["pong"] is True
+    finally:
+        server.stop()
 
 
 def test_an_unknown_scheme_lists_the_known_ones(tmp_path: Path) -> None:

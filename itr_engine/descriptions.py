@@ -9,10 +9,11 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Mapping, Sequence
+from functools import cache
 from typing import Any
 
 from .scene import UNKNOWN, Scene, SceneObject
-from .vocabulary import BASE, locale_data, vocabulary
+from .vocabulary import BASE, locale_data, locales, vocabulary
 
 __all__ = ["agreeing_words", "color_word", "describe", "distinct_count", "gender_of", "grid_cell", "inventory",
            "kinds_of", "labels", "name_of", "not_there", "noun_phrase", "position", "prompt_values", "side_word",
@@ -22,9 +23,13 @@ _VOWELS = tuple("aeiouhàâäéèêëîïôöùûüœ")
 
 
 def _say(locale: str) -> dict[str, Any]:
-    """``locale``'s ``say`` section (read once per file); English's for a locale without a file."""
-    say: dict[str, Any] = (locale_data(locale) or locale_data(BASE))["say"]
-    return say
+    """``locale``'s ``say`` section; English's for a locale without a file."""
+    return _said(locale if locale in locales() else BASE)
+
+
+@cache  # one entry per locale file
+def _said(locale: str) -> dict[str, Any]:
+    return dict(locale_data(locale)["say"])
 
 
 def grid_cell(obj: SceneObject, scene: Scene) -> str:
@@ -83,7 +88,7 @@ def _plural(word: str, locale: str) -> str:
     words = vocabulary().values["category"].get(word, ())
     if len(words) > 1:
         return words[1]
-    for ending, replacement in _say(locale)["plural"]:
+    for ending, replacement in _say(locale).get("plural") or _say(BASE)["plural"]:
         if word.endswith(ending):
             return word[:len(word) - len(ending)] + str(replacement)
     return word

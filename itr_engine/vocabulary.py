@@ -8,7 +8,8 @@ mix: "la taza red"); a locale without a file is understood in English.
 
 The locales are the files there, ``data/locales/*.yaml`` (:func:`locales`), and those of
 the folders named in ``ITR_LOCALES`` (``os.pathsep``-separated, before the packaged ones: a
-host adds or mends a language without touching the package).
+host adds or mends a language without touching the package), read once, when the locales
+are first needed.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
+from functools import cache, cached_property, lru_cache
 from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -92,13 +93,9 @@ def _read(name: str) -> Any:
     return load_yaml12(resources.files("itr_engine").joinpath(f"data/{name}").read_text("utf-8"))
 
 
-def _extra() -> str:
-    return os.environ.get(LOCALE_PATH, "")
-
-
-@lru_cache(maxsize=8)
-def _files_in(extra: str) -> Mapping[str, Traversable]:
-    folders: list[Traversable] = [Path(p) for p in extra.split(os.pathsep) if p]
+@lru_cache(maxsize=1)
+def _files() -> Mapping[str, Traversable]:
+    folders: list[Traversable] = [Path(p) for p in os.environ.get(LOCALE_PATH, "").split(os.pathsep) if p]
     folders.append(resources.files("itr_engine").joinpath("data/locales"))
     out: dict[str, Traversable] = {}
     for folder in reversed(folders):  # the first folder naming a locale wins
@@ -107,20 +104,20 @@ def _files_in(extra: str) -> Mapping[str, Traversable]:
     return out
 
 
+@lru_cache(maxsize=1)
 def locales() -> tuple[str, ...]:
     """The locales with words: one ``<locale>.yaml`` each (packaged, or in ``ITR_LOCALES``), sorted."""
-    return tuple(sorted(_files_in(_extra())))
+    return tuple(sorted(_files()))
 
 
 def locale_data(locale: str) -> dict[str, Any]:
     """``<locale>.yaml`` (``{}`` for a locale without one)."""
-    extra = _extra()
-    return _locale_file(locale, extra) if locale in _files_in(extra) else {}
+    return _locale_file(locale) if locale in locales() else {}
 
 
-@lru_cache(maxsize=32)
-def _locale_file(locale: str, extra: str) -> dict[str, Any]:
-    data: Any = load_yaml12(_files_in(extra)[locale].read_text("utf-8"))
+@cache  # one entry per locale file
+def _locale_file(locale: str) -> dict[str, Any]:
+    data: Any = load_yaml12(_files()[locale].read_text("utf-8"))
     return dict(data)
 
 
@@ -151,15 +148,14 @@ def _said(say: dict[str, Any]) -> dict[str, Any]:
 
 def vocabulary(locale: str = BASE) -> Vocabulary:
     """The vocabulary answers in ``locale`` are understood with (parsed once per locale)."""
-    extra = _extra()
-    return _vocabulary(locale if locale in _files_in(extra) else BASE, extra)
+    return _vocabulary(locale if locale in locales() else BASE)
 
 
-@lru_cache(maxsize=32)
-def _vocabulary(locale: str, extra: str) -> Vocabulary:
+@cache  # one entry per locale file
+def _vocabulary(locale: str) -> Vocabulary:
     raw: Any = _read("vocabulary.yaml")
     if locale != BASE:
-        data = _locale_file(locale, extra)
+        data = _locale_file(locale)
         raw = _merge(_merge(data.get("understand", {}), _said(data.get("say", {}))), raw)
     return Vocabulary(
         shapes=_lexicon(raw["shapes"]),

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from itr_engine import Engine, Scene, SceneObject
+from itr_engine import Engine, Scene
 from itr_engine.answers import hear, hear_command, words
 from itr_engine.descriptions import describe, inventory, kinds_of
 from itr_engine.vocabulary import locale_data, locales, vocabulary
@@ -134,9 +134,15 @@ states:
 """
 
 
-def test_a_new_language_is_one_locale_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_new_language_is_one_locale_file(tmp_path: Path) -> None:
     """A German file in a folder of ``ITR_LOCALES`` (English's `say` with its words and its
-    plural rule: data, no code) is listed, understood, and pluralises names no noun gives."""
+    plural rule: data, no code) is listed, understood, and pluralises names no noun gives, in
+    a process started with it (the folders are read once, as a host sets them)."""
+    import json
+    import os
+    import subprocess
+    import sys
+
     import yaml
 
     say = dict(locale_data("en")["say"])
@@ -144,17 +150,31 @@ def test_a_new_language_is_one_locale_file(tmp_path: Path, monkeypatch: pytest.M
                plural=[["e", "en"], ["el", "el"], ["er", "er"], ["", "e"]],
                nouns={"category": {"fork": ["Gabel", "Gabeln", "f"]}})
     data = {"understand": {"yes": ["ja", "genau"], "no": ["nein"]}, "say": say}
-    (tmp_path / "de.yaml").write_text(yaml.safe_dump(data, allow_unicode=True), "utf-8")
+    (tmp_path / "locales").mkdir()
+    (tmp_path / "locales" / "de.yaml").write_text(yaml.safe_dump(data, allow_unicode=True), "utf-8")
+    (tmp_path / "flow.yaml").write_text(GERMAN_FLOW, "utf-8")
     assert "de" not in locales() and vocabulary("de") is vocabulary("en")
-    monkeypatch.setenv("ITR_LOCALES", str(tmp_path))
-    assert locales() == ("de", "en", "es", "fr")
-    assert hear("genau", vocabulary("de").yes_no).value == "yes"
-    scene = Scene(width=300, height=100, objects=[
-        SceneObject(id=i, shape="circle", color="red", attributes={"category": c}, bbox=(i * 60 + 5, 5, 40, 40))
-        for i, c in enumerate(["tasse", "tasse", "teller", "teller", "fork"])])
-    assert inventory(scene, None, "de") == "2 red tassen, 2 red teller, 1 red Gabel"  # the rule, then the noun
-    assert inventory(scene, None, "en") == "2 red tasses, 2 red tellers, 1 red fork"
-    session = Engine.from_text(GERMAN_FLOW).start(scene, locale="de")
-    assert session.prompt.text == "Was ist es? (5 Dinge: 2 red tassen, 2 red teller, 1 red Gabel)"
-    assert session.answer("Gabel").text == "Gefunden."
-    assert session.result is not None and session.result.object == scene.objects[4]
+    code = f"""if True:
+        import json, sys
+        from itr_engine import Engine, Scene, SceneObject
+        from itr_engine.answers import hear
+        from itr_engine.descriptions import inventory
+        from itr_engine.vocabulary import locales, vocabulary
+        scene = Scene(width=300, height=100, objects=[
+            SceneObject(id=i, shape="circle", color="red", attributes={{"category": c}}, bbox=(i * 60 + 5, 5, 40, 40))
+            for i, c in enumerate(["tasse", "tasse", "teller", "teller", "fork"])])
+        session = Engine.from_yaml({str(tmp_path / "flow.yaml")!r}).start(scene, locale="de")
+        asked = session.prompt.text
+        said = session.answer("Gabel").text
+        json.dump({{"locales": locales(), "genau": hear("genau", vocabulary("de").yes_no).value,
+                   "de": inventory(scene, None, "de"), "en": inventory(scene, None, "en"), "asked": asked,
+                   "said": said, "found": session.result.object.id}}, sys.stdout)
+    """
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True,
+                          env={**os.environ, "ITR_LOCALES": str(tmp_path / "locales")})
+    out = json.loads(done.stdout)
+    assert out["locales"] == ["de", "en", "es", "fr"] and out["genau"] == "yes"
+    assert out["de"] == "2 red tassen, 2 red teller, 1 red Gabel"  # the rule, then the noun
+    assert out["en"] == "2 red tasses, 2 red tellers, 1 red fork"
+    assert out["asked"] == "Was ist es? (5 Dinge: 2 red tassen, 2 red teller, 1 red Gabel)"
+    assert out["said"] == "Gefunden." and out["found"] == 4

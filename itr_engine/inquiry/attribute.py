@@ -193,11 +193,14 @@ def one_meaning(lexicons: Mapping[str, Lexicon], held: Mapping[str, set[str]]) -
 def attribute_kind(name: str, *, registry: Registry | None = None) -> AttributeKind:
     """The question about attribute ``name`` (one object per attribute and registry, made on
     first use; ``registry``: the current one by default)."""
+    made = (registry or current()).table("attribute kinds", _shape_and_color)
+    kind = made.get(name) if isinstance(name, str) else None  # a name kept is one checked before
+    if kind is not None:
+        return kind
     key = check_name(name, "an attribute question")
     if key in RESERVED:
         raise SceneError(f"{key!r} names a part of a flow, not an attribute that can be asked about",
                          source="an attribute question")
-    made = (registry or current()).table("attribute kinds", _shape_and_color)
     kind = made.get(key)
     if kind is None:
         kind = AttributeKind(KindName(key))

@@ -16,6 +16,7 @@ from .inquiry.narrowing import Guards, Narrowing
 from .inquiry.registry import find, kind_of
 from .options import check_locale, check_prior, render
 from .phrases import help_text, phrase
+from .plugins import Registry
 from .policies.base import Policy
 from .prompts import Prompt, Result
 from .reference.parse import ReferenceParser
@@ -39,6 +40,7 @@ class Host(Protocol):
     def policy(self) -> Policy: ...
 
     def parser(self) -> ReferenceParser: ...
+    registry: Registry  # the plug-ins and inquiry kinds its sessions use (itr_engine.plugins)
     def workload_words(self, session: Session, *, first: bool = False) -> str: ...
 
 
@@ -230,7 +232,7 @@ class Session:
 
     def _chosen(self) -> str | None:
         """The key chosen at the state's kind (a menu's), which the machine's keyed transitions read."""
-        kind = find(self._spec.kind)
+        kind = find(self._spec.kind, registry=self._host.registry)
         return kind.chosen(self._ctx) if kind is not None else None
 
     # -- internals -------------------------------------------------------------------------------
@@ -240,7 +242,7 @@ class Session:
 
     @property
     def _kind(self) -> InquiryKind:
-        return kind_of(self._spec.kind)
+        return kind_of(self._spec.kind, registry=self._host.registry)
 
     def _guards(self, kind: InquiryKind, holds: Guards) -> dict[str, Any]:
         """The guard environment: the numbers, every guard of ``kind`` false but those that
@@ -304,7 +306,7 @@ class Session:
 
     def _arrive(self) -> None:
         state, ctx = self._spec, self._ctx
-        kind = find(state.kind)
+        kind = find(state.kind, registry=self._host.registry)
         if state.subflow is not None:
             ctx.narrowing.reset(self.scene)
             ctx.questions = 0

@@ -17,7 +17,7 @@ from .flow.words import synonyms
 from .inquiry.best import BestOptions
 from .inquiry.narrowing import Narrowing
 from .inquiry.understand import understand
-from .plugins import guarded
+from .plugins import POLICIES, guarded
 from .policies.base import LOCATION, Inquiry, Policy, asked_attributes
 
 if TYPE_CHECKING:
@@ -103,6 +103,6 @@ class KindContext:
             wanted = state.own(BestOptions).order
             order = (*asked_attributes(objects, wanted), *(o for o in wanted if o == LOCATION))
             choice = guarded(lambda: policy.choose(objects, prior=self.prior, asked=tuple(n.asked), order=order),
-                             group="itr_engine.policies", plugin=self._spec.policy)
+                             group=POLICIES, plugin=self._spec.policy)
             self._pending = (key, choice)
         return self._pending[1]

@@ -77,9 +77,9 @@ def optimum(scenes: Sequence[Scene]) -> float:
 def perception_backends() -> list[str]:
     """The installed perception backends (``itr_engine.perception`` entry points), loaded: what a
     contract suite runs over."""
-    from itr_engine.plugins import load_plugins  # loads every backend, and so OpenCV: not at import
+    from itr_engine.plugins import PERCEPTION, load_plugins  # loads every backend, and so OpenCV: not at import
 
-    return list(load_plugins("itr_engine.perception").names)
+    return list(load_plugins(PERCEPTION).names)
 
 
 def wait_for(condition: Callable[[], T], what: str, *, timeout: float = 30.0, every: float = 0.01) -> T:

@@ -1,20 +1,23 @@
-"""A kind of question is one object: a toy kind, defined and registered here, runs a dialogue."""
+"""A kind of question is one object: a toy kind, defined and registered here, runs a dialogue.
+It is registered in a registry of its own, which the test's engines are given: no other engine
+sees it, and nothing needs cleaning up afterwards."""
 
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
 import pytest
 
-from itr_engine import Engine, FlowValidationError, Prompt, Scene, SceneObject, Session, SessionError
+from itr_engine import Engine, FlowValidationError, PluginError, Prompt, Scene, SceneObject, Session, SessionError
 from itr_engine.flow.keys import StateKeys
 from itr_engine.flow.spec import KindOptions, StateSpec
 from itr_engine.inquiry import KINDS, Context, InquiryKind, KindName, Question, register
 from itr_engine.inquiry.attribute import FILTER_CASES, FILTER_GUARDS
 from itr_engine.inquiry.narrowing import Guards
+from itr_engine.inquiry.registry import kinds
+from itr_engine.plugins import Registry
 from itr_engine.simulate import play, truthful_answer
 
 FLOW = """
@@ -71,10 +74,11 @@ def _area(o: SceneObject) -> float:
 
 
 @pytest.fixture
-def size_kind() -> Iterator[InquiryKind]:
-    kind = register(SizeKind(KindName("size")))
-    yield kind
-    del KINDS["size"]
+def sizes() -> Registry:
+    """A registry holding the toy kind (beside the built-ins)."""
+    registry = Registry()
+    register(SizeKind(KindName("size")), registry=registry)
+    return registry
 
 
 def _scene() -> Scene:
@@ -83,22 +87,42 @@ def _scene() -> Scene:
         SceneObject(id=i, shape="square", color="red", bbox=(i * 100 + 5, 5, s, s)) for i, s in enumerate(sides)])
 
 
-def test_a_kind_defined_in_a_test_runs_a_whole_dialogue(size_kind: InquiryKind) -> None:
-    engine = Engine.from_text(FLOW)
+def test_a_kind_defined_in_a_test_runs_a_whole_dialogue(sizes: Registry) -> None:
+    engine = Engine.from_text(FLOW, registry=sizes)
     scene = _scene()
     for target in scene.objects:
         session = engine.start(scene)
         assert session.prompt.kind == "size" and session.prompt.known == ("big", "small")
-        result = play(session, target)
+        with sizes.active():  # the simulated person looks the prompt's kind up by name
+            result = play(session, target)
         assert result.outcome == "identified" and result.object == target
         assert session.transcript[0]["text"] == "Is it big or small? (4 objects)"
 
 
-def test_the_toy_kind_gets_reprompts_and_guards_like_any_other(size_kind: InquiryKind) -> None:
-    session = Engine.from_text(FLOW).start(_scene())
+def test_the_toy_kind_gets_reprompts_and_guards_like_any_other(sizes: Registry) -> None:
+    session = Engine.from_text(FLOW, registry=sizes).start(_scene())
     assert session.answer("medium").text == "Big or small? (I know: big, small)"
     assert session.answer("small").kind == "choose"
     assert truthful_answer(session.prompt, _scene().objects[1], _scene()) == "2"
+
+
+def test_two_engines_in_one_process_have_their_own_kinds(sizes: Registry) -> None:
+    from itr_engine import FlowValidationError
+
+    session = Engine.from_text(FLOW, registry=sizes).start(_scene())
+    with pytest.raises(FlowValidationError, match="size"):
+        Engine.from_text(FLOW)  # the process's registry has no such kind
+    assert "size" not in KINDS and "size" in kinds(sizes)
+    snapshot = session.to_dict()
+    assert Engine.from_text(FLOW, registry=sizes).resume(snapshot).prompt.kind == "size"
+    assert session.answer("big").kind in ("confirm", "choose")  # the first engine goes on
+
+
+def test_the_kinds_table_is_read_only() -> None:
+    with pytest.raises(TypeError):
+        del KINDS["say"]  # type: ignore[attr-defined]
+    with pytest.raises(PluginError, match="not an InquiryKind"):
+        register("size", registry=Registry())  # type: ignore[arg-type]
 
 
 def test_a_flow_naming_an_unregistered_kind_is_refused() -> None:
@@ -167,16 +191,17 @@ class TallyKind(SizeKind):
 
 
 @pytest.fixture
-def tally_kind() -> Iterator[InquiryKind]:
-    kind = register(TallyKind(KindName("tally")))
-    yield kind
-    del KINDS["tally"]
+def tally() -> Registry:
+    """A registry of this test's own with the tally kind (nothing to clean up after)."""
+    registry = Registry()
+    register(TallyKind(KindName("tally")), registry=registry)
+    return registry
 
 
-def test_a_toy_kind_reads_its_own_key_keeps_its_own_state_and_a_snapshot_keeps_it(tally_kind: InquiryKind) -> None:
+def test_a_toy_kind_reads_its_own_key_keeps_its_own_state_and_a_snapshot_keeps_it(tally: Registry) -> None:
     """A kind with a state key of its own (``cut``), a slot of session state of its own and
     that slot in the snapshot, added by this file alone (``register``), no engine module edited."""
-    engine = Engine.from_text(TALLY_FLOW)
+    engine = Engine.from_text(TALLY_FLOW, registry=tally)
     assert engine.flow.spec.states["size"].kind_options == TallyOptions(500.0)
     session = engine.start(_scene())
     assert session.prompt.text == "Big or small? (said so far: nothing)"
@@ -193,10 +218,10 @@ def test_a_toy_kind_reads_its_own_key_keeps_its_own_state_and_a_snapshot_keeps_i
         Session.from_dict(engine, data)
 
 
-def test_a_toy_kinds_own_key_is_checked_by_the_kind_and_refused_elsewhere(tally_kind: InquiryKind) -> None:
+def test_a_toy_kinds_own_key_is_checked_by_the_kind_and_refused_elsewhere(tally: Registry) -> None:
     with pytest.raises(FlowValidationError, match=r"'cut' must be a positive area, got -3") as bad:
-        Engine.from_text(TALLY_FLOW.replace("cut: 500", "cut: -3"))
+        Engine.from_text(TALLY_FLOW.replace("cut: 500", "cut: -3"), registry=tally)
     assert (bad.value.problems[0].line, bad.value.problems[0].column) == (10, 10)  # at the key's value
     on_confirm = TALLY_FLOW.replace('prompt: "Is it this one?"', 'prompt: "Is it this one?"\n    cut: 3')
     with pytest.raises(FlowValidationError, match=r"'cut' has no meaning for a confirm state \(only tally\)"):
-        Engine.from_text(on_confirm)
+        Engine.from_text(on_confirm, registry=tally)

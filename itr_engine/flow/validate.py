@@ -5,9 +5,10 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Callable
 
+from .. import plugins
 from ..errors import Problem
 from ..inquiry.registry import find
-from ..plugins import plugin_names
+from ..plugins import PARSERS, plugin_names
 from ..suggest import closest, suggest
 from .spec import FlowSpec, StateSpec, Text
 
@@ -21,12 +22,12 @@ POLICIES = ("fixed", "information_gain")
 
 def known_policies() -> list[str]:
     """The installed policy plug-ins (``itr_engine.policies`` entry points)."""
-    return plugin_names("itr_engine.policies") or list(POLICIES)  # names only: no plug-in is imported
+    return plugin_names(plugins.POLICIES) or list(POLICIES)  # names only: no plug-in is imported
 
 
 def known_parsers() -> list[str]:
     """The installed reference parsers (``itr_engine.parsers`` entry points)."""
-    return plugin_names("itr_engine.parsers") or ["rules"]
+    return plugin_names(PARSERS) or ["rules"]
 
 
 def _edges(state: StateSpec) -> list[str]:

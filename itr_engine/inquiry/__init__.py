@@ -5,8 +5,9 @@ its answers set, the cases a flow must cover, the state keys it takes, its promp
 parts, how it reads an answer, what the answer does to the candidates
 (:class:`Narrowing`), how a simulated person answers it and whether a front end shows
 its options, the state keys only it takes (read into its own ``KindOptions``) and its own slot
-of the narrowing (stored in a snapshot under its name). ``registry.KINDS`` is the table;
-``registry.register`` adds a kind.
+of the narrowing (stored in a snapshot under its name). The table is each registry's
+(:class:`itr_engine.plugins.Registry`; ``KINDS`` shows the current one's, read-only);
+``register(kind, registry=...)`` adds a kind.
 """
 
 from __future__ import annotations

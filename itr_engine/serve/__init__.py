@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from .store import SessionStore as SessionStore
     from .store import SQLiteStore as SQLiteStore
     from .store import open_store as open_store
+    from .store import store_scheme as store_scheme
     from .transport import read_token as read_token
     from .transport import serve_stdio as serve_stdio
     from .transport import serve_tcp as serve_tcp

@@ -52,6 +52,7 @@ if TYPE_CHECKING:
     from .sources import is_scene_file as is_scene_file
     from .sources import read_scene as read_scene
     from .sources import source_of as source_of
+    from .vocabulary import locales as locales
 
 __version__ = "0.1.0"
 

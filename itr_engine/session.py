@@ -218,7 +218,8 @@ class Session:
     def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None) -> Session:
         """Continue a session from ``to_dict()`` output, on an engine with the same flow; checked in
         full first (:func:`~itr_engine.snapshots.read_snapshot`, which says what ``scene`` is)."""
-        snap = read_snapshot(data, host.flow.spec, scene=scene)
+        with host.registry.active():  # the kinds named in it are the host's
+            snap = read_snapshot(data, host.flow.spec, scene=scene)
         return cls(host, snap.scene, locale=snap.locale, prior=snap.prior, _snapshot=snap)
 
     # -- the machine's callback (MachineModel.entered) -------------------------------------------

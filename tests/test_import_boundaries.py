@@ -18,9 +18,11 @@ import pytest
 from .helpers import ROOT
 
 #: The core's public modules: the package and its public subpackages' ``__init__``
-#: (each a lazy table of names), the exception tree and the defaults every front end shares.
+#: (each a lazy table of names), the exception tree, the defaults every front end shares and the
+#: plug-in registry (its groups, ``Registry``; docs/plugins.md).
 PUBLIC = frozenset({
-    "itr_engine", "itr_engine.errors", "itr_engine.defaults", "itr_engine.metrics", "itr_engine.perception",
+    "itr_engine", "itr_engine.errors", "itr_engine.defaults", "itr_engine.plugins", "itr_engine.metrics",
+    "itr_engine.perception",
     "itr_engine.policies", "itr_engine.reference", "itr_engine.inquiry", "itr_engine.serve", "itr_engine.ros",
 })
 
@@ -53,7 +55,6 @@ PINNED: dict[str, dict[str, str]] = {
         "itr_engine.perception.generate": "'itr generate': the thesis' figure scenes and the scene colours",
         "itr_engine.progress": "the progress line of a long command",
         "itr_engine.phrases": "'itr chat' says its result in the session's locale ('3 questions')",
-        "itr_engine.plugins": "'itr perceive --list': the backends installed and those that fail to load",
         "itr_engine.conversations": "'itr chat --script': the conversation transcripts",
         "itr_engine.serve.workers": "'itr serve' waits for the requests still at work when it stops",
     },
@@ -110,9 +111,9 @@ def test_a_front_end_imports_only_the_public_api(front: str) -> None:
     assert not private, (
         f"the {front} front end imports private modules of the core:\n  " + "\n  ".join(private) +
         "\nUse the public API (itr_engine, its subpackages' __init__, itr_engine.errors). If it lacks what you "
-        "need, export the name in the package's __init__ (its _HOMES table and __all__), document it in "
-        "docs/api.md and pin it in tests/test_public_api.py; only machinery no other program should use goes "
-        f"in PINNED[{front!r}] here, with the reason.")
+        "need, export the name in the package's __init__ (a 'from .module import name as name' line in its "
+        "TYPE_CHECKING block), document it in docs/api.md and pin it in tests/test_public_api.py; only machinery "
+        f"no other program should use goes in PINNED[{front!r}] here, with the reason.")
 
 
 @pytest.mark.parametrize("front", sorted(FRONT_ENDS))

@@ -250,8 +250,8 @@ def _show_loop(report: dict[str, Any], args: argparse.Namespace, out: TextIO) ->
 
 
 def _run_references(args: argparse.Namespace) -> dict[str, Any]:
+    from .. import locales
     from ..bench.references import bench_references
-    from ..vocabulary import locales
 
     for locale in args.locale or ():
         if locale not in locales():

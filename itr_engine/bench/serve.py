@@ -93,14 +93,17 @@ def large_scene(seed: int, n: int) -> Any:
     return Scene(width=side * cell, height=side * cell, objects=objects)
 
 
-def _answers(client: Any, other: Any, scene: Any, target: Any, flow: str, turns: int) -> list[float]:
-    """One dialogue on ``scene`` to its end or ``turns`` answers; the seconds of each answer.
-    With ``other`` (a second server on the same store) the answers alternate between the two,
-    so neither has the session's latest version in its cache: each answer is uncached."""
+def _answers(client: Any, other: Any, scene: Any, target: Any, flow: str, turns: int) -> tuple[float, list[float]]:
+    """One dialogue on ``scene`` to its end or ``turns`` answers: the seconds of its start and of
+    each answer. With ``other`` (a second server on the same store) the answers alternate
+    between the two, so neither has the session's latest version in its cache: each answer is
+    uncached."""
     compact = {"width": scene.width, "height": scene.height, "objects": [  # what a detector sends: under 1 MiB
         {"id": o.id, "bbox": list(o.bbox), "shape": o.shape, "color": o.color, "category": o.category}
         for o in scene.objects]}
+    t0 = time.perf_counter()
     reply = client.request("start", scene=compact, flow=flow)
+    start = time.perf_counter() - t0
     sid, seconds = reply["session"], list[float]()
     servers = [client] if other is None else [other, client]
     while not reply["finished"] and len(seconds) < turns:
@@ -108,7 +111,7 @@ def _answers(client: Any, other: Any, scene: Any, target: Any, flow: str, turns:
         t0 = time.perf_counter()
         reply = servers[len(seconds) % len(servers)].request("answer", session=sid, text=text)
         seconds.append(time.perf_counter() - t0)
-    return seconds
+    return start, seconds
 
 
 def _ms(values: list[float]) -> dict[str, float]:
@@ -117,15 +120,21 @@ def _ms(values: list[float]) -> dict[str, float]:
             "max": round(1000 * ordered[-1], 1)}
 
 
+#: Objects of the baseline scene, answered in the same run: what an answer costs on this
+#: machine at this moment whatever the scene's size (a shared machine's load moves both).
+BASELINE_OBJECTS = 10
+
+
 def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive", turns: int = 8) -> dict[str, Any]:
     """Answer latency on an ``objects``-object scene: cached (the server has the session in
     memory) and uncached (two servers on one SQLite store, answered in turn, so each answer
-    revives the session from its stored snapshot)."""
+    revives the session from its stored record); and the same on a
+    :data:`BASELINE_OBJECTS`-object scene in the same run, on the same servers (dialogues
+    to the end, at least as many answers)."""
     from ..serve.client import Client
 
-    cached: list[float] = []
-    uncached: list[float] = []
-    cpu = {"cached": 0.0, "uncached": 0.0}
+    report: dict[str, Any] = {"objects": objects, "flow": flow, "dialogues": dialogues,
+                              "baseline_objects": BASELINE_OBJECTS}
     with tempfile.TemporaryDirectory() as tmp:
         db = str(Path(tmp) / "bench.db")
         with running_server("--store", db, "--timeout", "600") as (proc_a, port_a), \
@@ -134,16 +143,21 @@ def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive"
             def spent() -> float:
                 return _cpu_seconds(proc_a.pid) + _cpu_seconds(proc_b.pid)
 
-            for seed in range(dialogues):
-                scene = large_scene(seed, objects)
-                target = scene.objects[(seed * 7919) % len(scene.objects)]
-                for mode, other, into in (("cached", None, cached), ("uncached", b, uncached)):
-                    before = spent()  # (the start request's CPU counts too: the same in both modes)
-                    into += _answers(a, other, scene, target, flow, turns)
-                    cpu[mode] += spent() - before
-    return {"objects": objects, "flow": flow, "dialogues": dialogues,
-            "cached_ms": {**_ms(cached), "server_cpu_per_answer": round(1000 * cpu["cached"] / len(cached), 1)},
-            "uncached_ms": {**_ms(uncached), "server_cpu_per_answer": round(1000 * cpu["uncached"] / len(uncached), 1)}}
+            for size, prefix in ((objects, ""), (BASELINE_OBJECTS, "baseline_")):
+                starts: list[float] = []
+                for mode, other in (("cached", None), ("uncached", b)):
+                    seconds: list[float] = []
+                    before, seed = spent(), 0  # (the start request's CPU counts too: the same in both modes)
+                    while seed < dialogues or (prefix and len(seconds) < dialogues * turns and seed < 50):
+                        scene = large_scene(seed, size)
+                        start, answered = _answers(a, other, scene, scene.objects[(seed * 7919) % size], flow, turns)
+                        starts.append(start)
+                        seconds += answered
+                        seed += 1
+                    report[f"{prefix}{mode}_ms"] = {**_ms(seconds), "server_cpu_per_answer": round(
+                        1000 * (spent() - before) / len(seconds), 1)}
+                report[f"{prefix}start_ms"] = _ms(starts)
+    return report
 
 
 def _cpu_seconds(pid: int) -> float:

@@ -85,11 +85,18 @@ def _run_serve(args: argparse.Namespace) -> dict[str, Any]:
 def _show_serve(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     if "objects" in report:
         print(f"answers on a {report['objects']}-object scene ({report['flow']}, SQLite store, "
-              f"{report['dialogues']} dialogues):", file=out)
+              f"{report['dialogues']} dialogues), and on a {report['baseline_objects']}-object scene in the same run "
+              "(baseline):", file=out)
         for key, name in (("cached_ms", "cached (session in memory)"), ("uncached_ms", "uncached (revived)")):
-            row = report[key]
-            print(f"  {name:<28} p50 {row['p50']:8.1f} ms  max {row['max']:8.1f} ms  ({row['answers']} answers; "
-                  f"server CPU {row['server_cpu_per_answer']:.1f} ms an answer, with the start)", file=out)
+            for prefix, size in (("", report["objects"]), ("baseline_", report["baseline_objects"])):
+                row = report[prefix + key]
+                print(f"  {name:<28} {size:>6} objects  p50 {row['p50']:8.1f} ms  max {row['max']:8.1f} ms  "
+                      f"({row['answers']} answers; server CPU {row['server_cpu_per_answer']:.1f} ms an answer, "
+                      "with the start)", file=out)
+        for prefix, size in (("", report["objects"]), ("baseline_", report["baseline_objects"])):
+            row = report[prefix + "start_ms"]
+            print(f"  {'start':<28} {size:>6} objects  p50 {row['p50']:8.1f} ms  max {row['max']:8.1f} ms  "
+                  f"({row['answers']} starts)", file=out)
         return 0
     lat = report["latency_ms"]
     print(f"{report['sessions']} concurrent sessions over TCP ({report['flow']}, {report['store']} store): "

@@ -8,7 +8,7 @@ section of ``data/locales/<locale>.yaml``; nothing here knows a language.
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping, Sequence, Set
 from functools import lru_cache
 from typing import Any
 
@@ -186,35 +186,53 @@ def _kind_key(o: SceneObject, *, with_color: bool = False) -> tuple[str, str]:
 
 
 def inventory(scene: Scene, ids: list[int] | None = None, locale: str = BASE) -> str:
-    """"2 red squares, 1 blue circle" (or "2 red mugs", "2 tazas rojas") for the objects ``ids``."""
-    wanted = set(scene.ids if ids is None else ids)
-    objects = [o for o in scene.objects if o.id in wanted]
-    if not objects:
-        return word("nothing", locale)
-    first: dict[tuple[str, str], SceneObject] = {}
-    for o in objects:
-        first.setdefault(_kind_key(o, with_color=True), o)
-    counts = Counter(_kind_key(o, with_color=True) for o in objects)
-    template = _say(locale)["counted"]
-    out = []
-    for group, n in counts.most_common():
-        noun, gender = _noun(first[group], locale, n)
-        out.append(_words(template, n=str(n), noun=noun, adjective=_adjective(first[group], locale, gender, n)))
-    return ", ".join(out)
+    """"2 red squares, 1 blue circle" (or "2 red mugs", "2 tazas rojas") for the objects ``ids``
+    (ids not in the scene are left out), the most common first, then in the scene's order.
+    Linear in ``ids``; the whole scene's is made once per scene and locale."""
+    def count(wanted: Set[int]) -> str:
+        keys = scene.derived(("kind_key", True), lambda: [_kind_key(o, with_color=True) for o in scene.objects])
+        counts: dict[tuple[str, str], int] = {}
+        first: dict[tuple[str, str], int] = {}  # a kind -> where its first object is in the scene
+        for i in wanted:
+            at = scene.position(i)
+            if at is not None:
+                group = keys[at]
+                counts[group] = counts.get(group, 0) + 1
+                first[group] = min(first.get(group, at), at)
+        if not counts:
+            return word("nothing", locale)
+        template = _say(locale)["counted"]
+        out = []
+        for group in sorted(counts, key=lambda g: (-counts[g], first[g])):
+            n, obj = counts[group], scene.objects[first[group]]
+            noun, gender = _noun(obj, locale, n)
+            out.append(_words(template, n=str(n), noun=noun, adjective=_adjective(obj, locale, gender, n)))
+        return ", ".join(out)
+
+    wanted = scene.id_set if ids is None else set(ids)
+    if len(wanted) == len(scene.objects) and wanted <= scene.id_set:
+        return scene.derived(("inventory", locale), lambda: count(scene.id_set))
+    return count(wanted)
 
 
 def kinds_of(scene: Scene, locale: str = BASE) -> str:
     """What kinds of thing the scene holds, most common first: "plates, mugs and forks"."""
-    counts = Counter(_kind_key(o) for o in scene.objects)
-    first = {_kind_key(o): o for o in reversed(scene.objects)}
-    names = [_noun(first[k], locale, 2)[0] for k, _ in counts.most_common()]
-    return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} {word('and', locale)} {names[-1]}"
+    def make() -> str:
+        counts = Counter(_kind_key(o) for o in scene.objects)
+        first = {_kind_key(o): o for o in reversed(scene.objects)}
+        names = [_noun(first[k], locale, 2)[0] for k, _ in counts.most_common()]
+        return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} {word('and', locale)} {names[-1]}"
+
+    return scene.derived(("kinds_of", locale), make)
 
 
 def distinct_count(scene: Scene) -> int:
     """How many objects are the only one of their colour and shape."""
-    counts = Counter((o.color, o.shape) for o in scene.objects)
-    return sum(1 for o in scene.objects if counts[(o.color, o.shape)] == 1)
+    def make() -> int:
+        counts = Counter((o.color, o.shape) for o in scene.objects)
+        return sum(1 for o in scene.objects if counts[(o.color, o.shape)] == 1)
+
+    return scene.derived("distinct_count", make)
 
 
 def gender_of(objects: Sequence[SceneObject], locale: str = BASE) -> str:

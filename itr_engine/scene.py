@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
+from collections.abc import Callable, Hashable, Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from .attributes import CLOSED, UNKNOWN, check_alternatives, check_attributes, check_value
 from .errors import SceneError
@@ -39,6 +39,7 @@ MAX_OBJECTS = 10_000
 #: An alternative at least this likely keeps an object a candidate for an answer naming it.
 MAY_BE = 0.1
 _MAX_ID = 2**53  # ids stay exact in every JSON reader (JavaScript's numbers included)
+T = TypeVar("T")
 
 
 def _show(value: object) -> str:
@@ -261,13 +262,19 @@ def _sized(objects: list[SceneObject]) -> list[SceneObject]:
 @dataclass(frozen=True)
 class Scene:
     """What a robot sees: the image size and the objects in it. Objects of a category that
-    carry no ``size`` get one from the areas."""
+    carry no ``size`` get one from the areas.
+
+    A scene does not change once made, so what is derived from it alone (its ids, the values
+    each attribute takes, counts a prompt says) is made once and kept with it
+    (:meth:`derived`): a question or answer over a 10,000-object scene does not walk every
+    object again."""
 
     width: int
     height: int
     objects: list[SceneObject] = field(default_factory=list)
     source: str | None = field(default=None, compare=False)
     _index: dict[int, SceneObject] = field(init=False, repr=False, compare=False, default_factory=dict)
+    _derived: dict[Hashable, Any] = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         if not all(isinstance(v, int) and not isinstance(v, bool) and 0 < v <= MAX_COORD
@@ -294,7 +301,31 @@ class Scene:
 
     @property
     def ids(self) -> list[int]:
-        return [o.id for o in self.objects]
+        """The objects' ids in the scene's order (a new list: the caller may change it)."""
+        return list(self.derived("ids", lambda: tuple(o.id for o in self.objects)))
+
+    @property
+    def id_set(self) -> frozenset[int]:
+        """The objects' ids, to test membership in (made once)."""
+        return self.derived("id_set", lambda: frozenset(self._index))
+
+    def position(self, object_id: int) -> int | None:
+        """Where object ``object_id`` is in :attr:`objects` (none: not in the scene)."""
+        return self.derived("positions", lambda: {o.id: i for i, o in enumerate(self.objects)}).get(object_id)
+
+    def values_of(self, attribute: str) -> frozenset[str]:
+        """Every value of ``attribute`` the objects have (``unknown`` for one that has none)."""
+        return self.derived(("values", attribute), lambda: frozenset(o.attribute(attribute) for o in self.objects))
+
+    def derived(self, key: Hashable, make: Callable[[], T]) -> T:
+        """The value ``make()`` derives from this scene alone, made on first use and kept with
+        the scene under ``key`` (a key names what is derived, and from what: a function's
+        name and its arguments). Two threads may make it at once: both get an equal value."""
+        try:
+            value: T = self._derived[key]
+        except KeyError:
+            value = self._derived[key] = make()
+        return value
 
     def to_dict(self) -> dict[str, Any]:
         return {"width": self.width, "height": self.height, "objects": [o.to_dict() for o in self.objects]}

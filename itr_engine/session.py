@@ -186,10 +186,12 @@ class Session:
         with self._host.lock:
             self._flow.remove(self)
 
-    def to_dict(self) -> dict[str, Any]:
-        """A JSON-able snapshot; ``Session.from_dict(engine, data)`` continues it."""
+    def to_dict(self, *, scene: bool = True) -> dict[str, Any]:
+        """A JSON-able snapshot; ``Session.from_dict(engine, data)`` continues it. Without
+        ``scene`` the scene is left out (a host keeping it apart gives it to ``from_dict``)."""
         return Snapshot(self.state, self.locale, self.scene, self.prior, self.narrowing, self.questions, self.retries,
-                        self.messages, self.transcript, self._reprompt, self._result).to_dict(self._flow.spec)
+                        self.messages, self.transcript, self._reprompt, self._result).to_dict(self._flow.spec,
+                                                                                              scene=scene)
 
     @classmethod
     def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None) -> Session:

@@ -45,10 +45,12 @@ class Snapshot:
     reprompt: str | None
     result: Result | None
 
-    def to_dict(self, spec: FlowSpec) -> dict[str, Any]:
-        """The snapshot as JSON-able data, sharing nothing with the session it was taken of."""
+    def to_dict(self, spec: FlowSpec, *, scene: bool = True) -> dict[str, Any]:
+        """The snapshot as JSON-able data, sharing nothing with the session it was taken of;
+        without ``scene``, its scene is left out (a host that keeps it apart gives it back to
+        :func:`read_snapshot`)."""
         return {"format": SNAPSHOT_FORMAT, "flow": spec.name, "digest": spec.digest, "state": self.state,
-                "locale": self.locale, "scene": self.scene.to_dict(), "reprompt": self.reprompt,
+                "locale": self.locale, **({"scene": self.scene.to_dict()} if scene else {}), "reprompt": self.reprompt,
                 "result": self.result.to_dict() if self.result else None, "questions": self.questions,
                 "retries": self.retries, "messages": list(self.messages),
                 "transcript": [dict(t) for t in self.transcript], **self.narrowing.to_dict(),

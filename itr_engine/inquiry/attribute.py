@@ -83,8 +83,8 @@ class AttributeKind(InquiryKind):
 
     def values(self, ctx: Context) -> Lexicon:
         """Every value an answer may name, with its words."""
-        return lexicon(self.attribute, self.present(ctx.scene, ctx.scene.ids), ctx.synonyms(self.attribute),
-                       ctx.locale)
+        return lexicon(self.attribute, ordered_values(self.attribute, ctx.scene.values_of(self.attribute)),
+                       ctx.synonyms(self.attribute), ctx.locale)
 
     def _pool(self, ctx: Context, state: StateSpec) -> list[int]:
         return ctx.scene.ids if state.scope == "scene" else ctx.narrowing.candidates
@@ -165,9 +165,10 @@ def scene_lexicons(ctx: Context, asked: str = "") -> dict[str, Lexicon]:
     (:func:`one_meaning`)."""
     from ..policies.base import ANY_ATTRIBUTE, asked_attributes
 
-    names = asked_attributes(ctx.scene.objects, (ANY_ATTRIBUTE,))
+    names = list(ctx.scene.derived(("asked_attributes", ANY_ATTRIBUTE),
+                                   lambda: tuple(asked_attributes(ctx.scene.objects, (ANY_ATTRIBUTE,)))))
     names = [asked, *(a for a in names if a != asked)] if asked in names else names
-    held = {a: {o.attribute(a) for o in ctx.scene.objects} for a in names}
+    held = {a: set(ctx.scene.values_of(a)) for a in names}
     return one_meaning({a: attribute_kind(a).values(ctx) for a in names}, held)
 
 

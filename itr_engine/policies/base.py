@@ -138,12 +138,17 @@ def cuts(candidates: Sequence[SceneObject], axis: str) -> list[Inquiry]:
 
 
 def median_cut(candidates: Sequence[SceneObject], axis: str) -> Inquiry | None:
-    """The cut along ``axis`` nearest the median of the centroids, or ``None`` if they all line up."""
-    options = cuts(candidates, axis)
+    """The cut along ``axis`` nearest the median of the centroids, or ``None`` if they all line up
+    (the one of :func:`cuts` with the most even split, the lower threshold first; only that
+    cut is made, so this is linear in the candidates after one sort)."""
+    coord = 0 if axis == "x" else 1
+    ordered = sorted(candidates, key=lambda o: (o.center[coord], o.id))
+    n = len(ordered)
+    at = [o.center[coord] for o in ordered]
+    options = [k for k in range(1, n) if at[k - 1] < at[k]]
     if not options:
         return None
-    n = len(candidates)
-    return min(options, key=lambda q: (abs(2 * len(q.members) - n), q.threshold))
+    return _cut(axis, ordered, min(options, key=lambda k: (abs(2 * k - n), (at[k - 1] + at[k]) / 2)))
 
 
 @runtime_checkable

@@ -1,28 +1,45 @@
 """A stored session's record, as every store writes and reads it, checked in full both ways.
 
-A record is ``{"flow": name, "snapshot": Session.to_dict(), "turns": answers so far,
-"last": {"turn", "reply"} or none, "write": a mark of the write}``, or a bookmark: ``{"bookmark":
-session id, ...}``, which a front end keeps under an id of its own to find the session it runs
-after a restart (``itr ros``); the ``sessions`` op lists no bookmark. Its version is a whole
-number from 1. A record or version that is anything else (a store edited by hand, a bit
-flipped) is a :class:`StoreError` naming the session, never an ``internal`` error deep in a
-request, and ``itr store check`` does not count it readable.
+A record (format 2) is ``{"format": 2, "flow": name, "snapshot": Session.to_dict(scene=False),
+"scene": {"digest", "zlib"}, "turns": answers so far, "last": {"turn", "reply"} or none,
+"write": a mark of the write}``, or a bookmark: ``{"bookmark": session id, ...}``, which a
+front end keeps under an id of its own to find the session it runs after a restart (``itr
+ros``); the ``sessions`` op lists no bookmark. Its version is a whole number from 1. A record
+or version that is anything else (a store edited by hand, a bit flipped) is a
+:class:`StoreError` naming the session, never an ``internal`` error deep in a request, and
+``itr store check`` does not count it readable.
+
+The scene is packed once per session (:func:`pack_scene`: its JSON, compressed, named by the
+SHA-256 of that JSON) and every later record carries the same packed text as it is: an
+answer neither writes the scene's JSON again nor reads it back (a server keeps the scenes it
+has read by digest), and a 10,000-object scene adds about 150 KB to a record, not 2 MB. A
+record of format 1 (no ``format``; the scene inside ``snapshot``, written by servers before
+this one) is still read, and written back in format 2 at its next answer.
 """
 
 from __future__ import annotations
 
+import base64
+import binascii
+import hashlib
 import json
 import time
+import zlib
 from typing import Any
 
-from ..errors import StoreError
+from ..errors import SceneError, StoreError
+from ..scene import MAX_SCENE_FILE, Scene
 
-__all__ = ["MAX_RECORD", "MAX_TURNS", "RecordTooLarge", "cutoff", "decode", "encode", "version"]
+__all__ = ["MAX_RECORD", "MAX_TURNS", "RECORD_FORMAT", "RecordTooLarge", "cutoff", "decode", "encode", "pack_scene",
+           "unpack_scene", "version"]
 
 #: Bytes of one stored record at most: a 10,000-object scene (the most a scene holds, within a
 #: 1 MiB request) with its history and transcript fits many times over.
 MAX_RECORD = 32 * 2**20
 MAX_TURNS = 10**9
+#: The format records are written in (1: the scene inside the snapshot, still read).
+RECORD_FORMAT = 2
+_FORMATS = (1, RECORD_FORMAT)
 
 
 class RecordTooLarge(StoreError):
@@ -55,6 +72,14 @@ def decode(session_id: str, text: str) -> dict[str, Any]:
         if not isinstance(data["bookmark"], str):
             raise StoreError(f"session {session_id}: the stored bookmark is malformed: 'bookmark' is not an id")
         return data
+    form = data.get("format", 1)
+    if form not in _FORMATS or isinstance(form, bool):
+        raise StoreError(f"session {session_id}: the stored record is of format {str(form)[:16]!r}, which this server "
+                         f"does not read (it reads {', '.join(map(str, _FORMATS))}; a newer server wrote it?)")
+    scene = data.get("scene")
+    if form == RECORD_FORMAT and not (isinstance(scene, dict) and isinstance(scene.get("zlib"), str)
+                                      and _is_digest(scene.get("digest"))):
+        raise StoreError(f"session {session_id}: the stored record is malformed: 'scene' is not {{digest, zlib}}")
     last = data.get("last")
     good_last = last is None or (isinstance(last, dict) and _whole(last.get("turn"), 1, MAX_TURNS)
                                  and isinstance(last.get("reply"), dict))
@@ -65,6 +90,41 @@ def decode(session_id: str, text: str) -> dict[str, Any]:
     if problem:
         raise StoreError(f"session {session_id}: the stored record is malformed: {problem}")
     return data
+
+
+def _is_digest(value: Any) -> bool:
+    return isinstance(value, str) and len(value) == 64 and all(c in "0123456789abcdef" for c in value)
+
+
+def pack_scene(scene: Scene) -> dict[str, str]:
+    """``{"digest", "zlib"}``: the scene's JSON, compressed and in base64, and the SHA-256 of
+    that JSON; made once per scene (a :class:`~itr_engine.scene.Scene` keeps it)."""
+    def make() -> dict[str, str]:
+        text = json.dumps(scene.to_dict(), allow_nan=False, separators=(",", ":")).encode()
+        return {"digest": hashlib.sha256(text).hexdigest(), "zlib": base64.b64encode(zlib.compress(text)).decode()}
+
+    return dict(scene.derived("packed", make))
+
+
+def unpack_scene(session_id: str, packed: dict[str, str]) -> Scene:
+    """The scene of a record's ``scene`` (:func:`pack_scene`), checked in full: its digest,
+    its size (at most a scene file's) and every object."""
+    limit = MAX_SCENE_FILE
+    try:
+        unzip = zlib.decompressobj()
+        text = unzip.decompress(base64.b64decode(packed["zlib"], validate=True), limit)
+        if unzip.unconsumed_tail:
+            raise StoreError(f"session {session_id}: the stored scene is over {limit} bytes")
+    except (binascii.Error, ValueError, zlib.error) as exc:
+        raise StoreError(f"session {session_id}: the stored scene is not compressed JSON ({exc})") from exc
+    if hashlib.sha256(text).hexdigest() != packed["digest"]:
+        raise StoreError(f"session {session_id}: the stored scene does not match its digest (the record is damaged)")
+    try:
+        scene = Scene.from_json(text.decode(), source="stored session")
+    except (SceneError, UnicodeDecodeError) as exc:
+        raise StoreError(f"session {session_id}: the stored scene is malformed: {exc}") from exc
+    scene.derived("packed", lambda: dict(packed))
+    return scene
 
 
 def version(session_id: str, raw: Any) -> int:

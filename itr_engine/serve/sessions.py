@@ -32,13 +32,14 @@ from ..errors import ItrError, RequestError, SessionError
 from ..phrases import phrase
 from ..scene import Scene
 from ..session import Session
+from .records import RECORD_FORMAT, pack_scene, unpack_scene
 from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
 
 __all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
 
 MAX_LIVE = 1_000  # sessions cached in memory (a cache only: the store is the truth; others are revived)
-#: Objects of the scenes kept read (by the record's ``scene_key``), so a session revived from
-#: its record (answered on another server, or evicted) does not read its scene again.
+#: Objects of the scenes kept read (by their digest: ``records.pack_scene``), so a session
+#: revived from its record (answered on another server, or evicted) does not read its scene again.
 MAX_SCENE_OBJECTS = 200_000
 SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
 STRIPES = 256
@@ -122,32 +123,35 @@ class Sessions:
             cached = self._live.get(sid)
         if cached is not None and cached.version == stored.version:
             return cached, stored.record
-        live = self.revive(stored.record, stored.version)
+        live = self.revive(stored.record, stored.version, sid)
         self._cache(sid, live)
         return live, stored.record
 
-    def revive(self, record: dict[str, Any], version: int = 0) -> Live:
-        """A stored session, continued; if its flow has changed, as the flow declares."""
+    def revive(self, record: dict[str, Any], version: int = 0, sid: str = "") -> Live:
+        """A stored session, continued; if its flow has changed, as the flow declares. A record
+        or a client's snapshot of format 1 has its scene inside its snapshot."""
         flow = str(record.get("flow", ""))
         engine = self._engines(flow)
         snapshot = record.get("snapshot")
-        key = record.get("scene_key")
+        scene = self._scene(sid, record["scene"]) if record.get("format") == RECORD_FORMAT else None
         try:
-            session = engine.resume(snapshot, scene=self._scene(key) if isinstance(key, str) else None)
+            session = engine.resume(snapshot, scene=scene)
         except SessionError as exc:
             if not exc.flow_changed or engine.flow.spec.on_flow_change != "restart":
                 raise RequestError("flow_changed" if exc.flow_changed else "bad_snapshot", str(exc)) from exc
-            session = self._restart(engine, snapshot)
-        if isinstance(key, str):
-            self._keep_scene(key, session.scene)
+            session = self._restart(engine, snapshot, scene)
+        self._keep_scene(pack_scene(session.scene)["digest"], session.scene)
         return Live(flow, session, version)
 
-    def _scene(self, key: str) -> Scene | None:
+    def _scene(self, sid: str, packed: dict[str, str]) -> Scene:
+        """A record's scene: the one kept of that digest (if it was packed as this one), else read."""
         with self._guard:
-            scene = self._scenes.get(key)
+            scene = self._scenes.get(packed["digest"])
             if scene is not None:
-                self._scenes.move_to_end(key)
+                self._scenes.move_to_end(packed["digest"])
+        if scene is not None and pack_scene(scene)["zlib"] == packed["zlib"]:
             return scene
+        return unpack_scene(sid, packed)
 
     def _keep_scene(self, key: str, scene: Scene) -> None:
         with self._guard:
@@ -158,12 +162,13 @@ class Sessions:
                 total -= len(self._scenes.popitem(last=False)[1].objects)
 
     @staticmethod
-    def _restart(engine: Engine, snapshot: Any) -> Session:
-        """A session of a changed flow begun again on its snapshot's scene, in its locale and
-        with its prior (as far as the new flow has them); a snapshot without them is refused."""
+    def _restart(engine: Engine, snapshot: Any, scene: Scene | None) -> Session:
+        """A session of a changed flow begun again on its scene (``scene``, else its snapshot's),
+        in its locale and with its prior (as far as the new flow has them); a snapshot without
+        them is refused."""
         assert isinstance(snapshot, dict)
         try:
-            scene = Scene.from_dict(snapshot.get("scene"), source="snapshot")
+            scene = scene or Scene.from_dict(snapshot.get("scene"), source="snapshot")
             raw = snapshot.get("prior")
             prior = {int(i): float(w) for i, w in raw} if raw else None
             locale = snapshot.get("locale")
@@ -179,9 +184,9 @@ class Sessions:
         """Store a new session under a new server-made id (or ``sid``, which must be free);
         ``extra`` is kept in its record for good (the frame it was started on: ``views``)."""
         sid = sid or new_id()
-        key = new_id()  # the scene's, for this session's life: a record of a new session has a new one
-        record = {**(extra or {}), "flow": flow, "snapshot": session.to_dict(), "turns": 0, "scene_key": key,
-                  "updated": time.time()}
+        packed = pack_scene(session.scene)
+        record = {**(extra or {}), "format": RECORD_FORMAT, "flow": flow, "snapshot": session.to_dict(scene=False),
+                  "scene": packed, "turns": 0, "updated": time.time()}
         try:
             version = self._put(sid, record, None)
         except StoreConflict as exc:
@@ -191,7 +196,7 @@ class Sessions:
         except BaseException:
             session.close()
             raise
-        self._keep_scene(key, session.scene)
+        self._keep_scene(packed["digest"], session.scene)
         self._cache(sid, Live(flow, session, version))
         return sid
 
@@ -211,9 +216,11 @@ class Sessions:
             try:
                 live.session.answer(text)
                 out = {**reply(sid, live.session), "turn": done + 1}
-                new = {**record, "flow": live.flow, "snapshot": live.session.to_dict(), "turns": done + 1,
-                       "last": {"turn": done + 1, "reply": out}, "scene_key": record.get("scene_key"),
+                new = {**record, "format": RECORD_FORMAT, "flow": live.flow,
+                       "snapshot": live.session.to_dict(scene=False), "scene": pack_scene(live.session.scene),
+                       "turns": done + 1, "last": {"turn": done + 1, "reply": out},
                        "updated": time.time()}  # the rest (the frame 'view' shows) is kept as it was
+                new.pop("scene_key", None)  # (a format 1 record's)
                 version = self._put(sid, new, live.version)
             except StoreConflict:
                 self._drop(sid)  # the changed copy is never published

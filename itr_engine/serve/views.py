@@ -91,8 +91,8 @@ def op_view(server: Server, request: dict[str, Any]) -> dict[str, Any]:
             return {"session": sid, "turn": turn, "unchanged": True}
         session = live.session
         scene = session.scene
-        snapshot = session.to_dict()
-        reply = {**server._state(sid, session), "turn": turn, "flow": live.flow, "locale": snapshot.get("locale"),
+        snapshot = session.to_dict() if with_snapshot else None
+        reply = {**server._state(sid, session), "turn": turn, "flow": live.flow, "locale": session.locale,
                  "scene": scene.to_dict(),
                  "workload": scene_workload(scene, flow_attributes(server.engine(live.flow).flow.spec, scene)),
                  "history": [{"role": e["role"], "text": e["text"]} for e in session.transcript]}

@@ -31,8 +31,22 @@ def _known(name: str) -> tuple[str, ...]:
     return (*(vocabulary().closed(name) or {}), UNKNOWN)
 
 
+#: Names and values checked already, normalised (a scene of 10,000 objects says the same few
+#: words again and again; only good ones are kept, and at most this many).
+_CHECKED: dict[tuple[str, str], str] = {}
+_MAX_CHECKED = 4096
+
+
+def _remember(key: tuple[str, str], word: str) -> str:
+    if len(_CHECKED) < _MAX_CHECKED:
+        _CHECKED[key] = word
+    return word
+
+
 def check_value(name: str, value: object, where: str) -> str:
     """``value`` of attribute ``name``, normalised; a SceneError says what is wrong."""
+    if type(value) is str and (name, value) in _CHECKED:
+        return _CHECKED[(name, value)]
     if not isinstance(value, str) or not value.strip():
         shown = repr(value)[:60] if not isinstance(value, int) or abs(value) < 10**20 else "a huge number"
         raise SceneError(f"{name} must be a non-empty string, got {shown}", source=where)
@@ -44,17 +58,19 @@ def check_value(name: str, value: object, where: str) -> str:
         if word not in known:
             raise SceneError(f"unknown {name} {word!r} (known: {', '.join(known)}){suggest(word, known, cutoff=60)}",
                              source=where)
-    return word
+    return _remember((name, value), word) if type(value) is str else word
 
 
 def check_name(name: object, where: str) -> str:
     """An attribute name, normalised (``colour`` is ``color``); a SceneError says what is wrong."""
+    if type(name) is str and ("", name) in _CHECKED:
+        return _CHECKED[("", name)]
     key = name.strip().lower() if isinstance(name, str) else ""
     key = "color" if key == "colour" else key
     if not _NAME.match(key):
         raise SceneError(f"an attribute name is a word of letters, digits and '_' (at most 32), got "
                          f"{str(name)[:40]!r}", source=where)
-    return key
+    return _remember(("", name), key) if type(name) is str else key
 
 
 def check_attributes(raw: object, where: str) -> dict[str, str]:

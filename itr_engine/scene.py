@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Callable, Hashable, Mapping
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -52,6 +52,8 @@ def _show(value: object) -> str:
 
 def _number(value: object, what: str, where: str, *, low: float = -MAX_COORD, high: float = MAX_COORD) -> float:
     """A finite number within [low, high]: never NaN, infinity, a 4000-digit integer or a bool."""
+    if (type(value) is int or type(value) is float) and low <= value <= high:  # (NaN fails the comparison)
+        return float(value)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise SceneError(f"{what} must be a number, got {_show(value)}", source=where)
     if isinstance(value, int) and not low <= value <= high:
@@ -255,8 +257,16 @@ def _sized(objects: list[SceneObject]) -> list[SceneObject]:
     from .sizes import size_words
 
     words = size_words([(o.category, o.area or 0.0) for o in objects])
-    return [replace(o, attributes={**o.attributes, "size": w}) if o.category != UNKNOWN and "size" not in o.attributes
+    return [_with_attribute(o, "size", w) if o.category != UNKNOWN and "size" not in o.attributes
             else o for o, w in zip(objects, words, strict=True)]
+
+
+def _with_attribute(obj: SceneObject, name: str, value: str) -> SceneObject:
+    """``obj`` with attribute ``name`` set to ``value``, a word already checked (a size word):
+    a copy, not checked again (``dataclasses.replace`` would check every field of it anew)."""
+    out = SceneObject.__new__(SceneObject)
+    out.__dict__.update(obj.__dict__, attributes={**obj.attributes, name: value})
+    return out
 
 
 @dataclass(frozen=True)

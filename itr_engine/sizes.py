@@ -41,7 +41,8 @@ def size_words(objects: Sequence[tuple[str, float]]) -> list[str]:
     for ids in groups:
         pool = ids if ids is not alone else everyone
         words = _group_words([objects[i][1] for i in pool])
+        members = set(ids)
         for i, word in zip(pool, words, strict=True):
-            if i in ids:
+            if i in members:
                 out[i] = word
     return out

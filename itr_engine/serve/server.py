@@ -96,17 +96,20 @@ def _finite(value: Any) -> bool:
 
 
 def _depth(value: Any, limit: int) -> int:
+    """How deep ``value`` nests (a scalar is 1, ``[1]`` is 2), up to the first level past
+    ``limit``; only arrays and objects are visited (a scene's numbers are not)."""
+    if not isinstance(value, (dict, list)):
+        return 1
     stack = [(value, 1)]
-    deepest = 0
+    deepest = 1
     while stack:
         v, d = stack.pop()
-        deepest = max(deepest, d)
-        if deepest > limit:
-            return deepest
-        if isinstance(v, dict):
-            stack.extend((x, d + 1) for x in v.values())
-        elif isinstance(v, list):
-            stack.extend((x, d + 1) for x in v)
+        children = v.values() if isinstance(v, dict) else v
+        if children:
+            deepest = max(deepest, d + 1)
+            if deepest > limit:
+                return deepest
+            stack.extend((x, d + 1) for x in children if isinstance(x, (dict, list)))
     return deepest
 
 

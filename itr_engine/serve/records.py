@@ -30,8 +30,8 @@ from typing import Any
 from ..errors import SceneError, StoreError
 from ..scene import MAX_SCENE_FILE, Scene
 
-__all__ = ["MAX_RECORD", "MAX_TURNS", "RECORD_FORMAT", "RecordTooLarge", "cutoff", "decode", "encode", "pack_scene",
-           "unpack_scene", "version"]
+__all__ = ["MAX_RECORD", "MAX_TURNS", "RECORD_FORMAT", "RecordTooLarge", "check", "cutoff", "decode", "encode",
+           "pack_scene", "unpack_scene", "version"]
 
 #: Bytes of one stored record at most: a 10,000-object scene (the most a scene holds, within a
 #: 1 MiB request) with its history and transcript fits many times over.
@@ -89,6 +89,15 @@ def decode(session_id: str, text: str) -> dict[str, Any]:
                else "'last' is not {turn, reply}" if not good_last else None)
     if problem:
         raise StoreError(f"session {session_id}: the stored record is malformed: {problem}")
+    return data
+
+
+def check(session_id: str, text: str) -> dict[str, Any]:
+    """A stored record read and checked in full, its packed scene too (``itr store check``;
+    an answer checks the scene only when it reads it: once per server)."""
+    data = decode(session_id, text)
+    if data.get("format") == RECORD_FORMAT:
+        unpack_scene(session_id, data["scene"])
     return data
 
 

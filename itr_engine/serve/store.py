@@ -21,6 +21,7 @@ from typing import Any, NamedTuple, Protocol
 
 from ..defaults import DEFAULT_EXPIRE
 from ..errors import StoreConflict, StoreError
+from . import records
 from .records import MAX_RECORD, cutoff, decode, encode, version
 
 __all__ = ["EXPIRE", "MAX_RECORD", "MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreConflict",
@@ -215,7 +216,7 @@ class SQLiteStore:
         readable = 0
         for sid, data, number in rows:
             try:
-                decode(sid, data)
+                records.check(sid, data)
                 version(sid, number)
                 readable += 1
             except StoreError:

@@ -18,6 +18,7 @@ import hmac
 import json
 import os
 import sys
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import TimeoutError as FutureTimeout
 from pathlib import Path
@@ -30,9 +31,20 @@ from .lines import SHORT_LINE, Limits, LineBudget, TooLong, quiet_accept_errors,
 from .server import Connection, Server, error_line, request_id
 from .workers import Workers
 
-__all__ = ["IMAGE_BUDGET", "REQUEST_TIMEOUT", "STOP_GRACE", "WORKERS", "serve_stdio", "serve_tcp", "serve_unix"]
+__all__ = ["IMAGE_BUDGET", "REQUEST_TIMEOUT", "RESERVED", "STOP_GRACE", "WORKERS", "heavy", "serve_stdio",
+           "serve_tcp", "serve_unix"]
 
 WORKERS = 16  # requests in progress at once (each in a worker thread)
+#: Workers only light requests may use: heavy ones (an image to perceive, a long line to read:
+#: :func:`heavy`) hold at most WORKERS - RESERVED at once and wait for one another, so
+#: however many of them one client sends, another client's start or answer finds a worker.
+RESERVED = 4
+#: A request line longer than this is heavy (a large scene or snapshot to read); a shorter
+#: one is read on the event loop to tell whether it is (:func:`heavy`).
+LIGHT_LINE = 16 * 1024
+#: A request naming any of these is heavy whatever its length: an image, a video or a camera
+#: frame is read and perceived.
+HEAVY_KEYS = ("image", "image_data", "video", "camera")
 #: Seconds a thread runs before it must let another take Python's lock (the GIL): the event
 #: loop, which reads every client's lines, waits for it after each read, behind every busy
 #: worker; at Python's default (5 ms) 16 busy workers held a ping up for seconds.
@@ -40,6 +52,20 @@ SWITCH_INTERVAL = 0.0005
 #: Bytes of images (decoded, and a backend's working memory) all requests in flight hold at
 #: most together; a request waits for its share (up to its time limit).
 IMAGE_BUDGET = 512 * 2**20
+
+
+def heavy(line: bytes) -> bool:
+    """Whether a request line may take long (only WORKERS - RESERVED of them run at once): one
+    longer than :data:`LIGHT_LINE`, or one that names an image, a video or a camera. The rest
+    cost what their short line or their session's own state costs (an answer, a start on a
+    small scene). Called on the event loop: a line is parsed here only when it is short."""
+    if len(line) > LIGHT_LINE:
+        return True
+    try:
+        request = json.loads(line)
+    except (ValueError, RecursionError):  # not JSON: answered bad_json at once
+        return False
+    return isinstance(request, dict) and any(key in request for key in HEAVY_KEYS)
 
 
 class _Runner:
@@ -54,6 +80,7 @@ class _Runner:
         self.budget = Budget(IMAGE_BUDGET)
         sys.setswitchinterval(SWITCH_INTERVAL)
         self.pool = Workers(WORKERS)
+        self.heavy_slots = asyncio.Semaphore(WORKERS - RESERVED)
         self.busy = 0
         self.stopping = False
         self._idle = asyncio.Event()
@@ -64,9 +91,12 @@ class _Runner:
         return error_line(rid, "timeout", f"the request took more than {self.timeout:g} s; "
                           "the server goes on (an answer still running is applied or not as a whole)")
 
-    def _handle(self, line: bytes, connection: Connection) -> str:
-        """One request in a worker thread, stopped at its time limit (:mod:`itr_engine.limits`)."""
-        with within(self.timeout, self.budget):
+    def _handle(self, line: bytes, connection: Connection, deadline: float | None = None) -> str:
+        """One request in a worker thread, stopped at its time limit (:mod:`itr_engine.limits`):
+        ``deadline`` (``time.monotonic``), if the request was received before it began, else
+        the full time limit from now."""
+        seconds = self.timeout if deadline is None else max(0.0, deadline - time.monotonic())
+        with within(seconds, self.budget):
             return self.server.handle(line, connection)
 
     def run(self, line: bytes, connection: Connection) -> str:
@@ -85,18 +115,36 @@ class _Runner:
         quick = self.server.quick(line, connection)
         if quick is not None:  # a ping is answered at once, however busy the workers are
             return quick
+        slow = heavy(line)
         self.busy += 1
         self._idle.clear()
+        deadline, slot = time.monotonic() + self.timeout, False
         try:
-            future = asyncio.wrap_future(self.pool.submit(self._handle, line, connection))
             async with asyncio.timeout(self.timeout):  # no task per request (wait_for would make one)
-                return await asyncio.shield(future)
+                if slow:  # (waiting for a slot counts in the time limit)
+                    await self.heavy_slots.acquire()
+                    slot = True
+                job = self.pool.submit(self._handle, line, connection, deadline)
+                if slot:  # the slot is given back when the work ends, not when its client is answered
+                    slot = False
+                    job.add_done_callback(self._give_slot(asyncio.get_running_loop()))
+                return await asyncio.shield(asyncio.wrap_future(job))
         except TimeoutError:
             return self._late(line, connection)
         finally:
+            if slot:
+                self.heavy_slots.release()
             self.busy -= 1
             if not self.busy:
                 self._idle.set()
+
+    def _give_slot(self, loop: asyncio.AbstractEventLoop) -> Callable[[Any], None]:
+        """A callback (in the worker thread) that gives a heavy request's slot back on the loop."""
+        def give(_: Any) -> None:
+            with contextlib.suppress(RuntimeError):  # the loop has ended (a stop): no one waits for a slot
+                loop.call_soon_threadsafe(self.heavy_slots.release)
+
+        return give
 
     async def stop(self, grace: float, log: TextIO) -> None:
         """Take no more requests; give those in progress ``grace`` seconds to be answered."""

@@ -310,8 +310,7 @@ class Scene:
         raise SceneError(f"no object with id {object_id}", source=self.source)
 
     @property
-    def ids(self) -> list[int]:
-        """The objects' ids in the scene's order (a new list: the caller may change it)."""
+    def ids(self) -> list[int]:  # (a new list each time: the caller may change it)
         return list(self.derived("ids", lambda: tuple(o.id for o in self.objects)))
 
     @property
@@ -328,9 +327,8 @@ class Scene:
         return self.derived(("values", attribute), lambda: frozenset(o.attribute(attribute) for o in self.objects))
 
     def derived(self, key: Hashable, make: Callable[[], T]) -> T:
-        """The value ``make()`` derives from this scene alone, made on first use and kept with
-        the scene under ``key`` (a key names what is derived, and from what: a function's
-        name and its arguments). Two threads may make it at once: both get an equal value."""
+        """What ``make()`` derives from this scene alone, made on first use and kept under
+        ``key`` (what is derived, and from what). Two threads making it at once get equal values."""
         try:
             value: T = self._derived[key]
         except KeyError:

@@ -187,11 +187,9 @@ class Session:
             self._flow.remove(self)
 
     def to_dict(self, *, scene: bool = True) -> dict[str, Any]:
-        """A JSON-able snapshot; ``Session.from_dict(engine, data)`` continues it. Without
-        ``scene`` the scene is left out (a host keeping it apart gives it to ``from_dict``)."""
+        """A JSON-able snapshot (without ``scene``, none: a host keeps it); ``from_dict`` continues it."""
         return Snapshot(self.state, self.locale, self.scene, self.prior, self.narrowing, self.questions, self.retries,
-                        self.messages, self.transcript, self._reprompt, self._result).to_dict(self._flow.spec,
-                                                                                              scene=scene)
+                        self.messages, self.transcript, self._reprompt, self._result).to_dict(self._flow.spec, scene)
 
     @classmethod
     def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None) -> Session:

@@ -45,7 +45,7 @@ class Snapshot:
     reprompt: str | None
     result: Result | None
 
-    def to_dict(self, spec: FlowSpec, *, scene: bool = True) -> dict[str, Any]:
+    def to_dict(self, spec: FlowSpec, scene: bool = True) -> dict[str, Any]:
         """The snapshot as JSON-able data, sharing nothing with the session it was taken of;
         without ``scene``, its scene is left out (a host that keeps it apart gives it back to
         :func:`read_snapshot`)."""

@@ -95,13 +95,15 @@ def entropy(groups: Mapping[str, Sequence[int]], weight: Mapping[int, float]) ->
     return h
 
 
-def information(inquiry: Inquiry, candidates: Sequence[SceneObject], weight: Mapping[int, float]) -> float:
+def information(inquiry: Inquiry, candidates: Sequence[SceneObject], weight: Mapping[int, float],
+                groups: Mapping[str, Sequence[int]] | None = None) -> float:
     """Expected information (bits) of ``inquiry``'s answer about which candidate is meant: the
     entropy over the candidates less what is expected to remain after the answer. Perception's
     alternatives count: an object seen as brown that may be white (0.4) would stay, less
-    likely, after "white" too. With no alternatives this is :func:`entropy` of the partition."""
-    if inquiry.kind == LOCATION or not any(inquiry.kind in o.alternatives for o in candidates):
-        return entropy(partition(inquiry, candidates), weight)
+    likely, after "white" too. With no alternatives this is :func:`entropy` of the partition
+    (``groups``, if the caller has made it already)."""
+    if inquiry.kind == LOCATION or not any(o.alternatives and inquiry.kind in o.alternatives for o in candidates):
+        return entropy(partition(inquiry, candidates) if groups is None else groups, weight)
     total = sum(weight[o.id] for o in candidates)
     if total <= 0:
         return 0.0

@@ -64,7 +64,7 @@ class InformationGainPolicy:
             groups = partition(q, candidates)
             if len(groups) < 2:
                 continue
-            h = information(q, candidates, weight) - rank * 1e-9  # ties go to the earlier (simpler) question
+            h = information(q, candidates, weight, groups) - rank * 1e-9  # ties go to the earlier (simpler) question
             if h > best_h:
                 best, best_h = q, h
         return best

@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
-from dataclasses import dataclass, field, replace
+from collections.abc import Callable, Hashable, Mapping
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from .attributes import CLOSED, UNKNOWN, check_alternatives, check_attributes, check_value
 from .errors import SceneError
@@ -41,6 +41,7 @@ MAX_OBJECTS = 10_000
 #: An alternative at least this likely keeps an object a candidate for an answer naming it.
 MAY_BE = 0.1
 _MAX_ID = 2**53  # ids stay exact in every JSON reader (JavaScript's numbers included)
+T = TypeVar("T")
 
 
 def _show(value: object) -> str:
@@ -53,6 +54,8 @@ def _show(value: object) -> str:
 
 def _number(value: object, what: str, where: str, *, low: float = -MAX_COORD, high: float = MAX_COORD) -> float:
     """A finite number within [low, high]: never NaN, infinity, a 4000-digit integer or a bool."""
+    if (type(value) is int or type(value) is float) and low <= value <= high:  # (NaN fails the comparison)
+        return float(value)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise SceneError(f"{what} must be a number, got {_show(value)}", source=where)
     if isinstance(value, int) and not low <= value <= high:
@@ -255,20 +258,34 @@ def _sized(objects: list[SceneObject]) -> list[SceneObject]:
         return objects
 
     words = size_words([(o.category, o.area or 0.0) for o in objects])
-    return [replace(o, attributes={**o.attributes, "size": w}) if o.category != UNKNOWN and "size" not in o.attributes
+    return [_with_attribute(o, "size", w) if o.category != UNKNOWN and "size" not in o.attributes
             else o for o, w in zip(objects, words, strict=True)]
+
+
+def _with_attribute(obj: SceneObject, name: str, value: str) -> SceneObject:
+    """``obj`` with attribute ``name`` set to ``value``, a word already checked (a size word):
+    a copy, not checked again (``dataclasses.replace`` would check every field of it anew)."""
+    out = SceneObject.__new__(SceneObject)
+    out.__dict__.update(obj.__dict__, attributes={**obj.attributes, name: value})
+    return out
 
 
 @dataclass(frozen=True)
 class Scene:
     """What a robot sees: the image size and the objects in it. Objects of a category that
-    carry no ``size`` get one from the areas."""
+    carry no ``size`` get one from the areas.
+
+    A scene does not change once made, so what is derived from it alone (its ids, the values
+    each attribute takes, counts a prompt says) is made once and kept with it
+    (:meth:`derived`): a question or answer over a 10,000-object scene does not walk every
+    object again."""
 
     width: int
     height: int
     objects: list[SceneObject] = field(default_factory=list)
     source: str | None = field(default=None, compare=False)
     _index: dict[int, SceneObject] = field(init=False, repr=False, compare=False, default_factory=dict)
+    _derived: dict[Hashable, Any] = field(init=False, repr=False, compare=False, default_factory=dict)
 
     def __post_init__(self) -> None:
         if not all(isinstance(v, int) and not isinstance(v, bool) and 0 < v <= MAX_COORD
@@ -294,8 +311,30 @@ class Scene:
         raise SceneError(f"no object with id {object_id}", source=self.source)
 
     @property
-    def ids(self) -> list[int]:
-        return [o.id for o in self.objects]
+    def ids(self) -> list[int]:  # (a new list each time: the caller may change it)
+        return list(self.derived("ids", lambda: tuple(o.id for o in self.objects)))
+
+    @property
+    def id_set(self) -> frozenset[int]:
+        """The objects' ids, to test membership in (made once)."""
+        return self.derived("id_set", lambda: frozenset(self._index))
+
+    def position(self, object_id: int) -> int | None:
+        """Where object ``object_id`` is in :attr:`objects` (none: not in the scene)."""
+        return self.derived("positions", lambda: {o.id: i for i, o in enumerate(self.objects)}).get(object_id)
+
+    def values_of(self, attribute: str) -> frozenset[str]:
+        """Every value of ``attribute`` the objects have (``unknown`` for one that has none)."""
+        return self.derived(("values", attribute), lambda: frozenset(o.attribute(attribute) for o in self.objects))
+
+    def derived(self, key: Hashable, make: Callable[[], T]) -> T:
+        """What ``make()`` derives from this scene alone, made on first use and kept under
+        ``key`` (what is derived, and from what). Two threads making it at once get equal values."""
+        try:
+            value: T = self._derived[key]
+        except KeyError:
+            value = self._derived[key] = make()
+        return value
 
     def to_dict(self) -> dict[str, Any]:
         return {"width": self.width, "height": self.height, "objects": [o.to_dict() for o in self.objects]}

@@ -208,11 +208,11 @@ class Session:
         with self._host.lock:
             self._flow.remove(self._model)
 
-    def to_dict(self) -> dict[str, Any]:
-        """A JSON-able snapshot; ``Session.from_dict(engine, data)`` continues it."""
+    def to_dict(self, *, scene: bool = True) -> dict[str, Any]:
+        """A JSON-able snapshot (without ``scene``, none: a host keeps it); ``from_dict`` continues it."""
         c = self._ctx
         return Snapshot(self.state, c.locale, c.scene, c.prior, c.narrowing, c.questions, c.retries, self._messages,
-                        self._transcript, self._reprompt, self._result).to_dict(self._flow.spec)
+                        self._transcript, self._reprompt, self._result).to_dict(self._flow.spec, scene)
 
     @classmethod
     def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None) -> Session:

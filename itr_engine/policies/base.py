@@ -95,13 +95,15 @@ def entropy(groups: Mapping[str, Sequence[int]], weight: Mapping[int, float]) ->
     return h
 
 
-def information(inquiry: Inquiry, candidates: Sequence[SceneObject], weight: Mapping[int, float]) -> float:
+def information(inquiry: Inquiry, candidates: Sequence[SceneObject], weight: Mapping[int, float],
+                groups: Mapping[str, Sequence[int]] | None = None) -> float:
     """Expected information (bits) of ``inquiry``'s answer about which candidate is meant: the
     entropy over the candidates less what is expected to remain after the answer. Perception's
     alternatives count: an object seen as brown that may be white (0.4) would stay, less
-    likely, after "white" too. With no alternatives this is :func:`entropy` of the partition."""
-    if inquiry.kind == LOCATION or not any(inquiry.kind in o.alternatives for o in candidates):
-        return entropy(partition(inquiry, candidates), weight)
+    likely, after "white" too. With no alternatives this is :func:`entropy` of the partition
+    (``groups``, if the caller has made it already)."""
+    if inquiry.kind == LOCATION or not any(o.alternatives and inquiry.kind in o.alternatives for o in candidates):
+        return entropy(partition(inquiry, candidates) if groups is None else groups, weight)
     total = sum(weight[o.id] for o in candidates)
     if total <= 0:
         return 0.0
@@ -138,12 +140,17 @@ def cuts(candidates: Sequence[SceneObject], axis: str) -> list[Inquiry]:
 
 
 def median_cut(candidates: Sequence[SceneObject], axis: str) -> Inquiry | None:
-    """The cut along ``axis`` nearest the median of the centroids, or ``None`` if they all line up."""
-    options = cuts(candidates, axis)
+    """The cut along ``axis`` nearest the median of the centroids, or ``None`` if they all line up
+    (the one of :func:`cuts` with the most even split, the lower threshold first; only that
+    cut is made, so this is linear in the candidates after one sort)."""
+    coord = 0 if axis == "x" else 1
+    ordered = sorted(candidates, key=lambda o: (o.center[coord], o.id))
+    n = len(ordered)
+    at = [o.center[coord] for o in ordered]
+    options = [k for k in range(1, n) if at[k - 1] < at[k]]
     if not options:
         return None
-    n = len(candidates)
-    return min(options, key=lambda q: (abs(2 * len(q.members) - n), q.threshold))
+    return _cut(axis, ordered, min(options, key=lambda k: (abs(2 * k - n), (at[k - 1] + at[k]) / 2)))
 
 
 @runtime_checkable

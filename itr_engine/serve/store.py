@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple, Protocol, cast
 from ..defaults import DEFAULT_EXPIRE
 from ..errors import StoreConflict, StoreError
 from ..plugins import STORES, current, guarded
+from . import records
 from .records import MAX_RECORD, cutoff, decode, encode, version
 
 if TYPE_CHECKING:
@@ -233,7 +234,7 @@ class SQLiteStore:
         readable = 0
         for sid, data, number in rows:
             try:
-                decode(sid, data)
+                records.check(sid, data)
                 version(sid, number)
                 readable += 1
             except StoreError:

@@ -43,6 +43,7 @@ class RemoteApp(ItrApp):
         self._polling = False
         self._gone: set[str] = set()  # sessions a poll found no longer answerable
         self._before: str | None = None  # how the dialogue the robot moved on from ended (said first)
+        self._following = False  # loading the robot's next dialogue: no poll follows it a second time
 
     @property
     def remote_session(self) -> RemoteSession | None:
@@ -85,6 +86,7 @@ class RemoteApp(ItrApp):
         return partial(self._scene_ready, loaded)
 
     def _load_failed(self, source: str | int, exc: ItrError) -> None:
+        self._following = False
         if str(exc) != REFUSED:
             super()._load_failed(source, exc)
             return
@@ -96,6 +98,7 @@ class RemoteApp(ItrApp):
         self.query_one("#answer", Input).placeholder = "q to quit"
 
     def _scene_ready(self, loaded: Loaded) -> None:
+        self._following = False
         if self.remote.engine is not None:
             self.engine = self.remote.engine  # the session's own flow, for the look-ahead
         if self.remote.session is not None:  # the candidates in the session's own language
@@ -146,7 +149,7 @@ class RemoteApp(ItrApp):
 
     def _poll(self) -> None:
         session = self.remote_session
-        if session is None or self._polling:
+        if session is None or self._polling or self._following:
             return
         if not session.finished and session.sid not in self._gone:
             self._polling = True
@@ -171,6 +174,9 @@ class RemoteApp(ItrApp):
             self.call_from_thread(self._follow, ATTACH)
 
     def _follow(self, source: str) -> None:
+        if self._following:  # (a poll that began before the last one's load)
+            return
+        self._following = True  # until the load ends: a second load would start the screen again without the note
         self.notify("The robot has started another dialogue.", timeout=5)
         ended = self.remote_session
         self._before = ended.prompt.text if ended is not None and ended.finished else None

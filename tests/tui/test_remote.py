@@ -4,8 +4,10 @@ processes (itr_tui/remote.py, itr_tui/remote_app.py), driven with Pilot as a per
 from __future__ import annotations
 
 import json
+import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -172,8 +174,19 @@ async def test_a_session_the_robot_closes_is_said_once_and_no_longer_polled(robo
             assert "What colour is it?" in _log(app)  # the screen is kept
 
 
-async def test_newest_waits_for_the_robots_dialogue_and_follows_it_to_the_next(robot: Robot) -> None:
+@pytest.mark.parametrize("slow", [0.0, 2.5], ids=["load", "slow load"])
+async def test_newest_waits_for_the_robots_dialogue_and_follows_it_to_the_next(robot: Robot, slow: float) -> None:
+    """A slow load (a loaded machine) spans polls; each must not follow the robot a second time
+    (the second load started the screen again, without the last dialogue's note)."""
     app = _app(robot, attach="newest")
+    load = app.remote.load
+
+    def slow_load(source: str | int) -> Any:
+        if app.session is not None:  # (the first attach is not slowed: the robot starts no dialogue yet)
+            time.sleep(slow)
+        return load(source)
+
+    app.remote.load = slow_load  # type: ignore[method-assign]
     async with app.run_test(size=(120, 36)) as pilot:
         link = app.query_one("#link", Static)
         await _until(pilot, lambda: bool(link.display))

@@ -13,15 +13,20 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from ..answers import hear
 from ..attributes import check_name, ordered_values
+from ..descriptions import gender_of, name_of
 from ..errors import SceneError
 from ..flow.spec import KindOptions
 from ..phrases import ask
 from ..plugins import Registry, current
+from ..policies.base import ANY_ATTRIBUTE, asked_attributes
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import Lexicon, vocabulary
 from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases
+from .description import apply_description, read_description
+from .unknown import not_known, unknown_words
 
 if TYPE_CHECKING:
     from ..flow.keys import StateKeys
@@ -108,8 +113,6 @@ class AttributeKind(InquiryKind):
         return ctx.scene.ids if state.own(AttributeOptions).scope == "scene" else ctx.narrowing.candidates
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
-        from ..descriptions import gender_of, name_of
-
         values = self.present(ctx.scene, self._pool(ctx, state)) or list(vocabulary().closed(self.attribute) or ())
         words = tuple(name_of(self.attribute, v, ctx.locale) for v in values)
         gender = gender_of([ctx.scene.by_id(i) for i in ctx.narrowing.candidates], ctx.locale)
@@ -124,10 +127,6 @@ class AttributeKind(InquiryKind):
         return {"found": True, "unique": left == 1, "ambiguous": left > 1}
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
-        from ..answers import hear
-        from .description import read_description
-        from .unknown import unknown_words
-
         plain = hear(text, self.values(ctx), vocab=vocabulary(ctx.locale)).value
         value = read_description(ctx, text, self.attribute, plain)
         if self.attribute == "category" and plain is None and isinstance(value, Description) \
@@ -136,8 +135,6 @@ class AttributeKind(InquiryKind):
         return value
 
     def not_understood(self, ctx: Context, text: str) -> str | None:
-        from .unknown import not_known
-
         return not_known(ctx, text, scene_lexicons(ctx, self.attribute), self.attribute)
 
     def keep(self, ctx: Context, pool: list[int], value: str) -> Guards:
@@ -151,8 +148,6 @@ class AttributeKind(InquiryKind):
         return ctx.narrowing.filter_to([o.id for o in kept])
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
-        from .description import apply_description
-
         if isinstance(value, Description):
             return apply_description(ctx, self._pool(ctx, state), value)
         return self.keep(ctx, self._pool(ctx, state), value)
@@ -180,8 +175,6 @@ def scene_lexicons(ctx: Context, asked: str = "") -> dict[str, Lexicon]:
     the question's: the parser gives such a word to the first lexicon naming nothing else); a
     word whose other meaning the scene does not hold is left to the one it does
     (:func:`one_meaning`)."""
-    from ..policies.base import ANY_ATTRIBUTE, asked_attributes
-
     names = list(ctx.scene.derived(("asked_attributes", ANY_ATTRIBUTE),
                                    lambda: tuple(asked_attributes(ctx.scene.objects, (ANY_ATTRIBUTE,)))))
     names = [asked, *(a for a in names if a != asked)] if asked in names else names

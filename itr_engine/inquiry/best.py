@@ -15,7 +15,9 @@ from ..policies.base import ANY_ATTRIBUTE, DEFAULT_ORDER, LOCATION
 from ..vocabulary import vocabulary
 from .attribute import FILTER_CASES, FILTER_GUARDS, AttributeKind, attribute_kind, scene_lexicons
 from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases
+from .description import apply_description, read_description, with_side
 from .location import side_question
+from .unknown import not_known
 
 if TYPE_CHECKING:
     from ..flow.keys import StateKeys
@@ -147,8 +149,6 @@ class BestKind(InquiryKind):
         return q
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
-        from .description import read_description, with_side
-
         asked = self.asked(ctx, state)
         if asked == "say":
             return None
@@ -166,16 +166,12 @@ class BestKind(InquiryKind):
     def not_understood(self, ctx: Context, text: str) -> str | None:
         """What the engine says about an answer not understood, about what was asked: the
         attribute's values, or nothing more than the reprompt at a location cut (yes or no)."""
-        from .unknown import not_known
-
         inquiry = ctx.pending_inquiry()
         if inquiry is None or inquiry.kind == LOCATION:
             return None
         return not_known(ctx, text, scene_lexicons(ctx, inquiry.kind), inquiry.kind)
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
-        from .description import apply_description
-
         inquiry = ctx.pending_inquiry()
         assert inquiry is not None
         n = ctx.narrowing

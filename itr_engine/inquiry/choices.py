@@ -7,14 +7,17 @@ import random
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any
 
-from ..descriptions import labels
+from ..answers import hear, words
+from ..descriptions import agreeing_words, labels, word
 from ..flow.names import COMMON_PLACEHOLDERS
 from ..flow.spec import KindOptions, MenuOption, Text
 from ..prompts import Option, Prompt
+from ..reference.resolution import resolve
 from ..scene import Scene, SceneObject
 from ..vocabulary import vocabulary
 from . import slots
 from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases
+from .description import correct, corrects_to, read_description
 
 if TYPE_CHECKING:
     from ..flow.keys import StateKeys
@@ -33,8 +36,6 @@ def read_key(text: str, options: list[Option], *, fuzzy_labels: bool, locale: st
     """The key of the option ``text`` names: the key itself, a number word (in ``locale``), or
     (with ``fuzzy_labels``) the label it resembles most."""
     from rapidfuzz import fuzz, process
-
-    from ..answers import hear
 
     keys = {o.key for o in options}
     stripped = text.strip().rstrip(".#")
@@ -59,8 +60,6 @@ def _described(ctx: Context, text: str, options: list[Option]) -> str | bool | N
     """The choice a description names ("the red one", "the one at the back", "the other
     one"): its key; ``None`` if it fits none or several; ``False`` if the flow reads no
     descriptions or the answer describes nothing (a bare number word is a number)."""
-    from ..reference.resolution import resolve
-
     ref = ctx.understand(text)
     if ref is None or ref.empty or (ref.ordinal is not None and ref.parts() == 1 and ref.ordinal[0] > 0):
         return False  # "the second": option 2, not the second from the left
@@ -73,8 +72,6 @@ def _described(ctx: Context, text: str, options: list[Option]) -> str | bool | N
 def _read_description(ctx: Context, text: str, options: list[Option]) -> str | None:
     """A choice named by what it is or where ("the red one", "top left"), in a flow that
     reads no descriptions."""
-    from ..answers import hear, words
-
     vocab = vocabulary(ctx.locale)
     color = hear(text, vocab.colors, vocab=vocab).value
     shape = hear(text, vocab.shapes, vocab=vocab).value
@@ -111,17 +108,12 @@ class ChooseKind(InquiryKind):
         objects = [scene.by_id(c) for c in ctx.narrowing.candidates]
         options = [Option(str(i + 1), label, o.id, o.detection_id)
                    for i, (o, label) in enumerate(zip(objects, labels(objects, scene, ctx.locale), strict=True))]
-        from ..descriptions import agreeing_words
 
         none = agreeing_words(scene, ctx.narrowing.candidates, ctx.locale)["none"]  # "aucune" of the mugs
         return Question({"options": _listing(options)}, options=options,
                         known=", ".join(o.key for o in options) + f", {none}")
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
-        from ..answers import hear
-        from ..descriptions import word
-        from .description import corrects_to, read_description
-
         if text.strip() in {o.key for o in q.options}:
             return text.strip()
         described = _described(ctx, text, q.options)
@@ -143,8 +135,6 @@ class ChooseKind(InquiryKind):
         return _read_description(ctx, text, q.options)
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
-        from .description import correct
-
         n = ctx.narrowing
         if value == NONE or isinstance(value, Description):
             n.rejected.extend(o.object_id for o in q.options if o.object_id is not None)
@@ -254,7 +244,6 @@ class MenuKind(InquiryKind):
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         options = [Option(o.key, ctx.text(o.label), None) for o in state.own(MenuOptions).options]
-        from ..descriptions import word
 
         extra = [word("menu_repeat", ctx.locale)] + ([word("menu_back", ctx.locale)] if state.back else [])
         return Question({"options": _listing(options)}, options=options,

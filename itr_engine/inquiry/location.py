@@ -10,6 +10,8 @@ import random
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from ..answers import hear
+from ..descriptions import side_word, where, word
 from ..flow.spec import KindOptions
 from ..geometry import Region, halves, inside
 from ..prompts import Prompt
@@ -58,8 +60,6 @@ def side_question(side: str, asked: Region, other: Region, locale: str, **placeh
     """A yes/no question about the region ``asked`` (on ``side``); ``other`` is the rest.
     ``{side}`` is the side's word in ``locale`` ("izquierda"), ``{where}`` the phrase ("a la
     izquierda", "on the left")."""
-    from ..descriptions import side_word, where, word
-
     opposite = vocabulary().opposite[side]
     known = (word("yes", locale), word("no", locale), side_word(side, locale), side_word(opposite, locale))
     return Question({"side": side_word(side, locale), "where": where(side, locale), **placeholders},
@@ -106,8 +106,6 @@ class LocationKind(InquiryKind):
         return side_question("left" if axis == "x" else "top", asked, other, ctx.locale)
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
-        from ..answers import hear
-
         vocab = vocabulary(ctx.locale)
         return hear(text, vocab.side_lexicon(q.side), vocab=vocab).value
 

@@ -6,11 +6,15 @@ import random
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from ..answers import hear, words
+from ..descriptions import word
 from ..flow.names import RESETS
 from ..flow.spec import KindOptions
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
+from ..vocabulary import vocabulary
 from .base import Context, Description, InquiryKind, KindName, Meaning, Question, cases, yes_no_mistake
+from .description import correct, corrects_to, read_description
 
 if TYPE_CHECKING:
     from ..flow.keys import StateKeys
@@ -33,16 +37,11 @@ class ConfirmKind(InquiryKind):
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         candidates = ctx.narrowing.candidates
-        from ..descriptions import word
 
         return Question(highlight=candidates[0] if candidates else None,
                         known=f"{word('yes', ctx.locale)}, {word('no', ctx.locale)}")
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
-        from ..answers import hear, words
-        from ..vocabulary import vocabulary
-        from .description import corrects_to, read_description
-
         yes_no = vocabulary(ctx.locale).yes_no
         plain = hear(text, yes_no, vocab=vocabulary(ctx.locale)).value
         if plain == "yes":
@@ -56,8 +55,6 @@ class ConfirmKind(InquiryKind):
         return value
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
-        from .description import correct
-
         if value != "yes" and q.highlight is not None:
             ctx.narrowing.rejected.append(q.highlight)
         if isinstance(value, Description):

@@ -9,7 +9,12 @@ from collections.abc import Iterable, Mapping
 from typing import TYPE_CHECKING, Any
 
 from ..answers import nearest, words
+from ..attributes import ordered_values
+from ..descriptions import kinds_of, name_of
+from ..descriptions import word as say_word
+from ..phrases import phrase, phrase_for
 from ..vocabulary import Lexicon, vocabulary
+from .description import absent_kind
 
 if TYPE_CHECKING:
     from .base import Context
@@ -50,10 +55,6 @@ def not_known(ctx: Context, text: str, lexicons: Mapping[str, Lexicon], asked: s
     scene holds ("I see plates, mugs and forks"), or the values of the attribute asked that
     the candidates have ("the colours I see are red, white and blue"); a thing named that is
     not here ("a teapot", "the black cup": a word after an article) is answered with the kinds."""
-    from ..descriptions import kinds_of, name_of
-    from ..phrases import phrase
-    from .description import absent_kind
-
     unknown = unknown_words(ctx, text, lexicons)
     absent = None
     if not unknown:
@@ -73,11 +74,6 @@ def not_known(ctx: Context, text: str, lexicons: Mapping[str, Lexicon], asked: s
 
 def _values_hint(ctx: Context, word: str, asked: str) -> str | None:
     """"I know no 'asdfgh' here; the colours I see are red, white and blue."""
-    from ..attributes import ordered_values
-    from ..descriptions import name_of
-    from ..descriptions import word as say_word
-    from ..phrases import phrase_for
-
     values = ordered_values(asked, (ctx.scene.by_id(i).attribute(asked) for i in ctx.narrowing.candidates))
     if not values:
         return None

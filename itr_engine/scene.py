@@ -13,7 +13,7 @@ import math
 from collections.abc import Callable, Hashable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, ClassVar, TypeVar
 
 from .attributes import CLOSED, UNKNOWN, check_alternatives, check_attributes, check_value
 from .errors import SceneError
@@ -272,13 +272,12 @@ def _with_attribute(obj: SceneObject, name: str, value: str) -> SceneObject:
 
 @dataclass(frozen=True)
 class Scene:
-    """What a robot sees: the image size and the objects in it. Objects of a category that
-    carry no ``size`` get one from the areas.
+    """What a robot sees: the image size and the objects in it (of a category without ``size``:
+    one from the areas). A scene does not change once made, so what is derived from it alone
+    (ids, each attribute's values, counts a prompt says) is made once and kept (:meth:`derived`):
+    a question or answer over a 10,000-object scene does not walk every object again."""
 
-    A scene does not change once made, so what is derived from it alone (its ids, the values
-    each attribute takes, counts a prompt says) is made once and kept with it
-    (:meth:`derived`): a question or answer over a 10,000-object scene does not walk every
-    object again."""
+    MAX_FILE: ClassVar[int] = MAX_SCENE_FILE  # bytes of a scene's JSON at most (a file, a stored one)
 
     width: int
     height: int

@@ -27,8 +27,8 @@ import time
 import zlib
 from typing import Any
 
+from .. import Scene
 from ..errors import SceneError, StoreError
-from ..scene import MAX_SCENE_FILE, Scene
 
 __all__ = ["MAX_RECORD", "MAX_TURNS", "RECORD_FORMAT", "RecordTooLarge", "check", "cutoff", "decode", "encode",
            "pack_scene", "unpack_scene", "version"]
@@ -118,7 +118,7 @@ def pack_scene(scene: Scene) -> dict[str, str]:
 def unpack_scene(session_id: str, packed: dict[str, str]) -> Scene:
     """The scene of a record's ``scene`` (:func:`pack_scene`), checked in full: its digest,
     its size (at most a scene file's) and every object."""
-    limit = MAX_SCENE_FILE
+    limit = Scene.MAX_FILE
     try:
         unzip = zlib.decompressobj()
         text = unzip.decompress(base64.b64decode(packed["zlib"], validate=True), limit)

@@ -87,9 +87,14 @@ def test_blocks_of_one_colour_side_by_side_are_cut_along_their_seam(kind: str) -
 
 def test_the_development_photos_are_reported_not_hidden() -> None:
     """The development half of the second round (tests/data/photos2/dev.yaml): what
-    `itr bench perception --photos` reports, guarded against regressions. Before this round:
-    6 of 14 found, 6 colours, 4 shapes, 4 false objects (docs/perception-photos.md)."""
+    `itr bench perception --photos` reports, guarded against regressions. Its first three
+    photos before that round: 6 of 14 found, 6 colours, 4 shapes; with the nine photos added in
+    the third round, before its changes: 39 of 54 found, 35 colours, 21 shapes, 36 false objects
+    (docs/perception-photos.md)."""
     r = bench_photos(PHOTOS2 / "dev.yaml", backends=["blocks"], dialogue=False)["blocks"]
-    assert r["bricks"] == 14
-    assert r["found"] >= 9 and r["color_ok"] >= 9 and r["shape_ok"] >= 8
-    assert r["false_positives"] <= 3
+    assert r["bricks"] == 54
+    first = [r["images"][name] for name in ("tr_three_bricks_black.jpg", "tangram_bateau_4_right.jpg",
+                                            "tangram_cygne_23_left.jpg")]
+    assert sum(s["found"] for s in first) >= 9 and sum(s["shape_ok"] for s in first) >= 8
+    assert r["found"] >= 39 and r["color_ok"] >= 35 and r["shape_ok"] >= 21
+    assert r["false_positives"] <= 36

@@ -52,3 +52,94 @@ tangram_cygne_23_left.jpg:
     - {at: [435, 485], note: "screw in the table"}
     - {at: [540, 484], note: "screw in the table"}
     - {at: [485, 535], note: "bracket at the table's edge"}
+tangram_cygne_20_left.jpg:
+  bricks:
+    - {at: [505, 52], shape: triangle, color: black, note: "small triangle"}
+    - {at: [574, 66], shape: triangle, color: black, note: "large triangle, against the two on its right"}
+    - {at: [597, 96], shape: triangle, color: black, note: "small triangle between the large and the medium one"}
+    - {at: [606, 116], shape: triangle, color: black, note: "medium triangle"}
+    - {at: [492, 146], shape: square, color: black, note: "square"}
+    - {at: [512, 172], shape: triangle, color: black, note: "large triangle below the square"}
+  ignore:
+    - {at: [523, 72], note: "parallelogram"}
+    - {box: [100, 55, 110, 155], note: "a figure put together from the other set"}
+    - {box: [0, 40, 100, 220], note: "hands"}
+    - {box: [620, 0, 80, 50], note: "hands"}
+    - {box: [690, 90, 110, 260], note: "tools and a bag beside the table"}
+    - {at: [340, 268], note: "screw in the table"}
+    - {at: [420, 268], note: "screw in the table"}
+    - {at: [340, 378], note: "screw in the table"}
+    - {at: [420, 378], note: "screw in the table"}
+    - {at: [380, 410], note: "bracket at the table's edge"}
+tangram_cygne_21_left.jpg:
+  bricks:
+    - {at: [507, 86], shape: triangle, color: black, note: "small triangle beside a hand"}
+    - {at: [561, 104], shape: triangle, color: black, note: "small triangle above the square"}
+    - {at: [585, 114], shape: triangle, color: black, note: "large triangle against the square and the small one"}
+    - {at: [556, 136], shape: square, color: black, note: "square"}
+    - {at: [479, 169], shape: triangle, color: black, note: "large triangle"}
+    - {at: [586, 182], shape: triangle, color: black, note: "medium triangle, fingers over its right corner"}
+  ignore:
+    - {box: [440, 0, 58, 115], note: "hand and the parallelogram under it"}
+    - {box: [600, 90, 110, 120], note: "hand"}
+    - {box: [100, 55, 110, 155], note: "a figure put together from the other set"}
+    - {box: [690, 90, 110, 260], note: "tools and a bag beside the table"}
+    - {at: [340, 268], note: "screw in the table"}
+    - {at: [420, 268], note: "screw in the table"}
+    - {at: [340, 378], note: "screw in the table"}
+    - {at: [420, 378], note: "screw in the table"}
+    - {at: [380, 410], note: "bracket at the table's edge"}
+# Side views of coloured toys on cloth and wood (Visillect/colorsegdataset, IITP-diffuse): a
+# shape is the outline a person sees (a ball a circle, a cube a square, a standing or lying
+# prism the rectangle of its long face, a pyramid a triangle); a ball of red, yellow and blue
+# panels is labelled red with the other two fair.
+iitp_fan_ball.jpg:
+  bricks:
+    - {at: [305, 255], shape: triangle, color: brown, also: [yellow, white, orange], note: "unpainted wooden triangle block"}
+    - {at: [475, 265], shape: circle, color: red, also: [blue, yellow], note: "ball of red, yellow and blue panels"}
+    - {at: [245, 365], shape: circle, color: yellow, note: "yellow ball"}
+    - {at: [335, 395], shape: circle, color: orange, also: [yellow, pink], note: "peach-orange ball"}
+    - {at: [448, 430], shape: circle, color: pink, also: [purple], note: "magenta ball"}
+    - {at: [595, 385], shape: rectangle, color: yellow, note: "yellow box behind the magenta ball"}
+  ignore:
+    - {box: [100, 280, 110, 90], note: "blue bubble wand"}
+iitp_prisms_cube.jpg:
+  bricks:
+    - {at: [395, 240], shape: rectangle, color: yellow, note: "standing triangular prism"}
+    - {at: [250, 440], shape: rectangle, color: blue, also: [green], note: "teal triangular prism lying on its side"}
+    - {at: [575, 400], shape: square, color: blue, also: [purple, black], note: "dark navy cube"}
+  ignore: []
+iitp_pyramid_prisms_cube.jpg:
+  bricks:
+    - {at: [190, 300], shape: triangle, color: orange, note: "orange pyramid"}
+    - {at: [320, 420], shape: rectangle, color: blue, also: [green], note: "light teal triangular prism lying on its side"}
+    - {at: [445, 265], shape: rectangle, color: yellow, note: "standing triangular prism"}
+    - {at: [585, 405], shape: square, color: blue, also: [purple, black], note: "dark navy cube"}
+  ignore: []
+iitp_scene1_grey.jpg:
+  bricks:
+    - {at: [220, 390], shape: square, color: blue, also: [purple], note: "blue cube"}
+    - {at: [385, 330], shape: circle, color: red, also: [yellow, blue], note: "ball of red, yellow and blue panels"}
+    - {at: [565, 160], shape: triangle, color: orange, also: [yellow], note: "orange pyramid on the prism"}
+    - {at: [575, 335], shape: rectangle, color: yellow, note: "standing yellow prism under the pyramid"}
+    - {at: [515, 465], shape: circle, color: blue, also: [green], note: "teal ball of wool"}
+  ignore: []
+iitp_scene2_orange.jpg:
+  bricks:
+    - {at: [265, 315], shape: circle, color: red, also: [yellow, blue], note: "ball of panels, partly behind the cube"}
+    - {at: [255, 455], shape: square, color: blue, note: "blue cube"}
+    - {at: [520, 150], shape: triangle, color: orange, also: [yellow], note: "orange pyramid on the prism, on an orange cloth"}
+    - {at: [520, 310], shape: rectangle, color: yellow, note: "standing yellow prism"}
+    - {at: [535, 445], shape: circle, color: blue, also: [green], note: "teal ball of wool"}
+  ignore: []
+iitp_sphere_ball.jpg:
+  bricks:
+    - {at: [205, 265], shape: circle, color: yellow, also: [white], note: "pale yellow ball"}
+    - {at: [570, 335], shape: circle, color: red, also: [blue, yellow], note: "ball of red, yellow and blue panels"}
+  ignore: []
+iitp_wool_sphere.jpg:
+  bricks:
+    - {at: [365, 265], shape: circle, color: red, also: [yellow, blue], note: "ball of red, yellow and blue panels"}
+    - {at: [240, 410], shape: circle, color: blue, also: [green], note: "teal ball of wool"}
+    - {at: [600, 370], shape: circle, color: yellow, also: [orange], note: "yellow ball of wool"}
+  ignore: []

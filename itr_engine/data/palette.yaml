@@ -15,6 +15,13 @@ L* 21 took the dark browns' name). A dark colour shows less chroma: below L* 50 
 # L* 28, chroma 11, is brown, not grey).
 
 lightness_weight: 0.45
+# How far a colour is from a prototype: CIE94 (graphic arts: K1 0.045, K2 0.015), the prototype
+# the reference, lightness weighed by lightness_weight. A chroma difference counts
+# 1 / (1 + chroma * C) and a hue difference 1 / (1 + hue * C), C the prototype's chroma, so a
+# dark or greyish colour is named by its hue; with plain distances in L*a*b* (both 0) the
+# dark browns, the prototypes nearest the neutral axis, took every dark, weakly coloured blue
+# and green (a navy at L* 18, chroma 20 was brown).
+difference: {chroma: 0.045, hue: 0.015}
 neutral_chroma: 16
 neutral:
   white: 78      # L* at or above: white

@@ -30,11 +30,22 @@ class Palette:
     black_l: float
 
     def _chromatic(self, lab: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Squared distances (lightness weighed by :attr:`lightness_weight`) of each L*a*b* row to
-        each chromatic prototype, shape (n, k), and those prototypes' indices into ``names``."""
-        w = np.array([self.lightness_weight, 1.0, 1.0], np.float32)
+        """Squared distances (CIE94: lightness weighed by :attr:`lightness_weight`, chroma and hue
+        by :attr:`chroma_k` and :attr:`hue_k`) of each L*a*b* row to each chromatic prototype,
+        shape (n, k), and those prototypes' indices into ``names``."""
         keep = np.isin(self.owner, [i for i, n in enumerate(self.names) if n not in ("white", "grey", "black")])
-        return (((lab[:, None, :] - self.labs[None, keep, :]) * w) ** 2).sum(axis=2), self.owner[keep]
+        protos = self.labs[keep]
+        # CIE94, the prototype the reference: a difference of chroma counts less the more
+        # chromatic the prototype is, one of hue a little less; so a dark or greyish colour is
+        # named by its hue, not by the prototypes that lie nearest the neutral axis (the dark
+        # browns took every dark, weakly coloured blue and green)
+        d = lab[:, None, :] - protos[None, :, :]
+        c_proto = np.hypot(protos[:, 1], protos[:, 2])[None, :]
+        dc = np.hypot(lab[:, 1], lab[:, 2])[:, None] - c_proto
+        dh2 = np.maximum(d[:, :, 1] ** 2 + d[:, :, 2] ** 2 - dc ** 2, 0.0)
+        out = ((d[:, :, 0] * self.lightness_weight) ** 2 + (dc / (1.0 + self.chroma_k * c_proto)) ** 2
+               + dh2 / (1.0 + self.hue_k * c_proto) ** 2)
+        return out.astype(np.float32), self.owner[keep]
 
     def name_lab(self, lab: np.ndarray) -> np.ndarray:
         """Index into ``names`` for each L*a*b* row of ``lab`` (shape (n, 3))."""
@@ -52,6 +63,8 @@ class Palette:
     digest: str = ""  # of the palette file this palette was read from
     lights: Lights | None = None  # the lights a scene may be under (None: daylight only)
     least_alternative: float = 0.1
+    chroma_k: float = 0.045  # CIE94's K1: a chroma difference counts 1 / (1 + chroma_k * C) ...
+    hue_k: float = 0.015  # ... and a hue difference 1 / (1 + hue_k * C), C the prototype's chroma
 
     def misfit(self, lab: np.ndarray) -> np.ndarray:
         """How far each L*a*b* row of ``lab`` is from having a name: the distance to the nearest
@@ -133,7 +146,8 @@ def palette() -> Palette:
     lights = Lights.from_config(raw["lights"], float(raw["illuminant_spread"]))
     return Palette(names, labs.astype(np.float32), np.array(owner), float(raw["lightness_weight"]),
                    float(raw["neutral_chroma"]), float(raw["neutral"]["white"]), float(raw["neutral"]["black"]),
-                   hashlib.sha256(raw_bytes).hexdigest(), lights, float(raw["least_alternative"]))
+                   hashlib.sha256(raw_bytes).hexdigest(), lights, float(raw["least_alternative"]),
+                   float(raw["difference"]["chroma"]), float(raw["difference"]["hue"]))
 
 
 def write_lut(path: str | Path) -> None:

@@ -63,8 +63,8 @@ tangram_cygne_20_left.jpg:
   ignore:
     - {at: [523, 72], note: "parallelogram"}
     - {box: [100, 55, 110, 155], note: "a figure put together from the other set"}
-    - {box: [0, 40, 100, 220], note: "hands"}
-    - {box: [620, 0, 80, 50], note: "hands"}
+    - {box: [0, 0, 100, 260], note: "hands"}
+    - {box: [615, 0, 110, 165], note: "a hand and its arm"}
     - {box: [690, 90, 110, 260], note: "tools and a bag beside the table"}
     - {at: [340, 268], note: "screw in the table"}
     - {at: [420, 268], note: "screw in the table"}
@@ -82,6 +82,8 @@ tangram_cygne_21_left.jpg:
   ignore:
     - {box: [440, 0, 58, 115], note: "hand and the parallelogram under it"}
     - {box: [600, 90, 110, 120], note: "hand"}
+    - {box: [690, 40, 110, 70], note: "the arm of that hand"}
+    - {box: [498, 0, 55, 38], note: "the fingers of the other hand"}
     - {box: [100, 55, 110, 155], note: "a figure put together from the other set"}
     - {box: [690, 90, 110, 260], note: "tools and a bag beside the table"}
     - {at: [340, 268], note: "screw in the table"}

@@ -31,6 +31,7 @@ from .colorspace import linear_to_srgb, srgb_to_linear, to_lab
 from .image import load_frame
 from .palette import Palette, palette
 from .regions import MIN_OBJECT_FRACTION, alpha_from_labels, object_from_mask
+from .shadows import cast_shadow
 from .shapes import MIN_FILL, ShapeFit, fit_shape, shape_alternatives
 from .splits import largest_contour, split_by_color, split_by_necks, split_by_seams
 
@@ -234,6 +235,9 @@ class BlocksPerceiver:
         # with more than one surface (an edge between two was found), a blob may be a piece of one
         surfaces = bg_lab.astype(np.float32) if edges_half.any() else None
         min_px = max(int(self.min_area * h * w), 12)
+        # the light: the brightest pixels look white (the anchor of exposure, light and shadows)
+        brightest = np.percentile(smooth[::4, ::4].reshape(-1, 3), 99, axis=0)[::-1] / 255.0
+        light = srgb_to_linear(brightest[::-1].astype(np.float32))
         labels = np.zeros((h, w), np.int32)
         found: list[tuple[np.ndarray, int, int, ShapeFit, np.ndarray]] = []  # (crop mask, x, y, shape, colours)
         inseparable: set[int] = set()
@@ -255,6 +259,8 @@ class BlocksPerceiver:
             for part, shaped, cores in self._objects(comp, names, norm, min_px):
                 if not shaped.sure and _at_border(part, x, y, w, h) and _elongated(part):
                     continue  # a shapeless sliver at the frame: a surface's edge, not an object
+                if cast_shadow(part, (x, y), smooth, mask, light):
+                    continue  # the surface next to it, in shadow: its hue, less light
                 found.append((part, x, y, shaped, norm))
                 labels[sl][part] = len(found)
                 if not shaped.sure and cores > 1:
@@ -264,7 +270,6 @@ class BlocksPerceiver:
                                    inseparable=frozenset(inseparable))
         objects = []
         # how bright and which light the scene is under: the brightest pixels and the objects' colours say
-        brightest = np.percentile(smooth[::4, ::4].reshape(-1, 3), 99, axis=0)[::-1] / 255.0
         gain = np.float32(pal.exposure(brightest))
         samples = [linear_to_srgb(srgb_to_linear(_sample(part, crop)) * gain) for part, _, _, _, crop in found]
         weights = pal.light_weights(brightest, np.array(samples, np.float32).reshape(-1, 3))

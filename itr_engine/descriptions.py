@@ -14,7 +14,7 @@ from typing import Any
 
 from .phrases import agreeing, count_of
 from .scene import UNKNOWN, Scene, SceneObject
-from .vocabulary import BASE, locale_data, locales, vocabulary
+from .vocabulary import BASE, locale_data, vocabulary
 
 __all__ = ["agreeing_words", "color_word", "describe", "distinct_count", "gender_of", "grid_cell", "inventory",
            "kinds_of", "labels", "name_of", "not_there", "noun_phrase", "position", "prompt_values", "side_word",
@@ -23,13 +23,10 @@ __all__ = ["agreeing_words", "color_word", "describe", "distinct_count", "gender
 _VOWELS = tuple("aeiouhàâäéèêëîïôöùûüœ")
 
 
-def _say(locale: str) -> dict[str, Any]:
-    """``locale``'s ``say`` section; English's for a locale without a file."""
-    return _said(locale if locale in locales() else BASE)
-
-
 @cache  # one entry per locale file
-def _said(locale: str) -> dict[str, Any]:
+def _say(locale: str) -> dict[str, Any]:
+    """``locale``'s ``say`` section (a :class:`~itr_engine.errors.LocaleError` for a locale without
+    a file: never English's in its place)."""
     return dict(locale_data(locale)["say"])
 
 
@@ -89,7 +86,7 @@ def _plural(word: str, locale: str) -> str:
     words = vocabulary().values["category"].get(word, ())
     if len(words) > 1:
         return words[1]
-    for ending, replacement in _say(locale).get("plural") or _say(BASE)["plural"]:
+    for ending, replacement in _say(locale)["plural"]:
         if word.endswith(ending):
             return word[:len(word) - len(ending)] + str(replacement)
     return word

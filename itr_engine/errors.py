@@ -18,6 +18,7 @@ The tree (protocol code in brackets; ``refused`` where a class names none)::
     ├── SessionError [session]     finished, bad snapshot, changed flow; .state, .flow_changed
     ├── AnswerError                an answer the session cannot take
     ├── PluginError [plugin]       a plug-in failed to load or raised; .group, .plugin
+    ├── LocaleError [locale]       a locale with no words, a locale file that cannot be used; .file, .line, .key
     ├── ScriptError                a scripted conversation went otherwise; .file, .line
     ├── StoreError [store]         a session store cannot be opened, read or written
     │   └── StoreConflict [conflict]  a versioned write lost the race
@@ -41,6 +42,7 @@ __all__ = [
     "FlowValidationError",
     "ImageError",
     "ItrError",
+    "LocaleError",
     "PluginError",
     "Problem",
     "ProtocolError",
@@ -156,6 +158,21 @@ class CategoriesError(ItrError):
         self.file = file
         self.line = line
         super().__init__(f"{file}:{line}: {message}" if line else f"{file}: {message}")
+
+
+class LocaleError(ItrError):
+    """A locale the engine has no words for (no ``<locale>.yaml``), or a locale file that cannot
+    be used; ``file``, ``line`` (0: unknown) and ``key`` (its dotted path, "" for the whole
+    file) say where."""
+
+    code = "locale"
+
+    def __init__(self, message: str, *, file: str = "", line: int = 0, key: str = "") -> None:
+        self.file = file
+        self.line = line
+        self.key = key
+        where = f"{file}:{line}" if line else file
+        super().__init__(": ".join(part for part in (where, key, message) if part))
 
 
 class PluginError(ItrError):

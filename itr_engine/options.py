@@ -7,6 +7,7 @@ import string
 from .errors import SessionError
 from .flow.spec import FlowSpec
 from .scene import Scene
+from .vocabulary import LOCALE_PATH, check_locale_words, locales
 
 __all__ = ["MAX_WEIGHT", "check_locale", "check_prior", "render"]
 
@@ -45,9 +46,15 @@ def check_prior(prior: dict[int, float] | None, scene: Scene) -> dict[int, float
 
 
 def check_locale(locale: str | None, spec: FlowSpec) -> str:
-    """The session's locale: one the flow has prompts in (never a silent fallback)."""
+    """The session's locale: one the flow has prompts in and the engine has words for (its
+    locale file read and checked now, not mid-dialogue); never a silent fallback to English."""
     if locale is None:
-        return spec.locale
-    if not isinstance(locale, str) or locale not in spec.locales:
+        locale = spec.locale
+    elif not isinstance(locale, str) or locale not in spec.locales:
         raise SessionError(f"flow {spec.name!r} has no locale {locale!r} (it has: {', '.join(spec.locales)})")
+    if locale not in locales():
+        raise SessionError(f"flow {spec.name!r} has prompts in {locale!r} but the engine has no words for it "
+                           f"(locales with words: {', '.join(locales())}; a host adds one with a {locale}.yaml "
+                           f"in a folder named in {LOCALE_PATH})")
+    check_locale_words(locale)
     return locale

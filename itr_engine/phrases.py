@@ -1,32 +1,29 @@
-"""What the engine says in its own words, per locale, from ``data/phrases.yaml``.
+"""What the engine says in its own words, per locale: a locale file's ``phrases`` section
+(``<locale>.yaml``, packaged or in a folder of ``ITR_LOCALES``), else ``data/phrases.yaml``.
 
-Loaded on first use and cached. A locale the file lacks falls back to English (the flow's
-own prompts decide which locales a dialogue offers; this only fills in around them).
+Loaded on first use and cached. A phrase is taken whole from the first of: the locale file's
+``phrases``, the packaged ``data/phrases.yaml`` entry of the locale, English's (the flow's own
+prompts decide which locales a dialogue offers; this only fills in around them). A locale
+without a locale file is refused (:class:`~itr_engine.errors.LocaleError`).
 """
 
 from __future__ import annotations
 
-from functools import lru_cache
-from importlib import resources
 from typing import Any
 
-from .yaml12 import load_yaml12
+from .locale_file import packaged_phrases
+from .vocabulary import locale_data
 
 __all__ = ["agreeing", "ask", "count_of", "help_text", "phrase", "phrase_for", "phrases"]
 
 FALLBACK = "en"
 
 
-@lru_cache(maxsize=1)
-def _phrases() -> dict[str, dict[str, Any]]:
-    text = resources.files("itr_engine").joinpath("data/phrases.yaml").read_text("utf-8")
-    data = load_yaml12(text)
-    assert isinstance(data, dict)
-    return data
-
-
 def _entry(locale: str, key: str) -> Any:
-    table = _phrases()
+    own = locale_data(locale).get("phrases", {})
+    if key in own:
+        return own[key]
+    table = packaged_phrases()
     return table.get(locale, {}).get(key, table[FALLBACK][key])
 
 

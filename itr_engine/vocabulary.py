@@ -4,12 +4,14 @@ Loaded on first use (never at import time) and cached; nothing here is an if-cha
 of words: add a synonym to the data file and every inquiry understands it. Another
 locale's words (``data/locales/<locale>.yaml``, its ``understand`` section, laid out as
 ``vocabulary.yaml``) come first and the English ones stay understood after them (people
-mix: "la taza red"); a locale without a file is understood in English.
+mix: "la taza red"). A locale without a file is refused (:class:`~itr_engine.errors.LocaleError`
+naming the locales there are), never understood in English.
 
 The locales are the files there, ``data/locales/*.yaml`` (:func:`locales`), and those of
 the folders named in ``ITR_LOCALES`` (``os.pathsep``-separated, before the packaged ones: a
-host adds or mends a language without touching the package), read once, when the locales
-are first needed.
+host adds or mends a language without touching the package), listed once, when the locales
+are first needed. A file is read and checked (``locale_file.py``) when its locale is first
+used, so a broken ``de.yaml`` stops only what speaks German.
 """
 
 from __future__ import annotations
@@ -22,12 +24,14 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from .errors import LocaleError
+from .locale_file import read_locale
 from .yaml12 import load_yaml12
 
 if TYPE_CHECKING:
     from importlib.resources.abc import Traversable
 
-__all__ = ["LOCALE_PATH", "Vocabulary", "locale_data", "locales", "vocabulary"]
+__all__ = ["LOCALE_PATH", "Vocabulary", "check_locale_words", "locale_data", "locales", "vocabulary"]
 
 #: The locale whose words are ``vocabulary.yaml``'s own.
 BASE = "en"
@@ -110,15 +114,26 @@ def locales() -> tuple[str, ...]:
     return tuple(sorted(_files()))
 
 
+def check_locale_words(locale: str) -> str:
+    """``locale`` if the engine has words for it (its file read and checked), else a
+    :class:`~itr_engine.errors.LocaleError` naming the locales it has words for."""
+    if not isinstance(locale, str) or locale not in locales():
+        raise LocaleError(f"no words for locale {locale!r} (locales with words: {', '.join(locales())}; a host "
+                          f"adds one with a <locale>.yaml in a folder named in {LOCALE_PATH})")
+    _locale_file(locale)
+    return locale
+
+
 def locale_data(locale: str) -> dict[str, Any]:
-    """``<locale>.yaml`` (``{}`` for a locale without one)."""
-    return _locale_file(locale) if locale in locales() else {}
+    """``<locale>.yaml``, checked (a :class:`~itr_engine.errors.LocaleError` for a locale without
+    one, or a file that cannot be used)."""
+    return _locale_file(check_locale_words(locale))
 
 
 @cache  # one entry per locale file
 def _locale_file(locale: str) -> dict[str, Any]:
-    data: Any = load_yaml12(_files()[locale].read_text("utf-8"))
-    return dict(data)
+    file = _files()[locale]
+    return read_locale(file.read_text("utf-8"), str(file))
 
 
 def _merge(first: Any, then: Any) -> Any:
@@ -147,8 +162,9 @@ def _said(say: dict[str, Any]) -> dict[str, Any]:
 
 
 def vocabulary(locale: str = BASE) -> Vocabulary:
-    """The vocabulary answers in ``locale`` are understood with (parsed once per locale)."""
-    return _vocabulary(locale if locale in locales() else BASE)
+    """The vocabulary answers in ``locale`` are understood with (parsed once per locale; a
+    :class:`~itr_engine.errors.LocaleError` for a locale without words)."""
+    return _vocabulary(check_locale_words(locale))
 
 
 @cache  # one entry per locale file

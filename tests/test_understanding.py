@@ -303,7 +303,7 @@ def _keys(data: object, at: str = "") -> set[str]:
 
 
 def test_every_engine_sentence_and_word_is_in_every_locale() -> None:
-    from itr_engine.phrases import _phrases
+    from itr_engine.locale_file import packaged_phrases as _phrases
     from itr_engine.vocabulary import locale_data
 
     table = _phrases()

@@ -164,6 +164,11 @@ def read_retries(r: Reader, raw: Any, path: Path, base: Retries | None, locales:
                 r.fail(path, f"missing {key!r}: a list of reprompts, mildest first")
             lists[key] = base.nomatch if base and key == "nomatch" else base.noinput if base else ()
             continue
+        if isinstance(value, dict) and any(isinstance(v, list) for v in value.values()):
+            r.fail((*path, key), f"{key!r} must be a list of reprompts, each text or a mapping of locale to text "
+                                 f"([{{en: ..., de: ...}}, ...]), not a mapping of locale to lists")
+            lists[key] = ()
+            continue
         if isinstance(value, (str, dict)):
             value = [value]
         if not isinstance(value, list) or not value:

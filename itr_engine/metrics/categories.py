@@ -18,6 +18,7 @@ import yaml
 
 from ..errors import CategoriesError
 from ..files import read_text_capped
+from ..vocabulary import check_locale_words
 from ..yaml12 import Yaml12Loader, _FastLoader, load_yaml12
 from .checked import Fields
 
@@ -77,7 +78,12 @@ class Category:
     def localized(self, locale: str | None) -> Category:
         """This level's words in ``locale`` (``data/category_words.yaml``; what the locale leaves
         out stays as it is): the colour, the questions and the short word stay the categories
-        file's. English (``None``) gives the English object words."""
+        file's (``short`` and ``questions_by`` are a calibration's, in its language). English
+        (``None``) gives the English object words; a locale the engine has no words for (no
+        ``<locale>.yaml``) is a :class:`~itr_engine.errors.LocaleError`, and one with a locale
+        file but no words here (a host's ``de``) keeps the English ones."""
+        if locale is not None:
+            check_locale_words(locale)
         words = _words()
         there = words.get("locales", {}).get(locale or "en", {})
         own = there.get("levels", {}).get(self.level, {})

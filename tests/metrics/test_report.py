@@ -13,6 +13,7 @@ from typing import Any, cast
 import pytest
 
 from itr_engine import Engine, ItrError, Scene
+from itr_engine.errors import LocaleError
 from itr_engine.flow.load import load_flow
 from itr_engine.metrics import (
     Category,
@@ -71,7 +72,8 @@ def test_category_words_for_a_scene_and_for_an_object_in_each_locale() -> None:
     assert category(5).words == "Extremely Cluttered" and category(5).object_words == "very hard to single out"
     assert category(5, "fr").object_words == "très difficile à distinguer"
     assert category(1, "es").words == "Nada recargada" and category(1, "es").color == category(1).color
-    assert category(3, "de").words == "Very Cluttered"  # a locale with no words: English
+    with pytest.raises(LocaleError, match=r"no words for locale 'de' \(locales with words: en, es, fr"):
+        category(3, "de")  # a locale with no words: refused, never English
 
 
 # -- the report read back from its JSON (the remote app decodes the server's) ------------------------
@@ -104,7 +106,7 @@ def test_a_category_in_a_locale_keeps_its_files_level_colour_and_questions() -> 
     strict = load_categories(STRICT)
     for cats in (thesis_categories(), strict):
         for level in (1, 2, 3, 4, 5):
-            for locale in (None, "en", "fr", "es", "de"):
+            for locale in (None, "en", "fr", "es"):
                 assert cats.category(level).localized(locale) == cats.category(level, locale)
     fr = strict.category(5).localized("fr")
     assert fr.object_words == "très difficile à distinguer" and fr.color == strict.category(5).color

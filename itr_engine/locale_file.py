@@ -1,7 +1,7 @@
 """A locale file (``<locale>.yaml``), read and checked when its locale is first used.
 
-The file is parsed with source positions (``flow/source.py``'s safe loader), then its
-sections are checked against what the engine reads of them, so a broken file is one
+The file is parsed (a file with a problem again with source positions, by ``flow/source.py``'s
+safe loader), then its sections are checked against what the engine reads of them, so a broken file is one
 :class:`~itr_engine.errors.LocaleError` naming the file, the line and the key, never a
 ``KeyError`` in the middle of a dialogue. What is required and what is optional is the table
 below (docs/locales.md says it in words):
@@ -19,6 +19,8 @@ from __future__ import annotations
 from functools import lru_cache
 from importlib import resources
 from typing import Any
+
+import yaml
 
 from .errors import FlowSyntaxError, LocaleError
 from .flow.source import Path, Source, load_source
@@ -131,12 +133,26 @@ class _Check:
 
 
 def read_locale(text: str, file: str) -> dict[str, Any]:
-    """The data of a locale file's ``text`` (``file`` names it in errors), checked."""
+    """The data of a locale file's ``text`` (``file`` names it in errors), checked. A good file
+    is parsed once, by the fast loader; a bad one again with positions, for the line."""
+    try:
+        data = load_yaml12(text)
+    except yaml.YAMLError:
+        pass
+    else:
+        try:
+            return _checked(Source(file, data))
+        except LocaleError:
+            pass
     try:
         source = load_source(text, file)
     except FlowSyntaxError as exc:
         problem = exc.problems[0]
         raise LocaleError(problem.message, file=file, line=problem.line) from exc
+    return _checked(source)
+
+
+def _checked(source: Source) -> dict[str, Any]:
     check = _Check(source)
     data = check.mapping(source.data, (), "a locale file has the sections " + ", ".join(SECTIONS))
     for key in data:

@@ -19,6 +19,7 @@ from typing import Any
 from .errors import SceneError, SessionError
 from .flow.names import OUTCOMES
 from .flow.spec import FlowSpec
+from .inquiry.base import checked_state
 from .inquiry.narrowing import Narrowing
 from .inquiry.registry import find, kind_of
 from .inquiry.slots import MAX_COUNT, KindState
@@ -106,7 +107,7 @@ def _kinds(value: Any, scene: Scene) -> dict[str, KindState]:
         kind = find(name) if isinstance(name, str) else None
         if kind is None:
             raise _bad("kinds", f"names {name!r}, which is no inquiry kind")
-        out[name] = kind.load_state(slot, scene)
+        out[name] = checked_state(kind, kind.load_state(slot, scene), "load_state()")
     return out
 
 

@@ -11,12 +11,22 @@ from typing import Any
 import pytest
 
 from itr_engine import Engine, FlowValidationError, PluginError, Prompt, Scene, SceneObject, Session, SessionError
-from itr_engine.flow.keys import StateKeys
-from itr_engine.flow.spec import KindOptions, StateSpec
-from itr_engine.inquiry import KINDS, Context, InquiryKind, KindName, Question, register
-from itr_engine.inquiry.attribute import FILTER_CASES, FILTER_GUARDS
-from itr_engine.inquiry.narrowing import Guards
-from itr_engine.inquiry.registry import kinds
+from itr_engine.inquiry import (
+    FILTER_CASES,
+    FILTER_GUARDS,
+    KINDS,
+    Case,
+    Context,
+    Guards,
+    InquiryKind,
+    KindName,
+    KindOptions,
+    Question,
+    StateKeys,
+    StateSpec,
+    kinds,
+    register,
+)
 from itr_engine.plugins import Registry
 from itr_engine.simulate import play, truthful_answer
 
@@ -49,7 +59,7 @@ class SizeKind(InquiryKind):
     """Big or small: bigger or smaller than the candidates' median area."""
 
     guards: frozenset[str] = FILTER_GUARDS
-    cases: tuple[tuple[str, frozenset[str]], ...] = FILTER_CASES
+    cases: tuple[Case, ...] = FILTER_CASES
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         return Question(known="big, small")
@@ -225,3 +235,92 @@ def test_a_toy_kinds_own_key_is_checked_by_the_kind_and_refused_elsewhere(tally:
     on_confirm = TALLY_FLOW.replace('prompt: "Is it this one?"', 'prompt: "Is it this one?"\n    cut: 3')
     with pytest.raises(FlowValidationError, match=r"'cut' has no meaning for a confirm state \(only tally\)"):
         Engine.from_text(on_confirm, registry=tally)
+
+
+def test_the_toy_kinds_need_only_public_names() -> None:
+    """This file is the docs' example of a plug-in kind: it imports no private module of the engine."""
+    import ast
+    from pathlib import Path
+
+    private = [node.module for node in ast.walk(ast.parse(Path(__file__).read_text("utf-8")))
+               if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("itr_engine.")
+               and node.module not in ("itr_engine.inquiry", "itr_engine.plugins", "itr_engine.simulate")]
+    assert private == []
+
+
+# -- a kind that breaks the contract is told so by name, when the engine first meets it ----------------
+
+@dataclass
+class NoReset:
+    """A slot without ``reset(scene)`` (the contract: ``to_dict()`` and ``reset(scene)``)."""
+
+    said: list[str]
+
+    def to_dict(self) -> dict[str, object]:
+        return {"said": list(self.said)}
+
+
+@dataclass(frozen=True)
+class NoResetKind(TallyKind):
+    def fresh_state(self, scene: Scene) -> Tally:
+        return NoReset([])  # type: ignore[return-value]  # the mistake under test
+
+
+@dataclass(frozen=True)
+class TupleSlotKind(TallyKind):
+    def load_state(self, data: Any, scene: Scene) -> Tally:
+        return tuple(data["said"])  # type: ignore[return-value]  # the mistake under test
+
+
+SAY_RESET_FLOW = TALLY_FLOW.replace("no: lost}\n  done:", "no: again}\n  again:\n    inquiry: say\n"
+                                    '    prompt: "Again."\n    reset: all\n    next: {always: size}\n  done:')
+
+
+def test_a_slot_without_reset_is_a_plugin_error_naming_the_kind_as_the_dialogue_starts() -> None:
+    """It once crashed mid-dialogue, at the first reset: AttributeError 'NoReset' has no attribute 'reset'."""
+    registry = Registry()
+    register(NoResetKind(KindName("tally")), registry=registry)
+    engine = Engine.from_text(SAY_RESET_FLOW, registry=registry)
+    with pytest.raises(PluginError, match=r"'tally' \(inquiry kinds\): fresh_state\(\) returned a NoReset, which has "
+                                          r"no reset\(\).*KindState") as err:
+        engine.start(_scene())
+    assert err.value.plugin == "tally" and err.value.code == "plugin"
+
+
+def test_the_contracts_slot_goes_through_a_reset(tally: Registry) -> None:
+    session = Engine.from_text(SAY_RESET_FLOW, registry=tally).start(_scene())
+    assert session.answer("big").kind == "choose"
+    assert session.answer("1").kind == "confirm"
+    assert session.answer("no").text == "Big or small? (said so far: nothing)"  # the say state's reset: all
+
+
+def test_a_slot_read_back_as_a_non_slot_is_a_plugin_error_naming_the_kind(tally: Registry) -> None:
+    session = Engine.from_text(TALLY_FLOW, registry=tally).start(_scene())
+    session.answer("big")
+    data = session.to_dict()
+    registry = Registry()
+    register(TupleSlotKind(KindName("tally")), registry=registry)
+    with pytest.raises(PluginError, match=r"'tally' .*load_state\(\) returned a tuple, which has no to_dict\(\) "
+                                          r"and no reset\(\)"):
+        Engine.from_text(TALLY_FLOW, registry=registry).resume(data)
+
+
+def test_a_kind_name_is_registered_once_unless_replaced() -> None:
+    registry = Registry()
+    first = register(SizeKind(KindName("size")), registry=registry)
+    with pytest.raises(PluginError, match=r"'size' .*registered already.*replace=True"):
+        register(TallyKind(KindName("size")), registry=registry)
+    assert kinds(registry)["size"] is first
+    with pytest.raises(PluginError, match=r"'say' .*registered already"):
+        register(SizeKind(KindName("say")), registry=registry)  # a built-in is not shadowed by accident
+    second = register(TallyKind(KindName("size")), registry=registry, replace=True)
+    assert kinds(registry)["size"] is second
+
+
+def test_validating_a_flow_with_an_unknown_kind_says_the_cause_alone() -> None:
+    """Once, the unknown kind's state counted as a silent say state: "states size -> size never
+    wait for an answer" came first, the real cause second."""
+    with pytest.raises(FlowValidationError) as bad:
+        Engine.from_text(FLOW)
+    assert [p.message for p in bad.value.problems] == [
+        "'inquiry' must be one of shape, color, location, best, choose, confirm, menu, say, attribute, got 'size'"]

@@ -85,8 +85,11 @@ def validate(flow: FlowSpec) -> list[Problem]:
 def _silent_loops(flow: FlowSpec) -> list[list[str]]:
     """Cycles of states that move on without an answer (``say``, ``subflow``...), each as its
     states in the order a walk from the flow's states meets them (one per edge back)."""
-    silent = {n: [t for t in s.targets() if t in flow.states and not flow.states[t].waits and not flow.states[t].final]
-              for n, s in flow.states.items() if not s.waits and not s.final}
+    def silent_state(s: StateSpec) -> bool:  # a broken state (an unknown kind, said already) may well wait
+        return not s.waits and not s.final and not s.broken
+
+    silent = {n: [t for t in s.targets() if t in flow.states and silent_state(flow.states[t])]
+              for n, s in flow.states.items() if silent_state(s)}
     mark: dict[str, int] = {}  # 1: on the walk's path, 2: done
     loops: list[list[str]] = []
     for root in silent:

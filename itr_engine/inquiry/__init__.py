@@ -17,13 +17,27 @@ from typing import TYPE_CHECKING
 from ..lazy import exports
 
 if TYPE_CHECKING:
+    from ..flow.keys import StateKeys as StateKeys
+    from ..flow.spec import KindOptions as KindOptions
+    from ..flow.spec import StateSpec as StateSpec
+    from .attribute import FILTER_CASES as FILTER_CASES
+    from .attribute import FILTER_GUARDS as FILTER_GUARDS
+    from .base import Case as Case
     from .base import Context as Context
+    from .base import Description as Description
     from .base import InquiryKind as InquiryKind
     from .base import KindName as KindName
+    from .base import Meaning as Meaning
     from .base import Question as Question
+    from .base import cases as cases
+    from .narrowing import Guards as Guards
     from .narrowing import Narrowing as Narrowing
     from .registry import KINDS as KINDS
+    from .registry import find as find
+    from .registry import is_attribute as is_attribute
     from .registry import kind_of as kind_of
+    from .registry import kinds as kinds
     from .registry import register as register
+    from .slots import KindState as KindState
 
 __getattr__, __dir__ = exports(__name__, globals())

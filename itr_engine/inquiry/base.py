@@ -12,8 +12,9 @@ from __future__ import annotations
 import random
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol, cast
 
+from ..errors import PluginError
 from ..geometry import Region
 from ..prompts import KindName, Option, Prompt
 from ..scene import Scene, SceneObject
@@ -26,7 +27,14 @@ if TYPE_CHECKING:
     from .narrowing import Guards, Narrowing
     from .slots import KindState
 
-__all__ = ["Case", "Context", "Description", "InquiryKind", "KindName", "Meaning", "Question", "cases"]
+__all__ = ["GROUP", "Case", "Context", "Description", "InquiryKind", "KindName", "Meaning", "Question", "cases",
+           "checked_state"]
+
+#: The registry's table of inquiry kinds (and the group a PluginError about a kind names).
+GROUP = "inquiry kinds"
+
+#: What a kind's own slot of the narrowing must have (:class:`~.slots.KindState`).
+_SLOT_METHODS = ("to_dict", "reset")
 
 
 #: An outcome class of an answer, with the guards true in it.
@@ -166,13 +174,15 @@ class InquiryKind:
         raise bad("kinds", f"has a slot for {self.name!r}, which keeps no state")
 
     def own_state(self, ctx: Context) -> Any:
-        """Its slot of ``ctx``'s narrowing (made fresh the first time it is needed)."""
+        """Its slot of ``ctx``'s narrowing (made fresh the first time it is needed, and checked
+        then: :func:`checked_state`)."""
         slot = ctx.narrowing.kinds.get(self.name)
         if slot is None:
-            slot = self.fresh_state(ctx.scene)
-            if slot is None:
-                raise TypeError(f"inquiry kind {self.name!r} keeps no state")
-            ctx.narrowing.kinds[self.name] = slot
+            fresh = self.fresh_state(ctx.scene)
+            if fresh is None:
+                raise PluginError("asks for its own state, but its fresh_state() returned None", group=GROUP,
+                                  plugin=self.name)
+            slot = ctx.narrowing.kinds[self.name] = checked_state(self, fresh, "fresh_state()")
         return slot
 
     def chosen(self, ctx: Context) -> str | None:
@@ -224,6 +234,19 @@ class InquiryKind:
     def mistaken(self, prompt: Prompt, truth: str, rng: random.Random) -> str:
         """A wrong answer instead of ``truth`` (for noisy simulations)."""
         return truth
+
+
+def checked_state(kind: InquiryKind, slot: object, made_by: str) -> KindState:
+    """``slot``, the state ``kind``'s ``made_by`` (``fresh_state()``, ``load_state()``) returned,
+    if it is a state slot (``to_dict()`` and ``reset(scene)``, :class:`~.slots.KindState`); else a
+    PluginError naming the kind, as the engine first gets the slot (not an AttributeError at the
+    first reset, in the middle of a dialogue)."""
+    missing = [m for m in _SLOT_METHODS if not callable(getattr(slot, m, None))]
+    if missing:
+        raise PluginError(f"{made_by} returned a {type(slot).__name__}, which has no "
+                          f"{' and no '.join(m + '()' for m in missing)} (a kind's state slot needs to_dict() and "
+                          "reset(scene): itr_engine.inquiry.KindState)", group=GROUP, plugin=kind.name)
+    return cast("KindState", slot)
 
 
 def yes_no_mistake(truth: str) -> str:

@@ -9,12 +9,13 @@ take ``registry=``; without it they use :func:`itr_engine.plugins.current`.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Iterator, Mapping
 
 from ..errors import ItrError, PluginError
 from ..plugins import Registry, current
 from .attribute import COLOR, SHAPE, AttributeKind, attribute_kind
-from .base import InquiryKind, KindName
+from .base import GROUP, InquiryKind, KindName
 from .best import BestKind
 from .choices import CHOOSE, MENU
 from .location import LOCATION
@@ -22,14 +23,14 @@ from .simple import CONFIRM, SAY, SUBFLOW
 
 __all__ = ["ATTRIBUTE", "BEST_ASKS", "GROUP", "KINDS", "find", "is_attribute", "kind_of", "kinds", "register"]
 
-GROUP = "inquiry kinds"
-
 #: ``inquiry: attribute`` (with ``attribute: NAME``) asks about any attribute; its kind is the
 #: attribute's own (:func:`~.attribute.attribute_kind`), named as the attribute is.
 ATTRIBUTE = "attribute"
 
 #: What the policy of a ``best`` state may ask beyond the scene's attributes.
 BEST_ASKS: dict[str, InquiryKind] = {"shape": SHAPE, "color": COLOR, "location": LOCATION}
+
+_LOCK = threading.Lock()  # a check and an add, one at a time
 
 
 def _builtins() -> dict[str, InquiryKind]:
@@ -63,12 +64,19 @@ class _Kinds(Mapping[str, InquiryKind]):
 KINDS: Mapping[str, InquiryKind] = _Kinds()
 
 
-def register(kind: InquiryKind, *, registry: Registry | None = None) -> InquiryKind:
+def register(kind: InquiryKind, *, registry: Registry | None = None, replace: bool = False) -> InquiryKind:
     """Add ``kind`` to ``registry``'s table (default: the current one; flows loaded with it
-    may then name it in ``inquiry:``); returns it."""
+    may then name it in ``inquiry:``); returns it. A name the table holds already (a built-in
+    such as ``say``, or a kind registered before) is a PluginError unless ``replace=True``,
+    which puts ``kind`` in its place for flows loaded afterwards."""
     if not isinstance(kind, InquiryKind):
         raise PluginError(f"is a {type(kind).__name__}, not an InquiryKind", group=GROUP, plugin=repr(kind))
-    _table(registry)[kind.name] = kind
+    table = _table(registry)
+    with _LOCK:
+        if kind.name in table and not replace:
+            raise PluginError(f"is registered already (as {table[kind.name]!r}); register(kind, replace=True) "
+                              "replaces it", group=GROUP, plugin=kind.name)
+        table[kind.name] = kind
     return kind
 
 

@@ -14,6 +14,7 @@ if TYPE_CHECKING:
     from .client import RESEND as RESEND
     from .client import Client as Client
     from .lines import Limits as Limits
+    from .records import Stored as Stored
     from .server import Server as Server
     from .store import MemoryStore as MemoryStore
     from .store import RedisStore as RedisStore

@@ -25,13 +25,13 @@ import hashlib
 import json
 import time
 import zlib
-from typing import Any
+from typing import Any, NamedTuple
 
 from ..errors import SceneError, StoreError
 from ..scene import MAX_SCENE_FILE, Scene
 
-__all__ = ["MAX_RECORD", "MAX_TURNS", "RECORD_FORMAT", "RecordTooLarge", "check", "cutoff", "decode", "encode",
-           "pack_scene", "unpack_scene", "version"]
+__all__ = ["MAX_RECORD", "MAX_TURNS", "RECORD_FORMAT", "RecordTooLarge", "Stored", "check", "cutoff", "decode",
+           "encode", "pack_scene", "unpack_scene", "version"]
 
 #: Bytes of one stored record at most: a 10,000-object scene (the most a scene holds, within a
 #: 1 MiB request) with its history and transcript fits many times over.
@@ -40,6 +40,14 @@ MAX_TURNS = 10**9
 #: The format records are written in (1: the scene inside the snapshot, still read).
 RECORD_FORMAT = 2
 _FORMATS = (1, RECORD_FORMAT)
+
+
+class Stored(NamedTuple):
+    """What a store's ``get`` returns for a session it holds (``None`` for one it does not):
+    its ``record`` (the JSON object ``put`` was given) and the ``version`` ``put`` returned."""
+
+    record: dict[str, Any]
+    version: int
 
 
 class RecordTooLarge(StoreError):

@@ -181,7 +181,7 @@ class Sessions:
     def create(self, flow: str, session: Session, sid: str | None = None, extra: dict[str, Any] | None = None) -> str:
         """Store a new session under a new server-made id (or ``sid``, which must be free);
         ``extra`` is kept in its record for good (the frame it was started on: ``views``)."""
-        sid = sid or new_id()
+        named, sid = sid is not None, sid or new_id()
         packed = pack_scene(session.scene)
         record = {**(extra or {}), "format": RECORD_FORMAT, "flow": flow, "snapshot": session.to_dict(scene=False),
                   "scene": packed, "turns": 0, "updated": time.time()}
@@ -189,6 +189,9 @@ class Sessions:
             version = self._put(sid, record, None)
         except StoreConflict as exc:
             session.close()
+            if not named:  # the id is the server's own, new: the store is at fault, not the request
+                raise StoreConflict(f"the store refused to create session {sid!r}, a new id this server made, as if "
+                                    f"it existed ({exc}); nothing was started: send the request again") from exc
             raise RequestError("session_exists", f"session {sid!r} exists already; resume under a new id "
                                "(leave 'session' out and the server makes one)") from exc
         except BaseException:

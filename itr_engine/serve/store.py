@@ -23,13 +23,13 @@ import sqlite3
 import threading
 import time
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, NamedTuple, Protocol, cast
+from typing import TYPE_CHECKING, Any, Protocol, cast
 
 from ..defaults import DEFAULT_EXPIRE
 from ..errors import StoreConflict, StoreError
 from ..plugins import STORES, current, guarded
 from . import records
-from .records import MAX_RECORD, cutoff, decode, encode, version
+from .records import MAX_RECORD, Stored, cutoff, decode, encode, version
 
 if TYPE_CHECKING:
     from ..plugins import Registry
@@ -52,11 +52,6 @@ class StoreUnknown(StoreError):
     that timed out, a connection lost mid-command). It may have been applied."""
 
     code = "store_unknown"
-
-
-class Stored(NamedTuple):
-    record: dict[str, Any]
-    version: int
 
 
 class SessionStore(Protocol):

@@ -27,7 +27,8 @@ FIXTURE = '''
 import json, threading
 from pathlib import Path
 
-from itr_engine.serve.store import Stored, StoreConflict
+from itr_engine.errors import StoreConflict
+from itr_engine.serve import Stored
 
 
 class JsonFileStore:
@@ -74,6 +75,32 @@ class Flaky(JsonFileStore):
         raise OSError("the disk is gone")
 
 
+class Tuples(JsonFileStore):
+    """Every method returns the wrong type (a plain tuple, text, None)."""
+
+    def get(self, session_id):
+        found = super().get(session_id)
+        return tuple(found) if found else None
+
+    def put(self, session_id, record, *, version):
+        return str(super().put(session_id, record, version=version))
+
+    def ids(self):
+        return ",".join(super().ids())
+
+    def purge(self):
+        return None
+
+
+class Taken(JsonFileStore):
+    """Refuses every new session as if it existed (a store whose versions are off by one)."""
+
+    def put(self, session_id, record, *, version):
+        if version is None:
+            raise StoreConflict(f"session {session_id} is taken")
+        return super().put(session_id, record, version=version)
+
+
 def broken(url, *, expire=None):
     raise ConnectionRefusedError("the database is down")
 '''
@@ -85,7 +112,8 @@ def store_plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Re
     starts) only, and a registry that finds them."""
     plugin_distribution(tmp_path, "itr_store_fixture", FIXTURE, {STORES: {
         "jsonfile": "itr_store_fixture:JsonFileStore", "broken": "itr_store_fixture:broken",
-        "flaky": "itr_store_fixture:Flaky"}})
+        "flaky": "itr_store_fixture:Flaky", "tuples": "itr_store_fixture:Tuples",
+        "taken": "itr_store_fixture:Taken"}})
     monkeypatch.syspath_prepend(str(tmp_path))
     monkeypatch.setenv("PYTHONPATH", str(tmp_path))
     yield Registry()
@@ -123,6 +151,37 @@ def test_a_store_plugin_that_raises_at_work_is_named_and_the_server_goes_on(stor
             reply = client.send_raw(json.dumps({"op": "answer", "id": 2, "session": sid, "text": "square"}))
             assert reply["error"]["code"] == "plugin"
             assert "'flaky' (itr_engine.stores): get() raised OSError: the disk is gone" in reply["error"]["message"]
+            assert client.request("ping")["pong"] is True
+    finally:
+        server.stop()
+
+
+def test_a_store_plugin_returning_the_wrong_types_is_named(store_plugin: Registry, tmp_path: Path) -> None:
+    """A get() returning a plain tuple once gave {"code": "internal", "message": "AttributeError: 'tuple'
+    object has no attribute 'record'"}; each method's return is checked against the protocol."""
+    store = open_store(f"tuples://{tmp_path / 'sessions.json'}", registry=store_plugin)
+    with pytest.raises(PluginError, match=r"'tuples' \(itr_engine.stores\): put\(\) returned a str, not the new"):
+        store.put("s1", {"a": 1}, version=None)
+    with pytest.raises(PluginError, match=r"'tuples' .*get\(\) returned a tuple of 2, not None or a Stored"):
+        store.get("s1")
+    assert store.get("nobody") is None
+    with pytest.raises(PluginError, match=r"'tuples' .*ids\(\) returned a str, not a list of session ids"):
+        store.ids()
+    with pytest.raises(PluginError, match=r"'tuples' .*purge\(\) returned None, not how many"):
+        store.purge()
+
+
+def test_a_conflict_on_a_new_sessions_first_write_does_not_blame_the_request(store_plugin: Registry,
+                                                                             tmp_path: Path) -> None:
+    """It once said "session_exists ... resume under a new id (leave 'session' out ...)" to a
+    request that had left 'session' out."""
+    server = TcpServer(f"taken://{tmp_path / 'sessions.json'}").start()
+    try:
+        with server.client() as client:
+            reply = client.send_raw(json.dumps({"op": "start", "id": 1, "scene": FIG6, "flow": "thesis"}))
+            assert reply["error"]["code"] == "conflict"
+            message = reply["error"]["message"]
+            assert "a new id this server made" in message and "leave 'session' out" not in message
             assert client.request("ping")["pong"] is True
     finally:
         server.stop()

@@ -1,4 +1,6 @@
-"""``itr store check`` and ``itr store backup``: the session store of ``itr serve``, looked after."""
+"""``itr store check``, ``backup`` and ``purge``: the session store of ``itr serve``, looked after.
+``purge`` works on every store (it is in the store protocol); ``check`` and ``backup`` are
+SQLite's own."""
 
 from __future__ import annotations
 
@@ -14,8 +16,9 @@ __all__ = ["add_commands"]
 
 def add_commands(sub: Any) -> None:
     store = sub.add_parser("store", help="check, back up or purge the session store of 'itr serve'",
-                           description="Look after the SQLite session store of 'itr serve' (default: the one in "
-                           "the XDG state directory). A server stopped cleanly folds its write-ahead log into the "
+                           description="Look after the session store of 'itr serve' (default: the SQLite file in "
+                           "the XDG state directory). 'check' and 'backup' take a SQLite store, 'purge' any store "
+                           "'itr serve --store' opens. A server stopped cleanly folds its write-ahead log into the "
                            ".db file; 'backup' makes a consistent copy even while servers run.")
     which = store.add_subparsers(dest="which", metavar="ACTION", required=True)
     check = which.add_parser("check", help="integrity check, sessions stored and readable")
@@ -27,21 +30,31 @@ def add_commands(sub: Any) -> None:
     backup.add_argument("--store", help="the SQLite file (default: the state directory's)")
     backup.set_defaults(func=lambda args, io: cmd_backup(args, io.out))
     purge = which.add_parser("purge", help="remove the sessions that have had no answer for --expire seconds")
-    purge.add_argument("--store", help="the SQLite file (default: the state directory's)")
+    purge.add_argument("--store", metavar="URL", help="the store, as 'itr serve --store' names it (default: the state "
+                       "directory's SQLite file)")
     purge.add_argument("--expire", type=float, default=DEFAULT_EXPIRE, metavar="SECONDS", help="idle time after "
                        f"which a session is removed (default {DEFAULT_EXPIRE:g}, as 'itr serve'; Redis expires "
                        "sessions itself)")
     purge.set_defaults(func=lambda args, io: cmd_purge(args, io.out))
 
 
-def _open(spec: str | None, expire: float | None = None) -> Any:
+#: What to do instead of ``check``/``backup`` on a store of another scheme than SQLite.
+_ELSEWHERE = {"redis": "use Redis's own BGSAVE / redis-check-rdb", "rediss": "use Redis's own BGSAVE / redis-check-rdb",
+              "unix": "use Redis's own BGSAVE / redis-check-rdb",
+              "memory": "a memory store lives only inside its server's process: there is nothing on disk to "
+                        "check or copy"}
+
+
+def _open(spec: str | None, expire: float | None = None, *, doing: str) -> Any:
     from pathlib import Path
 
     from ..serve import SQLiteStore, store_scheme
 
-    if spec is not None and store_scheme(spec) != "sqlite":
-        raise ItrError(f"only a SQLite store is checked or backed up here, not a {store_scheme(spec)} store; for Redis "
-                       "use its own BGSAVE / redis-check-rdb")
+    scheme = store_scheme(spec) if spec is not None else "sqlite"
+    if scheme != "sqlite":
+        raise ItrError(f"'itr store {doing}' takes a SQLite store, not a {scheme} store; "
+                       f"{_ELSEWHERE.get(scheme, 'use the tools of the store plug-in ' + repr(scheme))} "
+                       "('itr store purge' works on every store)")
     path = Path(spec.removeprefix("sqlite://")) if spec else default_store()
     if not path.is_file():
         raise ItrError(f"{path}: no session store there (give --store FILE)")
@@ -49,7 +62,7 @@ def _open(spec: str | None, expire: float | None = None) -> Any:
 
 
 def cmd_check(args: argparse.Namespace, out: TextIO) -> int:
-    store = _open(args.store)
+    store = _open(args.store, doing="check")
     try:
         report = store.check()
     finally:
@@ -63,7 +76,7 @@ def cmd_check(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def cmd_backup(args: argparse.Namespace, out: TextIO) -> int:
-    store = _open(args.store)
+    store = _open(args.store, doing="backup")
     try:
         n = store.backup(args.dest)
     finally:
@@ -76,10 +89,17 @@ def cmd_backup(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_purge(args: argparse.Namespace, out: TextIO) -> int:
     if not 0 < args.expire <= 10**9:
         args.usage("--expire is a number of seconds above 0 and at most 10^9")
-    store = _open(args.store, args.expire)
+    from ..serve import open_store, store_scheme
+
+    if args.store is None or store_scheme(args.store) == "sqlite":
+        store = _open(args.store, args.expire, doing="purge")  # a missing file is said, not made
+        where = str(store.path)
+    else:
+        # named by its scheme, not its URL: a URL may hold a password
+        store, where = open_store(args.store, expire=args.expire), store_scheme(args.store)
     try:
         gone = store.purge()
     finally:
         store.close()
-    print(f"{store.path}: {gone} sessions with no answer for {args.expire:g} s removed", file=out)
+    print(f"{where}: {gone} sessions with no answer for {args.expire:g} s removed", file=out)
     return 0

@@ -34,3 +34,18 @@ def test_store_commands_refuse_what_they_cannot_do(tmp_path: Path) -> None:
     assert code == 1 and "no session store there" in err
     code, _, err = run("store", "check", "--store", "redis://127.0.0.1:1/0")
     assert code == 1 and "BGSAVE" in err
+
+
+def test_purge_works_on_every_store_and_check_says_what_fits_the_store(redis_url: str) -> None:
+    """``purge`` is in the store protocol; it once refused every store but SQLite ("only a SQLite
+    store is checked or backed up here ... for Redis use BGSAVE", to ``--store memory`` too)."""
+    code, out, err = run("store", "purge", "--store", "memory")
+    assert (code, err) == (0, "") and out.startswith("memory: 0 sessions with no answer for")
+    code, out, err = run("store", "purge", "--store", redis_url, "--expire", "60")
+    assert (code, err) == (0, "") and out.startswith("redis: 0 sessions with no answer for 60 s removed")
+    code, _, err = run("store", "check", "--store", "memory")
+    assert code == 1 and "'itr store check' takes a SQLite store, not a memory store" in err
+    assert "only inside its server's process" in err and "BGSAVE" not in err
+    code, _, err = run("store", "backup", "x.db", "--store", redis_url)
+    assert code == 1 and "not a redis store; use Redis's own BGSAVE" in err
+

@@ -17,6 +17,7 @@ from itr_engine.serve.store import MemoryStore, RedisStore, SQLiteStore, open_st
 from itr_engine.testing import plugin_distribution
 
 from ..conftest import SCENES
+from ..helpers import run
 from .conftest import TcpServer
 
 FIG6 = json.loads((SCENES / "figure6.json").read_text())
@@ -185,6 +186,16 @@ def test_a_conflict_on_a_new_sessions_first_write_does_not_blame_the_request(sto
             assert client.request("ping")["pong"] is True
     finally:
         server.stop()
+
+
+def test_itr_store_purge_works_on_a_plugin_store_and_check_says_it_cannot(store_plugin: Registry,
+                                                                          tmp_path: Path) -> None:
+    url = f"jsonfile://{tmp_path / 'sessions.json'}"
+    with store_plugin.active():  # the command opens the store through the current registry
+        code, out, err = run("store", "purge", "--store", url)
+        assert (code, err) == (0, "") and out.startswith("jsonfile: 0 sessions with no answer for")
+        code, _, err = run("store", "check", "--store", url)
+    assert code == 1 and "takes a SQLite store, not a jsonfile store; use the tools of the store plug-in" in err
 
 
 def test_an_unknown_scheme_lists_the_known_ones(tmp_path: Path) -> None:

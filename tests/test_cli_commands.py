@@ -51,6 +51,21 @@ def test_chat_takes_a_perception_backend() -> None:
     assert code == 1 and "nope" in err
 
 
+def test_a_backend_named_with_a_scene_file_is_said_not_ignored() -> None:
+    """``--backend`` with a scene JSON was once dropped in silence (the scene file is not perceived)."""
+    scene = str(SCENES / "figure6.json")
+    code, out, err = run("chat", scene, "--backend", "aruco", stdin="quit\n")
+    assert code == 0 and "What colour is it?" in out
+    assert err == f"note: --backend aruco is not used: {scene} is a scene file, read as it is (a backend perceives " \
+                  "images)\n"
+    code, _, err = run("chat", scene, stdin="quit\n")
+    assert (code, err) == (0, "")  # no backend named, nothing to say
+    code, _, err = run("workload", scene, "--backend", "blocks")
+    assert code == 0 and "note: --backend blocks is not used" in err
+    code, _, err = run("perceive", scene)  # perceive takes images only, and says so
+    assert code == 1 and "not an image this tool reads" in err
+
+
 def test_clutter_of_a_scene_json_is_that_of_the_scene_as_the_tui_draws_it() -> None:
     from itr_engine import Scene
     from itr_engine.metrics import feature_congestion

@@ -27,10 +27,10 @@ def add_commands(sub: Any) -> None:
     chat.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help="flow file or packaged flow name "
                       f"(default: {DEFAULT_DIALOG}; --dialog thesis gives the thesis method)")
     chat.add_argument("--locale", help="prompt language, one the flow has (e.g. fr)")
-    chat.add_argument("--backend", default=DEFAULT_PERCEPTION, help="perception backend for an image (default "
-                      f"{DEFAULT_PERCEPTION})")
+    chat.add_argument("--backend", help=f"perception backend for an image (default {DEFAULT_PERCEPTION}; a scene "
+                      "file is read as it is)")
     chat.add_argument("--transcript", metavar="FILE", help="append every turn to FILE as JSON lines")
-    chat.set_defaults(func=lambda args, io: cmd_chat(args, io.stdin, io.out))
+    chat.set_defaults(func=lambda args, io: cmd_chat(args, io.stdin, io.out, io.err))
 
     test = sub.add_parser("test", help="run scripted conversations", description="Run scripted conversation "
                           "files (the flow format's test syntax; a file may hold several conversations, as a list "
@@ -46,11 +46,12 @@ def _show(prompt: Prompt, out: TextIO) -> None:
     print(prompt.text, file=out)
 
 
-def cmd_chat(args: argparse.Namespace, stdin: TextIO, out: TextIO) -> int:
-    from .. import Engine, read_scene, source_of
+def cmd_chat(args: argparse.Namespace, stdin: TextIO, out: TextIO, err: TextIO) -> int:
+    from .. import Engine
+    from .perception import scene_argument
 
     engine = Engine.from_yaml(args.dialog)
-    scene = read_scene(source_of(args.scene), backend=args.backend)
+    scene = scene_argument(args.scene, args.backend, err)
     session = engine.start(scene, locale=args.locale)
     with contextlib.ExitStack() as stack:
         log = stack.enter_context(Path(args.transcript).open("a", encoding="utf-8")) if args.transcript else None

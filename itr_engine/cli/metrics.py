@@ -25,7 +25,8 @@ def add_commands(sub: Any) -> None:
                        description="Per object: s, h, alpha, V, E, C, W and the W category (Table 10); the "
                        "scene's clutter and averaged object clutter with their categories (Table 13).")
     w.add_argument("scene", metavar="IMAGE|SCENE.json")
-    w.add_argument("--backend", default=DEFAULT_PERCEPTION, help="perception backend for an image")
+    w.add_argument("--backend", help=f"perception backend for an image (default {DEFAULT_PERCEPTION}; a scene file "
+                   "is read as it is)")
     w.add_argument("--json", action="store_true", help="one JSON document")
     w.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help="the flow whose questions are "
                    f"predicted for each object (default: {DEFAULT_DIALOG}; 'thesis' for the thesis order)")
@@ -34,7 +35,7 @@ def add_commands(sub: Any) -> None:
                    "the thesis' V = 1/(s h)); V = 1 / the product of how many objects share each value")
     w.add_argument("--categories", metavar="FILE", help="a categories file (itr calibrate writes one) for the "
                    "levels, instead of the thesis' Tables 10 and 13")
-    w.set_defaults(func=lambda args, io: cmd_workload(args, io.out))
+    w.set_defaults(func=lambda args, io: cmd_workload(args, io.out, io.err))
 
     c = sub.add_parser("clutter", help="Feature Congestion clutter of an image, a scene JSON or a folder",
                        description="Feature Congestion (Rosenholtz et al. 2007), agreeing with visual-clutter "
@@ -67,8 +68,8 @@ def _attributes(args: argparse.Namespace) -> tuple[str, ...] | None:
     return names
 
 
-def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
-    from .. import Engine, describe, read_scene, source_of
+def cmd_workload(args: argparse.Namespace, out: TextIO, err: TextIO) -> int:
+    from .. import Engine, describe
     from ..metrics import (
         THESIS_ATTRIBUTES,
         category,
@@ -80,7 +81,9 @@ def cmd_workload(args: argparse.Namespace, out: TextIO) -> int:
     )
 
     categories = load_categories(args.categories)
-    scene = read_scene(source_of(args.scene), backend=args.backend)
+    from .perception import scene_argument
+
+    scene = scene_argument(args.scene, args.backend, err)
     engine = Engine.from_yaml(args.dialog)
     chosen = _attributes(args)
     report = flow_workload(scene, engine, categories=categories) if chosen is None else \

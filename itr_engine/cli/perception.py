@@ -5,12 +5,15 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 from ..defaults import DEFAULT_PERCEPTION
 from ..errors import ImageError
 
-__all__ = ["add_commands", "cmd_perceive", "cmd_scenes", "parse_size"]
+if TYPE_CHECKING:
+    from .. import Scene
+
+__all__ = ["add_commands", "cmd_perceive", "cmd_scenes", "parse_size", "scene_argument"]
 
 
 def add_commands(sub: Any) -> None:
@@ -54,6 +57,19 @@ def add_commands(sub: Any) -> None:
                    "second surface, studs, low-contrast blocks (the bench's photo_* sets)")
     s.add_argument("--figure", choices=["figure23", "figure26"], help="render a thesis figure's layout instead")
     s.set_defaults(func=lambda args, io: cmd_scenes(args, io.out))
+
+
+def scene_argument(ref: str, backend: str | None, err: TextIO) -> Scene:
+    """The scene a command's IMAGE|SCENE.json argument names, an image perceived with ``backend``
+    (``None``: the default); a ``--backend`` given with a scene file, which is not perceived, is
+    said on ``err`` rather than ignored in silence."""
+    from .. import is_scene_file, read_scene, source_of
+
+    source = source_of(ref)
+    if backend is not None and is_scene_file(source):
+        print(f"note: --backend {backend} is not used: {ref} is a scene file, read as it is (a backend perceives "
+              "images)", file=err)
+    return read_scene(source, backend=backend or DEFAULT_PERCEPTION)
 
 
 def _point(text: str) -> tuple[int, int]:

@@ -37,6 +37,29 @@ def test_perception_surface() -> None:
                                        "load_frame", "load_image", "perceive", "perceiver", "render_scene"}
 
 
+def test_what_a_plugin_kind_needs_is_public() -> None:
+    """A plug-in inquiry kind (docs/plugins.md, tests/test_inquiry_kinds.py) needs no private module:
+    its options, its state slot's protocol, the state keys it reads, the guards it returns."""
+    import itr_engine.inquiry as inquiry
+    import itr_engine.plugins as plugins
+    import itr_engine.serve as serve
+    from itr_engine.flow.keys import StateKeys
+    from itr_engine.flow.spec import KindOptions, StateSpec
+    from itr_engine.inquiry.slots import KindState
+
+    assert set(inquiry.__all__) == {
+        "Case", "Context", "Description", "FILTER_CASES", "FILTER_GUARDS", "Guards", "InquiryKind", "KINDS",
+        "KindName", "KindOptions", "KindState", "Meaning", "Narrowing", "Question", "StateKeys", "StateSpec", "cases",
+        "find", "is_attribute", "kind_of", "kinds", "register"}
+    assert (inquiry.KindOptions, inquiry.StateSpec, inquiry.StateKeys, inquiry.KindState) == (
+        KindOptions, StateSpec, StateKeys, KindState)
+    assert inquiry.find("color") is inquiry.kind_of("color") and inquiry.find("no such kind!") is None
+    assert inquiry.is_attribute("category") and not inquiry.is_attribute("menu")
+    assert "Registry" in plugins.__all__
+    assert {"SessionStore", "Stored"} <= set(serve.__all__)
+    assert serve.Stored({"a": 1}, 2).version == 2
+
+
 def test_front_end_surfaces() -> None:
     """What the front ends import of metrics, serve and the defaults (tests/test_import_boundaries.py)."""
     import itr_engine.defaults as defaults

@@ -45,6 +45,9 @@ _ELSEWHERE = {"redis": "use Redis's own BGSAVE / redis-check-rdb", "rediss": "us
                         "check or copy"}
 
 
+_DONE = {"check": "checked", "backup": "backed up"}
+
+
 def _open(spec: str | None, expire: float | None = None, *, doing: str) -> Any:
     from pathlib import Path
 
@@ -52,7 +55,7 @@ def _open(spec: str | None, expire: float | None = None, *, doing: str) -> Any:
 
     scheme = store_scheme(spec) if spec is not None else "sqlite"
     if scheme != "sqlite":
-        raise ItrError(f"'itr store {doing}' takes a SQLite store, not a {scheme} store; "
+        raise ItrError(f"only a SQLite store is {_DONE.get(doing, doing)} here, not a {scheme} store; "
                        f"{_ELSEWHERE.get(scheme, 'use the tools of the store plug-in ' + repr(scheme))} "
                        "('itr store purge' works on every store)")
     path = Path(spec.removeprefix("sqlite://")) if spec else default_store()

@@ -44,7 +44,7 @@ def test_purge_works_on_every_store_and_check_says_what_fits_the_store(redis_url
     code, out, err = run("store", "purge", "--store", redis_url, "--expire", "60")
     assert (code, err) == (0, "") and out.startswith("redis: 0 sessions with no answer for 60 s removed")
     code, _, err = run("store", "check", "--store", "memory")
-    assert code == 1 and "'itr store check' takes a SQLite store, not a memory store" in err
+    assert code == 1 and "only a SQLite store is checked here, not a memory store" in err
     assert "only inside its server's process" in err and "BGSAVE" not in err
     code, _, err = run("store", "backup", "x.db", "--store", redis_url)
     assert code == 1 and "not a redis store; use Redis's own BGSAVE" in err

@@ -195,7 +195,7 @@ def test_itr_store_purge_works_on_a_plugin_store_and_check_says_it_cannot(store_
         code, out, err = run("store", "purge", "--store", url)
         assert (code, err) == (0, "") and out.startswith("jsonfile: 0 sessions with no answer for")
         code, _, err = run("store", "check", "--store", url)
-    assert code == 1 and "takes a SQLite store, not a jsonfile store; use the tools of the store plug-in" in err
+    assert code == 1 and "not a jsonfile store; use the tools of the store plug-in 'jsonfile'" in err
 
 
 def test_an_unknown_scheme_lists_the_known_ones(tmp_path: Path) -> None:

@@ -47,8 +47,6 @@ PINNED: dict[str, dict[str, str]] = {
                              "checked inside the engine's long loops",
         "itr_engine.phrases": "the sentences the server says in a session's locale (a session expired)",
         "itr_engine.flow.load": "the packaged flows the server lists (op 'flows')",
-        "itr_engine.scene": "MAX_SCENE_FILE: a stored scene unpacks to at most what a scene file may hold (one "
-                            "limit, the scene module's)",
     },
     "cli": {
         "itr_engine.bench": "the benchmarks behind 'itr bench' (never imported by the engine)",

@@ -21,7 +21,11 @@ lightness_weight: 0.45
 # dark or greyish colour is named by its hue; with plain distances in L*a*b* (both 0) the
 # dark browns, the prototypes nearest the neutral axis, took every dark, weakly coloured blue
 # and green (a navy at L* 18, chroma 20 was brown).
-difference: {chroma: 0.045, hue: 0.015}
+# Both 0 (plain distances) in the packaged palette: CIE94's (chroma 0.045, hue 0.015) named the
+# dark blues and greens of the development photos right, but took the colour alternatives of
+# the real photos' doubtful bricks (lego_image_605's grey tile: grey/blue/white), which the
+# dialogue asks by (tests/perception/test_photo_fixes.py keeps the option working).
+difference: {chroma: 0.0, hue: 0.0}
 neutral_chroma: 16
 neutral:
   white: 78      # L* at or above: white

@@ -5,6 +5,7 @@ seam between them."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import cv2
@@ -97,22 +98,26 @@ def test_the_development_photos_are_reported_not_hidden() -> None:
     first = [r["images"][name] for name in ("tr_three_bricks_black.jpg", "tangram_bateau_4_right.jpg",
                                             "tangram_cygne_23_left.jpg")]
     assert sum(s["found"] for s in first) >= 9 and sum(s["shape_ok"] for s in first) >= 8
-    assert r["found"] >= 41 and r["color_ok"] >= 36 and r["shape_ok"] >= 21
-    assert r["false_positives"] <= 28
+    assert r["found"] >= 39 and r["color_ok"] >= 35 and r["shape_ok"] >= 21
+    assert r["false_positives"] <= 29
 
 
-def test_a_dark_or_greyish_colour_is_named_by_its_hue_not_brown() -> None:
-    """Colour differences are CIE94's (a chroma difference counts less the more chromatic the
-    prototype): with plain L*a*b* distances the dark browns, the prototypes nearest the neutral
-    axis, took every dark, weakly coloured blue and green, such as a navy at L* 18, chroma 20
-    (hue 270) and a dark teal at L* 25, chroma 10 (hue 210)."""
+def test_with_cie94_differences_a_dark_or_greyish_colour_is_named_by_its_hue_not_brown() -> None:
+    """palette.yaml's ``difference`` set to CIE94's (a chroma difference counts less the more
+    chromatic the prototype): with plain L*a*b* distances the dark browns, the prototypes nearest
+    the neutral axis, take every dark, weakly coloured blue and green, such as a navy at L* 18,
+    chroma 20 (hue 270) and a dark teal at L* 25, chroma 10 (hue 210). The packaged palette keeps
+    plain distances (0, 0): CIE94 took the colour alternatives of the real photos' doubtful
+    bricks (lego_image_605's grey tile: grey/blue/white), which the dialogue asks by."""
+    cie94 = replace(palette(), chroma_k=0.045, hue_k=0.015)
+
     def named(lightness: float, chroma: float, hue: float) -> str:
         a, b = chroma * np.cos(np.radians(hue)), chroma * np.sin(np.radians(hue))
-        return palette().name(np.array([[lightness, a, b]], np.float32))
+        return cie94.name(np.array([[lightness, a, b]], np.float32))
 
     assert named(18, 20, 270) == "blue" and named(12, 14, 240) == "blue"
     assert named(25, 10, 210) == "green"
     # the browns stay browns, the dark green (lego_image_605) green, a dark red red
     for rgb, name in (((77, 54, 62), "brown"), ((101, 78, 53), "brown"), ((34, 56, 47), "green"),
                       ((110, 25, 35), "red")):
-        assert palette().name(to_lab(np.array([rgb], np.float32) / 255.0)) == name, rgb
+        assert cie94.name(to_lab(np.array([rgb], np.float32) / 255.0)) == name, rgb

@@ -18,10 +18,15 @@ EMPTY = ROOT / "tests" / "data" / "empty_table.json"
 
 
 async def _ready(pilot) -> None:  # type: ignore[no-untyped-def]
-    """Until the app is idle: the workers a paint starts (look-ahead, clutter) are done too."""
-    await pilot.pause()
-    await pilot.app.workers.wait_for_complete()
-    await pilot.pause()
+    """Until the app is idle: the workers a paint starts (look-ahead, clutter) are done too, and
+    those their results start (on a loaded machine a paint comes after the first wait)."""
+    for _ in range(200):
+        await pilot.pause()
+        await pilot.app.workers.wait_for_complete()
+        await pilot.pause(0.02)
+        if not any(w.is_running for w in pilot.app.workers) and "working out" not in _indicator(pilot.app):
+            return
+    raise AssertionError(f"the app did not settle: {_indicator(pilot.app)}")
 
 
 async def _say(pilot, text: str) -> None:  # type: ignore[no-untyped-def]

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, NewType
 
+from .checked import Fields
 from .scene import SceneObject
 
 __all__ = ["KindName", "Option", "Prompt", "Result"]
@@ -27,6 +28,15 @@ class Option:
     def to_dict(self) -> dict[str, Any]:
         out = {"key": self.key, "label": self.label, "object_id": self.object_id}
         return out if self.detection_id is None else {**out, "detection_id": self.detection_id}
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "an option") -> Option:
+        """The inverse of :meth:`to_dict`, checked: an :class:`~itr_engine.ItrError` names the field."""
+        f = Fields(data, where, ("key", "label"))
+        detection = f.data.get("detection_id")
+        if isinstance(detection, bool) or not isinstance(detection, str | int | None):
+            raise f.bad(f"detection_id must be text, a whole number or null, not {str(detection)[:40]!r}")
+        return cls(f.text("key"), f.text("label"), f.integer("object_id", default=None, optional=True), detection)
 
 
 @dataclass(frozen=True)
@@ -61,14 +71,19 @@ class Prompt:
         }
 
     @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> Prompt:
-        """The inverse of :meth:`to_dict` (e.g. a prompt that came over the JSON-lines protocol)."""
-        region = data.get("region")
-        return cls(KindName(str(data["kind"])), data["text"], [Option(**o) for o in data.get("options", [])],
+    def from_dict(cls, data: Any, where: str = "a prompt") -> Prompt:
+        """The inverse of :meth:`to_dict` (e.g. a prompt that came over the JSON-lines protocol),
+        checked: ``kind`` and ``text`` must be there, the rest may be left out (their defaults);
+        a value of the wrong type, a number that is not finite, ``None`` where none may be, is an
+        :class:`~itr_engine.ItrError` naming the field. Keys it does not know are left out."""
+        f = Fields(data, where, ("kind", "text"))
+        region = f.numbers("region", 4, default=None, optional=True)
+        options = [Option.from_dict(o, f"{where}: options[{i}]") for i, o in enumerate(f.items("options", default=[]))]
+        return cls(KindName(f.text("kind")), f.text("text"), options,
                    (int(region[0]), int(region[1]), int(region[2]), int(region[3])) if region else None,
-                   list(data.get("candidates", [])), list(data.get("messages", [])), data.get("state", ""),
-                   data.get("highlight"), bool(data.get("reprompt", False)), tuple(data.get("known", ())))
-
+                   f.integers("candidates", default=[]), list(f.texts("messages", default=[])),
+                   f.text("state", default=""), f.integer("highlight", default=None, optional=True),
+                   f.flag("reprompt", default=False), f.texts("known", default=()))
 
 @dataclass(frozen=True)
 class Result:
@@ -81,3 +96,12 @@ class Result:
     def to_dict(self) -> dict[str, Any]:
         return {"outcome": self.outcome, "object": self.object.to_dict() if self.object else None,
                 "questions": self.questions}
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str = "a result") -> Result:
+        """The inverse of :meth:`to_dict`, checked (the object as :meth:`SceneObject.from_dict`
+        checks one): an :class:`~itr_engine.ItrError` names the field."""
+        f = Fields(data, where, ("outcome", "object", "questions"))
+        obj = f.data["object"]
+        return cls(f.text("outcome"), None if obj is None else SceneObject.from_dict(obj, source=f"{where}: object"),
+                   f.integer("questions", 0))

@@ -21,7 +21,7 @@ from .flow.names import OUTCOMES
 from .flow.spec import FlowSpec
 from .inquiry.narrowing import Narrowing
 from .inquiry.registry import find, kind_of
-from .inquiry.slots import MAX_COUNT, KindState
+from .inquiry.slots import MAX_COUNT, KindState, no_state
 from .inquiry.slots import bad as _bad
 from .inquiry.slots import count as _count
 from .inquiry.slots import ids as _ids
@@ -35,8 +35,8 @@ __all__ = ["MAX_TRANSCRIPT", "READS", "SNAPSHOT_FORMAT", "Snapshot", "read_snaps
 SNAPSHOT_FORMAT = 2
 #: The formats read (1: the kinds' slots flat beside the other fields).
 READS = (1, 2)
-#: The kinds that kept state in format 1, each reading its slot from the flat fields.
-_FORMAT_1_KINDS = ("location", "menu")
+#: The kinds that kept state in format 1, each reading its slot from these flat fields.
+_FORMAT_1_FIELDS = {"location": ("region", "split_step"), "menu": ("menu_choice",)}
 #: Entries a session's transcript keeps (the newest): "repeat" for ever must not grow a session,
 #: its snapshot or the time of each answer without bound.
 MAX_TRANSCRIPT = 1000
@@ -92,9 +92,21 @@ def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
         raise _bad("asked", "must be a list of text")
     n.asked = list(asked)
     n.corrected = _ids(data["corrected"], "corrected", known) if data.get("corrected") is not None else None
-    n.kinds = _kinds({name: data for name in _FORMAT_1_KINDS} if data["format"] == 1 else data.get("kinds", {}),
-                     scene)
+    n.kinds = _kinds(_slots(data), scene)
     return n
+
+
+def _slots(data: dict[str, Any]) -> Any:
+    """The kinds' slots: format 2's ``kinds``; format 1's flat fields, each kind's own. A
+    snapshot mixing the two (format 1 with ``kinds``, format 2 with a flat field) is refused."""
+    flat = [f for fields in _FORMAT_1_FIELDS.values() for f in fields if f in data]
+    if data["format"] == 2:
+        if flat:
+            raise _bad(flat[0], "is a field of format 1; format 2 keeps it in its kind's slot under 'kinds'")
+        return data.get("kinds", {})
+    if "kinds" in data:
+        raise _bad("kinds", "is a field of format 2; format 1 keeps the kinds' state in flat fields")
+    return {name: {f: data[f] for f in fields if f in data} for name, fields in _FORMAT_1_FIELDS.items()}
 
 
 def _kinds(value: Any, scene: Scene) -> dict[str, KindState]:
@@ -105,7 +117,7 @@ def _kinds(value: Any, scene: Scene) -> dict[str, KindState]:
     for name, slot in value.items():
         kind = find(name) if isinstance(name, str) else None
         if kind is None:
-            raise _bad("kinds", f"names {name!r}, which is no inquiry kind")
+            raise no_state(name)
         out[name] = kind.load_state(slot, scene)
     return out
 
@@ -139,8 +151,10 @@ def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> S
     """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is
     wrong. ``scene``: the snapshot's scene, read before from this very snapshot's ``scene`` (a
     host's cache of it); it is taken as it is, the rest is checked against it."""
-    if not isinstance(data, dict) or data.get("format") not in READS:
-        raise SessionError("not a session snapshot (missing or unknown 'format')")
+    if not isinstance(data, dict) or type(data.get("format")) is not int or data["format"] not in READS:
+        shown = str(data.get("format"))[:20] if isinstance(data, dict) else "none"
+        raise SessionError(f"not a session snapshot ('format' must be the whole number "
+                           f"{' or '.join(map(str, READS))}, not {shown})")
     if data.get("flow") != spec.name or data.get("digest") != spec.digest:
         raise SessionError(f"snapshot is of flow {data.get('flow')!r} ({data.get('digest')}), but this engine "
                            f"runs {spec.name!r} ({spec.digest}); the flow has changed",

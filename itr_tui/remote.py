@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from itr_engine import Engine, ItrError, Prompt, ProtocolError, Result, Scene, SceneObject, Session
+from itr_engine import Engine, ItrError, Prompt, ProtocolError, Result, Scene, Session
 from itr_engine.metrics import WorkloadReport
 from itr_engine.serve import Client
 
@@ -143,10 +143,7 @@ class Link:
 
 
 def _result(data: dict[str, Any] | None) -> Result | None:
-    if not data:
-        return None
-    obj = data.get("object")
-    return Result(str(data["outcome"]), SceneObject.from_dict(obj) if obj else None, int(data["questions"]))
+    return Result.from_dict(data, "the server's result") if data else None
 
 
 @dataclass

@@ -60,6 +60,12 @@ def test_a_stored_format_1_snapshot_goes_on_where_it_was() -> None:
     old["region"] = [0, 0, "wide", 1]
     with pytest.raises(SessionError, match="region must be four finite numbers"):
         Session.from_dict(engine, old)
+    with pytest.raises(SessionError, match="kinds is a field of format 2; format 1 keeps the kinds' state in flat"):
+        Session.from_dict(engine, {**old, "region": [0, 240, 320, 480], "kinds": {}})
+    with pytest.raises(SessionError, match=r"region must be .* x0 <= x1"):
+        Session.from_dict(engine, {**old, "region": [600, 400, 10, 10]})
+    with pytest.raises(SessionError, match="split_step must be a whole number"):
+        Session.from_dict(engine, {**old, "region": [0, 240, 320, 480], "split_step": -1})
 
 
 def test_snapshot_of_changed_flow_is_refused(fig6: Scene, thesis_text: str) -> None:
@@ -175,9 +181,26 @@ def test_repeating_for_ever_does_not_grow_the_session(fig6: Scene) -> None:
     ("kinds", {"location": {"region": [0, 0, float("nan"), 1]}}, "region must be four finite numbers"),
     ("kinds", {"location": {"region": [0, 0, 1, 1], "split_step": -1}}, "split_step must be a whole number"),
     ("kinds", {"menu": {"menu_choice": 7}}, "menu_choice must be text"),
-    ("kinds", {"tele port!": {}}, "names 'tele port!', which is no inquiry kind"),
-    ("kinds", {"teleport": {}}, "'teleport', which keeps no state"),
-    ("kinds", {"confirm": {}}, "'confirm', which keeps no state"),
+    ("kinds", {"location": {"region": [0, 0, 640, float("inf")]}}, "region must be four finite numbers"),
+    ("kinds", {"location": {"region": [0, 0, 1e9, 1e9]}}, r"region must be \[x0, y0, x1, y1\] with 0 <= x0 <= x1"),
+    ("kinds", {"location": {"region": [-1, 0, 10, 10]}}, "region must be .*the scene's image"),
+    ("kinds", {"location": {"region": [600, 400, 10, 10]}}, "region must be .* x0 <= x1"),
+    ("kinds", {"location": {"region": [0, 400, 10, 10]}}, "region must be .* y0 <= y1"),
+    ("kinds", {"location": {"region": [0, 0, 640, 480], "asked": -1}}, "location has 'asked', which is none of its"),
+    ("kinds", {"location": {"region": [0, 0, 640, 480], "split_step": 10**12}}, "split_step must be a whole number"),
+    ("kinds", {"location": {"region": [0, 0, 640, 480], "split_step": 1.0}}, "split_step must be a whole number"),
+    ("kinds", {"location": None}, "location must be a mapping of region and split_step"),
+    ("kinds", {"menu": {"key": "1"}}, "menu has 'key', which is none of its fields"),
+    ("kinds", {"tele port!": {}}, "names 'tele port!', which is no inquiry kind that keeps state"),
+    ("kinds", {"__proto__": {}}, "names '__proto__', which is no inquiry kind that keeps state"),
+    ("kinds", {"nosuch": {}}, "names 'nosuch', which is no inquiry kind that keeps state"),
+    ("kinds", {"confirm": {}}, "names 'confirm', which is no inquiry kind that keeps state"),
+    ("format", True, "'format' must be the whole number 1 or 2, not True"),
+    ("format", 1.0, "'format' must be the whole number 1 or 2, not 1.0"),
+    ("format", 2.0, "'format' must be the whole number 1 or 2, not 2.0"),
+    ("format", None, "'format' must be the whole number 1 or 2, not None"),
+    ("region", [0, 0, 640, 480], "region is a field of format 1; format 2 keeps it in its kind's slot"),
+    ("menu_choice", "1", "menu_choice is a field of format 1"),
     ("kinds", [], "kinds must map inquiry kinds"),
     ("messages", [{"a": 1}], "messages must be text"),
     ("scene", {"width": 1}, "scene is missing"),

@@ -161,9 +161,9 @@ class InquiryKind:
     def load_state(self, data: Any, scene: Scene) -> KindState:
         """Its slot read back from a snapshot (its ``to_dict()``), checked in full: a value of
         the wrong type or out of range is a SessionError naming the field (:mod:`.slots`)."""
-        from .slots import bad
+        from .slots import no_state
 
-        raise bad("kinds", f"has a slot for {self.name!r}, which keeps no state")
+        raise no_state(self.name)
 
     def own_state(self, ctx: Context) -> Any:
         """Its slot of ``ctx``'s narrowing (made fresh the first time it is needed)."""

@@ -234,9 +234,8 @@ class MenuKind(InquiryKind):
         return MenuState()
 
     def load_state(self, data: Any, scene: Scene) -> MenuState:
-        if not isinstance(data, dict):
-            raise slots.bad("menu", "must be a mapping of menu_choice")
-        return MenuState(slots.text(data.get("menu_choice"), "menu_choice", optional=True))
+        slot = slots.fields(data, "menu", ("menu_choice",))
+        return MenuState(slots.text(slot.get("menu_choice"), "menu_choice", optional=True))
 
     def chosen(self, ctx: Context) -> str | None:
         slot = ctx.narrowing.kinds.get(self.name)

@@ -18,7 +18,7 @@ from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from ..vocabulary import vocabulary
 from .base import Context, InquiryKind, KindName, Meaning, Question, cases, yes_no_mistake
-from .slots import bad, count, region
+from .slots import count, fields, region
 
 if TYPE_CHECKING:
     from ..flow.keys import StateKeys
@@ -94,9 +94,8 @@ class LocationKind(InquiryKind):
         return LocationState.of(scene)
 
     def load_state(self, data: Any, scene: Scene) -> LocationState:
-        if not isinstance(data, dict):
-            raise bad("location", "must be a mapping of region and split_step")
-        return LocationState(region(data.get("region"), "region"), count(data, "split_step"))
+        slot = fields(data, "location", ("region", "split_step"))
+        return LocationState(region(slot.get("region"), "region", scene), count(slot, "split_step"))
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
         own: LocationState = self.own_state(ctx)

@@ -8,13 +8,14 @@ kind reads its slot with these checks, and a value of the wrong type or out of r
 
 from __future__ import annotations
 
+import math
 from typing import Any, Protocol
 
 from ..errors import SessionError
 from ..geometry import Region
 from ..scene import Scene
 
-__all__ = ["MAX_COUNT", "MAX_TEXT", "KindState", "bad", "count", "ids", "region", "text"]
+__all__ = ["MAX_COUNT", "MAX_TEXT", "KindState", "bad", "count", "fields", "ids", "no_state", "region", "text"]
 
 MAX_COUNT = 1_000_000
 MAX_TEXT = 10_000
@@ -34,6 +35,22 @@ class KindState(Protocol):
 
 def bad(field: str, why: str) -> SessionError:
     return SessionError(f"malformed session snapshot: {field} {why}")
+
+
+def no_state(name: Any) -> SessionError:
+    """The one refusal of a slot under a name that is no kind keeping state (none at all, an
+    attribute's question, ``confirm``)."""
+    return bad("kinds", f"names {str(name)[:40]!r}, which is no inquiry kind that keeps state")
+
+
+def fields(data: Any, kind: str, known: tuple[str, ...]) -> dict[str, Any]:
+    """``data``, ``kind``'s slot: a mapping of (at most) the fields ``known``."""
+    if not isinstance(data, dict):
+        raise bad(kind, f"must be a mapping of {' and '.join(known)}")
+    unknown = [k for k in data if k not in known]
+    if unknown:
+        raise bad(kind, f"has {str(unknown[0])[:40]!r}, which is none of its fields ({', '.join(known)})")
+    return data
 
 
 def count(data: dict[str, Any], field: str) -> int:
@@ -65,9 +82,13 @@ def ids(value: Any, field: str, known: frozenset[int]) -> list[int]:
     return list(value)
 
 
-def region(value: Any, field: str) -> Region:
-    """Four finite numbers (a region of the image)."""
+def region(value: Any, field: str, scene: Scene) -> Region:
+    """Four finite numbers, a region of ``scene``'s image: x0 <= x1, y0 <= y1, all inside it."""
     if not isinstance(value, list) or len(value) != 4 or any(
-            isinstance(v, bool) or not isinstance(v, (int, float)) or v != v or abs(v) > 1e9 for v in value):
+            isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) for v in value):
         raise bad(field, "must be four finite numbers")
-    return (float(value[0]), float(value[1]), float(value[2]), float(value[3]))
+    x0, y0, x1, y1 = (float(v) for v in value)
+    if not (0 <= x0 <= x1 <= scene.width and 0 <= y0 <= y1 <= scene.height):
+        raise bad(field, f"must be [x0, y0, x1, y1] with 0 <= x0 <= x1 <= {scene.width} and "
+                         f"0 <= y0 <= y1 <= {scene.height} (the scene's image), not {value!r}"[:200])
+    return (x0, y0, x1, y1)

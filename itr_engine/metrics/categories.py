@@ -16,10 +16,10 @@ from typing import Any, cast
 
 import yaml
 
+from ..checked import Fields
 from ..errors import CategoriesError
 from ..files import read_text_capped
 from ..yaml12 import Yaml12Loader, _FastLoader, load_yaml12
-from .checked import Fields
 
 __all__ = ["FORMAT", "LEVELS", "Categories", "Category", "load_categories", "read_categories", "thesis_categories"]
 

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
+from ..checked import Fields
 from .categories import Category
-from .checked import Fields
 
 __all__ = ["THESIS_ATTRIBUTES", "Clutter", "ObjectWorkload", "WorkloadReport", "format_w"]
 
@@ -120,7 +120,13 @@ class WorkloadReport:
     averaged_object_clutter: Clutter | None
 
     def by_id(self, object_id: int) -> ObjectWorkload:
-        return next(o for o in self.objects if o.id == object_id)
+        """The figures of object ``object_id``; a KeyError names an id the report has not."""
+        found = next((o for o in self.objects if o.id == object_id), None)
+        if found is None:
+            more = ", ..." if len(self.objects) > 20 else ""
+            raise KeyError(f"no object {object_id!r} in the workload report (its objects: "
+                           f"{', '.join(str(o.id) for o in self.objects[:20])}{more})")
+        return found
 
     def to_dict(self) -> dict[str, Any]:
         """JSON: ``objects`` (with ``shared`` unless the attributes are the thesis' shape and
@@ -137,7 +143,9 @@ class WorkloadReport:
     def from_dict(cls, data: Any, where: str = "a workload report") -> WorkloadReport:
         """The inverse of :meth:`to_dict`, checked (a report that came as JSON: the protocol's
         ``workload``, ``itr workload --json``); ``to_dict()`` of what it gives is ``data`` again,
-        keys it does not know left out. An :class:`~itr_engine.ItrError` says what is wrong, and where."""
+        keys it does not know left out (at any depth: ``itr workload --json``'s ``predicted_questions``,
+        what a newer server adds). A value of the wrong type or out of range, a number that is not
+        finite (NaN, Infinity): an :class:`~itr_engine.ItrError` says what is wrong, and where."""
         f = Fields(data, where, ("objects", "attributes"))
         attributes = f.texts("attributes")
         objects = tuple(ObjectWorkload.from_dict(o, attributes, f"{where}: objects[{i}]")

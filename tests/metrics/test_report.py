@@ -123,7 +123,14 @@ def _report() -> dict[str, Any]:
     (lambda d: d["objects"][0]["category"].update(level=7), r"objects\[0\].category: level must be a whole number "
                                                            "from 1 to 5, not '7'"),
     (lambda d: d["objects"][0]["category"].update(level=True), r"objects\[0\].category: level must be a whole"),
-    (lambda d: d["objects"][0].update(W="big"), r"objects\[0\]: W must be a number, not 'big'"),
+    (lambda d: d["objects"][0].update(W="big"), r"objects\[0\]: W must be a finite number, not 'big'"),
+    (lambda d: d["objects"][0].update(W=float("inf")), r"objects\[0\]: W must be a finite number, not 'inf'"),
+    (lambda d: d["objects"][0].update(V=float("-inf")), r"objects\[0\]: V must be a finite number, not '-inf'"),
+    (lambda d: d["objects"][2].update(C=float("nan")), r"objects\[2\]: C must be a finite number, not 'nan'"),
+    (lambda d: d["objects"][0].update(E=None), r"objects\[0\]: E must be a finite number, not 'None'"),
+    (lambda d: d["scene_clutter"].update(value=float("inf")), "scene_clutter: value must be a finite number"),
+    (lambda d: d["averaged_object_clutter"].update(value=float("nan")),
+     "averaged_object_clutter: value must be a finite number"),
     (lambda d: d["objects"][0]["shared"].pop("category"), r"objects\[0\].shared: is missing category"),
     (lambda d: d["objects"][0]["shared"].update(weight=2), r"objects\[0\].shared: names \['category', 'color', "
                                                            r"'material', 'size', 'weight'\], not the report's"),
@@ -143,3 +150,21 @@ def test_a_report_that_is_not_one_is_refused_saying_where(change: Callable[[dict
         WorkloadReport.from_dict(data)
     with pytest.raises(ItrError, match="a workload report: must be a JSON object, not list"):
         WorkloadReport.from_dict([])
+
+
+def test_keys_a_report_does_not_know_are_left_out_at_any_depth() -> None:
+    """As docs/api.md says: ``itr workload --json``'s ``predicted_questions`` and what a newer
+    server adds are read past, and ``to_dict()`` gives the report without them."""
+    data = _report()
+    report = WorkloadReport.from_dict(data)
+    for i, o in enumerate(data["objects"]):
+        o["predicted_questions"] = i
+    data["scene_clutter"]["newer"] = data["newest"] = {"x": float("nan")}
+    assert WorkloadReport.from_dict(data) == report and "newest" not in report.to_dict()
+
+
+def test_by_id_of_an_object_the_report_has_not_names_it() -> None:
+    report = WorkloadReport.from_dict(_report())
+    assert report.by_id(report.objects[-1].id) is report.objects[-1]
+    with pytest.raises(KeyError, match="no object 99 in the workload report"):
+        report.by_id(99)

@@ -159,8 +159,9 @@ class InquiryKind:
         return None
 
     def load_state(self, data: Any, scene: Scene) -> KindState:
-        """Its slot read back from a snapshot (its ``to_dict()``), checked in full: a value of
-        the wrong type or out of range is a SessionError naming the field (:mod:`.slots`)."""
+        """Its slot read back from a snapshot (its ``to_dict()``), checked in full: a field it
+        does not know (:func:`.slots.fields`), a value of the wrong type or out of range (a
+        region outside the scene: :func:`.slots.region`) is a SessionError naming the field."""
         from .slots import no_state
 
         raise no_state(self.name)

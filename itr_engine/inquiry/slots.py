@@ -2,8 +2,9 @@
 the checks any part of a snapshot passes before a session is built from it.
 
 A slot comes back from a store or a client inside a snapshot, so nothing in it is trusted: a
-kind reads its slot with these checks, and a value of the wrong type or out of range is one
-``SessionError`` naming the field.
+kind reads its slot with these checks, and a field it does not know, a value of the wrong type
+or out of range (a region outside the scene's image, or inverted) is one ``SessionError``
+naming the field. Each check is constant or linear in what it reads.
 """
 
 from __future__ import annotations

@@ -71,9 +71,8 @@ class Snapshot:
                 "prior": [[i, w] for i, w in self.prior.items()] if self.prior is not None else None}
 
 
-def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
+def _narrowing(data: dict[str, Any], scene: Scene, known: frozenset[int]) -> Narrowing:
     n = Narrowing.of(scene)
-    known = frozenset(scene.ids)
     n.candidates = _ids(data.get("candidates", n.candidates), "candidates", known)
     n.rejected = _ids(data.get("rejected", []), "rejected", known)
     history = data.get("history", [])
@@ -119,6 +118,30 @@ def _kinds(value: Any, scene: Scene) -> dict[str, KindState]:
         if kind is None:
             raise no_state(name)
         out[name] = kind.load_state(slot, scene)
+    return out
+
+
+def _prior(value: Any, known: frozenset[int]) -> dict[int, float] | None:
+    """``[[id, weight], ...]``: distinct ids of the scene's objects (``known``), each with a
+    number (its range is the session's to check, as for a host's prior). One pass."""
+    if not value:
+        return None
+    if not isinstance(value, list):
+        raise _bad("prior", "must be a list of [object id, weight] pairs")
+    out: dict[int, float] = {}
+    for pair in value:  # type() is: JSON's exact int and float, never bool (10,000 pairs at once)
+        if type(pair) is not list or len(pair) != 2:
+            raise _bad("prior", "must be a list of [object id, weight] pairs")
+        i, w = pair
+        if type(i) is not int:
+            raise _bad("prior", "must be a list of object ids, each with its weight")
+        if i not in known:
+            raise _bad("prior", f"names object {i}, which is not in the scene")
+        if type(w) is not float and type(w) is not int:
+            raise _bad("prior", "weights must be numbers")
+        out[i] = float(w)
+    if len(out) != len(value):
+        raise _bad("prior", "names an object more than once")
     return out
 
 
@@ -170,15 +193,12 @@ def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> S
     locale = data.get("locale")
     if locale is not None and not isinstance(locale, str):
         raise _bad("locale", "must be text")
-    raw_prior = data.get("prior")
-    try:
-        prior = {int(i): float(w) for i, w in raw_prior} if raw_prior else None
-    except (TypeError, ValueError) as exc:
-        raise SessionError(f"malformed prior in snapshot: {exc}") from exc
+    known = frozenset(scene.ids)
+    prior = _prior(data.get("prior"), known)
     messages = data.get("messages", [])
     if not isinstance(messages, list) or len(messages) > MAX_TRANSCRIPT:
         raise _bad("messages", "must be a list of text")
-    snap = Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene),
+    snap = Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene, known),
                     questions=_count(data, "questions"), retries=_count(data, "retries"),
                     messages=[_text(m, "messages") for m in messages],
                     transcript=_transcript(data.get("transcript", [])),

@@ -22,7 +22,7 @@ from .flow.spec import FlowSpec
 from .inquiry.base import checked_state
 from .inquiry.narrowing import Narrowing
 from .inquiry.registry import find, kind_of
-from .inquiry.slots import MAX_COUNT, KindState
+from .inquiry.slots import MAX_COUNT, KindState, no_state
 from .inquiry.slots import bad as _bad
 from .inquiry.slots import count as _count
 from .inquiry.slots import ids as _ids
@@ -36,8 +36,8 @@ __all__ = ["MAX_TRANSCRIPT", "READS", "SNAPSHOT_FORMAT", "Snapshot", "read_snaps
 SNAPSHOT_FORMAT = 2
 #: The formats read (1: the kinds' slots flat beside the other fields).
 READS = (1, 2)
-#: The kinds that kept state in format 1, each reading its slot from the flat fields.
-_FORMAT_1_KINDS = ("location", "menu")
+#: The kinds that kept state in format 1, each reading its slot from these flat fields.
+_FORMAT_1_FIELDS = {"location": ("region", "split_step"), "menu": ("menu_choice",)}
 #: Entries a session's transcript keeps (the newest): "repeat" for ever must not grow a session,
 #: its snapshot or the time of each answer without bound.
 MAX_TRANSCRIPT = 1000
@@ -72,9 +72,8 @@ class Snapshot:
                 "prior": [[i, w] for i, w in self.prior.items()] if self.prior is not None else None}
 
 
-def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
+def _narrowing(data: dict[str, Any], scene: Scene, known: frozenset[int]) -> Narrowing:
     n = Narrowing.of(scene)
-    known = frozenset(scene.ids)
     n.candidates = _ids(data.get("candidates", n.candidates), "candidates", known)
     n.rejected = _ids(data.get("rejected", []), "rejected", known)
     history = data.get("history", [])
@@ -93,9 +92,21 @@ def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
         raise _bad("asked", "must be a list of text")
     n.asked = list(asked)
     n.corrected = _ids(data["corrected"], "corrected", known) if data.get("corrected") is not None else None
-    n.kinds = _kinds({name: data for name in _FORMAT_1_KINDS} if data["format"] == 1 else data.get("kinds", {}),
-                     scene)
+    n.kinds = _kinds(_slots(data), scene)
     return n
+
+
+def _slots(data: dict[str, Any]) -> Any:
+    """The kinds' slots: format 2's ``kinds``; format 1's flat fields, each kind's own. A
+    snapshot mixing the two (format 1 with ``kinds``, format 2 with a flat field) is refused."""
+    flat = [f for fields in _FORMAT_1_FIELDS.values() for f in fields if f in data]
+    if data["format"] == 2:
+        if flat:
+            raise _bad(flat[0], "is a field of format 1; format 2 keeps it in its kind's slot under 'kinds'")
+        return data.get("kinds", {})
+    if "kinds" in data:
+        raise _bad("kinds", "is a field of format 2; format 1 keeps the kinds' state in flat fields")
+    return {name: {f: data[f] for f in fields if f in data} for name, fields in _FORMAT_1_FIELDS.items()}
 
 
 def _kinds(value: Any, scene: Scene) -> dict[str, KindState]:
@@ -106,8 +117,32 @@ def _kinds(value: Any, scene: Scene) -> dict[str, KindState]:
     for name, slot in value.items():
         kind = find(name) if isinstance(name, str) else None
         if kind is None:
-            raise _bad("kinds", f"names {name!r}, which is no inquiry kind")
+            raise no_state(name)
         out[name] = checked_state(kind, kind.load_state(slot, scene), "load_state()")
+    return out
+
+
+def _prior(value: Any, known: frozenset[int]) -> dict[int, float] | None:
+    """``[[id, weight], ...]``: distinct ids of the scene's objects (``known``), each with a
+    number (its range is the session's to check, as for a host's prior). One pass."""
+    if not value:
+        return None
+    if not isinstance(value, list):
+        raise _bad("prior", "must be a list of [object id, weight] pairs")
+    out: dict[int, float] = {}
+    for pair in value:  # type() is: JSON's exact int and float, never bool (10,000 pairs at once)
+        if type(pair) is not list or len(pair) != 2:
+            raise _bad("prior", "must be a list of [object id, weight] pairs")
+        i, w = pair
+        if type(i) is not int:
+            raise _bad("prior", "must be a list of object ids, each with its weight")
+        if i not in known:
+            raise _bad("prior", f"names object {i}, which is not in the scene")
+        if type(w) is not float and type(w) is not int:
+            raise _bad("prior", "weights must be numbers")
+        out[i] = float(w)
+    if len(out) != len(value):
+        raise _bad("prior", "names an object more than once")
     return out
 
 
@@ -140,8 +175,10 @@ def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> S
     """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is
     wrong. ``scene``: the snapshot's scene, read before from this very snapshot's ``scene`` (a
     host's cache of it); it is taken as it is, the rest is checked against it."""
-    if not isinstance(data, dict) or data.get("format") not in READS:
-        raise SessionError("not a session snapshot (missing or unknown 'format')")
+    if not isinstance(data, dict) or type(data.get("format")) is not int or data["format"] not in READS:
+        shown = str(data.get("format"))[:20] if isinstance(data, dict) else "none"
+        raise SessionError(f"not a session snapshot ('format' must be the whole number "
+                           f"{' or '.join(map(str, READS))}, not {shown})")
     if data.get("flow") != spec.name or data.get("digest") != spec.digest:
         raise SessionError(f"snapshot is of flow {data.get('flow')!r} ({data.get('digest')}), but this engine "
                            f"runs {spec.name!r} ({spec.digest}); the flow has changed",
@@ -157,15 +194,12 @@ def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> S
     locale = data.get("locale")
     if locale is not None and not isinstance(locale, str):
         raise _bad("locale", "must be text")
-    raw_prior = data.get("prior")
-    try:
-        prior = {int(i): float(w) for i, w in raw_prior} if raw_prior else None
-    except (TypeError, ValueError) as exc:
-        raise SessionError(f"malformed prior in snapshot: {exc}") from exc
+    known = frozenset(scene.ids)
+    prior = _prior(data.get("prior"), known)
     messages = data.get("messages", [])
     if not isinstance(messages, list) or len(messages) > MAX_TRANSCRIPT:
         raise _bad("messages", "must be a list of text")
-    snap = Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene),
+    snap = Snapshot(state=state, locale=locale, scene=scene, prior=prior, narrowing=_narrowing(data, scene, known),
                     questions=_count(data, "questions"), retries=_count(data, "retries"),
                     messages=[_text(m, "messages") for m in messages],
                     transcript=_transcript(data.get("transcript", [])),

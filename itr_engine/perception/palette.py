@@ -63,8 +63,8 @@ class Palette:
     digest: str = ""  # of the palette file this palette was read from
     lights: Lights | None = None  # the lights a scene may be under (None: daylight only)
     least_alternative: float = 0.1
-    chroma_k: float = 0.045  # CIE94's K1: a chroma difference counts 1 / (1 + chroma_k * C) ...
-    hue_k: float = 0.015  # ... and a hue difference 1 / (1 + hue_k * C), C the prototype's chroma
+    chroma_k: float = 0.0  # CIE94 (palette.yaml difference): a chroma difference counts 1 / (1 + chroma_k * C) ...
+    hue_k: float = 0.0  # ... and a hue difference 1 / (1 + hue_k * C), C the prototype's chroma
 
     def misfit(self, lab: np.ndarray) -> np.ndarray:
         """How far each L*a*b* row of ``lab`` is from having a name: the distance to the nearest

@@ -14,9 +14,11 @@ from __future__ import annotations
 import math
 import sys
 from collections import Counter
+from collections.abc import Iterator
 from types import MappingProxyType
 from typing import Any
 
+from ..limits import check
 from ..scene import UNKNOWN, Scene, SceneObject
 from .categories import Categories, thesis_categories
 from .report import THESIS_ATTRIBUTES, Clutter, ObjectWorkload, WorkloadReport
@@ -42,6 +44,8 @@ def clutter_of(e_sum: float, m: float | None = None) -> float:
 #: W saturates at the largest float: e^C overflows above C of about 709 (a thousand objects of
 #: one unknown shape and colour); every such W is far into the top category anyway.
 MAX_W = sys.float_info.max
+#: Objects between two looks at a server request's time limit.
+CHECK_EVERY = 512
 
 
 def workload(c: float) -> float:
@@ -51,10 +55,19 @@ def workload(c: float) -> float:
 def _shared(scene: Scene, attributes: tuple[str, ...]) -> dict[int, dict[str, int]]:
     """For each object, how many objects share its value of each attribute. A value that is
     ``unknown`` cannot be asked about, so every object of the scene counts as sharing it."""
-    counts = {a: Counter(o.attribute(a) for o in scene.objects) for a in attributes}
+    counts = {a: Counter(o.attribute(a) for o in _checked(scene.objects)) for a in attributes}
     n = len(scene.objects)
     return {o.id: {a: n if o.attribute(a) == UNKNOWN else counts[a][o.attribute(a)] for a in attributes}
-            for o in scene.objects}
+            for o in _checked(scene.objects)}
+
+
+def _checked(objects: list[SceneObject]) -> Iterator[SceneObject]:
+    """``objects``, looking at the request's time limit every :data:`CHECK_EVERY` of them
+    (:func:`~itr_engine.limits.check`: a server's request past it stops here)."""
+    for i, obj in enumerate(objects):
+        if i % CHECK_EVERY == 0:
+            check("the workload")
+        yield obj
 
 
 def _object(obj: SceneObject, shared: dict[str, int], cats: Categories) -> ObjectWorkload:
@@ -78,7 +91,7 @@ def workload_report(scene: Scene, attributes: tuple[str, ...] = THESIS_ATTRIBUTE
     cats = categories or thesis_categories()
     attributes = tuple(attributes)
     shared = _shared(scene, attributes)
-    objects = tuple(_object(o, shared[o.id], cats) for o in scene.objects)
+    objects = tuple(_object(o, shared[o.id], cats) for o in _checked(scene.objects))
     if not objects:
         return WorkloadReport(attributes, (), None, None)
     c_scene = clutter_of(sum(o.E for o in objects))

@@ -18,9 +18,9 @@ if TYPE_CHECKING:
     from .base import Perceiver as Perceiver
     from .draw import draw_scene as draw_scene
     from .generate import generate_scene as generate_scene
-    from .generate import render_scene as render_scene
     from .image import decode_image as decode_image
     from .image import load_frame as load_frame
     from .image import load_image as load_image
+    from .picture import render_scene as render_scene
 
 __getattr__, __dir__ = exports(__name__, globals())

@@ -24,8 +24,7 @@ from ..yaml12 import load_yaml12
 from .colorspace import linear_to_srgb, srgb_to_linear
 from .regions import MIN_OBJECT_FRACTION, alpha_from_masks
 
-__all__ = ["Block", "GeneratedScene", "Style", "figure_scene", "generate_scene", "render", "render_scene",
-           "scene_colors"]
+__all__ = ["Block", "GeneratedScene", "Style", "figure_scene", "generate_scene", "render", "scene_colors"]
 
 SS = 2  # supersampling factor for anti-aliased edges
 
@@ -353,30 +352,3 @@ def figure_scene(name: str, *, seed: int = 0) -> GeneratedScene:
     blocks = [Block(b["shape"], b["color"], tuple(b["center"]), tuple(b["size"]), float(b.get("angle", 0)))
               for b in spec["blocks"]]
     return render(blocks, style, seed=seed)
-
-
-def render_scene(scene: Scene, *, table: str = "linen", seed: int = 0) -> np.ndarray:
-    """A clean picture of a scene given as objects (a scene JSON has no image): each object drawn
-    as its shape and colour in its bbox, on a plain table (no noise, blur or compression). An
-    object of a category and no shape is drawn as what it is, seen from above: a kitchen's
-    round things (plates, mugs, pans) as discs, its long ones (forks, knives) as bars, anything
-    else as its box."""
-    from ..testing import kitchen_categories
-
-    colors = scene_colors()["blocks"]
-    kitchen = kitchen_categories()
-    blocks = []
-    for o in scene.objects:
-        _, _, w, h = o.bbox
-        cx, cy = o.center
-        shape = o.shape
-        if shape == "unknown":
-            kind = kitchen.get(o.category)
-            shape = "rectangle" if kind is None or kind.get("long") else "circle"
-        rgb = tuple(colors[o.color][0]) if o.color in colors else (128, 128, 128)
-        size = (float(min(w, h)), float(min(w, h))) if shape in ("circle", "square", "triangle") else (float(w),
-                                                                                                      float(h))
-        blocks.append(Block(shape, o.color, (float(cx), float(cy)), size, 0.0, rgb))
-    style = Style(width=scene.width, height=scene.height, table=table, shadow=0.1, noise=0.0, blur=0.0, jpeg=None,
-                  shading=0.0)
-    return render(blocks, style, seed=seed).image

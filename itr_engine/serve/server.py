@@ -344,6 +344,10 @@ class Server:
             self.sessions.close(sid)
         return {"session": sid, "closed": True}
 
+    def costly(self, request: dict[str, Any]) -> bool:
+        """Whether a request, light by its line, is heavy by what it names (:func:`.views.costly`)."""
+        return views.costly(self, request)
+
     def _op_view(self, request: dict[str, Any]) -> dict[str, Any]:
         return views.op_view(self, request)
 

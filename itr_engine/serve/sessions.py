@@ -87,6 +87,11 @@ class Sessions:
         with self._guard:
             return sum(1 for live in self._live.values() if not live.session.finished)
 
+    def objects(self, sid: str) -> int | None:
+        """The objects of cached session ``sid``'s scene, None if it is not cached (no lock: for admission)."""
+        live = self._live.get(sid)
+        return None if live is None else len(live.session.scene.objects)
+
     def _cache(self, sid: str, live: Live) -> None:
         if live.session.finished:  # nothing more to answer: its record serves prompt and snapshot
             self._drop(sid)

@@ -57,18 +57,21 @@ SWITCH_INTERVAL = 0.0005
 IMAGE_BUDGET = 512 * 2**20
 
 
-def heavy(line: bytes) -> bool:
+def heavy(line: bytes, costly: Callable[[dict[str, Any]], bool] | None = None) -> bool:
     """Whether a request line may take long (only WORKERS - RESERVED of them run at once): one
-    longer than :data:`LIGHT_LINE`, or one that names an image, a video or a camera. The rest
-    cost what their short line or their session's own state costs (an answer, a start on a
-    small scene). Called on the event loop: a line is parsed here only when it is short."""
+    longer than :data:`LIGHT_LINE`, one that names an image, a video or a camera, or one that
+    ``costly`` (the server's :meth:`~.server.Server.costly`) judges so by what it names (a view
+    of a big session). The rest cost what their short line or their session's own state costs
+    (an answer, a start on a small scene). Called on the event loop: a line is parsed here only
+    when it is short."""
     if len(line) > LIGHT_LINE:
         return True
     try:
         request = json.loads(line)
     except (ValueError, RecursionError):  # not JSON: answered bad_json at once
         return False
-    return isinstance(request, dict) and any(key in request for key in HEAVY_KEYS)
+    return isinstance(request, dict) and (any(key in request for key in HEAVY_KEYS) or
+                                          (costly is not None and costly(request)))
 
 
 class _Runner:
@@ -118,7 +121,7 @@ class _Runner:
         quick = self.server.quick(line, connection)
         if quick is not None:  # a ping is answered at once, however busy the workers are
             return quick
-        slow = heavy(line)
+        slow = heavy(line, self.server.costly)
         self.busy += 1
         self._idle.clear()
         deadline, slot = time.monotonic() + self.timeout, False

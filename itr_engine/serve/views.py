@@ -9,7 +9,9 @@ which is the truth, so what another server or client answered shows at the next 
 The frame is kept in the session's record when ``start`` perceives an image (``frame_record``):
 shrunk to fit 320x240 and JPEG-encoded in at most :data:`MAX_FRAME` bytes, so a record stays
 small. A session started on a scene given as objects has no frame stored: ``view`` draws the
-objects instead (as ``itr tui`` does for a scene file).
+objects instead (as ``itr tui`` does for a scene file), directly at the frame's size, and keeps
+the drawing with the scene (``Scene.derived``: a scene never changes), so the next view of it
+costs no drawing.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 from ..errors import RequestError
+from ..limits import check
 from .store import Stored
 
 if TYPE_CHECKING:
@@ -28,7 +31,8 @@ if TYPE_CHECKING:
 #: The server (``server.Server``; not imported here: it imports this module).
 Server = Any
 
-__all__ = ["FRAME_SIZE", "MAX_FRAME", "MAX_LISTED", "MAX_SCAN", "frame_record", "op_sessions", "op_view"]
+__all__ = ["FRAME_SIZE", "LIGHT_OBJECTS", "MAX_FRAME", "MAX_LISTED", "MAX_SCAN", "SESSION_OPS", "costly",
+           "frame_record", "op_sessions", "op_view"]
 
 #: The largest frame kept, in pixels (a terminal thumbnail is at most about 100x70 pixels; a
 #: browser draws the same cells).
@@ -40,6 +44,23 @@ MAX_LISTED = 100
 #: Records a ``sessions`` request reads at most, looking for open ones.
 MAX_SCAN = 2000
 _QUALITIES = (80, 65, 50, 35)
+#: Ops whose cost grows with the session's scene: the view (its objects, their workload, its
+#: drawing) and the snapshot (every object and candidate).
+SESSION_OPS = ("view", "snapshot")
+#: Objects of a session up to which a ``view`` or ``snapshot`` of it is light (tens of ms).
+LIGHT_OBJECTS = 500
+
+
+def costly(server: Server, request: dict[str, Any]) -> bool:
+    """Whether ``request`` (light by its line) is heavy by what it names, judged on the event
+    loop without reading the store: a ``view`` or ``snapshot`` of a session with more than
+    :data:`LIGHT_OBJECTS` objects, or of one this server has not cached (read from the store and
+    unpacked first, at a cost its id does not tell)."""
+    sid = request.get("session")
+    if request.get("op") not in SESSION_OPS or not isinstance(sid, str):
+        return False
+    count = server.sessions.objects(sid)
+    return count is None or count > LIGHT_OBJECTS
 
 
 def frame_record(image: np.ndarray) -> dict[str, Any]:
@@ -51,6 +72,7 @@ def frame_record(image: np.ndarray) -> dict[str, Any]:
     h, w = image.shape[:2]
     scale = min(1.0, FRAME_SIZE[0] / w, FRAME_SIZE[1] / h)
     while True:
+        check("keeping the frame")
         size = (max(int(w * scale), 1), max(int(h * scale), 1))
         small = cv2.resize(image, size, interpolation=cv2.INTER_AREA) if scale < 1 else image
         for quality in _QUALITIES:
@@ -93,9 +115,10 @@ def op_view(server: Server, request: dict[str, Any]) -> dict[str, Any]:
         scene = session.scene
         snapshot = session.to_dict() if with_snapshot else None
         reply = {**server._state(sid, session), "turn": turn, "flow": live.flow, "locale": session.locale,
-                 "scene": scene.to_dict(),
-                 "workload": flow_workload(scene, server.engine(live.flow)).to_dict(),
                  "history": [{"role": e["role"], "text": e["text"]} for e in session.transcript]}
+    # (what the scene alone gives is made outside the session's lock: a scene never changes)
+    reply["scene"] = scene.to_dict()
+    reply["workload"] = flow_workload(scene, server.engine(live.flow)).to_dict()
     if with_snapshot:
         reply["snapshot"] = snapshot
     if with_frame:
@@ -103,7 +126,7 @@ def op_view(server: Server, request: dict[str, Any]) -> dict[str, Any]:
         if not isinstance(frame, dict):
             from ..perception import render_scene
 
-            frame = frame_record(render_scene(scene))
+            frame = scene.derived("view frame", lambda: frame_record(render_scene(scene, fit=FRAME_SIZE)))
         reply["frame"] = {**frame, "format": "jpeg"}
     return reply
 

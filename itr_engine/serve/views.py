@@ -55,7 +55,10 @@ def costly(server: Server, request: dict[str, Any]) -> bool:
     """Whether ``request`` (light by its line) is heavy by what it names, judged on the event
     loop without reading the store: a ``view`` or ``snapshot`` of a session with more than
     :data:`LIGHT_OBJECTS` objects, or of one this server has not cached (read from the store and
-    unpacked first, at a cost its id does not tell)."""
+    unpacked first, at a cost its id does not tell); a ``sessions`` listing (it reads up to
+    :data:`MAX_SCAN` records)."""
+    if request.get("op") == "sessions":  # (reads up to MAX_SCAN records)
+        return True
     sid = request.get("session")
     if request.get("op") not in SESSION_OPS or not isinstance(sid, str):
         return False

@@ -24,7 +24,9 @@ from itr_engine.metrics import flow_workload
 from itr_engine.perception import render_scene
 from itr_engine.perception.generate import SS
 from itr_engine.perception.picture import BYTES_PER_PIXEL
-from itr_engine.serve.views import FRAME_SIZE, LIGHT_OBJECTS
+from itr_engine.serve import MemoryStore, Server
+from itr_engine.serve.transport import heavy
+from itr_engine.serve.views import FRAME_SIZE, LIGHT_OBJECTS, SESSION_OPS
 
 from ..helpers import TcpServer
 
@@ -154,3 +156,18 @@ def test_views_of_a_big_session_do_not_hold_up_another_clients_start() -> None:
         for sock in socks:
             sock.close()
         server.kill()
+
+
+def test_what_a_short_line_names_may_make_it_heavy() -> None:
+    """Judged by the server's cache, not the store: a view or snapshot of a big session, or of
+    one not cached here, and a listing of sessions are heavy; the same of a small one is light."""
+    server = Server(MemoryStore())
+    small = json.loads(server.handle(json.dumps({"op": "start", "scene": SQUARES})))["session"]
+    big = json.loads(server.handle(json.dumps({"op": "start", "scene": BIG_DICT})))["session"]
+    for op in SESSION_OPS:
+        assert not heavy(_line(op=op, session=small), server.costly)
+        assert heavy(_line(op=op, session=big), server.costly)
+        assert heavy(_line(op=op, session="not-cached-here"), server.costly)
+    assert heavy(_line(op="sessions"), server.costly)
+    assert not heavy(_line(op="answer", session=big, text="red"), server.costly)
+    assert not heavy(_line(op="view", session=123), server.costly)  # answered bad_request at once

@@ -118,10 +118,9 @@ def op_view(server: Server, request: dict[str, Any]) -> dict[str, Any]:
         scene = session.scene
         snapshot = session.to_dict() if with_snapshot else None
         reply = {**server._state(sid, session), "turn": turn, "flow": live.flow, "locale": session.locale,
+                 "scene": scene.to_dict(),
+                 "workload": flow_workload(scene, server.engine(live.flow)).to_dict(),
                  "history": [{"role": e["role"], "text": e["text"]} for e in session.transcript]}
-    # (what the scene alone gives is made outside the session's lock: a scene never changes)
-    reply["scene"] = scene.to_dict()
-    reply["workload"] = flow_workload(scene, server.engine(live.flow)).to_dict()
     if with_snapshot:
         reply["snapshot"] = snapshot
     if with_frame:

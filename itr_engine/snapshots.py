@@ -28,6 +28,7 @@ from .inquiry.slots import count as _count
 from .inquiry.slots import ids as _ids
 from .inquiry.slots import text as _text
 from .limits import check
+from .options import MAX_WEIGHT
 from .prompts import Result
 from .scene import Scene
 
@@ -136,6 +137,20 @@ def _result(value: Any, scene: Scene) -> Result | None:
     return Result(value["outcome"], scene.by_id(obj["id"]) if obj else None, _count(value, "questions"))
 
 
+def _prior(value: Any, scene: Scene) -> dict[int, float] | None:
+    """A snapshot's prior, ``[[object id, weight], ...]``: each id an object of the scene, once
+    (an integer, not ``true``), each weight a number from 0 to MAX_WEIGHT (finite)."""
+    if value is None or value == []:
+        return None
+    if not isinstance(value, list) or not all(isinstance(p, list) and len(p) == 2 for p in value):
+        raise _bad("prior", "must be a list of [object id, weight]")
+    _ids([p[0] for p in value], "prior", frozenset(scene.ids))
+    for i, weight in value:
+        if isinstance(weight, bool) or not isinstance(weight, (int, float)) or not 0 <= weight <= MAX_WEIGHT:
+            raise _bad("prior", f"weighs object {i} with what is not a number from 0 to {MAX_WEIGHT:g}")
+    return {i: float(w) for i, w in value}
+
+
 def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> Snapshot:
     """Check ``data`` against the snapshot schema for flow ``spec``; a SessionError says what is
     wrong. ``scene``: the snapshot's scene, read before from this very snapshot's ``scene`` (a
@@ -157,11 +172,7 @@ def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> S
     locale = data.get("locale")
     if locale is not None and not isinstance(locale, str):
         raise _bad("locale", "must be text")
-    raw_prior = data.get("prior")
-    try:
-        prior = {int(i): float(w) for i, w in raw_prior} if raw_prior else None
-    except (TypeError, ValueError) as exc:
-        raise SessionError(f"malformed prior in snapshot: {exc}") from exc
+    prior = _prior(data.get("prior"), scene)
     messages = data.get("messages", [])
     if not isinstance(messages, list) or len(messages) > MAX_TRANSCRIPT:
         raise _bad("messages", "must be a list of text")

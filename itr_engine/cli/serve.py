@@ -80,6 +80,8 @@ def cmd_serve(args: argparse.Namespace, err: TextIO) -> int:
         args.usage("--idle is a number of seconds above 0 and at most 86400")
     if not 0 <= args.expire <= 10**9:
         args.usage("--expire is a number of seconds from 0 (never) to 10^9")
+    if args.store is not None and not args.store.strip():  # (it once made a file named 'memory' here)
+        args.usage("--store names a SQLite file, a store URL or 'memory', not nothing")
     if args.store is None:
         default_store().parent.mkdir(parents=True, exist_ok=True)
         args.store = str(default_store())

@@ -14,6 +14,7 @@ if TYPE_CHECKING:
     from .client import RESEND as RESEND
     from .client import Client as Client
     from .lines import Limits as Limits
+    from .records import DamagedRecord as DamagedRecord
     from .records import Stored as Stored
     from .server import Server as Server
     from .store import MemoryStore as MemoryStore
@@ -21,6 +22,7 @@ if TYPE_CHECKING:
     from .store import SessionStore as SessionStore
     from .store import SQLiteStore as SQLiteStore
     from .store import open_store as open_store
+    from .store import sqlite_path as sqlite_path
     from .store import store_scheme as store_scheme
     from .transport import read_token as read_token
     from .transport import serve_stdio as serve_stdio

@@ -30,7 +30,7 @@ from typing import Any
 from .. import Engine, Scene, Session
 from ..errors import ItrError, RequestError, SessionError
 from ..phrases import phrase
-from .records import RECORD_FORMAT, pack_scene, unpack_scene
+from .records import RECORD_FORMAT, as_session, pack_scene, unpack_scene
 from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
 
 __all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
@@ -128,7 +128,7 @@ class Sessions:
     def revive(self, record: dict[str, Any], version: int = 0, sid: str = "") -> Live:
         """A stored session, continued; if its flow has changed, as the flow declares. A record
         or a client's snapshot of format 1 has its scene inside its snapshot."""
-        flow = str(record.get("flow", ""))
+        flow = str(as_session(sid, record).get("flow", ""))
         engine = self._engines(flow)
         snapshot = record.get("snapshot")
         scene = self._scene(sid, record["scene"]) if record.get("format") == RECORD_FORMAT else None

@@ -18,25 +18,26 @@ store is a distribution of its own with a ``postgresql`` entry point.
 from __future__ import annotations
 
 import math
-import re
 import sqlite3
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol, cast
 
 from ..defaults import DEFAULT_EXPIRE
-from ..errors import StoreConflict, StoreError
+from ..errors import ItrError, StoreConflict, StoreError
 from ..plugins import STORES, current, guarded
 from . import records
-from .records import MAX_RECORD, Stored, cutoff, decode, encode, version
+from .records import MAX_RECORD, DamagedRecord, Stored, cutoff, decode, encode, version
+from .store_url import sqlite_path, store_scheme
 
 if TYPE_CHECKING:
     from ..plugins import Registry
 
-__all__ = ["EXPIRE", "MAX_RECORD", "MemoryStore", "RedisStore", "SQLiteStore", "SessionStore", "StoreConflict",
-           "StoreError", "StoreUnknown", "Stored", "open_memory", "open_redis", "open_sqlite", "open_store",
-           "store_scheme"]
+__all__ = ["EXPIRE", "MAX_RECORD", "DamagedRecord", "MemoryStore", "RedisStore", "SQLiteStore", "SessionStore",
+           "StoreConflict", "StoreError", "StoreUnknown", "Stored", "open_memory", "open_redis", "open_sqlite",
+           "open_store", "sqlite_path", "store_scheme"]
 
 #: Seconds a store waits for a lock or a connection before it gives up (a locked SQLite file,
 #: a stopped Redis): the request fails with code ``store``, the server goes on.
@@ -222,20 +223,31 @@ class SQLiteStore:
             target.unlink(missing_ok=True)
             raise StoreError(f"cannot back up {self.path} into {target}: {exc}") from exc
 
-    def check(self) -> dict[str, Any]:
-        """SQLite's integrity check, the sessions and how many of their records read back."""
+    def check(self, resume: Callable[[str, dict[str, Any]], object] | None = None) -> dict[str, Any]:
+        """SQLite's integrity check, the sessions and how many of their records read back:
+        each record and version checked in full, and each session's record given to
+        ``resume`` (a server's way to continue it: ``itr store check`` resumes each as a
+        server would), which raises an :class:`~itr_engine.errors.ItrError` if it cannot.
+        ``problems``: how many records failed, by the code of what they failed with
+        (``store``: the record itself; ``bad_snapshot``, ``unknown_flow``...), ``first``: the
+        first message of each."""
         verdict = self._run("check the file", "PRAGMA integrity_check")
         rows = self._run("read sessions", "SELECT id, data, version FROM sessions")
         readable = 0
+        problems: dict[str, int] = {}
+        first: dict[str, str] = {}
         for sid, data, number in rows:
             try:
-                records.check(sid, data)
+                record = records.check(str(sid), data)
                 version(sid, number)
+                if resume is not None and "bookmark" not in record:
+                    resume(str(sid), record)
                 readable += 1
-            except StoreError:
-                pass
+            except ItrError as exc:
+                problems[exc.code] = problems.get(exc.code, 0) + 1
+                first.setdefault(exc.code, str(exc)[:300])
         return {"store": self.path, "integrity": ", ".join(str(r[0]) for r in verdict), "sessions": len(rows),
-                "readable": readable}
+                "readable": readable, "problems": problems, "first": first}
 
     def checkpoint(self) -> None:
         """Fold the write-ahead log into the database file (so the .db alone holds everything)."""
@@ -295,6 +307,9 @@ class RedisStore:
     def get(self, session_id: str) -> Stored | None:
         key = self.PREFIX + session_id
         kind = self._call("read a session", self._r.type, key)
+        if kind not in ("string", "hash", "none"):
+            raise DamagedRecord(f"{self.url}: session {session_id}: its key is a Redis {kind}, not a session's "
+                                "hash (written by another program?)")
         if kind == "string":
             raw = self._call("read a session", self._r.get, key)
             return Stored(decode(session_id, str(raw)), 1) if raw is not None else None
@@ -342,22 +357,11 @@ def open_redis(url: str, *, expire: float | None = EXPIRE) -> RedisStore:
 
 
 def open_sqlite(url: str, *, expire: float | None = EXPIRE) -> SQLiteStore:
-    """The ``sqlite`` store plug-in: a path, or ``sqlite://PATH``; the expired sessions are purged."""
-    store = SQLiteStore(url.removeprefix("sqlite://"), expire=expire)
+    """The ``sqlite`` store plug-in: a path, or ``sqlite://PATH`` (:func:`sqlite_path`); the
+    expired sessions are purged."""
+    store = SQLiteStore(sqlite_path(url), expire=expire)
     store.purge()
     return store
-
-
-_SCHEME = re.compile(r"([A-Za-z][A-Za-z0-9+.-]*)://")
-
-
-def store_scheme(spec: str | None) -> str:
-    """The store plug-in ``spec`` names: its URL scheme (``redis://...`` -> ``redis``);
-    ``memory`` (or none) -> ``memory``; anything else is a path, ``sqlite``."""
-    if spec is None or spec == "memory":
-        return "memory"
-    found = _SCHEME.match(spec)
-    return found.group(1).lower() if found else "sqlite"
 
 
 def open_store(spec: str | None, *, expire: float | None = EXPIRE, registry: Registry | None = None) -> SessionStore:
@@ -372,7 +376,7 @@ def open_store(spec: str | None, *, expire: float | None = EXPIRE, registry: Reg
         raise StoreError(f"{spec}: no session store for the scheme {scheme!r} (known: {', '.join(reg.names(STORES))}; "
                          "a path is a SQLite file)")
     opener = reg.load(STORES, scheme)
-    store = guarded(lambda: opener(spec or "memory", expire=expire), group=STORES, plugin=scheme,
+    store = guarded(lambda: opener(spec if spec is not None else "memory", expire=expire), group=STORES, plugin=scheme,
                     doing="could not open the store:")
     if not str(getattr(opener, "__module__", "")).startswith("itr_engine."):
         from .guarded_store import GuardedStore

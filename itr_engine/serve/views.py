@@ -15,12 +15,14 @@ objects instead (as ``itr tui`` does for a scene file).
 from __future__ import annotations
 
 import base64
+import sys
+import threading
 import time
 from collections.abc import Iterator
 from typing import TYPE_CHECKING, Any
 
 from ..errors import RequestError
-from .store import Stored
+from .store import DamagedRecord, SessionStore, Stored
 
 if TYPE_CHECKING:
     import numpy as np
@@ -40,6 +42,10 @@ MAX_LISTED = 100
 #: Records a ``sessions`` request reads at most, looking for open ones.
 MAX_SCAN = 2000
 _QUALITIES = (80, 65, 50, 35)
+#: The damaged records a listing has logged (each once per process), at most this many kept.
+_LOGGED: set[str] = set()
+_LOGGED_MAX = 10_000
+_LOGGED_LOCK = threading.Lock()
 
 
 def frame_record(image: np.ndarray) -> dict[str, Any]:
@@ -114,21 +120,22 @@ def op_sessions(server: Server, request: dict[str, Any]) -> dict[str, Any]:
     assert limit is not None
     only_open = _flag(request, "open", False)
     store = server.store
+    skipped: list[str] = []
     recent = getattr(store, "recent", None)
     if callable(recent):  # the SQLite store orders by its own column
         ids = [str(i) for i in recent(MAX_SCAN)]
-        records: Iterator[tuple[str, Stored | None]] = ((sid, store.get(sid)) for sid in ids)
+        records: Iterator[tuple[str, Stored | None]] = ((sid, _readable(store, sid, skipped)) for sid in ids)
     else:
         ids = store.ids()
         if len(ids) > MAX_SCAN:
             raise RequestError("too_many", f"the store holds {len(ids)} sessions, more than the {MAX_SCAN} this "
                                "server reads to order them; name the session")
-        found = [(sid, store.get(sid)) for sid in ids]
-        records = iter(sorted(found, key=lambda f: -float(f[1].record.get("updated", 0)) if f[1] else 0))
+        found = [(sid, _readable(store, sid, skipped)) for sid in ids]
+        records = iter(sorted(found, key=lambda f: -float(f[1].record.get("updated") or 0) if f[1] else 0))
     out = []
     for sid, stored in records:
         if stored is None or "bookmark" in stored.record:
-            continue  # closed meanwhile, or a front end's bookmark of a session (itr ros), not one
+            continue  # closed meanwhile, damaged, or a front end's bookmark of a session (itr ros), not one
         snapshot = stored.record.get("snapshot")
         finished = isinstance(snapshot, dict) and snapshot.get("result") is not None
         if only_open and finished:
@@ -137,4 +144,22 @@ def op_sessions(server: Server, request: dict[str, Any]) -> dict[str, Any]:
                     "finished": finished, "updated": stored.record.get("updated")})
         if len(out) == limit:
             break
-    return {"sessions": out, "time": round(time.time(), 3)}
+    return {"sessions": out, "skipped": len(skipped), "time": round(time.time(), 3)}
+
+
+def _readable(store: SessionStore, sid: str, skipped: list[str]) -> Stored | None:
+    """The session ``sid`` as the store has it, or ``None`` when its record is damaged: a listing
+    leaves it out (counted in ``skipped``; the server's log names it once) and goes on. A store
+    that cannot be reached is still an error: a listing does not pretend it is empty."""
+    try:
+        return store.get(sid)
+    except DamagedRecord as exc:
+        skipped.append(sid)
+        with _LOGGED_LOCK:
+            new = sid not in _LOGGED and len(_LOGGED) < _LOGGED_MAX
+            if new:
+                _LOGGED.add(sid)
+        if new:
+            print(f"itr serve: a stored session cannot be read and is left out of listings: {exc}",
+                  file=sys.stderr, flush=True)
+        return None

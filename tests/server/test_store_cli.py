@@ -2,23 +2,29 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
+from itr_engine.serve import Server
 from itr_engine.serve.store import SQLiteStore
 
 from ..helpers import run
+
+SCENE = {"width": 64, "height": 48, "objects": [{"id": 0, "shape": "square", "color": "red", "bbox": [1, 1, 5, 5]},
+                                                {"id": 1, "shape": "circle", "color": "red", "bbox": [20, 1, 5, 5]}]}
 
 
 def test_backup_and_check_a_store_in_use(tmp_path: Path) -> None:
     db = tmp_path / "s.db"
     live = SQLiteStore(db)  # a server still has it open: the sessions are in the -wal file
-    for i in range(3):
-        live.put(f"s{i}", {"flow": "thesis", "snapshot": {}}, version=None)
+    server = Server(live)
+    # real sessions: 'readable' means a server resumes them
+    sids = [json.loads(server.handle(json.dumps({"op": "start", "scene": SCENE})))["session"] for _ in range(3)]
     code, out, _ = run("store", "backup", str(tmp_path / "copy.db"), "--store", str(db))
     assert code == 0 and "3 sessions backed up" in out
     code, out, _ = run("store", "check", "--store", str(tmp_path / "copy.db"))
     assert code == 0 and "integrity ok; 3 sessions, 3 readable" in out
-    live._db.execute("UPDATE sessions SET data = 'not json' WHERE id = 's1'")
+    live._db.execute("UPDATE sessions SET data = 'not json' WHERE id = ?", (sids[1],))
     code, out, _ = run("store", "check", "--store", str(db))
     assert code == 1 and "3 sessions, 2 readable" in out
     live.close()

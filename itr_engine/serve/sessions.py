@@ -30,7 +30,7 @@ from typing import Any
 from .. import Engine, Scene, Session
 from ..errors import ItrError, RequestError, SessionError
 from ..phrases import phrase
-from .records import RECORD_FORMAT, as_session, pack_scene, unpack_scene
+from .records import RECORD_FORMAT, DamagedRecord, as_session, pack_scene, unpack_scene
 from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
 
 __all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
@@ -255,7 +255,11 @@ class Sessions:
             raise
 
     def close(self, sid: str) -> None:
-        if self.store.get(sid) is None:
+        try:
+            held = self.store.get(sid) is not None
+        except DamagedRecord:  # a record that cannot be read is closed all the same: removed
+            held = True
+        if not held:
             self._drop(sid)
             raise RequestError("unknown_session", f"no session {sid!r} (it ended, or never was)")
         self.store.delete(sid)

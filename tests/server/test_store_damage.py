@@ -84,6 +84,8 @@ def test_a_redis_key_of_another_type_is_left_out_of_the_listing(redis_url: str) 
         assert [s["session"] for s in reply["sessions"]] == [good] and reply["skipped"] == 2
         answer = _ask(server, op="answer", session="listed", text="red")
         assert answer["error"]["code"] == "store" and "a Redis list" in answer["error"]["message"]
+        assert _ask(server, op="close", session="listed")["closed"]  # a damaged record can be removed
+        assert _ask(server, op="sessions")["skipped"] == 1
     finally:
         raw.flushdb()
         store.close()

@@ -177,7 +177,7 @@ def unpack_scene(session_id: str, packed: dict[str, str]) -> Scene:
             raise DamagedRecord(f"session {session_id}: the stored scene is not JSON as a server packs it (padded, "
                                 f"{len(text)} bytes; the record is damaged)")
         scene = Scene.from_dict(data, source="stored session")
-    except (SceneError, ValueError) as exc:  # (UnicodeDecodeError is a ValueError)
+    except (SceneError, ValueError, RecursionError) as exc:  # (UnicodeDecodeError is a ValueError)
         raise DamagedRecord(f"session {session_id}: the stored scene is malformed: {exc}") from exc
     scene.derived("packed", lambda: dict(packed))
     return scene

@@ -221,14 +221,18 @@ def _packed(text: bytes) -> dict[str, str]:
     return {"digest": hashlib.sha256(text).hexdigest(), "zlib": base64.b64encode(zlib.compress(text, 9)).decode()}
 
 
-def test_a_padded_scene_with_a_good_digest_is_refused() -> None:
+def test_a_padded_scene_with_a_good_digest_is_refused(monkeypatch: pytest.MonkeyPatch) -> None:
     from itr_engine import Scene
+    from itr_engine.serve import records
 
     packed = pack_scene(Scene.from_dict(SCENE))
     text = zlib.decompress(base64.b64decode(packed["zlib"]))
     assert unpack_scene("s", _packed(text)).to_dict() == Scene.from_dict(SCENE).to_dict()
     with pytest.raises(DamagedRecord, match="padded"):
         unpack_scene("s", _packed(text[:-1] + b" " * 1000 + b"}"))
+    with monkeypatch.context() as patch, pytest.raises(DamagedRecord, match="malformed"):
+        patch.setattr(records, "MAX_PACKING", 10**6)  # (else refused as a bomb first)
+        unpack_scene("s", _packed(b"[" * 100_000 + b"]" * 100_000))  # nested past Python's stack
     bomb = _packed(text[:-1] + b" " * (60 * 2**20) + b"}")  # 60 MiB of whitespace: about 60 KB packed
     with pytest.raises(DamagedRecord, match="unpacks to over"):
         unpack_scene("s", bomb)

@@ -28,6 +28,7 @@ from .inquiry.slots import count as _count
 from .inquiry.slots import ids as _ids
 from .inquiry.slots import text as _text
 from .limits import check
+from .options import MAX_WEIGHT
 from .prompts import Result
 from .scene import Scene
 
@@ -124,7 +125,7 @@ def _kinds(value: Any, scene: Scene) -> dict[str, KindState]:
 
 def _prior(value: Any, known: frozenset[int]) -> dict[int, float] | None:
     """``[[id, weight], ...]``: distinct ids of the scene's objects (``known``), each with a
-    number (its range is the session's to check, as for a host's prior). One pass."""
+    number from 0 to MAX_WEIGHT (finite). One pass."""
     if not value:
         return None
     if not isinstance(value, list):
@@ -140,6 +141,8 @@ def _prior(value: Any, known: frozenset[int]) -> dict[int, float] | None:
             raise _bad("prior", f"names object {i}, which is not in the scene")
         if type(w) is not float and type(w) is not int:
             raise _bad("prior", "weights must be numbers")
+        if not 0 <= w <= MAX_WEIGHT:  # (NaN too)
+            raise _bad("prior", f"weighs object {i} with what is not a number from 0 to {MAX_WEIGHT:g}")
         out[i] = float(w)
     if len(out) != len(value):
         raise _bad("prior", "names an object more than once")

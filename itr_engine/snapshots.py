@@ -142,7 +142,7 @@ def _prior(value: Any, known: frozenset[int]) -> dict[int, float] | None:
         if type(w) is not float and type(w) is not int:
             raise _bad("prior", "weights must be numbers")
         if not 0 <= w <= MAX_WEIGHT:  # (NaN too)
-            raise _bad("prior", f"weighs object {i} with what is not a number from 0 to {MAX_WEIGHT:g}")
+            raise _bad("prior", f"weight of object {i} must be a number from 0 to {MAX_WEIGHT:g}, got {w}")
         out[i] = float(w)
     if len(out) != len(value):
         raise _bad("prior", "names an object more than once")

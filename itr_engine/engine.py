@@ -139,11 +139,13 @@ class Engine:
                                                          doing="could not be created:"))
         return self._parser
 
-    def resume(self, data: dict[str, Any], *, scene: Scene | None = None) -> Session:
+    def resume(self, data: dict[str, Any], *, scene: Scene | None = None, previous: Session | None = None
+               ) -> Session:
         """Continue a session from its ``to_dict()`` snapshot (``scene``: its scene, if the
-        host has it already from this snapshot: a 10,000-object scene takes a second to read)."""
+        host has it already from this snapshot: a 10,000-object scene takes a second to read;
+        ``previous``: an older copy of this dialogue the host holds, :meth:`Session.from_dict`)."""
         with self.lock, self.registry.active():
-            return Session.from_dict(self, data, scene=scene)
+            return Session.from_dict(self, data, scene=scene, previous=previous)
 
     def perceive(self, image: Any, *, backend: str = DEFAULT_PERCEPTION, frame: int | None = None) -> Scene:
         """:func:`itr_engine.perception.perceive`: the objects in an image (no flow needed;

@@ -7,7 +7,6 @@ from contextlib import AbstractContextManager
 from typing import Any, Protocol
 
 from .answers import clean, hear_command
-from .descriptions import prompt_values
 from .errors import AnswerError, FlowRuntimeError, ItrError, SessionError
 from .flow.compile import ADVANCE, BACK, EXIT_TRIGGERS, CompiledFlow
 from .flow.spec import StateSpec
@@ -58,7 +57,8 @@ class Session:
     but for what ``answer``, ``notice``, ``on`` and ``close`` do."""
 
     def __init__(self, host: Host, scene: Scene, *, locale: str | None = None,
-                 prior: dict[int, float] | None = None, _snapshot: Snapshot | None = None) -> None:
+                 prior: dict[int, float] | None = None, _snapshot: Snapshot | None = None,
+                 _previous: Session | None = None) -> None:
         self._host = host
         self._flow = host.flow
         checked_locale = check_locale(locale, self._flow.spec)
@@ -71,12 +71,14 @@ class Session:
         self._reprompt: str | None = None
         self._result: Result | None = None
         self._prompt: Prompt | None = None
+        self._prompt_due = False  # made when first read (a resumed session's, which its next answer replaces)
         self._moves = self._moves_since_answer = 0
         try:
             if _snapshot is None:
                 self._flow.add(self._model, self._flow.spec.start)
                 self._arrive()
             else:
+                self._ctx.take_choice(_previous._ctx if _previous is not None else None)
                 self._restore(_snapshot)
         except BaseException:
             self._flow.remove(self._model)  # a session that failed to start leaves nothing on the machine
@@ -128,6 +130,7 @@ class Session:
 
     @property
     def prompt(self) -> Prompt:
+        self._prompt = self._build_prompt() if self._prompt_due else self._prompt
         if self._prompt is None:
             raise FlowRuntimeError("the flow stopped in a state that neither asks nor ends "
                                    "(no transition held)", flow=self._flow.spec.name, state=self.state)
@@ -215,12 +218,14 @@ class Session:
                         self._transcript, self._reprompt, self._result).to_dict(self._flow.spec, scene)
 
     @classmethod
-    def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None) -> Session:
+    def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None,
+                  previous: Session | None = None) -> Session:
         """Continue a session from ``to_dict()`` output, on an engine with the same flow; checked in
-        full first (:func:`~itr_engine.snapshots.read_snapshot`, which says what ``scene`` is)."""
+        full first (:func:`~itr_engine.snapshots.read_snapshot`, which says what ``scene`` is).
+        ``previous``: an older copy (``KindContext.take_choice``). The prompt is made when first read."""
         with host.registry.active():  # the kinds named in it are the host's
             snap = read_snapshot(data, host.flow.spec, scene=scene)
-        return cls(host, snap.scene, locale=snap.locale, prior=snap.prior, _snapshot=snap)
+        return cls(host, snap.scene, locale=snap.locale, prior=snap.prior, _snapshot=snap, _previous=previous)
 
     # -- the machine's callback (MachineModel.entered) -------------------------------------------
     def _entered(self) -> None:
@@ -291,7 +296,7 @@ class Session:
             return
         texts = retries.nomatch if why == "nomatch" else retries.noinput
         q = self._kind.question(ctx, self._spec)
-        base = self._values(q)
+        base = self._ctx.values(q)
         prompt = self._kind.prompt_text(ctx, self._spec)
         original = render(ctx.text(prompt), base) if prompt else ""
         template = ctx.text(texts[min(ctx.retries, len(texts)) - 1])
@@ -299,14 +304,9 @@ class Session:
         self._messages.extend(note for note in [self._kind.not_understood(ctx, text)] if note and why == "nomatch")
         self._present()
 
-    def _values(self, q: Question) -> dict[str, str]:
-        """Placeholder values: the numbers, the slots, descriptions of the scene, the question's own."""
-        ctx = self._ctx
-        return {**prompt_values(ctx.scene, self.candidates, ctx.narrowing.slots, ctx.numbers(), ctx.questions,
-                                ctx.locale), **q.placeholders}
-
     def _arrive(self) -> None:
         state, ctx = self._spec, self._ctx
+        self._prompt_due = False
         kind = find(state.kind, registry=self._host.registry)
         if state.subflow is not None:
             ctx.narrowing.reset(self.scene)
@@ -315,7 +315,7 @@ class Session:
             kind.arrive(ctx, state)  # a say state's reset
         if kind is None or not kind.needs_answer:  # a final, say or subflow state
             if state.prompt:
-                self._messages.append(render(ctx.text(state.prompt), self._values(Question())))
+                self._messages.append(render(ctx.text(state.prompt), self._ctx.values(Question())))
             self._prompt = None
             if state.final:
                 self._finish(state)
@@ -349,6 +349,7 @@ class Session:
 
     def _build_prompt(self) -> Prompt:
         state, ctx, messages = self._spec, self._ctx, self._messages
+        self._prompt_due = False
         if state.final:
             return Prompt(KindName("say"), messages[-1] if messages else "",
                           candidates=list(self.candidates), messages=messages[:-1], state=state.name)
@@ -356,7 +357,7 @@ class Session:
         q = kind.question(ctx, state)
         prompt = kind.prompt_text(ctx, state)
         assert prompt is not None
-        text = self._reprompt or render(ctx.text(prompt), self._values(q))
+        text = self._reprompt or render(ctx.text(prompt), self._ctx.values(q))
         x0, y0, x1, y1 = q.region if q.region else (0.0, 0.0, 0.0, 0.0)
         return Prompt(kind.asked(ctx, state), text, options=list(q.options),
                       region=(round(x0), round(y0), round(x1), round(y1)) if q.region else None,
@@ -395,4 +396,4 @@ class Session:
         self._flow.add(self._model, snap.state)
         if not self._spec.waits:
             raise SessionError("snapshot stopped in a state that does not wait for an answer", state=snap.state)
-        self._prompt = self._build_prompt()
+        self._prompt_due = True

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, Protocol
 
+from .descriptions import prompt_values
 from .flow.words import synonyms
 from .inquiry.best import BestOptions
 from .inquiry.narrowing import Narrowing
@@ -22,6 +23,7 @@ from .policies.base import LOCATION, Inquiry, Policy, asked_attributes
 
 if TYPE_CHECKING:
     from .flow.spec import FlowSpec, StateSpec, Text
+    from .inquiry.base import Question
     from .reference.parse import Reference, ReferenceParser
     from .scene import Scene
 
@@ -91,6 +93,19 @@ class KindContext:
         return {"count": len(self.narrowing.candidates), "questions": self.questions, "retries": self.retries,
                 "max_questions": self._spec.max_questions, "objects": len(self.scene.objects),
                 "matched": 0, "always": True}
+
+    def values(self, q: Question) -> dict[str, str]:
+        """Placeholder values: the numbers, the slots, descriptions of the scene, the question's own."""
+        n = self.narrowing
+        return {**prompt_values(self.scene, n.candidates, n.slots, self.numbers(), self.questions, self.locale),
+                **q.placeholders}
+
+    def take_choice(self, other: KindContext | None) -> None:
+        """Take the policy's choice ``other`` (an older copy of this dialogue's context, of the same
+        host, scene and prior) made, for :meth:`pending_inquiry` to use where its key (state,
+        candidates, asked) still holds: a host reviving a session it held need not choose again."""
+        if other is not None and other._host is self._host and other.scene is self.scene and other.prior == self.prior:
+            self._pending = other._pending
 
     def pending_inquiry(self) -> Inquiry | None:
         """The question a ``best`` state asks now, as its policy chooses it among the state's

@@ -74,7 +74,7 @@ class Snapshot:
 
 def _narrowing(data: dict[str, Any], scene: Scene) -> Narrowing:
     n = Narrowing.of(scene)
-    known = frozenset(scene.ids)
+    known = scene.id_set
     n.candidates = _ids(data.get("candidates", n.candidates), "candidates", known)
     n.rejected = _ids(data.get("rejected", []), "rejected", known)
     history = data.get("history", [])
@@ -132,7 +132,7 @@ def _result(value: Any, scene: Scene) -> Result | None:
     if obj is not None:
         if not isinstance(obj, dict):
             raise _bad("result", "object must be one of the scene's")
-        _ids([obj.get("id")], "result object", frozenset(scene.ids))
+        _ids([obj.get("id")], "result object", scene.id_set)
     return Result(value["outcome"], scene.by_id(obj["id"]) if obj else None, _count(value, "questions"))
 
 

@@ -93,11 +93,18 @@ def large_scene(seed: int, n: int) -> Any:
     return Scene(width=side * cell, height=side * cell, objects=objects)
 
 
-def _answers(client: Any, other: Any, scene: Any, target: Any, flow: str, turns: int) -> tuple[float, list[float]]:
-    """One dialogue on ``scene`` to its end or ``turns`` answers: the seconds of its start and of
-    each answer. With ``other`` (a second server on the same store) the answers alternate
-    between the two, so neither has the session's latest version in its cache: each answer is
-    uncached."""
+#: Answers that narrow nothing, given at the first question (every object still a candidate)
+#: before the dialogue goes on: asking for help, a word not understood (each an answer the
+#: server must revive the session for, as any other).
+STILL = ("help", "blah", "help", "blah")
+
+
+def _answers(client: Any, other: Any, scene: Any, target: Any, flow: str, turns: int
+             ) -> tuple[float, list[float], list[float]]:
+    """One dialogue on ``scene``: :data:`STILL` at the first question, then answers to its end or
+    ``turns`` of them: the seconds of its start, of each answer, and of those that narrow
+    nothing. With ``other`` (a second server on the same store) the answers alternate between
+    the two, so neither has the session's latest version in its cache: each answer is uncached."""
     compact = {"width": scene.width, "height": scene.height, "objects": [  # what a detector sends: under 1 MiB
         {"id": o.id, "bbox": list(o.bbox), "shape": o.shape, "color": o.color, "category": o.category}
         for o in scene.objects]}
@@ -106,12 +113,13 @@ def _answers(client: Any, other: Any, scene: Any, target: Any, flow: str, turns:
     start = time.perf_counter() - t0
     sid, seconds = reply["session"], list[float]()
     servers = [client] if other is None else [other, client]
-    while not reply["finished"] and len(seconds) < turns:
-        text = truthful_answer(Prompt.from_dict(reply["prompt"]), target, scene)
+    while not reply["finished"] and len(seconds) < len(STILL) + turns:
+        text = STILL[len(seconds)] if len(seconds) < len(STILL) else \
+            truthful_answer(Prompt.from_dict(reply["prompt"]), target, scene)
         t0 = time.perf_counter()
         reply = servers[len(seconds) % len(servers)].request("answer", session=sid, text=text)
         seconds.append(time.perf_counter() - t0)
-    return start, seconds
+    return start, seconds, seconds[:len(STILL)]
 
 
 def _ms(values: list[float]) -> dict[str, float]:
@@ -128,7 +136,8 @@ BASELINE_OBJECTS = 10
 def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive", turns: int = 8) -> dict[str, Any]:
     """Answer latency on an ``objects``-object scene: cached (the server has the session in
     memory) and uncached (two servers on one SQLite store, answered in turn, so each answer
-    revives the session from its stored record); and the same on a
+    revives the session from its stored record), of every answer and (``*_still_ms``) of
+    those that narrow nothing (:data:`STILL`, at the first question); and the same on a
     :data:`BASELINE_OBJECTS`-object scene in the same run, on the same servers (dialogues
     to the end, at least as many answers)."""
 
@@ -146,15 +155,19 @@ def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive"
                 starts: list[float] = []
                 for mode, other in (("cached", None), ("uncached", b)):
                     seconds: list[float] = []
+                    still: list[float] = []
                     before, seed = spent(), 0  # (the start request's CPU counts too: the same in both modes)
                     while seed < dialogues or (prefix and len(seconds) < dialogues * turns and seed < 50):
                         scene = large_scene(seed, size)
-                        start, answered = _answers(a, other, scene, scene.objects[(seed * 7919) % size], flow, turns)
+                        start, answered, unchanged = _answers(a, other, scene, scene.objects[(seed * 7919) % size],
+                                                              flow, turns)
                         starts.append(start)
                         seconds += answered
+                        still += unchanged
                         seed += 1
                     report[f"{prefix}{mode}_ms"] = {**_ms(seconds), "server_cpu_per_answer": round(
                         1000 * (spent() - before) / len(seconds), 1)}
+                    report[f"{prefix}{mode}_still_ms"] = _ms(still)
                 report[f"{prefix}start_ms"] = _ms(starts)
     return report
 

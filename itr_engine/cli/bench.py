@@ -108,7 +108,8 @@ def add_commands(sub: Any) -> None:
     s.add_argument("--store", help="the server's store (default: a temporary SQLite file)")
     s.add_argument("--dialog", default=DEFAULT_DIALOG, metavar="FLOW", help=f"the flow (default {DEFAULT_DIALOG})")
     s.add_argument("--objects", type=int, metavar="N", help="instead: answer latency on one N-object scene, cached "
-                   "and uncached (two servers on one store, answered in turn)")
+                   "and uncached (two servers on one store, answered in turn), of all answers and of those "
+                   "narrowing nothing (help, a word not understood, at the first question)")
 
 
 def _bench(args: argparse.Namespace, out: TextIO, run: Run, show: Show) -> int:

@@ -87,12 +87,15 @@ def _show_serve(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -
         print(f"answers on a {report['objects']}-object scene ({report['flow']}, SQLite store, "
               f"{report['dialogues']} dialogues), and on a {report['baseline_objects']}-object scene in the same run "
               "(baseline):", file=out)
-        for key, name in (("cached_ms", "cached (session in memory)"), ("uncached_ms", "uncached (revived)")):
+        for key, name in (("cached_ms", "cached (session in memory)"), ("uncached_ms", "uncached (revived)"),
+                          ("cached_still_ms", "cached, narrowing nothing"),
+                          ("uncached_still_ms", "uncached, narrowing nothing")):
             for prefix, size in (("", report["objects"]), ("baseline_", report["baseline_objects"])):
                 row = report[prefix + key]
+                cpu = (f"; server CPU {row['server_cpu_per_answer']:.1f} ms an answer, with the start"
+                       if "server_cpu_per_answer" in row else "")
                 print(f"  {name:<28} {size:>6} objects  p50 {row['p50']:8.1f} ms  max {row['max']:8.1f} ms  "
-                      f"({row['answers']} answers; server CPU {row['server_cpu_per_answer']:.1f} ms an answer, "
-                      "with the start)", file=out)
+                      f"({row['answers']} answers{cpu})", file=out)
         for prefix, size in (("", report["objects"]), ("baseline_", report["baseline_objects"])):
             row = report[prefix + "start_ms"]
             print(f"  {'start':<28} {size:>6} objects  p50 {row['p50']:8.1f} ms  max {row['max']:8.1f} ms  "

@@ -301,7 +301,7 @@ class Server:
         flow = str(request.get("flow", self.default_flow))
         engine = self.engine(flow)
         frames: list[Any] = []
-        scene = self._scene(request, frames)
+        scene = self.sessions.share(self._scene(request, frames))  # (one Scene for all sessions on it)
         prior = request.get("prior")
         if prior is not None and not isinstance(prior, dict):
             raise RequestError("bad_request", "'prior' maps object ids to weights")

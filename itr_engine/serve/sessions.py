@@ -12,6 +12,16 @@ twice, any other turn is refused with the session's turn count.
 Sessions of different ids run at the same time (one lock per stripe of ids, not one for
 the server); at most ``max_live`` are cached, and an evicted one is detached from its
 flow's machine (its record stays in the store).
+
+Scenes are kept once per digest (:func:`~.records.pack_scene`): every cached session of one
+scene shares one :class:`Scene` (a start of a scene kept already takes the kept one), and a
+session revived from its record takes the kept scene without reading the record's. The kept
+scenes hold at most ``MAX_SCENE_OBJECTS`` objects and ``MAX_SCENES`` scenes, cached sessions'
+scenes included: to keep another, the least recently used scene is let go, and the cached
+sessions on it are detached with it (they stay in the store and come back when next used).
+The cached sessions together count at most ``MAX_LIVE_OBJECTS`` objects (each its scene's;
+a session's candidates and history grow with them), the oldest detached to make room. All
+this accounting is a running total, O(1) per start, answer or revival.
 """
 
 from __future__ import annotations
@@ -33,12 +43,16 @@ from ..phrases import phrase
 from .records import RECORD_FORMAT, pack_scene, unpack_scene
 from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
 
-__all__ = ["MAX_LIVE", "SESSION_ID", "Live", "Sessions"]
+__all__ = ["MAX_LIVE", "MAX_LIVE_OBJECTS", "MAX_SCENES", "MAX_SCENE_OBJECTS", "SESSION_ID", "Live", "Sessions"]
 
 MAX_LIVE = 1_000  # sessions cached in memory (a cache only: the store is the truth; others are revived)
 #: Objects of the scenes kept read (by their digest: ``records.pack_scene``), so a session
 #: revived from its record (answered on another server, or evicted) does not read its scene again.
 MAX_SCENE_OBJECTS = 200_000
+MAX_SCENES = 2_000  # scenes kept at most (however small)
+#: Objects of the cached sessions' scenes, each session counted (a session's own state, its
+#: candidates and their history, grows with its scene): 200 sessions of 10,000 objects.
+MAX_LIVE_OBJECTS = 2_000_000
 SESSION_ID = re.compile(r"^[A-Za-z0-9_-]{1,64}$")
 STRIPES = 256
 LOCK_WAIT = 30.0  # seconds a request waits for another request on the same session
@@ -52,6 +66,19 @@ class Live:
     flow: str
     session: Session
     version: int
+
+    @property
+    def digest(self) -> str:
+        """The digest its scene is kept by (made once per scene)."""
+        return pack_scene(self.session.scene)["digest"]
+
+
+@dataclass
+class _Kept:
+    """A scene kept by its digest, and the cached sessions on it."""
+
+    scene: Scene
+    sids: set[str]
 
 
 def new_id() -> str:
@@ -67,7 +94,9 @@ class Sessions:
         self._engines = engines
         self.max_live = max_live
         self._live: OrderedDict[str, Live] = OrderedDict()
-        self._scenes: OrderedDict[str, Scene] = OrderedDict()
+        self._live_objects = 0  # len(scene.objects) summed over self._live
+        self._scenes: OrderedDict[str, _Kept] = OrderedDict()
+        self._scene_objects = 0  # len(scene.objects) summed over self._scenes
         self._guard = threading.Lock()
         self._stripes = [threading.Lock() for _ in range(STRIPES)]
 
@@ -83,26 +112,76 @@ class Sessions:
             lock.release()
 
     def live_count(self) -> int:
-        """Cached sessions still in a dialogue (finished ones are not kept)."""
+        """Cached sessions still in a dialogue (finished ones are not kept): O(1)."""
+        return len(self._live)
+
+    def share(self, scene: Scene) -> Scene:
+        """The scene kept of ``scene``'s digest, one :class:`Scene` for every session on it
+        (``scene`` itself, kept from now on, if none is)."""
+        digest = pack_scene(scene)["digest"]
         with self._guard:
-            return sum(1 for live in self._live.values() if not live.session.finished)
+            kept, gone = self._keep(digest, scene)
+        self._close(gone)
+        return kept
 
     def _cache(self, sid: str, live: Live) -> None:
         if live.session.finished:  # nothing more to answer: its record serves prompt and snapshot
             self._drop(sid)
             return
         with self._guard:
-            old = self._live.pop(sid, None)
+            old = self._unlive(sid)
+            _, gone = self._keep(live.digest, live.session.scene)
+            if old is not None and old.session is not live.session:
+                gone.append(old)
             self._live[sid] = live
-            evicted = [self._live.popitem(last=False)[1] for _ in range(len(self._live) - self.max_live)]
-        for gone in [*evicted, *([old] if old is not None and old.session is not live.session else [])]:
-            gone.session.close()  # detached from the flow's machine; the store keeps it
+            self._live_objects += len(live.session.scene.objects)
+            self._scenes[live.digest].sids.add(sid)
+            while len(self._live) > 1 and (len(self._live) > self.max_live or self._live_objects > MAX_LIVE_OBJECTS):
+                oldest = self._unlive(next(iter(self._live)))
+                assert oldest is not None
+                gone.append(oldest)
+        self._close(gone)
 
     def _drop(self, sid: str) -> None:
         with self._guard:
-            old = self._live.pop(sid, None)
+            old = self._unlive(sid)
+        self._close([old] if old is not None else [])
+
+    def _unlive(self, sid: str) -> Live | None:
+        """(Under the guard.) ``sid`` taken out of the cached sessions, if it was one."""
+        old = self._live.pop(sid, None)
         if old is not None:
-            old.session.close()
+            self._live_objects -= len(old.session.scene.objects)
+            kept = self._scenes.get(old.digest)
+            if kept is not None:
+                kept.sids.discard(sid)
+        return old
+
+    def _keep(self, digest: str, scene: Scene) -> tuple[Scene, list[Live]]:
+        """(Under the guard.) The scene kept of ``digest`` (``scene``, kept now, if none was),
+        made the most recently used; and the cached sessions on the scenes let go to make room
+        (to be closed out of the guard)."""
+        kept = self._scenes.get(digest)
+        if kept is not None:
+            self._scenes.move_to_end(digest)
+            return kept.scene, []
+        self._scenes[digest] = _Kept(scene, set())
+        self._scene_objects += len(scene.objects)
+        gone: list[Live] = []
+        while len(self._scenes) > 1 and (self._scene_objects > MAX_SCENE_OBJECTS or len(self._scenes) > MAX_SCENES):
+            _, oldest = self._scenes.popitem(last=False)
+            self._scene_objects -= len(oldest.scene.objects)
+            for other in oldest.sids:
+                live = self._live.pop(other, None)
+                if live is not None:
+                    self._live_objects -= len(live.session.scene.objects)
+                    gone.append(live)
+        return scene, gone
+
+    @staticmethod
+    def _close(gone: list[Live]) -> None:
+        for live in gone:
+            live.session.close()  # detached from the flow's machine; the store keeps it
 
     @staticmethod
     def check_id(sid: Any) -> str:
@@ -119,45 +198,43 @@ class Sessions:
             raise RequestError("unknown_session", f"no session {sid!r} (it ended, or never was)")
         with self._guard:
             cached = self._live.get(sid)
+            if cached is not None:  # the most recently used: the last to be let go (in the middle of a request)
+                self._live.move_to_end(sid)
+                self._scenes.move_to_end(cached.digest)
         if cached is not None and cached.version == stored.version:
             return cached, stored.record
-        live = self.revive(stored.record, stored.version, sid)
+        live = self.revive(stored.record, stored.version, sid, previous=cached.session if cached else None)
         self._cache(sid, live)
         return live, stored.record
 
-    def revive(self, record: dict[str, Any], version: int = 0, sid: str = "") -> Live:
+    def revive(self, record: dict[str, Any], version: int = 0, sid: str = "", *,
+               previous: Session | None = None) -> Live:
         """A stored session, continued; if its flow has changed, as the flow declares. A record
-        or a client's snapshot of format 1 has its scene inside its snapshot."""
+        or a client's snapshot of format 1 has its scene inside its snapshot. ``previous``: the
+        cached copy of an older version (what it derived that still holds is taken)."""
         flow = str(record.get("flow", ""))
         engine = self._engines(flow)
         snapshot = record.get("snapshot")
         scene = self._scene(sid, record["scene"]) if record.get("format") == RECORD_FORMAT else None
         try:
-            session = engine.resume(snapshot, scene=scene)
+            session = engine.resume(snapshot, scene=scene, previous=previous)
         except SessionError as exc:
             if not exc.flow_changed or engine.flow.spec.on_flow_change != "restart":
                 raise RequestError("flow_changed" if exc.flow_changed else "bad_snapshot", str(exc)) from exc
             session = self._restart(engine, snapshot, scene)
-        self._keep_scene(pack_scene(session.scene)["digest"], session.scene)
+        if scene is None:
+            self.share(session.scene)  # (read from a snapshot: kept from now on, for the next revival)
         return Live(flow, session, version)
 
     def _scene(self, sid: str, packed: dict[str, str]) -> Scene:
-        """A record's scene: the one kept of that digest (if it was packed as this one), else read."""
+        """A record's scene: the one kept of its digest (nothing read, unpacked or checked), else
+        read from the record (checked in full) and kept."""
         with self._guard:
-            scene = self._scenes.get(packed["digest"])
-            if scene is not None:
+            kept = self._scenes.get(packed["digest"])
+            if kept is not None:
                 self._scenes.move_to_end(packed["digest"])
-        if scene is not None and pack_scene(scene)["zlib"] == packed["zlib"]:
-            return scene
-        return unpack_scene(sid, packed)
-
-    def _keep_scene(self, key: str, scene: Scene) -> None:
-        with self._guard:
-            self._scenes[key] = scene
-            self._scenes.move_to_end(key)
-            total = sum(len(s.objects) for s in self._scenes.values())
-            while total > MAX_SCENE_OBJECTS and len(self._scenes) > 1:
-                total -= len(self._scenes.popitem(last=False)[1].objects)
+                return kept.scene
+        return self.share(unpack_scene(sid, packed))
 
     @staticmethod
     def _restart(engine: Engine, snapshot: Any, scene: Scene | None) -> Session:
@@ -197,7 +274,6 @@ class Sessions:
         except BaseException:
             session.close()
             raise
-        self._keep_scene(packed["digest"], session.scene)
         self._cache(sid, Live(flow, session, version))
         return sid
 

@@ -47,8 +47,9 @@ __all__ = ["MAX_LIVE", "MAX_LIVE_OBJECTS", "MAX_SCENES", "MAX_SCENE_OBJECTS", "S
 
 MAX_LIVE = 1_000  # sessions cached in memory (a cache only: the store is the truth; others are revived)
 #: Objects of the scenes kept read (by their digest: ``records.pack_scene``), so a session
-#: revived from its record (answered on another server, or evicted) does not read its scene again.
-MAX_SCENE_OBJECTS = 200_000
+#: revived from its record (answered on another server, or evicted) does not read its scene again;
+#: the cached sessions' scenes among them: 30 scenes of 10,000 objects, about 230 MB.
+MAX_SCENE_OBJECTS = 300_000
 MAX_SCENES = 2_000  # scenes kept at most (however small)
 #: Objects of the cached sessions' scenes, each session counted (a session's own state, its
 #: candidates and their history, grows with its scene): 200 sessions of 10,000 objects.

@@ -7,6 +7,7 @@ scene kept reads nothing of it and takes the policy's choice its older copy made
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -19,6 +20,9 @@ from itr_engine.scene import Scene
 from itr_engine.serve import Server, SQLiteStore
 from itr_engine.serve import records as records_module
 from itr_engine.serve import sessions as sessions_module
+from itr_engine.serve.client import Client
+
+from ..helpers import TcpServer
 
 
 def _ask(server: Server, **request: Any) -> dict[str, Any]:
@@ -35,6 +39,12 @@ def _tiny(i: int) -> dict[str, Any]:
     return {"width": 640, "height": 480, "objects": [
         {"id": 0, "shape": "square", "color": "red", "bbox": [i % 600, i // 600, 5, 5]},
         {"id": 1, "shape": "circle", "color": "blue", "bbox": [100, 100, 5, 5]}]}
+
+
+def _rss(pid: int) -> int:
+    found = re.search(r"VmRSS:\s+(\d+) kB", Path(f"/proc/{pid}/status").read_text())
+    assert found
+    return int(found.group(1)) * 1024
 
 
 def _totals(server: Server) -> tuple[int, int]:
@@ -149,3 +159,26 @@ def test_a_revival_with_the_scene_kept_reads_nothing_of_it_and_does_not_choose_a
     assert chosen == []  # (before: each revival chose the question again, 10,000 objects: tens of ms)
     narrowed = _ask(a, op="answer", session=sid, text="red")  # an answer that narrows: a new choice
     assert len(narrowed["prompt"]["candidates"]) < 400 and len(chosen) == 1
+
+
+def test_a_real_server_holds_one_scene_for_many_starts_of_it(tmp_path: Path) -> None:
+    """Ten more starts of one 10,000-object scene on a real server: its memory grows by what the
+    sessions hold of their own (under half a megabyte each), not by ten scenes (about 10 MB
+    each: 97 MB before, each start kept a Scene of its own)."""
+    server = TcpServer(str(tmp_path / "s.db")).start()
+    try:
+        assert server.proc is not None
+        scene = large_scene(5, 10_000)
+        compact = {"width": scene.width, "height": scene.height, "objects": [
+            {"id": o.id, "bbox": list(o.bbox), "shape": o.shape, "color": o.color} for o in scene.objects]}
+        with Client.connect(server.port, timeout=120) as client:
+            for _ in range(2):  # (the first start's parsing and the allocator's arenas are not counted)
+                client.request("start", scene=compact)
+            before = _rss(server.proc.pid)
+            sids = [client.request("start", scene=compact)["session"] for _ in range(10)]
+            grown = _rss(server.proc.pid) - before
+            assert client.request("ping")["sessions"] == 12
+            assert client.request("answer", session=sids[0], text="red")["prompt"]["candidates"]
+        assert grown < 40 * 2**20, f"{grown / 2**20:.0f} MB for ten starts of one scene"
+    finally:
+        server.stop()

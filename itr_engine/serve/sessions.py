@@ -38,7 +38,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from .. import Engine, Scene, Session
-from ..errors import ItrError, RequestError, SessionError
+from ..errors import ItrError, RequestError, SceneError, SessionError
 from ..phrases import phrase
 from .records import RECORD_FORMAT, pack_scene, unpack_scene
 from .store import SessionStore, StoreConflict, StoreError, StoreUnknown
@@ -216,7 +216,8 @@ class Sessions:
         flow = str(record.get("flow", ""))
         engine = self._engines(flow)
         snapshot = record.get("snapshot")
-        scene = self._scene(sid, record["scene"]) if record.get("format") == RECORD_FORMAT else None
+        scene = self._scene(sid, record["scene"]) if record.get("format") == RECORD_FORMAT else \
+            self._inline(snapshot)
         try:
             session = engine.resume(snapshot, scene=scene, previous=previous)
         except SessionError as exc:
@@ -226,6 +227,15 @@ class Sessions:
         if scene is None:
             self.share(session.scene)  # (read from a snapshot: kept from now on, for the next revival)
         return Live(flow, session, version)
+
+    def _inline(self, snapshot: Any) -> Scene | None:
+        """A format 1 snapshot's own scene, read and shared (none: it has none that reads, and
+        resuming it says what is wrong, as without a host)."""
+        try:
+            return self.share(Scene.from_dict(snapshot["scene"], source="snapshot")) if isinstance(
+                snapshot, dict) and isinstance(snapshot.get("scene"), dict) else None
+        except SceneError:
+            return None
 
     def _scene(self, sid: str, packed: dict[str, str]) -> Scene:
         """A record's scene: the one kept of its digest (nothing read, unpacked or checked), else

@@ -182,3 +182,16 @@ def test_a_real_server_holds_one_scene_for_many_starts_of_it(tmp_path: Path) -> 
         assert grown < 40 * 2**20, f"{grown / 2**20:.0f} MB for ten starts of one scene"
     finally:
         server.stop()
+
+
+def test_sessions_resumed_from_snapshots_of_one_scene_share_it(two: tuple[Server, Server]) -> None:
+    server, _ = two
+    sid = _ask(server, op="start", scene=_scene(2, 200))["session"]
+    snapshot = _ask(server, op="snapshot", session=sid)["snapshot"]
+    resumed = [_ask(server, op="resume", snapshot=snapshot)["session"] for _ in range(4)]
+    scenes = {id(server.sessions._live[s].session.scene) for s in [sid, *resumed]}
+    assert len(scenes) == 1  # (before: each resume read a Scene of its own, outside the budget)
+    assert server.sessions._scene_objects == 200
+    bad = {**snapshot, "scene": {"width": 0, "height": 1, "objects": []}}
+    reply = json.loads(server.handle(json.dumps({"op": "resume", "snapshot": bad})))
+    assert reply["error"]["code"] == "bad_snapshot" and "width" in reply["error"]["message"]

@@ -130,7 +130,9 @@ class Session:
 
     @property
     def prompt(self) -> Prompt:
-        self._prompt = self._build_prompt() if self._prompt_due else self._prompt
+        if self._prompt_due:  # (made as resume used to: on the machine's lock, with the host's plug-ins)
+            with self._host.lock, self._host.registry.active():
+                self._prompt = self._build_prompt()
         if self._prompt is None:
             raise FlowRuntimeError("the flow stopped in a state that neither asks nor ends "
                                    "(no transition held)", flow=self._flow.spec.name, state=self.state)
@@ -220,9 +222,8 @@ class Session:
     @classmethod
     def from_dict(cls, host: Host, data: dict[str, Any], *, scene: Scene | None = None,
                   previous: Session | None = None) -> Session:
-        """Continue a session from ``to_dict()`` output, on an engine with the same flow; checked in
-        full first (:func:`~itr_engine.snapshots.read_snapshot`, which says what ``scene`` is).
-        ``previous``: an older copy (``KindContext.take_choice``). The prompt is made when first read."""
+        """Continue a session from ``to_dict()`` output, on an engine with the same flow; checked in full first
+        (:func:`~itr_engine.snapshots.read_snapshot`: ``scene``); ``previous``: ``KindContext.take_choice``."""
         with host.registry.active():  # the kinds named in it are the host's
             snap = read_snapshot(data, host.flow.spec, scene=scene)
         return cls(host, snap.scene, locale=snap.locale, prior=snap.prior, _snapshot=snap, _previous=previous)

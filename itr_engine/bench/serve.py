@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from ..errors import SceneError
 from ..prompts import Prompt
 from ..scene import Scene, SceneObject
 from ..serve.client import Client
@@ -141,6 +142,8 @@ def bench_serve_objects(objects: int, dialogues: int = 2, flow: str = "adaptive"
     :data:`BASELINE_OBJECTS`-object scene in the same run, on the same servers (dialogues
     to the end, at least as many answers)."""
 
+    if objects < 1:
+        raise SceneError(f"the scene to answer on holds at least 1 object, got {objects}")
     report: dict[str, Any] = {"objects": objects, "flow": flow, "dialogues": dialogues,
                               "baseline_objects": BASELINE_OBJECTS}
     with tempfile.TemporaryDirectory() as tmp:

@@ -195,3 +195,17 @@ def test_sessions_resumed_from_snapshots_of_one_scene_share_it(two: tuple[Server
     bad = {**snapshot, "scene": {"width": 0, "height": 1, "objects": []}}
     reply = json.loads(server.handle(json.dumps({"op": "resume", "snapshot": bad})))
     assert reply["error"]["code"] == "bad_snapshot" and "width" in reply["error"]["message"]
+
+
+def test_the_bench_reports_answers_that_narrow_nothing_apart_and_refuses_an_empty_scene() -> None:
+    from itr_engine.bench.serve import STILL, bench_serve_objects
+    from itr_engine.errors import SceneError
+
+    report = bench_serve_objects(40, dialogues=1, turns=2)
+    for prefix in ("", "baseline_"):
+        for mode in ("cached", "uncached"):
+            still, every = report[f"{prefix}{mode}_still_ms"], report[f"{prefix}{mode}_ms"]
+            assert still["answers"] >= len(STILL) and every["answers"] > still["answers"]
+            assert every["max"] >= still["max"] >= still["p50"] > 0
+    with pytest.raises(SceneError, match="at least 1 object"):
+        bench_serve_objects(0)

@@ -170,7 +170,7 @@ def _result(value: Any, scene: Scene) -> Result | None:
     if obj is not None:
         if not isinstance(obj, dict):
             raise _bad("result", "object must be one of the scene's")
-        _ids([obj.get("id")], "result object", frozenset(scene.ids))
+        _ids([obj.get("id")], "result object", scene.id_set)
     return Result(value["outcome"], scene.by_id(obj["id"]) if obj else None, _count(value, "questions"))
 
 
@@ -197,7 +197,7 @@ def read_snapshot(data: Any, spec: FlowSpec, *, scene: Scene | None = None) -> S
     locale = data.get("locale")
     if locale is not None and not isinstance(locale, str):
         raise _bad("locale", "must be text")
-    known = frozenset(scene.ids)
+    known = scene.id_set
     prior = _prior(data.get("prior"), known)
     messages = data.get("messages", [])
     if not isinstance(messages, list) or len(messages) > MAX_TRANSCRIPT:

@@ -87,8 +87,8 @@ def _whole(value: Any, low: int, high: int) -> bool:
 def decode(session_id: str, text: str) -> dict[str, Any]:
     try:
         data = json.loads(text)
-    except ValueError as exc:
-        raise DamagedRecord(f"session {session_id}: the stored record is not JSON ({exc})") from exc
+    except (ValueError, RecursionError) as exc:  # (nested past the parser's depth: damaged too)
+        raise DamagedRecord(f"session {session_id}: the stored record is not JSON ({str(exc)[:200]})") from exc
     if not isinstance(data, dict):
         raise DamagedRecord(f"session {session_id}: the stored record is not a JSON object")
     if "bookmark" in data:

@@ -243,11 +243,12 @@ class Sessions:
             return None
 
     def _scene(self, sid: str, packed: dict[str, str]) -> Scene:
-        """A record's scene: the one kept of its digest (nothing read, unpacked or checked), else
-        read from the record (checked in full) and kept."""
+        """A record's scene: the one kept of its digest when the record carries that very scene's
+        packed text (compared, not unpacked: a record edited to name another scene's digest is
+        not taken for it), else read from the record (checked in full) and kept."""
         with self._guard:
             kept = self._scenes.get(packed["digest"])
-            if kept is not None:
+            if kept is not None and pack_scene(kept.scene)["zlib"] == packed["zlib"]:
                 self._scenes.move_to_end(packed["digest"])
                 return kept.scene
         return self.share(unpack_scene(sid, packed))

@@ -46,8 +46,8 @@ MAX_LISTED = 100
 #: Records a ``sessions`` request reads at most, looking for open ones.
 MAX_SCAN = 2000
 _QUALITIES = (80, 65, 50, 35)
-#: Ops whose cost grows with the session's scene: the view (its objects, their workload, its
-#: drawing) and the snapshot (every object and candidate).
+#: Ops whose cost grows with the session's scene even when it is cached: the view (its objects,
+#: their workload, its drawing) and the snapshot (every object and candidate).
 SESSION_OPS = ("view", "snapshot")
 #: Objects of a session up to which a ``view`` or ``snapshot`` of it is light (tens of ms).
 LIGHT_OBJECTS = 500
@@ -55,17 +55,18 @@ LIGHT_OBJECTS = 500
 
 def costly(server: Server, request: dict[str, Any]) -> bool:
     """Whether ``request`` (light by its line) is heavy by what it names, judged on the event
-    loop without reading the store: a ``view`` or ``snapshot`` of a session with more than
-    :data:`LIGHT_OBJECTS` objects, or of one this server has not cached (read from the store and
-    unpacked first, at a cost its id does not tell); a ``sessions`` listing (it reads up to
+    loop without reading the store: any request naming a session this server has not cached
+    (an ``answer``, ``prompt``, ``view``, ...: its record is read, and its scene perhaps
+    unpacked, at a cost its id does not tell); a ``view`` or ``snapshot`` of a cached session
+    with more than :data:`LIGHT_OBJECTS` objects; a ``sessions`` listing (it reads up to
     :data:`MAX_SCAN` records)."""
     if request.get("op") == "sessions":  # (reads up to MAX_SCAN records)
         return True
     sid = request.get("session")
-    if request.get("op") not in SESSION_OPS or not isinstance(sid, str):
+    if not isinstance(sid, str):
         return False
     count = server.sessions.objects(sid)
-    return count is None or count > LIGHT_OBJECTS
+    return count is None or (request.get("op") in SESSION_OPS and count > LIGHT_OBJECTS)
 
 #: The damaged records a listing has logged (each once per process), at most this many kept.
 _LOGGED: set[str] = set()

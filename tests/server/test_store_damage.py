@@ -236,3 +236,38 @@ def test_a_padded_scene_with_a_good_digest_is_refused(monkeypatch: pytest.Monkey
     bomb = _packed(text[:-1] + b" " * (60 * 2**20) + b"}")  # 60 MiB of whitespace: about 60 KB packed
     with pytest.raises(DamagedRecord, match="unpacks to over"):
         unpack_scene("s", bomb)
+
+
+# -- the re-check of review 27 -------------------------------------------------------------------
+def test_a_record_nested_past_the_parsers_depth_is_skipped_not_internal(tmp_path: Path) -> None:
+    """Before: 3,000 bytes of nested arrays made every ``sessions`` listing ``internal``
+    (RecursionError) and ``itr store check`` a traceback."""
+    store = SQLiteStore(tmp_path / "s.db")
+    server = Server(store)
+    good, bad = _start(server), _start(server)
+    store._db.execute("UPDATE sessions SET data = ? WHERE id = ?", ("[" * 100_000 + "]" * 100_000, bad))
+    reply = _ask(server, op="sessions")
+    assert [s["session"] for s in reply["sessions"]] == [good] and reply["skipped"] == 1
+    server2 = Server(store)  # (one that has not cached it)
+    assert _ask(server2, op="prompt", session=bad)["error"]["code"] == "store"
+    store.close()
+
+
+def test_a_record_naming_another_scenes_digest_is_not_taken_for_that_scene(tmp_path: Path) -> None:
+    """Before: a server that kept scene A took a record edited to name A's digest (its own packed
+    scene B kept) for A, unread, and wrote A back into it at the next answer, as sound."""
+    store = SQLiteStore(tmp_path / "s.db")
+    first = Server(store)
+    blue = {**SCENE, "objects": [{**o, "color": "blue", "shape": "circle"} for o in SCENE["objects"]]}
+    a = _start(first)
+    b = str(_ask(first, op="start", flow="thesis", scene=blue)["session"])
+    second = Server(store)
+    assert _ask(second, op="prompt", session=a).get("ok")  # the second server keeps A's scene now
+    stored = store.get(b)
+    assert stored is not None
+    record = json.loads(json.dumps(stored.record))
+    record["scene"]["digest"] = json.loads(json.dumps(store.get(a).record))["scene"]["digest"]  # type: ignore[union-attr]
+    store.put(b, record, version=stored.version)
+    reply = _ask(second, op="snapshot", session=b)
+    assert reply["error"]["code"] == "store" and "digest" in reply["error"]["message"]
+    store.close()

@@ -169,5 +169,7 @@ def test_what_a_short_line_names_may_make_it_heavy() -> None:
         assert heavy(_line(op=op, session=big), server.costly)
         assert heavy(_line(op=op, session="not-cached-here"), server.costly)
     assert heavy(_line(op="sessions"), server.costly)
-    assert not heavy(_line(op="answer", session=big, text="red"), server.costly)
+    assert not heavy(_line(op="answer", session=big, text="red"), server.costly)  # cached: the answer is cheap
+    for op in ("answer", "prompt", "close"):  # not cached here: the record is read and its scene unpacked
+        assert heavy(_line(op=op, session="not-cached-here", text="help"), server.costly)
     assert not heavy(_line(op="view", session=123), server.costly)  # answered bad_request at once

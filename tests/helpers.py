@@ -234,7 +234,7 @@ class RosNode:
 
     def kill(self, sig: int = signal.SIGKILL) -> int:
         self.proc.send_signal(sig)
-        return self.proc.wait(timeout=20)
+        return self.proc.wait(timeout=60)  # (as for itr serve: a loaded machine once took over 20 s)
 
     def restart(self) -> None:
         self.kill()

@@ -23,6 +23,8 @@ __all__ = ["LATCHED", "NODE_NAME", "TOPICS_OUT", "run"]
 NODE_NAME = "itr"
 TOPICS_OUT = ("prompt", "result", "candidates", "workload", "error")
 LATCHED = ("prompt", "result", "candidates", "workload")  # transient-local: a late subscriber gets the last one
+#: Seconds the node's spin waits at most before it looks whether it has been stopped.
+SPIN_WAKE = 0.25
 
 
 def _settings(node: Any) -> tuple[Settings, str]:
@@ -138,7 +140,7 @@ def _make_node(namespace: str, err: TextIO) -> tuple[Any, Any]:
 def run(namespace: str, ros_args: list[str], err: TextIO) -> int:
     """``itr ros``: the node under ``namespace`` until Ctrl+C or SIGTERM; 0 on a clean stop."""
     import rclpy
-    from rclpy.executors import ExternalShutdownException
+    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
     from rclpy.signals import SignalHandlerOptions
 
     # SIGINT and SIGTERM both end the spin (rclpy's handlers), so a stop closes the store cleanly
@@ -147,7 +149,13 @@ def run(namespace: str, ros_args: list[str], err: TextIO) -> int:
     node = opened = None
     try:
         node, opened = _make_node(namespace, err)
-        rclpy.spin(node)
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        # not rclpy.spin: its wait has no timeout, and a SIGTERM whose wake-up of that wait was
+        # missed left the node waiting for ever (1 stop in about 12 in the tests; a second
+        # signal ended it); woken each SPIN_WAKE s, the loop sees the context shut down
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=SPIN_WAKE)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except Exception:

@@ -16,9 +16,9 @@ from .phrases import agreeing, count_of
 from .scene import UNKNOWN, Scene, SceneObject
 from .vocabulary import BASE, locale_data, vocabulary
 
-__all__ = ["agreeing_words", "color_word", "describe", "distinct_count", "gender_of", "grid_cell", "inventory",
-           "kinds_of", "labels", "name_of", "not_there", "noun_phrase", "position", "prompt_values", "side_word",
-           "what_it_is", "where", "word"]
+__all__ = ["NOUN_ATTRIBUTES", "agreeing_words", "color_word", "describe", "distinct_count", "gender_of", "grid_cell",
+           "inventory", "kind_words", "kinds_of", "labels", "name_of", "not_there", "noun_phrase", "position",
+           "prompt_values", "side_word", "what_it_is", "where", "word"]
 
 _VOWELS = tuple("aeiouhàâäéèêëîïôöùûüœ")
 
@@ -92,10 +92,22 @@ def _plural(word: str, locale: str) -> str:
     return word
 
 
+#: The attributes an object is called by, first first: its category, else its shape.
+NOUN_ATTRIBUTES = ("category", "shape")
+
+
+def kind_words(scene: Scene, ids: Sequence[int], locale: str = BASE) -> tuple[str, ...]:
+    """What the objects ``ids`` are called, once each, most common first ("mug", "plate"; a
+    scene without categories: "square", "circle"): what "what kind of thing?" may be told."""
+    counts = Counter(_kind_key(scene.by_id(i)) for i in ids)
+    first = {_kind_key(scene.by_id(i)): scene.by_id(i) for i in reversed(ids)}
+    return tuple(_noun(first[k], locale, 1)[0] for k, _ in counts.most_common())
+
+
 def _noun(obj: SceneObject, locale: str, n: int) -> tuple[str, str]:
     """What the object is called (its category, else its shape, else "object") and its gender."""
     say = _say(locale)
-    for attribute in ("category", "shape"):
+    for attribute in NOUN_ATTRIBUTES:
         value = obj.attribute(attribute)
         if value == UNKNOWN:
             continue

@@ -152,3 +152,14 @@ def test_a_flows_words_per_locale_and_from_a_file_beside_it(tmp_path: Path) -> N
     flow.write_text(text.replace("vocabulary: words.yaml", "vocabulary: ../words.yaml"))
     with pytest.raises(FlowError, match="outside this flow's folder"):
         Engine.from_yaml(str(flow))
+
+
+def test_the_kind_question_on_a_scene_without_categories_says_what_it_can_take() -> None:
+    """Objects without a category are called by their shape ("I see squares, circles and
+    rectangles"), so the reprompt lists those, not nothing (before: "I can take: .")."""
+    session = Engine.from_yaml("kitchen").start(Scene.load(SCENES / "figure6.json"))
+    assert session.prompt.known == ("square", "circle", "rectangle")
+    reprompt = session.answer("blah")
+    assert "I can take: square, circle, rectangle." in reprompt.text
+    kitchen = Engine.from_yaml("kitchen").start(Scene.load(SCENES / "kitchen_02.json"))
+    assert kitchen.prompt.known == ("mug", "pan", "plate", "spoon")  # the categories, as before

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 from ..answers import hear
 from ..attributes import check_name, ordered_values
-from ..descriptions import gender_of, name_of
+from ..descriptions import NOUN_ATTRIBUTES, gender_of, kind_words, name_of
 from ..errors import SceneError
 from ..flow.spec import KindOptions
 from ..phrases import ask
@@ -113,8 +113,11 @@ class AttributeKind(InquiryKind):
         return ctx.scene.ids if state.own(AttributeOptions).scope == "scene" else ctx.narrowing.candidates
 
     def question(self, ctx: Context, state: StateSpec) -> Question:
-        values = self.present(ctx.scene, self._pool(ctx, state)) or list(vocabulary().closed(self.attribute) or ())
+        pool = self._pool(ctx, state)
+        values = self.present(ctx.scene, pool) or list(vocabulary().closed(self.attribute) or ())
         words = tuple(name_of(self.attribute, v, ctx.locale) for v in values)
+        if not words and self.attribute == NOUN_ATTRIBUTES[0]:  # objects without a category are called by their shape
+            words = kind_words(ctx.scene, pool, ctx.locale)
         gender = gender_of([ctx.scene.by_id(i) for i in ctx.narrowing.candidates], ctx.locale)
         return Question(placeholders={"question": ask(ctx.locale, self.attribute, gender)},
                         known=", ".join(words), words=words)

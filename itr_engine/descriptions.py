@@ -96,12 +96,14 @@ def _plural(word: str, locale: str) -> str:
 NOUN_ATTRIBUTES = ("category", "shape")
 
 
-def kind_words(scene: Scene, ids: Sequence[int], locale: str = BASE) -> tuple[str, ...]:
-    """What the objects ``ids`` are called, once each, most common first ("mug", "plate"; a
-    scene without categories: "square", "circle"): what "what kind of thing?" may be told."""
-    counts = Counter(_kind_key(scene.by_id(i)) for i in ids)
-    first = {_kind_key(scene.by_id(i)): scene.by_id(i) for i in reversed(ids)}
-    return tuple(_noun(first[k], locale, 1)[0] for k, _ in counts.most_common())
+def kind_words(scene: Scene, ids: Sequence[int], locale: str = BASE, n: int = 1) -> tuple[str, ...]:
+    """What the objects ``ids`` are called (``n``: as one, or as several), once each, most common
+    first ("mug", "plate"; a scene without categories: "square", "circle"): what "what kind of
+    thing?" may be told."""
+    objects = [scene.by_id(i) for i in ids]
+    counts = Counter(_kind_key(o) for o in objects)
+    first = {_kind_key(o): o for o in reversed(objects)}
+    return tuple(_noun(first[k], locale, n)[0] for k, _ in counts.most_common())
 
 
 def _noun(obj: SceneObject, locale: str, n: int) -> tuple[str, str]:
@@ -237,9 +239,7 @@ def inventory(scene: Scene, ids: list[int] | None = None, locale: str = BASE) ->
 def kinds_of(scene: Scene, locale: str = BASE) -> str:
     """What kinds of thing the scene holds, most common first: "plates, mugs and forks"."""
     def make() -> str:
-        counts = Counter(_kind_key(o) for o in scene.objects)
-        first = {_kind_key(o): o for o in reversed(scene.objects)}
-        names = [_noun(first[k], locale, 2)[0] for k, _ in counts.most_common()]
+        names = kind_words(scene, scene.ids, locale, 2)
         return names[0] if len(names) == 1 else f"{', '.join(names[:-1])} {word('and', locale)} {names[-1]}"
 
     return scene.derived(("kinds_of", locale), make)

@@ -18,6 +18,7 @@ import subprocess
 import sys
 import threading
 import time
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -166,14 +167,15 @@ class NodeClient:
         return bool(reply.success), str(reply.message)
 
     def start_on(self, bgr: Any, stamp: tuple[int, int], detections: str | None = None, *,
-                 then: tuple[Any, tuple[int, int]] | None = None, within: float = 15.0
+                 then: tuple[Any, tuple[int, int]] | None = None, within: float = 60.0
                  ) -> tuple[dict[str, Any], dict[str, Any], float]:
         """Publish ``bgr`` stamped ``stamp`` (then the frame ``then``, if given) and ``detections``,
         and start a dialogue: its workload, first prompt, and the seconds from the publishing to
         the prompt. A frame goes best-effort and ``start`` is another channel, so the start is
         checked (by the workload's ``frame_stamp``) to have used this very frame, and the
-        detections if any, and is made again if not."""
+        detections if any, and is made again if not; a failure says what each try got."""
         end = time.monotonic() + within
+        tries: list[str] = []
         while time.monotonic() < end:
             t0 = time.perf_counter()
             self.frame(bgr, stamp)
@@ -188,13 +190,18 @@ class NodeClient:
                 detected = any(o["detection_id"] is not None for o in work["objects"])
                 if work["frame_stamp"] == list(stamp) and detected == (detections is not None):
                     return work, prompt, arrived - t0
+                tries.append(f"frame {work['frame_stamp']}, detections {detected}")
                 self.call("cancel")
                 self.next("result")
                 self.drain()
             elif "no camera frame" not in why:
                 raise ItrError(f"start: {why}")
+            else:
+                tries.append("no frame")
             time.sleep(0.05)
-        raise ItrError(f"the node never started on the frame stamped {stamp} within {within:g} s")
+        seen = "; ".join(f"{n} x {t}" for t, n in Counter(tries).most_common(4))
+        raise ItrError(f"the node never started on the frame stamped {stamp} within {within:g} s "
+                       f"({len(tries)} tries: {seen})")
 
     # -- out ----------------------------------------------------------------------------------
     def next(self, topic: str, timeout: float = 20.0) -> dict[str, Any]:

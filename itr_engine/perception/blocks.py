@@ -11,8 +11,9 @@
    (or the surface's own spread, on a textured table); a pixel only darker than the
    surface, with the same chroma, is a shadow and is not counted.
 3. Each blob's pixels are named against the palette as seen (dividing by a surface's
-   colour would tint them); blobs of two colours are split along the colours; a blob of
-   one colour that no shape fits is split at the necks of its distance transform
+   colour would tint them); blobs of two colours are split along the colours, unless the
+   pieces' union is convex and they are no blocks by themselves (:mod:`.grouping`: a ball of
+   panels is one object); a blob of one colour that no shape fits is split at the necks of its distance transform
    (watershed). A shapeless sliver at the frame is a surface's edge and is dropped.
 4. Shape from contour geometry (:mod:`.shapes`; a ragged brick by its hull's rectangle),
    colour from the median of the blob (:mod:`.palette`), α from contacts (:mod:`.regions`).
@@ -28,6 +29,7 @@ import numpy as np
 
 from ..scene import Scene, SceneObject
 from .colorspace import linear_to_srgb, srgb_to_linear, to_lab
+from .grouping import panel_alternatives, regroup
 from .image import load_frame
 from .palette import Palette, palette
 from .regions import MIN_OBJECT_FRACTION, alpha_from_labels, object_from_mask
@@ -240,6 +242,7 @@ class BlocksPerceiver:
         light = srgb_to_linear(brightest[::-1].astype(np.float32))
         labels = np.zeros((h, w), np.int32)
         found: list[tuple[np.ndarray, int, int, ShapeFit, np.ndarray]] = []  # (crop mask, x, y, shape, colours)
+        mains: list[tuple[np.ndarray, dict[int, float]]] = []  # where each object's colour is sampled, its colours
         inseparable: set[int] = set()
         n, cc, stats, _ = cv2.connectedComponentsWithStats(mask.astype(np.uint8), connectivity=8)
         for k in range(1, n):
@@ -256,12 +259,13 @@ class BlocksPerceiver:
             norm = smooth[sl]  # named as seen: dividing by a surface's colour would tint it
             names = np.zeros((bh, bw), np.int32)
             names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
-            for part, shaped, cores in self._objects(comp, names, norm, min_px):
+            for part, shaped, cores, main, shares in self._objects(comp, names, norm, min_px):
                 if not shaped.sure and _at_border(part, x, y, w, h) and _elongated(part):
                     continue  # a shapeless sliver at the frame: a surface's edge, not an object
                 if cast_shadow(part, (x, y), smooth, mask, light):
                     continue  # the surface next to it, in shadow: its hue, less light
                 found.append((part, x, y, shaped, norm))
+                mains.append((main, shares))
                 labels[sl][part] = len(found)
                 if not shaped.sure and cores > 1:
                     inseparable.add(len(found))
@@ -271,11 +275,13 @@ class BlocksPerceiver:
         objects = []
         # how bright and which light the scene is under: the brightest pixels and the objects' colours say
         gain = np.float32(pal.exposure(brightest))
-        samples = [linear_to_srgb(srgb_to_linear(_sample(part, crop)) * gain) for part, _, _, _, crop in found]
+        samples = [linear_to_srgb(srgb_to_linear(_sample(main, crop)) * gain) for (_, _, _, _, crop), (main, _)
+                   in zip(found, mains, strict=True)]
         weights = pal.light_weights(brightest, np.array(samples, np.float32).reshape(-1, 3))
         for idx, ((part, x, y, shaped, _), alpha, rgb) in enumerate(zip(found, alphas, samples, strict=True),
                                                                      start=1):
             color, maybe = pal.reading(rgb, weights)
+            maybe = panel_alternatives(color, maybe, {pal.names[k]: v for k, v in mains[idx - 1][1].items()})
             obj = object_from_mask(part, id=idx, shape=shaped.shape, color=color, alpha=alpha, scale=scale,
                                    offset=(x, y))
             unsure = {k: v for k, v in (("color", maybe), ("shape", shape_alternatives(shaped))) if len(v) > 1}
@@ -283,25 +289,30 @@ class BlocksPerceiver:
         return _reading_order(objects, full_w, full_h)
 
     def _objects(self, comp: np.ndarray, names: np.ndarray, norm: np.ndarray,
-                 min_px: int) -> list[tuple[np.ndarray, ShapeFit, int]]:
-        """The objects in one blob: (mask, its shape fit, distance-transform cores found); a
-        piece of one colour that no shape fits is cut along its seams (``names``: each pixel's
-        colour name), else at its necks, if its parts fit shapes better."""
+                 min_px: int) -> list[tuple[np.ndarray, ShapeFit, int, np.ndarray, dict[int, float]]]:
+        """The objects in one blob: (mask, its shape fit, distance-transform cores found, the mask
+        its colour is sampled from, the share of each colour name in it when several). Colour
+        pieces are joined where they are one object by geometry (:mod:`.grouping`); a piece of
+        one colour that no shape fits is cut along its seams (``names``: each pixel's colour
+        name), else at its necks, if its parts fit shapes better."""
         out = []
         weight = (self.colors or palette()).lightness_weight
-        for piece in _merge_alike(split_by_color(names, comp, min_px), norm, self.split_distance, weight):
+        pieces = _merge_alike(split_by_color(names, comp, min_px), norm, self.split_distance, weight)
+        for group in regroup(pieces, names, min_px):
+            piece = group.mask
             if not _solid(piece):
                 continue
             fit = fit_shape(largest_contour(piece))
             parts, cores = [piece], 1
-            if fit.fill < MIN_FILL + 0.08 and piece.sum() >= 2 * min_px:
+            if not group.shares and fit.fill < MIN_FILL + 0.08 and piece.sum() >= 2 * min_px:
                 necks, cores = split_by_necks(piece, min_px)
                 parts = _if_better(piece, necks, fit)
                 if len(parts) == 1:
                     parts = _if_better(piece, split_by_seams(piece, names, min_px), fit, seams=True)
             for part in parts:
                 if part.sum() >= min_px and (len(parts) == 1 or _solid(part)):
-                    out.append((part, fit if len(parts) == 1 else fit_shape(largest_contour(part)), cores))
+                    shaped = fit if len(parts) == 1 else fit_shape(largest_contour(part))
+                    out.append((part, shaped, cores, group.main if len(parts) == 1 else part, group.shares))
         return out
 
     def _foreground(self, lab: np.ndarray, lab_bg: np.ndarray, size: tuple[int, int]) -> np.ndarray:

@@ -92,14 +92,16 @@ def test_the_development_photos_are_reported_not_hidden() -> None:
     photos before that round: 6 of 14 found, 6 colours, 4 shapes; with the nine photos added in
     the third round, before its changes: 39 of 54 found, 35 colours, 21 shapes, 36 false objects;
     with CIE94 colour differences 41, 36, 21, 35; with the hands of two frames boxed, 30 false;
-    with cast shadows on coloured surfaces told apart, 28 false (docs/perception-photos.md)."""
+    with cast shadows on coloured surfaces told apart, 28 false; with plain L*a*b* distances
+    again 39, 35, 21, 29; with colour pieces joined where their union is convex (a ball of
+    panels, a highlight, a reflection along a brick) 39, 35, 22, 22 (docs/perception-photos.md)."""
     r = bench_photos(PHOTOS2 / "dev.yaml", backends=["blocks"], dialogue=False)["blocks"]
     assert r["bricks"] == 54
     first = [r["images"][name] for name in ("tr_three_bricks_black.jpg", "tangram_bateau_4_right.jpg",
                                             "tangram_cygne_23_left.jpg")]
     assert sum(s["found"] for s in first) >= 9 and sum(s["shape_ok"] for s in first) >= 8
-    assert r["found"] >= 39 and r["color_ok"] >= 35 and r["shape_ok"] >= 21
-    assert r["false_positives"] <= 29
+    assert r["found"] >= 39 and r["color_ok"] >= 35 and r["shape_ok"] >= 22
+    assert r["false_positives"] <= 22
 
 
 def test_with_cie94_differences_a_dark_or_greyish_colour_is_named_by_its_hue_not_brown() -> None:

@@ -1,0 +1,161 @@
+"""Pieces of one blob that are one object: geometry first, colour second.
+
+The colour split (:func:`.splits.split_by_color`) cuts a blob wherever its pixels take
+different names. That is right for blocks of different colours side by side, each a good
+block shape; it is wrong for one object of several colours (a ball of red, yellow and blue
+panels) and for one object under uneven light or with what clings to its outline (a
+highlight on a ball, a reflection or a contact shadow along a brick), whose pieces are lunes,
+crescents and strips. A colour boundary is taken for a cut between two objects only where it
+is also a cut of the blob's geometry (the union of the pieces is not convex: a concavity of
+its outline, as where two balls meet) or where the pieces are blocks by themselves: two good
+block shapes (a square against a rectangle: a convex union, still two bricks), or a good
+block shape and a body beside it, not a strip along it (a disc lying over another one, whose
+crescent shows). Pieces joined so are one object; its colour is that of its largest colour,
+the others its alternatives by their share of it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from .shapes import MIN_FILL, fit_shape
+from .splits import largest_contour
+
+__all__ = ["Group", "panel_alternatives", "regroup"]
+
+MAX_PIECES = 8  # a blob of more colour pieces than this is left as the colours cut it
+CONVEX = 0.12  # a union whose concavities are no deeper than this (of its radius) is convex: no cut
+RIM = 0.3  # a strip at most this share of a block's thickness along it is part of it
+ALSO_SHARE = 0.15  # another colour holding this share of an object is one of its alternatives
+_TOUCH = np.ones((5, 5), np.uint8)  # pieces within 2 px of each other touch
+_BODY = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9))  # strands thinner than this are no body
+
+
+@dataclass
+class Group:
+    """An object of one or more colour pieces: its mask, the mask of its main colour (where its
+    colour is sampled) and the share of the object each colour name holds."""
+
+    mask: np.ndarray
+    main: np.ndarray
+    shares: dict[int, float]
+
+
+def _good(piece: np.ndarray, min_piece: int) -> bool:
+    """A piece that is a block by itself: of reasonable size, a shape its outline surely fits."""
+    if float(piece.sum()) < 2 * min_piece or _concavity(piece) > CONVEX:
+        return False
+    fit = fit_shape(largest_contour(piece))
+    return fit.sure and fit.fill >= MIN_FILL
+
+
+def _concavity(mask: np.ndarray) -> float:
+    """How deep the deepest concavity of the body of ``mask`` is, over the radius of a disc of
+    its area: 0 for a convex body, about 0.7 for two balls side by side (its thin strands, a
+    string or a rim, are opened away first: they are no concavity of the body)."""
+    body = cv2.morphologyEx(mask.astype(np.uint8), cv2.MORPH_OPEN, _BODY)
+    if cv2.connectedComponents(body, connectivity=8)[0] != 2:
+        return 1.0  # nothing left, or not one body
+    contour = largest_contour(body.astype(bool))
+    hull = cv2.convexHull(contour, returnPoints=False)
+    if len(contour) < 4 or len(hull) < 3:
+        return 0.0
+    try:
+        defects = cv2.convexityDefects(contour, hull)
+    except cv2.error:  # a self-touching outline: no reliable defects
+        return 1.0
+    depth = 0.0 if defects is None else float(defects.reshape(-1, 4)[:, 3].max()) / 256.0
+    return depth / max(float(np.sqrt(body.sum() / np.pi)), 1.0)
+
+
+def regroup(pieces: list[np.ndarray], names: np.ndarray, min_piece: int) -> list[Group]:
+    """Join touching colour pieces of a blob (``names``: each pixel's colour name) whose union
+    is convex and that may be one object by what they are (:func:`_may_join`): the largest
+    such set first, again on the pieces left, until no set joins (at most ``MAX_PIECES``)."""
+    if len(pieces) < 2 or len(pieces) > MAX_PIECES:
+        return [_group(p, [p], names) for p in pieces]
+    good = [_good(p, min_piece) for p in pieces]
+    thick = [float(cv2.distanceTransform(p.astype(np.uint8), cv2.DIST_L2, 3).max()) for p in pieces]
+    grown = [cv2.dilate(p.astype(np.uint8), _TOUCH).astype(bool) for p in pieces]
+    touch = [{j for j in range(len(pieces)) if j != i and bool((grown[i] & pieces[j]).any())}
+             for i in range(len(pieces))]
+    left = set(range(len(pieces)))
+    out = []
+    while True:
+        best: tuple[float, float, tuple[int, ...]] | None = None
+        for members in _connected_sets(sorted(left), touch):
+            if not _may_join(members, good, thick):
+                continue
+            union = np.logical_or.reduce([pieces[i] for i in members])
+            dent = _concavity(union)
+            if dent <= CONVEX and (best is None or (float(union.sum()), -dent) > best[:2]):
+                best = (float(union.sum()), -dent, members)
+        if best is None:
+            break
+        members = best[2]
+        out.append(_group(np.logical_or.reduce([pieces[i] for i in members]), [pieces[i] for i in members], names))
+        left -= set(members)
+    return out + [_group(pieces[i], [pieces[i]], names) for i in sorted(left)]
+
+
+def _may_join(members: tuple[int, ...], good: list[bool], thick: list[float]) -> bool:
+    """Whether pieces may be one object by what they are: at most one good block shape among
+    them, and then the others only strips along it (its rim, a reflection, a contact shadow:
+    ``thick``, each piece's greatest inner distance, at most ``RIM`` of the block's), not a
+    body beside it, as a block partly behind it shows."""
+    whole = [i for i in members if good[i]]
+    if not whole:
+        return True
+    return len(whole) == 1 and all(thick[i] <= RIM * thick[whole[0]] for i in members if i != whole[0])
+
+
+def _connected_sets(items: list[int], touch: list[set[int]]) -> list[tuple[int, ...]]:
+    """Every set of two or more of ``items`` that touch each other in a chain."""
+    out = []
+    for bits in range(1, 1 << len(items)):
+        members = tuple(items[k] for k in range(len(items)) if bits >> k & 1)
+        if len(members) < 2:
+            continue
+        seen, todo = {members[0]}, [members[0]]
+        while todo:
+            for j in touch[todo.pop()] & set(members) - seen:
+                seen.add(j)
+                todo.append(j)
+        if len(seen) == len(members):
+            out.append(members)
+    return out
+
+
+def _group(mask: np.ndarray, pieces: list[np.ndarray], names: np.ndarray) -> Group:
+    """The object of ``pieces`` (their union ``mask``): sampled where its largest colour is."""
+    if len(pieces) == 1:
+        return Group(mask, mask, {})
+    areas: dict[int, float] = {}
+    own: dict[int, np.ndarray] = {}
+    for p in pieces:
+        name = int(np.bincount(names[p]).argmax())
+        areas[name] = areas.get(name, 0.0) + float(p.sum())
+        own[name] = own[name] | p if name in own else p
+    total = sum(areas.values())
+    main = max(areas, key=lambda k: areas[k])
+    return Group(mask, own[main], {k: a / total for k, a in areas.items() if a / total >= ALSO_SHARE})
+
+
+def panel_alternatives(color: str, maybe: dict[str, float], shares: dict[str, float]) -> dict[str, float]:
+    """The colour alternatives of an object of several colours (``shares``: each colour name's
+    share of it, :attr:`Group.shares` by name; ``color`` and ``maybe``: its main colour's
+    reading): the reading's names for the main colour's share, each other colour by its share
+    (a ball of red, yellow and blue panels is red, maybe yellow or blue). One colour: ``maybe``."""
+    if not shares:
+        return maybe
+    top = max(shares, key=lambda k: shares[k])
+    out = {n: p * shares[top] for n, p in (maybe or {color: 1.0}).items()}
+    for name, share in shares.items():
+        if name != top:
+            out[name] = out.get(name, 0.0) + share
+    ranked = sorted(out.items(), key=lambda kv: -kv[1])
+    return {n: math.floor(p * 1000) / 1000 for n, p in ranked} if len(ranked) > 1 else {}

@@ -298,7 +298,7 @@ class BlocksPerceiver:
         out = []
         weight = (self.colors or palette()).lightness_weight
         pieces = _merge_alike(split_by_color(names, comp, min_px), norm, self.split_distance, weight)
-        for group in regroup(pieces, names, min_px):
+        for group in regroup(pieces, names, min_px, norm):
             piece = group.mask
             if not _solid(piece):
                 continue

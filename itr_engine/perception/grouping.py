@@ -22,6 +22,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from .colorspace import linear_table
+from .shadows import chromatic
 from .shapes import MIN_FILL, fit_shape
 from .splits import largest_contour
 
@@ -29,6 +31,9 @@ __all__ = ["Group", "panel_alternatives", "regroup"]
 
 MAX_PIECES = 8  # a blob of more colour pieces than this is left as the colours cut it
 CONVEX = 0.12  # a union whose concavities are no deeper than this (of its radius) is convex: no cut
+HUE_APART = 30.0  # degrees: a cut through one colour piece parts two hues, one object's lit and shaded sides have one
+HUED = 0.1  # a chromaticity this far from neutral has a hue
+NEUTRAL = np.full(3, 1.0 / 3.0)
 RIM = 0.3  # a strip at most this share of a block's thickness along it is part of it
 ALSO_SHARE = 0.15  # another colour holding this share of an object is one of its alternatives
 _TOUCH = np.ones((5, 5), np.uint8)  # pieces within 2 px of each other touch
@@ -72,12 +77,26 @@ def _concavity(mask: np.ndarray) -> float:
     return depth / max(float(np.sqrt(body.sum() / np.pi)), 1.0)
 
 
-def regroup(pieces: list[np.ndarray], names: np.ndarray, min_piece: int) -> list[Group]:
+def regroup(pieces: list[np.ndarray], names: np.ndarray, min_piece: int, image: np.ndarray) -> list[Group]:
     """Join touching colour pieces of a blob (``names``: each pixel's colour name) whose union
     is convex and that may be one object by what they are (:func:`_may_join`): the largest
-    such set first, again on the pieces left, until no set joins (at most ``MAX_PIECES``)."""
-    if len(pieces) < 2 or len(pieces) > MAX_PIECES:
+    such set first, again on the pieces left, until no set joins (at most ``MAX_PIECES``).
+    Then a piece left alone that is not convex is cut at its necks, where one colour ran over
+    two objects, and its parts may join the pieces left as before."""
+    if len(pieces) < 2:
         return [_group(p, [p], names) for p in pieces]
+    joined, left = _join(pieces, min_piece)
+    cut = [part for p in left for part in _convex_parts(p, min_piece, image)]
+    if len(cut) > len(left):
+        more, left = _join(cut, min_piece)
+        joined += more
+    return [_group(np.logical_or.reduce(g), g, names) for g in joined] + [_group(p, [p], names) for p in left]
+
+
+def _join(pieces: list[np.ndarray], min_piece: int) -> tuple[list[list[np.ndarray]], list[np.ndarray]]:
+    """The sets of pieces joined (see :func:`regroup`), and the pieces left alone."""
+    if len(pieces) < 2 or len(pieces) > MAX_PIECES:
+        return [], pieces
     good = [_good(p, min_piece) for p in pieces]
     thick = [float(cv2.distanceTransform(p.astype(np.uint8), cv2.DIST_L2, 3).max()) for p in pieces]
     grown = [cv2.dilate(p.astype(np.uint8), _TOUCH).astype(bool) for p in pieces]
@@ -96,10 +115,60 @@ def regroup(pieces: list[np.ndarray], names: np.ndarray, min_piece: int) -> list
                 best = (float(union.sum()), -dent, members)
         if best is None:
             break
-        members = best[2]
-        out.append(_group(np.logical_or.reduce([pieces[i] for i in members]), [pieces[i] for i in members], names))
-        left -= set(members)
-    return out + [_group(pieces[i], [pieces[i]], names) for i in sorted(left)]
+        out.append([pieces[i] for i in best[2]])
+        left -= set(best[2])
+    return out, [pieces[i] for i in sorted(left)]
+
+
+def _convex_parts(piece: np.ndarray, min_piece: int, image: np.ndarray) -> list[np.ndarray]:
+    """A colour piece that is not convex cut in two along the straight line between two of
+    its deepest concavities, if both parts fit their shapes at least as well as the piece did
+    (the best such cut): one colour may run over two objects (the dark face of a prism and a
+    navy cube beside it), and they are the units to join."""
+    if float(piece.sum()) < 2 * min_piece or _concavity(piece) <= CONVEX:
+        return [piece]
+    contour = largest_contour(piece)
+    try:
+        defects = cv2.convexityDefects(contour, cv2.convexHull(contour, returnPoints=False))
+    except cv2.error:  # a self-touching outline
+        return [piece]
+    if defects is None:
+        return [piece]
+    radius = float(np.sqrt(piece.sum() / np.pi))
+    deep = sorted((d for d in defects.reshape(-1, 4) if d[3] / 256.0 > CONVEX * radius), key=lambda d: -d[3])[:4]
+    best, out = fit_shape(contour).fill, [piece]
+    for i in range(len(deep)):
+        for j in range(i + 1, len(deep)):
+            cut = piece.astype(np.uint8)
+            a, b = contour[deep[i][2]][0], contour[deep[j][2]][0]
+            cv2.line(cut, (int(a[0]), int(a[1])), (int(b[0]), int(b[1])), 0, 2)
+            n, cc, stats, _ = cv2.connectedComponentsWithStats(cut, connectivity=4)
+            parts = [cc == k for k in range(1, n) if stats[k, cv2.CC_STAT_AREA] >= min_piece]
+            if len(parts) != 2 or any(p.sum() < 2 * min_piece or _concavity(p) > 2 * CONVEX for p in parts) or \
+                    _hue_apart(image, parts) < HUE_APART:
+                continue
+            fill = min(fit_shape(largest_contour(p)).fill for p in parts)
+            if fill >= best:
+                best, out = fill, [p | (piece & ~(parts[0] | parts[1]) & _near(p)) for p in parts]
+    return out
+
+
+def _hue_apart(image: np.ndarray, parts: list[np.ndarray]) -> float:
+    """How far apart in hue (degrees) two parts of ``image`` (BGR) are: the angle between their
+    median chromaticities (normalised rgb in linear light, from neutral), which the amount of
+    light leaves alone; 0 when either has next to no hue (a grey, a black)."""
+    table = linear_table()
+    a, b = (chromatic(np.median(table[image[p]], axis=0), NEUTRAL) for p in parts)
+    na, nb = float(np.linalg.norm(a)), float(np.linalg.norm(b))
+    if min(na, nb) < HUED:
+        return 0.0
+    return float(np.degrees(np.arccos(np.clip(a @ b / (na * nb), -1.0, 1.0))))
+
+
+def _near(part: np.ndarray) -> np.ndarray:
+    """Pixels within 2 px of ``part`` (to give the cut line back to the parts)."""
+    out: np.ndarray = cv2.dilate(part.astype(np.uint8), _TOUCH).astype(bool)
+    return out
 
 
 def _may_join(members: tuple[int, ...], good: list[bool], thick: list[float]) -> bool:

@@ -15,7 +15,7 @@ import numpy as np
 
 from .colorspace import linear_table
 
-__all__ = ["cast_shadow"]
+__all__ = ["cast_shadow", "chromatic"]
 
 RING = 6  # px: the surface next to a blob is a ring this wide around it
 SHADOW_LIGHT = 0.7  # a blob with less than this share of the light of the surface next to it ...
@@ -58,7 +58,7 @@ def cast_shadow(part: np.ndarray, at: tuple[int, int], image: np.ndarray, mask: 
 
 def _same_chromaticity(inside: np.ndarray, around: np.ndarray, white: np.ndarray) -> bool:
     """The shadow's chromaticity test with ``white`` taken for neutral."""
-    a, b = _chromatic(inside, white), _chromatic(around, white)
+    a, b = chromatic(inside, white), chromatic(around, white)
     sat_in, sat_out = float(np.linalg.norm(a)), float(np.linalg.norm(b))
     if sat_out < SHADOW_SURFACE_SAT or not SHADOW_SAT[0] <= sat_in / sat_out <= SHADOW_SAT[1]:
         return False
@@ -72,7 +72,7 @@ def _chromaticity(linear_bgr: np.ndarray) -> np.ndarray:
     return out
 
 
-def _chromatic(linear_bgr: np.ndarray, white: np.ndarray) -> np.ndarray:
+def chromatic(linear_bgr: np.ndarray, white: np.ndarray) -> np.ndarray:
     """A colour's normalised rgb chromaticity as an offset from the light's, in the chromatic plane."""
     b, g, r = _chromaticity(linear_bgr) - white
     return np.array([r - g, (2 * b - r - g) / np.sqrt(3)], np.float64)

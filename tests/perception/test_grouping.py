@@ -4,11 +4,14 @@ are good block shapes by themselves."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import cv2
 import numpy as np
 
 from itr_engine.perception.blocks import BlocksPerceiver
 
+PHOTOS2 = Path(__file__).resolve().parents[1] / "data" / "photos2"
 TABLE = (170, 175, 178)  # BGR: a light grey table
 RED, YELLOW, BLUE = (30, 30, 200), (40, 210, 230), (190, 80, 30)
 
@@ -60,3 +63,16 @@ def test_blocks_of_two_colours_side_by_side_stay_two() -> None:
     found = BlocksPerceiver().perceive(img).objects
     assert sorted(o.color for o in found) == ["pink", "yellow"]
     assert next(o.shape for o in found if o.color == "yellow") == "circle"
+
+
+def test_one_colour_over_two_objects_is_cut_at_its_concavities() -> None:
+    """iitp_prisms_cube (development half): the navy cube and the shaded face of the yellow prism
+    behind it are both dark, one colour piece, which no neck of its distance transform parts;
+    the straight cut between its two deepest concavities parts two hues (navy, dark yellow),
+    and the cube is an object of its own (before: one 344 x 374 px 'black' blob of both)."""
+    img = cv2.imread(str(PHOTOS2 / "iitp_prisms_cube.jpg"))
+    holding = [o for o in BlocksPerceiver().perceive(img).objects
+               if o.bbox[0] <= 575 < o.bbox[0] + o.bbox[2] and o.bbox[1] <= 400 < o.bbox[1] + o.bbox[3]]
+    assert len(holding) == 1
+    x, _, w, _ = holding[0].bbox
+    assert x >= 420 and w <= 300  # the cube spans x 435-705 px

@@ -111,7 +111,7 @@ def _join(pieces: list[np.ndarray], min_piece: int) -> tuple[list[list[np.ndarra
                 continue
             union = np.logical_or.reduce([pieces[i] for i in members])
             dent = _concavity(union)
-            if dent <= CONVEX and (best is None or (float(union.sum()), -dent) > best[:2]):
+            if dent <= _dent_allowed(members, good, thick) and (best is None or (float(union.sum()), -dent) > best[:2]):
                 best = (float(union.sum()), -dent, members)
         if best is None:
             break
@@ -180,6 +180,17 @@ def _may_join(members: tuple[int, ...], good: list[bool], thick: list[float]) ->
     if not whole:
         return True
     return len(whole) == 1 and all(thick[i] <= RIM * thick[whole[0]] for i in members if i != whole[0])
+
+
+def _dent_allowed(members: tuple[int, ...], good: list[bool], thick: list[float]) -> float:
+    """How deep a concavity the union of ``members`` may have and still be one object:
+    ``CONVEX``; twice that for a ragged body no shape surely fits (a ball of wool) with only
+    strips along it (its contact shadows, at most ``RIM`` of its thickness), whose meeting
+    with its outline is as ragged as the outline is. A good block shape has an outline that
+    is known, and a sliver beside it that bends its union is a block partly under it."""
+    big = max(members, key=lambda i: thick[i])
+    strips = not good[big] and all(thick[i] <= RIM * thick[big] for i in members if i != big)
+    return 2 * CONVEX if strips else CONVEX
 
 
 def _connected_sets(items: list[int], touch: list[set[int]]) -> list[tuple[int, ...]]:

@@ -76,3 +76,13 @@ def test_one_colour_over_two_objects_is_cut_at_its_concavities() -> None:
     assert len(holding) == 1
     x, _, w, _ = holding[0].bbox
     assert x >= 420 and w <= 300  # the cube spans x 435-705 px
+
+
+def test_the_contact_shadows_along_a_ragged_ball_are_part_of_it() -> None:
+    """iitp_wool_sphere (development half): the yellow ball of wool on a grey cloth, whose
+    ragged outline fits no shape surely, has dark strips of contact shadow along its foot (at
+    most 0.3 of its thickness); with them its union is nearly convex (a dent of 0.12-0.24 of
+    its radius), and they are part of it (before: two 'brown' objects beneath it)."""
+    img = cv2.imread(str(PHOTOS2 / "iitp_wool_sphere.jpg"))
+    right = [o for o in BlocksPerceiver().perceive(img).objects if o.center[0] > 480]
+    assert [o.color for o in right] == ["yellow"]

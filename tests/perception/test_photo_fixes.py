@@ -95,14 +95,15 @@ def test_the_development_photos_are_reported_not_hidden() -> None:
     with cast shadows on coloured surfaces told apart, 28 false; with plain L*a*b* distances
     again 39, 35, 21, 29; with colour pieces joined where their union is convex (a ball of
     panels, a highlight, a reflection along a brick) 39, 35, 22, 22; with one colour over two
-    objects cut at its concavities 40, 35, 23, 22 (docs/perception-photos.md)."""
+    objects cut at its concavities 40, 35, 23, 22; with contact shadows along a ragged body
+    part of it 40, 35, 24, 19 (docs/perception-photos.md)."""
     r = bench_photos(PHOTOS2 / "dev.yaml", backends=["blocks"], dialogue=False)["blocks"]
     assert r["bricks"] == 54
     first = [r["images"][name] for name in ("tr_three_bricks_black.jpg", "tangram_bateau_4_right.jpg",
                                             "tangram_cygne_23_left.jpg")]
     assert sum(s["found"] for s in first) >= 9 and sum(s["shape_ok"] for s in first) >= 8
-    assert r["found"] >= 40 and r["color_ok"] >= 35 and r["shape_ok"] >= 23
-    assert r["false_positives"] <= 22
+    assert r["found"] >= 40 and r["color_ok"] >= 35 and r["shape_ok"] >= 24
+    assert r["false_positives"] <= 19
 
 
 def test_with_cie94_differences_a_dark_or_greyish_colour_is_named_by_its_hue_not_brown() -> None:

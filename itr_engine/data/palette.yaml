@@ -27,6 +27,18 @@ lightness_weight: 0.45
 # dialogue asks by (tests/perception/test_photo_fixes.py keeps the option working).
 difference: {chroma: 0.0, hue: 0.0}
 neutral_chroma: 16
+# A colour name needs its hue: a prototype more than `hue_gate` degrees of hue (a*b*) away from
+# a colour cannot name it (every hue has a prototype within about 40 degrees). Without it the
+# near-neutral reddish brown [85, 55, 60] (chroma 14) was the nearest prototype of every dark
+# weakly coloured colour of any hue: a LEGO black (L* 16, chroma 9, hue 250, bluish) and a dark
+# navy (L* 7, hue 293) were "brown".
+hue_gate: 60
+# Below L* `dark_axis` the neutral axis is a prototype too: a dark colour whose chroma (scaled
+# as the bar below is: doubled at L* 25) is less than its distance to the nearest prototype of
+# its hue is black or grey; so a bluish black is black, not the navy of its hue, and the
+# reddish-brown brick (L* 25, chroma 12, next to a brown prototype) and the dark-green one
+# (L* 21, chroma 11) keep their names.
+dark_axis: 50
 neutral:
   white: 78      # L* at or above: white
   black: 26      # L* below: black; between: grey

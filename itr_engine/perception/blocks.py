@@ -34,6 +34,7 @@ from .regions import MIN_OBJECT_FRACTION, alpha_from_labels, object_from_mask
 from .shadows import cast_shadow
 from .shapes import MIN_FILL, ShapeFit, fit_shape, shape_alternatives
 from .splits import largest_contour, split_by_color, split_by_necks, split_by_seams
+from .surfaces import along_the_frame, beside_its_own_surface
 
 __all__ = ["BlocksPerceiver"]
 
@@ -44,6 +45,7 @@ _CLOSE = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
 
 
 BORDER_ASPECT = 2.5  # a shapeless blob at the frame this many times longer than wide is a surface's edge
+SLIVER_ASPECT = 8.0  # ... and so is any blob there longer than a 1x8 plate seen from above
 LOCAL_SIDE = 160  # the local background is a median over this-wide copy of the image ...
 LOCAL_WINDOW = 61  # ... in a window this wide (px of that copy): wider than any object
 EDGE_STEP = 24  # a step this large (0-255, any channel) in that median is an edge between two surfaces
@@ -165,9 +167,9 @@ def _another_surface(lab: np.ndarray, comp: np.ndarray, at: tuple[int, int], siz
     return float(np.min(np.linalg.norm((surfaces[far][::16] - seen) * scale, axis=1), initial=1e9)) < SURFACE_MATCH
 
 
-def _elongated(part: np.ndarray) -> bool:
+def _elongated(part: np.ndarray, aspect: float = BORDER_ASPECT) -> bool:
     (_, _), (rw, rh), _ = cv2.minAreaRect(largest_contour(part))
-    return bool(max(rw, rh) >= BORDER_ASPECT * max(min(rw, rh), 1.0))
+    return bool(max(rw, rh) >= aspect * max(min(rw, rh), 1.0))
 
 
 
@@ -257,8 +259,11 @@ class BlocksPerceiver:
             names = np.zeros((bh, bw), np.int32)
             names[comp] = pal.name_rgb8(norm[comp][:, ::-1])
             for part, shaped, cores in self._objects(comp, names, norm, min_px):
-                if not shaped.sure and _at_border(part, x, y, w, h) and _elongated(part):
-                    continue  # a shapeless sliver at the frame: a surface's edge, not an object
+                if _at_border(part, x, y, w, h) and _elongated(part, SLIVER_ASPECT if shaped.sure else BORDER_ASPECT):
+                    continue  # a shapeless sliver, or one thinner than any brick, at the frame: a surface's edge
+                if along_the_frame(part, (x, y), (w, h)) or (surfaces is not None and beside_its_own_surface(
+                        lab, part, (x, y), (w, h), surfaces, SURFACE_APART, SURFACE_MATCH)):
+                    continue  # a strip of a surface along the frame, or a piece of the surface beside it
                 if cast_shadow(part, (x, y), smooth, mask, light):
                     continue  # the surface next to it, in shadow: its hue, less light
                 found.append((part, x, y, shaped, norm))

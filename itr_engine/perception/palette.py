@@ -18,6 +18,8 @@ from .lights import Lights
 
 __all__ = ["LUT_FILE", "Palette", "palette", "write_lut"]
 
+_FAR = 1e4  # squared distance: a prototype out of a colour's hue gate
+
 
 @dataclass(frozen=True)
 class Palette:
@@ -45,6 +47,11 @@ class Palette:
         dh2 = np.maximum(d[:, :, 1] ** 2 + d[:, :, 2] ** 2 - dc ** 2, 0.0)
         out = ((d[:, :, 0] * self.lightness_weight) ** 2 + (dc / (1.0 + self.chroma_k * c_proto)) ** 2
                + dh2 / (1.0 + self.hue_k * c_proto) ** 2)
+        # a name needs its hue: a prototype more than hue_gate degrees of hue away cannot name a
+        # colour (the near-neutral reddish brown took bluish blacks and navies, hue 250-295)
+        cos = (lab[:, None, 1] * protos[None, :, 1] + lab[:, None, 2] * protos[None, :, 2]) / np.maximum(
+            np.hypot(lab[:, 1], lab[:, 2])[:, None] * c_proto, 1e-6)
+        out = np.where(cos < math.cos(math.radians(self.hue_gate)), out + _FAR, out)
         return out.astype(np.float32), self.owner[keep]
 
     def name_lab(self, lab: np.ndarray) -> np.ndarray:
@@ -55,7 +62,11 @@ class Palette:
         chroma = np.hypot(lab[:, 1], lab[:, 2])
         light = lab[:, 0]
         # dark colours have less chroma to show: the bar falls with lightness below L* 50, to half
-        neutral = chroma < self.neutral_chroma * np.clip(light / 50.0, 0.5, 1.0)
+        bar = np.clip(light / 50.0, 0.5, 1.0)
+        neutral = chroma < self.neutral_chroma * bar
+        # below L* dark_axis the neutral axis is a prototype too (its distance the chroma, scaled
+        # as the bar is): a dark colour nearer it than any prototype of its hue is black or grey
+        neutral |= (light < self.dark_axis) & (chroma / bar < np.sqrt(d.min(axis=1)))
         grey = np.where(light >= self.white_l, self.names.index("white"),
                         np.where(light < self.black_l, self.names.index("black"), self.names.index("grey")))
         return np.where(neutral, grey, out)
@@ -65,6 +76,8 @@ class Palette:
     least_alternative: float = 0.1
     chroma_k: float = 0.0  # CIE94 (palette.yaml difference): a chroma difference counts 1 / (1 + chroma_k * C) ...
     hue_k: float = 0.0  # ... and a hue difference 1 / (1 + hue_k * C), C the prototype's chroma
+    hue_gate: float = 180.0  # degrees: a prototype further than this in hue names no colour (180: any)
+    dark_axis: float = 0.0  # L*: below it the neutral axis competes with the prototypes (0: never)
 
     def misfit(self, lab: np.ndarray) -> np.ndarray:
         """How far each L*a*b* row of ``lab`` is from having a name: the distance to the nearest
@@ -147,7 +160,8 @@ def palette() -> Palette:
     return Palette(names, labs.astype(np.float32), np.array(owner), float(raw["lightness_weight"]),
                    float(raw["neutral_chroma"]), float(raw["neutral"]["white"]), float(raw["neutral"]["black"]),
                    hashlib.sha256(raw_bytes).hexdigest(), lights, float(raw["least_alternative"]),
-                   float(raw["difference"]["chroma"]), float(raw["difference"]["hue"]))
+                   float(raw["difference"]["chroma"]), float(raw["difference"]["hue"]),
+                   float(raw.get("hue_gate", 180.0)), float(raw.get("dark_axis", 0.0)))
 
 
 def write_lut(path: str | Path) -> None:

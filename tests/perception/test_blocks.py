@@ -161,13 +161,15 @@ def test_the_palette_names_the_bricks_of_real_photos() -> None:
 def test_the_shipped_colour_name_table_is_the_palettes_own() -> None:
     """data/palette_lut.npz must be made from data/palette.yaml as it is now; if this fails,
     run 'python -m itr_engine.perception.palette' to write it again."""
+    from dataclasses import replace
+
     import numpy as np
 
     from itr_engine.perception.palette import palette
 
     p = palette()
     assert np.array_equal(p.lut, p.compute_lut())
-    stale = type(p)(p.names, p.labs, p.owner, p.lightness_weight, p.neutral_chroma, p.white_l, p.black_l, "other")
+    stale = replace(p, digest="other")
     assert np.array_equal(stale.lut, p.compute_lut())  # a table of another palette is not used
 
 

@@ -13,7 +13,9 @@
 3. Each blob's pixels are named against the palette as seen (dividing by a surface's
    colour would tint them); blobs of two colours are split along the colours; a blob of
    one colour that no shape fits is split at the necks of its distance transform
-   (watershed). A shapeless sliver at the frame is a surface's edge and is dropped.
+   (watershed). A shapeless sliver at the frame is a surface's edge and is dropped, and so
+   are pieces of a surface (:mod:`.surfaces`: along or across the frame, the colour of the
+   surface beside them).
 4. Shape from contour geometry (:mod:`.shapes`; a ragged brick by its hull's rectangle),
    colour from the median of the blob (:mod:`.palette`), α from contacts (:mod:`.regions`).
 """

@@ -52,10 +52,15 @@ def beside_its_own_surface(lab: np.ndarray, part: np.ndarray, at: tuple[int, int
         return np.clip(py * sh // h, 0, sh - 1), np.clip(px * sw // w, 0, sw - 1)
 
     hy, hx = small(ys + y, xs + x)
-    seen = np.median(lab[hy, hx].astype(np.float32), axis=0)
     under = np.median(surfaces[hy, hx], axis=0)
-    if float(np.linalg.norm((seen - under) * _LAB_SCALE)) < apart or not inside.any():
-        return False
     gy, gx = small(ry[inside], rx[inside])
-    beside = np.linalg.norm((surfaces[gy, gx] - seen) * _LAB_SCALE, axis=1) < match
-    return float(beside.mean()) >= RING_SHARE
+    pixels = lab[hy, hx].astype(np.float32)
+    # the blob's colour by its median, and by its mean: the surface model averages a textured
+    # surface (a plate's studs, lit and shadowed) over a small copy before its median is taken
+    for seen in (np.median(pixels, axis=0), pixels.mean(axis=0)):
+        if float(np.linalg.norm((seen - under) * _LAB_SCALE)) < apart or not inside.any():
+            continue
+        beside = np.linalg.norm((surfaces[gy, gx] - seen) * _LAB_SCALE, axis=1) < match
+        if float(beside.mean()) >= RING_SHARE:
+            return True
+    return False

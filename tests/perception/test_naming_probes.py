@@ -173,10 +173,10 @@ BASEPLATE_BRICKS = [Block("rectangle", "red", (380, 260), (110, 55), 20.0),
 
 @pytest.mark.parametrize(("plate", "center", "side", "angle"),
                          [((242, 205, 55), (560, 330), 520, -20.0), ((228, 205, 158), (520, 360), 560, 12.0),
-                          ((35, 120, 65), (560, 330), 520, -20.0)])
+                          ((35, 120, 65), (560, 330), 520, -20.0), ((160, 165, 169), (560, 330), 520, -20.0)])
 def test_the_corners_of_a_baseplate_are_no_objects(plate: tuple[int, int, int], center: tuple[int, int], side: int,
                                                    angle: float) -> None:
-    """A yellow, a tan and a green baseplate running out of the frame, bricks on it and beside it:
+    """A yellow, a tan, a green and a light-grey baseplate running out of the frame, bricks on it and beside it:
     the surface model takes the plate's middle for a surface but not its corner in the frame
     (the window is wider than the corner), so the corner stood out as an object of the plate's
     colour, a 240-260 x 285-320 px 'triangle' (before; on the tan plate two: the issue's "two

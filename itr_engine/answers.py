@@ -75,17 +75,25 @@ def _phrase_hits(tokens: list[str], lexicon: Lexicon) -> tuple[set[str], set[int
     return hits, used
 
 
+SHORT = 4  # a word this short is a misspelling of a known word one slip away at most
+
+
 def nearest(token: str, known: Iterable[str], vocab: Vocabulary | None = None) -> str | None:
     """The known word ``token`` is a misspelling of, if any: within the fuzzy cutoff (rapidfuzz
-    ratio) and of nearly its length, so "bring" is not "big" and "how" is not "brown"."""
+    ratio) and of nearly its length, so "bring" is not "big" and "how" is not "brown"; a short
+    word (up to ``SHORT`` letters) one slip away at most (a letter wrong, missing, extra, or two
+    swapped), so "blah" is not the Spanish "bola" (two slips in four letters, ratio 75)."""
     vocab = vocab or vocabulary()
     if len(token) < vocab.fuzzy_min_length:
         return None
     near = [w for w in known if abs(len(w) - len(token)) <= max(1, len(w) // 4)]
     from rapidfuzz import fuzz, process  # here, not at import: the first prompt needs no misspelling
+    from rapidfuzz.distance import OSA
 
-    best = process.extractOne(token, near, scorer=fuzz.ratio, score_cutoff=vocab.fuzzy_cutoff)
-    return str(best[0]) if best is not None else None
+    for best in process.extract(token, near, scorer=fuzz.ratio, score_cutoff=vocab.fuzzy_cutoff, limit=None):
+        if len(token) > SHORT or OSA.distance(token, best[0]) <= 1:
+            return str(best[0])
+    return None
 
 
 def hear(text: str, lexicon: Lexicon, *, vocab: Vocabulary | None = None, fuzzy: bool = True) -> Hearing:

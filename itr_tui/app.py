@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from rich.text import Text
-from textual import work
+from textual import events, work
 from textual.app import App, ComposeResult
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -21,16 +21,17 @@ from itr_engine import Engine, ItrError, Prompt, Session, hear_command, more_opt
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 
 from . import prefetch
-from .model import Loaded, Outlook, Transcript, bundled_scene, labels, load_source, outlook, rows_for
+from .model import Loaded, Outlook, Transcript, bundled_scene, help_text, labels, load_source, outlook, rows_for
 from .picture import Marks
 from .screens import HelpScreen, MainScreen, OpenScreen, open_folder
 from .thumbnail import Thumbnail
-from .widgets import AnswerBox, CandidateList, DialogueLog, OptionButton, indicator, mini_indicator
+from .widgets import AnswerBox, CandidateList, DialogueLog, MiniIndicator, OptionButton, indicator, mini_indicator
 
 __all__ = ["ItrApp", "OptionButton"]
 
 COMMANDS = ("repeat", "back", "quit", "none")
 QUIT_AGAIN = 3.0  # seconds within which a second q quits
+COMPACT_FOOTER = 80  # columns under which the footer's keys sit closer (at 60 the last was cut)
 FIRST_FRAME_WAIT = 0.4  # seconds the first frame waits for a scene being read, to show it at once
 
 
@@ -38,6 +39,7 @@ class ItrApp(App[None]):
     """Find an object by answering the robot's questions, with the scene and its workload in view."""
 
     CSS_PATH = "app.tcss"
+    ENABLE_COMMAND_PALETTE = False  # Textual's palette speaks only English, and the app needs none of it
     AUTO_FOCUS = "#answer"  # what is typed goes to the answer box from the first frame
     # the layout follows the terminal's size (app.tcss hides the scene and the list on -narrow or -short screens)
     HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (70, "-wide")]
@@ -102,7 +104,7 @@ class ItrApp(App[None]):
                 yield Thumbnail(mode=self.mode, id="thumb")
                 yield Static(self.labels["reading"], id="indicator")
             with Vertical(id="right"):
-                yield Static("", id="mini")
+                yield MiniIndicator(id="mini")
                 yield CandidateList(self.labels, id="candidates", zebra_stripes=True, cursor_type="row")
                 yield DialogueLog(id="dialogue", wrap=True, markup=False, min_width=20)
                 yield Horizontal(id="options")
@@ -117,6 +119,9 @@ class ItrApp(App[None]):
             self._read(self.source)()  # the first frame shows the scene (one paint, not two)
         else:
             self.load(self.source)
+
+    def on_resize(self, event: events.Resize) -> None:
+        self.query_one(Footer).compact = event.size.width < COMPACT_FOOTER  # every key's word whole
 
     @property
     def compact(self) -> bool:
@@ -177,7 +182,8 @@ class ItrApp(App[None]):
         self.loaded = loaded
         self.clutter = None
         self.query_one("#thumb").loading = False
-        self.sub_title = f"{Path(str(loaded.source)).name} · {len(loaded.scene.objects)} objects · {self.dialog}"
+        self.sub_title = self.labels.count("subtitle", len(loaded.scene.objects), name=Path(str(loaded.source)).name,
+                                           dialog=self.dialog)
         self.query_one("#dialogue", RichLog).clear()
         self.transcript.add("app", f"opened {loaded.source}", objects=len(loaded.scene.objects))
         self._start()
@@ -242,8 +248,9 @@ class ItrApp(App[None]):
         box = self.query_one("#options", Horizontal)
         wanted: list[tuple[str, str]] = []
         if shows_options(prompt) and not (self.session and self.session.finished):
-            wanted = [(o.key, f"{o.key}: {o.label.removeprefix('the ')}") for o in prompt.options]
-            wanted.extend(more_options(prompt))
+            wanted = [(o.key, f"{o.key}: {o.label}") for o in prompt.options]
+            more_words = self.labels.table("more_options")  # ("none of these": the flow does not say it)
+            wanted.extend((key, more_words.get(key, label)) for key, label in more_options(prompt))
         slots = list(box.query(OptionButton).results(OptionButton))
         more = [OptionButton(id=f"opt-slot-{i}") for i in range(len(slots), len(wanted))]
         if more:
@@ -333,8 +340,8 @@ class ItrApp(App[None]):
         objects = len(self.loaded.scene.objects)
         self.query_one("#indicator", Static).update(indicator(self.labels, objects, o, self.clutter,
                                                               self._outlook_pending))
-        self.query_one("#mini", Static).update(mini_indicator(self.labels, len(self.session.prompt.candidates),
-                                                              objects, o, self._outlook_pending))
+        self.query_one("#mini", MiniIndicator).show(mini_indicator(self.labels, len(self.session.prompt.candidates),
+                                                                    objects, o, self._outlook_pending))
 
     # -- actions ----------------------------------------------------------------------------------
     def action_restart(self) -> None:
@@ -369,7 +376,7 @@ class ItrApp(App[None]):
         self.notify(self.labels.text("saved", path=path))
 
     def action_help(self) -> None:
-        self.push_screen(HelpScreen(self.labels))
+        self.push_screen(HelpScreen(help_text(self.labels, self.loaded), self.labels))
 
     def action_ask_quit(self) -> None:
         """A bare q quits only when pressed twice (a word typed after the dialogue ended, such as

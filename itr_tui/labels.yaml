@@ -5,6 +5,10 @@
 # in English. {name} placeholders are filled in by the app; a pair is [singular, plural].
 en:
   title: "itr: which one do you mean?"
+  # the title bar's second part: the file, its objects, the flow
+  subtitle: ["{name} · {count} object · {dialog}", "{name} · {count} objects · {dialog}"]
+  # the buttons after a choice's options (by their key), as the flow's words do not say them
+  more_options: {none: none of these}
   reading: Reading the scene...
   answer: your answer
   robot: "robot: "
@@ -25,7 +29,9 @@ en:
   commands: {r: restart, restart: restart, again: restart, o: open, open: open, q: quit, quit: quit, exit: quit}
   # after Esc, plain keys act; anything else typed goes back into the answer box
   keys_mode: "keys: r restart, o open, c camera, t transcript, ? help, q quit; type to answer"
-  columns: {number: "#", what: "object, where", w: W, asks: asks}
+  columns: {number: "#", what: "object, where", w: W, asks: asks, level: level}
+  # the decimal separator of every number shown (W, clutter, questions to come)
+  decimal: "."
   scene: "Scene: "
   objects: ["{count} object, clutter C {value}", "{count} objects, clutter C {value}"]
   feature_congestion: "Feature Congestion: "
@@ -33,7 +39,7 @@ en:
   to_come: "Still to come: "
   working: working it out...
   working_scene: "Scene: working out how hard it is..."
-  expected: "{count} more questions expected"
+  expected: ["{count} more question expected", "{count} more questions expected"]  # a mean: 1, 1.8
   just_confirm: "no more questions: just confirm"
   done: done
   no_objects: no objects
@@ -47,9 +53,11 @@ en:
   open_placeholder: path/to/image.jpg (relative to {folder})
   open_button: Open
   cancel: Cancel
+  help_answer: 'The robot asks short questions. Answer in a word or a few: what it is or its colour (here: {things}), yes or no, left or right, or the number of a choice; or describe it whole ("{example}"). Misspellings are fine.'
+  help_answer_no_scene: The robot asks short questions about what it sees. Answer in a word or a few, yes or no, or the number of a choice; or describe the object whole. Misspellings are fine.
   help: |
     [b]Finding an object[/b]
-    The robot asks short questions. Answer in a word: a shape (circle, square, rectangle, triangle), a colour, yes or no, left or right, or the number of a choice; or describe it ("the red mug on the left"). Misspellings are fine. [b]repeat[/b] asks again, [b]back[/b] goes back, [b]help[/b] says what you can answer, [b]quit[/b] stops.
+    {answer} [b]repeat[/b] asks again, [b]back[/b] goes back, [b]help[/b] says what you can answer, [b]quit[/b] stops.
 
     [b]Keys[/b] (Esc leaves the answer box; Ctrl works from anywhere)
       Tab or →     take the suggested word         1-9          pick a numbered option
@@ -62,6 +70,8 @@ en:
     Left: the scene, candidates outlined and numbered as in the list, others dimmed, the object found outlined in green. Below it: how cluttered the scene is (thesis Table 6), and how many questions are still expected. Right: the candidates with their workload W (thesis Equations 1-5, over what this dialogue asks about; 1.0×10⁵ is 100000), the questions this dialogue would ask for each ("asks"), and how hard each is to single out: 1 very easy (the thesis' method needed 1-2 questions for such objects), 2 easy (3-4), 3 not so easy (5-6), 4 hard (7-8), 5 very hard (9 or more).
 fr:
   title: "itr : lequel voulez-vous dire ?"
+  subtitle: ["{name} · {count} objet · {dialog}", "{name} · {count} objets · {dialog}"]
+  more_options: {none: aucun de ces choix}
   reading: Lecture de la scène...
   answer: votre réponse
   robot: "robot : "
@@ -79,7 +89,8 @@ fr:
   outside_files: "{path} n'est pas dans le dossier que cette page peut ouvrir ({folder})."
   commands: {recommencer: restart, ouvrir: open, quitter: quit}
   keys_mode: "touches : r recommencer, o ouvrir, c caméra, t transcription, ? aide, q quitter ; tapez pour répondre"
-  columns: {number: "n°", what: "objet, où", w: W, asks: questions}
+  columns: {number: "n°", what: "objet, où", w: W, asks: questions, level: niveau}
+  decimal: ","
   scene: "Scène : "
   objects: ["{count} objet, encombrement C {value}", "{count} objets, encombrement C {value}"]
   feature_congestion: "Feature Congestion : "
@@ -87,7 +98,7 @@ fr:
   to_come: "Encore : "
   working: calcul en cours...
   working_scene: "Scène : calcul de sa difficulté..."
-  expected: "{count} questions attendues"
+  expected: ["{count} question attendue", "{count} questions attendues"]
   just_confirm: "plus de questions : il reste à confirmer"
   done: terminé
   no_objects: aucun objet
@@ -101,9 +112,11 @@ fr:
   open_placeholder: chemin/vers/image.jpg (relatif à {folder})
   open_button: Ouvrir
   cancel: Annuler
+  help_answer: "Le robot pose de courtes questions. Répondez en un mot ou quelques-uns : ce que c'est ou sa couleur (ici : {things}), oui ou non, gauche ou droite, ou le numéro d'un choix ; ou décrivez-le en entier (« {example} »). Les fautes de frappe passent."
+  help_answer_no_scene: Le robot pose de courtes questions sur ce qu'il voit. Répondez en un mot ou quelques-uns, oui ou non, ou le numéro d'un choix ; ou décrivez l'objet en entier. Les fautes de frappe passent.
   help: |
     [b]Trouver un objet[/b]
-    Le robot pose de courtes questions. Répondez d'un mot : une forme (rond, carré, rectangle, triangle), une couleur, oui ou non, gauche ou droite, ou le numéro d'un choix ; ou décrivez-le (« la tasse rouge à gauche »). Les fautes de frappe passent. [b]répète[/b] redemande, [b]retour[/b] revient en arrière, [b]aide[/b] dit ce que vous pouvez répondre, [b]quitter[/b] arrête.
+    {answer} [b]répète[/b] redemande, [b]retour[/b] revient en arrière, [b]aide[/b] dit ce que vous pouvez répondre, [b]quitter[/b] arrête.
 
     [b]Touches[/b] (Échap quitte la zone de réponse ; Ctrl marche partout)
       Tab ou →     prendre le mot suggéré          1-9          une option numérotée
@@ -113,9 +126,11 @@ fr:
     Les touches simples n'agissent qu'après Échap : pendant que vous tapez, chaque lettre est du texte.
 
     [b]L'écran[/b]
-    À gauche : la scène, les candidats entourés et numérotés comme dans la liste, les autres assombris, l'objet trouvé entouré de vert. Dessous : l'encombrement de la scène (tableau 6 de la thèse) et le nombre de questions encore attendues. À droite : les candidats, leur charge W (équations 1-5 de la thèse, sur ce que ce dialogue demande ; 1.0×10⁵ vaut 100000), les questions que ce dialogue poserait pour chacun et la difficulté à le distinguer : 1 très facile (la méthode de la thèse demandait 1-2 questions pour de tels objets), 2 facile (3-4), 3 moins facile (5-6), 4 difficile (7-8), 5 très difficile (9 ou plus).
+    À gauche : la scène, les candidats entourés et numérotés comme dans la liste, les autres assombris, l'objet trouvé entouré de vert. Dessous : l'encombrement de la scène (tableau 6 de la thèse) et le nombre de questions encore attendues. À droite : les candidats, leur charge W (équations 1-5 de la thèse, sur ce que ce dialogue demande ; 1,0×10⁵ vaut 100 000), les questions que ce dialogue poserait pour chacun et la difficulté à le distinguer : 1 très facile (la méthode de la thèse demandait 1-2 questions pour de tels objets), 2 facile (3-4), 3 moins facile (5-6), 4 difficile (7-8), 5 très difficile (9 ou plus).
 es:
   title: "itr: ¿cuál quiere decir?"
+  subtitle: ["{name} · {count} objeto · {dialog}", "{name} · {count} objetos · {dialog}"]
+  more_options: {none: ninguna de estas opciones}
   reading: Leyendo la escena...
   answer: su respuesta
   robot: "robot: "
@@ -133,7 +148,8 @@ es:
   outside_files: "{path} no está en la carpeta que esta página puede abrir ({folder})."
   commands: {reiniciar: restart, "de nuevo": restart, abrir: open, salir: quit}
   keys_mode: "teclas: r reiniciar, o abrir, c cámara, t transcripción, ? ayuda, q salir; escriba para responder"
-  columns: {number: "n.º", what: "objeto, dónde", w: W, asks: preguntas}
+  columns: {number: "n.º", what: "objeto, dónde", w: W, asks: preguntas, level: nivel}
+  decimal: ","
   scene: "Escena: "
   objects: ["{count} objeto, desorden C {value}", "{count} objetos, desorden C {value}"]
   feature_congestion: "Feature Congestion: "
@@ -141,7 +157,7 @@ es:
   to_come: "Faltan: "
   working: calculando...
   working_scene: "Escena: calculando su dificultad..."
-  expected: "{count} preguntas más previstas"
+  expected: ["{count} pregunta más prevista", "{count} preguntas más previstas"]
   just_confirm: "no hay más preguntas: solo confirmar"
   done: terminado
   no_objects: ningún objeto
@@ -155,9 +171,11 @@ es:
   open_placeholder: ruta/a/imagen.jpg (relativa a {folder})
   open_button: Abrir
   cancel: Cancelar
+  help_answer: "El robot hace preguntas cortas. Responda con una palabra o unas pocas: qué es o su color (aquí: {things}), sí o no, izquierda o derecha, o el número de una opción; o descríbalo entero («{example}»). Las faltas de ortografía valen."
+  help_answer_no_scene: El robot hace preguntas cortas sobre lo que ve. Responda con una palabra o unas pocas, sí o no, o el número de una opción; o describa el objeto entero. Las faltas de ortografía valen.
   help: |
     [b]Encontrar un objeto[/b]
-    El robot hace preguntas cortas. Responda con una palabra: una forma (círculo, cuadrado, rectángulo, triángulo), un color, sí o no, izquierda o derecha, o el número de una opción; o descríbalo («la taza roja de la izquierda»). Las faltas de ortografía valen. [b]repite[/b] pregunta otra vez, [b]atrás[/b] vuelve, [b]ayuda[/b] dice qué puede responder, [b]salir[/b] termina.
+    {answer} [b]repite[/b] pregunta otra vez, [b]atrás[/b] vuelve, [b]ayuda[/b] dice qué puede responder, [b]salir[/b] termina.
 
     [b]Teclas[/b] (Esc sale de la caja de respuesta; Ctrl funciona en todas partes)
       Tab o →      tomar la palabra sugerida       1-9          una opción numerada
@@ -167,4 +185,4 @@ es:
     Las teclas simples solo actúan tras Esc: mientras escribe, cada letra es texto.
 
     [b]La pantalla[/b]
-    Izquierda: la escena, los candidatos rodeados y numerados como en la lista, los demás atenuados, el objeto encontrado rodeado de verde. Debajo: lo recargada que está la escena (tabla 6 de la tesis) y cuántas preguntas se esperan aún. Derecha: los candidatos, su carga W (ecuaciones 1-5 de la tesis, sobre lo que este diálogo pregunta; 1.0×10⁵ es 100000), las preguntas que este diálogo haría para cada uno y lo difícil que es distinguirlo: 1 muy fácil (el método de la tesis necesitaba 1-2 preguntas para objetos así), 2 fácil (3-4), 3 menos fácil (5-6), 4 difícil (7-8), 5 muy difícil (9 o más).
+    Izquierda: la escena, los candidatos rodeados y numerados como en la lista, los demás atenuados, el objeto encontrado rodeado de verde. Debajo: lo recargada que está la escena (tabla 6 de la tesis) y cuántas preguntas se esperan aún. Derecha: los candidatos, su carga W (ecuaciones 1-5 de la tesis, sobre lo que este diálogo pregunta; 1,0×10⁵ es 100 000), las preguntas que este diálogo haría para cada uno y lo difícil que es distinguirlo: 1 muy fácil (el método de la tesis necesitaba 1-2 preguntas para objetos así), 2 fácil (3-4), 3 menos fácil (5-6), 4 difícil (7-8), 5 muy difícil (9 o más).

@@ -10,14 +10,16 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
-from itr_engine import Engine, Scene, SceneObject, Session, name_of, position, what_it_is, word
+from itr_engine import Engine, Scene, SceneObject, Session, describe, name_of, position, what_it_is, word
 from itr_engine.defaults import DEFAULT_PERCEPTION
 from itr_engine.metrics import WorkloadReport, category, flow_workload, mean_expected, noq_category, predict_questions
 
 if TYPE_CHECKING:
     from .picture import Picture
 
-__all__ = ["Labels", "Loaded", "Row", "bundled_scene", "labels", "load_source", "rows_for"]
+__all__ = ["Labels", "Loaded", "Row", "bundled_scene", "help_text", "labels", "load_source", "rows_for"]
+
+HELP_THINGS = 4  # the things of the scene F1 names as what may be answered
 
 
 class Labels:
@@ -38,7 +40,12 @@ class Labels:
     def count(self, key: str, n: int, **fields: Any) -> str:
         """The singular or plural form of ``key`` for ``n`` (filled in with ``count=n``)."""
         singular, plural = self._words[key]
-        return str(singular if n == 1 else plural).format(count=n, **fields)
+        return str(singular if n == 1 else plural).format(**{"count": n, **fields})
+
+    def number(self, shown: str) -> str:
+        """A number as written for a person (``"0.5"``, ``"1.0×10⁵"``) with this locale's decimal
+        separator (``decimal``: "0,5" in French and Spanish)."""
+        return shown.replace(".", self["decimal"])
 
     def table(self, key: str) -> dict[str, str]:
         return {str(k): str(v) for k, v in self._words[key].items()}
@@ -131,6 +138,23 @@ def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[
     return rows
 
 
+def help_text(words: Labels, loaded: Loaded | None) -> str:
+    """F1's text: what may be answered is said with the scene's own things, in the app's locale
+    ("white plate, red mug, black fork", and "the red mug at centre" described whole), so a
+    kitchen's help never speaks of squares; with no scene, in general words."""
+    from rich.markup import escape
+
+    if loaded is None or not loaded.scene.objects:
+        answer = words["help_answer_no_scene"]
+    else:
+        objects = loaded.scene.objects
+        things = list(dict.fromkeys(what_it_is(o, words.locale) for o in objects))
+        named = ", ".join(things[:HELP_THINGS]) + (", ..." if len(things) > HELP_THINGS else "")
+        answer = words.text("help_answer", things=escape(named),
+                            example=escape(describe(objects[-1], loaded.scene, words.locale)))
+    return words.text("help", answer=answer)
+
+
 @dataclass
 class Outlook:
     """The indicator: how cluttered the scene is, and what is still to come."""
@@ -151,8 +175,10 @@ def outlook(loaded: Loaded, engine: Engine, session: Session, locale: str | None
     cats = engine.categories  # the thesis' unless itr tui --categories FILE
     level = noq_category(max(1, round(remaining)), cats) if remaining > 0 else 1
     cat = category(level, locale, cats)
-    sentence = words["done"] if session.finished else (words.text("expected", count=f"{remaining:.1f}") if remaining
-                                                       else words["just_confirm"])
+    shown = f"{remaining:.1f}".removesuffix(".0")  # a mean: "1.8", or "1" (one question, not "1.0 questions")
+    sentence = words["done"] if session.finished else (
+        words.count("expected", 1 if shown == "1" else 2, count=words.number(shown)) if remaining
+        else words["just_confirm"])
     clutter = loaded.workload.scene_clutter  # None for a scene with no objects
     if clutter is None:
         return Outlook(0.0, 1, remaining, level, sentence, cat.color, category(1, locale, cats).color,

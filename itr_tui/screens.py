@@ -69,13 +69,14 @@ class HelpScreen(ModalScreen[None]):
                             border: round $accent; background: $surface; padding: 0 1; }
     """
 
-    def __init__(self, labels: Labels) -> None:
+    def __init__(self, text: str, labels: Labels) -> None:
         super().__init__()
+        self.text = text  # (model.help_text: for the flow and the scene the person has)
         self.labels = labels
 
     def compose(self) -> ComposeResult:
         with Vertical():
-            yield Static(self.labels["help"])
+            yield Static(self.text)
             yield Button(self.labels["close"], id="close", variant="primary")
 
     def on_button_pressed(self, event: Button.Pressed) -> None:

@@ -9,15 +9,25 @@ from rich.cells import cell_len
 from rich.text import Text
 from textual import events
 from textual.binding import Binding
-from textual.widgets import Button, DataTable, Input, RichLog
+from textual.geometry import Size
+from textual.widgets import Button, DataTable, Input, RichLog, Static
 
 from itr_engine.metrics import category, format_w
 
 from .model import Labels, Outlook, Row
 
-__all__ = ["AnswerBox", "CandidateList", "DialogueLog", "OptionButton", "indicator", "mini_indicator"]
+__all__ = ["AnswerBox", "CandidateList", "DialogueLog", "MiniIndicator", "OptionButton", "indicator", "mini_indicator"]
 
 PENDING = "…"  # an "asks" not worked out yet
+
+
+def _ink(background: str) -> str:
+    """The text colour that reads on ``background`` (a hex colour): black on light, white on dark
+    (relative luminance, WCAG's), so a dark red badge is not black on black in 256 colours."""
+    r, g, b = (int(background.lstrip("#")[i:i + 2], 16) / 255 for i in (0, 2, 4))
+    lum = sum(k * (c / 12.92 if c <= 0.03928 else ((c + 0.055) / 1.055) ** 2.4)
+              for k, c in zip((0.2126, 0.7152, 0.0722), (r, g, b), strict=True))
+    return "black" if (lum + 0.05) / 0.05 >= 1.05 / (lum + 0.05) else "white"
 
 
 class AnswerBox(Input):
@@ -38,53 +48,75 @@ class AnswerBox(Input):
 
 class CandidateList(DataTable[str | Text]):
     """The candidates: number, what and where, workload W, the questions the dialogue would
-    ask for it, and how hard it is to single out (its workload category, in words said of an
-    object); one row per object, keyed by its id. "What and where" is cut (…) where the list
-    is too narrow for it, so the other columns always show whole; the rows are laid out again
-    at every new width."""
+    ask for it, and how hard it is to single out (its workload category, in its colour, with
+    the words said of an object); one row per object, keyed by its id. Every value shows whole:
+    where the list is too narrow, it gives up, in this order, W (the badge's level is W's
+    category), the badge's words (its level and colour stay), and the questions each asks
+    (:data:`PLANS`), and then wraps "what and where" onto more lines; the rows are laid out
+    again at every new width."""
 
-    ASKS = 3  # the column of the questions each would take
-    WHAT = 1
+    COLUMNS = ("number", "what", "w", "asks", "level")
+    #: What shows, richest first: the first plan whose "what and where" fits on one line is taken
+    PLANS = ({"words", "asks", "w"}, {"words", "asks"}, {"asks"}, set[str]())
+    MIN_WHAT = 12  # the narrowest "what and where" is wrapped to
 
     def __init__(self, labels: Labels, **kwargs: Any) -> None:
         super().__init__(**kwargs)
         self.labels = labels
         self._rows: list[Row] = []
         self._predicted: dict[int, int] = {}
+        self.shown: set[str] = self.PLANS[0]  # the plan the rows were laid out by
 
     def on_mount(self) -> None:
-        self._headed()
+        self._head(self.PLANS[0], None)
 
-    def _headed(self) -> None:
-        if not self.columns:
-            c = self.labels.table("columns")
-            self.add_columns(c["number"], c["what"], c["w"], c["asks"], category(1, self.labels.locale).single_out)
+    def _heads(self, shown: set[str]) -> dict[str, str]:
+        c = self.labels.table("columns")
+        level = category(1, self.labels.locale).single_out if "words" in shown else c["level"]
+        return {"number": c["number"], "what": c["what"], "w": c["w"], "asks": c["asks"], "level": level}
+
+    def _head(self, shown: set[str], wrap: int | None) -> None:
+        self.clear(columns=True)  # the columns too: each keeps the width of the widest cell it ever had
+        for key, label in self._heads(shown).items():
+            if key in shown or key in ("number", "what", "level"):
+                self.add_column(label, key=key, width=wrap if key == "what" else None)
+
+    def _cells(self, row: Row, shown: set[str]) -> dict[str, str]:
+        known = row.asks if row.asks is not None else self._predicted.get(row.object_id)
+        badge = f" {row.level} {row.words} " if "words" in shown else f" {row.level} "
+        return {"number": str(row.number), "what": f"{row.what}, {row.where}",
+                "w": self.labels.number(format_w(row.w)),
+                "asks": PENDING if known is None else str(known), "level": badge}
 
     def show(self, rows: list[Row]) -> None:
         self._rows = rows
-        self.clear(columns=True)  # the columns too: each keeps the width of the widest cell it ever had
-        self._headed()
-        cells = []
+        shown, wrap = self._plan(rows)
+        self.shown = shown
+        self._head(shown, wrap)
         for row in rows:
-            known = row.asks if row.asks is not None else self._predicted.get(row.object_id)
-            cells.append([str(row.number), f"{row.what}, {row.where}", format_w(row.w),
-                          PENDING if known is None else str(known), f" {row.level} {row.words} "])
-        room = self._room(cells)
-        for row, (number, what, w, asks, badge) in zip(rows, cells, strict=True):
-            if room is not None and cell_len(what) > room:
-                what = what[:room - 1].rstrip() + "…"
-            self.add_row(number, what, w, asks, Text(badge, style=f"bold black on {row.color}"),
-                         key=str(row.object_id))
+            cells = self._cells(row, shown)
+            values: list[str | Text] = [cells[str(k.value)] for k in self.columns if k.value != "level"]
+            values.append(Text(cells["level"], style=f"bold {_ink(row.color)} on {row.color}"))
+            self.add_row(*values, key=str(row.object_id), height=None if wrap else 1)
 
-    def _room(self, cells: list[list[str]]) -> int | None:
-        """The cells "what and where" may take, the other columns whole (None: no width known yet)."""
+    def _plan(self, rows: list[Row]) -> tuple[set[str], int | None]:
+        """The columns that show and, where "what and where" cannot be on one line even then, the
+        width it is wrapped to (no width known yet: every column, on one line)."""
         width = self.scrollable_content_region.width
-        if not width:
-            return None
-        headers = [str(c.label) for c in self.columns.values()]
-        others = sum(max([cell_len(h)] + [cell_len(row[i]) for row in cells]) for i, h in enumerate(headers)
-                     if i != self.WHAT)
-        return max(12, width - others - 2 * self.cell_padding * len(headers))
+        if not width or not rows:
+            return self.PLANS[0], None
+        if not self.show_vertical_scrollbar and len(rows) + 1 > self.scrollable_content_region.height:
+            width -= self.styles.scrollbar_size_vertical  # the scrollbar the rows will need
+        room = 0
+        for shown in self.PLANS:
+            heads = self._heads(shown)
+            cells = [self._cells(row, shown) for row in rows]
+            keys = [k for k in self.COLUMNS if k in shown or k in ("number", "what", "level")]
+            others = sum(max(cell_len(heads[k]), *(cell_len(c[k]) for c in cells)) for k in keys if k != "what")
+            room = width - others - 2 * self.cell_padding * len(keys)
+            if room >= max(cell_len(heads["what"]), *(cell_len(c["what"]) for c in cells)):
+                return shown, None
+        return self.PLANS[-1], max(self.MIN_WHAT, room)
 
     def on_resize(self, event: events.Resize) -> None:
         if self._rows:
@@ -93,10 +125,11 @@ class CandidateList(DataTable[str | Text]):
     def fill_asks(self, predicted: dict[int, int]) -> None:
         """The "asks" still pending, now that they are worked out."""
         self._predicted = predicted
-        asks = list(self.columns)[self.ASKS]
+        if "asks" not in self.shown:
+            return
         for key in list(self.rows):
-            if key.value is not None and self.get_cell(key, asks) == PENDING:
-                self.update_cell(key, asks, str(predicted.get(int(key.value), 0)))
+            if key.value is not None and self.get_cell(key, "asks") == PENDING:
+                self.update_cell(key, "asks", str(predicted.get(int(key.value), 0)))
 
 
 class DialogueLog(RichLog):
@@ -142,20 +175,51 @@ def indicator(labels: Labels, objects: int, o: Outlook, clutter: float | None, p
     """The indicator: the scene's clutter and its category, Feature Congestion, what is to come."""
     text = Text()
     text.append(labels["scene"], style="bold")
-    text.append(labels.count("objects", objects, value=f"{o.scene_value:.4f}") + " ")
-    text.append(f" {o.scene_level} {o.scene_words} ", style=f"bold black on {o.scene_color}")
-    fc = labels["measuring"] if clutter is None else f"{clutter:.2f}"
+    text.append(labels.count("objects", objects, value=labels.number(f"{o.scene_value:.4f}")) + " ")
+    text.append(f" {o.scene_level} {o.scene_words} ", style=f"bold {_ink(o.scene_color)} on {o.scene_color}")
+    fc = labels["measuring"] if clutter is None else labels.number(f"{clutter:.2f}")
     text.append(f"\n{labels['feature_congestion']}{fc}\n")
     text.append(labels["to_come"], style="bold")
-    text.append(f" {labels['working'] if pending else o.sentence} ", style=f"bold black on {o.color}")
+    text.append(f" {labels['working'] if pending else o.sentence} ", style=f"bold {_ink(o.color)} on {o.color}")
     return text
 
 
-def mini_indicator(labels: Labels, left: int, objects: int, o: Outlook, pending: bool) -> Text:
-    """The indicator in one line, for small terminals: candidates left, the scene's category, what is to come."""
-    mini = Text()
-    mini.append(f" {left}/{objects} ")
-    mini.append(f" {o.scene_words} ", style=f"bold black on {o.scene_color}")
-    mini.append(" ")
-    mini.append(f" {labels['working'] if pending else o.sentence} ", style=f"bold black on {o.color}")
-    return mini
+def mini_indicator(labels: Labels, left: int, objects: int, o: Outlook, pending: bool) -> list[Text]:
+    """The indicator in one line, for small terminals: candidates left, the scene's category, what
+    is to come; then shorter forms, for :class:`MiniIndicator` to take the first that fits (the
+    scene's level without its words, then without it)."""
+    def line(scene: str | None) -> Text:
+        mini = Text(f" {left}/{objects} ")
+        if scene is not None:
+            mini.append(f" {scene} ", style=f"bold {_ink(o.scene_color)} on {o.scene_color}")
+        mini.append(" ")
+        mini.append(f" {labels['working'] if pending else o.sentence} ", style=f"bold {_ink(o.color)} on {o.color}")
+        return mini
+
+    return [line(o.scene_words), line(str(o.scene_level)), line(None)]
+
+
+class MiniIndicator(Static):
+    """The one-line indicator: the longest of its forms that fits the width, never one cut off
+    (the last is wrapped where even it does not fit)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("", **kwargs)
+        self.forms: list[Text] = []
+
+    def show(self, forms: list[Text]) -> None:
+        self.forms = forms
+        self._fit(self.size.width)
+
+    def on_resize(self, event: events.Resize) -> None:
+        self._fit(event.size.width)
+
+    def get_content_height(self, container: Size, viewport: Size, width: int) -> int:
+        self._fit(width, layout=False)  # the form for this width, and its height (not one cached for another)
+        self._content_height_cache = (None, 0)
+        return super().get_content_height(container, viewport, width)
+
+    def _fit(self, width: int, *, layout: bool = True) -> None:
+        if self.forms:
+            width = width or 10**6
+            self.update(next((f for f in self.forms if f.cell_len <= width), self.forms[-1]), layout=layout)

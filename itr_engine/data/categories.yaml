@@ -7,13 +7,14 @@ format: itr-categories 1
 about: "the thesis: Table 6 (words), Table 8 (Feature Congestion), Tables 10-11 (workload, questions), Table 13"
 
 # What each level means to a person: Table 6's words, a colour from green to red for the TUI
-# and drawings, and a short word for the badge.
+# and drawings (each stays its own in 256 and 16 colours: tests/tui/test_layout.py), and a short
+# word for the badge.
 levels:
   1: {words: Not Cluttered, short: easy, color: "#2e9e44"}
   2: {words: Moderately Cluttered, short: moderate, color: "#9ccc3c"}
   3: {words: Very Cluttered, short: harder, color: "#f2c12e"}
   4: {words: "Very, Very Cluttered", short: hard, color: "#f07f22"}
-  5: {words: Extremely Cluttered, short: "very hard (it may not be found)", color: "#d7301f"}
+  5: {words: Extremely Cluttered, short: "very hard (it may not be found)", color: "#c62828"}
 
 # Table 8: the Feature Congestion values of the images people agreed on most, per level. The
 # ranges overlap; a value's level is the mean of the levels whose range holds it, rounded half

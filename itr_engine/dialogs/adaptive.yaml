@@ -71,9 +71,9 @@ states:
   contradicted:
     inquiry: say
     prompt:
-      en: "That fits none of the {count} objects I still have in mind, so let me ask another way."
-      fr: "Cela ne correspond à aucun des {count} objets que j'ai en tête ; je vais demander autrement."
-      es: "Eso no encaja con ninguno de los {count} objetos que tengo en mente; preguntaré de otra forma."
+      en: "That doesn't match any of the objects I still have in mind, so let me ask another way."
+      fr: "Cela ne correspond à aucun des objets que j'ai encore en tête ; je vais demander autrement."
+      es: "Eso no coincide con ninguno de los objetos que tengo en mente; se lo preguntaré de otra forma."
     next: ask
 
   pick:

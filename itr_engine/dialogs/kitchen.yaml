@@ -100,9 +100,9 @@ states:
   contradicted:
     inquiry: say
     prompt:
-      en: "That fits none of the {count} I still have in mind, so let me ask another way."
-      fr: "Cela ne correspond à aucun des {count} que j'ai en tête ; je vais demander autrement."
-      es: "Eso no encaja con ninguno de los {count} que tengo en mente; preguntaré de otra forma."
+      en: "That doesn't match anything I still have in mind, so let me ask another way."
+      fr: "Cela ne correspond à rien de ce que j'ai encore en tête ; je vais demander autrement."
+      es: "Eso no coincide con nada de lo que tengo en mente; se lo preguntaré de otra forma."
     next: ask
 
   pick:

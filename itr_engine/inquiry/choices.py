@@ -41,7 +41,11 @@ def read_key(text: str, options: list[Option], *, fuzzy_labels: bool, locale: st
     stripped = text.strip().rstrip(".#")
     if stripped in keys:
         return stripped
-    number = hear(text, vocabulary(locale).numbers, vocab=vocabulary(locale), fuzzy=False).value
+    vocab = vocabulary(locale)
+    number = hear(text, vocab.numbers, vocab=vocab, fuzzy=False).value
+    if number is None:  # "the second one", "la segunda una": a number word that is filler too counts only alone
+        number = hear(" ".join(t for t in words(text) if t not in vocab.filler), vocab.numbers, vocab=vocab,
+                      fuzzy=False).value
     if number in keys:
         return number
     if fuzzy_labels and text.strip():
@@ -249,7 +253,7 @@ class MenuKind(InquiryKind):
                         known=", ".join(o.key for o in options) + " (" + ", ".join(extra) + ")")
 
     def read(self, ctx: Context, state: StateSpec, q: Question, text: str) -> Meaning | None:
-        return read_key(text, q.options, fuzzy_labels=True)
+        return read_key(text, q.options, fuzzy_labels=True, locale=ctx.locale)  # "deuxième" in French
 
     def apply(self, ctx: Context, state: StateSpec, q: Question, value: Meaning) -> Guards:
         own: MenuState = self.own_state(ctx)

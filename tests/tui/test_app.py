@@ -151,7 +151,8 @@ async def test_a_small_terminal_still_works() -> None:
         assert app.compact
         assert app.query_one("#answer", Input).region.height > 0
         mini = app.query_one("#mini", Static)
-        assert mini.region.height == 1 and "Not Cluttered" in str(mini.render())
+        shown = str(mini.render())  # at 40 columns the scene's level without its words, nothing cut
+        assert mini.region.height == 1 and shown.split()[:2] == ["6/6", "1"] and shown.strip().endswith("expected")
         assert app.query_one("#dialogue", RichLog).region.height > 0
         await _say(pilot, "circle")
         await _say(pilot, "yes")

@@ -127,7 +127,7 @@ async def test_an_option_button_with_the_focus_passes_letters_to_the_box() -> No
 
 async def test_the_apps_own_words_are_in_its_locale() -> None:
     app = ItrApp(str(SCENES / "kitchen_table.json"), dialog="kitchen", measure=False, locale="fr")
-    async with app.run_test(size=(120, 36)) as pilot:
+    async with app.run_test(size=(160, 36)) as pilot:  # (at 120 the French list gives up W and the badges' words)
         await _ready(pilot)
         table = app.query_one("#candidates", DataTable)
         headers = [str(c.label) for c in table.columns.values()]
@@ -150,7 +150,7 @@ async def test_the_apps_own_words_are_in_its_locale() -> None:
         assert "Ce dialogue est terminé. Tapez r pour recommencer" in _log(app)
         assert _answer(app).placeholder.startswith("tapez r")
     app = ItrApp(str(SCENES / "kitchen_table.json"), dialog="kitchen", measure=False, locale="es")
-    async with app.run_test(size=(120, 36)) as pilot:
+    async with app.run_test(size=(160, 36)) as pilot:
         await _ready(pilot)
         table = app.query_one("#candidates", DataTable)
         assert str(list(table.columns.values())[-1].label) == "de distinguir"

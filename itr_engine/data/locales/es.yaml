@@ -35,16 +35,17 @@ understand:
     "1": [uno, una, primero, primera, primer, 1º, 1ª]
     "2": [dos, segundo, segunda, 2º, 2ª]
     "3": [tres, tercero, tercera, tercer, 3º, 3ª]
-    "4": [cuatro, cuarto, cuarta]
-    "5": [cinco, quinto, quinta]
-    "6": [seis, sexto, sexta]
-    "7": [siete, séptimo, séptima]
-    "8": [ocho, octavo, octava]
-    "9": [nueve, noveno, novena]
+    "4": [cuatro, cuarto, cuarta, 4º, 4ª]
+    "5": [cinco, quinto, quinta, 5º, 5ª]
+    "6": [seis, sexto, sexta, 6º, 6ª]
+    "7": [siete, séptimo, séptima, 7º, 7ª]
+    "8": [ocho, octavo, octava, 8º, 8ª]
+    "9": [nueve, noveno, novena, 9º, 9ª]
   filler: [el, la, los, las, lo, un, una, unos, unas, de, del, al, a, es, esta, está, este, eso, ese, esa,
            que, por, favor, me, mi, puedes, podrías, puede, podría, traer, tráeme, traerme, trae, dame, darme,
            pasa, pásame, quiero, quisiera, busco, necesito, creo, yo, pues, bueno, cosa, objeto, color, forma,
-           en, hmm, eh, perdona, perdón, quería, decir, quise, digo, mejor, hay, esquina, traes, pasas, tú, pero]
+           en, hmm, eh, perdona, perdón, quería, decir, quise, digo, mejor, hay, esquina, traes, pasas, tú, pero,
+           bla, blah, hola]  # "bla, bla" and a greeting say nothing (one letter from "bola")
   values:
     size:
       small: [pequeño, pequeña, pequeños, pequeñas, chico, chica, chiquito, chiquita, diminuto]

@@ -32,15 +32,15 @@ understand:
     workload: ["c est difficile", "est ce difficile", "c est dur", "combien de questions"]
     start_over: [recommencer, on recommence, recommençons, depuis le début, "reprendre du début"]
   numbers:
-    "1": [un, une, premier, première, 1er, 1re]
-    "2": [deux, deuxième, second, seconde, 2e]
-    "3": [trois, troisième, 3e]
-    "4": [quatre, quatrième]
-    "5": [cinq, cinquième]
-    "6": [six, sixième]
-    "7": [sept, septième]
-    "8": [huit, huitième]
-    "9": [neuf, neuvième]
+    "1": [un, une, premier, première, 1er, 1re, 1ère]
+    "2": [deux, deuxième, second, seconde, 2e, 2ème, 2nd, 2nde]
+    "3": [trois, troisième, 3e, 3ème]
+    "4": [quatre, quatrième, 4e]
+    "5": [cinq, cinquième, 5e]
+    "6": [six, sixième, 6e]
+    "7": [sept, septième, 7e]
+    "8": [huit, huitième, 8e]
+    "9": [neuf, neuvième, 9e]
   filler: [le, la, les, l, un, une, des, de, du, d, est, c, ce, cest, il, elle, je, j, me, m, moi, svp, stp, plaît,
            plait, sil, te, vous, voudrais, veux, peux, pourrais, pouvez, pourriez, apporter, apporte, apportez,
            donne, donner, donnez, passe, passer, cherche, besoin, ai, jai, pense, crois, euh, hum, bon, ben, alors,

@@ -1,0 +1,136 @@
+"""The layout at every width, as a person resizes the terminal: the candidate list gives up its
+columns in order and never cuts a value; the one-line indicator and the footer show whole; the
+difficulty badges' colours stay apart in 256 and 16 colours."""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+from rich.cells import cell_len
+from rich.color import Color, ColorSystem
+from textual.widgets import DataTable, Footer
+
+from itr_engine.metrics import category
+from itr_tui import ItrApp
+from itr_tui.model import rows_for
+from itr_tui.widgets import CandidateList, MiniIndicator, _ink
+
+from ..helpers import SCENES
+
+WIDTHS = (160, 120, 100, 80, 76, 60)  # (under 70 the list is hidden: the mini indicator shows)
+
+
+async def _ready(pilot) -> None:  # type: ignore[no-untyped-def]
+    for _ in range(3):
+        await pilot.pause()
+        await pilot.app.workers.wait_for_complete()
+    await pilot.pause()
+
+
+def _check_list(app: ItrApp, width: int) -> set[str]:
+    """Every value of the list whole and in view; the columns it shows (by key)."""
+    table = app.query_one("#candidates", CandidateList)
+    assert app.loaded is not None and app.session is not None
+    rows = rows_for(app.loaded, list(app.session.prompt.candidates), app.locale or "en")
+    assert table.virtual_size.width <= table.scrollable_content_region.width, (width, table.shown)
+    keys = [str(k.value) for k in table.columns]
+    for i, row in enumerate(rows):
+        cells = dict(zip(keys, (str(c) for c in table.get_row_at(i)), strict=True))
+        assert cells["what"] == f"{row.what}, {row.where}", (width, cells)  # never "bottom le…"
+        assert cells["level"].split()[0] == str(row.level)
+        if "words" in table.shown:
+            assert cells["level"].strip() == f"{row.level} {row.words}"
+    for key, column in table.columns.items():  # every column as wide as its widest cell, none cut
+        widest = max(cell_len(str(column.label)), *(cell_len(str(table.get_cell_at((r, keys.index(str(key.value))))))
+                                                     for r in range(table.row_count)))
+        assert column.get_render_width(table) - 2 * table.cell_padding >= widest or key.value == "what", (width, key)
+    return table.shown
+
+
+@pytest.mark.parametrize(("scene", "dialog", "locale"), [
+    ("kitchen_01.json", "kitchen", "en"), ("kitchen_01.json", "kitchen", "fr"), ("kitchen_01.json", "kitchen", "es"),
+    ("figure6.json", "adaptive", "fr")])
+async def test_a_narrower_list_drops_columns_in_order_and_never_cuts_a_value(scene: str, dialog: str,
+                                                                           locale: str) -> None:
+    """At 76 columns the badge was cut ("1 very ea") and "what, where" was cut with …; now the
+    list gives up W, then the badge's words, then "asks" (the plans, in order), then wraps."""
+    app = ItrApp(str(SCENES / scene), dialog=dialog, measure=False, locale=locale)
+    async with app.run_test(size=(WIDTHS[0], 40)) as pilot:
+        await _ready(pilot)
+        plans = [frozenset(p) for p in CandidateList.PLANS]
+        last = 0
+        for width in WIDTHS:
+            await pilot.resize_terminal(width, 40)
+            await _ready(pilot)
+            if app.compact:
+                mini = app.query_one("#mini", MiniIndicator)
+                assert cell_len(str(mini.render())) <= mini.size.width and mini.size.height == 1, width
+                continue
+            shown = frozenset(_check_list(app, width))
+            assert plans.index(shown) >= last, (width, shown)  # a narrower list never shows more
+            last = plans.index(shown)
+        assert last > 0  # the narrow widths did give something up
+        await pilot.resize_terminal(WIDTHS[0], 40)  # and a wide one has it all again
+        await _ready(pilot)
+        assert frozenset(_check_list(app, WIDTHS[0])) == plans[0] or locale != "en"
+
+
+async def test_with_one_candidate_left_a_long_description_is_wrapped_not_cut() -> None:
+    app = ItrApp(str(SCENES / "kitchen_01.json"), dialog="kitchen", measure=False, locale="es")
+    async with app.run_test(size=(72, 30)) as pilot:
+        await _ready(pilot)
+        for said in ("plato", "blanco", "2"):
+            app.answer(said)
+            await _ready(pilot)
+        table = app.query_one("#candidates", CandidateList)
+        assert table.shown == set() and table.row_count == 1
+        _check_list(app, 72)
+
+
+async def test_the_footer_shows_every_key_whole_at_60_columns() -> None:
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="adaptive", measure=False, locale="es")
+    async with app.run_test(size=(60, 24)) as pilot:
+        await _ready(pilot)
+        footer = app.query_one(Footer)
+        keys = list(footer.children)
+        assert keys and all(k.region.right <= 60 for k in keys), [(str(k.region), k.render()) for k in keys]
+        assert "palette" not in " ".join(str(k.render()) for k in keys)  # Textual's English palette: off
+
+
+def _lab(color: Color) -> tuple[float, float, float]:
+    def linear(c: int) -> float:
+        v = c / 255
+        return v / 12.92 if v <= 0.04045 else float(((v + 0.055) / 1.055) ** 2.4)
+
+    r, g, b = map(linear, color.get_truecolor())
+    x, y, z = ((0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047, 0.2126 * r + 0.7152 * g + 0.0722 * b,
+               (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883)
+
+    def f(t: float) -> float:
+        return float(t ** (1 / 3)) if t > 0.008856 else 7.787 * t + 16 / 116
+
+    return 116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))
+
+
+@pytest.mark.parametrize("system", [ColorSystem.TRUECOLOR, ColorSystem.EIGHT_BIT, ColorSystem.STANDARD])
+def test_the_difficulty_colours_stay_apart_in_every_colour_system(system: ColorSystem) -> None:
+    """Levels 4 and 5 (#f07f22, #d7301f) both came out orange in 256 colours (208, 166: a
+    difference of 18 in CIE Lab), and level 5 olive in 16; each level's text reads on it."""
+    colours = [Color.parse(category(level).color).downgrade(system) for level in range(1, 6)]
+    for a, b in itertools.pairwise(colours):
+        difference = sum((p - q) ** 2 for p, q in zip(_lab(a), _lab(b), strict=True)) ** 0.5
+        assert difference >= 20, (a, b, difference)
+    if system == ColorSystem.STANDARD:
+        assert colours[-1].number in (1, 9)  # the hardest is a red
+    assert _ink(category(4).color) != _ink(category(5).color)  # black on orange, white on red
+
+
+async def test_the_badges_take_the_ink_that_reads_on_them() -> None:
+    app = ItrApp(str(SCENES / "kitchen_01.json"), dialog="kitchen", measure=False)
+    async with app.run_test(size=(160, 40)) as pilot:
+        await _ready(pilot)
+        table = app.query_one("#candidates", DataTable)
+        styles = {str(table.get_row_at(i)[-1]).split()[0]: str(table.get_row_at(i)[-1].style)
+                  for i in range(table.row_count)}
+        assert styles["5"].startswith("bold white on") and styles["1"].startswith("bold black on")

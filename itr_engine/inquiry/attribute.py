@@ -156,6 +156,8 @@ class AttributeKind(InquiryKind):
         return self.keep(ctx, self._pool(ctx, state), value)
 
     def truthful(self, prompt: Prompt, target: SceneObject, scene: Scene) -> str:
+        if self.attribute == "category" and "category" not in target.attributes:
+            return target.attribute("shape")  # a scene without categories: the kind question takes shapes
         return target.attribute(self.attribute)
 
     def mistaken(self, prompt: Prompt, truth: str, rng: random.Random) -> str:

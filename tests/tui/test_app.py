@@ -461,3 +461,16 @@ async def test_what_was_said_is_wrapped_again_when_the_terminal_changes_width() 
             said = " ".join(" ".join(lines).split())
             assert "1: the green rectangle at top left; 2: the green rectangle at top right" in said, (size, said)
             assert said.count("robot: ") == 2 and said.count("you: gren") == 1  # once each, in order
+
+
+async def test_the_kitchen_flow_on_a_blocks_scene_works_out_its_questions() -> None:
+    """The kitchen flow asks "what kind of thing?" first, which a blocks scene answers by shape:
+    the look-ahead answered "unknown" for every object, so "asks" was 20 (the flow's limit) for
+    each and the indicator "no more questions: just confirm" before the first answer."""
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="kitchen", measure=False)
+    async with app.run_test(size=(160, 40)) as pilot:
+        await _ready(pilot)
+        table = app.query_one("#candidates", DataTable)
+        asks = [int(str(table.get_row(k)[3])) for k in table.rows]
+        assert len(asks) == 6 and max(asks) <= 3, asks
+        assert "more questions expected" in _indicator(app)

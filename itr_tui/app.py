@@ -20,12 +20,12 @@ from textual.widgets import Button, Footer, Header, Input, RichLog, Static
 from itr_engine import Engine, ItrError, Prompt, Session, hear_command, more_options, shows_options
 from itr_engine.defaults import DEFAULT_DIALOG, DEFAULT_PERCEPTION
 
-from . import prefetch
-from .model import Loaded, Outlook, Transcript, bundled_scene, help_text, labels, load_source, outlook, rows_for
+from . import model, prefetch, widgets
+from .model import Loaded, Outlook, Transcript, bundled_scene, labels, load_source, outlook, rows_for
 from .picture import Marks
 from .screens import HelpScreen, MainScreen, OpenScreen, open_folder
 from .thumbnail import Thumbnail
-from .widgets import AnswerBox, CandidateList, DialogueLog, MiniIndicator, OptionButton, indicator, mini_indicator
+from .widgets import AnswerBox, CandidateList, DialogueLog, OptionButton, indicator, mini_indicator
 
 __all__ = ["ItrApp", "OptionButton"]
 
@@ -104,10 +104,10 @@ class ItrApp(App[None]):
                 yield Thumbnail(mode=self.mode, id="thumb")
                 yield Static(self.labels["reading"], id="indicator")
             with Vertical(id="right"):
-                yield MiniIndicator(id="mini")
+                yield widgets.MiniIndicator(id="mini")
                 yield CandidateList(self.labels, id="candidates", zebra_stripes=True, cursor_type="row")
                 yield DialogueLog(id="dialogue", wrap=True, markup=False, min_width=20)
-                yield Horizontal(id="options")
+                yield widgets.OptionBar(id="options")
                 yield AnswerBox(placeholder=self.labels["answer"], id="answer")
         yield Footer()
 
@@ -243,23 +243,13 @@ class ItrApp(App[None]):
             answer.focus()
 
     def _show_options(self, prompt: Prompt) -> None:
-        """The options as buttons in fixed slots, relabelled for each prompt (never removed: removal
-        finishes later, and a button mounted again under the same id would clash with it)."""
-        box = self.query_one("#options", Horizontal)
         wanted: list[tuple[str, str]] = []
         if shows_options(prompt) and not (self.session and self.session.finished):
-            wanted = [(o.key, f"{o.key}: {o.label}") for o in prompt.options]
+            words = partial(model.option_words, self.loaded, locale=self.locale or "en")  # (no article, as in the list)
+            wanted = [(o.key, f"{o.key}: {words(o)}") for o in prompt.options]
             more_words = self.labels.table("more_options")  # ("none of these": the flow does not say it)
             wanted.extend((key, more_words.get(key, label)) for key, label in more_options(prompt))
-        slots = list(box.query(OptionButton).results(OptionButton))
-        more = [OptionButton(id=f"opt-slot-{i}") for i in range(len(slots), len(wanted))]
-        if more:
-            box.mount(*more)
-        for i, button in enumerate([*slots, *more]):
-            if i < len(wanted):
-                button.key, button.label = wanted[i]
-            button.display = i < len(wanted)
-        box.set_class(not wanted, "empty")
+        self.query_one("#options", widgets.OptionBar).show(wanted)
 
     def option_button(self, key: str) -> OptionButton:
         """The button that answers ``key`` now."""
@@ -340,8 +330,9 @@ class ItrApp(App[None]):
         objects = len(self.loaded.scene.objects)
         self.query_one("#indicator", Static).update(indicator(self.labels, objects, o, self.clutter,
                                                               self._outlook_pending))
-        self.query_one("#mini", MiniIndicator).show(mini_indicator(self.labels, len(self.session.prompt.candidates),
-                                                                    objects, o, self._outlook_pending))
+        left = len(self.session.prompt.candidates)
+        self.query_one("#mini", widgets.MiniIndicator).show(mini_indicator(self.labels, left, objects, o,
+                                                                            self._outlook_pending))
 
     # -- actions ----------------------------------------------------------------------------------
     def action_restart(self) -> None:
@@ -376,7 +367,7 @@ class ItrApp(App[None]):
         self.notify(self.labels.text("saved", path=path))
 
     def action_help(self) -> None:
-        self.push_screen(HelpScreen(help_text(self.labels, self.loaded), self.labels))
+        self.push_screen(HelpScreen(model.help_text(self.labels, self.loaded), self.labels))
 
     def action_ask_quit(self) -> None:
         """A bare q quits only when pressed twice (a word typed after the dialogue ended, such as

@@ -10,14 +10,15 @@ from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, cast
 
-from itr_engine import Engine, Scene, SceneObject, Session, describe, name_of, position, what_it_is, word
+from itr_engine import Engine, Option, Scene, SceneObject, Session, describe, name_of, position, what_it_is, word
 from itr_engine.defaults import DEFAULT_PERCEPTION
 from itr_engine.metrics import WorkloadReport, category, flow_workload, mean_expected, noq_category, predict_questions
 
 if TYPE_CHECKING:
     from .picture import Picture
 
-__all__ = ["Labels", "Loaded", "Row", "bundled_scene", "help_text", "labels", "load_source", "rows_for"]
+__all__ = ["Labels", "Loaded", "Row", "bundled_scene", "help_text", "labels", "load_source", "option_words",
+           "rows_for"]
 
 HELP_THINGS = 4  # the things of the scene F1 names as what may be answered
 
@@ -136,6 +137,16 @@ def rows_for(loaded: Loaded, candidates: list[int], locale: str = "en") -> list[
         rows.append(Row(n, cid, _what(obj, locale), position(obj, loaded.scene, locale), figures.W, asks, cat.level,
                         cat.object, cat.color))
     return rows
+
+
+def option_words(loaded: Loaded | None, option: Option, locale: str) -> str:
+    """What an option's button says: an object as in the candidate list ("purple square, top",
+    "plato blanco, abajo a la izquierda": no article, in any locale), a menu's option as the flow
+    words it."""
+    if loaded is None or option.object_id is None or option.object_id not in loaded.scene.ids:
+        return option.label
+    obj = loaded.scene.by_id(option.object_id)
+    return f"{_what(obj, locale)}, {position(obj, loaded.scene, locale)}"
 
 
 def help_text(words: Labels, loaded: Loaded | None) -> str:

@@ -9,6 +9,7 @@ from rich.cells import cell_len
 from rich.text import Text
 from textual import events
 from textual.binding import Binding
+from textual.containers import Horizontal
 from textual.geometry import Size
 from textual.widgets import Button, DataTable, Input, RichLog, Static
 
@@ -16,7 +17,8 @@ from itr_engine.metrics import category, format_w
 
 from .model import Labels, Outlook, Row
 
-__all__ = ["AnswerBox", "CandidateList", "DialogueLog", "MiniIndicator", "OptionButton", "indicator", "mini_indicator"]
+__all__ = ["AnswerBox", "CandidateList", "DialogueLog", "MiniIndicator", "OptionBar", "OptionButton", "indicator",
+           "mini_indicator"]
 
 PENDING = "…"  # an "asks" not worked out yet
 
@@ -169,6 +171,23 @@ class OptionButton(Button):
     def __init__(self, *, id: str) -> None:
         super().__init__("", id=id, classes="option", compact=True)
         self.key = ""
+
+
+class OptionBar(Horizontal):
+    """The options as buttons in fixed slots, relabelled for each prompt (never removed: removal
+    finishes later, and a button mounted again under the same id would clash with it)."""
+
+    def show(self, wanted: list[tuple[str, str]]) -> None:
+        """Buttons for ``wanted``'s (key, label) pairs, in order; the slots beyond them hidden."""
+        slots = list(self.query(OptionButton).results(OptionButton))
+        more = [OptionButton(id=f"opt-slot-{i}") for i in range(len(slots), len(wanted))]
+        if more:
+            self.mount(*more)
+        for i, button in enumerate([*slots, *more]):
+            if i < len(wanted):
+                button.key, button.label = wanted[i]
+            button.display = i < len(wanted)
+        self.set_class(not wanted, "empty")
 
 
 def indicator(labels: Labels, objects: int, o: Outlook, clutter: float | None, pending: bool) -> Text:

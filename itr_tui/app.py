@@ -173,7 +173,7 @@ class ItrApp(App[None]):
                                                              style="bold red"))
             said = str(exc) if getattr(exc, "source", None) else f"{source}: {exc}"  # an ImageError names its file
             self._say(self.labels.text("no_scene_said", what=said))
-            self.query_one("#answer", Input).placeholder = self.labels["no_scene"]
+            self.query_one("#answer", AnswerBox).hint(self.labels["no_scene"], self.labels["no_scene_short"])
             self.query_one("#answer", Input).focus()
 
     def _scene_ready(self, loaded: Loaded) -> None:
@@ -201,10 +201,10 @@ class ItrApp(App[None]):
         if self.session is not None:
             self.session.close()
         self.session = self.engine.start(self.loaded.scene, locale=self.locale)
-        answer = self.query_one("#answer", Input)
+        answer = self.query_one("#answer", AnswerBox)
         answer.disabled = False
         answer.value = ""
-        answer.placeholder = self.labels["answer"]
+        answer.hint(self.labels["answer"])
         self._show(self.session.prompt)
         answer.focus()
 
@@ -239,7 +239,8 @@ class ItrApp(App[None]):
             result = self.session.result
             assert result is not None
             self.transcript.add("result", result.outcome, questions=result.questions)
-            answer.placeholder = self.labels["ended"]  # the box stays a text box: what is typed now is read as below
+            # the box stays a text box: what is typed now is read as below
+            self.query_one("#answer", AnswerBox).hint(self.labels["ended"], self.labels["ended_short"])
             answer.focus()
 
     def _show_options(self, prompt: Prompt) -> None:

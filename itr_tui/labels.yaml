@@ -17,9 +17,11 @@ en:
   starting_again: Starting again.
   # once the dialogue has ended, the answer box takes these words (with Enter)
   ended: type r to start again, o to open another image, q to quit
+  ended_short: type r (start again), o (open), q (quit)  # where the box is too narrow for the above
   ended_said: This dialogue has ended. Type r to start again, o to open another image, q to quit.
   # with no scene (a file that cannot be read, a camera that does not open)
   no_scene: type o to open an image, q to quit
+  no_scene_short: type o (open), q (quit)
   no_scene_said: I could not read {what}. Type o and Enter to open another image (or Ctrl+O).
   no_scene_again: There is no scene to ask about. Type o and Enter to open an image, q to quit.
   no_scene_indicator: "No scene: {error}"
@@ -79,8 +81,10 @@ fr:
   nothing: (rien)
   starting_again: On recommence.
   ended: tapez r pour recommencer, o pour ouvrir une autre image, q pour quitter
+  ended_short: tapez r (recommencer), o (ouvrir), q (quitter)
   ended_said: Ce dialogue est terminé. Tapez r pour recommencer, o pour ouvrir une autre image, q pour quitter.
   no_scene: tapez o pour ouvrir une image, q pour quitter
+  no_scene_short: tapez o (ouvrir), q (quitter)
   no_scene_said: Je n'ai pas pu lire {what}. Tapez o puis Entrée pour ouvrir une autre image (ou Ctrl+O).
   no_scene_again: Il n'y a pas de scène. Tapez o puis Entrée pour ouvrir une image, q pour quitter.
   no_scene_indicator: "Pas de scène : {error}"
@@ -138,8 +142,10 @@ es:
   nothing: (nada)
   starting_again: Empezamos de nuevo.
   ended: escriba r para empezar de nuevo, o para abrir otra imagen, q para salir
+  ended_short: escriba r (de nuevo), o (abrir), q (salir)
   ended_said: Este diálogo ha terminado. Escriba r para empezar de nuevo, o para abrir otra imagen, q para salir.
   no_scene: escriba o para abrir una imagen, q para salir
+  no_scene_short: escriba o (abrir), q (salir)
   no_scene_said: No pude leer {what}. Escriba o y Intro para abrir otra imagen (o Ctrl+O).
   no_scene_again: No hay ninguna escena. Escriba o y Intro para abrir una imagen, q para salir.
   no_scene_indicator: "Sin escena: {error}"

@@ -41,6 +41,21 @@ class AnswerBox(Input):
     def __init__(self, **kwargs: Any) -> None:
         # a focus given back must not select what is there: the next letter would replace it
         super().__init__(select_on_focus=False, **kwargs)
+        self._hints: tuple[str, ...] = ()
+
+    def hint(self, *forms: str) -> None:
+        """The placeholder: the first of ``forms`` that fits the box whole (a placeholder cannot
+        wrap: "tapez r pour recommencer, o pour ouvrir une autre" was all 60 columns showed)."""
+        self._hints = forms
+        self._fit_hint()
+
+    def on_resize(self, event: events.Resize) -> None:
+        self._fit_hint()
+
+    def _fit_hint(self) -> None:
+        if self._hints:
+            room = self.content_region.width or 10**6  # (the cursor takes a cell)
+            self.placeholder = next((f for f in self._hints if cell_len(f) < room), self._hints[-1])
 
     def action_accept_suggestion(self) -> None:
         if self._suggestion and self.cursor_at_end:

@@ -134,3 +134,24 @@ async def test_the_badges_take_the_ink_that_reads_on_them() -> None:
         styles = {str(table.get_row_at(i)[-1]).split()[0]: str(table.get_row_at(i)[-1].style)
                   for i in range(table.row_count)}
         assert styles["5"].startswith("bold white on") and styles["1"].startswith("bold black on")
+
+
+@pytest.mark.parametrize("locale", ["en", "fr", "es"])
+async def test_the_answer_boxs_hint_shows_whole_at_60_and_100_columns(locale: str) -> None:
+    """After the end the box said "tapez r pour recommencer, o pour ouvrir une autre" at 60
+    columns (a placeholder cannot wrap): a shorter form where the long one does not fit."""
+    from textual.widgets import Input
+
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="adaptive", measure=False, locale=locale)
+    async with app.run_test(size=(160, 36)) as pilot:
+        await _ready(pilot)
+        while app.session is not None and not app.session.finished:
+            app.answer("1" if app.session.prompt.kind == "choose" else {"en": "yes", "fr": "oui", "es": "sí"}[locale])
+            await _ready(pilot)
+        box = app.query_one("#answer", Input)
+        assert box.placeholder.startswith(("type r", "tapez r", "escriba r"))
+        for width in (160, 100, 60):
+            await pilot.resize_terminal(width, 36)
+            await _ready(pilot)
+            assert cell_len(box.placeholder) < box.content_region.width, (width, box.placeholder)
+            assert " r" in box.placeholder and " q" in box.placeholder

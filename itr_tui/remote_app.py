@@ -17,7 +17,7 @@ from typing import Any, cast
 
 from rich.text import Text
 from textual import work
-from textual.widgets import Input, Static
+from textual.widgets import Static
 
 from itr_engine import ItrError, Session
 from itr_engine.serve import RESEND
@@ -26,7 +26,7 @@ from .app import ItrApp
 from .model import Loaded
 from .remote import POLL_EVERY, REFUSED, Remote, RemoteSession
 from .remote_view import outlook_unknown
-from .widgets import DialogueLog
+from .widgets import AnswerBox, DialogueLog
 
 __all__ = ["RemoteApp"]
 
@@ -95,7 +95,7 @@ class RemoteApp(ItrApp):
         self.notify(REFUSED, severity="error", timeout=8)
         self.query_one("#indicator", Static).update(Text(f"No session: {REFUSED}", style="bold red"))
         self._line("note", f"{REFUSED[0].upper()}{REFUSED[1:]}. Press q to quit.")
-        self.query_one("#answer", Input).placeholder = "q to quit"
+        self.query_one("#answer", AnswerBox).hint("q to quit")
 
     def _scene_ready(self, loaded: Loaded) -> None:
         self._following = False
@@ -108,10 +108,10 @@ class RemoteApp(ItrApp):
     def _start(self) -> None:
         # driven like a local Session: it has every member ItrApp uses (remote.py)
         self.session = cast(Session, self.remote.session)
-        answer = self.query_one("#answer", Input)
+        answer = self.query_one("#answer", AnswerBox)
         answer.disabled = False
         answer.value = ""
-        answer.placeholder = self.labels["answer"]  # (not the ended dialogue's "type r to start again")
+        answer.hint(self.labels["answer"])  # (not the ended dialogue's "type r to start again", at any width)
         if self._before is not None:  # the robot moved on: how its last dialogue ended stays in the log
             self._line("note", f"The robot's last dialogue ended: {self._before}")
             self._before = None

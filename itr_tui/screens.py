@@ -113,6 +113,7 @@ class OpenScreen(ModalScreen[str | None]):
     OpenScreen { align: center middle; }
     OpenScreen > Vertical { width: 90; max-width: 100%; height: 80%; border: round $accent;
                             background: $surface; padding: 0 1; }
+    OpenScreen Label { width: 100%; }  /* wrapped, never cut at the box's edge */
     OpenScreen DirectoryTree { height: 1fr; }
     OpenScreen Horizontal { height: auto; }
     """

@@ -155,3 +155,21 @@ async def test_the_answer_boxs_hint_shows_whole_at_60_and_100_columns(locale: st
             await _ready(pilot)
             assert cell_len(box.placeholder) < box.content_region.width, (width, box.placeholder)
             assert " r" in box.placeholder and " q" in box.placeholder
+
+
+async def test_the_file_pickers_words_wrap_whole() -> None:
+    """The picker's label was cut at its box's edge in Spanish ("o Tab para eleg")."""
+    from textual.widgets import Label
+
+    from itr_tui.screens import OpenScreen
+
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="adaptive", measure=False, locale="es")
+    async with app.run_test(size=(100, 30)) as pilot:
+        await _ready(pilot)
+        await pilot.press("ctrl+o")
+        for _ in range(3):  # (not _ready: the picker's tree keeps a worker waiting for folders to read)
+            await pilot.pause()
+        assert isinstance(app.screen, OpenScreen)
+        label = app.screen.query_one(Label)
+        assert label.size.height >= 2 and label.size.width <= label.parent.size.width  # type: ignore[union-attr]
+        assert cell_len(app.labels["open_label"]) > label.size.width  # (so it had to wrap)

@@ -3,6 +3,7 @@ the help, the same options across commands, and tables that stay readable."""
 
 from __future__ import annotations
 
+import argparse
 import json
 import re
 import subprocess
@@ -109,3 +110,21 @@ def test_workload_columns_never_run_together(tmp_path: Path) -> None:
         w = _fields(header).index("W")
         assert all(re.fullmatch(r"\d+(\.\d+)?|\d\.\d×10[⁰¹²³⁴⁵⁶⁷⁸⁹]+", _fields(r)[w]) for r in rows), out
     assert "1.0×10⁵" in run("workload", str(SCENES / "kitchen_01.json"), "--dialog", "kitchen")[1]
+
+
+def test_every_command_says_what_it_does_in_its_help() -> None:
+    """Each command's ``--help`` opens with a description line (``graph`` had none, found by a
+    new-user pass)."""
+    from itr_engine.cli.main import _parser
+
+    parser = _parser()
+    commands = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    bare = sorted(name for name, sub in commands.choices.items() if not (sub.description or "").strip())
+    assert not bare, f"commands without a description: {bare}"
+
+
+def test_bench_perception_on_photos_alone_says_so_not_a_backwards_seed_range(tmp_path: Path) -> None:
+    labels = ROOT / "tests" / "data" / "fc_reference" / "lego_labels.yaml"
+    code, out, _ = run("bench", "perception", "--scenes", "0", "--backend", "blocks", "--photos", str(labels))
+    assert code == 0 and "seeds 10000-9999" not in out
+    assert out.splitlines()[0] == "no generated scenes (--scenes 0): the labelled photos only"

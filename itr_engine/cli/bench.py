@@ -314,9 +314,12 @@ def _run_perception(args: argparse.Namespace) -> dict[str, Any]:
 def _show_perception(report: dict[str, Any], args: argparse.Namespace, out: TextIO) -> int:
     cols = ["precision", "recall", "shape_accuracy", "color_accuracy", "alpha_accuracy", "median_ms"]
     heads = ["precision", "recall", "shape", "colour", "alpha", "ms/image"]
-    print(f"{report['scenes_per_set']} generated {report['size'][0]}x{report['size'][1]} scenes per set, seeds "
-          f"{report['first_seed']}-{report['first_seed'] + report['scenes_per_set'] - 1}; shape and colour on fully "
-          "visible objects", file=out)
+    if report["scenes_per_set"]:
+        print(f"{report['scenes_per_set']} generated {report['size'][0]}x{report['size'][1]} scenes per set, seeds "
+              f"{report['first_seed']}-{report['first_seed'] + report['scenes_per_set'] - 1}; shape and colour on "
+              "fully visible objects", file=out)
+    else:
+        print("no generated scenes (--scenes 0): the labelled photos only", file=out)
     for set_name, data in report["sets"].items():
         print(f"\n[{set_name}]", file=out)
         print(f"{'backend':<10}" + "".join(f"{h:>11}" for h in heads) + f"{'objects':>9}", file=out)

@@ -16,7 +16,9 @@ def add_commands(sub: Any) -> None:
     val.add_argument("flows", nargs="+", metavar="FLOW", help="a flow file, or a packaged flow's name (thesis)")
     val.set_defaults(func=lambda args, io: cmd_validate(args, io.out, io.err))
 
-    graph = sub.add_parser("graph", help="a flow as a Mermaid state diagram")
+    graph = sub.add_parser("graph", help="a flow as a Mermaid state diagram", description=(
+        "Print a flow's states and transitions as a Mermaid state diagram (paste it into a Markdown "
+        "file, or into mermaid.live, to see it drawn)."))
     graph.add_argument("flow", metavar="FLOW", help="a flow file, or a packaged flow's name (thesis)")
     graph.add_argument("--exits", action="store_true", help="also draw the nomatch/quit/max_questions/empty exits")
     graph.set_defaults(func=lambda args, io: cmd_graph(args, io.out))

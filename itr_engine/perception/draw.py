@@ -42,19 +42,41 @@ def draw_scene(image: np.ndarray, scene: Scene, *, highlight: Iterable[int] = ()
             cv2.line(out, (x + bw, j), (x + bw, min(j + 4, y + bh)), (255, 0, 255), thick)
         cv2.putText(out, f"missed {obj.shape} {obj.color}", (x, max(y - 4, 10)), cv2.FONT_HERSHEY_SIMPLEX, font,
                     (255, 0, 255), thick, cv2.LINE_AA)
-    for (px, py), text in labels:
-        cv2.drawMarker(out, (px, py), (255, 0, 255), cv2.MARKER_TILTED_CROSS, 14 * thick, 2 * thick)
-        cv2.putText(out, text, (px + 6 * thick, py + 4 * thick), cv2.FONT_HERSHEY_SIMPLEX, font, (255, 0, 255), thick,
-                    cv2.LINE_AA)
+    placed: list[tuple[int, int, int, int]] = []  # the labels' boxes so far: none is drawn over another
     for obj in scene.objects:
         color = _ALPHA_BGR.get(obj.alpha, (255, 255, 255))
         cv2.polylines(out, [_outline(obj)], True, color, thick * (3 if obj.id in marked else 1) + 1, cv2.LINE_AA)
         cx, cy = (int(v) for v in obj.center)
         cv2.drawMarker(out, (cx, cy), color, cv2.MARKER_CROSS, 8 * thick, thick)
-        label = f"{obj.id} {obj.shape} {obj.color} a={obj.alpha}"
-        (tw, th), base = cv2.getTextSize(label, cv2.FONT_HERSHEY_SIMPLEX, font, thick)
-        x = min(max(obj.bbox[0], 0), max(w - tw - 2, 0))
-        y = obj.bbox[1] - 4 if obj.bbox[1] - th - 6 > 0 else min(obj.bbox[1] + obj.bbox[3] + th + 4, h - 2)
-        cv2.rectangle(out, (x - 1, y - th - 2), (x + tw + 1, y + base), (255, 255, 255), cv2.FILLED)
-        cv2.putText(out, label, (x, y), cv2.FONT_HERSHEY_SIMPLEX, font, (20, 20, 20), thick, cv2.LINE_AA)
+    for obj in scene.objects:
+        bx, by, _, bh = obj.bbox
+        _label(out, f"{obj.id} {obj.shape} {obj.color} a={obj.alpha}", [(bx, by - 4), (bx, by + bh + 4)],
+               placed, font, thick, (20, 20, 20), (255, 255, 255))
+    for (px, py), text in labels:
+        cv2.drawMarker(out, (px, py), (255, 0, 255), cv2.MARKER_TILTED_CROSS, 14 * thick, 2 * thick)
+        _label(out, text, [(px + 6 * thick, py + 4 * thick)], placed, font, thick, (255, 0, 255), (255, 255, 255))
     return out
+
+
+def _label(out: np.ndarray, text: str, wanted: list[tuple[int, int]], placed: list[tuple[int, int, int, int]],
+           font: float, thick: int, ink: tuple[int, int, int], paper: tuple[int, int, int]) -> None:
+    """``text`` on a box of ``paper`` at the first of the ``wanted`` baselines (x, y), each moved
+    down a line at a time, where its box is inside the image and over no box ``placed`` so far
+    (else at the first wanted place); its box is added to ``placed``."""
+    h, w = out.shape[:2]
+    (tw, th), base = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, font, thick)
+    step = th + base + 5  # a line and a gap: boxes one under the other stay apart
+
+    def box(x: int, y: int) -> tuple[int, int, int, int]:
+        x = min(max(x, 1), max(w - tw - 2, 1))
+        y = min(max(y, th + 2), h - base - 1)
+        return x - 1, y - th - 2, x + tw + 1, y + base
+
+    def free(b: tuple[int, int, int, int]) -> bool:
+        return all(b[2] <= p[0] or p[2] <= b[0] or b[3] <= p[1] or p[3] <= b[1] for p in placed)
+
+    tries = [box(x, y + k * step) for x, y in wanted for k in range(8)]
+    x0, y0, x1, y1 = next((b for b in tries if free(b)), tries[0])
+    placed.append((x0, y0, x1, y1))
+    cv2.rectangle(out, (x0, y0), (x1, y1), paper, cv2.FILLED)
+    cv2.putText(out, text, (x0 + 1, y1 - base), cv2.FONT_HERSHEY_SIMPLEX, font, ink, thick, cv2.LINE_AA)

@@ -147,6 +147,12 @@ class OpenScreen(ModalScreen[str | None]):
         if self.root is not None and not path.resolve().is_relative_to(self.root):
             self.notify(self.labels.text("outside_files", path=path, folder=self.root), severity="error")
             return None
+        if path.is_dir():  # a folder typed is opened in the tree, as a file dialog does
+            self.start = path
+            self.query_one("#tree", DirectoryTree).path = path
+            box = self.query_one("#path", Input)
+            box.value, box.placeholder = "", self.labels.text("open_placeholder", folder=path)
+            return None
         return str(path)
 
     def on_input_submitted(self, event: Input.Submitted) -> None:
@@ -155,10 +161,10 @@ class OpenScreen(ModalScreen[str | None]):
             self.dismiss(chosen)
 
     def on_button_pressed(self, event: Button.Pressed) -> None:
-        if event.button.id == "open":
-            self.dismiss(self._chosen(self.query_one("#path", Input).value))
-        else:
+        if event.button.id != "open":
             self.dismiss(None)
+        elif chosen := self._chosen(self.query_one("#path", Input).value):
+            self.dismiss(chosen)
 
     def action_cancel(self) -> None:
         self.dismiss(None)

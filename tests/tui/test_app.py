@@ -474,3 +474,28 @@ async def test_the_kitchen_flow_on_a_blocks_scene_works_out_its_questions() -> N
         asks = [int(str(table.get_row(k)[3])) for k in table.rows]
         assert len(asks) == 6 and max(asks) <= 3, asks
         assert "more questions expected" in _indicator(app)
+
+
+async def test_a_folder_typed_in_the_picker_is_opened_in_its_tree(tmp_path: Path) -> None:
+    """A folder's path in the picker's box opens that folder in the tree (it was 'is a directory,
+    not an image', found by a new-user pass); a file in it then opens as before."""
+    from textual.widgets import DirectoryTree
+
+    (tmp_path / "pics").mkdir()
+    (tmp_path / "pics" / "figure6.json").write_text((SCENES / "figure6.json").read_text())
+    app = ItrApp(str(SCENES / "figure23.jpg"), dialog="thesis", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        path = app.screen.query_one("#path", Input)
+        path.value = str(tmp_path / "pics")
+        await pilot.press("enter")
+        await pilot.pause()
+        assert len(app.screen_stack) == 2, "the picker stays open on the folder"
+        assert Path(app.screen.query_one("#tree", DirectoryTree).path) == tmp_path / "pics"
+        assert path.value == "" and not any("directory" in str(n.message) for n in app._notifications)
+        path.value = "figure6.json"
+        await pilot.press("enter")
+        await _ready(pilot)
+        assert app.loaded is not None and app.loaded.source == str(tmp_path / "pics" / "figure6.json")

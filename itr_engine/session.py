@@ -235,6 +235,9 @@ class Session:
         if self._moves_since_answer > MAX_AUTO_MOVES:
             raise FlowRuntimeError("too many moves without an answer (a loop of say states?)",
                                    flow=self._flow.spec.name, state=self.state)
+        # a new state asks its own question: no reprompt or retry count of the one left ("quit"
+        # at a sub-flow's reprompt leads to the menu's question, counted from its first try)
+        self._ctx.retries, self._reprompt = 0, None
         self._arrive()
 
     def _chosen(self) -> str | None:

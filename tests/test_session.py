@@ -222,3 +222,16 @@ def test_a_forged_snapshot_is_refused_naming_the_field(fig6: Scene, field: str, 
     with pytest.raises(SessionError, match=why):
         Session.from_dict(engine, data)
     assert Session.from_dict(engine, engine.start(fig6).to_dict()).prompt.kind == "shape"  # the rest go on
+
+
+def test_a_move_out_of_a_reprompted_question_asks_the_new_state_afresh(fig6: Scene) -> None:
+    """"quit" at the sub-flow's reprompt: the menu's own question follows, its first try
+    (not the shape reprompt with the menu's buttons, nor the menu's second nomatch text)."""
+    s = Engine.from_yaml("menu").start(fig6)
+    s.answer("1")
+    assert s.answer("blah").reprompt
+    p = s.answer("quit")
+    assert (p.kind, p.state, p.reprompt) == ("menu", "again", False)
+    assert p.text == "1: Try again; 9: Quit. Press * for the main menu."
+    assert s.transcript[-1] == {"role": "engine", "state": "again", "text": p.text}
+    assert s.answer("square").text.startswith('Sorry, "square" is not an option.')

@@ -235,8 +235,7 @@ class Session:
         if self._moves_since_answer > MAX_AUTO_MOVES:
             raise FlowRuntimeError("too many moves without an answer (a loop of say states?)",
                                    flow=self._flow.spec.name, state=self.state)
-        # a new state asks its own question: no reprompt or retry count of the one left ("quit"
-        # at a sub-flow's reprompt leads to the menu's question, counted from its first try)
+        # a new state asks its own question, from its first try (not the reprompt of the one left)
         self._ctx.retries, self._reprompt = 0, None
         self._arrive()
 
@@ -273,7 +272,6 @@ class Session:
         if value is None:
             self._retry("nomatch", text)
             return
-        ctx.retries, self._reprompt = 0, None
         if state.counted:
             ctx.questions += 1
             ctx.narrowing.history.append(list(self.candidates))
@@ -295,7 +293,6 @@ class Session:
         retries = self._spec.retries
         assert retries is not None
         if ctx.retries > retries.max:
-            ctx.retries, self._reprompt = 0, None
             self._fire(EXIT_TRIGGERS["nomatch"])
             return
         texts = retries.nomatch if why == "nomatch" else retries.noinput

@@ -37,7 +37,8 @@ def _lexicons(scene: Scene) -> dict[str, dict[str, tuple[str, ...]]]:
     ("the leftmost spoon", {"attributes": {"category": "spoon"}, "extreme": "left"}),
     ("the second plate from the left", {"attributes": {"category": "plate"}, "ordinal": [2, "left"]}),
     ("the third from the right", {"ordinal": [3, "right"]}),
-    ("the last one", {"ordinal": [-1, "left"]}),
+    ("the second one", {"ordinal": [2, ""]}),
+    ("the last one", {"ordinal": [-1, ""]}),
     ("the biggest plate", {"attributes": {"category": "plate"}, "size": "large"}),
     ("the plate between the blue mug and the black mug", {
         "attributes": {"category": "plate"}, "relation": "between",

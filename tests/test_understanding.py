@@ -346,3 +346,25 @@ def test_a_whole_description_is_read_as_a_value_not_as_text() -> None:
     assert (list(value.reference.attributes.items()), value.reference.side) == \
         ([("category", "mug"), ("color", "red")], "left")
     assert kind.read(ctx, state, kind.question(ctx, state), "mug") == "mug"  # what was asked only: its word
+
+
+@pytest.mark.parametrize(("locale", "said", "note"), [
+    ("en", "the second one", "Counting from the left: number 2."),
+    ("es", "la segunda", "Contando desde la izquierda: el número 2."),
+    ("fr", "la deuxième", "En comptant depuis la gauche : le numéro 2."),
+    ("en", "the last one", "Counting from the left: the last one."),
+])
+def test_an_ordinal_with_no_side_says_how_it_was_counted(locale: str, said: str, note: str) -> None:
+    """At an open question "the second one" is not the on-screen list's second: it is counted
+    from the left, and the confirmation that follows says so (in the session's locale)."""
+    scene = Scene.load(SCENES / "kitchen_table.json")
+    prompt = Engine.from_yaml("kitchen").start(scene, locale=locale).answer(said)
+    assert prompt.kind == "confirm"
+    assert prompt.messages == [note]
+
+
+def test_an_ordinal_with_its_side_said_is_confirmed_as_before() -> None:
+    scene = Scene.load(SCENES / "kitchen_table.json")
+    for said in ("the second from the left", "the second one from the right"):
+        prompt = Engine.from_yaml("kitchen").start(scene).answer(said)
+        assert (prompt.kind, prompt.messages) == ("confirm", [])

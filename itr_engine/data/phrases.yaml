@@ -24,6 +24,9 @@ en:
     other: "I know no '{word}' here; the {attribute} values I see are {values}."
   no_objects: I see no objects here, so there is nothing to find.
   flow_changed: The dialogue has changed since we last spoke, so I start again.
+  # "the second one" with no side said, at a question of its own: how it was counted
+  counted_from_left: "Counting from the left: number {n}."
+  counted_last: "Counting from the left: the last one."
   # a description whose side no object it names is on: said, then where the nearest is
   not_there: "There is no {what} {where}; {the_what} is at {position}."
   not_there_many: "There is no {what} {where}."
@@ -52,6 +55,8 @@ fr:
     other: "Je ne connais pas de « {word} » ici ; les valeurs de « {attribute} » que je vois : {values}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
   flow_changed: "Le dialogue a changé depuis notre dernier échange : je recommence."
+  counted_from_left: "En comptant depuis la gauche : le numéro {n}."
+  counted_last: "En comptant depuis la gauche : la dernière place."
   not_there:
     m: "Il n'y a pas de {what} {where} ; {the_what} est {position}."
     elided: "Il n'y a pas d'{what} {where} ; {the_what} est {position}."
@@ -83,6 +88,8 @@ es:
     other: "No conozco ningún «{word}» aquí; los valores de «{attribute}» que veo son {values}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
   flow_changed: "El diálogo ha cambiado desde la última vez, así que empiezo de nuevo."
+  counted_from_left: "Contando desde la izquierda: el número {n}."
+  counted_last: "Contando desde la izquierda: el último puesto."
   not_there:
     m: "No hay ningún {what} {where}; {the_what} está {position}."
     f: "No hay ninguna {what} {where}; {the_what} está {position}."

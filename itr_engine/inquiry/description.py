@@ -13,6 +13,7 @@ from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 from ..descriptions import not_there
+from ..phrases import phrase
 from ..policies.base import LOCATION
 from ..reference.parse import Reference
 from ..reference.resolution import Fit, fit
@@ -87,6 +88,7 @@ def apply_description(ctx: Context, pool: list[int], value: Description) -> Guar
             n.slots, n.asked = dict(merged.attributes), list(merged.attributes)
             n.reset_kinds(ctx.scene)  # a location halving asks from the whole scene again
             _say_unmet(ctx, merged.attributes, found)
+            _say_counted(ctx, merged, found)
         else:
             n.slots = before
         return n.filter_to(found.ids)
@@ -94,6 +96,7 @@ def apply_description(ctx: Context, pool: list[int], value: Description) -> Guar
     n.asked.extend(a for a in ref.attributes if a not in n.asked)
     found = fit(ref, ctx.scene, pool, shown=n.candidates if ref.other else ())
     _say_unmet(ctx, n.slots, found)
+    _say_counted(ctx, ref, found)
     return n.filter_to(found.ids)
 
 
@@ -103,6 +106,16 @@ def _say_unmet(ctx: Context, said: dict[str, str], found: Fit) -> None:
     if found.unmet and found.ids:
         objects = [ctx.scene.by_id(i) for i in found.ids]
         ctx.narrowing.notes.append(not_there(said, found.unmet, objects, ctx.scene, ctx.locale))
+
+
+def _say_counted(ctx: Context, ref: Reference, found: Fit) -> None:
+    """A note for the person when an ordinal named no side ("the second one", "la segunda"): it
+    was counted from the left, which is not the only order a person may mean (the on-screen
+    list, a numbered choice), so the next question ("Is this it: ...?") comes after saying so."""
+    if ref.ordinal is not None and not ref.ordinal[1] and found.ids:
+        n = ref.ordinal[0]
+        said = phrase(ctx.locale, "counted_last") if n < 0 else phrase(ctx.locale, "counted_from_left").format(n=n)
+        ctx.narrowing.notes.append(said)
 
 
 def _corrected(ctx: Context, value: Description) -> tuple[Reference, Fit]:

@@ -33,7 +33,8 @@ class Reference:
     ``attributes``: values the object has; ``negated``: values it has not; ``side``: left,
     right, top, bottom or middle, or two of them ("top left"), among the objects that fit; ``extreme``: the leftmost
     (``left``), ...; ``ordinal``: (n, side), e.g. (2, "left") for "the second from the left",
-    (-1, "") for "the last one"; ``size``: ``large``/``small`` for "the biggest"/"the
+    (2, "") for "the second one" (no side said: counted from the left, and the dialogue says
+    so), (-1, "") for "the last one"; ``size``: ``large``/``small`` for "the biggest"/"the
     smallest"; ``other``: "the other one"; ``relation`` and ``landmark``: "next to the plate"
     (``second``: the other landmark of "between A and B").
     """
@@ -153,10 +154,10 @@ def _part(tokens: list[str], lexicons: Mapping[str, Lexicon], vocab: Vocabulary)
     numbers = {w: int(n) for n, ws in vocab.numbers.items() for w in ws}  # "number two from the left"
     for i, token in enumerate(tokens):
         if i not in used and (token in ordinals or (ordinal_side and token in numbers)):
-            ordinal = (ordinals.get(token) or numbers[token], ordinal_side[0][2] if ordinal_side else "left")
+            ordinal = (ordinals.get(token) or numbers[token], ordinal_side[0][2] if ordinal_side else "")
             used.add(i)
     if last:
-        ordinal = (-1, ordinal_side[0][2] if ordinal_side else "left")
+        ordinal = (-1, ordinal_side[0][2] if ordinal_side else "")
     attributes: dict[str, str] = {}
     negated: dict[str, tuple[str, ...]] = {}
     filler, either = vocab.filler, set(data["conjunctions"]["or"])

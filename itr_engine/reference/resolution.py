@@ -125,7 +125,7 @@ def _where(objs: list[SceneObject], ref: Reference, shown: Sequence[int], scene:
         objs = _ordered(objs, ref.extreme)[:1]
     if ref.ordinal is not None and objs:
         n, side = ref.ordinal
-        ordered = _ordered(objs, side)
+        ordered = _ordered(objs, side or "left")  # no side said ("the second one"): from the left
         index = n - 1 if n > 0 else len(ordered) + n
         objs = [ordered[index]] if 0 <= index < len(ordered) else []
     if ref.size and objs:

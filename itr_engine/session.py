@@ -22,6 +22,7 @@ from .reference.parse import ReferenceParser
 from .scene import Scene
 from .session_parts import KindContext, MachineModel
 from .snapshots import MAX_TRANSCRIPT, Snapshot, read_snapshot
+from .undo import Undo, put_back
 
 __all__ = ["Host", "Session"]
 
@@ -72,7 +73,7 @@ class Session:
         self._result: Result | None = None
         self._prompt: Prompt | None = None
         self._prompt_due = False  # made when first read (a resumed session's, which its next answer replaces)
-        self._moves = self._moves_since_answer = 0
+        self._moves, self._moves_since_answer, self._undo = 0, 0, Undo()  # _undo: what "back" goes back over
         try:
             if _snapshot is None:
                 self._flow.add(self._model, self._flow.spec.start)
@@ -202,8 +203,11 @@ class Session:
         elif command == "back" or (kind.back_key is not None and stripped == kind.back_key):
             if state.back:
                 self._fire(BACK)
-            else:
-                self._retry("nomatch", text)
+            else:  # the last understood answer undone: its question again (or there is none)
+                self._reprompt = None
+                if not self._undo.back(self._flow, self._ctx, self._model, self._host.registry):
+                    self._messages.append(phrase(self.locale, "nothing_back"))
+                self._present()
         else:
             self._understand(state, text)
         return self.prompt
@@ -270,6 +274,7 @@ class Session:
         if value is None:
             self._retry("nomatch", text)
             return
+        self._undo.take(self._flow, self.state, ctx)
         ctx.retries, self._reprompt = 0, None
         if state.counted:
             ctx.questions += 1
@@ -281,7 +286,7 @@ class Session:
 
     def _start_over(self) -> None:
         """"start over", at any question: every object a candidate again, from the flow's start."""
-        self._ctx.narrowing, self._ctx.retries, self._reprompt = Narrowing.of(self.scene), 0, None
+        self._ctx.narrowing, self._ctx.retries, self._reprompt, self._undo = Narrowing.of(self.scene), 0, None, Undo()
         self._flow.remove(self._model)
         self._flow.add(self._model, self._flow.spec.start)
         self._arrive()
@@ -385,16 +390,11 @@ class Session:
         del self._transcript[:-MAX_TRANSCRIPT]
 
     def _restore(self, snap: Snapshot) -> None:
-        ctx = self._ctx
-        ctx.narrowing = snap.narrowing
-        ctx.questions, ctx.retries = snap.questions, snap.retries
         self._messages, self._transcript, self._reprompt = snap.messages, snap.transcript, snap.reprompt
+        put_back(self._flow, self._ctx, self._model, snap, machine=snap.result is None)
         if snap.result is not None:
-            self._result = snap.result
-            self._model.state = snap.state
-            self._prompt = self._build_prompt()
+            self._result, self._prompt = snap.result, self._build_prompt()
             return
-        self._flow.add(self._model, snap.state)
         if not self._spec.waits:
             raise SessionError("snapshot stopped in a state that does not wait for an answer", state=snap.state)
         self._prompt_due = True

@@ -9,6 +9,8 @@ from itr_engine.bench.engine import bench_engine
 from itr_engine.simulate import truthful_answer
 from itr_engine.testing import random_scene
 
+from .helpers import DIALOGS, SCENES
+
 
 def test_snapshot_round_trip_mid_dialogue(fig6: Scene) -> None:
     engine = Engine.default()
@@ -222,3 +224,88 @@ def test_a_forged_snapshot_is_refused_naming_the_field(fig6: Scene, field: str, 
     with pytest.raises(SessionError, match=why):
         Session.from_dict(engine, data)
     assert Session.from_dict(engine, engine.start(fig6).to_dict()).prompt.kind == "shape"  # the rest go on
+
+
+KITCHEN_TABLE = SCENES / "kitchen_table.json"
+FIRST = "There is nothing to go back to: this is the first question."
+
+
+def test_back_undoes_the_last_answer_and_a_different_one_works(fig6: Scene) -> None:
+    """A state with no ``back:`` target: "back" after a colour asks the colour again, over the
+    candidates as they were, with the question counter as it was; another colour then narrows."""
+    s = Engine.default().start(fig6)
+    s.answer("square")
+    before = s.prompt
+    assert before.text == "I see 4 squares. What colour is it?" and s.questions == 1
+    after = s.answer("purple")
+    assert after.kind == "location" and s.candidates == [0, 1] and s.questions == 2
+    seen: list[list[int]] = []
+    s.on("candidates", seen.append)
+    again = s.answer("back")
+    assert (again.kind, again.text, again.candidates, again.messages) == (before.kind, before.text,
+                                                                        before.candidates, [])
+    assert (s.state, s.candidates, s.questions, again.reprompt) == ("ask_color", [0, 1, 2, 3], 1, False)
+    assert seen == [[0, 1, 2, 3]]
+    assert s.answer("go back").text == "What shape is the object?" and s.candidates == [0, 1, 2, 3, 4, 5]
+    assert s.questions == 0
+    s.answer("square")
+    s.answer("yellow")  # a different answer than before: one yellow square, "is this it?"
+    assert s.prompt.kind == "confirm" and s.candidates == [2]
+    assert s.answer("yes").kind == "say" and s.result is not None and s.result.object is not None
+    assert (s.result.object.id, s.result.questions) == (2, 2)  # ("is this it?" is not counted)
+    assert [t["text"] for t in s.transcript if t["role"] == "person"] == [
+        "square", "purple", "back", "go back", "square", "yellow", "yes"]
+
+
+def test_back_at_the_first_question_says_so_and_never_counts_as_not_understood(fig6: Scene) -> None:
+    s = Engine.default().start(fig6)
+    for word in ("back", "previous", "back", "back", "back", "back"):  # more than retries.max
+        prompt = s.answer(word)
+        assert (prompt.messages, prompt.text, prompt.reprompt) == ([FIRST], "What shape is the object?", False)
+        assert not s.finished and s.state == "ask_shape"
+    s.answer("blah")  # a reprompt; "back" then asks the question itself again
+    prompt = s.answer("back")
+    assert (prompt.text, prompt.reprompt) == ("What shape is the object?", False)
+    s.answer("square")
+    s.answer("back")
+    assert s.answer("back").messages == [FIRST]
+    s.answer("square")
+    s.answer("start over")  # the first question again: nothing to go back over
+    assert s.answer("back").messages == [FIRST]
+
+
+def test_a_state_with_its_own_back_target_still_goes_there(fig6: Scene) -> None:
+    """menu.yaml's ``again`` names ``back: main``; its sub-flow's first question does not: "back"
+    there undoes the menu's "1"."""
+    s = Engine.from_yaml(DIALOGS / "menu.yaml").start(fig6)
+    assert (s.answer("1").text, s.state) == ("What shape is the object?", "find/ask_shape")
+    assert s.answer("back").state == "main" and s.prompt.messages == []
+    s.answer("1")
+    s.answer("square")
+    assert s.answer("quit").state == "again"
+    assert s.answer("back").state == "main" and s.prompt.messages == []
+
+
+def test_back_after_a_resume_has_nothing_to_go_back_to(fig6: Scene) -> None:
+    engine = Engine.default()
+    s = engine.start(fig6)
+    s.answer("square")
+    again = Session.from_dict(engine, s.to_dict())
+    s.close()
+    prompt = again.answer("back")
+    assert (prompt.messages, again.state, again.candidates) == ([FIRST], "ask_color", [0, 1, 2, 3])
+
+
+@pytest.mark.parametrize(("locale", "words", "colour", "first"), [
+    ("es", ("atrás", "volver"), "roja", "No hay nada a lo que volver: esta es la primera pregunta."),
+    ("fr", ("retour", "précédent"), "rouge", "Il n'y a rien avant : c'est la première question, on ne peut pas "
+                                              "revenir en arrière.")])
+def test_back_in_spanish_and_french(locale: str, words: tuple[str, str], colour: str, first: str) -> None:
+    engine = Engine.from_yaml(DIALOGS / "adaptive.yaml")
+    s = engine.start(Scene.load(KITCHEN_TABLE), locale=locale)
+    question = s.prompt.text
+    assert s.answer(words[0]).messages == [first] and s.prompt.text == question
+    s.answer(colour)
+    assert s.candidates == [3, 5, 9] and s.questions == 1
+    prompt = s.answer(words[1])
+    assert (prompt.text, prompt.messages, s.candidates, s.questions) == (question, [], list(range(10)), 0)

@@ -23,6 +23,7 @@ en:
     size: "I know no '{word}' here; the sizes I see are {values}."
     other: "I know no '{word}' here; the {attribute} values I see are {values}."
   no_objects: I see no objects here, so there is nothing to find.
+  nothing_back: "There is nothing to go back to: this is the first question."
   flow_changed: The dialogue has changed since we last spoke, so I start again.
   # a description whose side no object it names is on: said, then where the nearest is
   not_there: "There is no {what} {where}; {the_what} is at {position}."
@@ -51,6 +52,7 @@ fr:
     size: "Je ne connais pas de « {word} » ici ; les tailles que je vois : {values}."
     other: "Je ne connais pas de « {word} » ici ; les valeurs de « {attribute} » que je vois : {values}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
+  nothing_back: "Il n'y a rien avant : c'est la première question, on ne peut pas revenir en arrière."
   flow_changed: "Le dialogue a changé depuis notre dernier échange : je recommence."
   not_there:
     m: "Il n'y a pas de {what} {where} ; {the_what} est {position}."
@@ -82,6 +84,7 @@ es:
     size: "No conozco ningún «{word}» aquí; los tamaños que veo son {values}."
     other: "No conozco ningún «{word}» aquí; los valores de «{attribute}» que veo son {values}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
+  nothing_back: "No hay nada a lo que volver: esta es la primera pregunta."
   flow_changed: "El diálogo ha cambiado desde la última vez, así que empiezo de nuevo."
   not_there:
     m: "No hay ningún {what} {where}; {the_what} está {position}."

@@ -474,3 +474,26 @@ async def test_the_kitchen_flow_on_a_blocks_scene_works_out_its_questions() -> N
         asks = [int(str(table.get_row(k)[3])) for k in table.rows]
         assert len(asks) == 6 and max(asks) <= 3, asks
         assert "more questions expected" in _indicator(app)
+
+
+async def test_typing_back_asks_the_question_before_again() -> None:
+    """Found by a new user: "back", offered at every question, was "Sorry, I did not understand"."""
+    app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
+    async with app.run_test(size=(120, 36)) as pilot:
+        await _ready(pilot)
+        app.query_one("#answer", Input).focus()
+        await pilot.press(*"back", "enter")
+        await _ready(pilot)
+        assert "There is nothing to go back to: this is the first question." in _log(app)
+        assert "did not understand" not in _log(app)
+        await _say(pilot, "square")
+        await _say(pilot, "purple")
+        assert _marked(app) == (0, 1) and _rows(app) == 2
+        app.query_one("#answer", Input).focus()
+        await pilot.press(*"back", "enter")
+        await _ready(pilot)
+        assert _marked(app) == (0, 1, 2, 3) and _rows(app) == 4
+        assert _log(app).rstrip().endswith("I see 4 squares. What colour is it?")
+        await _say(pilot, "yellow")
+        assert _marked(app) == (2,) and app.session is not None and app.session.prompt.kind == "confirm"
+        assert "did not understand" not in _log(app)

@@ -23,6 +23,7 @@ en:
     size: "I know no '{word}' here; the sizes I see are {values}."
     other: "I know no '{word}' here; the {attribute} values I see are {values}."
   no_objects: I see no objects here, so there is nothing to find.
+  nothing_back: "There is nothing to go back to: this is the first question."
   flow_changed: The dialogue has changed since we last spoke, so I start again.
   # "the second one" with no side said, at a question of its own: how it was counted
   counted_from_left: "Counting from the left: number {n}."
@@ -54,6 +55,7 @@ fr:
     size: "Je ne connais pas de « {word} » ici ; les tailles que je vois : {values}."
     other: "Je ne connais pas de « {word} » ici ; les valeurs de « {attribute} » que je vois : {values}."
   no_objects: "Je ne vois aucun objet ici : il n'y a rien à trouver."
+  nothing_back: "Il n'y a rien avant : c'est la première question, on ne peut pas revenir en arrière."
   flow_changed: "Le dialogue a changé depuis notre dernier échange : je recommence."
   counted_from_left: "En comptant depuis la gauche : le numéro {n}."
   counted_last: "En comptant depuis la gauche : la dernière place."
@@ -87,6 +89,7 @@ es:
     size: "No conozco ningún «{word}» aquí; los tamaños que veo son {values}."
     other: "No conozco ningún «{word}» aquí; los valores de «{attribute}» que veo son {values}."
   no_objects: "No veo ningún objeto aquí: no hay nada que buscar."
+  nothing_back: "No hay nada a lo que volver: esta es la primera pregunta."
   flow_changed: "El diálogo ha cambiado desde la última vez, así que empiezo de nuevo."
   counted_from_left: "Contando desde la izquierda: el número {n}."
   counted_last: "Contando desde la izquierda: el último puesto."

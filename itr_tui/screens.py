@@ -120,7 +120,7 @@ class OpenScreen(ModalScreen[str | None]):
 
     def __init__(self, start: Path, labels: Labels, root: Path | None = None) -> None:
         super().__init__()
-        self.start = start
+        self.start = Path(os.path.abspath(start))  # said whole in the box's placeholder
         self.labels = labels
         self.root = root  # the folder it may open files of (None: any)
 
@@ -142,8 +142,8 @@ class OpenScreen(ModalScreen[str | None]):
         value = value.strip()
         if not value:
             return None
-        path = Path(value).expanduser()
-        path = path if path.is_absolute() or path.exists() else self.start / path
+        path = Path(value).expanduser()  # a relative path is the folder's the box names, not the app's own
+        path = path if path.is_absolute() else Path(os.path.normpath(self.start / path))
         if self.root is not None and not path.resolve().is_relative_to(self.root):
             self.notify(self.labels.text("outside_files", path=path, folder=self.root), severity="error")
             return None

@@ -476,9 +476,11 @@ async def test_the_kitchen_flow_on_a_blocks_scene_works_out_its_questions() -> N
         assert "more questions expected" in _indicator(app)
 
 
-async def test_a_folder_typed_in_the_picker_is_opened_in_its_tree(tmp_path: Path) -> None:
+async def test_a_folder_typed_in_the_picker_is_opened_in_its_tree(tmp_path: Path,
+                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
     """A folder's path in the picker's box opens that folder in the tree (it was 'is a directory,
-    not an image', found by a new-user pass); a file in it then opens as before."""
+    not an image', found by a new-user pass), a relative one from the folder shown (it was from the
+    app's own directory); a file in it then opens as before."""
     from textual.widgets import DirectoryTree
 
     (tmp_path / "pics").mkdir()
@@ -495,7 +497,15 @@ async def test_a_folder_typed_in_the_picker_is_opened_in_its_tree(tmp_path: Path
         assert len(app.screen_stack) == 2, "the picker stays open on the folder"
         assert Path(app.screen.query_one("#tree", DirectoryTree).path) == tmp_path / "pics"
         assert path.value == "" and not any("directory" in str(n.message) for n in app._notifications)
-        path.value = "figure6.json"
+        (tmp_path / "pics" / "more").mkdir()
+        (tmp_path / "elsewhere" / "more").mkdir(parents=True)
+        monkeypatch.chdir(tmp_path / "elsewhere")  # the app's directory has a 'more' too: not the one meant
+        path.value = "more"  # relative to the folder the tree shows (was: to the app's directory)
+        await pilot.press("enter")
+        await pilot.pause()
+        assert Path(app.screen.query_one("#tree", DirectoryTree).path) == tmp_path / "pics" / "more"
+        assert str(tmp_path / "pics" / "more") in str(path.placeholder)
+        path.value = "../figure6.json"
         await pilot.press("enter")
         await _ready(pilot)
         assert app.loaded is not None and app.loaded.source == str(tmp_path / "pics" / "figure6.json")

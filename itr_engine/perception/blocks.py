@@ -38,7 +38,7 @@ from .regions import MIN_OBJECT_FRACTION, alpha_from_labels, object_from_mask
 from .shadows import cast_shadow
 from .shapes import MIN_FILL, ShapeFit, fit_shape, shape_alternatives
 from .splits import largest_contour, split_by_color, split_by_necks, split_by_seams
-from .surfaces import along_the_frame, beside_its_own_surface
+from .surfaces import LAB_SCALE, along_the_frame, beside_its_own_surface, blob_on_surface
 
 __all__ = ["BlocksPerceiver"]
 
@@ -155,20 +155,16 @@ def _another_surface(lab: np.ndarray, comp: np.ndarray, at: tuple[int, int], siz
                      surfaces: np.ndarray) -> bool:
     """Whether a blob is the colour of a surface found elsewhere, not of the one under it: a
     piece of a second surface the window of the surface model was too wide to see."""
-    (x, y), (w, h) = at, size
     sh, sw = lab.shape[:2]
-    ys, xs = np.nonzero(comp)
-    hy, hx = np.clip((ys + y) * sh // h, 0, sh - 1), np.clip((xs + x) * sw // w, 0, sw - 1)
-    seen = np.median(lab[hy, hx].astype(np.float32), axis=0)
-    under = np.median(surfaces[hy, hx], axis=0)
-    scale = np.array([100 / 255, 1, 1], np.float32)
-    if float(np.linalg.norm((seen - under) * scale)) < SURFACE_APART:
+    (hy, hx), pixels, under = blob_on_surface(lab, comp, at, size, surfaces)
+    seen = np.median(pixels, axis=0)
+    if float(np.linalg.norm((seen - under) * LAB_SCALE)) < SURFACE_APART:
         return False
     # elsewhere: away from the blob (whose colour the surface model may have taken in part near it)
     far = np.ones((sh, sw), bool)
     pad = max(sh, sw) // 8
     far[max(hy.min() - pad, 0):hy.max() + pad + 1, max(hx.min() - pad, 0):hx.max() + pad + 1] = False
-    return float(np.min(np.linalg.norm((surfaces[far][::16] - seen) * scale, axis=1), initial=1e9)) < SURFACE_MATCH
+    return float(np.min(np.linalg.norm((surfaces[far][::16] - seen) * LAB_SCALE, axis=1), initial=1e9)) < SURFACE_MATCH
 
 
 def _elongated(part: np.ndarray, aspect: float = BORDER_ASPECT) -> bool:

@@ -66,15 +66,23 @@ def _concavity(mask: np.ndarray) -> float:
     if cv2.connectedComponents(body, connectivity=8)[0] != 2:
         return 1.0  # nothing left, or not one body
     contour = largest_contour(body.astype(bool))
-    hull = cv2.convexHull(contour, returnPoints=False)
-    if len(contour) < 4 or len(hull) < 3:
+    if len(contour) < 4 or len(cv2.convexHull(contour, returnPoints=False)) < 3:
         return 0.0
-    try:
-        defects = cv2.convexityDefects(contour, hull)
-    except cv2.error:  # a self-touching outline: no reliable defects
+    defects = _defects(contour)
+    if defects is None:  # a self-touching outline: no reliable defects
         return 1.0
-    depth = 0.0 if defects is None else float(defects.reshape(-1, 4)[:, 3].max()) / 256.0
+    depth = float(defects[:, 3].max()) / 256.0 if len(defects) else 0.0
     return depth / max(float(np.sqrt(body.sum() / np.pi)), 1.0)
+
+
+def _defects(contour: np.ndarray) -> np.ndarray | None:
+    """The convexity defects of ``contour`` (rows: start, end, farthest point, depth x 256; none
+    for a convex one), or None where OpenCV cannot make them (a self-touching outline)."""
+    try:
+        defects = cv2.convexityDefects(contour, cv2.convexHull(contour, returnPoints=False))
+    except cv2.error:
+        return None
+    return np.zeros((0, 4), np.int32) if defects is None else defects.reshape(-1, 4)
 
 
 def regroup(pieces: list[np.ndarray], names: np.ndarray, min_piece: int, image: np.ndarray) -> list[Group]:
@@ -104,15 +112,22 @@ def _join(pieces: list[np.ndarray], min_piece: int) -> tuple[list[list[np.ndarra
              for i in range(len(pieces))]
     left = set(range(len(pieces)))
     out = []
+    seen: dict[tuple[int, ...], tuple[float, float]] = {}  # a set's area and concavity, made once
+
+    def measured(members: tuple[int, ...]) -> tuple[float, float]:
+        if members not in seen:
+            union = np.logical_or.reduce([pieces[i] for i in members])
+            seen[members] = float(union.sum()), _concavity(union)
+        return seen[members]
+
     while True:
         best: tuple[float, float, tuple[int, ...]] | None = None
         for members in _connected_sets(sorted(left), touch):
             if not _may_join(members, good, thick):
                 continue
-            union = np.logical_or.reduce([pieces[i] for i in members])
-            dent = _concavity(union)
-            if dent <= _dent_allowed(members, good, thick) and (best is None or (float(union.sum()), -dent) > best[:2]):
-                best = (float(union.sum()), -dent, members)
+            area, dent = measured(members)
+            if dent <= _dent_allowed(members, good, thick) and (best is None or (area, -dent) > best[:2]):
+                best = (area, -dent, members)
         if best is None:
             break
         out.append([pieces[i] for i in best[2]])
@@ -128,14 +143,11 @@ def _convex_parts(piece: np.ndarray, min_piece: int, image: np.ndarray) -> list[
     if float(piece.sum()) < 2 * min_piece or _concavity(piece) <= CONVEX:
         return [piece]
     contour = largest_contour(piece)
-    try:
-        defects = cv2.convexityDefects(contour, cv2.convexHull(contour, returnPoints=False))
-    except cv2.error:  # a self-touching outline
-        return [piece]
-    if defects is None:
+    defects = _defects(contour)
+    if defects is None or not len(defects):  # a self-touching outline, or a convex one
         return [piece]
     radius = float(np.sqrt(piece.sum() / np.pi))
-    deep = sorted((d for d in defects.reshape(-1, 4) if d[3] / 256.0 > CONVEX * radius), key=lambda d: -d[3])[:4]
+    deep = sorted((d for d in defects if d[3] / 256.0 > CONVEX * radius), key=lambda d: -d[3])[:4]
     best, out = fit_shape(contour).fill, [piece]
     for i in range(len(deep)):
         for j in range(i + 1, len(deep)):

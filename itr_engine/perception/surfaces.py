@@ -14,12 +14,24 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-__all__ = ["FRAME_SPAN", "along_the_frame", "beside_its_own_surface"]
+__all__ = ["FRAME_SPAN", "LAB_SCALE", "along_the_frame", "beside_its_own_surface", "blob_on_surface"]
 
 FRAME_SPAN = 2 / 3  # a blob at a side of the frame, along this much of it, is a surface
 RING = 16  # px: the ring around a blob where the surface beside it is read (past the model's blend)
 RING_SHARE = 0.2  # a blob this much of whose ring is a surface of its own colour is a piece of it
-_LAB_SCALE = np.array([100 / 255, 1, 1], np.float32)  # OpenCV's 8-bit L*a*b* to delta E units
+LAB_SCALE = np.array([100 / 255, 1, 1], np.float32)  # OpenCV's 8-bit L*a*b* to delta E units
+
+
+def blob_on_surface(lab: np.ndarray, part: np.ndarray, at: tuple[int, int], size: tuple[int, int],
+                    surfaces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A blob (crop mask ``part`` at ``at`` in an image of ``size``) on the smaller copies
+    ``lab`` and ``surfaces`` (the surface model): its pixels there (row and column indices) and
+    their L*a*b* values (float), and the median of the surface model under it."""
+    (x, y), (w, h) = at, size
+    sh, sw = lab.shape[:2]
+    ys, xs = np.nonzero(part)
+    hy, hx = np.clip((ys + y) * sh // h, 0, sh - 1), np.clip((xs + x) * sw // w, 0, sw - 1)
+    return np.stack([hy, hx]), lab[hy, hx].astype(np.float32), np.median(surfaces[hy, hx], axis=0)
 
 
 def along_the_frame(part: np.ndarray, at: tuple[int, int], size: tuple[int, int], margin: int = 2) -> bool:
@@ -46,21 +58,14 @@ def beside_its_own_surface(lab: np.ndarray, part: np.ndarray, at: tuple[int, int
     ry, rx = np.nonzero(grown & ~big.astype(bool))
     ry, rx = ry + y - RING, rx + x - RING
     inside = (ry >= 0) & (ry < h) & (rx >= 0) & (rx < w)
-    ys, xs = np.nonzero(part)
-
-    def small(py: np.ndarray, px: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return np.clip(py * sh // h, 0, sh - 1), np.clip(px * sw // w, 0, sw - 1)
-
-    hy, hx = small(ys + y, xs + x)
-    under = np.median(surfaces[hy, hx], axis=0)
-    gy, gx = small(ry[inside], rx[inside])
-    pixels = lab[hy, hx].astype(np.float32)
+    _, pixels, under = blob_on_surface(lab, part, at, size, surfaces)
+    gy, gx = np.clip(ry[inside] * sh // h, 0, sh - 1), np.clip(rx[inside] * sw // w, 0, sw - 1)
     # the blob's colour by its median, and by its mean: the surface model averages a textured
     # surface (a plate's studs, lit and shadowed) over a small copy before its median is taken
     for seen in (np.median(pixels, axis=0), pixels.mean(axis=0)):
-        if float(np.linalg.norm((seen - under) * _LAB_SCALE)) < apart or not inside.any():
+        if float(np.linalg.norm((seen - under) * LAB_SCALE)) < apart or not inside.any():
             continue
-        beside = np.linalg.norm((surfaces[gy, gx] - seen) * _LAB_SCALE, axis=1) < match
+        beside = np.linalg.norm((surfaces[gy, gx] - seen) * LAB_SCALE, axis=1) < match
         if float(beside.mean()) >= RING_SHARE:
             return True
     return False

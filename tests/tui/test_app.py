@@ -100,6 +100,15 @@ async def test_cluttered_bundled_scene_with_the_adaptive_flow() -> None:
         assert "5 very hard" in str(app.query_one("#candidates", DataTable).get_row_at(0)[-1])  # to single out
 
 
+async def _picker(pilot, app: ItrApp) -> Input:  # type: ignore[no-untyped-def]
+    """Ctrl+O: the picker open, its path box focused."""
+    await pilot.press("ctrl+o")
+    await pilot.pause()
+    path = app.screen.query_one("#path", Input)
+    path.focus()
+    return path
+
+
 async def test_an_unreadable_image_from_the_picker_keeps_the_scene(tmp_path: Path) -> None:
     bad = tmp_path / "broken.png"
     bad.write_text("not an image")
@@ -107,10 +116,7 @@ async def test_an_unreadable_image_from_the_picker_keeps_the_scene(tmp_path: Pat
     async with app.run_test(size=(120, 36)) as pilot:
         await _ready(pilot)
         scene = app.loaded.scene if app.loaded else None
-        await pilot.press("ctrl+o")
-        await pilot.pause()
-        path = app.screen.query_one("#path", Input)
-        path.focus()
+        path = await _picker(pilot, app)
         path.value = str(bad)
         await pilot.press("enter")
         await app.workers.wait_for_complete()
@@ -124,10 +130,7 @@ async def test_opening_another_scene_and_restarting(tmp_path: Path, monkeypatch:
     app = ItrApp(str(SCENES / "figure6.json"), dialog="thesis", measure=False)
     async with app.run_test(size=(120, 36)) as pilot:
         await _ready(pilot)
-        await pilot.press("ctrl+o")
-        await pilot.pause()
-        path = app.screen.query_one("#path", Input)
-        path.focus()
+        path = await _picker(pilot, app)
         path.value = str(SCENES / "figure23.jpg")
         await pilot.press("enter")
         await _ready(pilot)
@@ -488,9 +491,7 @@ async def test_a_folder_typed_in_the_picker_is_opened_in_its_tree(tmp_path: Path
     app = ItrApp(str(SCENES / "figure23.jpg"), dialog="thesis", measure=False)
     async with app.run_test(size=(120, 36)) as pilot:
         await _ready(pilot)
-        await pilot.press("ctrl+o")
-        await pilot.pause()
-        path = app.screen.query_one("#path", Input)
+        path = await _picker(pilot, app)
         path.value = str(tmp_path / "pics")
         await pilot.press("enter")
         await pilot.pause()
